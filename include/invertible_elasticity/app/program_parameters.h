@@ -1,0 +1,30 @@
+#ifndef invertible_elasticity_app_program_parameters_h
+#define invertible_elasticity_app_program_parameters_h
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <string>
+
+namespace InvertibleElasticity
+{
+  namespace App
+  {
+    using namespace dealii;
+
+    /// Declare every entry the program reads: `Dimension` at the top level
+    /// and `subsection Material`.
+    void
+    declare_program_parameters(ParameterHandler &prm);
+
+    /**
+     * Read @p filename into @p prm (declared by declare_program_parameters).
+     * A missing file, an unknown entry or a value that does not match its
+     * pattern throws InputError with a one-line message naming the file,
+     * the line and the entry.
+     */
+    void
+    parse_parameter_file(ParameterHandler &prm, const std::string &filename);
+  } // namespace App
+} // namespace InvertibleElasticity
+
+#endif

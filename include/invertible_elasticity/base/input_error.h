@@ -1,0 +1,21 @@
+#ifndef invertible_elasticity_base_input_error_h
+#define invertible_elasticity_base_input_error_h
+
+#include <stdexcept>
+#include <string>
+
+namespace InvertibleElasticity
+{
+  /**
+   * An error the user caused and can fix: a bad parameter, a malformed input
+   * line, a missing file. The program prints its message as one line and
+   * exits with a non-zero status; the message names the entry or the line.
+   */
+  class InputError : public std::runtime_error
+  {
+  public:
+    using std::runtime_error::runtime_error;
+  };
+} // namespace InvertibleElasticity
+
+#endif

@@ -1,0 +1,50 @@
+#ifndef invertible_elasticity_material_material_parameters_h
+#define invertible_elasticity_material_material_parameters_h
+
+#include <invertible_elasticity/material/principal_stretch_energy.h>
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <string>
+
+namespace InvertibleElasticity
+{
+  namespace Material
+  {
+    /**
+     * How the stress derivative is made usable for conjugate gradients
+     * (paper §2): `none` keeps the exact \f$\partial P/\partial F\f$,
+     * `blocks` clamps the negative eigenvalues of the 3x3 (2x2 in 2D) block
+     * A and of each 2x2 block B_ij to zero, which makes it positive
+     * semidefinite.
+     */
+    enum class TangentProjection
+    {
+      none,
+      blocks
+    };
+
+    /**
+     * The entries of `subsection Material`: the model's name, the elastic
+     * moduli and the tangent projection.
+     */
+    struct MaterialParameters
+    {
+      std::string       model = "neo_hookean";
+      ElasticModuli     moduli;
+      TangentProjection tangent_projection = TangentProjection::none;
+
+      /// Declare the entries in the current subsection, including every
+      /// registered model's own entries.
+      static void
+      declare_parameters(ParameterHandler &prm);
+
+      /// Read the entries from the current subsection; throws InputError
+      /// naming the entry for impossible values (E <= 0, nu >= 0.5).
+      void
+      parse_parameters(const ParameterHandler &prm);
+    };
+  } // namespace Material
+} // namespace InvertibleElasticity
+
+#endif

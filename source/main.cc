@@ -1,0 +1,71 @@
+// invertible-elasticity: the program's entry point. It only dispatches to
+// the modes of the library; see README.md for the command line.
+#include <invertible_elasticity/app/material_point_driver.h>
+#include <invertible_elasticity/app/program_parameters.h>
+#include <invertible_elasticity/base/input_error.h>
+
+#include <deal.II/base/exceptions.h>
+
+#include <iostream>
+#include <string>
+
+namespace
+{
+  const char *usage =
+    "Usage:\n"
+    "  invertible-elasticity --material-point FILE.prm < F.txt\n"
+    "      evaluate the material of FILE.prm at the deformation gradients\n"
+    "      read from standard input (dim^2 numbers per line, row-major)\n"
+    "      and write one JSON object per line\n"
+    "  invertible-elasticity --print-parameters\n"
+    "      print every parameter with its default and documentation\n"
+    "  invertible-elasticity --help\n";
+}
+
+int
+main(int argc, char **argv)
+{
+  using namespace InvertibleElasticity;
+  // User errors are reported by InputError; deal.II's own checks must not
+  // abort the program with a stack trace.
+  dealii::deal_II_exceptions::disable_abort_on_exception();
+  try
+    {
+      const std::string mode = (argc > 1 ? argv[1] : "");
+      if (mode == "--help" || mode == "-h")
+        {
+          std::cout << usage;
+          return 0;
+        }
+      if (mode == "--print-parameters" && argc == 2)
+        {
+          dealii::ParameterHandler prm;
+          App::declare_program_parameters(prm);
+          prm.print_parameters(std::cout,
+                               dealii::ParameterHandler::PRM |
+                                 dealii::ParameterHandler::KeepDeclarationOrder);
+          return 0;
+        }
+      if (mode == "--material-point" && argc == 3)
+        return App::run_material_point_driver(argv[2],
+                                              std::cin,
+                                              std::cout,
+                                              std::cerr);
+      std::cerr << "invertible-elasticity: unknown command line";
+      for (int i = 1; i < argc; ++i)
+        std::cerr << ' ' << argv[i];
+      std::cerr << "\n" << usage;
+      return 2;
+    }
+  catch (const InputError &e)
+    {
+      std::cerr << "invertible-elasticity: error: " << e.what() << std::endl;
+      return 1;
+    }
+  catch (const std::exception &e)
+    {
+      std::cerr << "invertible-elasticity: internal error: " << e.what()
+                << std::endl;
+      return 3;
+    }
+}

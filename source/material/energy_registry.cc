@@ -1,0 +1,134 @@
+#include <invertible_elasticity/base/input_error.h>
+#include <invertible_elasticity/material/energy_registry.h>
+
+#include <algorithm>
+
+namespace InvertibleElasticity
+{
+  namespace Material
+  {
+    namespace EnergyRegistry
+    {
+      namespace
+      {
+        // A function-local static, so that registration from other
+        // translation units' static initialisers finds it constructed.
+        std::vector<EnergyEntry> &
+        registered_entries()
+        {
+          static std::vector<EnergyEntry> list;
+          return list;
+        }
+      } // namespace
+
+
+
+      bool
+      register_energy(const EnergyEntry &entry)
+      {
+        auto &list = registered_entries();
+        for (const auto &existing : list)
+          if (existing.name == entry.name)
+            throw std::logic_error("The energy '" + entry.name +
+                                   "' is registered twice.");
+        list.push_back(entry);
+        std::sort(list.begin(),
+                  list.end(),
+                  [](const EnergyEntry &a, const EnergyEntry &b) {
+                    return a.name < b.name;
+                  });
+        return true;
+      }
+
+
+
+      std::vector<EnergyEntry>
+      entries()
+      {
+        return registered_entries();
+      }
+
+
+
+      std::string
+      selection_pattern()
+      {
+        std::string pattern;
+        for (const auto &entry : registered_entries())
+          pattern += (pattern.empty() ? "" : "|") + entry.name;
+        return pattern;
+      }
+
+
+
+      std::string
+      documentation()
+      {
+        std::string text;
+        for (const auto &entry : registered_entries())
+          text += "\n" + entry.name + ": " + entry.description;
+        return text;
+      }
+
+
+
+      void
+      declare_parameters(ParameterHandler &prm)
+      {
+        for (const auto &entry : registered_entries())
+          entry.declare_parameters(prm);
+      }
+
+
+
+      template <int dim>
+      std::unique_ptr<PrincipalStretchEnergy<dim>>
+      create(const std::string      &name,
+             const ElasticModuli    &moduli,
+             const ParameterHandler &prm)
+      {
+        for (const auto &entry : registered_entries())
+          if (entry.name == name)
+            {
+              if constexpr (dim == 2)
+                return entry.create_2d(moduli, prm);
+              else
+                return entry.create_3d(moduli, prm);
+            }
+        throw InputError("Material/Model: unknown model '" + name +
+                         "'; the registered models are " +
+                         selection_pattern() + ".");
+      }
+
+      template std::unique_ptr<PrincipalStretchEnergy<2>>
+      create<2>(const std::string &,
+                const ElasticModuli &,
+                const ParameterHandler &);
+      template std::unique_ptr<PrincipalStretchEnergy<3>>
+      create<3>(const std::string &,
+                const ElasticModuli &,
+                const ParameterHandler &);
+    } // namespace EnergyRegistry
+
+
+
+    template <int dim>
+    bool
+    PrincipalStretchEnergy<dim>::is_defined_at(const Tensor<1, dim> &) const
+    {
+      return true;
+    }
+
+
+
+    template <int dim>
+    std::string
+    PrincipalStretchEnergy<dim>::domain_description() const
+    {
+      return "every F";
+    }
+
+    template class PrincipalStretchEnergy<2>;
+    template class PrincipalStretchEnergy<3>;
+  } // namespace Material
+} // namespace InvertibleElasticity

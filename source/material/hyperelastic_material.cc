@@ -1,0 +1,204 @@
+#include <invertible_elasticity/material/energy_registry.h>
+#include <invertible_elasticity/material/hyperelastic_material.h>
+
+#include <algorithm>
+
+namespace InvertibleElasticity
+{
+  namespace Material
+  {
+    namespace
+    {
+      /// Whether the symmetric matrix is positive definite, by its leading
+      /// principal minors (Sylvester's criterion).
+      inline bool
+      is_positive_definite(const SymmetricTensor<2, 2> &A)
+      {
+        return A[0][0] > 0 && A[0][0] * A[1][1] - A[0][1] * A[0][1] > 0;
+      }
+
+      inline bool
+      is_positive_definite(const SymmetricTensor<2, 3> &A)
+      {
+        const double m2 = A[0][0] * A[1][1] - A[0][1] * A[0][1];
+        return A[0][0] > 0 && m2 > 0 && determinant(A) > 0;
+      }
+
+      /// The nearest positive semidefinite matrix: negative eigenvalues -> 0.
+      template <int dim>
+      SymmetricTensor<2, dim>
+      clamp_to_semidefinite(const SymmetricTensor<2, dim> &A)
+      {
+        if (is_positive_definite(A))
+          return A;
+        Tensor<1, dim> lambda;
+        Tensor<2, dim> Q;
+        Kinematics::compute_symmetric_eigensystem(A, lambda, Q);
+        SymmetricTensor<2, dim> result;
+        for (unsigned int k = 0; k < dim; ++k)
+          if (lambda[k] > 0)
+            for (unsigned int i = 0; i < dim; ++i)
+              for (unsigned int j = i; j < dim; ++j)
+                result[i][j] += lambda[k] * Q[i][k] * Q[j][k];
+        return result;
+      }
+    } // namespace
+
+
+
+    template <int dim>
+    Tensor<4, dim>
+    principal_stress_derivative(const Kinematics::SignedSVD<dim>       &svd,
+                                const PrincipalStretchDerivatives<dim> &d,
+                                const TangentProjection projection)
+    {
+      const bool project = (projection == TangentProjection::blocks);
+      const SymmetricTensor<2, dim> A =
+        project ? clamp_to_semidefinite(d.hessian) : d.hessian;
+      const Tensor<2, dim> &U = svd.U;
+      const Tensor<2, dim> &V = svd.V;
+
+      // D_k = u_k v_k^T and G_l = sum_k A_kl D_k.
+      Tensor<2, dim> D[dim], G[dim];
+      for (unsigned int k = 0; k < dim; ++k)
+        for (unsigned int a = 0; a < dim; ++a)
+          for (unsigned int b = 0; b < dim; ++b)
+            D[k][a][b] = U[a][k] * V[b][k];
+      for (unsigned int l = 0; l < dim; ++l)
+        for (unsigned int k = 0; k < dim; ++k)
+          G[l] += A[k][l] * D[k];
+
+      Tensor<4, dim> C;
+      for (unsigned int a = 0; a < dim; ++a)
+        for (unsigned int b = 0; b < dim; ++b)
+          for (unsigned int l = 0; l < dim; ++l)
+            {
+              const double g = G[l][a][b];
+              for (unsigned int c = 0; c < dim; ++c)
+                for (unsigned int e = 0; e < dim; ++e)
+                  C[a][b][c][e] += g * D[l][c][e];
+            }
+
+      // Each 2x2 block B_ij = m e+ e+^T + p e- e-^T with e+- = (1, +-1)/sqrt2
+      // acting on (dF_ij, dF_ji) in the SVD frame.
+      for (unsigned int k = 0; k < n_stretch_pairs<dim>; ++k)
+        {
+          const auto         ij = stretch_pair<dim>(k);
+          const unsigned int i = ij[0], j = ij[1];
+          double             m = d.difference_quotient[k];
+          double             p = d.sum_quotient[k];
+          if (project)
+            {
+              m = std::max(m, 0.);
+              p = std::max(p, 0.);
+            }
+          Tensor<2, dim> T, L;
+          for (unsigned int a = 0; a < dim; ++a)
+            for (unsigned int b = 0; b < dim; ++b)
+              {
+                const double x = U[a][i] * V[b][j], y = U[a][j] * V[b][i];
+                T[a][b]        = x + y;
+                L[a][b]        = x - y;
+              }
+          const double half_m = 0.5 * m, half_p = 0.5 * p;
+          for (unsigned int a = 0; a < dim; ++a)
+            for (unsigned int b = 0; b < dim; ++b)
+              {
+                const double t = half_m * T[a][b], l = half_p * L[a][b];
+                for (unsigned int c = 0; c < dim; ++c)
+                  for (unsigned int e = 0; e < dim; ++e)
+                    C[a][b][c][e] += t * T[c][e] + l * L[c][e];
+              }
+        }
+      return C;
+    }
+
+
+
+    template <int dim>
+    HyperelasticMaterial<dim>::HyperelasticMaterial(
+      std::shared_ptr<const PrincipalStretchEnergy<dim>> energy,
+      const TangentProjection                            projection)
+      : energy(std::move(energy))
+      , projection(projection)
+    {}
+
+
+
+    template <int dim>
+    HyperelasticMaterial<dim>
+    HyperelasticMaterial<dim>::create(const MaterialParameters &parameters,
+                                      const ParameterHandler   &prm)
+    {
+      return HyperelasticMaterial<dim>(
+        EnergyRegistry::create<dim>(parameters.model, parameters.moduli, prm),
+        parameters.tangent_projection);
+    }
+
+
+
+    template <int dim>
+    bool
+    HyperelasticMaterial<dim>::evaluate(const Tensor<2, dim>       &F,
+                                        MaterialPointResponse<dim> &response,
+                                        const bool compute_tangent) const
+    {
+      response.svd = Kinematics::compute_signed_svd(F);
+      const Tensor<1, dim> &sigma = response.svd.sigma;
+      response.J                  = 1.;
+      for (unsigned int i = 0; i < dim; ++i)
+        response.J *= sigma[i];
+      if (!energy->is_defined_at(sigma))
+        return false;
+
+      PrincipalStretchDerivatives<dim> d;
+      energy->evaluate(sigma, d);
+      response.psi = d.psi;
+
+      const Tensor<2, dim> &U = response.svd.U;
+      const Tensor<2, dim> &V = response.svd.V;
+      for (unsigned int a = 0; a < dim; ++a)
+        for (unsigned int b = 0; b < dim; ++b)
+          {
+            double sum = 0;
+            for (unsigned int k = 0; k < dim; ++k)
+              sum += U[a][k] * d.gradient[k] * V[b][k];
+            response.P[a][b] = sum;
+          }
+      if (compute_tangent)
+        response.dPdF = principal_stress_derivative(response.svd, d, projection);
+      return true;
+    }
+
+
+
+    template <int dim>
+    const PrincipalStretchEnergy<dim> &
+    HyperelasticMaterial<dim>::get_energy() const
+    {
+      return *energy;
+    }
+
+
+
+    template <int dim>
+    TangentProjection
+    HyperelasticMaterial<dim>::get_tangent_projection() const
+    {
+      return projection;
+    }
+
+
+
+    template class HyperelasticMaterial<2>;
+    template class HyperelasticMaterial<3>;
+    template Tensor<4, 2>
+    principal_stress_derivative(const Kinematics::SignedSVD<2> &,
+                                const PrincipalStretchDerivatives<2> &,
+                                const TangentProjection);
+    template Tensor<4, 3>
+    principal_stress_derivative(const Kinematics::SignedSVD<3> &,
+                                const PrincipalStretchDerivatives<3> &,
+                                const TangentProjection);
+  } // namespace Material
+} // namespace InvertibleElasticity

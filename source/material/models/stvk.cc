@@ -1,0 +1,87 @@
+// Saint Venant-Kirchhoff energy in principal stretches:
+// Psi = mu/4 sum (sigma_i^2 - 1)^2 + lambda/8 (sum (sigma_i^2 - 1))^2,
+// i.e. mu |E|^2 + lambda/2 (tr E)^2 with E = (F^T F - I)/2.
+#include <invertible_elasticity/material/energy_registry.h>
+
+namespace InvertibleElasticity
+{
+  namespace Material
+  {
+    /**
+     * \f$\hat\Psi = \frac{\mu}{4}\sum_i(\sigma_i^2-1)^2
+     * + \frac{\lambda}{8}\left(\sum_i(\sigma_i^2-1)\right)^2\f$, defined for
+     * every F and smooth: a polynomial in \f$\sigma\f$ whose quotients are
+     * polynomials too.
+     */
+    template <int dim>
+    class StVenantKirchhoff : public PrincipalStretchEnergy<dim>
+    {
+    public:
+      StVenantKirchhoff(const ElasticModuli &moduli, const ParameterHandler &)
+        : mu(moduli.mu())
+        , lambda(moduli.lambda())
+      {}
+
+      static void
+      declare_parameters(ParameterHandler &)
+      {}
+
+      template <typename Number>
+      Number
+      value(const Tensor<1, dim, Number> &sigma) const
+      {
+        Number squares = 0., trace = 0.;
+        for (unsigned int i = 0; i < dim; ++i)
+          {
+            const Number e = sigma[i] * sigma[i] - 1.;
+            squares += e * e;
+            trace += e;
+          }
+        return 0.25 * mu * squares + 0.125 * lambda * trace * trace;
+      }
+
+      double
+      energy(const Tensor<1, dim> &sigma) const override
+      {
+        return value(sigma);
+      }
+
+      void
+      evaluate(const Tensor<1, dim>             &sigma,
+               PrincipalStretchDerivatives<dim> &d) const override
+      {
+        double trace = 0.;
+        for (unsigned int i = 0; i < dim; ++i)
+          trace += sigma[i] * sigma[i] - 1.;
+        d.psi = value(sigma);
+        for (unsigned int i = 0; i < dim; ++i)
+          {
+            const double si = sigma[i];
+            d.gradient[i]   = mu * (si * si - 1.) * si + 0.5 * lambda * trace * si;
+            d.hessian[i][i] =
+              mu * (3. * si * si - 1.) + 0.5 * lambda * trace + lambda * si * si;
+            for (unsigned int j = i + 1; j < dim; ++j)
+              d.hessian[i][j] = lambda * si * sigma[j];
+          }
+        for (unsigned int k = 0; k < n_stretch_pairs<dim>; ++k)
+          {
+            const auto   ij = stretch_pair<dim>(k);
+            const double a = sigma[ij[0]], b = sigma[ij[1]];
+            d.difference_quotient[k] =
+              mu * (a * a + a * b + b * b - 1.) + 0.5 * lambda * trace;
+            d.sum_quotient[k] =
+              mu * (a * a - a * b + b * b - 1.) + 0.5 * lambda * trace;
+          }
+      }
+
+    private:
+      const double mu;
+      const double lambda;
+    };
+
+    INVERTIBLE_ELASTICITY_REGISTER_ENERGY(
+      StVenantKirchhoff,
+      "stvk",
+      "Saint Venant-Kirchhoff, mu/4 sum (sigma_i^2 - 1)^2 + lambda/8 (sum (sigma_i^2 - 1))^2")
+  } // namespace Material
+} // namespace InvertibleElasticity
