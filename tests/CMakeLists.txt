@@ -1,1 +1,45 @@
-# placeholder replaced below
+# The test suite in deal.II's style: every tests/<area>/<name>.cc (or .prm)
+# with a <name>.output is picked up by DEAL_II_PICKUP_TESTS, built on demand
+# and its "output" compared with numdiff. Command-line tests of the
+# executable (tests/<area>/<name>.cmd) run through run_command_test.cmake.
+set(TEST_LIBRARIES invertible-elasticity-lib Eigen3::Eigen)
+set(TEST_TARGET invertible-elasticity)
+include_directories(${CMAKE_CURRENT_SOURCE_DIR})
+
+find_program(NUMDIFF_EXECUTABLE NAMES numdiff)
+if(NOT NUMDIFF_EXECUTABLE)
+  message(FATAL_ERROR "numdiff is needed by the tests: apt-get install numdiff")
+endif()
+
+# add_command_tests(): one test per <name>.cmd in the current folder. The
+# .cmd file holds the command-line arguments (@SOURCE_DIR@ stands for the
+# folder); <name>.stdin, if present, is the standard input; <name>.output
+# holds the expected stdout, stderr and exit status.
+function(add_command_tests)
+  get_filename_component(_category ${CMAKE_CURRENT_SOURCE_DIR} NAME)
+  file(GLOB _commands ${CMAKE_CURRENT_SOURCE_DIR}/*.cmd)
+  foreach(_cmd ${_commands})
+    get_filename_component(_name ${_cmd} NAME_WE)
+    set(_stdin ${CMAKE_CURRENT_SOURCE_DIR}/${_name}.stdin)
+    if(NOT EXISTS ${_stdin})
+      set(_stdin /dev/null)
+    endif()
+    set(_dir ${CMAKE_CURRENT_BINARY_DIR}/${_name})
+    file(MAKE_DIRECTORY ${_dir})
+    add_test(NAME ${_category}/${_name}
+      COMMAND ${CMAKE_COMMAND}
+        -DEXECUTABLE=$<TARGET_FILE:invertible-elasticity>
+        -DCOMMAND_FILE=${_cmd}
+        -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
+        -DSTDIN=${_stdin}
+        -DEXPECTED=${CMAKE_CURRENT_SOURCE_DIR}/${_name}.output
+        -DNUMDIFF=${NUMDIFF_EXECUTABLE}
+        -P ${CMAKE_SOURCE_DIR}/tests/run_command_test.cmake
+      WORKING_DIRECTORY ${_dir})
+    set_tests_properties(${_category}/${_name} PROPERTIES LABELS ${_category} TIMEOUT 600)
+  endforeach()
+endfunction()
+
+add_subdirectory(kinematics)
+add_subdirectory(material)
+add_subdirectory(driver)

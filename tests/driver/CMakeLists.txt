@@ -1,0 +1,2 @@
+deal_ii_pickup_tests()
+add_command_tests()

@@ -1,0 +1,25 @@
+# Runs the executable with the arguments of COMMAND_FILE and standard input
+# STDIN in the current directory, writes stdout, stderr and the exit status
+# to "output" and compares it with EXPECTED by numdiff, with the tolerances
+# of deal.II's run_test.sh.
+file(READ ${COMMAND_FILE} _arguments)
+string(STRIP "${_arguments}" _arguments)
+string(REPLACE "@SOURCE_DIR@" "${SOURCE_DIR}" _arguments "${_arguments}")
+separate_arguments(_arguments UNIX_COMMAND "${_arguments}")
+
+execute_process(COMMAND ${EXECUTABLE} ${_arguments}
+  INPUT_FILE ${STDIN}
+  OUTPUT_VARIABLE _stdout
+  ERROR_VARIABLE _stderr
+  RESULT_VARIABLE _status)
+string(REPLACE "${SOURCE_DIR}/" "" _stdout "${_stdout}")
+string(REPLACE "${SOURCE_DIR}/" "" _stderr "${_stderr}")
+file(WRITE output "stdout:\n${_stdout}stderr:\n${_stderr}exit status: ${_status}\n")
+
+execute_process(COMMAND ${NUMDIFF} -a 1e-6 -r 1e-8 -s " \t\n=,:;<>[](){}^"
+    ${EXPECTED} output
+  OUTPUT_VARIABLE _diff
+  RESULT_VARIABLE _diff_status)
+if(NOT _diff_status EQUAL 0)
+  message(FATAL_ERROR "output differs from ${EXPECTED}:\n${_diff}")
+endif()
