@@ -1,3 +1,4 @@
+cmake_minimum_required(VERSION 3.13)
 # Runs the executable with the arguments of COMMAND_FILE and standard input
 # STDIN in the current directory, writes stdout, stderr and the exit status
 # to "output" and compares it with EXPECTED by numdiff, with the tolerances

@@ -1,2 +1,1 @@
-deal_ii_pickup_tests()
 add_command_tests()

@@ -1,0 +1,1 @@
+--material-point @SOURCE_DIR@/does_not_exist.prm

@@ -1,0 +1,1 @@
+--material-point @SOURCE_DIR@/corotated_2d.prm

@@ -1,0 +1,1 @@
+--material-point @SOURCE_DIR@/corotated_3d.prm

@@ -1,0 +1,1 @@
+--material-point @SOURCE_DIR@/fixed_corotated_3d.prm

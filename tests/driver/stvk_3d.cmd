@@ -1,0 +1,1 @@
+--material-point @SOURCE_DIR@/stvk_3d.prm
