@@ -40,6 +40,12 @@ add_library(invertible-elasticity-lib SHARED ${_library_sources})
 set_target_properties(invertible-elasticity-lib PROPERTIES OUTPUT_NAME invertible_elasticity)
 target_include_directories(invertible-elasticity-lib PUBLIC ${CMAKE_SOURCE_DIR}/include)
 deal_ii_setup_target(invertible-elasticity-lib)
+# The per-quadrature-point kernels are small fixed-size loops that GCC
+# vectorises only beyond -O2's "very cheap" cost model.
+set_source_files_properties(
+  ${CMAKE_SOURCE_DIR}/source/kinematics/signed_svd.cc
+  ${CMAKE_SOURCE_DIR}/source/material/hyperelastic_material.cc
+  PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release>:-O3>")
 
 add_executable(invertible-elasticity ${CMAKE_SOURCE_DIR}/source/main.cc)
 deal_ii_setup_target(invertible-elasticity)

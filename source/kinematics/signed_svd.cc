@@ -89,10 +89,14 @@ namespace InvertibleElasticity
 
       /**
        * Rotation-variant SVD of the 2x2 matrix m = [[a, b], [c, d]]:
-       * m = R(u) diag(s0, s1) R(v)^T with rotations given by their cosine
-       * and sine, s0 >= |s1|. First a rotation from the left makes the
-       * matrix symmetric with non-negative trace, then a Jacobi rotation
-       * diagonalises it.
+       * m = R(theta) diag(s0, s1) R(psi)^T, rotations given by cosine and
+       * sine, s0 = Q + R >= |s1| = |Q - R|. With E = (a + d)/2,
+       * F = (a - d)/2, G = (c + b)/2, H = (c - b)/2, Q = |(E, H)|,
+       * R = |(F, G)|, a1 = arg(F, G) and a2 = arg(E, H):
+       * theta = (a1 + a2)/2, found as the bisector of the unit vectors
+       * e^{i a1} and e^{i a2} (no trigonometric function), and
+       * psi = theta - a2. Both angles are defined modulo pi together, so
+       * the bisector's sign does not matter.
        */
       inline void
       svd_2x2(const double a,
@@ -106,73 +110,51 @@ namespace InvertibleElasticity
               double      &v_cos,
               double      &v_sin)
       {
-        // R(beta)^T m is symmetric for (cos beta, sin beta) ~ (a + d, c - b).
-        double       cb = a + d, sb = c - b;
-        const double n2 = cb * cb + sb * sb;
-        if (n2 > 1e-280)
+        const double E = 0.5 * (a + d), F = 0.5 * (a - d), G = 0.5 * (c + b),
+                     H = 0.5 * (c - b);
+        const double Q = std::sqrt(E * E + H * H), R = std::sqrt(F * F + G * G);
+        // Below 1e-150 the squares are no longer accurate; such a part of
+        // the matrix is negligible and its angle arbitrary.
+        double z1c = 1., z1s = 0., z2c = 1., z2s = 0.;
+        if (R > 1e-150)
           {
-            const double inv = 1. / std::sqrt(n2);
-            cb *= inv;
-            sb *= inv;
+            const double inv = 1. / R;
+            z1c              = F * inv;
+            z1s              = G * inv;
           }
-        else
+        if (Q > 1e-150)
           {
-            cb = 1.;
-            sb = 0.;
+            const double inv = 1. / Q;
+            z2c              = E * inv;
+            z2s              = H * inv;
           }
-        // S = R(beta)^T m, symmetric.
-        const double s00 = cb * a + sb * c;
-        const double s01 = 0.5 * ((cb * b + sb * d) + (-sb * a + cb * c));
-        const double s11 = -sb * b + cb * d;
-
-        // Jacobi: J = [[cj, sj], [-sj, cj]], J^T S J = diag(e0, e1), so
-        // S = J diag J^T and J = R(-gamma) with (cos, sin) = (cj, -sj).
-        double cj = 1., sj = 0., e0 = s00, e1 = s11;
-        if (std::abs(s01) > 1e-300 &&
-            std::abs(s01) > 0.25 * epsilon * epsilon *
-                              (std::abs(s00) + std::abs(s11)))
+        // Bisector: z1 + z2, or -i (z1 - z2) when the two nearly cancel.
+        double       wc = z1c + z2c, ws = z1s + z2s;
+        const double dc = z1c - z2c, ds = z1s - z2s;
+        if (wc * wc + ws * ws < dc * dc + ds * ds)
           {
-            double t;
-            symmetric_schur_rotation(s00, s01, s11, cj, sj, t);
-            e0 = s00 - t * s01;
-            e1 = s11 + t * s01;
+            wc = ds;
+            ws = -dc;
           }
-        // V = J, U = R(beta) J, in (cos, sin) form: R(-gamma) has
-        // (cos, sin) = (cj, -sj).
-        v_cos = cj;
-        v_sin = -sj;
-        u_cos = cb * v_cos - sb * v_sin;
-        u_sin = sb * v_cos + cb * v_sin;
-
-        // Sort by magnitude: right-multiplying U and V by the 90-degree
-        // rotation P = [[0, -1], [1, 0]] swaps the two singular values.
-        if (std::abs(e0) < std::abs(e1))
-          {
-            std::swap(e0, e1);
-            // R(phi) P = R(phi + 90 degrees).
-            double tmp = u_cos;
-            u_cos      = -u_sin;
-            u_sin      = tmp;
-            tmp        = v_cos;
-            v_cos      = -v_sin;
-            v_sin      = tmp;
-          }
-        // Only the last one may be negative: U -> -U (a rotation in 2D).
-        if (e0 < 0)
-          {
-            e0    = -e0;
-            e1    = -e1;
-            u_cos = -u_cos;
-            u_sin = -u_sin;
-          }
-        s0 = e0;
-        s1 = e1;
+        const double inv = 1. / std::sqrt(wc * wc + ws * ws);
+        u_cos            = wc * inv;
+        u_sin            = ws * inv;
+        // e^{i psi} = e^{i theta} conj(e^{i a2}).
+        v_cos = u_cos * z2c + u_sin * z2s;
+        v_sin = u_sin * z2c - u_cos * z2s;
+        s0    = Q + R;
+        s1    = Q - R;
       }
 
-      /// Scale exponent that brings max |F_ij| into [0.5, 1); false if F = 0.
+      /**
+       * The power of two that the algorithm scales F by, exact in binary:
+       * 1 for max |F_ij| in [1e-30, 1e30], where no intermediate (up to the
+       * sixth power of an entry) can overflow or underflow, else the one
+       * that brings max |F_ij| into [0.5, 1). Returns false for F = 0.
+       */
       template <int dim>
       inline bool
-      scaling_exponent(const Tensor<2, dim> &F, int &exponent)
+      scaling_factor(const Tensor<2, dim> &F, double &scale, double &unscale)
       {
         double max_entry = 0;
         for (unsigned int i = 0; i < dim; ++i)
@@ -180,7 +162,15 @@ namespace InvertibleElasticity
             max_entry = std::max(max_entry, std::abs(F[i][j]));
         if (max_entry == 0.)
           return false;
+        if (max_entry >= 1e-30 && max_entry <= 1e30)
+          {
+            scale = unscale = 1.;
+            return true;
+          }
+        int exponent;
         std::frexp(max_entry, &exponent);
+        scale   = std::ldexp(1., -exponent);
+        unscale = std::ldexp(1., exponent);
         return true;
       }
 
@@ -208,31 +198,6 @@ namespace InvertibleElasticity
           }
       }
 
-      /// Givens rotation of rows p, q of R zeroing R[q][col]; Q accumulates.
-      inline void
-      givens_rows(double       R[3][3],
-                  double       Q[3][3],
-                  unsigned int p,
-                  unsigned int q,
-                  unsigned int col)
-      {
-        const double x = R[p][col], y = R[q][col];
-        const double r2 = x * x + y * y;
-        if (!(r2 > 1e-280))
-          return;
-        const double inv = 1. / std::sqrt(r2);
-        const double c = x * inv, s = y * inv;
-        for (unsigned int k = 0; k < 3; ++k)
-          {
-            const double rp = R[p][k], rq = R[q][k];
-            R[p][k]         = c * rp + s * rq;
-            R[q][k]         = -s * rp + c * rq;
-            const double qp = Q[k][p], qq = Q[k][q];
-            Q[k][p]         = c * qp + s * qq;
-            Q[k][q]         = -s * qp + c * qq;
-          }
-        R[q][col] = 0.;
-      }
     } // namespace
 
 
@@ -242,13 +207,12 @@ namespace InvertibleElasticity
     compute_signed_svd(const Tensor<2, 2> &F)
     {
       SignedSVD<2> result;
-      int          exponent;
-      if (!scaling_exponent(F, exponent))
+      double       scale, unscale;
+      if (!scaling_factor(F, scale, unscale))
         {
           result.U = result.V = unit_symmetric_tensor<2>();
           return result;
         }
-      const double scale = std::ldexp(1., -exponent);
       double       uc, us, s0, s1, vc, vs;
       svd_2x2(F[0][0] * scale,
               F[0][1] * scale,
@@ -268,10 +232,203 @@ namespace InvertibleElasticity
       result.V[0][1] = -vs;
       result.V[1][0] = vs;
       result.V[1][1] = vc;
-      result.sigma[0] = std::ldexp(s0, exponent);
-      result.sigma[1] = std::ldexp(s1, exponent);
+      result.sigma[0] = s0 * unscale;
+      result.sigma[1] = s1 * unscale;
       return result;
     }
+
+
+
+    namespace
+    {
+      /// Unit vectors w, z such that (v, w, z) is a rotation, for a unit v:
+      /// w = v x e_k normalised, for the axis k on which v is smallest.
+      inline void
+      orthonormal_completion(const double v[3], double w[3], double z[3])
+      {
+        const unsigned int k =
+          (std::abs(v[0]) <= std::abs(v[1]) && std::abs(v[0]) <= std::abs(v[2])) ?
+            0 :
+            (std::abs(v[1]) <= std::abs(v[2]) ? 1 : 2);
+        double e[3] = {0., 0., 0.};
+        e[k]        = 1.;
+        w[0]        = v[1] * e[2] - v[2] * e[1];
+        w[1]        = v[2] * e[0] - v[0] * e[2];
+        w[2]        = v[0] * e[1] - v[1] * e[0];
+        const double inv = 1. / std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+        for (unsigned int i = 0; i < 3; ++i)
+          w[i] *= inv;
+        z[0] = v[1] * w[2] - v[2] * w[1];
+        z[1] = v[2] * w[0] - v[0] * w[2];
+        z[2] = v[0] * w[1] - v[1] * w[0];
+      }
+
+      /**
+       * Given the scaled F (f) and a rotation V whose first column
+       * approximates the dominant right singular vector, finish the SVD: a
+       * Givens QR of f V = U R, an exact 2x2 SVD of R's trailing block, and
+       * the sorting and sign convention. Returns R01^2 + R02^2, the squared
+       * Frobenius norm of what dropping R's off-diagonal first row costs: an
+       * a-posteriori bound of the reconstruction error.
+       */
+      inline double
+      finish_svd_3x3(const double f[3][3],
+                     double       V[3][3],
+                     double       U[3][3],
+                     double       sigma[3])
+      {
+        // u_0 = f v_0 / |f v_0|, completed to a rotation; then in the
+        // frames (u, v) f is [[sigma_0, r01, r02], [0, M]] up to round-off.
+        double b[3][3];
+        for (unsigned int i = 0; i < 3; ++i)
+          for (unsigned int j = 0; j < 3; ++j)
+            b[i][j] = f[i][0] * V[0][j] + f[i][1] * V[1][j] + f[i][2] * V[2][j];
+        const double n2 = b[0][0] * b[0][0] + b[1][0] * b[1][0] + b[2][0] * b[2][0];
+        double u0[3] = {1., 0., 0.}, u1[3], u2[3];
+        double n0    = 0.;
+        if (n2 > 1e-300)
+          {
+            n0               = std::sqrt(n2);
+            const double inv = 1. / n0;
+            for (unsigned int i = 0; i < 3; ++i)
+              u0[i] = b[i][0] * inv;
+          }
+        orthonormal_completion(u0, u1, u2);
+        double m[2][2], r0[2];
+        for (unsigned int j = 0; j < 2; ++j)
+          {
+            r0[j]    = u0[0] * b[0][j + 1] + u0[1] * b[1][j + 1] + u0[2] * b[2][j + 1];
+            m[0][j]  = u1[0] * b[0][j + 1] + u1[1] * b[1][j + 1] + u1[2] * b[2][j + 1];
+            m[1][j]  = u2[0] * b[0][j + 1] + u2[1] * b[1][j + 1] + u2[2] * b[2][j + 1];
+          }
+
+        // Exact 2x2 SVD of the trailing block M: this resolves the two
+        // smaller singular values to full accuracy, which F^T F cannot do
+        // below sqrt(epsilon) |F|.
+        double uc, us, s1, s2, vc, vs;
+        svd_2x2(m[0][0], m[0][1], m[1][0], m[1][1], uc, us, s1, s2, vc, vs);
+        for (unsigned int k = 0; k < 3; ++k)
+          {
+            U[k][0]         = u0[k];
+            U[k][1]         = uc * u1[k] + us * u2[k];
+            U[k][2]         = -us * u1[k] + uc * u2[k];
+            const double v1 = V[k][1], v2 = V[k][2];
+            V[k][1]         = vc * v1 + vs * v2;
+            V[k][2]         = -vs * v1 + vc * v2;
+          }
+
+        // Sort by magnitude, then move a negative sign to the last value by
+        // flipping a pair of signs (negating two columns of U keeps det U).
+        sigma[0] = n0;
+        sigma[1] = s1;
+        sigma[2] = s2;
+        if (std::abs(sigma[0]) < std::abs(sigma[1]))
+          swap_singular_pair(U, V, sigma, 0, 1);
+        if (std::abs(sigma[1]) < std::abs(sigma[2]))
+          swap_singular_pair(U, V, sigma, 1, 2);
+        if (std::abs(sigma[0]) < std::abs(sigma[1]))
+          swap_singular_pair(U, V, sigma, 0, 1);
+        for (unsigned int k = 0; k < 2; ++k)
+          if (sigma[k] < 0)
+            {
+              sigma[k] = -sigma[k];
+              sigma[2] = -sigma[2];
+              for (unsigned int i = 0; i < 3; ++i)
+                {
+                  U[i][k] = -U[i][k];
+                  U[i][2] = -U[i][2];
+                }
+            }
+        // The dropped first row (r01, r02) bounds the reconstruction error.
+        return r0[0] * r0[0] + r0[1] * r0[1];
+      }
+
+      /**
+       * A rotation V whose first column is the eigenvector of the largest
+       * eigenvalue of the symmetric S: the eigenvalue in closed form
+       * (trigonometric solution of the characteristic cubic), the
+       * eigenvector as the largest cross product of two rows of
+       * S - lambda I, the other columns any orthonormal completion (the
+       * trailing 2x2 SVD in finish_svd_3x3 makes them exact).
+       */
+      inline void
+      dominant_eigenvector_frame(const double S[3][3], double V[3][3])
+      {
+        const double q   = (S[0][0] + S[1][1] + S[2][2]) / 3.;
+        const double b00 = S[0][0] - q, b11 = S[1][1] - q, b22 = S[2][2] - q;
+        const double off = S[0][1] * S[0][1] + S[0][2] * S[0][2] + S[1][2] * S[1][2];
+        const double p2  = (b00 * b00 + b11 * b11 + b22 * b22 + 2. * off) / 6.;
+        double       v[3] = {1., 0., 0.};
+        if (p2 > 1e-300)
+          {
+            const double p = std::sqrt(p2);
+            const double det_b =
+              b00 * (b11 * b22 - S[1][2] * S[1][2]) -
+              S[0][1] * (S[0][1] * b22 - S[1][2] * S[0][2]) +
+              S[0][2] * (S[0][1] * S[1][2] - b11 * S[0][2]);
+            const double r      = std::clamp(0.5 * det_b / (p2 * p), -1., 1.);
+            const double lambda = q + 2. * p * std::cos(std::acos(r) / 3.);
+
+            const double m[3][3] = {{S[0][0] - lambda, S[0][1], S[0][2]},
+                                    {S[0][1], S[1][1] - lambda, S[1][2]},
+                                    {S[0][2], S[1][2], S[2][2] - lambda}};
+            double       best = -1.;
+            double       row_norm2 = 0.;
+            unsigned int best_row  = 0;
+            constexpr unsigned int pairs[3][2] = {{0, 1}, {0, 2}, {1, 2}};
+            for (const auto &ab : pairs)
+              {
+                const double *x = m[ab[0]], *y = m[ab[1]];
+                const double  c[3] = {x[1] * y[2] - x[2] * y[1],
+                                      x[2] * y[0] - x[0] * y[2],
+                                      x[0] * y[1] - x[1] * y[0]};
+                const double  n2 = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
+                if (n2 > best)
+                  {
+                    best = n2;
+                    v[0] = c[0];
+                    v[1] = c[1];
+                    v[2] = c[2];
+                  }
+              }
+            for (unsigned int i = 0; i < 3; ++i)
+              {
+                const double n2 =
+                  m[i][0] * m[i][0] + m[i][1] * m[i][1] + m[i][2] * m[i][2];
+                if (n2 > row_norm2)
+                  {
+                    row_norm2 = n2;
+                    best_row  = i;
+                  }
+              }
+            if (!(best > 1e-24 * row_norm2 * row_norm2))
+              {
+                // S - lambda I has rank <= 1: the largest eigenvalue is
+                // double, and any unit vector orthogonal to the range works.
+                double x[3] = {1., 0., 0.}, unused[3];
+                if (row_norm2 > 1e-300)
+                  {
+                    const double inv = 1. / std::sqrt(row_norm2);
+                    for (unsigned int i = 0; i < 3; ++i)
+                      x[i] = m[best_row][i] * inv;
+                  }
+                orthonormal_completion(x, v, unused);
+              }
+            const double inv =
+              1. / std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+            for (double &x : v)
+              x *= inv;
+          }
+        double w[3], z[3];
+        orthonormal_completion(v, w, z);
+        for (unsigned int i = 0; i < 3; ++i)
+          {
+            V[i][0] = v[i];
+            V[i][1] = w[i];
+            V[i][2] = z[i];
+          }
+      }
+    } // namespace
 
 
 
@@ -280,86 +437,49 @@ namespace InvertibleElasticity
     compute_signed_svd(const Tensor<2, 3> &F)
     {
       SignedSVD<3> result;
-      int          exponent;
-      if (!scaling_exponent(F, exponent))
+      double       scale, unscale;
+      if (!scaling_factor(F, scale, unscale))
         {
           result.U = result.V = unit_symmetric_tensor<3>();
           return result;
         }
-      const double scale = std::ldexp(1., -exponent);
       double       f[3][3];
       for (unsigned int i = 0; i < 3; ++i)
         for (unsigned int j = 0; j < 3; ++j)
           f[i][j] = F[i][j] * scale;
 
-      // 1. V from the eigenvectors of F^T F. Off-diagonal entries below
-      // epsilon * trace leave errors of order epsilon * |F| in R's first row.
-      double S[3][3], V[3][3];
+      double S[3][3];
       for (unsigned int i = 0; i < 3; ++i)
         for (unsigned int j = i; j < 3; ++j)
           S[i][j] = S[j][i] =
             f[0][i] * f[0][j] + f[1][i] * f[1][j] + f[2][i] * f[2][j];
-      jacobi_eigen_3x3(S, V, 0.5 * epsilon);
+      const double norm2 = S[0][0] + S[1][1] + S[2][2];
 
-      // 2. Order the columns of V by decreasing eigenvalue, keeping det V = 1
-      // (U is still the identity and takes no part in this).
-      double lambda[3] = {S[0][0], S[1][1], S[2][2]};
-      if (lambda[0] < lambda[1])
-        swap_singular_pair(nullptr, V, lambda, 0, 1);
-      if (lambda[1] < lambda[2])
-        swap_singular_pair(nullptr, V, lambda, 1, 2);
-      if (lambda[0] < lambda[1])
-        swap_singular_pair(nullptr, V, lambda, 0, 1);
-      double U[3][3] = {{1., 0., 0.}, {0., 1., 0.}, {0., 0., 1.}};
+      // Fast path: only the dominant right singular vector must be accurate;
+      // the a-posteriori residual says whether it was.
+      double U[3][3], V[3][3], sigma[3];
+      dominant_eigenvector_frame(S, V);
+      const double residual = finish_svd_3x3(f, V, U, sigma);
 
-      // 3. Givens QR of B = F V: F V = U R with U a rotation.
-      double R[3][3];
-      for (unsigned int i = 0; i < 3; ++i)
-        for (unsigned int j = 0; j < 3; ++j)
-          R[i][j] = f[i][0] * V[0][j] + f[i][1] * V[1][j] + f[i][2] * V[2][j];
-      givens_rows(R, U, 0, 1, 0);
-      givens_rows(R, U, 0, 2, 0);
-      givens_rows(R, U, 1, 2, 1);
-
-      // 4. Exact 2x2 SVD of the trailing block [[R11, R12], [0, R22]]:
-      // F^T F cannot resolve singular values below sqrt(epsilon) |F|, this
-      // block can.
-      double uc, us, s1, s2, vc, vs;
-      svd_2x2(R[1][1], R[1][2], 0., R[2][2], uc, us, s1, s2, vc, vs);
-      for (unsigned int k = 0; k < 3; ++k)
+      // Robust path, for the rare matrices whose dominant eigenvalue is
+      // nearly double (there the closed form loses accuracy): cyclic Jacobi
+      // on F^T F for all of V, sorted by decreasing eigenvalue.
+      if (!(residual <= 1e-30 * norm2))
         {
-          const double u1 = U[k][1], u2 = U[k][2];
-          U[k][1]         = uc * u1 + us * u2;
-          U[k][2]         = -us * u1 + uc * u2;
-          const double v1 = V[k][1], v2 = V[k][2];
-          V[k][1]         = vc * v1 + vs * v2;
-          V[k][2]         = -vs * v1 + vc * v2;
+          jacobi_eigen_3x3(S, V, 0.5 * epsilon);
+          double lambda[3] = {S[0][0], S[1][1], S[2][2]};
+          if (lambda[0] < lambda[1])
+            swap_singular_pair(nullptr, V, lambda, 0, 1);
+          if (lambda[1] < lambda[2])
+            swap_singular_pair(nullptr, V, lambda, 1, 2);
+          if (lambda[0] < lambda[1])
+            swap_singular_pair(nullptr, V, lambda, 0, 1);
+          finish_svd_3x3(f, V, U, sigma);
         }
 
-      // 5. Sort by magnitude, then move a negative sign to the last value by
-      // flipping a pair of signs (negating two columns of U keeps det U).
-      double sigma[3] = {R[0][0], s1, s2};
-      if (std::abs(sigma[0]) < std::abs(sigma[1]))
-        swap_singular_pair(U, V, sigma, 0, 1);
-      if (std::abs(sigma[1]) < std::abs(sigma[2]))
-        swap_singular_pair(U, V, sigma, 1, 2);
-      if (std::abs(sigma[0]) < std::abs(sigma[1]))
-        swap_singular_pair(U, V, sigma, 0, 1);
-      for (unsigned int k = 0; k < 2; ++k)
-        if (sigma[k] < 0)
-          {
-            sigma[k] = -sigma[k];
-            sigma[2] = -sigma[2];
-            for (unsigned int i = 0; i < 3; ++i)
-              {
-                U[i][k] = -U[i][k];
-                U[i][2] = -U[i][2];
-              }
-          }
-
       for (unsigned int i = 0; i < 3; ++i)
         {
-          result.sigma[i] = std::ldexp(sigma[i], exponent);
+          result.sigma[i] = sigma[i] * unscale;
           for (unsigned int j = 0; j < 3; ++j)
             {
               result.U[i][j] = U[i][j];

@@ -52,35 +52,38 @@ namespace InvertibleElasticity
                                 const PrincipalStretchDerivatives<dim> &d,
                                 const TangentProjection projection)
     {
-      const bool project = (projection == TangentProjection::blocks);
-      const SymmetricTensor<2, dim> A =
-        project ? clamp_to_semidefinite(d.hessian) : d.hessian;
+      // dP/dF as a dim^2 x dim^2 matrix C = sum_t X_t Y_t^T over the
+      // n_terms = dim + 2 n_pairs rank-one terms of the block structure:
+      // (G_l, D_l) with D_l = u_l v_l^T, G_l = sum_k A_kl D_k, and per pair
+      // (m/2 T, T), (p/2 L, L), T, L = u_i v_j^T +- u_j v_i^T.
+      constexpr unsigned int n       = dim * dim;
+      constexpr unsigned int n_terms = dim + 2 * n_stretch_pairs<dim>;
+      const bool             project = (projection == TangentProjection::blocks);
+      // Plain arrays: SymmetricTensor's element access is not free.
+      double A[dim][dim];
+      {
+        const SymmetricTensor<2, dim> A_sym =
+          project ? clamp_to_semidefinite(d.hessian) : d.hessian;
+        for (unsigned int k = 0; k < dim; ++k)
+          for (unsigned int l = 0; l < dim; ++l)
+            A[k][l] = A_sym[k][l];
+      }
       const Tensor<2, dim> &U = svd.U;
       const Tensor<2, dim> &V = svd.V;
 
-      // D_k = u_k v_k^T and G_l = sum_k A_kl D_k.
-      Tensor<2, dim> D[dim], G[dim];
-      for (unsigned int k = 0; k < dim; ++k)
+      double X[n_terms][n], Y[n_terms][n];
+      for (unsigned int l = 0; l < dim; ++l)
         for (unsigned int a = 0; a < dim; ++a)
           for (unsigned int b = 0; b < dim; ++b)
-            D[k][a][b] = U[a][k] * V[b][k];
+            Y[l][a * dim + b] = U[a][l] * V[b][l];
       for (unsigned int l = 0; l < dim; ++l)
-        for (unsigned int k = 0; k < dim; ++k)
-          G[l] += A[k][l] * D[k];
-
-      Tensor<4, dim> C;
-      for (unsigned int a = 0; a < dim; ++a)
-        for (unsigned int b = 0; b < dim; ++b)
-          for (unsigned int l = 0; l < dim; ++l)
-            {
-              const double g = G[l][a][b];
-              for (unsigned int c = 0; c < dim; ++c)
-                for (unsigned int e = 0; e < dim; ++e)
-                  C[a][b][c][e] += g * D[l][c][e];
-            }
-
-      // Each 2x2 block B_ij = m e+ e+^T + p e- e-^T with e+- = (1, +-1)/sqrt2
-      // acting on (dF_ij, dF_ji) in the SVD frame.
+        for (unsigned int I = 0; I < n; ++I)
+          {
+            double sum = 0;
+            for (unsigned int k = 0; k < dim; ++k)
+              sum += A[k][l] * Y[k][I];
+            X[l][I] = sum;
+          }
       for (unsigned int k = 0; k < n_stretch_pairs<dim>; ++k)
         {
           const auto         ij = stretch_pair<dim>(k);
@@ -92,25 +95,40 @@ namespace InvertibleElasticity
               m = std::max(m, 0.);
               p = std::max(p, 0.);
             }
-          Tensor<2, dim> T, L;
+          const unsigned int t = dim + 2 * k;
           for (unsigned int a = 0; a < dim; ++a)
             for (unsigned int b = 0; b < dim; ++b)
               {
                 const double x = U[a][i] * V[b][j], y = U[a][j] * V[b][i];
-                T[a][b]        = x + y;
-                L[a][b]        = x - y;
-              }
-          const double half_m = 0.5 * m, half_p = 0.5 * p;
-          for (unsigned int a = 0; a < dim; ++a)
-            for (unsigned int b = 0; b < dim; ++b)
-              {
-                const double t = half_m * T[a][b], l = half_p * L[a][b];
-                for (unsigned int c = 0; c < dim; ++c)
-                  for (unsigned int e = 0; e < dim; ++e)
-                    C[a][b][c][e] += t * T[c][e] + l * L[c][e];
+                Y[t][a * dim + b]     = x + y;
+                Y[t + 1][a * dim + b] = x - y;
+                X[t][a * dim + b]     = 0.5 * m * (x + y);
+                X[t + 1][a * dim + b] = 0.5 * p * (x - y);
               }
         }
-      return C;
+
+      // C is symmetric (it is the Hessian of Psi): compute the upper
+      // triangle straight into the tensor's storage, whose row-major layout
+      // puts dP_ij/dF_kl at (i dim + j) n + (k dim + l), and mirror it.
+      double XT[n][n_terms], YT[n][n_terms];
+      for (unsigned int t = 0; t < n_terms; ++t)
+        for (unsigned int I = 0; I < n; ++I)
+          {
+            XT[I][t] = X[t][I];
+            YT[I][t] = Y[t][I];
+          }
+      Tensor<4, dim> result;
+      double *const  C = result.begin_raw();
+      for (unsigned int I = 0; I < n; ++I)
+        for (unsigned int J = I; J < n; ++J)
+          {
+            double sum = 0.;
+            for (unsigned int t = 0; t < n_terms; ++t)
+              sum += XT[I][t] * YT[J][t];
+            C[I * n + J] = sum;
+            C[J * n + I] = sum;
+          }
+      return result;
     }
 
 
