@@ -8,7 +8,6 @@
 #include <invertible_elasticity/material/hyperelastic_material.h>
 
 #include <benchmark/benchmark.h>
-
 #include <random>
 #include <stdexcept>
 #include <vector>
@@ -58,7 +57,7 @@ namespace
     const double         J       = determinant(F);
     const double         log_J   = std::log(J);
     const Tensor<2, dim> F_inv_T = transpose(invert(F));
-    P = mu * (F - F_inv_T) + lambda * log_J * F_inv_T;
+    P              = mu * (F - F_inv_T) + lambda * log_J * F_inv_T;
     const double a = mu - lambda * log_J;
     for (unsigned int i = 0; i < dim; ++i)
       for (unsigned int j = 0; j < dim; ++j)
@@ -75,10 +74,10 @@ namespace
   void
   model_point(benchmark::State &state, const std::string &model)
   {
-    const auto   material = make_material<dim>(model);
-    const auto   matrices = deformation_gradients<dim>();
+    const auto                 material = make_material<dim>(model);
+    const auto                 matrices = deformation_gradients<dim>();
     MaterialPointResponse<dim> response;
-    unsigned int n = 0;
+    unsigned int               n = 0;
     for (auto _ : state)
       {
         material.evaluate(matrices[n++ & 1023], response);
@@ -110,7 +109,8 @@ namespace
       if (std::abs(psi - r.psi) > 1e-9 * std::abs(psi) ||
           (P - r.P).norm() > 1e-9 * P.norm() ||
           (C - r.dPdF).norm() > 1e-9 * C.norm())
-        throw std::runtime_error("invariant baseline disagrees with neo_hookean");
+        throw std::runtime_error(
+          "invariant baseline disagrees with neo_hookean");
     }
 
     Tensor<2, dim> P;
@@ -139,10 +139,10 @@ namespace
             else
               model_point<3>(state, name);
           });
-    benchmark::RegisterBenchmark("MaterialPoint/2d/invariant_neo_hookean_baseline",
-                                 invariant_baseline<2>);
-    benchmark::RegisterBenchmark("MaterialPoint/3d/invariant_neo_hookean_baseline",
-                                 invariant_baseline<3>);
+    benchmark::RegisterBenchmark(
+      "MaterialPoint/2d/invariant_neo_hookean_baseline", invariant_baseline<2>);
+    benchmark::RegisterBenchmark(
+      "MaterialPoint/3d/invariant_neo_hookean_baseline", invariant_baseline<3>);
     return true;
   }();
 } // namespace

@@ -3,9 +3,7 @@
 #include <invertible_elasticity/kinematics/signed_svd.h>
 
 #include <Eigen/SVD>
-
 #include <benchmark/benchmark.h>
-
 #include <random>
 #include <vector>
 
@@ -59,7 +57,8 @@ namespace
     for (auto _ : state)
       {
         Eigen::JacobiSVD<Eigen::Matrix<double, dim, dim>> svd(
-          eigen_matrices[n++ & 1023], Eigen::ComputeFullU | Eigen::ComputeFullV);
+          eigen_matrices[n++ & 1023],
+          Eigen::ComputeFullU | Eigen::ComputeFullV);
         benchmark::DoNotOptimize(svd.matrixU());
         benchmark::DoNotOptimize(svd.matrixV());
       }

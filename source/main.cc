@@ -41,9 +41,10 @@ main(int argc, char **argv)
         {
           dealii::ParameterHandler prm;
           App::declare_program_parameters(prm);
-          prm.print_parameters(std::cout,
-                               dealii::ParameterHandler::PRM |
-                                 dealii::ParameterHandler::KeepDeclarationOrder);
+          prm.print_parameters(
+            std::cout,
+            dealii::ParameterHandler::PRM |
+              dealii::ParameterHandler::KeepDeclarationOrder);
           return 0;
         }
       if (mode == "--material-point" && argc == 3)

@@ -74,20 +74,19 @@ namespace Testing
                   x = uniform(-1., 1.);
                   norm += x * x;
                 }
-            }
-          while (norm > 1. || norm < 1e-4);
-          norm = std::sqrt(norm);
+          } while (norm > 1. || norm < 1e-4);
+          norm           = std::sqrt(norm);
           const double w = q[0] / norm, x = q[1] / norm, y = q[2] / norm,
                        z = q[3] / norm;
-          Q[0][0] = 1 - 2 * (y * y + z * z);
-          Q[0][1] = 2 * (x * y - z * w);
-          Q[0][2] = 2 * (x * z + y * w);
-          Q[1][0] = 2 * (x * y + z * w);
-          Q[1][1] = 1 - 2 * (x * x + z * z);
-          Q[1][2] = 2 * (y * z - x * w);
-          Q[2][0] = 2 * (x * z - y * w);
-          Q[2][1] = 2 * (y * z + x * w);
-          Q[2][2] = 1 - 2 * (x * x + y * y);
+          Q[0][0]        = 1 - 2 * (y * y + z * z);
+          Q[0][1]        = 2 * (x * y - z * w);
+          Q[0][2]        = 2 * (x * z + y * w);
+          Q[1][0]        = 2 * (x * y + z * w);
+          Q[1][1]        = 1 - 2 * (x * x + z * z);
+          Q[1][2]        = 2 * (y * z - x * w);
+          Q[2][0]        = 2 * (x * z - y * w);
+          Q[2][1]        = 2 * (y * z + x * w);
+          Q[2][2]        = 1 - 2 * (x * x + y * y);
         }
       return Q;
     }

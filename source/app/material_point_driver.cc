@@ -55,8 +55,8 @@ namespace InvertibleElasticity
         std::string        word;
         while (words >> word)
           {
-            char *end = nullptr;
-            errno     = 0;
+            char *end      = nullptr;
+            errno          = 0;
             const double x = std::strtod(word.c_str(), &end);
             if (end == word.c_str() || *end != '\0')
               {

@@ -38,7 +38,7 @@ namespace InvertibleElasticity
           // deal.II's message spans several lines; keep its content on one.
           std::ostringstream text;
           e.print_info(text);
-          std::string message, word;
+          std::string        message, word;
           std::istringstream words(text.str());
           while (words >> word)
             message += (message.empty() ? "" : " ") + word;

@@ -32,7 +32,8 @@ namespace InvertibleElasticity
         if (std::abs(tau) > 1e150)
           t = 0.5 / tau;
         else
-          t = (tau >= 0 ? 1. : -1.) / (std::abs(tau) + std::sqrt(1. + tau * tau));
+          t =
+            (tau >= 0 ? 1. : -1.) / (std::abs(tau) + std::sqrt(1. + tau * tau));
         c = 1. / std::sqrt(1. + t * t);
         s = t * c;
       }
@@ -78,8 +79,8 @@ namespace InvertibleElasticity
                 for (unsigned int k = 0; k < 3; ++k)
                   {
                     const double qkp = q[k][p], qkq = q[k][q_];
-                    q[k][p]          = c * qkp - s * qkq;
-                    q[k][q_]         = s * qkp + c * qkq;
+                    q[k][p]  = c * qkp - s * qkq;
+                    q[k][q_] = s * qkp + c * qkq;
                   }
               }
             if (!rotated)
@@ -213,7 +214,7 @@ namespace InvertibleElasticity
           result.U = result.V = unit_symmetric_tensor<2>();
           return result;
         }
-      double       uc, us, s0, s1, vc, vs;
+      double uc, us, s0, s1, vc, vs;
       svd_2x2(F[0][0] * scale,
               F[0][1] * scale,
               F[1][0] * scale,
@@ -224,14 +225,14 @@ namespace InvertibleElasticity
               s1,
               vc,
               vs);
-      result.U[0][0] = uc;
-      result.U[0][1] = -us;
-      result.U[1][0] = us;
-      result.U[1][1] = uc;
-      result.V[0][0] = vc;
-      result.V[0][1] = -vs;
-      result.V[1][0] = vs;
-      result.V[1][1] = vc;
+      result.U[0][0]  = uc;
+      result.U[0][1]  = -us;
+      result.U[1][0]  = us;
+      result.U[1][1]  = uc;
+      result.V[0][0]  = vc;
+      result.V[0][1]  = -vs;
+      result.V[1][0]  = vs;
+      result.V[1][1]  = vc;
       result.sigma[0] = s0 * unscale;
       result.sigma[1] = s1 * unscale;
       return result;
@@ -246,16 +247,17 @@ namespace InvertibleElasticity
       inline void
       orthonormal_completion(const double v[3], double w[3], double z[3])
       {
-        const unsigned int k =
-          (std::abs(v[0]) <= std::abs(v[1]) && std::abs(v[0]) <= std::abs(v[2])) ?
-            0 :
-            (std::abs(v[1]) <= std::abs(v[2]) ? 1 : 2);
-        double e[3] = {0., 0., 0.};
-        e[k]        = 1.;
-        w[0]        = v[1] * e[2] - v[2] * e[1];
-        w[1]        = v[2] * e[0] - v[0] * e[2];
-        w[2]        = v[0] * e[1] - v[1] * e[0];
-        const double inv = 1. / std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+        const unsigned int k    = (std::abs(v[0]) <= std::abs(v[1]) &&
+                                std::abs(v[0]) <= std::abs(v[2])) ?
+                                    0 :
+                                    (std::abs(v[1]) <= std::abs(v[2]) ? 1 : 2);
+        double             e[3] = {0., 0., 0.};
+        e[k]                    = 1.;
+        w[0]                    = v[1] * e[2] - v[2] * e[1];
+        w[1]                    = v[2] * e[0] - v[0] * e[2];
+        w[2]                    = v[0] * e[1] - v[1] * e[0];
+        const double inv =
+          1. / std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
         for (unsigned int i = 0; i < 3; ++i)
           w[i] *= inv;
         z[0] = v[1] * w[2] - v[2] * w[1];
@@ -283,7 +285,8 @@ namespace InvertibleElasticity
         for (unsigned int i = 0; i < 3; ++i)
           for (unsigned int j = 0; j < 3; ++j)
             b[i][j] = f[i][0] * V[0][j] + f[i][1] * V[1][j] + f[i][2] * V[2][j];
-        const double n2 = b[0][0] * b[0][0] + b[1][0] * b[1][0] + b[2][0] * b[2][0];
+        const double n2 =
+          b[0][0] * b[0][0] + b[1][0] * b[1][0] + b[2][0] * b[2][0];
         double u0[3] = {1., 0., 0.}, u1[3], u2[3];
         double n0    = 0.;
         if (n2 > 1e-300)
@@ -297,9 +300,12 @@ namespace InvertibleElasticity
         double m[2][2], r0[2];
         for (unsigned int j = 0; j < 2; ++j)
           {
-            r0[j]    = u0[0] * b[0][j + 1] + u0[1] * b[1][j + 1] + u0[2] * b[2][j + 1];
-            m[0][j]  = u1[0] * b[0][j + 1] + u1[1] * b[1][j + 1] + u1[2] * b[2][j + 1];
-            m[1][j]  = u2[0] * b[0][j + 1] + u2[1] * b[1][j + 1] + u2[2] * b[2][j + 1];
+            r0[j] =
+              u0[0] * b[0][j + 1] + u0[1] * b[1][j + 1] + u0[2] * b[2][j + 1];
+            m[0][j] =
+              u1[0] * b[0][j + 1] + u1[1] * b[1][j + 1] + u1[2] * b[2][j + 1];
+            m[1][j] =
+              u2[0] * b[0][j + 1] + u2[1] * b[1][j + 1] + u2[2] * b[2][j + 1];
           }
 
         // Exact 2x2 SVD of the trailing block M: this resolves the two
@@ -313,8 +319,8 @@ namespace InvertibleElasticity
             U[k][1]         = uc * u1[k] + us * u2[k];
             U[k][2]         = -us * u1[k] + uc * u2[k];
             const double v1 = V[k][1], v2 = V[k][2];
-            V[k][1]         = vc * v1 + vs * v2;
-            V[k][2]         = -vs * v1 + vc * v2;
+            V[k][1] = vc * v1 + vs * v2;
+            V[k][2] = -vs * v1 + vc * v2;
           }
 
         // Sort by magnitude, then move a negative sign to the last value by
@@ -356,23 +362,23 @@ namespace InvertibleElasticity
       {
         const double q   = (S[0][0] + S[1][1] + S[2][2]) / 3.;
         const double b00 = S[0][0] - q, b11 = S[1][1] - q, b22 = S[2][2] - q;
-        const double off = S[0][1] * S[0][1] + S[0][2] * S[0][2] + S[1][2] * S[1][2];
-        const double p2  = (b00 * b00 + b11 * b11 + b22 * b22 + 2. * off) / 6.;
+        const double off =
+          S[0][1] * S[0][1] + S[0][2] * S[0][2] + S[1][2] * S[1][2];
+        const double p2   = (b00 * b00 + b11 * b11 + b22 * b22 + 2. * off) / 6.;
         double       v[3] = {1., 0., 0.};
         if (p2 > 1e-300)
           {
-            const double p = std::sqrt(p2);
-            const double det_b =
-              b00 * (b11 * b22 - S[1][2] * S[1][2]) -
-              S[0][1] * (S[0][1] * b22 - S[1][2] * S[0][2]) +
-              S[0][2] * (S[0][1] * S[1][2] - b11 * S[0][2]);
+            const double p     = std::sqrt(p2);
+            const double det_b = b00 * (b11 * b22 - S[1][2] * S[1][2]) -
+                                 S[0][1] * (S[0][1] * b22 - S[1][2] * S[0][2]) +
+                                 S[0][2] * (S[0][1] * S[1][2] - b11 * S[0][2]);
             const double r      = std::clamp(0.5 * det_b / (p2 * p), -1., 1.);
             const double lambda = q + 2. * p * std::cos(std::acos(r) / 3.);
 
-            const double m[3][3] = {{S[0][0] - lambda, S[0][1], S[0][2]},
-                                    {S[0][1], S[1][1] - lambda, S[1][2]},
-                                    {S[0][2], S[1][2], S[2][2] - lambda}};
-            double       best = -1.;
+            const double m[3][3]   = {{S[0][0] - lambda, S[0][1], S[0][2]},
+                                      {S[0][1], S[1][1] - lambda, S[1][2]},
+                                      {S[0][2], S[1][2], S[2][2] - lambda}};
+            double       best      = -1.;
             double       row_norm2 = 0.;
             unsigned int best_row  = 0;
             constexpr unsigned int pairs[3][2] = {{0, 1}, {0, 2}, {1, 2}};
@@ -382,7 +388,7 @@ namespace InvertibleElasticity
                 const double  c[3] = {x[1] * y[2] - x[2] * y[1],
                                       x[2] * y[0] - x[0] * y[2],
                                       x[0] * y[1] - x[1] * y[0]};
-                const double  n2 = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
+                const double  n2   = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
                 if (n2 > best)
                   {
                     best = n2;
@@ -443,7 +449,7 @@ namespace InvertibleElasticity
           result.U = result.V = unit_symmetric_tensor<3>();
           return result;
         }
-      double       f[3][3];
+      double f[3][3];
       for (unsigned int i = 0; i < 3; ++i)
         for (unsigned int j = 0; j < 3; ++j)
           f[i][j] = F[i][j] * scale;

@@ -96,8 +96,8 @@ namespace InvertibleElasticity
                 return entry.create_3d(moduli, prm);
             }
         throw InputError("Material/Model: unknown model '" + name +
-                         "'; the registered models are " +
-                         selection_pattern() + ".");
+                         "'; the registered models are " + selection_pattern() +
+                         ".");
       }
 
       template std::unique_ptr<PrincipalStretchEnergy<2>>

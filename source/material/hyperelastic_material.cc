@@ -58,7 +58,7 @@ namespace InvertibleElasticity
       // (m/2 T, T), (p/2 L, L), T, L = u_i v_j^T +- u_j v_i^T.
       constexpr unsigned int n       = dim * dim;
       constexpr unsigned int n_terms = dim + 2 * n_stretch_pairs<dim>;
-      const bool             project = (projection == TangentProjection::blocks);
+      const bool project = (projection == TangentProjection::blocks);
       // Plain arrays: SymmetricTensor's element access is not free.
       double A[dim][dim];
       {
@@ -161,7 +161,7 @@ namespace InvertibleElasticity
                                         MaterialPointResponse<dim> &response,
                                         const bool compute_tangent) const
     {
-      response.svd = Kinematics::compute_signed_svd(F);
+      response.svd                = Kinematics::compute_signed_svd(F);
       const Tensor<1, dim> &sigma = response.svd.sigma;
       response.J                  = 1.;
       for (unsigned int i = 0; i < dim; ++i)
@@ -184,7 +184,8 @@ namespace InvertibleElasticity
             response.P[a][b] = sum;
           }
       if (compute_tangent)
-        response.dPdF = principal_stress_derivative(response.svd, d, projection);
+        response.dPdF =
+          principal_stress_derivative(response.svd, d, projection);
       return true;
     }
 

@@ -9,12 +9,13 @@ namespace InvertibleElasticity
     void
     MaterialParameters::declare_parameters(ParameterHandler &prm)
     {
-      prm.declare_entry("Model",
-                        "neo_hookean",
-                        Patterns::Selection(EnergyRegistry::selection_pattern()),
-                        "The energy density written in the principal stretches. "
-                        "The registered models:" +
-                          EnergyRegistry::documentation());
+      prm.declare_entry(
+        "Model",
+        "neo_hookean",
+        Patterns::Selection(EnergyRegistry::selection_pattern()),
+        "The energy density written in the principal stretches. "
+        "The registered models:" +
+          EnergyRegistry::documentation());
       prm.declare_entry("Young's modulus",
                         "1e6",
                         Patterns::Double(0),

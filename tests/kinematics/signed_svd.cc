@@ -8,7 +8,6 @@
 #include <invertible_elasticity/kinematics/signed_svd.h>
 
 #include <Eigen/SVD>
-
 #include <algorithm>
 #include <string>
 #include <vector>
@@ -21,13 +20,13 @@ using namespace InvertibleElasticity::Kinematics;
 template <int dim>
 struct Statistics
 {
-  unsigned int n_matrices       = 0;
-  unsigned int n_nan            = 0;
-  unsigned int n_failed         = 0;
+  unsigned int n_matrices        = 0;
+  unsigned int n_nan             = 0;
+  unsigned int n_failed          = 0;
   double       max_orthogonality = 0;
-  double       max_determinant  = 0;
-  double       max_reconstruct  = 0;
-  double       max_oracle       = 0;
+  double       max_determinant   = 0;
+  double       max_reconstruct   = 0;
+  double       max_oracle        = 0;
   bool         sorted_and_signed = true;
 };
 
@@ -36,7 +35,7 @@ void
 check(const Tensor<2, dim> &F, Statistics<dim> &stats, const std::string &kind)
 {
   ++stats.n_matrices;
-  const SignedSVD<dim> svd = compute_signed_svd(F);
+  const SignedSVD<dim> svd    = compute_signed_svd(F);
   const double         norm_F = F.norm();
 
   bool has_nan = false;
@@ -54,10 +53,10 @@ check(const Tensor<2, dim> &F, Statistics<dim> &stats, const std::string &kind)
       return;
     }
 
-  const Tensor<2, dim> I = unit_symmetric_tensor<dim>();
-  const double orthogonality = std::max((transpose(svd.U) * svd.U - I).norm(),
+  const Tensor<2, dim> I       = unit_symmetric_tensor<dim>();
+  const double   orthogonality = std::max((transpose(svd.U) * svd.U - I).norm(),
                                         (transpose(svd.V) * svd.V - I).norm());
-  const double det_error = std::max(std::abs(determinant(svd.U) - 1.),
+  const double   det_error     = std::max(std::abs(determinant(svd.U) - 1.),
                                     std::abs(determinant(svd.V) - 1.));
   Tensor<2, dim> S;
   for (unsigned int i = 0; i < dim; ++i)
@@ -67,8 +66,8 @@ check(const Tensor<2, dim> &F, Statistics<dim> &stats, const std::string &kind)
 
   bool sorted = true;
   for (unsigned int i = 0; i + 1 < dim; ++i)
-    sorted &= std::abs(svd.sigma[i]) >= std::abs(svd.sigma[i + 1]) &&
-              svd.sigma[i] >= 0;
+    sorted &=
+      std::abs(svd.sigma[i]) >= std::abs(svd.sigma[i + 1]) && svd.sigma[i] >= 0;
   // The sign of J must be that of det F wherever det F is resolvable.
   double J = 1.;
   for (unsigned int i = 0; i < dim; ++i)
@@ -83,11 +82,11 @@ check(const Tensor<2, dim> &F, Statistics<dim> &stats, const std::string &kind)
     for (unsigned int j = 0; j < dim; ++j)
       M(i, j) = F[i][j];
   const Eigen::JacobiSVD<Eigen::Matrix<double, dim, dim>> oracle(M);
-  double oracle_error = 0;
+  double                                                  oracle_error = 0;
   for (unsigned int i = 0; i < dim; ++i)
-    oracle_error = std::max(oracle_error,
-                            std::abs(std::abs(svd.sigma[i]) -
-                                     oracle.singularValues()(i)));
+    oracle_error =
+      std::max(oracle_error,
+               std::abs(std::abs(svd.sigma[i]) - oracle.singularValues()(i)));
   oracle_error /= (norm_F > 0 ? norm_F : 1.);
 
   stats.max_orthogonality = std::max(stats.max_orthogonality, orthogonality);
@@ -103,10 +102,10 @@ check(const Tensor<2, dim> &F, Statistics<dim> &stats, const std::string &kind)
       ++stats.n_failed;
       if (stats.n_failed <= 10)
         Testing::output() << "FAILED for " << kind << " F = " << F
-                          << ": orthogonality " << orthogonality
-                          << ", det " << det_error << ", reconstruction "
-                          << reconstruct << ", oracle " << oracle_error
-                          << ", sorted/signed " << sorted << std::endl;
+                          << ": orthogonality " << orthogonality << ", det "
+                          << det_error << ", reconstruction " << reconstruct
+                          << ", oracle " << oracle_error << ", sorted/signed "
+                          << sorted << std::endl;
     }
 }
 
@@ -114,8 +113,8 @@ template <int dim>
 void
 run(const unsigned int n_random)
 {
-  Testing::Random  random(1234 + dim);
-  Statistics<dim>  stats;
+  Testing::Random      random(1234 + dim);
+  Statistics<dim>      stats;
   const Tensor<2, dim> I = unit_symmetric_tensor<dim>();
 
   // Random entries at random scales from 1e-12 to 1e12.
@@ -132,18 +131,20 @@ run(const unsigned int n_random)
   // Prescribed singular values in random frames: repeated, nearly
   // repeated, rank-deficient, tiny, reflected (det < 0).
   const std::vector<std::vector<double>> spectra = {
-    {1, 1, 1},         {1, 1, -1},          {2, 2, 0.5},     {2, 0.5, 0.5},
-    {1, 1 - 1e-8, 1},  {1, 1, 1 - 1e-12},   {1, 0, 0},       {1, 1, 0},
-    {1, 1e-8, 0},      {1, 1e-8, 1e-8},     {1, 1e-8, -1e-8}, {1, 1e-16, 1e-16},
-    {1, 1e-12, 1e-14}, {3, 2, -1},          {1e6, 1, 1e-6},  {1, -1e-10, 1e-10},
-    {0.1, 0.1, -0.1},  {5, 1e-9, 1 + 1e-9}, {0, 0, 0},       {1, 1, 1e-300}};
+    {1, 1, 1},          {1, 1, -1},       {2, 2, 0.5},
+    {2, 0.5, 0.5},      {1, 1 - 1e-8, 1}, {1, 1, 1 - 1e-12},
+    {1, 0, 0},          {1, 1, 0},        {1, 1e-8, 0},
+    {1, 1e-8, 1e-8},    {1, 1e-8, -1e-8}, {1, 1e-16, 1e-16},
+    {1, 1e-12, 1e-14},  {3, 2, -1},       {1e6, 1, 1e-6},
+    {1, -1e-10, 1e-10}, {0.1, 0.1, -0.1}, {5, 1e-9, 1 + 1e-9},
+    {0, 0, 0},          {1, 1, 1e-300}};
   for (const auto &spectrum : spectra)
     for (unsigned int n = 0; n < 250; ++n)
       {
         Tensor<1, dim> sigma;
         for (unsigned int i = 0; i < dim; ++i)
           sigma[i] = spectrum[i];
-        const double scale = std::pow(10., random.uniform(-12., 12.));
+        const double         scale = std::pow(10., random.uniform(-12., 12.));
         const Tensor<2, dim> F =
           scale * Testing::matrix_with_singular_values(random.rotation<dim>(),
                                                        sigma,
@@ -197,20 +198,23 @@ run(const unsigned int n_random)
 
   auto &out = Testing::output();
   out << "dim = " << dim << ": " << stats.n_matrices << " matrices, "
-      << stats.n_nan << " with NaN, " << stats.n_failed << " failed" << std::endl;
-  out << "  orthogonality <= 1e-13: " << Testing::yes_no(stats.max_orthogonality <= 1e-13)
+      << stats.n_nan << " with NaN, " << stats.n_failed << " failed"
       << std::endl;
+  out << "  orthogonality <= 1e-13: "
+      << Testing::yes_no(stats.max_orthogonality <= 1e-13) << std::endl;
   out << "  det U, det V = 1 within 1e-13: "
       << Testing::yes_no(stats.max_determinant <= 1e-13) << std::endl;
   out << "  reconstruction <= 1e-13 |F|: "
       << Testing::yes_no(stats.max_reconstruct <= 1e-13) << std::endl;
   out << "  |sigma| = Eigen's within 1e-13 |F|: "
       << Testing::yes_no(stats.max_oracle <= 1e-13) << std::endl;
-  out << "  sorted by magnitude, only the last negative, sign(J) = sign(det F): "
-      << Testing::yes_no(stats.sorted_and_signed) << std::endl;
-  std::cerr << "dim " << dim << " worst: orthogonality " << stats.max_orthogonality
-            << ", det " << stats.max_determinant << ", reconstruction "
-            << stats.max_reconstruct << ", oracle " << stats.max_oracle << std::endl;
+  out
+    << "  sorted by magnitude, only the last negative, sign(J) = sign(det F): "
+    << Testing::yes_no(stats.sorted_and_signed) << std::endl;
+  std::cerr << "dim " << dim << " worst: orthogonality "
+            << stats.max_orthogonality << ", det " << stats.max_determinant
+            << ", reconstruction " << stats.max_reconstruct << ", oracle "
+            << stats.max_oracle << std::endl;
 }
 
 int

@@ -13,7 +13,6 @@
 #include <invertible_elasticity/material/hyperelastic_material.h>
 
 #include <Eigen/Eigenvalues>
-
 #include <string>
 #include <vector>
 
@@ -126,15 +125,16 @@ check_model(const EnergyEntry &entry)
   const auto      points = test_points<dim>(random);
 
   unsigned int n_points = 0, n_refused = 0, n_inverted = 0, n_indefinite = 0;
-  double max_stress_error = 0, max_tangent_error = 0, max_closed_form = 0,
+  double       max_stress_error = 0, max_tangent_error = 0, max_closed_form = 0,
          max_invariance = 0, max_asymmetry = 0, max_negative = 0,
          max_projection_change = 0;
-  bool   all_finite = true, refused_correctly = true;
+  bool all_finite = true, refused_correctly = true;
 
   const auto psi = [&](const Tensor<2, dim> &F) {
     MaterialPointResponse<dim> r;
-    return exact.evaluate(F, r, false) ? r.psi :
-                                         std::numeric_limits<double>::quiet_NaN();
+    return exact.evaluate(F, r, false) ?
+             r.psi :
+             std::numeric_limits<double>::quiet_NaN();
   };
   const auto stress = [&](const Tensor<2, dim> &F) {
     MaterialPointResponse<dim> r;
@@ -145,7 +145,7 @@ check_model(const EnergyEntry &entry)
   for (const auto &[family, F] : points)
     {
       MaterialPointResponse<dim> r, rp;
-      const bool defined = exact.evaluate(F, r);
+      const bool                 defined = exact.evaluate(F, r);
       if (!defined)
         {
           ++n_refused;
@@ -165,15 +165,17 @@ check_model(const EnergyEntry &entry)
         for (unsigned int l = 0; l < dim; ++l)
           {
             Tensor<2, dim> dF;
-            dF[k][l]  = h;
+            dF[k][l]   = h;
             P_fd[k][l] = (psi(F + dF) - psi(F - dF)) / (2 * h);
-            const Tensor<2, dim> dP = (stress(F + dF) - stress(F - dF)) / (2 * h);
+            const Tensor<2, dim> dP =
+              (stress(F + dF) - stress(F - dF)) / (2 * h);
             for (unsigned int i = 0; i < dim; ++i)
               for (unsigned int j = 0; j < dim; ++j)
                 C_fd[i][j][k][l] = dP[i][j];
           }
-      max_stress_error = std::max(max_stress_error,
-                                  (r.P - P_fd).norm() / std::max(r.P.norm(), mu));
+      max_stress_error =
+        std::max(max_stress_error,
+                 (r.P - P_fd).norm() / std::max(r.P.norm(), mu));
       max_tangent_error =
         std::max(max_tangent_error,
                  (r.dPdF - C_fd).norm() / std::max(r.dPdF.norm(), mu));
@@ -184,11 +186,12 @@ check_model(const EnergyEntry &entry)
           const Tensor<2, dim> F_inv_T = transpose(invert(F));
           const Tensor<2, dim> P =
             mu * (F - F_inv_T) + lambda * std::log(determinant(F)) * F_inv_T;
-          max_closed_form = std::max(max_closed_form, (r.P - P).norm() / P.norm());
+          max_closed_form =
+            std::max(max_closed_form, (r.P - P).norm() / P.norm());
         }
       if (entry.name == "corotated")
         {
-          const Tensor<2, dim> R  = r.svd.U * transpose(r.svd.V);
+          const Tensor<2, dim> R = r.svd.U * transpose(r.svd.V);
           const Tensor<2, dim> P =
             2 * mu * (F - R) + lambda * (trace(transpose(R) * F) - dim) * R;
           max_closed_form = std::max(max_closed_form,
@@ -197,10 +200,10 @@ check_model(const EnergyEntry &entry)
 
       // Isotropy and frame indifference.
       const Tensor<2, dim> Q = random.rotation<dim>();
-      max_invariance =
-        std::max({max_invariance,
-                  std::abs(psi(Q * F) - r.psi) / std::max(std::abs(r.psi), mu),
-                  std::abs(psi(F * Q) - r.psi) / std::max(std::abs(r.psi), mu)});
+      max_invariance         = std::max(
+        {max_invariance,
+                 std::abs(psi(Q * F) - r.psi) / std::max(std::abs(r.psi), mu),
+                 std::abs(psi(F * Q) - r.psi) / std::max(std::abs(r.psi), mu)});
 
       // Symmetry of both tangents, semidefiniteness of the projected one,
       // and projection leaves a positive definite tangent alone.
@@ -242,8 +245,8 @@ check_model(const EnergyEntry &entry)
       << n_inverted << " inverted), " << n_refused
       << " refused as outside the domain, " << n_indefinite
       << " with an indefinite exact tangent" << std::endl;
-  out << "  refused only where det F <= 0: " << Testing::yes_no(refused_correctly)
-      << std::endl;
+  out << "  refused only where det F <= 0: "
+      << Testing::yes_no(refused_correctly) << std::endl;
   out << "  all values finite: " << Testing::yes_no(all_finite) << std::endl;
   out << "  P = dPsi/dF (finite differences) within 1e-6: "
       << Testing::yes_no(max_stress_error <= 1e-6) << std::endl;

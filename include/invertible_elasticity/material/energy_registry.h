@@ -17,19 +17,19 @@ namespace InvertibleElasticity
     /// Creates a model for one dimension from the moduli and the parameters
     /// (positioned in the Material subsection).
     template <int dim>
-    using EnergyFactory = std::function<std::unique_ptr<PrincipalStretchEnergy<dim>>(
-      const ElasticModuli &,
-      const ParameterHandler &)>;
+    using EnergyFactory = std::function<
+      std::unique_ptr<PrincipalStretchEnergy<dim>>(const ElasticModuli &,
+                                                   const ParameterHandler &)>;
 
     /// One registered energy: its name in `set Model`, a description, the
     /// declaration of its own parameters (if any) and its factories.
     struct EnergyEntry
     {
-      std::string                            name;
-      std::string                            description;
+      std::string                             name;
+      std::string                             description;
       std::function<void(ParameterHandler &)> declare_parameters;
-      EnergyFactory<2>                       create_2d;
-      EnergyFactory<3>                       create_3d;
+      EnergyFactory<2>                        create_2d;
+      EnergyFactory<3>                        create_3d;
     };
 
     /**
@@ -75,28 +75,28 @@ namespace InvertibleElasticity
  * (const ElasticModuli &, const ParameterHandler &) and a static
  * declare_parameters(ParameterHandler &).
  */
-#define INVERTIBLE_ELASTICITY_REGISTER_ENERGY(classname, name, description)   \
-  template class classname<2>;                                                 \
-  template class classname<3>;                                                 \
-  namespace                                                                    \
-  {                                                                            \
-    const bool classname##_is_registered =                                     \
-      ::InvertibleElasticity::Material::EnergyRegistry::register_energy(       \
-        {name,                                                                 \
-         description,                                                          \
-         &classname<2>::declare_parameters,                                    \
-         [](const ::InvertibleElasticity::Material::ElasticModuli &moduli,     \
-            const ::dealii::ParameterHandler                     &prm) {       \
-           return std::unique_ptr<                                             \
-             ::InvertibleElasticity::Material::PrincipalStretchEnergy<2>>(    \
-             new classname<2>(moduli, prm));                                   \
-         },                                                                    \
-         [](const ::InvertibleElasticity::Material::ElasticModuli &moduli,     \
-            const ::dealii::ParameterHandler                     &prm) {       \
-           return std::unique_ptr<                                             \
-             ::InvertibleElasticity::Material::PrincipalStretchEnergy<3>>(    \
-             new classname<3>(moduli, prm));                                   \
-         }});                                                                  \
+#define INVERTIBLE_ELASTICITY_REGISTER_ENERGY(classname, name, description) \
+  template class classname<2>;                                              \
+  template class classname<3>;                                              \
+  namespace                                                                 \
+  {                                                                         \
+    const bool classname##_is_registered =                                  \
+      ::InvertibleElasticity::Material::EnergyRegistry::register_energy(    \
+        {name,                                                              \
+         description,                                                       \
+         &classname<2>::declare_parameters,                                 \
+         [](const ::InvertibleElasticity::Material::ElasticModuli &moduli,  \
+            const ::dealii::ParameterHandler                      &prm) {                        \
+           return std::unique_ptr<                                          \
+             ::InvertibleElasticity::Material::PrincipalStretchEnergy<2>>(  \
+             new classname<2>(moduli, prm));                                \
+         },                                                                 \
+         [](const ::InvertibleElasticity::Material::ElasticModuli &moduli,  \
+            const ::dealii::ParameterHandler                      &prm) {                        \
+           return std::unique_ptr<                                          \
+             ::InvertibleElasticity::Material::PrincipalStretchEnergy<3>>(  \
+             new classname<3>(moduli, prm));                                \
+         }});                                                               \
   }
 
 #endif

@@ -20,7 +20,8 @@ namespace InvertibleElasticity
       double J = 0.;
       /// Energy density \f$\Psi(F)\f$.
       double psi = 0.;
-      /// First Piola-Kirchhoff stress \f$P = U\,\mathrm{diag}(\hat\Psi_i)V^T\f$.
+      /// First Piola-Kirchhoff stress \f$P =
+      /// U\,\mathrm{diag}(\hat\Psi_i)V^T\f$.
       Tensor<2, dim> P;
       /// \f$\partial P_{ij}/\partial F_{kl}\f$, projected if requested.
       Tensor<4, dim> dPdF;

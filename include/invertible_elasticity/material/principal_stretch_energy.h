@@ -38,7 +38,7 @@ namespace InvertibleElasticity
 
     /// Number of pairs i < j of singular values: 1 in 2D, 3 in 3D.
     template <int dim>
-    constexpr unsigned int n_stretch_pairs = dim * (dim - 1) / 2;
+    constexpr unsigned int n_stretch_pairs = dim *(dim - 1) / 2;
 
     /// The pair (i, j), i < j, of number @p k: (0,1) in 2D; (0,1), (0,2),
     /// (1,2) in 3D.
@@ -46,10 +46,11 @@ namespace InvertibleElasticity
     constexpr std::array<unsigned int, 2>
     stretch_pair(const unsigned int k)
     {
-      return dim == 2 ? std::array<unsigned int, 2>{{0, 1}} :
-                        (k == 0 ? std::array<unsigned int, 2>{{0, 1}} :
-                                  (k == 1 ? std::array<unsigned int, 2>{{0, 2}} :
-                                            std::array<unsigned int, 2>{{1, 2}}));
+      return dim == 2 ?
+               std::array<unsigned int, 2>{{0, 1}} :
+               (k == 0 ? std::array<unsigned int, 2>{{0, 1}} :
+                         (k == 1 ? std::array<unsigned int, 2>{{0, 2}} :
+                                   std::array<unsigned int, 2>{{1, 2}}));
     }
 
     /**
@@ -65,9 +66,9 @@ namespace InvertibleElasticity
     template <int dim>
     struct PrincipalStretchDerivatives
     {
-      double                                 psi = 0.;
-      Tensor<1, dim>                         gradient;
-      SymmetricTensor<2, dim>                hessian;
+      double                                   psi = 0.;
+      Tensor<1, dim>                           gradient;
+      SymmetricTensor<2, dim>                  hessian;
       std::array<double, n_stretch_pairs<dim>> difference_quotient{};
       std::array<double, n_stretch_pairs<dim>> sum_quotient{};
     };

@@ -68,7 +68,8 @@ namespace InvertibleElasticity
         d.psi = value(sigma);
         for (unsigned int i = 0; i < dim; ++i)
           {
-            d.gradient[i] = 2. * mu * (sigma[i] - 1.) + lambda * (J - 1.) * J_i[i];
+            d.gradient[i] =
+              2. * mu * (sigma[i] - 1.) + lambda * (J - 1.) * J_i[i];
             d.hessian[i][i] = 2. * mu + lambda * J_i[i] * J_i[i];
             for (unsigned int j = i + 1; j < dim; ++j)
               d.hessian[i][j] =
@@ -76,8 +77,8 @@ namespace InvertibleElasticity
           }
         for (unsigned int k = 0; k < n_stretch_pairs<dim>; ++k)
           {
-            const auto   ij = stretch_pair<dim>(k);
-            const double c  = lambda * (J - 1.) * J_ij(ij[0], ij[1]);
+            const auto   ij          = stretch_pair<dim>(k);
+            const double c           = lambda * (J - 1.) * J_ij(ij[0], ij[1]);
             d.difference_quotient[k] = 2. * mu - c;
             d.sum_quotient[k] =
               2. * mu + c -

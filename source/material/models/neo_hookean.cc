@@ -81,8 +81,8 @@ namespace InvertibleElasticity
           }
         for (unsigned int k = 0; k < n_stretch_pairs<dim>; ++k)
           {
-            const auto   ij = stretch_pair<dim>(k);
-            const double product = sigma[ij[0]] * sigma[ij[1]];
+            const auto   ij          = stretch_pair<dim>(k);
+            const double product     = sigma[ij[0]] * sigma[ij[1]];
             d.difference_quotient[k] = mu - c / product;
             d.sum_quotient[k]        = mu + c / product;
           }

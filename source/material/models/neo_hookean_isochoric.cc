@@ -86,8 +86,8 @@ namespace InvertibleElasticity
             d.gradient[i]   = mu * a * si - c / si;
             // H_ij = -(2 mu a/d)(s_i/s_j + s_j/s_i) + cross/(s_i s_j)
             //        + delta_ij (mu a + c/s_i^2).
-            d.hessian[i][i] = -4. * mu * a / dim + cross / (si * si) + mu * a +
-                              c / (si * si);
+            d.hessian[i][i] =
+              -4. * mu * a / dim + cross / (si * si) + mu * a + c / (si * si);
             for (unsigned int j = i + 1; j < dim; ++j)
               {
                 const double sj = sigma[j];
@@ -97,8 +97,8 @@ namespace InvertibleElasticity
           }
         for (unsigned int k = 0; k < n_stretch_pairs<dim>; ++k)
           {
-            const auto   ij      = stretch_pair<dim>(k);
-            const double product = sigma[ij[0]] * sigma[ij[1]];
+            const auto   ij          = stretch_pair<dim>(k);
+            const double product     = sigma[ij[0]] * sigma[ij[1]];
             d.difference_quotient[k] = mu * a + c / product;
             d.sum_quotient[k]        = mu * a - c / product;
           }

@@ -57,9 +57,10 @@ namespace InvertibleElasticity
         for (unsigned int i = 0; i < dim; ++i)
           {
             const double si = sigma[i];
-            d.gradient[i]   = mu * (si * si - 1.) * si + 0.5 * lambda * trace * si;
-            d.hessian[i][i] =
-              mu * (3. * si * si - 1.) + 0.5 * lambda * trace + lambda * si * si;
+            d.gradient[i] =
+              mu * (si * si - 1.) * si + 0.5 * lambda * trace * si;
+            d.hessian[i][i] = mu * (3. * si * si - 1.) + 0.5 * lambda * trace +
+                              lambda * si * si;
             for (unsigned int j = i + 1; j < dim; ++j)
               d.hessian[i][j] = lambda * si * sigma[j];
           }
