@@ -43,3 +43,18 @@ endfunction()
 add_subdirectory(kinematics)
 add_subdirectory(material)
 add_subdirectory(driver)
+
+# Formatting: every C++ file must be as clang-format (with .clang-format)
+# leaves it.
+find_program(CLANG_FORMAT_EXECUTABLE NAMES clang-format-14 clang-format)
+if(CLANG_FORMAT_EXECUTABLE)
+  file(GLOB_RECURSE _cxx_files CONFIGURE_DEPENDS
+    ${CMAKE_SOURCE_DIR}/include/*.h ${CMAKE_SOURCE_DIR}/source/*.cc
+    ${CMAKE_SOURCE_DIR}/tests/*.h ${CMAKE_SOURCE_DIR}/tests/*.cc
+    ${CMAKE_SOURCE_DIR}/benchmarks/*.cc)
+  add_test(NAME style/clang_format
+    COMMAND ${CLANG_FORMAT_EXECUTABLE} --dry-run -Werror ${_cxx_files}
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+else()
+  message(WARNING "clang-format not found: the formatting test is not run")
+endif()
