@@ -71,52 +71,49 @@ namespace InvertibleElasticity
       const Tensor<2, dim> &U = svd.U;
       const Tensor<2, dim> &V = svd.V;
 
-      double X[n_terms][n], Y[n_terms][n];
-      for (unsigned int l = 0; l < dim; ++l)
-        for (unsigned int a = 0; a < dim; ++a)
-          for (unsigned int b = 0; b < dim; ++b)
-            Y[l][a * dim + b] = U[a][l] * V[b][l];
-      for (unsigned int l = 0; l < dim; ++l)
-        for (unsigned int I = 0; I < n; ++I)
+      // X[I][t], Y[I][t]: entry I = a dim + b of the two factors of term t.
+      double X[n][n_terms], Y[n][n_terms];
+      for (unsigned int a = 0; a < dim; ++a)
+        for (unsigned int b = 0; b < dim; ++b)
           {
-            double sum = 0;
-            for (unsigned int k = 0; k < dim; ++k)
-              sum += A[k][l] * Y[k][I];
-            X[l][I] = sum;
+            const unsigned int I = a * dim + b;
+            for (unsigned int l = 0; l < dim; ++l)
+              Y[I][l] = U[a][l] * V[b][l];
+            for (unsigned int l = 0; l < dim; ++l)
+              {
+                double sum = 0;
+                for (unsigned int k = 0; k < dim; ++k)
+                  sum += A[k][l] * Y[I][k];
+                X[I][l] = sum;
+              }
           }
       for (unsigned int k = 0; k < n_stretch_pairs<dim>; ++k)
         {
           const auto         ij = stretch_pair<dim>(k);
           const unsigned int i = ij[0], j = ij[1];
-          double             m = d.difference_quotient[k];
-          double             p = d.sum_quotient[k];
+          double             half_m = 0.5 * d.difference_quotient[k];
+          double             half_p = 0.5 * d.sum_quotient[k];
           if (project)
             {
-              m = std::max(m, 0.);
-              p = std::max(p, 0.);
+              half_m = std::max(half_m, 0.);
+              half_p = std::max(half_p, 0.);
             }
           const unsigned int t = dim + 2 * k;
           for (unsigned int a = 0; a < dim; ++a)
             for (unsigned int b = 0; b < dim; ++b)
               {
-                const double x = U[a][i] * V[b][j], y = U[a][j] * V[b][i];
-                Y[t][a * dim + b]     = x + y;
-                Y[t + 1][a * dim + b] = x - y;
-                X[t][a * dim + b]     = 0.5 * m * (x + y);
-                X[t + 1][a * dim + b] = 0.5 * p * (x - y);
+                const unsigned int I = a * dim + b;
+                const double       x = U[a][i] * V[b][j], y = U[a][j] * V[b][i];
+                Y[I][t]     = x + y;
+                Y[I][t + 1] = x - y;
+                X[I][t]     = half_m * (x + y);
+                X[I][t + 1] = half_p * (x - y);
               }
         }
 
       // C is symmetric (it is the Hessian of Psi): compute the upper
       // triangle straight into the tensor's storage, whose row-major layout
       // puts dP_ij/dF_kl at (i dim + j) n + (k dim + l), and mirror it.
-      double XT[n][n_terms], YT[n][n_terms];
-      for (unsigned int t = 0; t < n_terms; ++t)
-        for (unsigned int I = 0; I < n; ++I)
-          {
-            XT[I][t] = X[t][I];
-            YT[I][t] = Y[t][I];
-          }
       Tensor<4, dim> result;
       double *const  C = result.begin_raw();
       for (unsigned int I = 0; I < n; ++I)
@@ -124,7 +121,7 @@ namespace InvertibleElasticity
           {
             double sum = 0.;
             for (unsigned int t = 0; t < n_terms; ++t)
-              sum += XT[I][t] * YT[J][t];
+              sum += X[I][t] * Y[J][t];
             C[I * n + J] = sum;
             C[J * n + I] = sum;
           }
