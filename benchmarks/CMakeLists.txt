@@ -3,9 +3,15 @@
 add_executable(constitutive-benchmarks
   ${CMAKE_CURRENT_SOURCE_DIR}/svd.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/material_point.cc)
-deal_ii_setup_target(constitutive-benchmarks)
-target_link_libraries(constitutive-benchmarks
-  invertible-elasticity-lib Eigen3::Eigen benchmark::benchmark_main)
-# The same optimisation as the library's kernels, so the baselines compete
-# on equal terms.
-target_compile_options(constitutive-benchmarks PRIVATE "$<$<CONFIG:Release>:-O3>")
+target_link_libraries(constitutive-benchmarks benchmark::benchmark_main)
+
+# Fixed call counts for callgrind (instruction_counts.sh).
+add_executable(kernel-loop ${CMAKE_CURRENT_SOURCE_DIR}/kernel_loop.cc)
+
+foreach(_target constitutive-benchmarks kernel-loop)
+  deal_ii_setup_target(${_target})
+  target_link_libraries(${_target} invertible-elasticity-lib Eigen3::Eigen)
+  # The same optimisation as the library's kernels, so that the baselines
+  # compete on equal terms.
+  target_compile_options(${_target} PRIVATE "$<$<CONFIG:Release>:-O3>")
+endforeach()

@@ -1,81 +1,24 @@
 // ns per material point for energy + stress + projected stress derivative
-// of every registered model in 3D (and 2D), against a hand-written
-// invariant Neo-Hookean without an SVD:
-//   P = mu (F - F^-T) + lambda ln J F^-T,
-//   dP_ij/dF_kl = mu d_ik d_jl + (mu - lambda ln J) F^-T_il F^-T_kj
-//                 + lambda F^-T_ij F^-T_kl.
-#include <invertible_elasticity/material/energy_registry.h>
-#include <invertible_elasticity/material/hyperelastic_material.h>
-
+// of every registered model in 2D and 3D, against a hand-written invariant
+// Neo-Hookean without an SVD (benchmark_helpers.h).
 #include <benchmark/benchmark.h>
-#include <random>
 #include <stdexcept>
-#include <vector>
+
+#include "benchmark_helpers.h"
 
 using namespace dealii;
 using namespace InvertibleElasticity::Material;
+using namespace BenchmarkHelpers;
 
 namespace
 {
-  /// Uninverted deformation gradients near the identity, as in a solve.
-  template <int dim>
-  std::vector<Tensor<2, dim>>
-  deformation_gradients()
-  {
-    std::mt19937_64                        engine(11);
-    std::uniform_real_distribution<double> uniform(-0.3, 0.3);
-    std::vector<Tensor<2, dim>>            matrices(1024);
-    for (auto &F : matrices)
-      for (unsigned int i = 0; i < dim; ++i)
-        for (unsigned int j = 0; j < dim; ++j)
-          F[i][j] = uniform(engine) + (i == j ? 1. : 0.);
-    return matrices;
-  }
-
-  template <int dim>
-  HyperelasticMaterial<dim>
-  make_material(const std::string &model)
-  {
-    ParameterHandler prm;
-    prm.enter_subsection("Material");
-    MaterialParameters::declare_parameters(prm);
-    prm.set("Model", model);
-    prm.set("Tangent projection", "blocks");
-    MaterialParameters parameters;
-    parameters.parse_parameters(prm);
-    return HyperelasticMaterial<dim>::create(parameters, prm);
-  }
-
-  template <int dim>
-  double
-  invariant_neo_hookean(const Tensor<2, dim> &F,
-                        const double          mu,
-                        const double          lambda,
-                        Tensor<2, dim>       &P,
-                        Tensor<4, dim>       &C)
-  {
-    const double         J       = determinant(F);
-    const double         log_J   = std::log(J);
-    const Tensor<2, dim> F_inv_T = transpose(invert(F));
-    P              = mu * (F - F_inv_T) + lambda * log_J * F_inv_T;
-    const double a = mu - lambda * log_J;
-    for (unsigned int i = 0; i < dim; ++i)
-      for (unsigned int j = 0; j < dim; ++j)
-        for (unsigned int k = 0; k < dim; ++k)
-          for (unsigned int l = 0; l < dim; ++l)
-            C[i][j][k][l] = (i == k && j == l ? mu : 0.) +
-                            a * F_inv_T[i][l] * F_inv_T[k][j] +
-                            lambda * F_inv_T[i][j] * F_inv_T[k][l];
-    return 0.5 * mu * (scalar_product(F, F) - dim) - mu * log_J +
-           0.5 * lambda * log_J * log_J;
-  }
-
   template <int dim>
   void
   model_point(benchmark::State &state, const std::string &model)
   {
-    const auto                 material = make_material<dim>(model);
-    const auto                 matrices = deformation_gradients<dim>();
+    const auto material = make_material<dim>(model, "blocks");
+    // Uninverted deformation gradients near the identity, as in a solve.
+    const auto                 matrices = random_matrices<dim>(0.3, 11);
     MaterialPointResponse<dim> response;
     unsigned int               n = 0;
     for (auto _ : state)
@@ -91,16 +34,11 @@ namespace
   {
     const ElasticModuli moduli{1e6, 0.3};
     const double        mu = moduli.mu(), lambda = moduli.lambda();
-    const auto          matrices = deformation_gradients<dim>();
+    const auto          matrices = random_matrices<dim>(0.3, 11);
 
     // The baseline must compute what the model computes (unprojected).
     {
-      ParameterHandler prm;
-      prm.enter_subsection("Material");
-      MaterialParameters::declare_parameters(prm);
-      MaterialParameters parameters;
-      parameters.parse_parameters(prm);
-      const auto material = HyperelasticMaterial<dim>::create(parameters, prm);
+      const auto material = make_material<dim>("neo_hookean", "none");
       MaterialPointResponse<dim> r;
       Tensor<2, dim>             P;
       Tensor<4, dim>             C;

@@ -2,34 +2,20 @@
 // JacobiSVD (full U and V), on 1024 random matrices cycled through.
 #include <invertible_elasticity/kinematics/signed_svd.h>
 
-#include <Eigen/SVD>
 #include <benchmark/benchmark.h>
-#include <random>
-#include <vector>
+
+#include "benchmark_helpers.h"
 
 using namespace dealii;
+using namespace BenchmarkHelpers;
 
 namespace
 {
   template <int dim>
-  std::vector<Tensor<2, dim>>
-  random_matrices()
-  {
-    std::mt19937_64                        engine(7);
-    std::uniform_real_distribution<double> uniform(-1., 1.);
-    std::vector<Tensor<2, dim>>            matrices(1024);
-    for (auto &F : matrices)
-      for (unsigned int i = 0; i < dim; ++i)
-        for (unsigned int j = 0; j < dim; ++j)
-          F[i][j] = uniform(engine) + (i == j ? 1. : 0.);
-    return matrices;
-  }
-
-  template <int dim>
   void
   signed_svd(benchmark::State &state)
   {
-    const auto   matrices = random_matrices<dim>();
+    const auto   matrices = random_matrices<dim>(1., 7);
     unsigned int n        = 0;
     for (auto _ : state)
       {
@@ -43,16 +29,9 @@ namespace
   void
   eigen_jacobi_svd(benchmark::State &state)
   {
-    const auto matrices = random_matrices<dim>();
     std::vector<Eigen::Matrix<double, dim, dim>> eigen_matrices;
-    for (const auto &F : matrices)
-      {
-        Eigen::Matrix<double, dim, dim> M;
-        for (unsigned int i = 0; i < dim; ++i)
-          for (unsigned int j = 0; j < dim; ++j)
-            M(i, j) = F[i][j];
-        eigen_matrices.push_back(M);
-      }
+    for (const auto &F : random_matrices<dim>(1., 7))
+      eigen_matrices.push_back(to_eigen(F));
     unsigned int n = 0;
     for (auto _ : state)
       {
