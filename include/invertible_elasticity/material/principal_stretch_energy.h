@@ -66,11 +66,29 @@ namespace InvertibleElasticity
     template <int dim>
     struct PrincipalStretchDerivatives
     {
-      double                                   psi = 0.;
+      /// False where only a stress is defined (the IFE extrapolation):
+      /// then psi is NaN and nothing energy-based may use it.
+      bool                                     has_energy = true;
+      double                                   psi        = 0.;
       Tensor<1, dim>                           gradient;
       SymmetricTensor<2, dim>                  hessian;
       std::array<double, n_stretch_pairs<dim>> difference_quotient{};
       std::array<double, n_stretch_pairs<dim>> sum_quotient{};
+    };
+
+    /**
+     * All partial derivatives of \f$\hat\Psi\f$ up to order 4 at one point,
+     * as symmetric tensors: what the C1 and C2 extensions need to build
+     * their Taylor expansions and the derivatives of those.
+     */
+    template <int dim>
+    struct PrincipalDerivativeTensors
+    {
+      double         psi = 0.;
+      Tensor<1, dim> gradient;
+      Tensor<2, dim> hessian;
+      Tensor<3, dim> third;
+      Tensor<4, dim> fourth;
     };
 
     /**
@@ -108,6 +126,17 @@ namespace InvertibleElasticity
       virtual void
       evaluate(const Tensor<1, dim>             &sigma,
                PrincipalStretchDerivatives<dim> &derivatives) const = 0;
+
+      /**
+       * The derivatives up to order @p order (3 or 4) at @p sigma: the
+       * model's analytic Hessian differentiated by automatic
+       * differentiation (Sacado forward mode, nested for order 4), so that
+       * no model has to write third or fourth derivatives by hand.
+       */
+      virtual void
+      derivative_tensors(const Tensor<1, dim>            &sigma,
+                         const unsigned int               order,
+                         PrincipalDerivativeTensors<dim> &tensors) const = 0;
     };
 
     /**

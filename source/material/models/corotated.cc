@@ -1,6 +1,6 @@
 // Corotated energy in principal stretches (paper §3.3):
 // Psi = mu sum (sigma_i - 1)^2 + lambda/2 (sum (sigma_i - 1))^2.
-#include <invertible_elasticity/material/energy_registry.h>
+#include <invertible_elasticity/material/principal_stretch_model.templates.h>
 
 namespace InvertibleElasticity
 {
@@ -13,7 +13,7 @@ namespace InvertibleElasticity
      * stress is \f$2\mu(F-R) + \lambda\,\mathrm{tr}(R^TF-I)R\f$, R = UV^T.
      */
     template <int dim>
-    class Corotated : public PrincipalStretchEnergy<dim>
+    class Corotated : public PrincipalStretchModel<Corotated<dim>, dim>
     {
     public:
       Corotated(const ElasticModuli &moduli, const ParameterHandler &)
@@ -38,35 +38,39 @@ namespace InvertibleElasticity
         return mu * squares + 0.5 * lambda * trace * trace;
       }
 
-      double
-      energy(const Tensor<1, dim> &sigma) const override
+      template <typename Number>
+      void
+      gradient_and_hessian(const Tensor<1, dim, Number> &sigma,
+                           Tensor<1, dim, Number>       &g,
+                           Tensor<2, dim, Number>       &H) const
       {
-        return value(sigma);
+        Number trace = 0.;
+        for (unsigned int i = 0; i < dim; ++i)
+          trace += sigma[i] - 1.;
+        for (unsigned int i = 0; i < dim; ++i)
+          {
+            g[i] = 2. * mu * (sigma[i] - 1.) + lambda * trace;
+            for (unsigned int j = 0; j < dim; ++j)
+              H[i][j] = (i == j ? 2. * mu : 0.) + lambda;
+          }
       }
 
+      // Psi_i + Psi_j = 2 mu (sigma_i + sigma_j) + 2 lambda trace - 4 mu:
+      // only the constant part is singular at the kink.
       void
-      evaluate(const Tensor<1, dim>             &sigma,
-               PrincipalStretchDerivatives<dim> &d) const override
+      quotients(const Tensor<1, dim>                     &sigma,
+                std::array<double, n_stretch_pairs<dim>> &m,
+                std::array<double, n_stretch_pairs<dim>> &p) const
       {
         double trace = 0.;
         for (unsigned int i = 0; i < dim; ++i)
           trace += sigma[i] - 1.;
-        d.psi = value(sigma);
-        for (unsigned int i = 0; i < dim; ++i)
-          {
-            d.gradient[i] = 2. * mu * (sigma[i] - 1.) + lambda * trace;
-            for (unsigned int j = i; j < dim; ++j)
-              d.hessian[i][j] = (i == j ? 2. * mu : 0.) + lambda;
-          }
-        // Psi_i + Psi_j = 2 mu (sigma_i + sigma_j) + 2 lambda trace - 4 mu:
-        // only the constant part is singular at the kink.
         for (unsigned int k = 0; k < n_stretch_pairs<dim>; ++k)
           {
-            const auto ij            = stretch_pair<dim>(k);
-            d.difference_quotient[k] = 2. * mu;
-            d.sum_quotient[k] =
-              2. * mu + (2. * lambda * trace - 4. * mu) *
-                          clamped_inverse_sum(sigma[ij[0]], sigma[ij[1]]);
+            const auto ij = stretch_pair<dim>(k);
+            m[k]          = 2. * mu;
+            p[k]          = 2. * mu + (2. * lambda * trace - 4. * mu) *
+                               clamped_inverse_sum(sigma[ij[0]], sigma[ij[1]]);
           }
       }
 

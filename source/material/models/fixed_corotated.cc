@@ -1,6 +1,6 @@
 // Fixed corotated energy ("corotational correction", paper §3.3):
 // Psi = mu sum (sigma_i - 1)^2 + lambda/2 (J - 1)^2.
-#include <invertible_elasticity/material/energy_registry.h>
+#include <invertible_elasticity/material/principal_stretch_model.templates.h>
 
 namespace InvertibleElasticity
 {
@@ -14,7 +14,8 @@ namespace InvertibleElasticity
      * and \f$J_i + J_j = (\sigma_i+\sigma_j)J_{ij}\f$ give the quotients.
      */
     template <int dim>
-    class FixedCorotated : public PrincipalStretchEnergy<dim>
+    class FixedCorotated
+      : public PrincipalStretchModel<FixedCorotated<dim>, dim>
     {
     public:
       FixedCorotated(const ElasticModuli &moduli, const ParameterHandler &)
@@ -39,21 +40,17 @@ namespace InvertibleElasticity
         return mu * squares + 0.5 * lambda * (J - 1.) * (J - 1.);
       }
 
-      double
-      energy(const Tensor<1, dim> &sigma) const override
-      {
-        return value(sigma);
-      }
-
+      template <typename Number>
       void
-      evaluate(const Tensor<1, dim>             &sigma,
-               PrincipalStretchDerivatives<dim> &d) const override
+      gradient_and_hessian(const Tensor<1, dim, Number> &sigma,
+                           Tensor<1, dim, Number>       &g,
+                           Tensor<2, dim, Number>       &H) const
       {
-        double J = 1.;
+        Number J = 1.;
         for (unsigned int i = 0; i < dim; ++i)
           J *= sigma[i];
         // J_i and J_ij without dividing by sigma (which may vanish).
-        Tensor<1, dim> J_i;
+        Tensor<1, dim, Number> J_i;
         for (unsigned int i = 0; i < dim; ++i)
           {
             J_i[i] = 1.;
@@ -61,28 +58,35 @@ namespace InvertibleElasticity
               if (k != i)
                 J_i[i] *= sigma[k];
           }
-        const auto J_ij = [&](const unsigned int i, const unsigned int j) {
-          return dim == 2 ? 1. : sigma[3 - i - j];
-        };
-
-        d.psi = value(sigma);
         for (unsigned int i = 0; i < dim; ++i)
           {
-            d.gradient[i] =
-              2. * mu * (sigma[i] - 1.) + lambda * (J - 1.) * J_i[i];
-            d.hessian[i][i] = 2. * mu + lambda * J_i[i] * J_i[i];
+            g[i]    = 2. * mu * (sigma[i] - 1.) + lambda * (J - 1.) * J_i[i];
+            H[i][i] = 2. * mu + lambda * J_i[i] * J_i[i];
             for (unsigned int j = i + 1; j < dim; ++j)
-              d.hessian[i][j] =
-                lambda * (J_i[i] * J_i[j] + (J - 1.) * J_ij(i, j));
+              {
+                const Number J_ij = (dim == 2 ? Number(1.) : sigma[3 - i - j]);
+                H[i][j]           = H[j][i] =
+                  lambda * (J_i[i] * J_i[j] + (J - 1.) * J_ij);
+              }
           }
+      }
+
+      void
+      quotients(const Tensor<1, dim>                     &sigma,
+                std::array<double, n_stretch_pairs<dim>> &m,
+                std::array<double, n_stretch_pairs<dim>> &p) const
+      {
+        double J = 1.;
+        for (unsigned int i = 0; i < dim; ++i)
+          J *= sigma[i];
         for (unsigned int k = 0; k < n_stretch_pairs<dim>; ++k)
           {
-            const auto   ij          = stretch_pair<dim>(k);
-            const double c           = lambda * (J - 1.) * J_ij(ij[0], ij[1]);
-            d.difference_quotient[k] = 2. * mu - c;
-            d.sum_quotient[k] =
-              2. * mu + c -
-              4. * mu * clamped_inverse_sum(sigma[ij[0]], sigma[ij[1]]);
+            const auto   ij   = stretch_pair<dim>(k);
+            const double J_ij = (dim == 2 ? 1. : sigma[3 - ij[0] - ij[1]]);
+            const double c    = lambda * (J - 1.) * J_ij;
+            m[k]              = 2. * mu - c;
+            p[k]              = 2. * mu + c -
+                   4. * mu * clamped_inverse_sum(sigma[ij[0]], sigma[ij[1]]);
           }
       }
 

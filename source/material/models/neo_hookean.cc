@@ -1,6 +1,6 @@
 // Compressible Neo-Hookean energy in principal stretches (paper §3.4):
 // Psi = mu/2 (sum sigma_i^2 - d) - mu ln J + lambda/2 (ln J)^2.
-#include <invertible_elasticity/material/energy_registry.h>
+#include <invertible_elasticity/material/principal_stretch_model.templates.h>
 
 #include <cmath>
 
@@ -10,11 +10,14 @@ namespace InvertibleElasticity
   {
     /**
      * \f$\hat\Psi = \frac{\mu}{2}(\sum_i\sigma_i^2 - d) - \mu\ln J
-     * + \frac{\lambda}{2}(\ln J)^2\f$, defined for J > 0. Its stress is
-     * \f$\mu(F - F^{-T}) + \lambda\ln J\,F^{-T}\f$.
+     * + \frac{\lambda}{2}(\ln J)^2\f$, defined for J > 0. With
+     * \f$c = \lambda\ln J - \mu\f$: \f$\hat\Psi_i = \mu\sigma_i +
+     * c/\sigma_i\f$, \f$m_{ij} = \mu - c/(\sigma_i\sigma_j)\f$, \f$p_{ij} = \mu
+     * + c/(\sigma_i\sigma_j)\f$. Its stress is \f$\mu(F - F^{-T}) + \lambda\ln
+     * J\,F^{-T}\f$.
      */
     template <int dim>
-    class NeoHookean : public PrincipalStretchEnergy<dim>
+    class NeoHookean : public PrincipalStretchModel<NeoHookean<dim>, dim>
     {
     public:
       NeoHookean(const ElasticModuli &moduli, const ParameterHandler &)
@@ -45,46 +48,53 @@ namespace InvertibleElasticity
       Number
       value(const Tensor<1, dim, Number> &sigma) const
       {
+        using std::log;
         Number J = 1., I1 = 0.;
         for (unsigned int i = 0; i < dim; ++i)
           {
             J *= sigma[i];
             I1 += sigma[i] * sigma[i];
           }
-        const Number log_J = std::log(J);
+        const Number log_J = log(J);
         return 0.5 * mu * (I1 - double(dim)) - mu * log_J +
                0.5 * lambda * log_J * log_J;
       }
 
-      double
-      energy(const Tensor<1, dim> &sigma) const override
+      template <typename Number>
+      void
+      gradient_and_hessian(const Tensor<1, dim, Number> &sigma,
+                           Tensor<1, dim, Number>       &g,
+                           Tensor<2, dim, Number>       &H) const
       {
-        return value(sigma);
+        using std::log;
+        Number J = 1.;
+        for (unsigned int i = 0; i < dim; ++i)
+          J *= sigma[i];
+        const Number c = lambda * log(J) - mu;
+        for (unsigned int i = 0; i < dim; ++i)
+          {
+            g[i]    = mu * sigma[i] + c / sigma[i];
+            H[i][i] = mu + (lambda - c) / (sigma[i] * sigma[i]);
+            for (unsigned int j = i + 1; j < dim; ++j)
+              H[i][j] = H[j][i] = lambda / (sigma[i] * sigma[j]);
+          }
       }
 
       void
-      evaluate(const Tensor<1, dim>             &sigma,
-               PrincipalStretchDerivatives<dim> &d) const override
+      quotients(const Tensor<1, dim>                     &sigma,
+                std::array<double, n_stretch_pairs<dim>> &m,
+                std::array<double, n_stretch_pairs<dim>> &p) const
       {
         double J = 1.;
         for (unsigned int i = 0; i < dim; ++i)
           J *= sigma[i];
-        const double log_J = std::log(J);
-        const double c     = lambda * log_J - mu;
-        d.psi              = value(sigma);
-        for (unsigned int i = 0; i < dim; ++i)
-          {
-            d.gradient[i]   = mu * sigma[i] + c / sigma[i];
-            d.hessian[i][i] = mu + (lambda - c) / (sigma[i] * sigma[i]);
-            for (unsigned int j = i + 1; j < dim; ++j)
-              d.hessian[i][j] = lambda / (sigma[i] * sigma[j]);
-          }
+        const double c = lambda * std::log(J) - mu;
         for (unsigned int k = 0; k < n_stretch_pairs<dim>; ++k)
           {
-            const auto   ij          = stretch_pair<dim>(k);
-            const double product     = sigma[ij[0]] * sigma[ij[1]];
-            d.difference_quotient[k] = mu - c / product;
-            d.sum_quotient[k]        = mu + c / product;
+            const auto   ij      = stretch_pair<dim>(k);
+            const double product = sigma[ij[0]] * sigma[ij[1]];
+            m[k]                 = mu - c / product;
+            p[k]                 = mu + c / product;
           }
       }
 

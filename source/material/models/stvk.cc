@@ -1,7 +1,7 @@
 // Saint Venant-Kirchhoff energy in principal stretches:
 // Psi = mu/4 sum (sigma_i^2 - 1)^2 + lambda/8 (sum (sigma_i^2 - 1))^2,
 // i.e. mu |E|^2 + lambda/2 (tr E)^2 with E = (F^T F - I)/2.
-#include <invertible_elasticity/material/energy_registry.h>
+#include <invertible_elasticity/material/principal_stretch_model.templates.h>
 
 namespace InvertibleElasticity
 {
@@ -14,7 +14,8 @@ namespace InvertibleElasticity
      * polynomials too.
      */
     template <int dim>
-    class StVenantKirchhoff : public PrincipalStretchEnergy<dim>
+    class StVenantKirchhoff
+      : public PrincipalStretchModel<StVenantKirchhoff<dim>, dim>
     {
     public:
       StVenantKirchhoff(const ElasticModuli &moduli, const ParameterHandler &)
@@ -40,38 +41,40 @@ namespace InvertibleElasticity
         return 0.25 * mu * squares + 0.125 * lambda * trace * trace;
       }
 
-      double
-      energy(const Tensor<1, dim> &sigma) const override
+      template <typename Number>
+      void
+      gradient_and_hessian(const Tensor<1, dim, Number> &sigma,
+                           Tensor<1, dim, Number>       &g,
+                           Tensor<2, dim, Number>       &H) const
       {
-        return value(sigma);
+        Number trace = 0.;
+        for (unsigned int i = 0; i < dim; ++i)
+          trace += sigma[i] * sigma[i] - 1.;
+        for (unsigned int i = 0; i < dim; ++i)
+          {
+            const Number &si = sigma[i];
+            g[i]    = mu * (si * si - 1.) * si + 0.5 * lambda * trace * si;
+            H[i][i] = mu * (3. * si * si - 1.) + 0.5 * lambda * trace +
+                      lambda * si * si;
+            for (unsigned int j = i + 1; j < dim; ++j)
+              H[i][j] = H[j][i] = lambda * si * sigma[j];
+          }
       }
 
       void
-      evaluate(const Tensor<1, dim>             &sigma,
-               PrincipalStretchDerivatives<dim> &d) const override
+      quotients(const Tensor<1, dim>                     &sigma,
+                std::array<double, n_stretch_pairs<dim>> &m,
+                std::array<double, n_stretch_pairs<dim>> &p) const
       {
         double trace = 0.;
         for (unsigned int i = 0; i < dim; ++i)
           trace += sigma[i] * sigma[i] - 1.;
-        d.psi = value(sigma);
-        for (unsigned int i = 0; i < dim; ++i)
-          {
-            const double si = sigma[i];
-            d.gradient[i] =
-              mu * (si * si - 1.) * si + 0.5 * lambda * trace * si;
-            d.hessian[i][i] = mu * (3. * si * si - 1.) + 0.5 * lambda * trace +
-                              lambda * si * si;
-            for (unsigned int j = i + 1; j < dim; ++j)
-              d.hessian[i][j] = lambda * si * sigma[j];
-          }
         for (unsigned int k = 0; k < n_stretch_pairs<dim>; ++k)
           {
             const auto   ij = stretch_pair<dim>(k);
             const double a = sigma[ij[0]], b = sigma[ij[1]];
-            d.difference_quotient[k] =
-              mu * (a * a + a * b + b * b - 1.) + 0.5 * lambda * trace;
-            d.sum_quotient[k] =
-              mu * (a * a - a * b + b * b - 1.) + 0.5 * lambda * trace;
+            m[k] = mu * (a * a + a * b + b * b - 1.) + 0.5 * lambda * trace;
+            p[k] = mu * (a * a - a * b + b * b - 1.) + 0.5 * lambda * trace;
           }
       }
 
