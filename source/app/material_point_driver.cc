@@ -139,7 +139,10 @@ namespace InvertibleElasticity
                   }
               }
             out << "{\"psi\": ";
-            write_number(out, response.psi);
+            if (response.has_energy)
+              write_number(out, response.psi);
+            else
+              out << "null";
             out << ", \"P\": ";
             write_array(out, P);
             out << ", \"dPdF\": ";

@@ -128,6 +128,19 @@ namespace InvertibleElasticity
       return "every F";
     }
 
+    template <int dim>
+    void
+    PrincipalStretchEnergy<dim>::derivative_tensors(
+      const Tensor<1, dim> &,
+      const unsigned int,
+      PrincipalDerivativeTensors<dim> &) const
+    {
+      // Only the registered base models have them; an extension of an
+      // extension is not a configuration the program can build.
+      throw std::logic_error("Third and fourth derivatives are available "
+                             "for the registered base models only.");
+    }
+
     template class PrincipalStretchEnergy<2>;
     template class PrincipalStretchEnergy<3>;
   } // namespace Material

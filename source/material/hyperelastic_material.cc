@@ -1,4 +1,5 @@
 #include <invertible_elasticity/material/energy_registry.h>
+#include <invertible_elasticity/material/extended_energy.h>
 #include <invertible_elasticity/material/hyperelastic_material.h>
 
 #include <algorithm>
@@ -145,9 +146,30 @@ namespace InvertibleElasticity
     HyperelasticMaterial<dim>::create(const MaterialParameters &parameters,
                                       const ParameterHandler   &prm)
     {
-      return HyperelasticMaterial<dim>(
-        EnergyRegistry::create<dim>(parameters.model, parameters.moduli, prm),
-        parameters.tangent_projection);
+      std::shared_ptr<const PrincipalStretchEnergy<dim>> energy =
+        EnergyRegistry::create<dim>(parameters.model, parameters.moduli, prm);
+      switch (parameters.extension)
+        {
+          case Extension::c1:
+            energy = std::make_shared<ExtendedEnergyC1<dim>>(
+              energy,
+              parameters.threshold,
+              parameters.c1_stiffness * parameters.moduli.youngs_modulus);
+            break;
+          case Extension::c2:
+            energy =
+              std::make_shared<ExtendedEnergyC2<dim>>(energy,
+                                                      parameters.threshold);
+            break;
+          case Extension::ife:
+            energy =
+              std::make_shared<StressExtensionIFE<dim>>(energy,
+                                                        parameters.threshold);
+            break;
+          case Extension::none:
+            break;
+        }
+      return HyperelasticMaterial<dim>(energy, parameters.tangent_projection);
     }
 
 
@@ -168,7 +190,8 @@ namespace InvertibleElasticity
 
       PrincipalStretchDerivatives<dim> d;
       energy->evaluate(sigma, d);
-      response.psi = d.psi;
+      response.has_energy = d.has_energy;
+      response.psi        = d.psi;
 
       const Tensor<2, dim> &U = response.svd.U;
       const Tensor<2, dim> &V = response.svd.V;

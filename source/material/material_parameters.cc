@@ -2,6 +2,8 @@
 #include <invertible_elasticity/material/energy_registry.h>
 #include <invertible_elasticity/material/material_parameters.h>
 
+#include <cstdlib>
+
 namespace InvertibleElasticity
 {
   namespace Material
@@ -34,6 +36,33 @@ namespace InvertibleElasticity
         "none: the exact stress derivative dP/dF. blocks: clamp the negative "
         "eigenvalues of the blocks of dP/dF in the SVD frame to zero, which "
         "makes it positive semidefinite (for conjugate gradients).");
+      prm.declare_entry(
+        "Extension",
+        "none",
+        Patterns::Selection("none|c1|c2|ife"),
+        "How the energy continues into inverted configurations. none: the "
+        "model as it is (the Neo-Hookean models are undefined for J <= 0). "
+        "c1: the paper's C1 extension (sec. 4.1), a Taylor expansion in every "
+        "principal stretch below the threshold plus k/2 (stretch - "
+        "threshold)^2; energy and stress continuous. c2: the paper's C2 "
+        "extension (sec. 4.2), the second-order Taylor expansion from the "
+        "surface J = threshold along the ray to the rest state; energy, "
+        "stress and stress derivative continuous. ife: the stress-only "
+        "extension of the invertible-FEM papers on the surface J = "
+        "threshold (the paper's sec. 5.1 baseline); no energy below it.");
+      prm.declare_entry(
+        "Threshold",
+        "default",
+        Patterns::Anything(),
+        "The threshold epsilon of the extension, a number in (0, 1): a "
+        "principal stretch for c1, a volume ratio J for c2 and ife. "
+        "default: the paper's values, 0.4 for c1 and 0.9 for c2 and ife.");
+      prm.declare_entry("C1 stiffness",
+                        "20",
+                        Patterns::Double(0),
+                        "k / E, the stiffness of the quadratic term of the C1 "
+                        "extension as a multiple of Young's modulus "
+                        "(dimensionless; the paper uses 20).");
       EnergyRegistry::declare_parameters(prm);
     }
 
@@ -53,6 +82,27 @@ namespace InvertibleElasticity
           "Material/Poisson's ratio: must lie in [0, 0.5) (0.5 is "
           "incompressible, which these models cannot represent), got " +
           prm.get("Poisson's ratio") + ".");
+      const std::string extension_name = prm.get("Extension");
+      extension =
+        (extension_name == "c1" ?
+           Extension::c1 :
+           (extension_name == "c2" ?
+              Extension::c2 :
+              (extension_name == "ife" ? Extension::ife : Extension::none)));
+      const std::string threshold_text = prm.get("Threshold");
+      if (threshold_text == "default")
+        threshold = (extension == Extension::c1 ? 0.4 : 0.9);
+      else
+        {
+          char *end = nullptr;
+          threshold = std::strtod(threshold_text.c_str(), &end);
+          if (end == threshold_text.c_str() || *end != '\0' ||
+              !(threshold > 0 && threshold < 1))
+            throw InputError("Material/Threshold: must be 'default' or a "
+                             "number in (0, 1), got '" +
+                             threshold_text + "'.");
+        }
+      c1_stiffness                 = prm.get_double("C1 stiffness");
       const std::string projection = prm.get("Tangent projection");
       tangent_projection = (projection == "blocks" ? TangentProjection::blocks :
                                                      TangentProjection::none);

@@ -18,7 +18,10 @@ namespace InvertibleElasticity
       Kinematics::SignedSVD<dim> svd;
       /// \f$J = \det F = \sigma_1\cdots\sigma_d\f$.
       double J = 0.;
-      /// Energy density \f$\Psi(F)\f$.
+      /// Whether an energy is defined at F (not where the IFE extension
+      /// extrapolates the stress).
+      bool has_energy = true;
+      /// Energy density \f$\Psi(F)\f$; NaN where has_energy is false.
       double psi = 0.;
       /// First Piola-Kirchhoff stress \f$P =
       /// U\,\mathrm{diag}(\hat\Psi_i)V^T\f$.

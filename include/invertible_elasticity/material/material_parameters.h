@@ -25,6 +25,20 @@ namespace InvertibleElasticity
     };
 
     /**
+     * How the energy is continued into (nearly) inverted configurations:
+     * not at all, by the paper's C1 (§4.1) or C2 (§4.2) extension of the
+     * energy, or by the stress-only extension of the invertible-FEM papers
+     * (the paper's §5.1 baseline).
+     */
+    enum class Extension
+    {
+      none,
+      c1,
+      c2,
+      ife
+    };
+
+    /**
      * The entries of `subsection Material`: the model's name, the elastic
      * moduli and the tangent projection.
      */
@@ -33,6 +47,12 @@ namespace InvertibleElasticity
       std::string       model = "neo_hookean";
       ElasticModuli     moduli;
       TangentProjection tangent_projection = TangentProjection::none;
+      Extension         extension          = Extension::none;
+      /// The threshold epsilon (paper: 0.4 for c1, 0.9 for c2 and ife).
+      double threshold = 0.;
+      /// k/E, the stiffness of the C1 extension's quadratic term per Young's
+      /// modulus (paper: 20).
+      double c1_stiffness = 20.;
 
       /// Declare the entries in the current subsection, including every
       /// registered model's own entries.

@@ -136,7 +136,7 @@ namespace InvertibleElasticity
       virtual void
       derivative_tensors(const Tensor<1, dim>            &sigma,
                          const unsigned int               order,
-                         PrincipalDerivativeTensors<dim> &tensors) const = 0;
+                         PrincipalDerivativeTensors<dim> &tensors) const;
     };
 
     /**

@@ -1,0 +1,1 @@
+--material-point @SOURCE_DIR@/bad_threshold.prm

@@ -1,0 +1,1 @@
+--material-point @SOURCE_DIR@/neo_hookean_c1_2d.prm

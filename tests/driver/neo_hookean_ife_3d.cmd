@@ -1,0 +1,1 @@
+--material-point @SOURCE_DIR@/neo_hookean_ife_3d.prm
