@@ -126,6 +126,10 @@ namespace InvertibleElasticity
                 continue;
               }
 
+            // The singular values are part of the answer even where the
+            // material did not need an SVD.
+            if (!response.has_svd)
+              response.svd = Kinematics::compute_signed_svd(F);
             std::vector<double> P, dPdF, sigma;
             for (unsigned int i = 0; i < dim; ++i)
               {

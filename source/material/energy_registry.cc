@@ -141,6 +141,16 @@ namespace InvertibleElasticity
                              "for the registered base models only.");
     }
 
+    template <int dim>
+    bool
+    PrincipalStretchEnergy<dim>::evaluate_without_svd(const Tensor<2, dim> &,
+                                                      double &,
+                                                      Tensor<2, dim> &,
+                                                      Tensor<4, dim> *) const
+    {
+      return false;
+    }
+
     template class PrincipalStretchEnergy<2>;
     template class PrincipalStretchEnergy<3>;
   } // namespace Material

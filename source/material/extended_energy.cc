@@ -260,6 +260,28 @@ namespace InvertibleElasticity
 
 
 
+    template <int dim>
+    bool
+    ExtendedEnergyC1<dim>::evaluate_without_svd(const Tensor<2, dim> &F,
+                                                double               &psi,
+                                                Tensor<2, dim>       &P,
+                                                Tensor<4, dim> *dPdF) const
+    {
+      const double J = determinant(F);
+      if (!(J > 0))
+        return false;
+      const Tensor<2, dim> C = transpose(F) * F;
+      // I1 = tr C in 2D; I2 = ((tr C)^2 - tr(C^2))/2 in 3D.
+      const double invariant =
+        (dim == 2 ? trace(C) :
+                    0.5 * (trace(C) * trace(C) - scalar_product(C, C)));
+      if (!(J * J >= epsilon * epsilon * invariant))
+        return false;
+      return base->evaluate_without_svd(F, psi, P, dPdF);
+    }
+
+
+
     // ------------------------------ C2 -----------------------------------
 
     template <int dim>
@@ -523,6 +545,20 @@ namespace InvertibleElasticity
 
 
 
+    template <int dim>
+    bool
+    ExtendedEnergyC2<dim>::evaluate_without_svd(const Tensor<2, dim> &F,
+                                                double               &psi,
+                                                Tensor<2, dim>       &P,
+                                                Tensor<4, dim> *dPdF) const
+    {
+      if (!(determinant(F) >= epsilon))
+        return false;
+      return base->evaluate_without_svd(F, psi, P, dPdF);
+    }
+
+
+
     // ------------------------------ IFE ----------------------------------
 
     template <int dim>
@@ -579,6 +615,20 @@ namespace InvertibleElasticity
       d.gradient += Tensor<2, dim>(d.hessian) * (sigma - q);
       d.has_energy = false;
       d.psi        = std::numeric_limits<double>::quiet_NaN();
+    }
+
+
+
+    template <int dim>
+    bool
+    StressExtensionIFE<dim>::evaluate_without_svd(const Tensor<2, dim> &F,
+                                                  double               &psi,
+                                                  Tensor<2, dim>       &P,
+                                                  Tensor<4, dim> *dPdF) const
+    {
+      if (!(determinant(F) >= epsilon))
+        return false;
+      return base->evaluate_without_svd(F, psi, P, dPdF);
     }
 
 

@@ -180,6 +180,19 @@ namespace InvertibleElasticity
                                         MaterialPointResponse<dim> &response,
                                         const bool compute_tangent) const
     {
+      if ((projection == TangentProjection::none || !compute_tangent) &&
+          energy->evaluate_without_svd(F,
+                                       response.psi,
+                                       response.P,
+                                       compute_tangent ? &response.dPdF :
+                                                         nullptr))
+        {
+          response.has_svd    = false;
+          response.has_energy = true;
+          response.J          = determinant(F);
+          return true;
+        }
+      response.has_svd            = true;
       response.svd                = Kinematics::compute_signed_svd(F);
       const Tensor<1, dim> &sigma = response.svd.sigma;
       response.J                  = 1.;

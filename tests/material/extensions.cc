@@ -1,6 +1,8 @@
 // The invertible extensions (c1, c2, ife) of every registered model in 2D
 // and 3D:
-// - inactive: bit-for-bit the base model where the threshold is not crossed;
+// - inactive: bit-for-bit the base energy where the threshold is not
+//   crossed, and where the SVD is avoided (models with an invariant form)
+//   the same answer as the SVD path within 1e-12;
 // - continuity across the threshold surfaces (c1: sigma_i = 0.4, c2 and ife:
 //   J = 0.9), measured along random lines through points on them: the jump
 //   f(x + h e) - f(x - h e) shrinks like h^order; the orders (minimum over
@@ -145,23 +147,57 @@ check(const EnergyEntry &entry,
     return Testing::matrix_with_singular_values(Q1, sigma, Q2);
   };
 
-  // 1. Inactive away from the threshold: bit for bit.
-  bool identical = true;
+  // 1. Inactive away from the threshold: bit for bit the base energy; and
+  // where the material skips the SVD (invariant form), the same answer as
+  // the SVD path.
+  bool         identical          = true;
+  unsigned int n_avoided          = 0;
+  double       max_svd_difference = 0;
   for (unsigned int n = 0; n < 50; ++n)
     {
       Tensor<1, dim> sigma;
       for (unsigned int i = 0; i < dim; ++i)
         sigma[i] = (extension == "c1" ? random.uniform(0.45, 2.) :
                                         random.uniform(0.98, 1.6));
+      PrincipalStretchDerivatives<dim> a, b;
+      material.get_energy().evaluate(sigma, a);
+      base.get_energy().evaluate(sigma, b);
+      identical &= (a.psi == b.psi) && (a.gradient == b.gradient) &&
+                   (a.hessian == b.hessian) &&
+                   (a.difference_quotient == b.difference_quotient) &&
+                   (a.sum_quotient == b.sum_quotient);
+
       const Tensor<2, dim> F =
         at(sigma, random.rotation<dim>(), random.rotation<dim>());
-      MaterialPointResponse<dim> a, b;
-      material.evaluate(F, a);
-      base.evaluate(F, b);
-      identical &= (a.psi == b.psi) && (a.P == b.P) && (a.dPdF == b.dPdF);
+      MaterialPointResponse<dim> r;
+      material.evaluate(F, r);
+      if (!r.has_svd)
+        {
+          ++n_avoided;
+          const auto svd = Kinematics::compute_signed_svd(F);
+          PrincipalStretchDerivatives<dim> c;
+          material.get_energy().evaluate(svd.sigma, c);
+          Tensor<2, dim> P;
+          for (unsigned int i = 0; i < dim; ++i)
+            for (unsigned int j = 0; j < dim; ++j)
+              for (unsigned int k = 0; k < dim; ++k)
+                P[i][j] += svd.U[i][k] * c.gradient[k] * svd.V[j][k];
+          const Tensor<4, dim> C =
+            principal_stress_derivative(svd, c, TangentProjection::none);
+          max_svd_difference =
+            std::max({max_svd_difference,
+                      std::abs(r.psi - c.psi) / std::max(std::abs(c.psi), mu),
+                      (r.P - P).norm() / std::max(P.norm(), mu),
+                      (r.dPdF - C).norm() / C.norm()});
+        }
     }
-  out << "  bit-for-bit the base model where inactive: "
+  std::cerr << entry.name << " " << extension << " dim " << dim
+            << ": SVD-free difference " << max_svd_difference << std::endl;
+  out << "  bit-for-bit the base energy where inactive: "
       << Testing::yes_no(identical) << std::endl;
+  out << "  SVD avoided at " << n_avoided
+      << " of 50 such points; equal to the SVD path within 1e-12: "
+      << Testing::yes_no(max_svd_difference <= 1e-12) << std::endl;
 
   // 2. Continuity across the threshold surface.
   double min_order[3] = {1e300, 1e300, 1e300}; // Psi, P, dP/dF

@@ -39,6 +39,17 @@ namespace InvertibleElasticity
       evaluate(const Tensor<1, dim>             &sigma,
                PrincipalStretchDerivatives<dim> &d) const override;
 
+      /// The base model's invariant form where \f$\sigma_{min} \ge
+      /// \varepsilon\f$ is certified without an SVD: J > 0 and
+      /// \f$J^2 \ge \varepsilon^2 I_1\f$ in 2D (\f$\sigma_{min} =
+      /// J/\sigma_{max} \ge J/\sqrt{I_1}\f$), \f$J^2 \ge \varepsilon^2 I_2\f$
+      /// in 3D (\f$\sigma_{min} = J/(\sigma_a\sigma_b) \ge J/\sqrt{I_2}\f$).
+      bool
+      evaluate_without_svd(const Tensor<2, dim> &F,
+                           double               &psi,
+                           Tensor<2, dim>       &P,
+                           Tensor<4, dim>       *dPdF) const override;
+
     private:
       /// Value, gradient and Hessian of the extended energy.
       void
@@ -83,6 +94,13 @@ namespace InvertibleElasticity
       evaluate(const Tensor<1, dim>             &sigma,
                PrincipalStretchDerivatives<dim> &d) const override;
 
+      /// The base model's invariant form where J >= epsilon.
+      bool
+      evaluate_without_svd(const Tensor<2, dim> &F,
+                           double               &psi,
+                           Tensor<2, dim>       &P,
+                           Tensor<4, dim>       *dPdF) const override;
+
     private:
       void
       extended(const Tensor<1, dim> &sigma,
@@ -123,6 +141,13 @@ namespace InvertibleElasticity
       void
       evaluate(const Tensor<1, dim>             &sigma,
                PrincipalStretchDerivatives<dim> &d) const override;
+
+      /// The base model's invariant form where J >= epsilon.
+      bool
+      evaluate_without_svd(const Tensor<2, dim> &F,
+                           double               &psi,
+                           Tensor<2, dim>       &P,
+                           Tensor<4, dim>       *dPdF) const override;
 
     private:
       std::shared_ptr<const PrincipalStretchEnergy<dim>> base;

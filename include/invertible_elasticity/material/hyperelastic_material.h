@@ -15,6 +15,9 @@ namespace InvertibleElasticity
     template <int dim>
     struct MaterialPointResponse
     {
+      /// Whether svd was computed: not where the energy's invariant form
+      /// was used instead (see PrincipalStretchEnergy::evaluate_without_svd).
+      bool                       has_svd = true;
       Kinematics::SignedSVD<dim> svd;
       /// \f$J = \det F = \sigma_1\cdots\sigma_d\f$.
       double J = 0.;
@@ -51,7 +54,10 @@ namespace InvertibleElasticity
       /**
        * Evaluate at @p F. Returns false, leaving only `svd` and `J` set,
        * where the energy is not defined (e.g. J <= 0 for Neo-Hookean).
-       * The tangent is computed only if @p compute_tangent.
+       * The tangent is computed only if @p compute_tangent. Where the
+       * energy has an invariant form that applies at F, and no projected
+       * tangent is asked for, no SVD is computed (has_svd is false); the
+       * results agree with the SVD path to round-off.
        */
       bool
       evaluate(const Tensor<2, dim>       &F,

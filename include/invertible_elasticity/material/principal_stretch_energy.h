@@ -128,6 +128,20 @@ namespace InvertibleElasticity
                PrincipalStretchDerivatives<dim> &derivatives) const = 0;
 
       /**
+       * Energy, stress and (if @p dPdF is not null) the exact stress
+       * derivative straight from F, without an SVD, for models with an
+       * invariant form (paper §4.1, "avoiding the SVD"). Returns false, and
+       * computes nothing, where this energy cannot: no invariant form, F
+       * outside the model's domain, or (for an extension) F not certified
+       * to lie where the base model applies. The default returns false.
+       */
+      virtual bool
+      evaluate_without_svd(const Tensor<2, dim> &F,
+                           double               &psi,
+                           Tensor<2, dim>       &P,
+                           Tensor<4, dim>       *dPdF) const;
+
+      /**
        * The derivatives up to order @p order (3 or 4) at @p sigma: the
        * model's analytic Hessian differentiated by automatic
        * differentiation (Sacado forward mode, nested for order 4), so that

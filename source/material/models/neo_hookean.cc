@@ -98,6 +98,38 @@ namespace InvertibleElasticity
           }
       }
 
+      /// P = mu (F - F^-T) + lambda ln J F^-T, and its derivative
+      /// mu d_ik d_jl + (mu - lambda ln J) F^-T_il F^-T_kj
+      /// + lambda F^-T_ij F^-T_kl.
+      bool
+      evaluate_without_svd(const Tensor<2, dim> &F,
+                           double               &psi,
+                           Tensor<2, dim>       &P,
+                           Tensor<4, dim>       *dPdF) const override
+      {
+        const double J = determinant(F);
+        if (!(J > 0))
+          return false;
+        const double         log_J   = std::log(J);
+        const Tensor<2, dim> F_inv_T = transpose(invert(F));
+        psi = 0.5 * mu * (scalar_product(F, F) - dim) - mu * log_J +
+              0.5 * lambda * log_J * log_J;
+        P = mu * (F - F_inv_T) + lambda * log_J * F_inv_T;
+        if (dPdF != nullptr)
+          {
+            const double a = mu - lambda * log_J;
+            for (unsigned int i = 0; i < dim; ++i)
+              for (unsigned int j = 0; j < dim; ++j)
+                for (unsigned int k = 0; k < dim; ++k)
+                  for (unsigned int l = 0; l < dim; ++l)
+                    (*dPdF)[i][j][k][l] =
+                      (i == k && j == l ? mu : 0.) +
+                      a * F_inv_T[i][l] * F_inv_T[k][j] +
+                      lambda * F_inv_T[i][j] * F_inv_T[k][l];
+          }
+        return true;
+      }
+
     private:
       const double mu;
       const double lambda;

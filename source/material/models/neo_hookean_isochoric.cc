@@ -122,6 +122,46 @@ namespace InvertibleElasticity
           }
       }
 
+      /// With a = J^(-2/d), c = a I1/d, b = kappa (J^2 - 1)/2:
+      /// P = mu a F + (b - mu c) F^-T, and
+      /// dP_ij/dF_kl = mu a d_ik d_jl - (2 mu a/d)(F_ij F^-T_kl + F^-T_ij F_kl)
+      ///   + (kappa J^2 + 2 mu c/d) F^-T_ij F^-T_kl - (b - mu c) F^-T_il
+      ///   F^-T_kj.
+      bool
+      evaluate_without_svd(const Tensor<2, dim> &F,
+                           double               &psi,
+                           Tensor<2, dim>       &P,
+                           Tensor<4, dim>       *dPdF) const override
+      {
+        const double J = determinant(F);
+        if (!(J > 0))
+          return false;
+        const double         I1      = scalar_product(F, F);
+        const double         a       = std::pow(J, -2. / dim);
+        const double         c       = a * I1 / dim;
+        const double         b       = 0.5 * kappa * (J * J - 1.);
+        const Tensor<2, dim> F_inv_T = transpose(invert(F));
+        psi                          = 0.5 * mu * (a * I1 - dim) +
+              0.25 * kappa * (J * J - 1. - 2. * std::log(J));
+        P = mu * a * F + (b - mu * c) * F_inv_T;
+        if (dPdF != nullptr)
+          {
+            const double cross      = 2. * mu * a / dim;
+            const double volumetric = kappa * J * J + 2. * mu * c / dim;
+            for (unsigned int i = 0; i < dim; ++i)
+              for (unsigned int j = 0; j < dim; ++j)
+                for (unsigned int k = 0; k < dim; ++k)
+                  for (unsigned int l = 0; l < dim; ++l)
+                    (*dPdF)[i][j][k][l] =
+                      (i == k && j == l ? mu * a : 0.) -
+                      cross *
+                        (F[i][j] * F_inv_T[k][l] + F_inv_T[i][j] * F[k][l]) +
+                      volumetric * F_inv_T[i][j] * F_inv_T[k][l] -
+                      (b - mu * c) * F_inv_T[i][l] * F_inv_T[k][j];
+          }
+        return true;
+      }
+
     private:
       const double mu;
       const double kappa;

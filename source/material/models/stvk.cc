@@ -78,6 +78,35 @@ namespace InvertibleElasticity
           }
       }
 
+      /// E = (F^T F - I)/2, S = lambda tr E I + 2 mu E, P = F S, and
+      /// dP_ij/dF_kl = d_ik S_lj + lambda F_ij F_kl + mu F_il F_kj
+      ///   + mu (F F^T)_ik d_jl. Defined for every F.
+      bool
+      evaluate_without_svd(const Tensor<2, dim> &F,
+                           double               &psi,
+                           Tensor<2, dim>       &P,
+                           Tensor<4, dim>       *dPdF) const override
+      {
+        const Tensor<2, dim> I       = unit_symmetric_tensor<dim>();
+        const Tensor<2, dim> E       = 0.5 * (transpose(F) * F - I);
+        const double         trace_E = trace(E);
+        const Tensor<2, dim> S       = lambda * trace_E * I + 2. * mu * E;
+        psi = mu * scalar_product(E, E) + 0.5 * lambda * trace_E * trace_E;
+        P   = F * S;
+        if (dPdF != nullptr)
+          {
+            const Tensor<2, dim> B = F * transpose(F);
+            for (unsigned int i = 0; i < dim; ++i)
+              for (unsigned int j = 0; j < dim; ++j)
+                for (unsigned int k = 0; k < dim; ++k)
+                  for (unsigned int l = 0; l < dim; ++l)
+                    (*dPdF)[i][j][k][l] =
+                      (i == k ? S[l][j] : 0.) + lambda * F[i][j] * F[k][l] +
+                      mu * F[i][l] * F[k][j] + (j == l ? mu * B[i][k] : 0.);
+          }
+        return true;
+      }
+
     private:
       const double mu;
       const double lambda;
