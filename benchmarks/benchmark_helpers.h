@@ -15,31 +15,40 @@ namespace BenchmarkHelpers
   using namespace dealii;
   using namespace InvertibleElasticity::Material;
 
-  /// 1024 matrices I + uniform(-amplitude, amplitude) entries.
+  /// 1024 matrices I + uniform(-amplitude, amplitude) entries, redrawn
+  /// until det F >= min_J (if given).
   template <int dim>
   std::vector<Tensor<2, dim>>
-  random_matrices(const double amplitude, const unsigned int seed)
+  random_matrices(const double       amplitude,
+                  const unsigned int seed,
+                  const double       min_J = -1e300)
   {
     std::mt19937_64                        engine(seed);
     std::uniform_real_distribution<double> uniform(-amplitude, amplitude);
     std::vector<Tensor<2, dim>>            matrices(1024);
     for (auto &F : matrices)
-      for (unsigned int i = 0; i < dim; ++i)
-        for (unsigned int j = 0; j < dim; ++j)
-          F[i][j] = uniform(engine) + (i == j ? 1. : 0.);
+      do
+        for (unsigned int i = 0; i < dim; ++i)
+          for (unsigned int j = 0; j < dim; ++j)
+            F[i][j] = uniform(engine) + (i == j ? 1. : 0.);
+      while (determinant(F) < min_J);
     return matrices;
   }
 
-  /// The material of @p model with E = 1e6, nu = 0.3 and the given projection.
+  /// The material of @p model with E = 1e6, nu = 0.3, the given projection
+  /// and extension.
   template <int dim>
   HyperelasticMaterial<dim>
-  make_material(const std::string &model, const std::string &projection)
+  make_material(const std::string &model,
+                const std::string &projection,
+                const std::string &extension = "none")
   {
     ParameterHandler prm;
     prm.enter_subsection("Material");
     MaterialParameters::declare_parameters(prm);
     prm.set("Model", model);
     prm.set("Tangent projection", projection);
+    prm.set("Extension", extension);
     MaterialParameters parameters;
     parameters.parse_parameters(prm);
     return HyperelasticMaterial<dim>::create(parameters, prm);

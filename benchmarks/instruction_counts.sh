@@ -26,5 +26,8 @@ for dim in 2 3; do
   for model in corotated fixed_corotated neo_hookean neo_hookean_isochoric stvk; do
     count "${dim}D $model, psi+P+projected dP/dF" material $dim $model
   done
+  for extension in none c1 c2; do
+    count "${dim}D neo_hookean $extension, psi+P+exact dP/dF" exact $dim neo_hookean:$extension
+  done
   count "${dim}D invariant Neo-Hookean baseline" invariant $dim -
 done

@@ -3,7 +3,8 @@
 // inside run_kernel(), so counting only there and dividing by the number of
 // calls gives instructions per call, independent of the machine's load.
 //   kernel-loop KERNEL DIM [MODEL] [CALLS]
-// KERNEL: signed_svd, eigen_svd, material (MODEL, projected), invariant.
+// KERNEL: signed_svd, eigen_svd, material (MODEL, projected), invariant,
+// exact (MODEL with the exact tangent; MODEL may be "name:extension").
 #include <invertible_elasticity/kinematics/signed_svd.h>
 
 #include <cstdlib>
@@ -24,8 +25,13 @@ namespace
              const std::string &model,
              const unsigned int n_calls)
   {
-    const auto matrices = random_matrices<dim>(
-      kernel == "signed_svd" || kernel == "eigen_svd" ? 1. : 0.3, 7);
+    // SVDs: general matrices; projected material points: I + U(-0.3, 0.3);
+    // exact tangents and the invariant baseline: the same with J >= 0.95,
+    // where c1 and c2 leave the base model alone.
+    const bool svd       = (kernel == "signed_svd" || kernel == "eigen_svd");
+    const bool near_rest = (kernel == "exact" || kernel == "invariant");
+    const auto matrices =
+      random_matrices<dim>(svd ? 1. : 0.3, 7, near_rest ? 0.95 : -1e300);
     double sum = 0;
     if (kernel == "signed_svd")
       for (unsigned int n = 0; n < n_calls; ++n)
@@ -43,6 +49,21 @@ namespace
     else if (kernel == "material")
       {
         const auto material = make_material<dim>(model, "blocks");
+        MaterialPointResponse<dim> r;
+        for (unsigned int n = 0; n < n_calls; ++n)
+          {
+            material.evaluate(matrices[n & 1023], r);
+            sum += r.dPdF[0][0][0][0];
+          }
+      }
+    else if (kernel == "exact")
+      {
+        const auto colon    = model.find(':');
+        const auto material = make_material<dim>(model.substr(0, colon),
+                                                 "none",
+                                                 colon == std::string::npos ?
+                                                   "none" :
+                                                   model.substr(colon + 1));
         MaterialPointResponse<dim> r;
         for (unsigned int n = 0; n < n_calls; ++n)
           {

@@ -14,11 +14,18 @@ namespace
 {
   template <int dim>
   void
-  model_point(benchmark::State &state, const std::string &model)
+  model_point(benchmark::State  &state,
+              const std::string &model,
+              const std::string &projection = "blocks",
+              const std::string &extension  = "none")
   {
-    const auto material = make_material<dim>(model, "blocks");
-    // Uninverted deformation gradients near the identity, as in a solve.
-    const auto                 matrices = random_matrices<dim>(0.3, 11);
+    const auto material = make_material<dim>(model, projection, extension);
+    // Uninverted deformation gradients near the identity, as in a solve;
+    // for the exact tangent (the SVD-avoidance cases) all with J >= 0.95,
+    // where c1 and c2 leave the base model alone.
+    const auto matrices =
+      (projection == "none" ? random_matrices<dim>(0.3, 11, 0.95) :
+                              random_matrices<dim>(0.3, 11));
     MaterialPointResponse<dim> response;
     unsigned int               n = 0;
     for (auto _ : state)
@@ -30,11 +37,11 @@ namespace
 
   template <int dim>
   void
-  invariant_baseline(benchmark::State &state)
+  invariant_baseline(benchmark::State &state, const double min_J)
   {
     const ElasticModuli moduli{1e6, 0.3};
     const double        mu = moduli.mu(), lambda = moduli.lambda();
-    const auto          matrices = random_matrices<dim>(0.3, 11);
+    const auto          matrices = random_matrices<dim>(0.3, 11, min_J);
 
     // The baseline must compute what the model computes (unprojected).
     {
@@ -77,10 +84,32 @@ namespace
             else
               model_point<3>(state, name);
           });
-    benchmark::RegisterBenchmark(
-      "MaterialPoint/2d/invariant_neo_hookean_baseline", invariant_baseline<2>);
-    benchmark::RegisterBenchmark(
-      "MaterialPoint/3d/invariant_neo_hookean_baseline", invariant_baseline<3>);
+    // SVD avoidance: uninverted points with the exact tangent take the
+    // invariant form wherever the extension's certificate holds.
+    for (const std::string extension : {"none", "c1", "c2"})
+      for (const int dim : {2, 3})
+        benchmark::RegisterBenchmark(
+          ("MaterialPoint/" + std::to_string(dim) + "d/neo_hookean_" +
+           extension + "/psi+P+exact_dPdF")
+            .c_str(),
+          [extension, dim](benchmark::State &state) {
+            if (dim == 2)
+              model_point<2>(state, "neo_hookean", "none", extension);
+            else
+              model_point<3>(state, "neo_hookean", "none", extension);
+          });
+    for (const int dim : {2, 3})
+      for (const double min_J : {-1e300, 0.95})
+        benchmark::RegisterBenchmark(("MaterialPoint/" + std::to_string(dim) +
+                                      "d/invariant_neo_hookean_baseline" +
+                                      (min_J > 0 ? "_J>=0.95" : ""))
+                                       .c_str(),
+                                     [dim, min_J](benchmark::State &state) {
+                                       if (dim == 2)
+                                         invariant_baseline<2>(state, min_J);
+                                       else
+                                         invariant_baseline<3>(state, min_J);
+                                     });
     return true;
   }();
 } // namespace

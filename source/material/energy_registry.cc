@@ -144,6 +144,8 @@ namespace InvertibleElasticity
     template <int dim>
     bool
     PrincipalStretchEnergy<dim>::evaluate_without_svd(const Tensor<2, dim> &,
+                                                      const double,
+                                                      double &,
                                                       double &,
                                                       Tensor<2, dim> &,
                                                       Tensor<4, dim> *) const

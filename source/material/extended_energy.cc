@@ -263,21 +263,16 @@ namespace InvertibleElasticity
     template <int dim>
     bool
     ExtendedEnergyC1<dim>::evaluate_without_svd(const Tensor<2, dim> &F,
-                                                double               &psi,
-                                                Tensor<2, dim>       &P,
+                                                const double smallest_stretch,
+                                                double      &J,
+                                                double      &psi,
+                                                Tensor<2, dim> &P,
                                                 Tensor<4, dim> *dPdF) const
     {
-      const double J = determinant(F);
-      if (!(J > 0))
-        return false;
-      const Tensor<2, dim> C = transpose(F) * F;
-      // I1 = tr C in 2D; I2 = ((tr C)^2 - tr(C^2))/2 in 3D.
-      const double invariant =
-        (dim == 2 ? trace(C) :
-                    0.5 * (trace(C) * trace(C) - scalar_product(C, C)));
-      if (!(J * J >= epsilon * epsilon * invariant))
-        return false;
-      return base->evaluate_without_svd(F, psi, P, dPdF);
+      // The box form applies the base model where every stretch is at
+      // least epsilon.
+      return base->evaluate_without_svd(
+        F, std::max(smallest_stretch, epsilon), J, psi, P, dPdF);
     }
 
 
@@ -548,13 +543,15 @@ namespace InvertibleElasticity
     template <int dim>
     bool
     ExtendedEnergyC2<dim>::evaluate_without_svd(const Tensor<2, dim> &F,
-                                                double               &psi,
-                                                Tensor<2, dim>       &P,
+                                                const double smallest_stretch,
+                                                double      &J,
+                                                double      &psi,
+                                                Tensor<2, dim> &P,
                                                 Tensor<4, dim> *dPdF) const
     {
       if (!(determinant(F) >= epsilon))
         return false;
-      return base->evaluate_without_svd(F, psi, P, dPdF);
+      return base->evaluate_without_svd(F, smallest_stretch, J, psi, P, dPdF);
     }
 
 
@@ -622,13 +619,15 @@ namespace InvertibleElasticity
     template <int dim>
     bool
     StressExtensionIFE<dim>::evaluate_without_svd(const Tensor<2, dim> &F,
-                                                  double               &psi,
-                                                  Tensor<2, dim>       &P,
+                                                  const double smallest_stretch,
+                                                  double      &J,
+                                                  double      &psi,
+                                                  Tensor<2, dim> &P,
                                                   Tensor<4, dim> *dPdF) const
     {
       if (!(determinant(F) >= epsilon))
         return false;
-      return base->evaluate_without_svd(F, psi, P, dPdF);
+      return base->evaluate_without_svd(F, smallest_stretch, J, psi, P, dPdF);
     }
 
 

@@ -182,6 +182,8 @@ namespace InvertibleElasticity
     {
       if ((projection == TangentProjection::none || !compute_tangent) &&
           energy->evaluate_without_svd(F,
+                                       0.,
+                                       response.J,
                                        response.psi,
                                        response.P,
                                        compute_tangent ? &response.dPdF :
@@ -189,7 +191,6 @@ namespace InvertibleElasticity
         {
           response.has_svd    = false;
           response.has_energy = true;
-          response.J          = determinant(F);
           return true;
         }
       response.has_svd            = true;

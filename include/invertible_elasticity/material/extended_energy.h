@@ -46,6 +46,8 @@ namespace InvertibleElasticity
       /// in 3D (\f$\sigma_{min} = J/(\sigma_a\sigma_b) \ge J/\sqrt{I_2}\f$).
       bool
       evaluate_without_svd(const Tensor<2, dim> &F,
+                           const double          smallest_stretch,
+                           double               &J,
                            double               &psi,
                            Tensor<2, dim>       &P,
                            Tensor<4, dim>       *dPdF) const override;
@@ -97,6 +99,8 @@ namespace InvertibleElasticity
       /// The base model's invariant form where J >= epsilon.
       bool
       evaluate_without_svd(const Tensor<2, dim> &F,
+                           const double          smallest_stretch,
+                           double               &J,
                            double               &psi,
                            Tensor<2, dim>       &P,
                            Tensor<4, dim>       *dPdF) const override;
@@ -145,6 +149,8 @@ namespace InvertibleElasticity
       /// The base model's invariant form where J >= epsilon.
       bool
       evaluate_without_svd(const Tensor<2, dim> &F,
+                           const double          smallest_stretch,
+                           double               &J,
                            double               &psi,
                            Tensor<2, dim>       &P,
                            Tensor<4, dim>       *dPdF) const override;

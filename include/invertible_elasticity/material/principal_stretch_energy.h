@@ -130,13 +130,20 @@ namespace InvertibleElasticity
       /**
        * Energy, stress and (if @p dPdF is not null) the exact stress
        * derivative straight from F, without an SVD, for models with an
-       * invariant form (paper §4.1, "avoiding the SVD"). Returns false, and
-       * computes nothing, where this energy cannot: no invariant form, F
-       * outside the model's domain, or (for an extension) F not certified
-       * to lie where the base model applies. The default returns false.
+       * invariant form (paper §4.1, "avoiding the SVD"); also J = det F.
+       * With @p smallest_stretch > 0 the invariant form may only be used
+       * where \f$\sigma_{min} \ge\f$ @p smallest_stretch is certified:
+       * \f$\|F^{-1}\|_F \le 1/\f$smallest_stretch, since
+       * \f$1/\sigma_{min} = \|F^{-1}\|_2 \le \|F^{-1}\|_F\f$ (in 2D this is
+       * \f$J^2 \ge \varepsilon^2 I_1\f$, in 3D \f$J^2 \ge \varepsilon^2 I_2\f$,
+       * ../shared/PAPER-NOTES.md). Returns false, computing nothing, where
+       * the energy cannot: no invariant form, F outside the model's domain
+       * or the certificate not met. The default returns false.
        */
       virtual bool
       evaluate_without_svd(const Tensor<2, dim> &F,
+                           const double          smallest_stretch,
+                           double               &J,
                            double               &psi,
                            Tensor<2, dim>       &P,
                            Tensor<4, dim>       *dPdF) const;

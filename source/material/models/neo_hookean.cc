@@ -103,15 +103,21 @@ namespace InvertibleElasticity
       /// + lambda F^-T_ij F^-T_kl.
       bool
       evaluate_without_svd(const Tensor<2, dim> &F,
+                           const double          smallest_stretch,
+                           double               &J,
                            double               &psi,
                            Tensor<2, dim>       &P,
                            Tensor<4, dim>       *dPdF) const override
       {
-        const double J = determinant(F);
+        J = determinant(F);
         if (!(J > 0))
           return false;
         const double         log_J   = std::log(J);
         const Tensor<2, dim> F_inv_T = transpose(invert(F));
+        if (smallest_stretch * smallest_stretch *
+              scalar_product(F_inv_T, F_inv_T) >
+            1.)
+          return false;
         psi = 0.5 * mu * (scalar_product(F, F) - dim) - mu * log_J +
               0.5 * lambda * log_J * log_J;
         P = mu * (F - F_inv_T) + lambda * log_J * F_inv_T;

@@ -129,11 +129,13 @@ namespace InvertibleElasticity
       ///   F^-T_kj.
       bool
       evaluate_without_svd(const Tensor<2, dim> &F,
+                           const double          smallest_stretch,
+                           double               &J,
                            double               &psi,
                            Tensor<2, dim>       &P,
                            Tensor<4, dim>       *dPdF) const override
       {
-        const double J = determinant(F);
+        J = determinant(F);
         if (!(J > 0))
           return false;
         const double         I1      = scalar_product(F, F);
@@ -141,7 +143,11 @@ namespace InvertibleElasticity
         const double         c       = a * I1 / dim;
         const double         b       = 0.5 * kappa * (J * J - 1.);
         const Tensor<2, dim> F_inv_T = transpose(invert(F));
-        psi                          = 0.5 * mu * (a * I1 - dim) +
+        if (smallest_stretch * smallest_stretch *
+              scalar_product(F_inv_T, F_inv_T) >
+            1.)
+          return false;
+        psi = 0.5 * mu * (a * I1 - dim) +
               0.25 * kappa * (J * J - 1. - 2. * std::log(J));
         P = mu * a * F + (b - mu * c) * F_inv_T;
         if (dPdF != nullptr)

@@ -83,10 +83,23 @@ namespace InvertibleElasticity
       ///   + mu (F F^T)_ik d_jl. Defined for every F.
       bool
       evaluate_without_svd(const Tensor<2, dim> &F,
+                           const double          smallest_stretch,
+                           double               &J,
                            double               &psi,
                            Tensor<2, dim>       &P,
                            Tensor<4, dim>       *dPdF) const override
       {
+        J = determinant(F);
+        if (smallest_stretch > 0)
+          {
+            if (!(J > 0))
+              return false;
+            const Tensor<2, dim> F_inv = invert(F);
+            if (smallest_stretch * smallest_stretch *
+                  scalar_product(F_inv, F_inv) >
+                1.)
+              return false;
+          }
         const Tensor<2, dim> I       = unit_symmetric_tensor<dim>();
         const Tensor<2, dim> E       = 0.5 * (transpose(F) * F - I);
         const double         trace_E = trace(E);
