@@ -1,6 +1,7 @@
 // invertible-elasticity: the program's entry point. It only dispatches to
 // the modes of the library; see README.md for the command line.
 #include <invertible_elasticity/app/material_point_driver.h>
+#include <invertible_elasticity/app/primary_contour.h>
 #include <invertible_elasticity/app/program_parameters.h>
 #include <invertible_elasticity/base/input_error.h>
 
@@ -17,6 +18,9 @@ namespace
     "      evaluate the material of FILE.prm at the deformation gradients\n"
     "      read from standard input (dim^2 numbers per line, row-major)\n"
     "      and write one JSON object per line\n"
+    "  invertible-elasticity --primary-contour FILE.prm\n"
+    "      the primary contour of the material of FILE.prm: CSV files and a\n"
+    "      plot in the folder set by 'Primary contour/Output folder'\n"
     "  invertible-elasticity --print-parameters\n"
     "      print every parameter with its default and documentation\n"
     "  invertible-elasticity --help\n";
@@ -52,6 +56,8 @@ main(int argc, char **argv)
                                               std::cin,
                                               std::cout,
                                               std::cerr);
+      if (mode == "--primary-contour" && argc == 3)
+        return App::run_primary_contour(argv[2], std::cout);
       std::cerr << "invertible-elasticity: unknown command line";
       for (int i = 1; i < argc; ++i)
         std::cerr << ' ' << argv[i];

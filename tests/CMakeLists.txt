@@ -43,6 +43,7 @@ endfunction()
 add_subdirectory(kinematics)
 add_subdirectory(material)
 add_subdirectory(driver)
+add_subdirectory(contour)
 
 # Formatting: every C++ file must be as clang-format (with .clang-format)
 # leaves it.

@@ -19,6 +19,39 @@ namespace InvertibleElasticity
       prm.enter_subsection("Material");
       Material::MaterialParameters::declare_parameters(prm);
       prm.leave_subsection();
+
+      prm.enter_subsection("Primary contour");
+      prm.declare_entry("Minimum stretch",
+                        "-1.5",
+                        Patterns::Double(),
+                        "Lower end of the plotted range of each principal "
+                        "stretch (dimensionless).");
+      prm.declare_entry("Maximum stretch",
+                        "2.5",
+                        Patterns::Double(),
+                        "Upper end of the plotted range of each principal "
+                        "stretch (dimensionless).");
+      prm.declare_entry("Resolution",
+                        "161",
+                        Patterns::Integer(3, 4001),
+                        "Number of grid points along each axis.");
+      prm.declare_entry("Slice stretch",
+                        "1.5",
+                        Patterns::Double(),
+                        "3D only: the value of sigma_1 on the plotted slice "
+                        "(the paper's constraint planes, Fig. 3).");
+      prm.declare_entry("Output folder",
+                        "primary_contour",
+                        Patterns::FileName(Patterns::FileName::output),
+                        "Folder for grid.csv, contour.csv and "
+                        "primary_contour.png; created if missing.");
+      prm.declare_entry("Plot",
+                        "true",
+                        Patterns::Bool(),
+                        "Whether to draw primary_contour.png with "
+                        "scripts/plot_primary_contour.py (python3 with "
+                        "matplotlib).");
+      prm.leave_subsection();
     }
 
 

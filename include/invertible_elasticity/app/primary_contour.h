@@ -1,0 +1,28 @@
+#ifndef invertible_elasticity_app_primary_contour_h
+#define invertible_elasticity_app_primary_contour_h
+
+#include <iosfwd>
+#include <string>
+
+namespace InvertibleElasticity
+{
+  namespace App
+  {
+    /**
+     * `invertible-elasticity --primary-contour FILE.prm` (paper §3.2): on a
+     * grid of principal stretches (the (sigma_1, sigma_2) plane in 2D, the
+     * slice sigma_1 = const in 3D) evaluate g = grad Psi and the
+     * eigenvector v of the Hessian with the largest |eigenvalue|, and trace
+     * the primary contour v.g = 0 (marching squares). Writes grid.csv,
+     * contour.csv and, with `set Plot = true`, primary_contour.png (through
+     * scripts/plot_primary_contour.py and matplotlib) into the output folder,
+     * and a summary to @p out. Off the sign convention's valid region the
+     * energy is evaluated by symmetry (permutation and pair sign flips).
+     * Returns the exit status.
+     */
+    int
+    run_primary_contour(const std::string &parameter_file, std::ostream &out);
+  } // namespace App
+} // namespace InvertibleElasticity
+
+#endif

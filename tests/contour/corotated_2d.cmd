@@ -1,0 +1,1 @@
+--primary-contour @SOURCE_DIR@/corotated_2d.prm

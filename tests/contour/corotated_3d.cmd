@@ -1,0 +1,1 @@
+--primary-contour @SOURCE_DIR@/corotated_3d.prm

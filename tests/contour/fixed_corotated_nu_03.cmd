@@ -1,0 +1,1 @@
+--primary-contour @SOURCE_DIR@/fixed_corotated_nu_03.prm

@@ -1,0 +1,1 @@
+--primary-contour @SOURCE_DIR@/neo_hookean_c2_2d.prm
