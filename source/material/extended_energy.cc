@@ -12,6 +12,16 @@ namespace InvertibleElasticity
   {
     namespace
     {
+      template <int dim>
+      inline double
+      product(const Tensor<1, dim> &sigma)
+      {
+        double J = 1.;
+        for (unsigned int i = 0; i < dim; ++i)
+          J *= sigma[i];
+        return J;
+      }
+
       /**
        * The pair quotients of an extended energy from its gradient G:
        * m = (G_i - G_j)/(sigma_i - sigma_j) and p = (G_i + G_j)/(sigma_i +
@@ -74,6 +84,85 @@ namespace InvertibleElasticity
 
 
 
+    // ------------------------- shared parts --------------------------------
+
+    template <int dim>
+    ExtendedEnergy<dim>::ExtendedEnergy(
+      std::shared_ptr<const PrincipalStretchEnergy<dim>> base,
+      const double                                       threshold)
+      : base(std::move(base))
+      , epsilon(threshold)
+    {}
+
+
+
+    template <int dim>
+    std::string
+    ExtendedEnergy<dim>::domain_description() const
+    {
+      return "every F";
+    }
+
+
+
+    template <int dim>
+    double
+    ExtendedEnergy<dim>::energy(const Tensor<1, dim> &sigma) const
+    {
+      if (!is_extended(sigma))
+        return base->energy(sigma);
+      double         psi;
+      Tensor<1, dim> G;
+      Tensor<2, dim> H;
+      extended(sigma, psi, G, H);
+      return psi;
+    }
+
+
+
+    template <int dim>
+    Tensor<2, dim>
+    ExtendedEnergy<dim>::hessian(const Tensor<1, dim> &sigma) const
+    {
+      if (!is_extended(sigma))
+        {
+          PrincipalStretchDerivatives<dim> d;
+          base->evaluate(sigma, d);
+          return Tensor<2, dim>(d.hessian);
+        }
+      double         psi;
+      Tensor<1, dim> G;
+      Tensor<2, dim> H;
+      extended(sigma, psi, G, H);
+      return H;
+    }
+
+
+
+    template <int dim>
+    void
+    ExtendedEnergy<dim>::evaluate(const Tensor<1, dim>             &sigma,
+                                  PrincipalStretchDerivatives<dim> &d) const
+    {
+      if (!is_extended(sigma))
+        {
+          base->evaluate(sigma, d);
+          return;
+        }
+      Tensor<2, dim> H;
+      d.has_energy = true;
+      extended(sigma, d.psi, d.gradient, H);
+      d.hessian = symmetrize(H);
+      quotients_from_gradient<dim>(
+        sigma,
+        d.gradient,
+        [this](const Tensor<1, dim> &s) { return hessian(s); },
+        d.difference_quotient,
+        d.sum_quotient);
+    }
+
+
+
     // ------------------------------ C1 -----------------------------------
 
     template <int dim>
@@ -81,18 +170,20 @@ namespace InvertibleElasticity
       std::shared_ptr<const PrincipalStretchEnergy<dim>> base,
       const double                                       threshold,
       const double                                       stiffness)
-      : base(std::move(base))
-      , epsilon(threshold)
+      : ExtendedEnergy<dim>(std::move(base), threshold)
       , k(stiffness)
     {}
 
 
 
     template <int dim>
-    std::string
-    ExtendedEnergyC1<dim>::domain_description() const
+    bool
+    ExtendedEnergyC1<dim>::is_extended(const Tensor<1, dim> &sigma) const
     {
-      return "every F";
+      for (unsigned int i = 0; i < dim; ++i)
+        if (sigma[i] < this->epsilon)
+          return true;
+      return false;
     }
 
 
@@ -107,15 +198,15 @@ namespace InvertibleElasticity
       unsigned int   clamped = 0, n_clamped = 0;
       Tensor<1, dim> sigma_c = sigma, delta;
       for (unsigned int i = 0; i < dim; ++i)
-        if (sigma[i] < epsilon)
+        if (sigma[i] < this->epsilon)
           {
             clamped |= (1u << i);
             ++n_clamped;
-            sigma_c[i] = epsilon;
-            delta[i]   = sigma[i] - epsilon;
+            sigma_c[i] = this->epsilon;
+            delta[i]   = sigma[i] - this->epsilon;
           }
       PrincipalDerivativeTensors<dim> D;
-      base->derivative_tensors(sigma_c, n_clamped + 2 <= 3 ? 3 : 4, D);
+      this->base->derivative_tensors(sigma_c, n_clamped + 2 <= 3 ? 3 : 4, D);
 
       // Sum over the subsets T of the clamped set S (bit masks).
       const auto product_of_deltas = [&](const unsigned int T) {
@@ -201,66 +292,6 @@ namespace InvertibleElasticity
 
 
     template <int dim>
-    double
-    ExtendedEnergyC1<dim>::energy(const Tensor<1, dim> &sigma) const
-    {
-      bool inside = true;
-      for (unsigned int i = 0; i < dim; ++i)
-        inside &= !(sigma[i] < epsilon);
-      if (inside)
-        return base->energy(sigma);
-      double         psi;
-      Tensor<1, dim> G;
-      Tensor<2, dim> H;
-      extended(sigma, psi, G, H);
-      return psi;
-    }
-
-
-
-    template <int dim>
-    void
-    ExtendedEnergyC1<dim>::evaluate(const Tensor<1, dim>             &sigma,
-                                    PrincipalStretchDerivatives<dim> &d) const
-    {
-      bool inside = true;
-      for (unsigned int i = 0; i < dim; ++i)
-        inside &= !(sigma[i] < epsilon);
-      if (inside)
-        {
-          base->evaluate(sigma, d);
-          return;
-        }
-      Tensor<2, dim> H;
-      d.has_energy = true;
-      extended(sigma, d.psi, d.gradient, H);
-      d.hessian = symmetrize(H);
-      quotients_from_gradient<dim>(
-        sigma,
-        d.gradient,
-        [this](const Tensor<1, dim> &s) {
-          double         psi;
-          Tensor<1, dim> G;
-          Tensor<2, dim> Hs;
-          bool           inside = true;
-          for (unsigned int i = 0; i < dim; ++i)
-            inside &= !(s[i] < epsilon);
-          if (inside)
-            {
-              PrincipalStretchDerivatives<dim> base_d;
-              base->evaluate(s, base_d);
-              return Tensor<2, dim>(base_d.hessian);
-            }
-          extended(s, psi, G, Hs);
-          return Hs;
-        },
-        d.difference_quotient,
-        d.sum_quotient);
-    }
-
-
-
-    template <int dim>
     bool
     ExtendedEnergyC1<dim>::evaluate_without_svd(const Tensor<2, dim> &F,
                                                 const double smallest_stretch,
@@ -270,9 +301,9 @@ namespace InvertibleElasticity
                                                 Tensor<4, dim> *dPdF) const
     {
       // The box form applies the base model where every stretch is at
-      // least epsilon.
-      return base->evaluate_without_svd(
-        F, std::max(smallest_stretch, epsilon), J, psi, P, dPdF);
+      // least this->epsilon.
+      return this->base->evaluate_without_svd(
+        F, std::max(smallest_stretch, this->epsilon), J, psi, P, dPdF);
     }
 
 
@@ -364,17 +395,16 @@ namespace InvertibleElasticity
     ExtendedEnergyC2<dim>::ExtendedEnergyC2(
       std::shared_ptr<const PrincipalStretchEnergy<dim>> base,
       const double                                       threshold)
-      : base(std::move(base))
-      , epsilon(threshold)
+      : ExtendedEnergy<dim>(std::move(base), threshold)
     {}
 
 
 
     template <int dim>
-    std::string
-    ExtendedEnergyC2<dim>::domain_description() const
+    bool
+    ExtendedEnergyC2<dim>::is_extended(const Tensor<1, dim> &sigma) const
     {
-      return "every F";
+      return product(sigma) < this->epsilon;
     }
 
 
@@ -386,7 +416,7 @@ namespace InvertibleElasticity
                                     Tensor<1, dim>       &G,
                                     Tensor<2, dim>       &Hess) const
     {
-      const double   s = threshold_surface_parameter(sigma, epsilon);
+      const double   s = threshold_surface_parameter(sigma, this->epsilon);
       Tensor<1, dim> d, q, w, a;
       for (unsigned int i = 0; i < dim; ++i)
         {
@@ -396,7 +426,7 @@ namespace InvertibleElasticity
           a[i] = q[i];
         }
       PrincipalDerivativeTensors<dim> D;
-      base->derivative_tensors(q, 4, D);
+      this->base->derivative_tensors(q, 4, D);
 
       // Implicit derivatives of s from P(s, d) = prod_i (1 + s d_i) = eps,
       // with a_i = 1 + s d_i (products over empty sets are 1).
@@ -481,66 +511,6 @@ namespace InvertibleElasticity
 
 
     template <int dim>
-    double
-    ExtendedEnergyC2<dim>::energy(const Tensor<1, dim> &sigma) const
-    {
-      double J = 1.;
-      for (unsigned int i = 0; i < dim; ++i)
-        J *= sigma[i];
-      if (!(J < epsilon))
-        return base->energy(sigma);
-      double         psi;
-      Tensor<1, dim> G;
-      Tensor<2, dim> H;
-      extended(sigma, psi, G, H);
-      return psi;
-    }
-
-
-
-    template <int dim>
-    void
-    ExtendedEnergyC2<dim>::evaluate(const Tensor<1, dim>             &sigma,
-                                    PrincipalStretchDerivatives<dim> &d) const
-    {
-      double J = 1.;
-      for (unsigned int i = 0; i < dim; ++i)
-        J *= sigma[i];
-      if (!(J < epsilon))
-        {
-          base->evaluate(sigma, d);
-          return;
-        }
-      Tensor<2, dim> H;
-      d.has_energy = true;
-      extended(sigma, d.psi, d.gradient, H);
-      d.hessian = symmetrize(H);
-      quotients_from_gradient<dim>(
-        sigma,
-        d.gradient,
-        [this](const Tensor<1, dim> &s) {
-          double J = 1.;
-          for (unsigned int i = 0; i < dim; ++i)
-            J *= s[i];
-          if (!(J < epsilon))
-            {
-              PrincipalStretchDerivatives<dim> base_d;
-              base->evaluate(s, base_d);
-              return Tensor<2, dim>(base_d.hessian);
-            }
-          double         psi;
-          Tensor<1, dim> G;
-          Tensor<2, dim> Hs;
-          extended(s, psi, G, Hs);
-          return Hs;
-        },
-        d.difference_quotient,
-        d.sum_quotient);
-    }
-
-
-
-    template <int dim>
     bool
     ExtendedEnergyC2<dim>::evaluate_without_svd(const Tensor<2, dim> &F,
                                                 const double smallest_stretch,
@@ -549,9 +519,10 @@ namespace InvertibleElasticity
                                                 Tensor<2, dim> &P,
                                                 Tensor<4, dim> *dPdF) const
     {
-      if (!(determinant(F) >= epsilon))
+      if (!(determinant(F) >= this->epsilon))
         return false;
-      return base->evaluate_without_svd(F, smallest_stretch, J, psi, P, dPdF);
+      return this->base->evaluate_without_svd(
+        F, smallest_stretch, J, psi, P, dPdF);
     }
 
 
@@ -581,11 +552,9 @@ namespace InvertibleElasticity
     double
     StressExtensionIFE<dim>::energy(const Tensor<1, dim> &sigma) const
     {
-      double J = 1.;
-      for (unsigned int i = 0; i < dim; ++i)
-        J *= sigma[i];
-      return J < epsilon ? std::numeric_limits<double>::quiet_NaN() :
-                           base->energy(sigma);
+      return product(sigma) < epsilon ?
+               std::numeric_limits<double>::quiet_NaN() :
+               base->energy(sigma);
     }
 
 
@@ -595,10 +564,7 @@ namespace InvertibleElasticity
     StressExtensionIFE<dim>::evaluate(const Tensor<1, dim>             &sigma,
                                       PrincipalStretchDerivatives<dim> &d) const
     {
-      double J = 1.;
-      for (unsigned int i = 0; i < dim; ++i)
-        J *= sigma[i];
-      if (!(J < epsilon))
+      if (!(product(sigma) < epsilon))
         {
           base->evaluate(sigma, d);
           return;
@@ -632,6 +598,8 @@ namespace InvertibleElasticity
 
 
 
+    template class ExtendedEnergy<2>;
+    template class ExtendedEnergy<3>;
     template class ExtendedEnergyC1<2>;
     template class ExtendedEnergyC1<3>;
     template class ExtendedEnergyC2<2>;

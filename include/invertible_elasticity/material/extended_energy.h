@@ -10,24 +10,17 @@ namespace InvertibleElasticity
   namespace Material
   {
     /**
-     * The paper's C1 extension (§4.1, the box form): with
-     * \f$S = \{i : \sigma_i < \varepsilon\}\f$, \f$\Delta_i = \sigma_i -
-     * \varepsilon\f$ and \f$\sigma^c\f$ the stretches clamped to
-     * \f$\varepsilon\f$,
-     * \f$\hat\Psi_{ext}(\sigma) = \sum_{T\subseteq S}
-     * \partial^{|T|}\hat\Psi/\prod_{i\in T}\partial\sigma_i(\sigma^c)
-     * \prod_{i\in T}\Delta_i + \frac{k}{2}\sum_{i\in S}\Delta_i^2\f$.
-     * Energy and stress are continuous across \f$\sigma_i = \varepsilon\f$,
-     * the stress derivative jumps. Where no stretch is below the threshold
-     * the base energy is used unchanged.
+     * What the energy-based extensions share: the base model wherever the
+     * threshold is not crossed (bit for bit), the extension's value,
+     * gradient and Hessian where it is, and the pair quotients of the
+     * extended gradient computed without cancellation.
      */
     template <int dim>
-    class ExtendedEnergyC1 : public PrincipalStretchEnergy<dim>
+    class ExtendedEnergy : public PrincipalStretchEnergy<dim>
     {
     public:
-      ExtendedEnergyC1(std::shared_ptr<const PrincipalStretchEnergy<dim>> base,
-                       const double threshold,
-                       const double stiffness);
+      ExtendedEnergy(std::shared_ptr<const PrincipalStretchEnergy<dim>> base,
+                     const double threshold);
 
       std::string
       domain_description() const override;
@@ -39,11 +32,48 @@ namespace InvertibleElasticity
       evaluate(const Tensor<1, dim>             &sigma,
                PrincipalStretchDerivatives<dim> &d) const override;
 
+    protected:
+      /// Whether @p sigma lies beyond the threshold.
+      virtual bool
+      is_extended(const Tensor<1, dim> &sigma) const = 0;
+
+      /// Value, gradient and Hessian of the extension at @p sigma.
+      virtual void
+      extended(const Tensor<1, dim> &sigma,
+               double               &psi,
+               Tensor<1, dim>       &G,
+               Tensor<2, dim>       &H) const = 0;
+
+      std::shared_ptr<const PrincipalStretchEnergy<dim>> base;
+      const double                                       epsilon;
+
+    private:
+      /// The Hessian at @p sigma, of the base or of the extension.
+      Tensor<2, dim>
+      hessian(const Tensor<1, dim> &sigma) const;
+    };
+
+    /**
+     * The paper's C1 extension (§4.1, the box form): with
+     * \f$S = \{i : \sigma_i < \varepsilon\}\f$, \f$\Delta_i = \sigma_i -
+     * \varepsilon\f$ and \f$\sigma^c\f$ the stretches clamped to
+     * \f$\varepsilon\f$,
+     * \f$\hat\Psi_{ext}(\sigma) = \sum_{T\subseteq S}
+     * \partial^{|T|}\hat\Psi/\prod_{i\in T}\partial\sigma_i(\sigma^c)
+     * \prod_{i\in T}\Delta_i + \frac{k}{2}\sum_{i\in S}\Delta_i^2\f$.
+     * Energy and stress are continuous across \f$\sigma_i = \varepsilon\f$,
+     * the stress derivative jumps.
+     */
+    template <int dim>
+    class ExtendedEnergyC1 : public ExtendedEnergy<dim>
+    {
+    public:
+      ExtendedEnergyC1(std::shared_ptr<const PrincipalStretchEnergy<dim>> base,
+                       const double threshold,
+                       const double stiffness);
+
       /// The base model's invariant form where \f$\sigma_{min} \ge
-      /// \varepsilon\f$ is certified without an SVD: J > 0 and
-      /// \f$J^2 \ge \varepsilon^2 I_1\f$ in 2D (\f$\sigma_{min} =
-      /// J/\sigma_{max} \ge J/\sqrt{I_1}\f$), \f$J^2 \ge \varepsilon^2 I_2\f$
-      /// in 3D (\f$\sigma_{min} = J/(\sigma_a\sigma_b) \ge J/\sqrt{I_2}\f$).
+      /// \varepsilon\f$ is certified without an SVD (see the base class).
       bool
       evaluate_without_svd(const Tensor<2, dim> &F,
                            const double          smallest_stretch,
@@ -52,17 +82,18 @@ namespace InvertibleElasticity
                            Tensor<2, dim>       &P,
                            Tensor<4, dim>       *dPdF) const override;
 
-    private:
-      /// Value, gradient and Hessian of the extended energy.
+    protected:
+      bool
+      is_extended(const Tensor<1, dim> &sigma) const override;
+
       void
       extended(const Tensor<1, dim> &sigma,
                double               &psi,
-               Tensor<1, dim>       &g,
-               Tensor<2, dim>       &H) const;
+               Tensor<1, dim>       &G,
+               Tensor<2, dim>       &H) const override;
 
-      std::shared_ptr<const PrincipalStretchEnergy<dim>> base;
-      const double                                       epsilon;
-      const double                                       k;
+    private:
+      const double k;
     };
 
     /**
@@ -80,21 +111,11 @@ namespace InvertibleElasticity
      * second derivatives of s(\f$\sigma\f$) by implicit differentiation.
      */
     template <int dim>
-    class ExtendedEnergyC2 : public PrincipalStretchEnergy<dim>
+    class ExtendedEnergyC2 : public ExtendedEnergy<dim>
     {
     public:
       ExtendedEnergyC2(std::shared_ptr<const PrincipalStretchEnergy<dim>> base,
                        const double threshold);
-
-      std::string
-      domain_description() const override;
-
-      double
-      energy(const Tensor<1, dim> &sigma) const override;
-
-      void
-      evaluate(const Tensor<1, dim>             &sigma,
-               PrincipalStretchDerivatives<dim> &d) const override;
 
       /// The base model's invariant form where J >= epsilon.
       bool
@@ -105,15 +126,15 @@ namespace InvertibleElasticity
                            Tensor<2, dim>       &P,
                            Tensor<4, dim>       *dPdF) const override;
 
-    private:
+    protected:
+      bool
+      is_extended(const Tensor<1, dim> &sigma) const override;
+
       void
       extended(const Tensor<1, dim> &sigma,
                double               &psi,
-               Tensor<1, dim>       &g,
-               Tensor<2, dim>       &H) const;
-
-      std::shared_ptr<const PrincipalStretchEnergy<dim>> base;
-      const double                                       epsilon;
+               Tensor<1, dim>       &G,
+               Tensor<2, dim>       &H) const override;
     };
 
     /**
