@@ -21,6 +21,9 @@ namespace
     "  invertible-elasticity --primary-contour FILE.prm\n"
     "      the primary contour of the material of FILE.prm: CSV files and a\n"
     "      plot in the folder set by 'Primary contour/Output folder'\n"
+    "  invertible-elasticity --mesh-info FILE.prm\n"
+    "      build the mesh of FILE.prm and print its cells, boundary and\n"
+    "      material ids\n"
     "  invertible-elasticity --print-parameters\n"
     "      print every parameter with its default and documentation\n"
     "  invertible-elasticity --help\n";
@@ -56,6 +59,8 @@ main(int argc, char **argv)
                                               std::cin,
                                               std::cout,
                                               std::cerr);
+      if (mode == "--mesh-info" && argc == 3)
+        return App::run_mesh_info(argv[2], std::cout);
       if (mode == "--primary-contour" && argc == 3)
         return App::run_primary_contour(argv[2], std::cout);
       std::cerr << "invertible-elasticity: unknown command line";

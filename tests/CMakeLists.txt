@@ -44,6 +44,7 @@ add_subdirectory(kinematics)
 add_subdirectory(material)
 add_subdirectory(driver)
 add_subdirectory(contour)
+add_subdirectory(mesh)
 
 # Formatting: every C++ file must be as clang-format (with .clang-format)
 # leaves it.

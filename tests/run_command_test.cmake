@@ -8,6 +8,13 @@ string(STRIP "${_arguments}" _arguments)
 string(REPLACE "@SOURCE_DIR@" "${SOURCE_DIR}" _arguments "${_arguments}")
 separate_arguments(_arguments UNIX_COMMAND "${_arguments}")
 
+# Mesh files beside the test are copied into the working folder, so that
+# parameter files can name them by a relative path.
+file(GLOB _meshes ${SOURCE_DIR}/*.msh ${SOURCE_DIR}/*.vtk ${SOURCE_DIR}/*.inp)
+if(_meshes)
+  file(COPY ${_meshes} DESTINATION .)
+endif()
+
 execute_process(COMMAND ${EXECUTABLE} ${_arguments}
   INPUT_FILE ${STDIN}
   OUTPUT_VARIABLE _stdout

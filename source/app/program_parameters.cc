@@ -1,6 +1,9 @@
 #include <invertible_elasticity/app/program_parameters.h>
 #include <invertible_elasticity/base/input_error.h>
 #include <invertible_elasticity/material/material_parameters.h>
+#include <invertible_elasticity/mesh/mesh_parameters.h>
+
+#include <deal.II/grid/tria.h>
 
 #include <fstream>
 #include <sstream>
@@ -16,6 +19,10 @@ namespace InvertibleElasticity
                         "3",
                         Patterns::Integer(2, 3),
                         "Spatial dimension of the problem: 2 or 3.");
+      prm.enter_subsection("Geometry");
+      Mesh::MeshParameters::declare_parameters(prm);
+      prm.leave_subsection();
+
       prm.enter_subsection("Material");
       Material::MaterialParameters::declare_parameters(prm);
       prm.leave_subsection();
@@ -77,6 +84,43 @@ namespace InvertibleElasticity
             message += (message.empty() ? "" : " ") + word;
           throw InputError(message);
         }
+    }
+  } // namespace App
+} // namespace InvertibleElasticity
+
+namespace InvertibleElasticity
+{
+  namespace App
+  {
+    namespace
+    {
+      template <int dim>
+      int
+      mesh_info(const ParameterHandler &prm, std::ostream &out)
+      {
+        Mesh::MeshParameters parameters;
+        parameters.parse_parameters(prm, dim);
+        Triangulation<dim> mesh;
+        Mesh::create_mesh(parameters, mesh);
+        Mesh::print_mesh_info(mesh, out);
+        return 0;
+      }
+    } // namespace
+
+
+
+    int
+    run_mesh_info(const std::string &parameter_file, std::ostream &out)
+    {
+      ParameterHandler prm;
+      declare_program_parameters(prm);
+      parse_parameter_file(prm, parameter_file);
+      const int dim = prm.get_integer("Dimension");
+      prm.enter_subsection("Geometry");
+      const int status =
+        (dim == 2 ? mesh_info<2>(prm, out) : mesh_info<3>(prm, out));
+      prm.leave_subsection();
+      return status;
     }
   } // namespace App
 } // namespace InvertibleElasticity

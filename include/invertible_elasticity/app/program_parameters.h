@@ -11,8 +11,9 @@ namespace InvertibleElasticity
   {
     using namespace dealii;
 
-    /// Declare every entry the program reads: `Dimension` at the top level
-    /// and `subsection Material`.
+    /// Declare every entry the program reads: `Dimension` at the top level,
+    /// `subsection Geometry`, `subsection Material` and `subsection Primary
+    /// contour`.
     void
     declare_program_parameters(ParameterHandler &prm);
 
@@ -24,6 +25,13 @@ namespace InvertibleElasticity
      */
     void
     parse_parameter_file(ParameterHandler &prm, const std::string &filename);
+    /**
+     * `invertible-elasticity --mesh-info FILE.prm`: build the mesh of
+     * `subsection Geometry` and print its cells, vertices, boundary and
+     * material ids, bounding box and cell measures. Returns the exit status.
+     */
+    int
+    run_mesh_info(const std::string &parameter_file, std::ostream &out);
   } // namespace App
 } // namespace InvertibleElasticity
 

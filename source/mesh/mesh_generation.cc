@@ -1,0 +1,319 @@
+#include <invertible_elasticity/base/input_error.h>
+#include <invertible_elasticity/mesh/mesh_parameters.h>
+
+#include <deal.II/base/exceptions.h>
+#include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/grid_in.h>
+#include <deal.II/grid/grid_tools.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace InvertibleElasticity
+{
+  namespace Mesh
+  {
+    namespace
+    {
+      std::vector<double>
+      parse_doubles(const std::string &text, const std::string &entry)
+      {
+        std::vector<double> values;
+        for (const auto &word : Utilities::split_string_list(text, ','))
+          {
+            char        *end = nullptr;
+            const double x   = std::strtod(word.c_str(), &end);
+            if (word.empty() || *end != '\0')
+              throw InputError("Geometry/" + entry + ": '" + word +
+                               "' is not a number.");
+            values.push_back(x);
+          }
+        return values;
+      }
+
+      /// deal.II's multi-line exception text on one line.
+      std::string
+      one_line(const ExceptionBase &e)
+      {
+        std::ostringstream text;
+        e.print_info(text);
+        std::string        message, word;
+        std::istringstream words(text.str());
+        while (words >> word)
+          message += (message.empty() ? "" : " ") + word;
+        return message;
+      }
+    } // namespace
+
+
+
+    void
+    MeshParameters::declare_parameters(ParameterHandler &prm)
+    {
+      prm.declare_entry("Mesh source",
+                        "generator",
+                        Patterns::Selection("generator|file"),
+                        "generator: one of deal.II's generators (entry "
+                        "Generator); file: the file of entry Mesh file.");
+      prm.declare_entry("Generator",
+                        "box",
+                        Patterns::Selection("box|ball|cylinder"),
+                        "box: a subdivided rectangle or box between Lower "
+                        "corner and Upper corner, boundary ids 2i and 2i+1 on "
+                        "the faces x_i = lower and x_i = upper; ball: a ball "
+                        "of the given Radius around the origin, boundary id "
+                        "0; cylinder (3D): a cylinder along x of the given "
+                        "Radius and Half length, ids 0 (mantle), 1 (x = -L), "
+                        "2 (x = +L).");
+      prm.declare_entry("Cell type",
+                        "tensor product",
+                        Patterns::Selection("tensor product|simplex"),
+                        "tensor product: quadrilaterals or hexahedra; "
+                        "simplex: triangles or tetrahedra (generated ones are "
+                        "split from the tensor-product mesh).");
+      prm.declare_entry("Lower corner",
+                        "0, 0, 0",
+                        Patterns::List(Patterns::Double(), 2, 3),
+                        "box: the lower corner in m (the first dim values "
+                        "are used).");
+      prm.declare_entry("Upper corner",
+                        "1, 1, 1",
+                        Patterns::List(Patterns::Double(), 2, 3),
+                        "box: the upper corner in m.");
+      prm.declare_entry("Subdivisions",
+                        "1, 1, 1",
+                        Patterns::List(Patterns::Integer(1), 2, 3),
+                        "box: the number of cells along each axis.");
+      prm.declare_entry("Radius",
+                        "1",
+                        Patterns::Double(0),
+                        "ball and cylinder: the radius in m.");
+      prm.declare_entry("Half length",
+                        "1",
+                        Patterns::Double(0),
+                        "cylinder: half its length in m.");
+      prm.declare_entry("Mesh file",
+                        "",
+                        Patterns::Anything(),
+                        "Mesh file source: a Gmsh (.msh), VTK (.vtk) or "
+                        "Abaqus (.inp) file, read by its extension; "
+                        "physical tags become boundary and material ids. "
+                        "A relative path is taken from the working folder.");
+      prm.declare_entry("Global refinement",
+                        "0",
+                        Patterns::Integer(0, 12),
+                        "Number of times every cell is refined.");
+      prm.declare_entry("Scale",
+                        "1",
+                        Patterns::Double(0),
+                        "Factor applied to all coordinates (e.g. 0.001 for a "
+                        "file in mm); must be positive.");
+    }
+
+
+
+    void
+    MeshParameters::parse_parameters(const ParameterHandler &prm,
+                                     const unsigned int      dim)
+    {
+      source       = prm.get("Mesh source");
+      generator    = prm.get("Generator");
+      cell_type    = prm.get("Cell type");
+      lower_corner = parse_doubles(prm.get("Lower corner"), "Lower corner");
+      upper_corner = parse_doubles(prm.get("Upper corner"), "Upper corner");
+      subdivisions.clear();
+      for (const double x :
+           parse_doubles(prm.get("Subdivisions"), "Subdivisions"))
+        subdivisions.push_back(static_cast<unsigned int>(x));
+      radius            = prm.get_double("Radius");
+      half_length       = prm.get_double("Half length");
+      file              = prm.get("Mesh file");
+      global_refinement = prm.get_integer("Global refinement");
+      scale             = prm.get_double("Scale");
+
+      if (!(scale > 0))
+        throw InputError("Geometry/Scale: must be positive.");
+      if (source == "generator")
+        {
+          if (generator == "box")
+            {
+              if (lower_corner.size() < dim || upper_corner.size() < dim ||
+                  subdivisions.size() < dim)
+                throw InputError("Geometry/Lower corner, Upper corner and "
+                                 "Subdivisions: need " +
+                                 std::to_string(dim) + " values each.");
+              for (unsigned int i = 0; i < dim; ++i)
+                if (!(upper_corner[i] > lower_corner[i]))
+                  throw InputError("Geometry/Upper corner: must exceed Lower "
+                                   "corner in every coordinate.");
+            }
+          if ((generator == "ball" || generator == "cylinder") && !(radius > 0))
+            throw InputError("Geometry/Radius: must be positive.");
+          if (generator == "cylinder" && dim != 3)
+            throw InputError("Geometry/Generator: cylinder is a 3D mesh.");
+          if (generator == "cylinder" && !(half_length > 0))
+            throw InputError("Geometry/Half length: must be positive.");
+        }
+      else if (file.empty())
+        throw InputError("Geometry/Mesh file: empty, but Mesh source = file.");
+    }
+
+
+
+    template <int dim>
+    void
+    create_mesh(const MeshParameters &parameters, Triangulation<dim> &mesh)
+    {
+      const bool simplex = (parameters.cell_type == "simplex");
+      if (parameters.source == "file")
+        {
+          std::ifstream in(parameters.file);
+          if (!in)
+            throw InputError("Geometry/Mesh file: cannot open '" +
+                             parameters.file + "'.");
+          const std::string extension =
+            std::filesystem::path(parameters.file).extension().string();
+          GridIn<dim> grid_in(mesh);
+          try
+            {
+              if (extension == ".msh")
+                grid_in.read_msh(in);
+              else if (extension == ".vtk")
+                grid_in.read_vtk(in);
+              else if (extension == ".inp")
+                grid_in.read_abaqus(in);
+              else
+                throw InputError("Geometry/Mesh file: unknown format '" +
+                                 extension + "' of '" + parameters.file +
+                                 "' (use .msh, .vtk or .inp).");
+            }
+          catch (const ExceptionBase &e)
+            {
+              throw InputError("Geometry/Mesh file: cannot read '" +
+                               parameters.file + "': " + one_line(e));
+            }
+          if (mesh.n_active_cells() == 0)
+            throw InputError("Geometry/Mesh file: '" + parameters.file +
+                             "' holds no " + std::to_string(dim) + "D cells.");
+        }
+      else
+        {
+          Triangulation<dim>  tensor_product;
+          Triangulation<dim> &target = simplex ? tensor_product : mesh;
+          if (parameters.generator == "box")
+            {
+              Point<dim>                lower, upper;
+              std::vector<unsigned int> repetitions(dim);
+              for (unsigned int i = 0; i < dim; ++i)
+                {
+                  lower[i]       = parameters.lower_corner[i];
+                  upper[i]       = parameters.upper_corner[i];
+                  repetitions[i] = parameters.subdivisions[i];
+                }
+              if (simplex)
+                GridGenerator::subdivided_hyper_rectangle_with_simplices(
+                  mesh, repetitions, lower, upper);
+              else
+                GridGenerator::subdivided_hyper_rectangle(mesh,
+                                                          repetitions,
+                                                          lower,
+                                                          upper);
+              // Boundary ids 2i / 2i+1 on the faces x_i = lower / upper, set
+              // here for both cell types (deal.II 9.4 cannot colorize the
+              // simplex box).
+              for (const auto &cell : mesh.active_cell_iterators())
+                for (const auto f : cell->face_indices())
+                  if (cell->face(f)->at_boundary())
+                    {
+                      const Point<dim> center = cell->face(f)->center();
+                      for (unsigned int i = 0; i < dim; ++i)
+                        {
+                          const double tolerance =
+                            1e-10 * (upper[i] - lower[i]);
+                          if (std::abs(center[i] - lower[i]) < tolerance)
+                            cell->face(f)->set_boundary_id(2 * i);
+                          else if (std::abs(center[i] - upper[i]) < tolerance)
+                            cell->face(f)->set_boundary_id(2 * i + 1);
+                        }
+                    }
+            }
+          else
+            {
+              if (parameters.generator == "ball")
+                GridGenerator::hyper_ball_balanced(target,
+                                                   Point<dim>(),
+                                                   parameters.radius);
+              else
+                GridGenerator::cylinder(target,
+                                        parameters.radius,
+                                        parameters.half_length);
+              if (simplex)
+                GridGenerator::convert_hypercube_to_simplex_mesh(tensor_product,
+                                                                 mesh);
+            }
+        }
+      if (parameters.scale != 1.)
+        GridTools::scale(parameters.scale, mesh);
+      mesh.refine_global(parameters.global_refinement);
+    }
+
+
+
+    template <int dim>
+    void
+    print_mesh_info(const Triangulation<dim> &mesh, std::ostream &out)
+    {
+      std::map<types::boundary_id, unsigned int> boundary_faces;
+      std::map<types::material_id, unsigned int> material_cells;
+      double min_measure = 1e300, max_measure = 0, total = 0;
+      std::map<std::string, unsigned int> cell_kinds;
+      for (const auto &cell : mesh.active_cell_iterators())
+        {
+          ++material_cells[cell->material_id()];
+          ++cell_kinds[cell->reference_cell().to_string()];
+          const double measure = cell->measure();
+          min_measure          = std::min(min_measure, measure);
+          max_measure          = std::max(max_measure, measure);
+          total += measure;
+          for (const auto f : cell->face_indices())
+            if (cell->face(f)->at_boundary())
+              ++boundary_faces[cell->face(f)->boundary_id()];
+        }
+      const auto box = GridTools::compute_bounding_box(mesh);
+      out << "mesh: " << mesh.n_active_cells() << " cells (";
+      for (const auto &[kind, n] : cell_kinds)
+        out << n << " " << kind
+            << (kind == cell_kinds.rbegin()->first ? "" : ", ");
+      out << "), " << mesh.n_vertices() << " vertices, " << dim << "D"
+          << std::endl;
+      out << "  bounding box: [" << box.lower_bound(0) << ", "
+          << box.upper_bound(0) << "]";
+      for (unsigned int d = 1; d < dim; ++d)
+        out << " x [" << box.lower_bound(d) << ", " << box.upper_bound(d)
+            << "]";
+      out << std::endl;
+      out << "  cell measures: min " << min_measure << ", max " << max_measure
+          << ", total " << total << std::endl;
+      out << "  boundary faces per boundary id:";
+      for (const auto &[id, n] : boundary_faces)
+        out << " " << static_cast<unsigned int>(id) << ": " << n;
+      out << std::endl << "  cells per material id:";
+      for (const auto &[id, n] : material_cells)
+        out << " " << static_cast<unsigned int>(id) << ": " << n;
+      out << std::endl;
+    }
+
+
+
+    template void
+    create_mesh(const MeshParameters &, Triangulation<2> &);
+    template void
+    create_mesh(const MeshParameters &, Triangulation<3> &);
+    template void
+    print_mesh_info(const Triangulation<2> &, std::ostream &);
+    template void
+    print_mesh_info(const Triangulation<3> &, std::ostream &);
+  } // namespace Mesh
+} // namespace InvertibleElasticity

@@ -1,0 +1,1 @@
+--mesh-info @SOURCE_DIR@/bad_cylinder_2d.prm

@@ -1,0 +1,1 @@
+--mesh-info @SOURCE_DIR@/bad_missing_mesh.prm

@@ -1,0 +1,1 @@
+--mesh-info @SOURCE_DIR@/ball_simplex_2d.prm

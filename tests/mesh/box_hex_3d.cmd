@@ -1,0 +1,1 @@
+--mesh-info @SOURCE_DIR@/box_hex_3d.prm

@@ -1,0 +1,1 @@
+--mesh-info @SOURCE_DIR@/box_simplex_3d.prm

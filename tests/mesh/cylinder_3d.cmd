@@ -1,0 +1,1 @@
+--mesh-info @SOURCE_DIR@/cylinder_3d.prm

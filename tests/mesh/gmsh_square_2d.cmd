@@ -1,0 +1,1 @@
+--mesh-info @SOURCE_DIR@/gmsh_square_2d.prm
