@@ -6,6 +6,7 @@
 // generator, and random matrices built from prescribed singular values.
 
 #include <invertible_elasticity/kinematics/signed_svd.h>
+#include <invertible_elasticity/material/hyperelastic_material.h>
 
 #include <deal.II/base/tensor.h>
 
@@ -107,6 +108,23 @@ namespace Testing
         for (unsigned int k = 0; k < dim; ++k)
           F[i][j] += Q1[i][k] * sigma[k] * Q2[j][k];
     return F;
+  }
+
+  /// Whether energy (where defined), stress and tangent are all finite.
+  template <int dim>
+  bool
+  is_finite(const InvertibleElasticity::Material::MaterialPointResponse<dim> &r)
+  {
+    bool finite = !r.has_energy || std::isfinite(r.psi);
+    for (unsigned int i = 0; i < dim; ++i)
+      for (unsigned int j = 0; j < dim; ++j)
+        {
+          finite &= std::isfinite(r.P[i][j]);
+          for (unsigned int k = 0; k < dim; ++k)
+            for (unsigned int l = 0; l < dim; ++l)
+              finite &= std::isfinite(r.dPdF[i][j][k][l]);
+        }
+    return finite;
   }
 
   /// "yes" or "NO", so that a failing check shows in the diff.

@@ -140,12 +140,8 @@ namespace InvertibleElasticity
 
       template <int dim>
       int
-      run(const ParameterHandler &prm_root,
-          ParameterHandler       &prm,
-          const std::string      &parameter_file,
-          std::ostream           &out)
+      run(ParameterHandler &prm, std::ostream &out)
       {
-        (void)prm_root;
         prm.enter_subsection("Material");
         Material::MaterialParameters material_parameters;
         material_parameters.parse_parameters(prm);
@@ -311,7 +307,6 @@ namespace InvertibleElasticity
           }
         out << "  wrote " << folder << "/grid.csv and " << folder
             << "/contour.csv" << std::endl;
-        (void)parameter_file;
 
         if (plot)
           {
@@ -339,8 +334,7 @@ namespace InvertibleElasticity
       declare_program_parameters(prm);
       parse_parameter_file(prm, parameter_file);
       const int dim = prm.get_integer("Dimension");
-      return dim == 2 ? run<2>(prm, prm, parameter_file, out) :
-                        run<3>(prm, prm, parameter_file, out);
+      return dim == 2 ? run<2>(prm, out) : run<3>(prm, out);
     }
   } // namespace App
 } // namespace InvertibleElasticity

@@ -75,14 +75,7 @@ namespace InvertibleElasticity
         }
       catch (const ExceptionBase &e)
         {
-          // deal.II's message spans several lines; keep its content on one.
-          std::ostringstream text;
-          e.print_info(text);
-          std::string        message, word;
-          std::istringstream words(text.str());
-          while (words >> word)
-            message += (message.empty() ? "" : " ") + word;
-          throw InputError(message);
+          throw InputError(single_line_message(e));
         }
     }
   } // namespace App

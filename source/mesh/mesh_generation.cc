@@ -33,18 +33,6 @@ namespace InvertibleElasticity
         return values;
       }
 
-      /// deal.II's multi-line exception text on one line.
-      std::string
-      one_line(const ExceptionBase &e)
-      {
-        std::ostringstream text;
-        e.print_info(text);
-        std::string        message, word;
-        std::istringstream words(text.str());
-        while (words >> word)
-          message += (message.empty() ? "" : " ") + word;
-        return message;
-      }
     } // namespace
 
 
@@ -192,7 +180,8 @@ namespace InvertibleElasticity
           catch (const ExceptionBase &e)
             {
               throw InputError("Geometry/Mesh file: cannot read '" +
-                               parameters.file + "': " + one_line(e));
+                               parameters.file +
+                               "': " + single_line_message(e));
             }
           if (mesh.n_active_cells() == 0)
             throw InputError("Geometry/Mesh file: '" + parameters.file +

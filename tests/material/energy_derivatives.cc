@@ -35,21 +35,6 @@ as_matrix(const Tensor<4, dim> &C)
   return M;
 }
 
-template <int dim>
-bool
-is_finite(const MaterialPointResponse<dim> &r)
-{
-  bool finite = std::isfinite(r.psi);
-  for (unsigned int i = 0; i < dim; ++i)
-    for (unsigned int j = 0; j < dim; ++j)
-      {
-        finite &= std::isfinite(r.P[i][j]);
-        for (unsigned int k = 0; k < dim; ++k)
-          for (unsigned int l = 0; l < dim; ++l)
-            finite &= std::isfinite(r.dPdF[i][j][k][l]);
-      }
-  return finite;
-}
 
 /// The test points: F = Q1 diag(sigma) Q2^T with the sigma of each family.
 template <int dim>
@@ -155,7 +140,7 @@ check_model(const EnergyEntry &entry)
       ++n_points;
       n_inverted += (r.J < 0);
       projected.evaluate(F, rp);
-      all_finite &= is_finite(r) && is_finite(rp);
+      all_finite &= Testing::is_finite(r) && Testing::is_finite(rp);
 
       // P against central differences of Psi, dP/dF against those of P.
       const double   h = 1e-6;
@@ -234,9 +219,9 @@ check_model(const EnergyEntry &entry)
     for (const Tensor<2, dim> &F : {Tensor<2, dim>(), outer_product(u, v)})
       {
         if (exact.evaluate(F, r))
-          special_finite &= is_finite(r);
+          special_finite &= Testing::is_finite(r);
         if (projected.evaluate(F, r))
-          special_finite &= is_finite(r);
+          special_finite &= Testing::is_finite(r);
       }
   }
 

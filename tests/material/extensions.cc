@@ -48,21 +48,6 @@ make(const std::string &model, const std::string &extension)
   return HyperelasticMaterial<dim>::create(parameters, prm);
 }
 
-template <int dim>
-bool
-finite(const MaterialPointResponse<dim> &r)
-{
-  bool ok = !r.has_energy || std::isfinite(r.psi);
-  for (unsigned int i = 0; i < dim; ++i)
-    for (unsigned int j = 0; j < dim; ++j)
-      {
-        ok &= std::isfinite(r.P[i][j]);
-        for (unsigned int k = 0; k < dim; ++k)
-          for (unsigned int l = 0; l < dim; ++l)
-            ok &= std::isfinite(r.dPdF[i][j][k][l]);
-      }
-  return ok;
-}
 
 template <int dim>
 Tensor<1, dim>
@@ -81,8 +66,6 @@ check_derivative_tensors(const EnergyEntry &entry, Testing::Random &random)
 {
   const ElasticModuli moduli{1., 0.3};
   ParameterHandler    prm;
-  const auto          energy = (dim == 2 ? nullptr : nullptr, entry);
-  (void)energy;
   auto   base   = EnergyRegistry::create<dim>(entry.name, moduli, prm);
   double error3 = 0, error4 = 0;
   for (unsigned int n = 0; n < 20; ++n)
@@ -363,8 +346,8 @@ check(const EnergyEntry &entry,
   {
     MaterialPointResponse<dim> r;
     Tensor<1, dim> u = unit_vector<dim>(random), v = unit_vector<dim>(random);
-    bool           ok = material.evaluate(Tensor<2, dim>(), r) && finite(r);
-    ok &= material.evaluate(outer_product(u, v), r) && finite(r);
+    bool ok = material.evaluate(Tensor<2, dim>(), r) && Testing::is_finite(r);
+    ok &= material.evaluate(outer_product(u, v), r) && Testing::is_finite(r);
     out << "  finite at F = 0 and rank-1 F: " << Testing::yes_no(ok)
         << std::endl;
   }
@@ -417,7 +400,8 @@ no_nan(const std::string &extension, Testing::Random &random)
         F[0] = -F[0];
       if (n % 1000 == 0)
         F = Tensor<2, dim>();
-      n_bad += !(materials[n % materials.size()].evaluate(F, r) && finite(r));
+      n_bad += !(materials[n % materials.size()].evaluate(F, r) &&
+                 Testing::is_finite(r));
     }
   Testing::output() << "dim = " << dim << ", extension = " << extension
                     << ": NaN or Inf at " << n_bad

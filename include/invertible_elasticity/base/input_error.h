@@ -1,6 +1,8 @@
 #ifndef invertible_elasticity_base_input_error_h
 #define invertible_elasticity_base_input_error_h
 
+#include <deal.II/base/exceptions.h>
+
 #include <stdexcept>
 #include <string>
 
@@ -16,6 +18,11 @@ namespace InvertibleElasticity
   public:
     using std::runtime_error::runtime_error;
   };
+
+  /// The "additional information" of a deal.II exception (e.g. a parse
+  /// error of ParameterHandler or GridIn) on one line, for an InputError.
+  std::string
+  single_line_message(const dealii::ExceptionBase &exception);
 } // namespace InvertibleElasticity
 
 #endif
