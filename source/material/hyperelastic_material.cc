@@ -48,10 +48,11 @@ namespace InvertibleElasticity
 
 
     template <int dim>
-    Tensor<4, dim>
+    void
     principal_stress_derivative(const Kinematics::SignedSVD<dim>       &svd,
                                 const PrincipalStretchDerivatives<dim> &d,
-                                const TangentProjection projection)
+                                const TangentProjection projection,
+                                Tensor<4, dim>         &result)
     {
       // dP/dF as a dim^2 x dim^2 matrix C = sum_t X_t Y_t^T over the
       // n_terms = dim + 2 n_pairs rank-one terms of the block structure:
@@ -115,8 +116,7 @@ namespace InvertibleElasticity
       // C is symmetric (it is the Hessian of Psi): compute the upper
       // triangle straight into the tensor's storage, whose row-major layout
       // puts dP_ij/dF_kl at (i dim + j) n + (k dim + l), and mirror it.
-      Tensor<4, dim> result;
-      double *const  C = result.begin_raw();
+      double *const C = result.begin_raw();
       for (unsigned int I = 0; I < n; ++I)
         for (unsigned int J = I; J < n; ++J)
           {
@@ -126,7 +126,6 @@ namespace InvertibleElasticity
             C[I * n + J] = sum;
             C[J * n + I] = sum;
           }
-      return result;
     }
 
 
@@ -218,8 +217,7 @@ namespace InvertibleElasticity
             response.P[a][b] = sum;
           }
       if (compute_tangent)
-        response.dPdF =
-          principal_stress_derivative(response.svd, d, projection);
+        principal_stress_derivative(response.svd, d, projection, response.dPdF);
       return true;
     }
 
@@ -245,13 +243,15 @@ namespace InvertibleElasticity
 
     template class HyperelasticMaterial<2>;
     template class HyperelasticMaterial<3>;
-    template Tensor<4, 2>
+    template void
     principal_stress_derivative(const Kinematics::SignedSVD<2> &,
                                 const PrincipalStretchDerivatives<2> &,
-                                const TangentProjection);
-    template Tensor<4, 3>
+                                const TangentProjection,
+                                Tensor<4, 2> &);
+    template void
     principal_stress_derivative(const Kinematics::SignedSVD<3> &,
                                 const PrincipalStretchDerivatives<3> &,
-                                const TangentProjection);
+                                const TangentProjection,
+                                Tensor<4, 3> &);
   } // namespace Material
 } // namespace InvertibleElasticity

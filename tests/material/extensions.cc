@@ -165,8 +165,8 @@ check(const EnergyEntry &entry,
             for (unsigned int j = 0; j < dim; ++j)
               for (unsigned int k = 0; k < dim; ++k)
                 P[i][j] += svd.U[i][k] * c.gradient[k] * svd.V[j][k];
-          const Tensor<4, dim> C =
-            principal_stress_derivative(svd, c, TangentProjection::none);
+          Tensor<4, dim> C;
+          principal_stress_derivative(svd, c, TangentProjection::none, C);
           max_svd_difference =
             std::max({max_svd_difference,
                       std::abs(r.psi - c.psi) / std::max(std::abs(c.psi), mu),

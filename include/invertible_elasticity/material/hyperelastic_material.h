@@ -82,13 +82,15 @@ namespace InvertibleElasticity
      * \f$T_{ij}, L_{ij} = (u_iv_j^T \pm u_jv_i^T)/\sqrt2\f$: the eigenvector
      * form of the block structure (paper §2, ../shared/PAPER-NOTES.md).
      * With TangentProjection::blocks the negative eigenvalues of A and the
-     * negative \f$m_{ij}, p_{ij}\f$ are replaced by zero.
+     * negative \f$m_{ij}, p_{ij}\f$ are replaced by zero. Every entry of
+     * @p dPdF is written.
      */
     template <int dim>
-    Tensor<4, dim>
+    void
     principal_stress_derivative(const Kinematics::SignedSVD<dim>       &svd,
                                 const PrincipalStretchDerivatives<dim> &d,
-                                const TangentProjection projection);
+                                const TangentProjection projection,
+                                Tensor<4, dim>         &dPdF);
   } // namespace Material
 } // namespace InvertibleElasticity
 

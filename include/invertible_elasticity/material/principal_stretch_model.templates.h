@@ -51,7 +51,10 @@ namespace InvertibleElasticity
         d.psi        = model().value(sigma);
         model().gradient_and_hessian(sigma, d.gradient, H);
         d.hessian = symmetrize(H);
-        model().quotients(sigma, d.difference_quotient, d.sum_quotient);
+        model().quotients(sigma,
+                          d.gradient,
+                          d.difference_quotient,
+                          d.sum_quotient);
       }
 
       void

@@ -58,7 +58,8 @@ namespace InvertibleElasticity
       // Psi_i + Psi_j = 2 mu (sigma_i + sigma_j) + 2 lambda trace - 4 mu:
       // only the constant part is singular at the kink.
       void
-      quotients(const Tensor<1, dim>                     &sigma,
+      quotients(const Tensor<1, dim> &sigma,
+                const Tensor<1, dim> &,
                 std::array<double, n_stretch_pairs<dim>> &m,
                 std::array<double, n_stretch_pairs<dim>> &p) const
       {

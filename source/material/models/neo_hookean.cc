@@ -80,15 +80,15 @@ namespace InvertibleElasticity
           }
       }
 
+      // c = lambda ln J - mu recovered from the gradient,
+      // c = sigma_0 (Psi_0 - mu sigma_0), saves a logarithm per point.
       void
       quotients(const Tensor<1, dim>                     &sigma,
+                const Tensor<1, dim>                     &gradient,
                 std::array<double, n_stretch_pairs<dim>> &m,
                 std::array<double, n_stretch_pairs<dim>> &p) const
       {
-        double J = 1.;
-        for (unsigned int i = 0; i < dim; ++i)
-          J *= sigma[i];
-        const double c = lambda * std::log(J) - mu;
+        const double c = sigma[0] * (gradient[0] - mu * sigma[0]);
         for (unsigned int k = 0; k < n_stretch_pairs<dim>; ++k)
           {
             const auto   ij      = stretch_pair<dim>(k);

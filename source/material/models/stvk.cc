@@ -62,7 +62,8 @@ namespace InvertibleElasticity
       }
 
       void
-      quotients(const Tensor<1, dim>                     &sigma,
+      quotients(const Tensor<1, dim> &sigma,
+                const Tensor<1, dim> &,
                 std::array<double, n_stretch_pairs<dim>> &m,
                 std::array<double, n_stretch_pairs<dim>> &p) const
       {
