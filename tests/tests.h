@@ -127,6 +127,32 @@ namespace Testing
     return finite;
   }
 
+  /**
+   * Central differences with step h: P_fd[k][l] of the energy @p psi and
+   * C_fd[i][j][k][l] of the stress @p stress, both functions of F.
+   */
+  template <int dim, typename Energy, typename Stress>
+  void
+  central_differences(const Energy         &psi,
+                      const Stress         &stress,
+                      const Tensor<2, dim> &F,
+                      const double          h,
+                      Tensor<2, dim>       &P_fd,
+                      Tensor<4, dim>       &C_fd)
+  {
+    for (unsigned int k = 0; k < dim; ++k)
+      for (unsigned int l = 0; l < dim; ++l)
+        {
+          Tensor<2, dim> dF;
+          dF[k][l]                = h;
+          P_fd[k][l]              = (psi(F + dF) - psi(F - dF)) / (2 * h);
+          const Tensor<2, dim> dP = (stress(F + dF) - stress(F - dF)) / (2 * h);
+          for (unsigned int i = 0; i < dim; ++i)
+            for (unsigned int j = 0; j < dim; ++j)
+              C_fd[i][j][k][l] = dP[i][j];
+        }
+  }
+
   /// "yes" or "NO", so that a failing check shows in the diff.
   inline const char *
   yes_no(const bool condition)

@@ -312,18 +312,7 @@ check(const EnergyEntry &entry,
           const double   h = 1e-7 * std::max(1e-2, F.norm());
           Tensor<2, dim> P_fd;
           Tensor<4, dim> C_fd;
-          for (unsigned int k = 0; k < dim; ++k)
-            for (unsigned int l = 0; l < dim; ++l)
-              {
-                Tensor<2, dim> dF;
-                dF[k][l]   = h;
-                P_fd[k][l] = (psi(F + dF) - psi(F - dF)) / (2 * h);
-                const Tensor<2, dim> dP =
-                  (stress(F + dF) - stress(F - dF)) / (2 * h);
-                for (unsigned int i = 0; i < dim; ++i)
-                  for (unsigned int j = 0; j < dim; ++j)
-                    C_fd[i][j][k][l] = dP[i][j];
-              }
+          Testing::central_differences(psi, stress, F, h, P_fd, C_fd);
           const double stress_error =
             (r.P - P_fd).norm() / std::max(r.P.norm(), mu);
           const double tangent_error =
