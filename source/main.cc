@@ -4,8 +4,10 @@
 #include <invertible_elasticity/app/primary_contour.h>
 #include <invertible_elasticity/app/program_parameters.h>
 #include <invertible_elasticity/base/input_error.h>
+#include <invertible_elasticity/solver/quasi_static_simulation.h>
 
 #include <deal.II/base/exceptions.h>
+#include <deal.II/base/mpi.h>
 
 #include <iostream>
 #include <string>
@@ -14,6 +16,9 @@ namespace
 {
   const char *usage =
     "Usage:\n"
+    "  [mpirun -np N] invertible-elasticity FILE.prm\n"
+    "      run the simulation of FILE.prm (see parameter_files/); results in\n"
+    "      the folder set by 'Output/Output folder'\n"
     "  invertible-elasticity --material-point FILE.prm < F.txt\n"
     "      evaluate the material of FILE.prm at the deformation gradients\n"
     "      read from standard input (dim^2 numbers per line, row-major)\n"
@@ -36,6 +41,11 @@ main(int argc, char **argv)
   // User errors are reported by InputError; deal.II's own checks must not
   // abort the program with a stack trace.
   dealii::deal_II_exceptions::disable_abort_on_exception();
+  // One thread per MPI rank: the machines this runs on have few cores.
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  // Every rank meets the same errors; only rank 0 reports them.
+  const bool root =
+    (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0);
   try
     {
       const std::string mode = (argc > 1 ? argv[1] : "");
@@ -63,6 +73,8 @@ main(int argc, char **argv)
         return App::run_mesh_info(argv[2], std::cout);
       if (mode == "--primary-contour" && argc == 3)
         return App::run_primary_contour(argv[2], std::cout);
+      if (argc == 2 && mode.rfind("-", 0) != 0)
+        return App::run_simulation(argv[1]);
       std::cerr << "invertible-elasticity: unknown command line";
       for (int i = 1; i < argc; ++i)
         std::cerr << ' ' << argv[i];
@@ -71,13 +83,28 @@ main(int argc, char **argv)
     }
   catch (const InputError &e)
     {
-      std::cerr << "invertible-elasticity: error: " << e.what() << std::endl;
+      if (root)
+        std::cerr << "invertible-elasticity: error: " << e.what() << std::endl;
       return 1;
+    }
+  catch (const Solver::SolverFailure &e)
+    {
+      if (root)
+        std::cerr << "invertible-elasticity: error: " << e.what() << std::endl;
+      return 4;
+    }
+  catch (const dealii::ExceptionBase &e)
+    {
+      if (root)
+        std::cerr << "invertible-elasticity: internal error: "
+                  << single_line_message(e) << std::endl;
+      return 3;
     }
   catch (const std::exception &e)
     {
-      std::cerr << "invertible-elasticity: internal error: " << e.what()
-                << std::endl;
+      if (root)
+        std::cerr << "invertible-elasticity: internal error: " << e.what()
+                  << std::endl;
       return 3;
     }
 }

@@ -2,6 +2,8 @@
 #include <invertible_elasticity/base/input_error.h>
 #include <invertible_elasticity/material/material_parameters.h>
 #include <invertible_elasticity/mesh/mesh_parameters.h>
+#include <invertible_elasticity/solver/quasi_static_simulation.h>
+#include <invertible_elasticity/solver/simulation_parameters.h>
 
 #include <deal.II/grid/tria.h>
 
@@ -26,6 +28,8 @@ namespace InvertibleElasticity
       prm.enter_subsection("Material");
       Material::MaterialParameters::declare_parameters(prm);
       prm.leave_subsection();
+
+      Solver::SimulationParameters::declare_parameters(prm);
 
       prm.enter_subsection("Primary contour");
       prm.declare_entry("Minimum stretch",
@@ -114,6 +118,20 @@ namespace InvertibleElasticity
         (dim == 2 ? mesh_info<2>(prm, out) : mesh_info<3>(prm, out));
       prm.leave_subsection();
       return status;
+    }
+
+
+
+    int
+    run_simulation(const std::string &parameter_file)
+    {
+      ParameterHandler prm;
+      declare_program_parameters(prm);
+      parse_parameter_file(prm, parameter_file);
+      Solver::SimulationParameters parameters;
+      parameters.parse_parameters(prm);
+      Solver::run_quasi_static_simulation(parameters, prm, MPI_COMM_WORLD);
+      return 0;
     }
   } // namespace App
 } // namespace InvertibleElasticity

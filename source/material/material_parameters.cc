@@ -69,17 +69,19 @@ namespace InvertibleElasticity
 
 
     void
-    MaterialParameters::parse_parameters(const ParameterHandler &prm)
+    MaterialParameters::parse_parameters(const ParameterHandler &prm,
+                                         const std::string      &section)
     {
       model                 = prm.get("Model");
       moduli.youngs_modulus = prm.get_double("Young's modulus");
       moduli.poissons_ratio = prm.get_double("Poisson's ratio");
       if (!(moduli.youngs_modulus > 0))
-        throw InputError("Material/Young's modulus: must be positive, got " +
+        throw InputError(section + "/Young's modulus: must be positive, got " +
                          prm.get("Young's modulus") + ".");
       if (!(moduli.poissons_ratio >= 0 && moduli.poissons_ratio < 0.5))
         throw InputError(
-          "Material/Poisson's ratio: must lie in [0, 0.5) (0.5 is "
+          section +
+          "/Poisson's ratio: must lie in [0, 0.5) (0.5 is "
           "incompressible, which these models cannot represent), got " +
           prm.get("Poisson's ratio") + ".");
       const std::string extension_name = prm.get("Extension");
@@ -98,7 +100,8 @@ namespace InvertibleElasticity
           threshold = std::strtod(threshold_text.c_str(), &end);
           if (end == threshold_text.c_str() || *end != '\0' ||
               !(threshold > 0 && threshold < 1))
-            throw InputError("Material/Threshold: must be 'default' or a "
+            throw InputError(section +
+                             "/Threshold: must be 'default' or a "
                              "number in (0, 1), got '" +
                              threshold_text + "'.");
         }

@@ -12,7 +12,8 @@ namespace InvertibleElasticity
     using namespace dealii;
 
     /// Declare every entry the program reads: `Dimension` at the top level,
-    /// `subsection Geometry`, `subsection Material` and `subsection Primary
+    /// `subsection Geometry`, `subsection Material`, the simulation's
+    /// subsections (Solver::SimulationParameters) and `subsection Primary
     /// contour`.
     void
     declare_program_parameters(ParameterHandler &prm);
@@ -32,6 +33,16 @@ namespace InvertibleElasticity
      */
     int
     run_mesh_info(const std::string &parameter_file, std::ostream &out);
+
+    /**
+     * `invertible-elasticity FILE.prm`: read and check every entry, build
+     * the distributed mesh and the finite-element system, and run the
+     * quasi-static simulation. Bad input throws InputError before anything
+     * is written; a step that does not converge throws
+     * Solver::SolverFailure. Collective over MPI_COMM_WORLD.
+     */
+    int
+    run_simulation(const std::string &parameter_file);
   } // namespace App
 } // namespace InvertibleElasticity
 

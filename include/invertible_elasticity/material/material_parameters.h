@@ -60,9 +60,11 @@ namespace InvertibleElasticity
       declare_parameters(ParameterHandler &prm);
 
       /// Read the entries from the current subsection; throws InputError
-      /// naming the entry for impossible values (E <= 0, nu >= 0.5).
+      /// naming the entry (as "section/entry") for impossible values (E <= 0,
+      /// nu outside [0, 0.5)).
       void
-      parse_parameters(const ParameterHandler &prm);
+      parse_parameters(const ParameterHandler &prm,
+                       const std::string      &section = "Material");
     };
   } // namespace Material
 } // namespace InvertibleElasticity

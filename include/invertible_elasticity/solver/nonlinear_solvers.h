@@ -1,0 +1,92 @@
+#ifndef invertible_elasticity_solver_nonlinear_solvers_h
+#define invertible_elasticity_solver_nonlinear_solvers_h
+
+#include <invertible_elasticity/solver/simulation_parameters.h>
+
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <string>
+
+namespace InvertibleElasticity
+{
+  namespace Solver
+  {
+    using VectorType = TrilinosWrappers::MPI::Vector;
+
+    /**
+     * What a nonlinear solver needs of a discrete problem: the total energy
+     * (where the problem has one), its gradient (the residual), and linear
+     * solves with the tangent. Vectors hold the locally owned entries;
+     * constrained entries of the residual are zero and the solve returns
+     * zero there, so iterates keep satisfying the constraints. Every
+     * function is collective over the problem's communicator.
+     */
+    class NonlinearProblem
+    {
+    public:
+      virtual ~NonlinearProblem() = default;
+
+      /// A vector with the problem's layout.
+      virtual void
+      reinit_vector(VectorType &v) const = 0;
+
+      /// Whether energy() is meaningful (not for the stress-only IFE).
+      virtual bool
+      has_energy() const = 0;
+
+      /// The total energy at @p u; false where it is not defined (e.g. an
+      /// inverted element of an energy without extension).
+      virtual bool
+      energy(const VectorType &u, double &value) = 0;
+
+      /// The residual (energy gradient) at @p u; false where undefined.
+      virtual bool
+      residual(const VectorType &u, VectorType &r) = 0;
+
+      /// Assemble the tangent at @p u and set up its preconditioner.
+      virtual void
+      setup_jacobian(const VectorType &u) = 0;
+
+      /// Solve tangent * @p x = @p rhs; returns the iteration count and
+      /// throws InputError-free std::runtime_error when the solver fails.
+      virtual unsigned int
+      solve_jacobian(const VectorType &rhs, VectorType &x) = 0;
+    };
+
+    /// The outcome of one nonlinear solve (one load step).
+    struct NonlinearSolveResult
+    {
+      bool         converged         = false;
+      unsigned int iterations        = 0;
+      unsigned int linear_iterations = 0;
+      double       residual_norm     = 0.;
+      /// Why it did not converge.
+      std::string failure;
+    };
+
+    /**
+     * Newton's method on the total energy: solve K d = -r, then backtrack
+     * d -> d/2 until the energy decreases by the Armijo condition
+     * \f$E(u + \alpha d) \le E(u) + 10^{-4}\alpha\, r\cdot d\f$ (an
+     * undefined or NaN energy counts as an increase); fails when \f$\alpha\f$
+     * falls below the minimum step, when d is not a descent direction, or
+     * after the maximum number of iterations.
+     */
+    NonlinearSolveResult
+    solve_energy_newton(NonlinearProblem                &problem,
+                        const NonlinearSolverParameters &parameters,
+                        VectorType                      &u);
+
+    /**
+     * SUNDIALS KINSOL (Newton or its line search on the residual norm)
+     * through deal.II's wrapper; the Jacobian is rebuilt every
+     * `Jacobian rebuild interval` iterations.
+     */
+    NonlinearSolveResult
+    solve_kinsol(NonlinearProblem                &problem,
+                 const NonlinearSolverParameters &parameters,
+                 VectorType                      &u);
+  } // namespace Solver
+} // namespace InvertibleElasticity
+
+#endif

@@ -1,0 +1,170 @@
+#ifndef invertible_elasticity_solver_simulation_parameters_h
+#define invertible_elasticity_solver_simulation_parameters_h
+
+#include <invertible_elasticity/material/material_parameters.h>
+#include <invertible_elasticity/mesh/mesh_parameters.h>
+
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/types.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace InvertibleElasticity
+{
+  namespace Solver
+  {
+    using namespace dealii;
+
+    /// Largest number of `Dirichlet k` and `Traction k` subsections, and of
+    /// extra `Material k` subsections.
+    constexpr unsigned int max_dirichlet_boundaries = 6;
+    constexpr unsigned int max_traction_boundaries  = 4;
+    constexpr unsigned int max_extra_materials      = 3;
+
+    /// `subsection Finite element`.
+    struct FiniteElementParameters
+    {
+      /// Degree of FE_Q (hexahedra) or FE_SimplexP (simplices): 1 or 2.
+      unsigned int degree = 1;
+      /// Points per direction of the Gauss rule; 0 means degree + 1.
+      unsigned int quadrature_points = 0;
+    };
+
+    /// One `subsection Dirichlet k`: a prescribed displacement on some
+    /// boundary ids and components.
+    struct DirichletBoundary
+    {
+      std::vector<types::boundary_id> boundary_ids;
+      /// Which of x, y, z are prescribed.
+      std::vector<bool> components;
+      /// dim muParser expressions of x, y, (z,) t, separated by ';'.
+      std::string displacement;
+    };
+
+    /// One `subsection Traction k`: a nominal (reference) traction.
+    struct TractionBoundary
+    {
+      std::vector<types::boundary_id> boundary_ids;
+      std::string                     traction;
+    };
+
+    /// `subsection Boundary conditions`.
+    struct BoundaryParameters
+    {
+      std::vector<DirichletBoundary> dirichlet;
+      std::vector<TractionBoundary>  traction;
+      /// `auto`, `on` or `off`: whether the mean translation and rotation of
+      /// the displacement are held (needed without Dirichlet boundary).
+      std::string rigid_body_constraint = "auto";
+    };
+
+    /// `subsection Loading`: pseudo-time stepping and the body force.
+    struct LoadingParameters
+    {
+      double      end_time  = 1.;
+      double      time_step = 1.;
+      std::string body_force;
+    };
+
+    /// `subsection Initial state`.
+    struct InitialStateParameters
+    {
+      /// rest, displacement, collapsed or scattered.
+      std::string         type = "rest";
+      std::string         displacement;
+      std::vector<double> collapse_point;
+      /// Box of the scattered vertices; empty: the mesh's bounding box.
+      std::vector<double> scatter_lower, scatter_upper;
+      unsigned int        seed = 1;
+    };
+
+    /// `subsection Nonlinear solver`.
+    struct NonlinearSolverParameters
+    {
+      /// newton (our energy Newton with line search) or kinsol.
+      std::string  method              = "newton";
+      std::string  kinsol_strategy     = "linesearch";
+      unsigned int max_iterations      = 50;
+      double       absolute_tolerance  = 1e-10;
+      double       relative_tolerance  = 1e-9;
+      unsigned int jacobian_interval   = 1;
+      double       minimum_step_length = 1e-6;
+      unsigned int max_step_halvings   = 6;
+    };
+
+    /// `subsection Linear solver`.
+    struct LinearSolverParameters
+    {
+      /// cg, gmres or direct.
+      std::string  type               = "cg";
+      double       relative_tolerance = 1e-8;
+      unsigned int max_iterations     = 1000;
+      /// none, translations or rigid body modes.
+      std::string  near_null_space       = "rigid body modes";
+      double       aggregation_threshold = 1e-4;
+      unsigned int smoother_sweeps       = 2;
+    };
+
+    /// `subsection Output`.
+    struct OutputParameters
+    {
+      std::string  folder    = "results";
+      std::string  base_name = "solution";
+      unsigned int interval  = 1;
+      bool         write_vtu = true;
+      /// Optional exact displacement (dim expressions of x, y, (z,) t):
+      /// the largest nodal error against it is printed at the end.
+      std::string reference_displacement;
+      bool        timer_summary = true;
+    };
+
+    /**
+     * Every entry of a simulation's parameter file: `Dimension`, the
+     * subsections Geometry, Finite element, Material (and Material 1..3 for
+     * further material ids), Boundary conditions (Dirichlet 1..6, Traction
+     * 1..4), Loading, Initial state, Nonlinear solver, Linear solver and
+     * Output.
+     */
+    struct SimulationParameters
+    {
+      unsigned int            dimension = 3;
+      Mesh::MeshParameters    mesh;
+      FiniteElementParameters finite_element;
+      /// The material of each listed material id; `default_material` holds
+      /// for every other id.
+      Material::MaterialParameters               default_material;
+      std::map<types::material_id, unsigned int> material_of_id;
+      std::vector<Material::MaterialParameters>  extra_materials;
+      BoundaryParameters                         boundary;
+      LoadingParameters                          loading;
+      InitialStateParameters                     initial_state;
+      NonlinearSolverParameters                  nonlinear;
+      LinearSolverParameters                     linear;
+      OutputParameters                           output;
+
+      /// Declare the entries of the subsections above (not Dimension,
+      /// Geometry and Material, which declare_program_parameters declares).
+      static void
+      declare_parameters(ParameterHandler &prm);
+
+      /// Read and check every entry; throws InputError naming the entry.
+      void
+      parse_parameters(ParameterHandler &prm);
+    };
+
+    /// "x,y,t" or "x,y,z,t": the variables of the expressions.
+    std::string
+    expression_variables(const unsigned int dim);
+
+    /// Split a vector expression at ';' into exactly @p n_components parts;
+    /// throws InputError naming @p entry otherwise.
+    std::vector<std::string>
+    split_vector_expression(const std::string &expression,
+                            const unsigned int n_components,
+                            const std::string &entry);
+  } // namespace Solver
+} // namespace InvertibleElasticity
+
+#endif

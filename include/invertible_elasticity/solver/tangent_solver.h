@@ -1,0 +1,61 @@
+#ifndef invertible_elasticity_solver_tangent_solver_h
+#define invertible_elasticity_solver_tangent_solver_h
+
+#include <invertible_elasticity/solver/simulation_parameters.h>
+
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <memory>
+#include <vector>
+
+namespace InvertibleElasticity
+{
+  namespace Solver
+  {
+    /**
+     * Linear solves with the tangent K, or with \f$K + c\,ZZ^T\f$ where the
+     * orthonormal columns of Z span the rigid-body motions held by the
+     * rigid body constraint. Iterative: CG or GMRES preconditioned with ML
+     * smoothed-aggregation AMG, told the near null space (translations, and
+     * rotations about the current positions) through ML's parameter list;
+     * direct: Amesos KLU (with the low-rank term, KLU preconditions CG,
+     * which then converges in a few iterations).
+     */
+    class TangentSolver
+    {
+    public:
+      explicit TangentSolver(const LinearSolverParameters &parameters);
+      ~TangentSolver();
+
+      /**
+       * Set up the preconditioner (or factorization) of @p matrix.
+       * @p near_null_space are owned-entry vectors (translations first);
+       * @p low_rank_vectors and @p low_rank_coefficient describe the term
+       * \f$c\,ZZ^T\f$ (empty: none). The references must stay valid until
+       * the last solve().
+       */
+      void
+      initialize(
+        const TrilinosWrappers::SparseMatrix             &matrix,
+        const std::vector<TrilinosWrappers::MPI::Vector> &near_null_space,
+        const std::vector<TrilinosWrappers::MPI::Vector> &low_rank_vectors,
+        const double                                      low_rank_coefficient,
+        const unsigned int                                n_components,
+        const bool higher_order_elements);
+
+      /// Solve; returns the iterations (1 for a direct solve). Throws
+      /// std::runtime_error when the iterative solver does not converge.
+      unsigned int
+      solve(const TrilinosWrappers::MPI::Vector &rhs,
+            TrilinosWrappers::MPI::Vector       &x);
+
+    private:
+      struct Data;
+      const LinearSolverParameters parameters;
+      std::unique_ptr<Data>        data;
+    };
+  } // namespace Solver
+} // namespace InvertibleElasticity
+
+#endif

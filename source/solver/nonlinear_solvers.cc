@@ -1,0 +1,232 @@
+// The two nonlinear solvers of a load step: our energy Newton with a
+// backtracking line search, and SUNDIALS KINSOL. Both talk to the discrete
+// problem only through NonlinearProblem, and this is the only file that
+// touches deal.II's KINSOL wrapper.
+#include <invertible_elasticity/solver/nonlinear_solvers.h>
+
+#include <deal.II/sundials/kinsol.h>
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace InvertibleElasticity
+{
+  namespace Solver
+  {
+    namespace
+    {
+      std::string
+      format(const double x)
+      {
+        std::ostringstream s;
+        s.precision(3);
+        s << std::scientific << x;
+        return s.str();
+      }
+    } // namespace
+
+
+
+    NonlinearSolveResult
+    solve_energy_newton(NonlinearProblem                &problem,
+                        const NonlinearSolverParameters &parameters,
+                        VectorType                      &u)
+    {
+      NonlinearSolveResult result;
+      VectorType           r, d, trial;
+      problem.reinit_vector(r);
+      problem.reinit_vector(d);
+      problem.reinit_vector(trial);
+
+      double energy = 0.;
+      if (!problem.energy(u, energy) || !std::isfinite(energy))
+        {
+          result.failure = "the energy is not defined at the initial guess "
+                           "(an inverted element without extension?)";
+          return result;
+        }
+      if (!problem.residual(u, r))
+        {
+          result.failure = "the residual is not defined at the initial guess";
+          return result;
+        }
+      const double initial_norm = r.l2_norm();
+      const double tolerance =
+        std::max(parameters.absolute_tolerance,
+                 parameters.relative_tolerance * initial_norm);
+      result.residual_norm = initial_norm;
+
+      // The Armijo constant, and an allowance for round-off in the energy
+      // difference near convergence, where r.d is as small as that error.
+      const double armijo = 1e-4;
+      while (true)
+        {
+          if (!std::isfinite(result.residual_norm))
+            {
+              result.failure = "the residual is not finite";
+              return result;
+            }
+          if (result.residual_norm <= tolerance)
+            {
+              result.converged = true;
+              return result;
+            }
+          if (result.iterations == parameters.max_iterations)
+            {
+              result.failure = "no convergence in " +
+                               std::to_string(parameters.max_iterations) +
+                               " iterations (residual " +
+                               format(result.residual_norm) + ", tolerance " +
+                               format(tolerance) + ")";
+              return result;
+            }
+          ++result.iterations;
+
+          problem.setup_jacobian(u);
+          VectorType minus_r(r);
+          minus_r *= -1.;
+          d = 0.;
+          result.linear_iterations += problem.solve_jacobian(minus_r, d);
+          const double slope = r * d;
+          if (!(slope < 0))
+            {
+              result.failure = "the Newton direction is not a descent "
+                               "direction (an indefinite tangent: set "
+                               "Material/Tangent projection = blocks)";
+              return result;
+            }
+
+          const double round_off =
+            64. * std::numeric_limits<double>::epsilon() * std::abs(energy);
+          double alpha        = 1.;
+          double trial_energy = 0.;
+          while (true)
+            {
+              trial = u;
+              trial.add(alpha, d);
+              if (problem.energy(trial, trial_energy) &&
+                  std::isfinite(trial_energy) &&
+                  trial_energy <= energy + armijo * alpha * slope + round_off)
+                break;
+              alpha *= 0.5;
+              if (alpha < parameters.minimum_step_length)
+                {
+                  result.failure =
+                    "the line search found no energy decrease down to "
+                    "step length " +
+                    format(parameters.minimum_step_length) + " (residual " +
+                    format(result.residual_norm) + ")";
+                  return result;
+                }
+            }
+          u.swap(trial);
+          energy = trial_energy;
+          if (!problem.residual(u, r))
+            {
+              result.failure = "the residual is not defined";
+              return result;
+            }
+          result.residual_norm = r.l2_norm();
+        }
+    }
+
+
+
+    NonlinearSolveResult
+    solve_kinsol(NonlinearProblem                &problem,
+                 const NonlinearSolverParameters &parameters,
+                 VectorType                      &u)
+    {
+      NonlinearSolveResult result;
+      VectorType           r;
+      problem.reinit_vector(r);
+      if (!problem.residual(u, r))
+        {
+          result.failure = "the residual is not defined at the initial guess";
+          return result;
+        }
+      const double initial_norm = r.l2_norm();
+      // KINSOL measures the residual in the maximum norm; the l2 tolerance
+      // is converted conservatively and the l2 criterion checked after.
+      const double tolerance =
+        std::max(parameters.absolute_tolerance,
+                 parameters.relative_tolerance * initial_norm);
+      result.residual_norm = initial_norm;
+      if (initial_norm <= tolerance)
+        {
+          result.converged = true;
+          return result;
+        }
+
+      using KINSOL = SUNDIALS::KINSOL<VectorType>;
+      typename KINSOL::AdditionalData data(
+        parameters.kinsol_strategy == "newton" ?
+          KINSOL::AdditionalData::newton :
+          KINSOL::AdditionalData::linesearch,
+        parameters.max_iterations,
+        tolerance / std::sqrt(static_cast<double>(u.size())),
+        0.,
+        false,
+        parameters.jacobian_interval);
+      KINSOL solver(data, u.get_mpi_communicator());
+
+      solver.reinit_vector = [&](VectorType &v) { problem.reinit_vector(v); };
+      // SUNDIALS 6 convention: 0 success, > 0 recoverable (KINSOL shortens
+      // the step), < 0 fatal.
+      solver.residual = [&](const VectorType &x, VectorType &f) -> int {
+        if (!problem.residual(x, f))
+          return 1;
+        for (const auto value : f)
+          if (!std::isfinite(value))
+            return 1;
+        return 0;
+      };
+      solver.setup_jacobian = [&](const VectorType &x,
+                                  const VectorType &) -> int {
+        problem.setup_jacobian(x);
+        return 0;
+      };
+      solver.solve_with_jacobian =
+        [&](const VectorType &rhs, VectorType &x, const double) -> int {
+        try
+          {
+            x = 0.;
+            result.linear_iterations += problem.solve_jacobian(rhs, x);
+          }
+        catch (const std::exception &)
+          {
+            return 1;
+          }
+        return 0;
+      };
+
+      VectorType solution(u);
+      try
+        {
+          result.iterations = solver.solve(solution);
+        }
+      catch (const std::exception &e)
+        {
+          std::string message  = e.what();
+          const auto  position = message.find("KINSOL");
+          result.failure =
+            "KINSOL failed" +
+            (position == std::string::npos ?
+               std::string() :
+               ": " + message.substr(position,
+                                     message.find('\n', position) - position));
+          return result;
+        }
+      if (!problem.residual(solution, r))
+        {
+          result.failure = "the residual is not defined at KINSOL's solution";
+          return result;
+        }
+      result.residual_norm = r.l2_norm();
+      u                    = solution;
+      result.converged     = true;
+      return result;
+    }
+  } // namespace Solver
+} // namespace InvertibleElasticity

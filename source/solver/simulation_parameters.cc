@@ -1,0 +1,608 @@
+#include <invertible_elasticity/base/input_error.h>
+#include <invertible_elasticity/solver/simulation_parameters.h>
+
+#include <deal.II/base/function_parser.h>
+#include <deal.II/base/utilities.h>
+
+#include <sstream>
+
+namespace InvertibleElasticity
+{
+  namespace Solver
+  {
+    namespace
+    {
+      std::vector<types::boundary_id>
+      parse_ids(const std::string &text, const std::string &entry)
+      {
+        std::vector<types::boundary_id> ids;
+        for (const auto &word : Utilities::split_string_list(text, ','))
+          {
+            char      *end = nullptr;
+            const long id  = std::strtol(word.c_str(), &end, 10);
+            if (word.empty() || *end != '\0' || id < 0 || id > 254)
+              throw InputError(entry + ": '" + word +
+                               "' is not an id in [0, 254].");
+            ids.push_back(static_cast<types::boundary_id>(id));
+          }
+        return ids;
+      }
+
+
+
+      std::vector<double>
+      parse_point(const std::string &text,
+                  const unsigned int dim,
+                  const std::string &entry)
+      {
+        std::vector<double> values;
+        for (const auto &word : Utilities::split_string_list(text, ','))
+          {
+            char        *end = nullptr;
+            const double x   = std::strtod(word.c_str(), &end);
+            if (word.empty() || *end != '\0')
+              throw InputError(entry + ": '" + word + "' is not a number.");
+            values.push_back(x);
+          }
+        if (values.size() < dim)
+          throw InputError(entry + ": needs " + std::to_string(dim) +
+                           " numbers, got '" + text + "'.");
+        values.resize(dim);
+        return values;
+      }
+
+
+
+      /// Compile the expression once so that a typo is reported now, naming
+      /// the entry, and not in the middle of a run.
+      template <int dim>
+      void
+      check_expression(const std::string &expression, const std::string &entry)
+      {
+        FunctionParser<dim> function(dim);
+        try
+          {
+            function.initialize(expression_variables(dim),
+                                split_vector_expression(expression, dim, entry),
+                                std::map<std::string, double>(),
+                                true);
+            Point<dim> p;
+            (void)function.value(p, 0);
+          }
+        catch (const InputError &)
+          {
+            throw;
+          }
+        catch (const ExceptionBase &e)
+          {
+            throw InputError(entry + ": cannot parse '" + expression +
+                             "': " + single_line_message(e));
+          }
+      }
+
+
+
+      void
+      check_expression(const std::string &expression,
+                       const unsigned int dim,
+                       const std::string &entry)
+      {
+        if (dim == 2)
+          check_expression<2>(expression, entry);
+        else
+          check_expression<3>(expression, entry);
+      }
+
+
+
+      std::string
+      zero_vector(const unsigned int dim)
+      {
+        return dim == 2 ? "0; 0" : "0; 0; 0";
+      }
+    } // namespace
+
+
+
+    std::string
+    expression_variables(const unsigned int dim)
+    {
+      return dim == 2 ? "x,y,t" : "x,y,z,t";
+    }
+
+
+
+    std::vector<std::string>
+    split_vector_expression(const std::string &expression,
+                            const unsigned int n_components,
+                            const std::string &entry)
+    {
+      const std::vector<std::string> parts =
+        Utilities::split_string_list(expression, ';');
+      if (parts.size() != n_components)
+        throw InputError(entry + ": needs " + std::to_string(n_components) +
+                         " expressions separated by ';', got '" + expression +
+                         "'.");
+      for (const auto &part : parts)
+        if (part.empty())
+          throw InputError(entry + ": an empty expression in '" + expression +
+                           "'.");
+      return parts;
+    }
+
+
+
+    void
+    SimulationParameters::declare_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Finite element");
+      {
+        prm.declare_entry("Polynomial degree",
+                          "1",
+                          Patterns::Integer(1, 2),
+                          "Degree of the Lagrange elements: FE_Q on "
+                          "quadrilaterals/hexahedra, FE_SimplexP on "
+                          "triangles/tetrahedra.");
+        prm.declare_entry("Quadrature points",
+                          "0",
+                          Patterns::Integer(0, 6),
+                          "Gauss points per direction (tensor-product "
+                          "cells) or the QGaussSimplex order; 0 chooses "
+                          "degree + 1.");
+      }
+      prm.leave_subsection();
+
+      for (unsigned int k = 1; k <= max_extra_materials; ++k)
+        {
+          prm.enter_subsection("Material " + std::to_string(k));
+          prm.declare_entry("Material ids",
+                            "",
+                            Patterns::List(Patterns::Integer(0, 254), 0, 255),
+                            "Cells with these material ids use this "
+                            "material; empty: the subsection is unused. "
+                            "Cells with an id listed nowhere use subsection "
+                            "Material.");
+          Material::MaterialParameters::declare_parameters(prm);
+          prm.leave_subsection();
+        }
+
+      prm.enter_subsection("Boundary conditions");
+      {
+        prm.declare_entry(
+          "Rigid body constraint",
+          "auto",
+          Patterns::Selection("auto|on|off"),
+          "on: hold the mean translation and the mean linearized rotation of "
+          "the displacement at their initial values (a penalty that vanishes "
+          "at the solution), so that a body with no Dirichlet boundary has a "
+          "unique equilibrium; auto: on exactly when no Dirichlet boundary "
+          "is given.");
+        for (unsigned int k = 1; k <= max_dirichlet_boundaries; ++k)
+          {
+            prm.enter_subsection("Dirichlet " + std::to_string(k));
+            prm.declare_entry("Boundary ids",
+                              "",
+                              Patterns::List(Patterns::Integer(0, 254), 0, 255),
+                              "Boundary ids on which the displacement is "
+                              "prescribed; empty: the subsection is unused.");
+            prm.declare_entry("Components",
+                              "x, y, z",
+                              Patterns::MultipleSelection("x|y|z"),
+                              "The prescribed components (z only in 3D).");
+            prm.declare_entry("Displacement",
+                              "0; 0; 0",
+                              Patterns::Anything(),
+                              "The displacement in m: dim muParser "
+                              "expressions of the reference coordinates x, "
+                              "y, (z) in m and the time t, separated by ';'. "
+                              "A rotating boundary: e.g. "
+                              "'0; y*(cos(t)-1)-z*sin(t); y*sin(t)+z*(cos(t)-"
+                              "1)'.");
+            prm.leave_subsection();
+          }
+        for (unsigned int k = 1; k <= max_traction_boundaries; ++k)
+          {
+            prm.enter_subsection("Traction " + std::to_string(k));
+            prm.declare_entry("Boundary ids",
+                              "",
+                              Patterns::List(Patterns::Integer(0, 254), 0, 255),
+                              "Boundary ids that carry this traction; empty: "
+                              "the subsection is unused.");
+            prm.declare_entry("Traction",
+                              "0; 0; 0",
+                              Patterns::Anything(),
+                              "Nominal traction (force per reference area, "
+                              "Pa, a dead load): dim expressions of x, y, "
+                              "(z), t separated by ';'.");
+            prm.leave_subsection();
+          }
+      }
+      prm.leave_subsection();
+
+      prm.enter_subsection("Loading");
+      {
+        prm.declare_entry("End time",
+                          "1",
+                          Patterns::Double(0),
+                          "The pseudo-time (s) at which loading ends; the "
+                          "expressions see t in [0, End time].");
+        prm.declare_entry("Time step",
+                          "1",
+                          Patterns::Double(0),
+                          "Pseudo-time increment (s) of a load step; halved "
+                          "when a step fails to converge.");
+        prm.declare_entry("Body force",
+                          "0; 0; 0",
+                          Patterns::Anything(),
+                          "Body force per reference volume in N/m^3 (a dead "
+                          "load): dim expressions of x, y, (z), t.");
+      }
+      prm.leave_subsection();
+
+      prm.enter_subsection("Initial state");
+      {
+        prm.declare_entry("Type",
+                          "rest",
+                          Patterns::Selection(
+                            "rest|displacement|collapsed|scattered"),
+                          "rest: zero displacement; displacement: the "
+                          "expression of entry Displacement; collapsed: every "
+                          "node moved to Collapse point; scattered: every "
+                          "node moved to a random point of the scatter box "
+                          "(the same in serial and parallel for a seed). "
+                          "Dirichlet boundaries take their prescribed values "
+                          "in every case.");
+        prm.declare_entry("Displacement",
+                          "0; 0; 0",
+                          Patterns::Anything(),
+                          "Initial displacement in m: dim expressions of x, "
+                          "y, (z) (t = 0).");
+        prm.declare_entry("Collapse point",
+                          "0, 0, 0",
+                          Patterns::List(Patterns::Double(), 2, 3),
+                          "The point (m) every node is moved to by Type = "
+                          "collapsed.");
+        prm.declare_entry("Scatter lower corner",
+                          "",
+                          Patterns::List(Patterns::Double(), 0, 3),
+                          "Lower corner (m) of the scatter box; empty: the "
+                          "mesh's bounding box.");
+        prm.declare_entry("Scatter upper corner",
+                          "",
+                          Patterns::List(Patterns::Double(), 0, 3),
+                          "Upper corner (m) of the scatter box; empty: the "
+                          "mesh's bounding box.");
+        prm.declare_entry("Random seed",
+                          "1",
+                          Patterns::Integer(0),
+                          "Seed of the scattered positions.");
+      }
+      prm.leave_subsection();
+
+      prm.enter_subsection("Nonlinear solver");
+      {
+        prm.declare_entry("Method",
+                          "newton",
+                          Patterns::Selection("newton|kinsol"),
+                          "newton: Newton's method on the total energy with "
+                          "a backtracking line search that rejects NaN and "
+                          "energy increases (needs an energy, so not with "
+                          "Extension = ife); kinsol: SUNDIALS KINSOL on the "
+                          "residual.");
+        prm.declare_entry("KINSOL strategy",
+                          "linesearch",
+                          Patterns::Selection("newton|linesearch"),
+                          "KINSOL's globalization: plain Newton or its line "
+                          "search on the residual norm.");
+        prm.declare_entry("Maximum iterations",
+                          "50",
+                          Patterns::Integer(1),
+                          "Nonlinear iterations per load step.");
+        prm.declare_entry("Absolute tolerance",
+                          "1e-10",
+                          Patterns::Double(0),
+                          "Converged when the Euclidean norm of the "
+                          "residual (N) is below this, or below Relative "
+                          "tolerance times the step's first residual.");
+        prm.declare_entry("Relative tolerance",
+                          "1e-9",
+                          Patterns::Double(0, 1),
+                          "See Absolute tolerance.");
+        prm.declare_entry("Jacobian rebuild interval",
+                          "1",
+                          Patterns::Integer(1),
+                          "KINSOL: iterations between rebuilds of the "
+                          "Jacobian (1: every iteration, i.e. full Newton; "
+                          "KINSOL's own default would be 10).");
+        prm.declare_entry("Minimum step length",
+                          "1e-6",
+                          Patterns::Double(0, 1),
+                          "newton: the line search gives up below this "
+                          "fraction of the Newton step.");
+        prm.declare_entry("Maximum step halvings",
+                          "6",
+                          Patterns::Integer(0, 30),
+                          "A load step that fails is retried with half the "
+                          "time step, at most this many times in a row.");
+      }
+      prm.leave_subsection();
+
+      prm.enter_subsection("Linear solver");
+      {
+        prm.declare_entry("Type",
+                          "cg",
+                          Patterns::Selection("cg|gmres|direct"),
+                          "cg: conjugate gradients with ML AMG (needs a "
+                          "symmetric positive definite tangent: set "
+                          "Tangent projection = blocks when elements "
+                          "invert); gmres: GMRES with ML AMG; direct: "
+                          "Amesos KLU (small problems).");
+        prm.declare_entry("Relative tolerance",
+                          "1e-8",
+                          Patterns::Double(0, 1),
+                          "Iterative solvers stop at this residual relative "
+                          "to the right-hand side.");
+        prm.declare_entry("Maximum iterations",
+                          "1000",
+                          Patterns::Integer(1),
+                          "Iterative solvers give up after this many "
+                          "iterations.");
+        prm.declare_entry("Near null space",
+                          "rigid body modes",
+                          Patterns::Selection(
+                            "none|translations|rigid body modes"),
+                          "What ML's smoothed aggregation is told about the "
+                          "near null space of the tangent: nothing, the "
+                          "dim translations, or translations and rotations "
+                          "(in the current configuration).");
+        prm.declare_entry("AMG aggregation threshold",
+                          "1e-4",
+                          Patterns::Double(0, 1),
+                          "ML's aggregation threshold.");
+        prm.declare_entry("AMG smoother sweeps",
+                          "2",
+                          Patterns::Integer(1, 10),
+                          "Chebyshev smoother sweeps per level.");
+      }
+      prm.leave_subsection();
+
+      prm.enter_subsection("Output");
+      {
+        prm.declare_entry(
+          "Output folder",
+          "results",
+          Patterns::FileName(Patterns::FileName::output),
+          "Folder of the results (.pvd, .pvtu, .vtu, statistics.csv). The "
+          "run writes into FOLDER.partial and renames it to FOLDER only when "
+          "it succeeds, so a failed run leaves an earlier FOLDER intact.");
+        prm.declare_entry("Base name",
+                          "solution",
+                          Patterns::Anything(),
+                          "Name of the .pvd series and prefix of its files.");
+        prm.declare_entry("Output interval",
+                          "1",
+                          Patterns::Integer(1),
+                          "Write the fields every this many load steps (and "
+                          "always the first and the last).");
+        prm.declare_entry("Write fields",
+                          "true",
+                          Patterns::Bool(),
+                          "Whether to write VTU/PVTU/PVD files (statistics."
+                          "csv is always written).");
+        prm.declare_entry("Reference displacement",
+                          "",
+                          Patterns::Anything(),
+                          "Optional exact solution (dim expressions of x, "
+                          "y, (z), t): the largest nodal error of the final "
+                          "state is printed (patch and closed-form tests).");
+        prm.declare_entry("Timer summary",
+                          "true",
+                          Patterns::Bool(),
+                          "Print the wall-time summary at the end.");
+      }
+      prm.leave_subsection();
+    }
+
+
+
+    void
+    SimulationParameters::parse_parameters(ParameterHandler &prm)
+    {
+      dimension              = prm.get_integer("Dimension");
+      const unsigned int dim = dimension;
+
+      prm.enter_subsection("Geometry");
+      mesh.parse_parameters(prm, dim);
+      prm.leave_subsection();
+
+      prm.enter_subsection("Finite element");
+      finite_element.degree            = prm.get_integer("Polynomial degree");
+      finite_element.quadrature_points = prm.get_integer("Quadrature points");
+      prm.leave_subsection();
+
+      prm.enter_subsection("Material");
+      default_material.parse_parameters(prm, "Material");
+      prm.leave_subsection();
+      extra_materials.clear();
+      material_of_id.clear();
+      for (unsigned int k = 1; k <= max_extra_materials; ++k)
+        {
+          const std::string section = "Material " + std::to_string(k);
+          prm.enter_subsection(section);
+          const auto ids =
+            parse_ids(prm.get("Material ids"), section + "/Material ids");
+          if (!ids.empty())
+            {
+              Material::MaterialParameters material;
+              material.parse_parameters(prm, section);
+              for (const auto id : ids)
+                if (!material_of_id.emplace(id, extra_materials.size()).second)
+                  throw InputError(section + "/Material ids: material id " +
+                                   std::to_string(id) +
+                                   " is listed in two subsections.");
+              extra_materials.push_back(material);
+            }
+          prm.leave_subsection();
+        }
+
+      prm.enter_subsection("Boundary conditions");
+      boundary                       = BoundaryParameters();
+      boundary.rigid_body_constraint = prm.get("Rigid body constraint");
+      for (unsigned int k = 1; k <= max_dirichlet_boundaries; ++k)
+        {
+          const std::string section = "Dirichlet " + std::to_string(k);
+          prm.enter_subsection(section);
+          const std::string prefix = "Boundary conditions/" + section + "/";
+          DirichletBoundary d;
+          d.boundary_ids =
+            parse_ids(prm.get("Boundary ids"), prefix + "Boundary ids");
+          if (!d.boundary_ids.empty())
+            {
+              d.components.assign(dim, false);
+              for (const auto &c :
+                   Utilities::split_string_list(prm.get("Components"), ','))
+                {
+                  const unsigned int i = c[0] - 'x';
+                  if (i >= dim)
+                    throw InputError(prefix + "Components: '" + c +
+                                     "' is not a component in 2D.");
+                  d.components[i] = true;
+                }
+              if (std::find(d.components.begin(), d.components.end(), true) ==
+                  d.components.end())
+                throw InputError(prefix + "Components: none given.");
+              d.displacement = prm.get("Displacement");
+              if (dim == 2 && d.displacement == "0; 0; 0")
+                d.displacement = zero_vector(2);
+              check_expression(d.displacement, dim, prefix + "Displacement");
+              boundary.dirichlet.push_back(d);
+            }
+          prm.leave_subsection();
+        }
+      for (unsigned int k = 1; k <= max_traction_boundaries; ++k)
+        {
+          const std::string section = "Traction " + std::to_string(k);
+          prm.enter_subsection(section);
+          const std::string prefix = "Boundary conditions/" + section + "/";
+          TractionBoundary  t;
+          t.boundary_ids =
+            parse_ids(prm.get("Boundary ids"), prefix + "Boundary ids");
+          if (!t.boundary_ids.empty())
+            {
+              t.traction = prm.get("Traction");
+              if (dim == 2 && t.traction == "0; 0; 0")
+                t.traction = zero_vector(2);
+              check_expression(t.traction, dim, prefix + "Traction");
+              boundary.traction.push_back(t);
+            }
+          prm.leave_subsection();
+        }
+      prm.leave_subsection();
+
+      prm.enter_subsection("Loading");
+      loading.end_time  = prm.get_double("End time");
+      loading.time_step = prm.get_double("Time step");
+      if (!(loading.end_time > 0))
+        throw InputError("Loading/End time: must be positive.");
+      if (!(loading.time_step > 0))
+        throw InputError("Loading/Time step: must be positive.");
+      loading.body_force = prm.get("Body force");
+      if (dim == 2 && loading.body_force == "0; 0; 0")
+        loading.body_force = zero_vector(2);
+      check_expression(loading.body_force, dim, "Loading/Body force");
+      prm.leave_subsection();
+
+      prm.enter_subsection("Initial state");
+      initial_state.type         = prm.get("Type");
+      initial_state.displacement = prm.get("Displacement");
+      if (dim == 2 && initial_state.displacement == "0; 0; 0")
+        initial_state.displacement = zero_vector(2);
+      if (initial_state.type == "displacement")
+        check_expression(initial_state.displacement,
+                         dim,
+                         "Initial state/Displacement");
+      initial_state.collapse_point =
+        parse_point(prm.get("Collapse point"),
+                    dim,
+                    "Initial state/Collapse point");
+      const std::string lower = prm.get("Scatter lower corner");
+      const std::string upper = prm.get("Scatter upper corner");
+      if (lower.empty() != upper.empty())
+        throw InputError("Initial state/Scatter upper corner: give both "
+                         "corners or neither.");
+      initial_state.scatter_lower.clear();
+      initial_state.scatter_upper.clear();
+      if (!lower.empty())
+        {
+          initial_state.scatter_lower =
+            parse_point(lower, dim, "Initial state/Scatter lower corner");
+          initial_state.scatter_upper =
+            parse_point(upper, dim, "Initial state/Scatter upper corner");
+          for (unsigned int i = 0; i < dim; ++i)
+            if (!(initial_state.scatter_upper[i] >
+                  initial_state.scatter_lower[i]))
+              throw InputError("Initial state/Scatter upper corner: must "
+                               "exceed the lower corner in every coordinate.");
+        }
+      initial_state.seed = prm.get_integer("Random seed");
+      prm.leave_subsection();
+
+      prm.enter_subsection("Nonlinear solver");
+      nonlinear.method             = prm.get("Method");
+      nonlinear.kinsol_strategy    = prm.get("KINSOL strategy");
+      nonlinear.max_iterations     = prm.get_integer("Maximum iterations");
+      nonlinear.absolute_tolerance = prm.get_double("Absolute tolerance");
+      nonlinear.relative_tolerance = prm.get_double("Relative tolerance");
+      nonlinear.jacobian_interval =
+        prm.get_integer("Jacobian rebuild interval");
+      nonlinear.minimum_step_length = prm.get_double("Minimum step length");
+      nonlinear.max_step_halvings   = prm.get_integer("Maximum step halvings");
+      if (!(nonlinear.absolute_tolerance > 0) &&
+          !(nonlinear.relative_tolerance > 0))
+        throw InputError("Nonlinear solver/Absolute tolerance: it and "
+                         "Relative tolerance cannot both be zero.");
+      prm.leave_subsection();
+
+      auto uses_ife = [](const Material::MaterialParameters &m) {
+        return m.extension == Material::Extension::ife;
+      };
+      bool any_ife = uses_ife(default_material);
+      for (const auto &m : extra_materials)
+        any_ife = any_ife || uses_ife(m);
+      if (any_ife && nonlinear.method == "newton")
+        throw InputError("Nonlinear solver/Method: newton minimizes the "
+                         "energy, and Extension = ife has none; use kinsol.");
+
+      prm.enter_subsection("Linear solver");
+      linear.type               = prm.get("Type");
+      linear.relative_tolerance = prm.get_double("Relative tolerance");
+      linear.max_iterations     = prm.get_integer("Maximum iterations");
+      linear.near_null_space    = prm.get("Near null space");
+      linear.aggregation_threshold =
+        prm.get_double("AMG aggregation threshold");
+      linear.smoother_sweeps = prm.get_integer("AMG smoother sweeps");
+      prm.leave_subsection();
+
+      prm.enter_subsection("Output");
+      output.folder                 = prm.get("Output folder");
+      output.base_name              = prm.get("Base name");
+      output.interval               = prm.get_integer("Output interval");
+      output.write_vtu              = prm.get_bool("Write fields");
+      output.reference_displacement = prm.get("Reference displacement");
+      output.timer_summary          = prm.get_bool("Timer summary");
+      if (output.folder.empty() || output.folder == "." || output.folder == "/")
+        throw InputError("Output/Output folder: must name a folder of its "
+                         "own, got '" +
+                         output.folder + "'.");
+      if (output.base_name.empty() ||
+          output.base_name.find('/') != std::string::npos)
+        throw InputError("Output/Base name: must be a plain file name, got '" +
+                         output.base_name + "'.");
+      if (!output.reference_displacement.empty())
+        check_expression(output.reference_displacement,
+                         dim,
+                         "Output/Reference displacement");
+      prm.leave_subsection();
+    }
+  } // namespace Solver
+} // namespace InvertibleElasticity
