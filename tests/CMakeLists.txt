@@ -14,16 +14,30 @@ endif()
 # add_command_tests(): one test per <name>.cmd in the current folder. The
 # .cmd file holds the command-line arguments (@SOURCE_DIR@ stands for the
 # folder); <name>.stdin, if present, is the standard input; <name>.output
-# holds the expected stdout, stderr and exit status.
+# holds the expected stdout, stderr and exit status; <name>.numdiff, if
+# present, holds numdiff's tolerance options instead of the defaults. A name
+# ending in .mpirun=N (deal.II's convention) runs under mpiexec with N ranks.
 function(add_command_tests)
   get_filename_component(_category ${CMAKE_CURRENT_SOURCE_DIR} NAME)
   file(GLOB _commands ${CMAKE_CURRENT_SOURCE_DIR}/*.cmd)
   foreach(_cmd ${_commands})
-    get_filename_component(_name ${_cmd} NAME_WE)
+    get_filename_component(_file ${_cmd} NAME)
+    string(REGEX REPLACE "\\.cmd$" "" _name ${_file})
+    set(_ranks 0)
+    if(_name MATCHES "\\.mpirun=([0-9]+)$")
+      set(_ranks ${CMAKE_MATCH_1})
+    endif()
     set(_stdin ${CMAKE_CURRENT_SOURCE_DIR}/${_name}.stdin)
     if(NOT EXISTS ${_stdin})
       set(_stdin /dev/null)
     endif()
+    set(_numdiff_options "-a;1e-6;-r;1e-8")
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_name}.numdiff)
+      file(READ ${CMAKE_CURRENT_SOURCE_DIR}/${_name}.numdiff _numdiff_options)
+      string(STRIP "${_numdiff_options}" _numdiff_options)
+      separate_arguments(_numdiff_options UNIX_COMMAND "${_numdiff_options}")
+    endif()
+    string(REPLACE ";" "," _numdiff_options "${_numdiff_options}")
     set(_dir ${CMAKE_CURRENT_BINARY_DIR}/${_name})
     file(MAKE_DIRECTORY ${_dir})
     add_test(NAME ${_category}/${_name}
@@ -34,9 +48,15 @@ function(add_command_tests)
         -DSTDIN=${_stdin}
         -DEXPECTED=${CMAKE_CURRENT_SOURCE_DIR}/${_name}.output
         -DNUMDIFF=${NUMDIFF_EXECUTABLE}
+        "-DNUMDIFF_OPTIONS=${_numdiff_options}"
+        -DRANKS=${_ranks}
+        -DMPIEXEC=${DEAL_II_MPIEXEC}
         -P ${CMAKE_SOURCE_DIR}/tests/run_command_test.cmake
       WORKING_DIRECTORY ${_dir})
     set_tests_properties(${_category}/${_name} PROPERTIES LABELS ${_category} TIMEOUT 600)
+    if(_ranks GREATER 0)
+      set_tests_properties(${_category}/${_name} PROPERTIES PROCESSORS ${_ranks})
+    endif()
   endforeach()
 endfunction()
 
@@ -45,6 +65,7 @@ add_subdirectory(material)
 add_subdirectory(driver)
 add_subdirectory(contour)
 add_subdirectory(mesh)
+add_subdirectory(simulation)
 
 # Formatting: every C++ file must be as clang-format (with .clang-format)
 # leaves it.

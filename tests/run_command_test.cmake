@@ -15,7 +15,16 @@ if(_meshes)
   file(COPY ${_meshes} DESTINATION .)
 endif()
 
-execute_process(COMMAND ${EXECUTABLE} ${_arguments}
+# RANKS > 0: run under mpiexec (as root Open MPI needs to be told it may).
+set(_launcher)
+if(RANKS GREATER 0)
+  set(ENV{OMPI_ALLOW_RUN_AS_ROOT} 1)
+  set(ENV{OMPI_ALLOW_RUN_AS_ROOT_CONFIRM} 1)
+  set(ENV{OMPI_MCA_rmaps_base_oversubscribe} 1)
+  set(_launcher ${MPIEXEC} -n ${RANKS})
+endif()
+
+execute_process(COMMAND ${_launcher} ${EXECUTABLE} ${_arguments}
   INPUT_FILE ${STDIN}
   OUTPUT_VARIABLE _stdout
   ERROR_VARIABLE _stderr
@@ -24,7 +33,11 @@ string(REPLACE "${SOURCE_DIR}/" "" _stdout "${_stdout}")
 string(REPLACE "${SOURCE_DIR}/" "" _stderr "${_stderr}")
 file(WRITE output "stdout:\n${_stdout}stderr:\n${_stderr}exit status: ${_status}\n")
 
-execute_process(COMMAND ${NUMDIFF} -a 1e-6 -r 1e-8 -s " \t\n=,:;<>[](){}^"
+if(NOT NUMDIFF_OPTIONS)
+  set(NUMDIFF_OPTIONS "-a,1e-6,-r,1e-8")
+endif()
+string(REPLACE "," ";" _numdiff_options "${NUMDIFF_OPTIONS}")
+execute_process(COMMAND ${NUMDIFF} ${_numdiff_options} -s " \t\n=,:;<>[](){}^"
     ${EXPECTED} output
   OUTPUT_VARIABLE _diff
   RESULT_VARIABLE _diff_status)

@@ -34,10 +34,11 @@ namespace InvertibleElasticity
                         VectorType                      &u)
     {
       NonlinearSolveResult result;
-      VectorType           r, d, trial;
+      VectorType           r, d, trial, trial_residual;
       problem.reinit_vector(r);
       problem.reinit_vector(d);
       problem.reinit_vector(trial);
+      problem.reinit_vector(trial_residual);
 
       double energy = 0.;
       if (!problem.energy(u, energy) || !std::isfinite(energy))
@@ -56,6 +57,9 @@ namespace InvertibleElasticity
         std::max(parameters.absolute_tolerance,
                  parameters.relative_tolerance * initial_norm);
       result.residual_norm = initial_norm;
+      // The size of the energy at the start of the step, the scale of the
+      // round-off of later energy differences.
+      const double energy_scale = std::abs(energy);
 
       // The Armijo constant, and an allowance for round-off in the energy
       // difference near convergence, where r.d is as small as that error.
@@ -106,9 +110,23 @@ namespace InvertibleElasticity
               trial = u;
               trial.add(alpha, d);
               if (problem.energy(trial, trial_energy) &&
-                  std::isfinite(trial_energy) &&
-                  trial_energy <= energy + armijo * alpha * slope + round_off)
-                break;
+                  std::isfinite(trial_energy))
+                {
+                  if (trial_energy <=
+                      energy + armijo * alpha * slope + round_off)
+                    break;
+                  // Near the minimum the predicted decrease r.d falls below
+                  // the round-off of the energy sum itself (terms of size
+                  // mu cancel to ~0): there the energy cannot tell, and a
+                  // step that the energy does not visibly reject is taken
+                  // if it reduces the residual norm instead.
+                  if (std::abs(trial_energy - energy) <=
+                        1e-10 * (std::abs(energy) + energy_scale) &&
+                      problem.residual(trial, trial_residual) &&
+                      trial_residual.l2_norm() <
+                        (1. - armijo * alpha) * result.residual_norm)
+                    break;
+                }
               alpha *= 0.5;
               if (alpha < parameters.minimum_step_length)
                 {

@@ -242,7 +242,7 @@ namespace InvertibleElasticity
           << ", min J = " << std::setprecision(6) << summary.min_J << '\n';
 
       // Reaction forces: the internal minus the external force, summed over
-      // the DoFs of each Dirichlet subsection, per component.
+      // the DoFs of each Dirichlet subsection, per prescribed component.
       if (!parameters.boundary.dirichlet.empty())
         {
           VectorType forces;
@@ -268,15 +268,16 @@ namespace InvertibleElasticity
                                                 ids);
               out << "reaction force on Dirichlet " << k + 1 << ":";
               for (unsigned int c = 0; c < dim; ++c)
-                {
-                  double sum = 0.;
-                  for (const auto dof : boundary_dofs)
-                    if (locally_owned_dofs.is_element(dof) &&
-                        component_dofs[c].is_element(dof))
-                      sum += forces[dof];
-                  out << ' ' << std::setprecision(10)
-                      << Utilities::MPI::sum(sum, communicator);
-                }
+                if (d.components[c])
+                  {
+                    double sum = 0.;
+                    for (const auto dof : boundary_dofs)
+                      if (locally_owned_dofs.is_element(dof) &&
+                          component_dofs[c].is_element(dof))
+                        sum += forces[dof];
+                    out << ' ' << "xyz"[c] << ' ' << std::setprecision(10)
+                        << Utilities::MPI::sum(sum, communicator);
+                  }
               out << '\n';
             }
         }

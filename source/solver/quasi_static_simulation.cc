@@ -62,7 +62,10 @@ namespace InvertibleElasticity
       : communicator(communicator)
       , parameters(parameters)
       , pcout(std::cout, Utilities::MPI::this_mpi_process(communicator) == 0)
-      , timer(communicator, pcout, TimerOutput::never, TimerOutput::wall_times)
+      // Without a communicator: the MPI statistics are gathered explicitly at
+      // the end, and a failed run must not meet a collective call in the
+      // destructor.
+      , timer(pcout, TimerOutput::never, TimerOutput::wall_times)
       , tangent_solver(parameters.linear)
     {
       TimerOutput::Scope scope(timer, "setup");

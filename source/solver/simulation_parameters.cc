@@ -459,8 +459,12 @@ namespace InvertibleElasticity
           if (!d.boundary_ids.empty())
             {
               d.components.assign(dim, false);
+              std::string components = prm.get("Components");
+              // The default names z, which a 2D problem does not have.
+              if (dim == 2 && components == "x, y, z")
+                components = "x, y";
               for (const auto &c :
-                   Utilities::split_string_list(prm.get("Components"), ','))
+                   Utilities::split_string_list(components, ','))
                 {
                   const unsigned int i = c[0] - 'x';
                   if (i >= dim)

@@ -1,0 +1,1 @@
+@SOURCE_DIR@/bad_components_2d.prm

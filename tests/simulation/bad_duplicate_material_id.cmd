@@ -1,0 +1,1 @@
+@SOURCE_DIR@/bad_duplicate_material_id.prm

@@ -1,0 +1,1 @@
+@SOURCE_DIR@/bad_missing_mesh.prm

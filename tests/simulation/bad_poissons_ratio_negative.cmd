@@ -1,0 +1,1 @@
+@SOURCE_DIR@/bad_poissons_ratio_negative.prm

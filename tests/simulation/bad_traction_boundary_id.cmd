@@ -1,0 +1,1 @@
+@SOURCE_DIR@/bad_traction_boundary_id.prm

@@ -1,0 +1,1 @@
+@SOURCE_DIR@/bimaterial_gmsh_2d.prm

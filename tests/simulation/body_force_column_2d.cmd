@@ -1,0 +1,1 @@
+@SOURCE_DIR@/body_force_column_2d.prm

@@ -1,0 +1,1 @@
+@SOURCE_DIR@/collapsed_hex_3d.prm

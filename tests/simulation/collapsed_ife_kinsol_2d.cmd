@@ -1,0 +1,1 @@
+@SOURCE_DIR@/collapsed_ife_kinsol_2d.prm

@@ -1,0 +1,1 @@
+@SOURCE_DIR@/patch_hex_2d.prm

@@ -1,0 +1,1 @@
+@SOURCE_DIR@/rotation_hex_3d.prm

@@ -1,0 +1,1 @@
+@SOURCE_DIR@/scattered_tet_2d.prm

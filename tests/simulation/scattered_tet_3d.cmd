@@ -1,0 +1,1 @@
+@SOURCE_DIR@/scattered_tet_3d.prm

@@ -1,0 +1,1 @@
+@SOURCE_DIR@/traction_bar_3d.prm
