@@ -31,7 +31,8 @@ namespace InvertibleElasticity
     NonlinearSolveResult
     solve_energy_newton(NonlinearProblem                &problem,
                         const NonlinearSolverParameters &parameters,
-                        VectorType                      &u)
+                        VectorType                      &u,
+                        const double                     reference_norm)
     {
       NonlinearSolveResult result;
       VectorType           r, d, trial, trial_residual;
@@ -55,7 +56,8 @@ namespace InvertibleElasticity
       const double initial_norm = r.l2_norm();
       const double tolerance =
         std::max(parameters.absolute_tolerance,
-                 parameters.relative_tolerance * initial_norm);
+                 parameters.relative_tolerance *
+                   std::max(initial_norm, reference_norm));
       result.residual_norm = initial_norm;
       // The size of the energy at the start of the step, the scale of the
       // round-off of later energy differences.
@@ -154,7 +156,8 @@ namespace InvertibleElasticity
     NonlinearSolveResult
     solve_kinsol(NonlinearProblem                &problem,
                  const NonlinearSolverParameters &parameters,
-                 VectorType                      &u)
+                 VectorType                      &u,
+                 const double                     reference_norm)
     {
       NonlinearSolveResult result;
       VectorType           r;
@@ -169,7 +172,8 @@ namespace InvertibleElasticity
       // is converted conservatively and the l2 criterion checked after.
       const double tolerance =
         std::max(parameters.absolute_tolerance,
-                 parameters.relative_tolerance * initial_norm);
+                 parameters.relative_tolerance *
+                   std::max(initial_norm, reference_norm));
       result.residual_norm = initial_norm;
       if (initial_norm <= tolerance)
         {

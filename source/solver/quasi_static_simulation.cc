@@ -331,10 +331,9 @@ namespace InvertibleElasticity
                 const Point<dim> X           = fe_values.quadrature_point(i);
                 Point<dim>       x           = X;
                 if (displacement != nullptr)
-                  for (unsigned int j = 0; j < dofs.size(); ++j)
-                    if (fe->system_to_component_index(j).second == node)
-                      x[fe->system_to_component_index(j).first] +=
-                        displacement_ghosted[dofs[j]];
+                  for (unsigned int c = 0; c < dim; ++c)
+                    x[c] += displacement_ghosted
+                      [dofs[fe->component_to_system_index(c, node)]];
                 v[dofs[i]] = f(X, x, component);
               }
           }
@@ -547,6 +546,97 @@ namespace InvertibleElasticity
 
 
 
+    // The first guess of a load step. Writing the new Dirichlet values into
+    // the last state would shear the layer of elements next to a moving
+    // boundary (and invert it for a large step); instead, one linearized
+    // step K d = -r with d = g(t) - u on the constrained DoFs spreads the
+    // boundary increment over the body. Where that guess leaves the energy
+    // undefined, the plain boundary values are used.
+    template <int dim>
+    double
+    QuasiStaticSimulation<dim>::predict(const double t)
+    {
+      if (parameters.boundary.dirichlet.empty())
+        return 0.;
+      VectorType target(solution);
+      apply_boundary_values(t, target);
+      VectorType increment(target);
+      increment -= solution;
+      if (increment.linfty_norm() == 0.)
+        return 0.;
+
+      TimerOutput::Scope scope(timer, "predictor");
+      // Inhomogeneities -d on the constrained DoFs: the assembled right-hand
+      // side is then r + K_fc d on the free rows, and the solution x of
+      // K x = rhs is -d there, so that the increment is -x.
+      AffineConstraints<double> constraints;
+      constraints.reinit(locally_relevant_dofs);
+      {
+        VectorType increment_ghosted(locally_owned_dofs,
+                                     locally_relevant_dofs,
+                                     communicator);
+        increment_ghosted = increment;
+        for (const auto dof : locally_relevant_dofs)
+          if (zero_constraints.is_constrained(dof))
+            {
+              constraints.add_line(dof);
+              constraints.set_inhomogeneity(dof, -increment_ghosted[dof]);
+            }
+      }
+      constraints.close();
+
+      VectorType rhs;
+      reinit_vector(rhs);
+      if (!assemble(solution, nullptr, &rhs, true, true, &constraints))
+        {
+          solution = target;
+          return 0.;
+        }
+      tangent_solver.initialize(tangent_matrix,
+                                near_null_space_for(solution),
+                                rigid_modes,
+                                rigid_penalty,
+                                dim,
+                                parameters.finite_element.degree > 1);
+      VectorType x;
+      reinit_vector(x);
+      try
+        {
+          tangent_solver.solve(rhs, x);
+        }
+      catch (const std::exception &)
+        {
+          solution = target;
+          return rhs.l2_norm();
+        }
+      VectorType predicted(solution);
+      predicted.add(-1., x);
+      // Exactly the boundary values on the constrained DoFs.
+      apply_boundary_values(t, predicted);
+      double e = 0.;
+      if ((energy_defined && energy(predicted, e) && std::isfinite(e)) ||
+          (!energy_defined && residual(predicted, x)))
+        solution = predicted;
+      else
+        solution = target;
+      // The force scale of this step, for the relative tolerance.
+      return rhs.l2_norm();
+    }
+
+
+
+    template <int dim>
+    std::vector<VectorType>
+    QuasiStaticSimulation<dim>::near_null_space_for(const VectorType &u) const
+    {
+      if (parameters.linear.type == "direct" ||
+          parameters.linear.near_null_space == "none")
+        return {};
+      return rigid_body_modes(&u);
+    }
+
+
+
     template <int dim>
     void
     QuasiStaticSimulation<dim>::run()
@@ -578,9 +668,9 @@ namespace InvertibleElasticity
       while (time < end * (1. - 1e-12))
         {
           Timer        wall;
-          const double dt_try = std::min(dt, end - time);
-          saved               = solution;
-          apply_boundary_values(time + dt_try, solution);
+          const double dt_try     = std::min(dt, end - time);
+          saved                   = solution;
+          const double step_force = predict(time + dt_try);
           for (auto &f : tractions)
             f->set_time(time + dt_try);
           body_force->set_time(time + dt_try);
@@ -588,9 +678,10 @@ namespace InvertibleElasticity
           NonlinearSolveResult result;
           {
             TimerOutput::Scope scope(timer, "nonlinear solve");
-            result = (nonlinear.method == "newton" ?
-                        solve_energy_newton(*this, nonlinear, solution) :
-                        solve_kinsol(*this, nonlinear, solution));
+            result =
+              (nonlinear.method == "newton" ?
+                 solve_energy_newton(*this, nonlinear, solution, step_force) :
+                 solve_kinsol(*this, nonlinear, solution, step_force));
           }
           if (!result.converged)
             {
@@ -706,9 +797,7 @@ namespace InvertibleElasticity
           }
       }
       TimerOutput::Scope scope(timer, "linear solver setup");
-      if (parameters.linear.type != "direct" &&
-          parameters.linear.near_null_space != "none")
-        near_null_space = rigid_body_modes(&u);
+      near_null_space = near_null_space_for(u);
       tangent_solver.initialize(tangent_matrix,
                                 near_null_space,
                                 rigid_modes,
@@ -734,12 +823,17 @@ namespace InvertibleElasticity
 
     template <int dim>
     bool
-    QuasiStaticSimulation<dim>::assemble(const VectorType &u,
-                                         double           *energy,
-                                         VectorType       *residual,
-                                         const bool        assemble_matrix,
-                                         const bool        apply_constraints)
+    QuasiStaticSimulation<dim>::assemble(
+      const VectorType                &u,
+      double                          *energy,
+      VectorType                      *residual,
+      const bool                       assemble_matrix,
+      const bool                       apply_constraints,
+      const AffineConstraints<double> *predictor_constraints)
     {
+      const AffineConstraints<double> &constraints =
+        predictor_constraints != nullptr ? *predictor_constraints :
+                                           zero_constraints;
       ghosted = u;
       if (residual != nullptr)
         {
@@ -882,8 +976,13 @@ namespace InvertibleElasticity
           if (residual != nullptr && !apply_constraints)
             residual->add(dofs, cell_rhs);
           else if (residual != nullptr && assemble_matrix)
-            zero_constraints.distribute_local_to_global(
-              cell_matrix, cell_rhs, dofs, tangent_matrix, *residual);
+            constraints.distribute_local_to_global(cell_matrix,
+                                                   cell_rhs,
+                                                   dofs,
+                                                   tangent_matrix,
+                                                   *residual,
+                                                   &constraints !=
+                                                     &zero_constraints);
           else if (residual != nullptr)
             zero_constraints.distribute_local_to_global(cell_rhs,
                                                         dofs,

@@ -70,12 +70,17 @@ namespace InvertibleElasticity
      * \f$E(u + \alpha d) \le E(u) + 10^{-4}\alpha\, r\cdot d\f$ (an
      * undefined or NaN energy counts as an increase); fails when \f$\alpha\f$
      * falls below the minimum step, when d is not a descent direction, or
-     * after the maximum number of iterations.
+     * after the maximum number of iterations. Converged when the residual
+     * norm is below the absolute tolerance or the relative tolerance times
+     * the larger of the initial residual norm and @p reference_norm (the
+     * force scale of the load step, when the initial guess is already
+     * close).
      */
     NonlinearSolveResult
     solve_energy_newton(NonlinearProblem                &problem,
                         const NonlinearSolverParameters &parameters,
-                        VectorType                      &u);
+                        VectorType                      &u,
+                        const double                     reference_norm = 0.);
 
     /**
      * SUNDIALS KINSOL (Newton or its line search on the residual norm)
@@ -85,7 +90,8 @@ namespace InvertibleElasticity
     NonlinearSolveResult
     solve_kinsol(NonlinearProblem                &problem,
                  const NonlinearSolverParameters &parameters,
-                 VectorType                      &u);
+                 VectorType                      &u,
+                 const double                     reference_norm = 0.);
   } // namespace Solver
 } // namespace InvertibleElasticity
 

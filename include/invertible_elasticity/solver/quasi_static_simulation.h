@@ -113,6 +113,15 @@ namespace InvertibleElasticity
       setup_rigid_body_constraint();
       void
       set_initial_state();
+      /// The first guess of the load step that ends at @p t: one
+      /// linearized step that carries the Dirichlet increment into the body.
+      /// Returns the norm of that step's right-hand side (the force scale
+      /// of the step).
+      double
+      predict(const double t);
+      /// The near null space handed to AMG at the state @p u.
+      std::vector<VectorType>
+      near_null_space_for(const VectorType &u) const;
       /// Write the Dirichlet values at @p t into @p u.
       void
       apply_boundary_values(const double t, VectorType &u) const;
@@ -121,14 +130,18 @@ namespace InvertibleElasticity
        * One pass over the locally owned cells: the energy (if @p energy),
        * the residual (if @p residual; with the constrained rows zeroed
        * when @p apply_constraints) and the tangent (if @p assemble_matrix).
+       * With @p predictor_constraints (inhomogeneous, matrix and residual
+       * together) their inhomogeneities enter the right-hand side.
        * Returns false, collectively, where the material is undefined.
        */
       bool
-      assemble(const VectorType &u,
-               double           *energy,
-               VectorType       *residual,
-               const bool        assemble_matrix,
-               const bool        apply_constraints = true);
+      assemble(
+        const VectorType                &u,
+        double                          *energy,
+        VectorType                      *residual,
+        const bool                       assemble_matrix,
+        const bool                       apply_constraints     = true,
+        const AffineConstraints<double> *predictor_constraints = nullptr);
 
       /// Call @p f(X, x, c) for every locally owned DoF with reference
       /// support point X, current position x (with @p displacement, or X
