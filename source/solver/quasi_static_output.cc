@@ -282,6 +282,10 @@ namespace InvertibleElasticity
             }
         }
 
+      if (parameters.linear.type != "direct")
+        out << "AMG hierarchies built: "
+            << tangent_solver.n_preconditioner_builds() << '\n';
+
       if (!parameters.output.reference_displacement.empty())
         {
           FunctionParser<dim> exact(dim);

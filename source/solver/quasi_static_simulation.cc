@@ -592,12 +592,13 @@ namespace InvertibleElasticity
           solution = target;
           return 0.;
         }
-      tangent_solver.initialize(tangent_matrix,
-                                near_null_space_for(solution),
-                                rigid_modes,
-                                rigid_penalty,
-                                dim,
-                                parameters.finite_element.degree > 1);
+      tangent_solver.initialize(
+        tangent_matrix,
+        [this]() { return near_null_space_for(solution); },
+        rigid_modes,
+        rigid_penalty,
+        dim,
+        parameters.finite_element.degree > 1);
       VectorType x;
       reinit_vector(x);
       try
@@ -797,13 +798,16 @@ namespace InvertibleElasticity
           }
       }
       TimerOutput::Scope scope(timer, "linear solver setup");
-      near_null_space = near_null_space_for(u);
-      tangent_solver.initialize(tangent_matrix,
-                                near_null_space,
-                                rigid_modes,
-                                rigid_penalty,
-                                dim,
-                                parameters.finite_element.degree > 1);
+      // The state the near null space is computed at, kept for a rebuild
+      // of the preconditioner during a later solve.
+      tangent_state = u;
+      tangent_solver.initialize(
+        tangent_matrix,
+        [this]() { return near_null_space_for(tangent_state); },
+        rigid_modes,
+        rigid_penalty,
+        dim,
+        parameters.finite_element.degree > 1);
     }
 
 

@@ -359,6 +359,14 @@ namespace InvertibleElasticity
                           "1e-4",
                           Patterns::Double(0, 1),
                           "ML's aggregation threshold.");
+        prm.declare_entry("Reuse preconditioner",
+                          "true",
+                          Patterns::Bool(),
+                          "cg, gmres: keep the AMG hierarchy of an earlier "
+                          "tangent while CG needs at most max(5, 50 %) more "
+                          "iterations than right after it was built (its "
+                          "set-up costs several solves); false: rebuild it "
+                          "for every tangent.");
         prm.declare_entry("AMG smoother sweeps",
                           "2",
                           Patterns::Integer(1, 10),
@@ -584,7 +592,8 @@ namespace InvertibleElasticity
       linear.near_null_space    = prm.get("Near null space");
       linear.aggregation_threshold =
         prm.get_double("AMG aggregation threshold");
-      linear.smoother_sweeps = prm.get_integer("AMG smoother sweeps");
+      linear.smoother_sweeps      = prm.get_integer("AMG smoother sweeps");
+      linear.reuse_preconditioner = prm.get_bool("Reuse preconditioner");
       prm.leave_subsection();
 
       prm.enter_subsection("Output");

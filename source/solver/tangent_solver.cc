@@ -8,6 +8,7 @@
 
 #include <Epetra_MultiVector.h>
 #include <Teuchos_ParameterList.hpp>
+#include <functional>
 #include <stdexcept>
 
 namespace InvertibleElasticity
@@ -59,6 +60,19 @@ namespace InvertibleElasticity
       std::unique_ptr<Epetra_MultiVector>             modes;
       SolverControl                                   direct_control;
       std::unique_ptr<TrilinosWrappers::SolverDirect> direct;
+
+      std::function<std::vector<TrilinosVector>()> near_null_space;
+      unsigned int                                 n_components = 1;
+      bool                                         higher_order = false;
+      /// The state of the AMG hierarchy: built at all, built for an
+      /// earlier matrix, not yet used since built; CG iterations of the
+      /// first and of the last solve since.
+      bool         amg_built              = false;
+      bool         stale                  = false;
+      bool         just_built             = false;
+      unsigned int iterations_after_build = 0;
+      unsigned int last_iterations        = 0;
+      unsigned int n_builds               = 0;
     };
 
 
@@ -74,18 +88,21 @@ namespace InvertibleElasticity
 
 
 
-    void
+    bool
     TangentSolver::initialize(
-      const TrilinosWrappers::SparseMatrix &matrix,
-      const std::vector<TrilinosVector>    &near_null_space,
-      const std::vector<TrilinosVector>    &low_rank_vectors,
-      const double                          low_rank_coefficient,
-      const unsigned int                    n_components,
-      const bool                            higher_order_elements)
+      const TrilinosWrappers::SparseMatrix               &matrix,
+      const std::function<std::vector<TrilinosVector>()> &near_null_space,
+      const std::vector<TrilinosVector>                  &low_rank_vectors,
+      const double                                        low_rank_coefficient,
+      const unsigned int                                  n_components,
+      const bool                                          higher_order_elements)
     {
       data->op.matrix = &matrix;
       data->op.z      = low_rank_vectors.empty() ? nullptr : &low_rank_vectors;
-      data->op.coefficient = low_rank_coefficient;
+      data->op.coefficient  = low_rank_coefficient;
+      data->near_null_space = near_null_space;
+      data->n_components    = n_components;
+      data->higher_order    = higher_order_elements;
 
       if (parameters.type == "direct")
         {
@@ -94,24 +111,47 @@ namespace InvertibleElasticity
             TrilinosWrappers::SolverDirect::AdditionalData(false,
                                                            "Amesos_Klu"));
           data->direct->initialize(matrix);
-          return;
+          return true;
         }
 
+      // Keep the AMG hierarchy of an earlier tangent while CG needs at most
+      // a few more iterations than right after it was built: its set-up
+      // costs several solves (doc/benchmarks.md).
+      const bool reuse = parameters.reuse_preconditioner && data->amg_built &&
+                         data->last_iterations <=
+                           std::max(data->iterations_after_build + 5,
+                                    (3 * data->iterations_after_build) / 2);
+      data->stale = reuse;
+      if (reuse)
+        return false;
+      build_preconditioner();
+      return true;
+    }
+
+
+
+    void
+    TangentSolver::build_preconditioner()
+    {
+      const TrilinosWrappers::SparseMatrix &matrix = *data->op.matrix;
       TrilinosWrappers::PreconditionAMG::AdditionalData amg_data;
       amg_data.elliptic              = true;
-      amg_data.higher_order_elements = higher_order_elements;
+      amg_data.higher_order_elements = data->higher_order;
       amg_data.smoother_sweeps       = parameters.smoother_sweeps;
       amg_data.aggregation_threshold = parameters.aggregation_threshold;
       Teuchos::ParameterList              ml_list;
       std::unique_ptr<Epetra_MultiVector> unused;
       amg_data.set_parameters(ml_list, unused, matrix);
 
+      const std::vector<TrilinosVector> modes =
+        parameters.near_null_space == "none" ? std::vector<TrilinosVector>() :
+                                               data->near_null_space();
       std::size_t n_modes = 0;
       if (parameters.near_null_space == "translations")
-        n_modes = n_components;
+        n_modes = data->n_components;
       else if (parameters.near_null_space == "rigid body modes")
-        n_modes = near_null_space.size();
-      n_modes = std::min(n_modes, near_null_space.size());
+        n_modes = modes.size();
+      n_modes = std::min(n_modes, modes.size());
       if (n_modes > 0)
         {
           // deal.II 9.4's PreconditionAMG takes only constant modes; the
@@ -120,19 +160,22 @@ namespace InvertibleElasticity
           data->modes = std::make_unique<Epetra_MultiVector>(map, n_modes);
           for (std::size_t k = 0; k < n_modes; ++k)
             {
-              const Epetra_MultiVector &v =
-                near_null_space[k].trilinos_vector();
+              const Epetra_MultiVector &v = modes[k].trilinos_vector();
               AssertThrow(v.MyLength() == map.NumMyElements(),
                           ExcInternalError());
               for (int i = 0; i < v.MyLength(); ++i)
                 (*data->modes)[k][i] = v[0][i];
             }
-          ml_list.set("PDE equations", static_cast<int>(n_components));
+          ml_list.set("PDE equations", static_cast<int>(data->n_components));
           ml_list.set("null space: type", "pre-computed");
           ml_list.set("null space: dimension", static_cast<int>(n_modes));
           ml_list.set("null space: vectors", data->modes->Values());
         }
       data->amg.initialize(matrix, ml_list);
+      data->amg_built  = true;
+      data->stale      = false;
+      data->just_built = true;
+      ++data->n_builds;
     }
 
 
@@ -150,35 +193,57 @@ namespace InvertibleElasticity
                             parameters.relative_tolerance * rhs.l2_norm(),
                             false,
                             false);
-      try
-        {
-          if (parameters.type == "direct")
-            {
-              DirectPreconditioner preconditioner;
-              preconditioner.solver = data->direct.get();
-              SolverCG<TrilinosVector> cg(control);
-              cg.solve(data->op, x, rhs, preconditioner);
-            }
-          else if (parameters.type == "cg")
-            {
-              SolverCG<TrilinosVector> cg(control);
-              cg.solve(data->op, x, rhs, data->amg);
-            }
-          else
-            {
-              SolverGMRES<TrilinosVector> gmres(
-                control, SolverGMRES<TrilinosVector>::AdditionalData(100));
-              gmres.solve(data->op, x, rhs, data->amg);
-            }
-        }
-      catch (const SolverControl::NoConvergence &e)
-        {
-          throw std::runtime_error(
-            "the linear solver (" + parameters.type + ") did not converge in " +
-            std::to_string(e.last_step) + " iterations (residual " +
-            std::to_string(e.last_residual) + ")");
-        }
+      // A reused AMG hierarchy that no longer converges is rebuilt once.
+      for (unsigned int attempt = 0;; ++attempt)
+        try
+          {
+            if (attempt > 0)
+              x = 0.;
+            if (parameters.type == "direct")
+              {
+                DirectPreconditioner preconditioner;
+                preconditioner.solver = data->direct.get();
+                SolverCG<TrilinosVector> cg(control);
+                cg.solve(data->op, x, rhs, preconditioner);
+              }
+            else if (parameters.type == "cg")
+              {
+                SolverCG<TrilinosVector> cg(control);
+                cg.solve(data->op, x, rhs, data->amg);
+              }
+            else
+              {
+                SolverGMRES<TrilinosVector> gmres(
+                  control, SolverGMRES<TrilinosVector>::AdditionalData(100));
+                gmres.solve(data->op, x, rhs, data->amg);
+              }
+            break;
+          }
+        catch (const SolverControl::NoConvergence &e)
+          {
+            if (data->stale && attempt == 0)
+              {
+                build_preconditioner();
+                continue;
+              }
+            throw std::runtime_error(
+              "the linear solver (" + parameters.type +
+              ") did not converge in " + std::to_string(e.last_step) +
+              " iterations (residual " + std::to_string(e.last_residual) + ")");
+          }
+      if (data->just_built)
+        data->iterations_after_build = control.last_step();
+      data->just_built      = false;
+      data->last_iterations = control.last_step();
       return control.last_step();
+    }
+
+
+
+    unsigned int
+    TangentSolver::n_preconditioner_builds() const
+    {
+      return data->n_builds;
     }
   } // namespace Solver
 } // namespace InvertibleElasticity

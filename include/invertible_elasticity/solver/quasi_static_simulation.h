@@ -193,7 +193,7 @@ namespace InvertibleElasticity
       VectorType                     solution;
       VectorType                     ghosted;
       TangentSolver                  tangent_solver;
-      std::vector<VectorType>        near_null_space;
+      VectorType                     tangent_state;
 
       std::vector<Material::HyperelasticMaterial<dim>> materials;
       std::map<types::material_id, unsigned int>       material_of_id;

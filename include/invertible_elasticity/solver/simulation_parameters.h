@@ -105,6 +105,8 @@ namespace InvertibleElasticity
       std::string  near_null_space       = "rigid body modes";
       double       aggregation_threshold = 1e-4;
       unsigned int smoother_sweeps       = 2;
+      /// Keep the AMG hierarchy across Newton iterations while it works.
+      bool reuse_preconditioner = true;
     };
 
     /// `subsection Output`.

@@ -6,6 +6,7 @@
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -29,20 +30,29 @@ namespace InvertibleElasticity
       ~TangentSolver();
 
       /**
-       * Set up the preconditioner (or factorization) of @p matrix.
-       * @p near_null_space are owned-entry vectors (translations first);
-       * @p low_rank_vectors and @p low_rank_coefficient describe the term
-       * \f$c\,ZZ^T\f$ (empty: none). The references must stay valid until
-       * the last solve().
+       * Take @p matrix (kept by reference until the last solve()) and set
+       * up its preconditioner or factorization. @p near_null_space returns
+       * owned-entry vectors, translations first; it is called only when
+       * the AMG hierarchy is built. @p low_rank_vectors and
+       * @p low_rank_coefficient describe the term \f$c\,ZZ^T\f$ (empty:
+       * none). With `Reuse preconditioner`, an AMG hierarchy built for an
+       * earlier matrix is kept while CG needs at most max(5, 50 %) more
+       * iterations than right after it was built (and rebuilt when a solve
+       * with it fails). Returns whether it was (re)built.
        */
-      void
+      bool
       initialize(
-        const TrilinosWrappers::SparseMatrix             &matrix,
-        const std::vector<TrilinosWrappers::MPI::Vector> &near_null_space,
+        const TrilinosWrappers::SparseMatrix &matrix,
+        const std::function<std::vector<TrilinosWrappers::MPI::Vector>()>
+                                                         &near_null_space,
         const std::vector<TrilinosWrappers::MPI::Vector> &low_rank_vectors,
         const double                                      low_rank_coefficient,
         const unsigned int                                n_components,
         const bool higher_order_elements);
+
+      /// How often the AMG hierarchy was built.
+      unsigned int
+      n_preconditioner_builds() const;
 
       /// Solve; returns the iterations (1 for a direct solve). Throws
       /// std::runtime_error when the iterative solver does not converge.
@@ -51,6 +61,9 @@ namespace InvertibleElasticity
             TrilinosWrappers::MPI::Vector       &x);
 
     private:
+      void
+      build_preconditioner();
+
       struct Data;
       const LinearSolverParameters parameters;
       std::unique_ptr<Data>        data;
