@@ -1,5 +1,8 @@
 #include <invertible_elasticity/base/input_error.h>
 
+#include <deal.II/base/utilities.h>
+
+#include <cstdlib>
 #include <sstream>
 
 namespace InvertibleElasticity
@@ -14,5 +17,22 @@ namespace InvertibleElasticity
     while (words >> word)
       message += (message.empty() ? "" : " ") + word;
     return message;
+  }
+
+
+
+  std::vector<double>
+  parse_numbers(const std::string &text, const std::string &entry)
+  {
+    std::vector<double> values;
+    for (const auto &word : dealii::Utilities::split_string_list(text, ','))
+      {
+        char        *end = nullptr;
+        const double x   = std::strtod(word.c_str(), &end);
+        if (word.empty() || *end != '\0')
+          throw InputError(entry + ": '" + word + "' is not a number.");
+        values.push_back(x);
+      }
+    return values;
   }
 } // namespace InvertibleElasticity

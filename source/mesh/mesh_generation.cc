@@ -15,25 +15,6 @@ namespace InvertibleElasticity
 {
   namespace Mesh
   {
-    namespace
-    {
-      std::vector<double>
-      parse_doubles(const std::string &text, const std::string &entry)
-      {
-        std::vector<double> values;
-        for (const auto &word : Utilities::split_string_list(text, ','))
-          {
-            char        *end = nullptr;
-            const double x   = std::strtod(word.c_str(), &end);
-            if (word.empty() || *end != '\0')
-              throw InputError("Geometry/" + entry + ": '" + word +
-                               "' is not a number.");
-            values.push_back(x);
-          }
-        return values;
-      }
-
-    } // namespace
 
 
 
@@ -106,14 +87,16 @@ namespace InvertibleElasticity
     MeshParameters::parse_parameters(const ParameterHandler &prm,
                                      const unsigned int      dim)
     {
-      source       = prm.get("Mesh source");
-      generator    = prm.get("Generator");
-      cell_type    = prm.get("Cell type");
-      lower_corner = parse_doubles(prm.get("Lower corner"), "Lower corner");
-      upper_corner = parse_doubles(prm.get("Upper corner"), "Upper corner");
+      source    = prm.get("Mesh source");
+      generator = prm.get("Generator");
+      cell_type = prm.get("Cell type");
+      lower_corner =
+        parse_numbers(prm.get("Lower corner"), "Geometry/Lower corner");
+      upper_corner =
+        parse_numbers(prm.get("Upper corner"), "Geometry/Upper corner");
       subdivisions.clear();
       for (const double x :
-           parse_doubles(prm.get("Subdivisions"), "Subdivisions"))
+           parse_numbers(prm.get("Subdivisions"), "Geometry/Subdivisions"))
         subdivisions.push_back(static_cast<unsigned int>(x));
       radius            = prm.get_double("Radius");
       half_length       = prm.get_double("Half length");

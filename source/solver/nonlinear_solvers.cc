@@ -24,6 +24,29 @@ namespace InvertibleElasticity
         s << std::scientific << x;
         return s.str();
       }
+      /// The residual at the initial guess, its norm in @p result and the
+      /// tolerance of the solve; false (with the failure set) where the
+      /// residual is not defined.
+      bool
+      initial_residual(NonlinearProblem                &problem,
+                       const NonlinearSolverParameters &parameters,
+                       const VectorType                &u,
+                       const double                     reference_norm,
+                       VectorType                      &r,
+                       double                          &tolerance,
+                       NonlinearSolveResult            &result)
+      {
+        if (!problem.residual(u, r))
+          {
+            result.failure = "the residual is not defined at the initial guess";
+            return false;
+          }
+        result.residual_norm = r.l2_norm();
+        tolerance            = std::max(parameters.absolute_tolerance,
+                             parameters.relative_tolerance *
+                               std::max(result.residual_norm, reference_norm));
+        return true;
+      }
     } // namespace
 
 
@@ -48,17 +71,10 @@ namespace InvertibleElasticity
                            "(an inverted element without extension?)";
           return result;
         }
-      if (!problem.residual(u, r))
-        {
-          result.failure = "the residual is not defined at the initial guess";
-          return result;
-        }
-      const double initial_norm = r.l2_norm();
-      const double tolerance =
-        std::max(parameters.absolute_tolerance,
-                 parameters.relative_tolerance *
-                   std::max(initial_norm, reference_norm));
-      result.residual_norm = initial_norm;
+      double tolerance = 0.;
+      if (!initial_residual(
+            problem, parameters, u, reference_norm, r, tolerance, result))
+        return result;
       // The size of the energy at the start of the step, the scale of the
       // round-off of later energy differences.
       const double energy_scale = std::abs(energy);
@@ -162,20 +178,13 @@ namespace InvertibleElasticity
       NonlinearSolveResult result;
       VectorType           r;
       problem.reinit_vector(r);
-      if (!problem.residual(u, r))
-        {
-          result.failure = "the residual is not defined at the initial guess";
-          return result;
-        }
-      const double initial_norm = r.l2_norm();
       // KINSOL measures the residual in the maximum norm; the l2 tolerance
-      // is converted conservatively and the l2 criterion checked after.
-      const double tolerance =
-        std::max(parameters.absolute_tolerance,
-                 parameters.relative_tolerance *
-                   std::max(initial_norm, reference_norm));
-      result.residual_norm = initial_norm;
-      if (initial_norm <= tolerance)
+      // is converted conservatively below.
+      double tolerance = 0.;
+      if (!initial_residual(
+            problem, parameters, u, reference_norm, r, tolerance, result))
+        return result;
+      if (result.residual_norm <= tolerance)
         {
           result.converged = true;
           return result;

@@ -35,20 +35,27 @@ namespace InvertibleElasticity
                   const unsigned int dim,
                   const std::string &entry)
       {
-        std::vector<double> values;
-        for (const auto &word : Utilities::split_string_list(text, ','))
-          {
-            char        *end = nullptr;
-            const double x   = std::strtod(word.c_str(), &end);
-            if (word.empty() || *end != '\0')
-              throw InputError(entry + ": '" + word + "' is not a number.");
-            values.push_back(x);
-          }
+        std::vector<double> values = parse_numbers(text, entry);
         if (values.size() < dim)
           throw InputError(entry + ": needs " + std::to_string(dim) +
                            " numbers, got '" + text + "'.");
         values.resize(dim);
         return values;
+      }
+
+
+
+      /// An entry "Boundary ids" or "Material ids": a list of ids, empty
+      /// meaning that the subsection is unused.
+      void
+      declare_id_list(ParameterHandler  &prm,
+                      const std::string &name,
+                      const std::string &documentation)
+      {
+        prm.declare_entry(name,
+                          "",
+                          Patterns::List(Patterns::Integer(0, 254), 0, 255),
+                          documentation);
       }
 
 
@@ -155,13 +162,12 @@ namespace InvertibleElasticity
       for (unsigned int k = 1; k <= max_extra_materials; ++k)
         {
           prm.enter_subsection("Material " + std::to_string(k));
-          prm.declare_entry("Material ids",
-                            "",
-                            Patterns::List(Patterns::Integer(0, 254), 0, 255),
-                            "Cells with these material ids use this "
-                            "material; empty: the subsection is unused. "
-                            "Cells with an id listed nowhere use subsection "
-                            "Material.");
+          declare_id_list(prm,
+                          "Material ids",
+                          "Cells with these material ids use this "
+                          "material; empty: the subsection is unused. "
+                          "Cells with an id listed nowhere use subsection "
+                          "Material.");
           Material::MaterialParameters::declare_parameters(prm);
           prm.leave_subsection();
         }
@@ -180,11 +186,10 @@ namespace InvertibleElasticity
         for (unsigned int k = 1; k <= max_dirichlet_boundaries; ++k)
           {
             prm.enter_subsection("Dirichlet " + std::to_string(k));
-            prm.declare_entry("Boundary ids",
-                              "",
-                              Patterns::List(Patterns::Integer(0, 254), 0, 255),
-                              "Boundary ids on which the displacement is "
-                              "prescribed; empty: the subsection is unused.");
+            declare_id_list(prm,
+                            "Boundary ids",
+                            "Boundary ids on which the displacement is "
+                            "prescribed; empty: the subsection is unused.");
             prm.declare_entry("Components",
                               "x, y, z",
                               Patterns::MultipleSelection("x|y|z"),
@@ -203,11 +208,10 @@ namespace InvertibleElasticity
         for (unsigned int k = 1; k <= max_traction_boundaries; ++k)
           {
             prm.enter_subsection("Traction " + std::to_string(k));
-            prm.declare_entry("Boundary ids",
-                              "",
-                              Patterns::List(Patterns::Integer(0, 254), 0, 255),
-                              "Boundary ids that carry this traction; empty: "
-                              "the subsection is unused.");
+            declare_id_list(prm,
+                            "Boundary ids",
+                            "Boundary ids that carry this traction; empty: "
+                            "the subsection is unused.");
             prm.declare_entry("Traction",
                               "0; 0; 0",
                               Patterns::Anything(),

@@ -5,6 +5,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace InvertibleElasticity
 {
@@ -23,6 +24,12 @@ namespace InvertibleElasticity
   /// error of ParameterHandler or GridIn) on one line, for an InputError.
   std::string
   single_line_message(const dealii::ExceptionBase &exception);
+
+  /// The comma-separated numbers of @p text; throws InputError naming
+  /// @p entry (e.g. "Geometry/Lower corner") at the first word that is not
+  /// a number.
+  std::vector<double>
+  parse_numbers(const std::string &text, const std::string &entry);
 } // namespace InvertibleElasticity
 
 #endif
