@@ -29,6 +29,9 @@ execute_process(COMMAND ${_launcher} ${EXECUTABLE} ${_arguments}
   OUTPUT_VARIABLE _stdout
   ERROR_VARIABLE _stderr
   RESULT_VARIABLE _status)
+# Timer tables (lines starting with '|' or '+') hold wall times, which a
+# test never compares.
+string(REGEX REPLACE "\n[|+][^\n]*" "" _stdout "${_stdout}")
 string(REPLACE "${SOURCE_DIR}/" "" _stdout "${_stdout}")
 string(REPLACE "${SOURCE_DIR}/" "" _stderr "${_stderr}")
 file(WRITE output "stdout:\n${_stdout}stderr:\n${_stderr}exit status: ${_status}\n")

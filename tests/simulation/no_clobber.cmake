@@ -1,6 +1,7 @@
 cmake_minimum_required(VERSION 3.13)
 # A failed run never overwrites an earlier run's results: a good run writes
-# results/, then a run that does not converge (exit status 4) and a run with
+# results/ (statistics.csv with the documented columns, the .pvd series
+# naming its .pvtu files, one .vtu per rank), then a run that does not converge (exit status 4) and a run with
 # bad input (exit status 1), both aimed at the same folder, must leave
 # results/ as it was; the failed run's last converged state is in
 # results.partial/.
@@ -16,9 +17,20 @@ function(run prm expected_status)
   endif()
 endfunction()
 
-run(patch_tet_2d.prm 0)
-if(NOT EXISTS no_clobber/results/statistics.csv)
-  message(FATAL_ERROR "the good run wrote no results/statistics.csv")
+run(scattered_hex_3d.prm 0)
+foreach(_file statistics.csv solution.pvd solution_0000.pvtu solution_0000.0.vtu
+    solution_0001.pvtu solution_0001.0.vtu)
+  if(NOT EXISTS no_clobber/results/${_file})
+    message(FATAL_ERROR "the good run wrote no results/${_file}")
+  endif()
+endforeach()
+file(STRINGS no_clobber/results/statistics.csv _header LIMIT_COUNT 1)
+if(NOT _header STREQUAL "step,time,dt,newton_iterations,linear_iterations,elastic_energy,kinetic_energy,inverted_cells,min_J,wall_seconds")
+  message(FATAL_ERROR "unexpected statistics.csv header: ${_header}")
+endif()
+file(READ no_clobber/results/solution.pvd _pvd)
+if(NOT _pvd MATCHES "file=\"solution_0001.pvtu\"")
+  message(FATAL_ERROR "solution.pvd does not list solution_0001.pvtu:\n${_pvd}")
 endif()
 file(READ no_clobber/results/statistics.csv _before)
 if(EXISTS no_clobber/results.partial)

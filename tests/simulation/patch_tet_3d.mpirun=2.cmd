@@ -1,0 +1,1 @@
+@SOURCE_DIR@/patch_tet_3d.prm
