@@ -32,10 +32,14 @@ namespace InvertibleElasticity
       prm.declare_entry(
         "Tangent projection",
         "none",
-        Patterns::Selection("none|blocks"),
+        Patterns::Selection("none|blocks|adaptive"),
         "none: the exact stress derivative dP/dF. blocks: clamp the negative "
         "eigenvalues of the blocks of dP/dF in the SVD frame to zero, which "
-        "makes it positive semidefinite (for conjugate gradients).");
+        "makes it positive semidefinite (for conjugate gradients). "
+        "adaptive (simulations with Method = newton): the exact derivative, "
+        "and the projected one only for a Newton iteration whose direction "
+        "is not a descent direction or whose linear solve fails; elsewhere "
+        "as none.");
       prm.declare_entry(
         "Extension",
         "none",
@@ -109,6 +113,7 @@ namespace InvertibleElasticity
       const std::string projection = prm.get("Tangent projection");
       tangent_projection = (projection == "blocks" ? TangentProjection::blocks :
                                                      TangentProjection::none);
+      adaptive_projection = (projection == "adaptive");
     }
   } // namespace Material
 } // namespace InvertibleElasticity

@@ -108,14 +108,35 @@ namespace InvertibleElasticity
           problem.setup_jacobian(u);
           VectorType minus_r(r);
           minus_r *= -1.;
-          d = 0.;
-          result.linear_iterations += problem.solve_jacobian(minus_r, d);
-          const double slope = r * d;
-          if (!(slope < 0))
+          // With an exact tangent that is indefinite here, the step may not
+          // descend or the solve may fail: retry once with the projection.
+          double      slope = 0.;
+          std::string why;
+          for (unsigned int attempt = 0; attempt < 2; ++attempt)
             {
-              result.failure = "the Newton direction is not a descent "
-                               "direction (an indefinite tangent: set "
-                               "Material/Tangent projection = blocks)";
+              if (attempt == 1 && !problem.project_tangent())
+                break;
+              why.clear();
+              d = 0.;
+              try
+                {
+                  result.linear_iterations +=
+                    problem.solve_jacobian(minus_r, d);
+                  slope = r * d;
+                  if (slope < 0)
+                    break;
+                  why = "the Newton direction is not a descent direction (an "
+                        "indefinite tangent: set Material/Tangent projection "
+                        "= blocks or adaptive)";
+                }
+              catch (const std::exception &e)
+                {
+                  why = e.what();
+                }
+            }
+          if (!why.empty())
+            {
+              result.failure = why;
               return result;
             }
 

@@ -282,6 +282,9 @@ namespace InvertibleElasticity
             }
         }
 
+      if (adaptive_projection)
+        out << "Newton iterations with the projected tangent: "
+            << n_projected_tangents << '\n';
       if (parameters.linear.type != "direct")
         out << "AMG hierarchies built: "
             << tangent_solver.n_preconditioner_builds() << '\n';

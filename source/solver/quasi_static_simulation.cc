@@ -175,7 +175,15 @@ namespace InvertibleElasticity
         prm.enter_subsection(section);
         materials.push_back(
           Material::HyperelasticMaterial<dim>::create(m, prm));
+        // The twin with the projected tangent, for Tangent projection =
+        // adaptive (for the other settings it equals the material).
+        Material::MaterialParameters projected = m;
+        if (m.adaptive_projection)
+          projected.tangent_projection = Material::TangentProjection::blocks;
+        projected_materials.push_back(
+          Material::HyperelasticMaterial<dim>::create(projected, prm));
         prm.leave_subsection();
+        adaptive_projection = adaptive_projection || m.adaptive_projection;
         energy_defined =
           energy_defined && m.extension != Material::Extension::ife;
         max_youngs_modulus =
@@ -813,6 +821,21 @@ namespace InvertibleElasticity
 
 
     template <int dim>
+    bool
+    QuasiStaticSimulation<dim>::project_tangent()
+    {
+      if (!adaptive_projection || use_projected_tangent)
+        return false;
+      use_projected_tangent = true;
+      setup_jacobian(tangent_state);
+      use_projected_tangent = false;
+      ++n_projected_tangents;
+      return true;
+    }
+
+
+
+    template <int dim>
     unsigned int
     QuasiStaticSimulation<dim>::solve_jacobian(const VectorType &rhs,
                                                VectorType       &x)
@@ -883,7 +906,10 @@ namespace InvertibleElasticity
           const auto id       = cell->material_id();
           const auto material = material_of_id.find(id);
           const Material::HyperelasticMaterial<dim> &law =
-            materials[material == material_of_id.end() ? 0 : material->second];
+            (use_projected_tangent && assemble_matrix ?
+               projected_materials :
+               materials)[material == material_of_id.end() ? 0 :
+                                                             material->second];
           cell_matrix = 0.;
           cell_rhs    = 0.;
 

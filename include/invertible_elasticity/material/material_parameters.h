@@ -47,7 +47,11 @@ namespace InvertibleElasticity
       std::string       model = "neo_hookean";
       ElasticModuli     moduli;
       TangentProjection tangent_projection = TangentProjection::none;
-      Extension         extension          = Extension::none;
+      /// `Tangent projection = adaptive`: tangent_projection is none, and a
+      /// simulation falls back to the blocks projection where Newton needs
+      /// it.
+      bool      adaptive_projection = false;
+      Extension extension           = Extension::none;
       /// The threshold epsilon (paper: 0.4 for c1, 0.9 for c2 and ife).
       double threshold = 0.;
       /// k/E, the stiffness of the C1 extension's quadratic term per Young's

@@ -47,6 +47,18 @@ namespace InvertibleElasticity
       virtual void
       setup_jacobian(const VectorType &u) = 0;
 
+      /**
+       * Replace the tangent of the last setup_jacobian() by its SPD
+       * projection (`Tangent projection = adaptive`), ready for
+       * solve_jacobian(); false where there is nothing to switch to. The
+       * next setup_jacobian() is exact again.
+       */
+      virtual bool
+      project_tangent()
+      {
+        return false;
+      }
+
       /// Solve tangent * @p x = @p rhs; returns the iteration count and
       /// throws InputError-free std::runtime_error when the solver fails.
       virtual unsigned int
@@ -69,8 +81,10 @@ namespace InvertibleElasticity
      * d -> d/2 until the energy decreases by the Armijo condition
      * \f$E(u + \alpha d) \le E(u) + 10^{-4}\alpha\, r\cdot d\f$ (an
      * undefined or NaN energy counts as an increase); fails when \f$\alpha\f$
-     * falls below the minimum step, when d is not a descent direction, or
-     * after the maximum number of iterations. Converged when the residual
+     * falls below the minimum step, when d is not a descent direction (or
+     * the linear solve fails) even with the projected tangent of
+     * NonlinearProblem::project_tangent(), or after the maximum number of
+     * iterations. Converged when the residual
      * norm is below the absolute tolerance or the relative tolerance times
      * the larger of the initial residual norm and @p reference_norm (the
      * force scale of the load step, when the initial guess is already

@@ -77,6 +77,8 @@ namespace InvertibleElasticity
       residual(const VectorType &u, VectorType &r) override;
       void
       setup_jacobian(const VectorType &u) override;
+      bool
+      project_tangent() override;
       unsigned int
       solve_jacobian(const VectorType &rhs, VectorType &x) override;
 
@@ -196,9 +198,15 @@ namespace InvertibleElasticity
       VectorType                     tangent_state;
 
       std::vector<Material::HyperelasticMaterial<dim>> materials;
-      std::map<types::material_id, unsigned int>       material_of_id;
-      bool                                             energy_defined = true;
-      double                                           max_youngs_modulus = 0.;
+      /// The same materials with the blocks projection where `Tangent
+      /// projection = adaptive`, used by project_tangent().
+      std::vector<Material::HyperelasticMaterial<dim>> projected_materials;
+      bool                                       adaptive_projection   = false;
+      bool                                       use_projected_tangent = false;
+      unsigned int                               n_projected_tangents  = 0;
+      std::map<types::material_id, unsigned int> material_of_id;
+      bool                                       energy_defined     = true;
+      double                                     max_youngs_modulus = 0.;
 
       std::unique_ptr<FunctionParser<dim>>              body_force;
       std::vector<std::unique_ptr<FunctionParser<dim>>> tractions;

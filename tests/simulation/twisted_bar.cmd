@@ -1,0 +1,1 @@
+@SOURCE_DIR@/../../parameter_files/twisted_bar.prm
