@@ -307,7 +307,9 @@ namespace InvertibleElasticity
                           Patterns::Double(0),
                           "Converged when the Euclidean norm of the "
                           "residual (N) is below this, or below Relative "
-                          "tolerance times the step's first residual.");
+                          "tolerance times the larger of the step's first "
+                          "residual and its force scale (the right-hand "
+                          "side of the step's predictor).");
         prm.declare_entry("Relative tolerance",
                           "1e-9",
                           Patterns::Double(0, 1),
