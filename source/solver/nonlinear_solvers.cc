@@ -4,6 +4,7 @@
 // touches deal.II's KINSOL wrapper.
 #include <invertible_elasticity/solver/nonlinear_solvers.h>
 
+#include <deal.II/base/mpi.h>
 #include <deal.II/sundials/kinsol.h>
 
 #include <cmath>
@@ -105,21 +106,33 @@ namespace InvertibleElasticity
             }
           ++result.iterations;
 
-          problem.setup_jacobian(u);
+          try
+            {
+              problem.setup_jacobian(u);
+            }
+          catch (const std::exception &e)
+            {
+              result.failure =
+                std::string("the tangent could not be set up: ") + e.what();
+              return result;
+            }
           VectorType minus_r(r);
           minus_r *= -1.;
           // With an exact tangent that is indefinite here, the step may not
           // descend or the solve may fail: retry once with the projection.
           double      slope = 0.;
-          std::string why;
+          std::string why, first_failure;
           for (unsigned int attempt = 0; attempt < 2; ++attempt)
             {
-              if (attempt == 1 && !problem.project_tangent())
-                break;
               why.clear();
               d = 0.;
               try
                 {
+                  if (attempt == 1 && !problem.project_tangent())
+                    {
+                      why = first_failure;
+                      break;
+                    }
                   result.linear_iterations +=
                     problem.solve_jacobian(minus_r, d);
                   slope = r * d;
@@ -133,6 +146,8 @@ namespace InvertibleElasticity
                 {
                   why = e.what();
                 }
+              if (attempt == 0)
+                first_failure = why;
             }
           if (!why.empty())
             {
@@ -226,17 +241,30 @@ namespace InvertibleElasticity
       solver.reinit_vector = [&](VectorType &v) { problem.reinit_vector(v); };
       // SUNDIALS 6 convention: 0 success, > 0 recoverable (KINSOL shortens
       // the step), < 0 fatal.
+      const MPI_Comm communicator = u.get_mpi_communicator();
       solver.residual = [&](const VectorType &x, VectorType &f) -> int {
         if (!problem.residual(x, f))
           return 1;
+        // Every rank must give KINSOL the same answer.
+        bool finite = true;
         for (const auto value : f)
-          if (!std::isfinite(value))
-            return 1;
-        return 0;
+          finite = finite && std::isfinite(value);
+        return Utilities::MPI::min(finite ? 1 : 0, communicator) == 1 ? 0 : 1;
       };
+      // No exception may cross SUNDIALS' C frames: a failed set-up is
+      // recorded and reported after KINSOL returns.
+      std::string setup_failure;
       solver.setup_jacobian = [&](const VectorType &x,
                                   const VectorType &) -> int {
-        problem.setup_jacobian(x);
+        try
+          {
+            problem.setup_jacobian(x);
+          }
+        catch (const std::exception &e)
+          {
+            setup_failure = e.what();
+            return 1;
+          }
         return 0;
       };
       solver.solve_with_jacobian =
@@ -276,8 +304,22 @@ namespace InvertibleElasticity
           return result;
         }
       result.residual_norm = r.l2_norm();
-      u                    = solution;
-      result.converged     = true;
+      if (!setup_failure.empty())
+        {
+          result.failure = "the tangent could not be set up: " + setup_failure;
+          return result;
+        }
+      // KINSOL also returns normally when its step stalls (KIN_STEP_LT_STPTOL),
+      // which need not be a solution.
+      if (!(result.residual_norm <= tolerance))
+        {
+          result.failure = "KINSOL stopped at residual " +
+                           format(result.residual_norm) + " (tolerance " +
+                           format(tolerance) + ")";
+          return result;
+        }
+      u                = solution;
+      result.converged = true;
       return result;
     }
   } // namespace Solver

@@ -6,6 +6,7 @@
 #include <invertible_elasticity/kinematics/signed_svd.h>
 #include <invertible_elasticity/solver/quasi_static_simulation.h>
 
+#include <deal.II/base/mpi.h>
 #include <deal.II/base/utilities.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_values.h>
@@ -32,17 +33,22 @@ namespace InvertibleElasticity
 
 
       /// Write @p text to @p path through a temporary file and a rename, so
-      /// that a reader never sees half a file.
-      void
+      /// that a reader never sees half a file; returns what went wrong, or
+      /// an empty string.
+      std::string
       write_atomically(const std::string &path, const std::string &text)
       {
         const std::string temporary = path + ".tmp";
         {
           std::ofstream out(temporary);
           out << text;
-          AssertThrow(out, ExcMessage("cannot write " + temporary));
+          if (!out)
+            return "cannot write '" + temporary + "'.";
         }
-        std::filesystem::rename(temporary, path);
+        std::error_code error;
+        std::filesystem::rename(temporary, path, error);
+        return error ? "cannot rename '" + temporary + "': " + error.message() :
+                       std::string();
       }
     } // namespace
 
@@ -137,25 +143,47 @@ namespace InvertibleElasticity
 
 
 
+    // An existing FOLDER, FOLDER.partial or FOLDER.old is only ever
+    // replaced if it holds a statistics.csv, i.e. is an earlier run's
+    // results: a typo in Output folder must not delete a folder of the
+    // user's. All file system work is done by rank 0, which tells the
+    // others whether it failed, so that every rank stops together.
     template <int dim>
     void
     QuasiStaticSimulation<dim>::prepare_output_folder()
     {
-      partial_folder = parameters.output.folder + ".partial";
+      namespace fs             = std::filesystem;
+      const std::string folder = parameters.output.folder;
+      partial_folder           = folder + ".partial";
+      std::string failure;
       if (is_root(communicator))
         {
           std::error_code error;
-          std::filesystem::remove_all(partial_folder, error);
-          std::filesystem::create_directories(partial_folder, error);
-          if (error || !std::filesystem::is_directory(partial_folder))
-            throw InputError("Output/Output folder: cannot create '" +
-                             partial_folder + "'.");
-          std::ofstream statistics(partial_folder + "/statistics.csv");
-          statistics << "step,time,dt,newton_iterations,linear_iterations,"
-                        "elastic_energy,kinetic_energy,inverted_cells,min_J,"
-                        "wall_seconds\n";
+          for (const std::string &path :
+               {folder, partial_folder, folder + ".old"})
+            if (failure.empty() && fs::exists(path, error) &&
+                !(fs::is_directory(path, error) &&
+                  fs::exists(path + "/statistics.csv", error)))
+              failure = "Output/Output folder: '" + path +
+                        "' exists and is not a results folder of this "
+                        "program (it has no statistics.csv); remove it or "
+                        "choose another Output folder.";
+          if (failure.empty())
+            {
+              fs::remove_all(partial_folder, error);
+              fs::create_directories(partial_folder, error);
+              std::ofstream statistics(partial_folder + "/statistics.csv");
+              statistics << "step,time,dt,newton_iterations,linear_"
+                            "iterations,elastic_energy,kinetic_energy,"
+                            "inverted_cells,min_J,wall_seconds\n";
+              if (!statistics)
+                failure = "Output/Output folder: cannot create '" +
+                          partial_folder + "'.";
+            }
         }
-      MPI_Barrier(communicator);
+      failure = Utilities::MPI::broadcast(communicator, failure, 0);
+      if (!failure.empty())
+        throw InputError(failure);
     }
 
 
@@ -217,14 +245,18 @@ namespace InvertibleElasticity
                                             communicator,
                                             4);
       pvd_records.emplace_back(t, pvtu);
+      std::string failure;
       if (is_root(communicator))
         {
           std::ostringstream pvd;
           DataOutBase::write_pvd_record(pvd, pvd_records);
-          write_atomically(partial_folder + "/" + parameters.output.base_name +
-                             ".pvd",
-                           pvd.str());
+          failure = write_atomically(partial_folder + "/" +
+                                       parameters.output.base_name + ".pvd",
+                                     pvd.str());
         }
+      failure = Utilities::MPI::broadcast(communicator, failure, 0);
+      if (!failure.empty())
+        throw InputError("Output/Output folder: " + failure);
     }
 
 
@@ -321,6 +353,7 @@ namespace InvertibleElasticity
     void
     QuasiStaticSimulation<dim>::publish_output_folder()
     {
+      std::string failure;
       if (is_root(communicator))
         {
           namespace fs            = std::filesystem;
@@ -328,17 +361,24 @@ namespace InvertibleElasticity
           const std::string old   = final + ".old";
           std::error_code   error;
           fs::remove_all(old, error);
-          if (fs::exists(final))
-            fs::rename(final, old);
-          fs::rename(partial_folder, final);
-          fs::remove_all(old, error);
-          pcout << "results: " << final << "/statistics.csv";
-          if (parameters.output.write_vtu)
-            pcout << ", " << final << "/" << parameters.output.base_name
-                  << ".pvd (open in ParaView)";
-          pcout << std::endl;
+          if (fs::exists(final, error))
+            fs::rename(final, old, error);
+          if (!error)
+            fs::rename(partial_folder, final, error);
+          if (error)
+            failure = "Output/Output folder: cannot rename '" + partial_folder +
+                      "' to '" + final + "': " + error.message() + ".";
+          else
+            fs::remove_all(old, error);
         }
-      MPI_Barrier(communicator);
+      failure = Utilities::MPI::broadcast(communicator, failure, 0);
+      if (!failure.empty())
+        throw InputError(failure);
+      pcout << "results: " << parameters.output.folder << "/statistics.csv";
+      if (parameters.output.write_vtu)
+        pcout << ", " << parameters.output.folder << "/"
+              << parameters.output.base_name << ".pvd (open in ParaView)";
+      pcout << std::endl;
     }
 
 

@@ -191,7 +191,8 @@ namespace InvertibleElasticity
       };
       add(parameters.default_material, "Material");
       for (unsigned int k = 0; k < parameters.extra_materials.size(); ++k)
-        add(parameters.extra_materials[k], "Material " + std::to_string(k + 1));
+        add(parameters.extra_materials[k],
+            parameters.extra_material_sections[k]);
       for (const auto &[id, index] : parameters.material_of_id)
         material_of_id[id] = index + 1;
     }
@@ -207,6 +208,10 @@ namespace InvertibleElasticity
         parameters.finite_element.quadrature_points > 0 ?
           parameters.finite_element.quadrature_points :
           degree + 1;
+      if (simplex && n_points > 4)
+        throw InputError("Finite element/Quadrature points: simplex meshes "
+                         "take at most 4 (QGaussSimplex), got " +
+                         std::to_string(n_points) + ".");
       if (simplex)
         {
           fe = std::make_unique<FESystem<dim>>(FE_SimplexP<dim>(degree), dim);
@@ -600,17 +605,17 @@ namespace InvertibleElasticity
           solution = target;
           return 0.;
         }
-      tangent_solver.initialize(
-        tangent_matrix,
-        [this]() { return near_null_space_for(solution); },
-        rigid_modes,
-        rigid_penalty,
-        dim,
-        parameters.finite_element.degree > 1);
       VectorType x;
       reinit_vector(x);
       try
         {
+          tangent_solver.initialize(
+            tangent_matrix,
+            [this]() { return near_null_space_for(solution); },
+            rigid_modes,
+            rigid_penalty,
+            dim,
+            parameters.finite_element.degree > 1);
           tangent_solver.solve(rhs, x);
         }
       catch (const std::exception &)
@@ -677,12 +682,12 @@ namespace InvertibleElasticity
       while (time < end * (1. - 1e-12))
         {
           Timer        wall;
-          const double dt_try     = std::min(dt, end - time);
-          saved                   = solution;
-          const double step_force = predict(time + dt_try);
+          const double dt_try = std::min(dt, end - time);
+          saved               = solution;
           for (auto &f : tractions)
             f->set_time(time + dt_try);
           body_force->set_time(time + dt_try);
+          const double step_force = predict(time + dt_try);
 
           NonlinearSolveResult result;
           {

@@ -438,6 +438,7 @@ namespace InvertibleElasticity
       default_material.parse_parameters(prm, "Material");
       prm.leave_subsection();
       extra_materials.clear();
+      extra_material_sections.clear();
       material_of_id.clear();
       for (unsigned int k = 1; k <= max_extra_materials; ++k)
         {
@@ -455,6 +456,7 @@ namespace InvertibleElasticity
                                    std::to_string(id) +
                                    " is listed in two subsections.");
               extra_materials.push_back(material);
+              extra_material_sections.push_back(section);
             }
           prm.leave_subsection();
         }
@@ -575,6 +577,9 @@ namespace InvertibleElasticity
         prm.get_integer("Jacobian rebuild interval");
       nonlinear.minimum_step_length = prm.get_double("Minimum step length");
       nonlinear.max_step_halvings   = prm.get_integer("Maximum step halvings");
+      if (!(nonlinear.minimum_step_length > 0))
+        throw InputError("Nonlinear solver/Minimum step length: must be "
+                         "positive.");
       if (!(nonlinear.absolute_tolerance > 0) &&
           !(nonlinear.relative_tolerance > 0))
         throw InputError("Nonlinear solver/Absolute tolerance: it and "
@@ -602,14 +607,34 @@ namespace InvertibleElasticity
       linear.reuse_preconditioner = prm.get_bool("Reuse preconditioner");
       prm.leave_subsection();
 
+      const std::string &rigid = boundary.rigid_body_constraint;
+      if (rigid == "on" && !boundary.dirichlet.empty())
+        throw InputError("Boundary conditions/Rigid body constraint: on holds "
+                         "the rigid motions of a free body and cannot be "
+                         "combined with a Dirichlet boundary; use auto.");
+      if (rigid == "off" && boundary.dirichlet.empty())
+        throw InputError("Boundary conditions/Rigid body constraint: off "
+                         "without any Dirichlet boundary leaves the rigid "
+                         "motions free (a singular tangent); use auto.");
+      if (any_ife && linear.type == "cg")
+        throw InputError("Linear solver/Type: cg needs a symmetric tangent, "
+                         "and the one of Extension = ife is not; use gmres "
+                         "or direct.");
+
       prm.enter_subsection("Output");
-      output.folder                 = prm.get("Output folder");
+      output.folder = prm.get("Output folder");
+      // "results/" and "results" name the same folder.
+      while (output.folder.size() > 1 && output.folder.back() == '/')
+        output.folder.pop_back();
       output.base_name              = prm.get("Base name");
       output.interval               = prm.get_integer("Output interval");
       output.write_vtu              = prm.get_bool("Write fields");
       output.reference_displacement = prm.get("Reference displacement");
       output.timer_summary          = prm.get_bool("Timer summary");
-      if (output.folder.empty() || output.folder == "." || output.folder == "/")
+      const std::string last_component =
+        output.folder.substr(output.folder.find_last_of('/') + 1);
+      if (output.folder.empty() || last_component.empty() ||
+          last_component == "." || last_component == "..")
         throw InputError("Output/Output folder: must name a folder of its "
                          "own, got '" +
                          output.folder + "'.");

@@ -201,10 +201,13 @@ namespace InvertibleElasticity
               x = 0.;
             if (parameters.type == "direct")
               {
+                // GMRES, not CG: the stress-only IFE tangent is not
+                // symmetric. It converges in a few iterations, the low-rank
+                // term being all that KLU does not factorize.
                 DirectPreconditioner preconditioner;
                 preconditioner.solver = data->direct.get();
-                SolverCG<TrilinosVector> cg(control);
-                cg.solve(data->op, x, rhs, preconditioner);
+                SolverGMRES<TrilinosVector> gmres(control);
+                gmres.solve(data->op, x, rhs, preconditioner);
               }
             else if (parameters.type == "cg")
               {

@@ -139,12 +139,14 @@ namespace InvertibleElasticity
       Material::MaterialParameters               default_material;
       std::map<types::material_id, unsigned int> material_of_id;
       std::vector<Material::MaterialParameters>  extra_materials;
-      BoundaryParameters                         boundary;
-      LoadingParameters                          loading;
-      InitialStateParameters                     initial_state;
-      NonlinearSolverParameters                  nonlinear;
-      LinearSolverParameters                     linear;
-      OutputParameters                           output;
+      /// The subsection ("Material k") each of extra_materials comes from.
+      std::vector<std::string>  extra_material_sections;
+      BoundaryParameters        boundary;
+      LoadingParameters         loading;
+      InitialStateParameters    initial_state;
+      NonlinearSolverParameters nonlinear;
+      LinearSolverParameters    linear;
+      OutputParameters          output;
 
       /// Declare the entries of the subsections above (not Dimension,
       /// Geometry and Material, which declare_program_parameters declares).

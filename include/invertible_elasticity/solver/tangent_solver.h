@@ -20,7 +20,7 @@ namespace InvertibleElasticity
      * rigid body constraint. Iterative: CG or GMRES preconditioned with ML
      * smoothed-aggregation AMG, told the near null space (translations, and
      * rotations about the current positions) through ML's parameter list;
-     * direct: Amesos KLU (with the low-rank term, KLU preconditions CG,
+     * direct: Amesos KLU (with the low-rank term, KLU preconditions GMRES,
      * which then converges in a few iterations).
      */
     class TangentSolver

@@ -1,0 +1,1 @@
+@SOURCE_DIR@/bad_output_folder_not_results.prm

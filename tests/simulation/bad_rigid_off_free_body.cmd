@@ -1,0 +1,1 @@
+@SOURCE_DIR@/bad_rigid_off_free_body.prm
