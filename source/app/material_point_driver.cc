@@ -174,8 +174,7 @@ namespace InvertibleElasticity
                               std::ostream      &err)
     {
       ParameterHandler prm;
-      declare_program_parameters(prm);
-      parse_parameter_file(prm, parameter_file);
+      read_parameter_file(prm, parameter_file);
       const int dim = prm.get_integer("Dimension");
       prm.enter_subsection("Material");
       const int status =

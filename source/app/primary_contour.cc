@@ -331,8 +331,7 @@ namespace InvertibleElasticity
     run_primary_contour(const std::string &parameter_file, std::ostream &out)
     {
       ParameterHandler prm;
-      declare_program_parameters(prm);
-      parse_parameter_file(prm, parameter_file);
+      read_parameter_file(prm, parameter_file);
       const int dim = prm.get_integer("Dimension");
       return dim == 2 ? run<2>(prm, out) : run<3>(prm, out);
     }

@@ -68,8 +68,9 @@ namespace InvertibleElasticity
 
 
     void
-    parse_parameter_file(ParameterHandler &prm, const std::string &filename)
+    read_parameter_file(ParameterHandler &prm, const std::string &filename)
     {
+      declare_program_parameters(prm);
       std::ifstream file(filename);
       if (!file)
         throw InputError("cannot open the parameter file '" + filename + "'.");
@@ -110,8 +111,7 @@ namespace InvertibleElasticity
     run_mesh_info(const std::string &parameter_file, std::ostream &out)
     {
       ParameterHandler prm;
-      declare_program_parameters(prm);
-      parse_parameter_file(prm, parameter_file);
+      read_parameter_file(prm, parameter_file);
       const int dim = prm.get_integer("Dimension");
       prm.enter_subsection("Geometry");
       const int status =
@@ -126,8 +126,7 @@ namespace InvertibleElasticity
     run_simulation(const std::string &parameter_file)
     {
       ParameterHandler prm;
-      declare_program_parameters(prm);
-      parse_parameter_file(prm, parameter_file);
+      read_parameter_file(prm, parameter_file);
       Solver::SimulationParameters parameters;
       parameters.parse_parameters(prm);
       Solver::run_quasi_static_simulation(parameters, prm, MPI_COMM_WORLD);

@@ -214,7 +214,6 @@ namespace InvertibleElasticity
       if (!parameters.output.write_vtu)
         return;
       TimerOutput::Scope scope(timer, "output");
-      summarize(solution, true);
       ghosted = solution;
 
       DataOut<dim> data_out;
@@ -263,9 +262,8 @@ namespace InvertibleElasticity
 
     template <int dim>
     void
-    QuasiStaticSimulation<dim>::report_final_state()
+    QuasiStaticSimulation<dim>::report_final_state(const StateSummary &summary)
     {
-      const StateSummary summary = summarize(solution, false);
       std::ostringstream out;
       out << std::scientific << std::setprecision(12);
       out << "final state: t = " << time
@@ -393,7 +391,8 @@ namespace InvertibleElasticity
     const StepRecord &, const StateSummary &);                               \
   template void QuasiStaticSimulation<dim>::write_output(const unsigned int, \
                                                          const double);      \
-  template void QuasiStaticSimulation<dim>::report_final_state();            \
+  template void QuasiStaticSimulation<dim>::report_final_state(              \
+    const StateSummary &);                                                   \
   template void QuasiStaticSimulation<dim>::publish_output_folder();
 
     INSTANTIATE(2)

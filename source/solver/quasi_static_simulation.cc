@@ -360,26 +360,6 @@ namespace InvertibleElasticity
     QuasiStaticSimulation<dim>::rigid_body_modes(
       const VectorType *displacement) const
     {
-      // The centroid of the nodes keeps the rotations well conditioned.
-      VectorType position(locally_owned_dofs, communicator);
-      set_nodal_values([](const Point<dim> &,
-                          const Point<dim>  &x,
-                          const unsigned int c) { return x[c]; },
-                       displacement,
-                       position);
-      VectorType one_component(locally_owned_dofs, communicator);
-      Point<dim> centroid;
-      for (unsigned int c = 0; c < dim; ++c)
-        {
-          set_nodal_values(
-            [c](const Point<dim> &, const Point<dim> &, const unsigned int k) {
-              return k == c ? 1. : 0.;
-            },
-            nullptr,
-            one_component);
-          centroid[c] = (position * one_component) / one_component.l1_norm();
-        }
-
       std::vector<VectorType> modes;
       for (unsigned int c = 0; c < dim; ++c)
         {
@@ -391,6 +371,18 @@ namespace InvertibleElasticity
             nullptr,
             modes.back());
         }
+      // The centroid of the nodes keeps the rotations well conditioned; the
+      // translation c picks the c-th coordinates out of the positions.
+      VectorType position(locally_owned_dofs, communicator);
+      set_nodal_values([](const Point<dim> &,
+                          const Point<dim>  &x,
+                          const unsigned int c) { return x[c]; },
+                       displacement,
+                       position);
+      Point<dim> centroid;
+      for (unsigned int c = 0; c < dim; ++c)
+        centroid[c] = (position * modes[c]) / modes[c].l1_norm();
+
       // Rotation about axis a: e_a x (x - centroid); in 2D only a = z.
       const unsigned int n_rotations = (dim == 2 ? 1 : 3);
       for (unsigned int a = 0; a < n_rotations; ++a)
@@ -664,8 +656,10 @@ namespace InvertibleElasticity
       time                  = 0.;
       unsigned int step     = 0;
       StepRecord   record;
+      // The summary of the last state; its pass over the cells also fills
+      // the cell fields whenever they are written.
+      StateSummary summary = summarize(solution, true);
       {
-        const StateSummary summary = summarize(solution, false);
         write_statistics(record, summary);
         write_output(0, 0.);
         pcout << "step " << std::setw(4) << 0 << "  t = " << scientific(0.)
@@ -706,7 +700,10 @@ namespace InvertibleElasticity
               if (halvings == nonlinear.max_step_halvings)
                 {
                   if (last_written_step != step)
-                    write_output(step, time);
+                    {
+                      summarize(solution, true);
+                      write_output(step, time);
+                    }
                   throw SolverFailure(
                     "load step " + std::to_string(step + 1) +
                     " (t = " + scientific(time + dt_try) +
@@ -725,16 +722,17 @@ namespace InvertibleElasticity
           // After a halving, grow back towards the requested step.
           dt = std::min(2 * dt_try, loading.time_step);
 
-          record.step                = step;
-          record.time                = time;
-          record.dt                  = dt_try;
-          record.newton_iterations   = result.iterations;
-          record.linear_iterations   = result.linear_iterations;
-          const bool         last    = !(time < end * (1. - 1e-12));
-          const StateSummary summary = summarize(solution, false);
-          record.wall_seconds        = wall.wall_time();
+          record.step              = step;
+          record.time              = time;
+          record.dt                = dt_try;
+          record.newton_iterations = result.iterations;
+          record.linear_iterations = result.linear_iterations;
+          const bool last          = !(time < end * (1. - 1e-12));
+          const bool write    = last || step % parameters.output.interval == 0;
+          summary             = summarize(solution, write);
+          record.wall_seconds = wall.wall_time();
           write_statistics(record, summary);
-          if (last || step % parameters.output.interval == 0)
+          if (write)
             write_output(step, time);
           pcout << "step " << std::setw(4) << step
                 << "  t = " << scientific(time)
@@ -745,7 +743,7 @@ namespace InvertibleElasticity
                 << summary.inverted_cells << "  min J "
                 << scientific(summary.min_J) << std::endl;
         }
-      report_final_state();
+      report_final_state(summary);
       publish_output_folder();
       if (parameters.output.timer_summary)
         timer.print_wall_time_statistics(communicator);

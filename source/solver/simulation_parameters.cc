@@ -102,10 +102,22 @@ namespace InvertibleElasticity
 
 
 
+      /// The vector expression of entry @p name, checked (when @p check)
+      /// and reported as @p entry. The declared default "0; 0; 0" names
+      /// three components; in 2D it stands for "0; 0".
       std::string
-      zero_vector(const unsigned int dim)
+      get_vector_expression(const ParameterHandler &prm,
+                            const std::string      &name,
+                            const unsigned int      dim,
+                            const std::string      &entry,
+                            const bool              check = true)
       {
-        return dim == 2 ? "0; 0" : "0; 0; 0";
+        std::string expression = prm.get(name);
+        if (dim == 2 && expression == "0; 0; 0")
+          expression = "0; 0";
+        if (check)
+          check_expression(expression, dim, entry);
+        return expression;
       }
     } // namespace
 
@@ -491,10 +503,10 @@ namespace InvertibleElasticity
               if (std::find(d.components.begin(), d.components.end(), true) ==
                   d.components.end())
                 throw InputError(prefix + "Components: none given.");
-              d.displacement = prm.get("Displacement");
-              if (dim == 2 && d.displacement == "0; 0; 0")
-                d.displacement = zero_vector(2);
-              check_expression(d.displacement, dim, prefix + "Displacement");
+              d.displacement = get_vector_expression(prm,
+                                                     "Displacement",
+                                                     dim,
+                                                     prefix + "Displacement");
               boundary.dirichlet.push_back(d);
             }
           prm.leave_subsection();
@@ -509,10 +521,10 @@ namespace InvertibleElasticity
             parse_ids(prm.get("Boundary ids"), prefix + "Boundary ids");
           if (!t.boundary_ids.empty())
             {
-              t.traction = prm.get("Traction");
-              if (dim == 2 && t.traction == "0; 0; 0")
-                t.traction = zero_vector(2);
-              check_expression(t.traction, dim, prefix + "Traction");
+              t.traction = get_vector_expression(prm,
+                                                 "Traction",
+                                                 dim,
+                                                 prefix + "Traction");
               boundary.traction.push_back(t);
             }
           prm.leave_subsection();
@@ -526,21 +538,18 @@ namespace InvertibleElasticity
         throw InputError("Loading/End time: must be positive.");
       if (!(loading.time_step > 0))
         throw InputError("Loading/Time step: must be positive.");
-      loading.body_force = prm.get("Body force");
-      if (dim == 2 && loading.body_force == "0; 0; 0")
-        loading.body_force = zero_vector(2);
-      check_expression(loading.body_force, dim, "Loading/Body force");
+      loading.body_force =
+        get_vector_expression(prm, "Body force", dim, "Loading/Body force");
       prm.leave_subsection();
 
       prm.enter_subsection("Initial state");
-      initial_state.type         = prm.get("Type");
-      initial_state.displacement = prm.get("Displacement");
-      if (dim == 2 && initial_state.displacement == "0; 0; 0")
-        initial_state.displacement = zero_vector(2);
-      if (initial_state.type == "displacement")
-        check_expression(initial_state.displacement,
-                         dim,
-                         "Initial state/Displacement");
+      initial_state.type = prm.get("Type");
+      initial_state.displacement =
+        get_vector_expression(prm,
+                              "Displacement",
+                              dim,
+                              "Initial state/Displacement",
+                              initial_state.type == "displacement");
       initial_state.collapse_point =
         parse_point(prm.get("Collapse point"),
                     dim,

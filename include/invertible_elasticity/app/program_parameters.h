@@ -19,13 +19,13 @@ namespace InvertibleElasticity
     declare_program_parameters(ParameterHandler &prm);
 
     /**
-     * Read @p filename into @p prm (declared by declare_program_parameters).
-     * A missing file, an unknown entry or a value that does not match its
-     * pattern throws InputError with a one-line message naming the file,
-     * the line and the entry.
+     * Declare every entry in the fresh @p prm (declare_program_parameters)
+     * and read @p filename into it. A missing file, an unknown entry or a
+     * value that does not match its pattern throws InputError with a
+     * one-line message naming the file, the line and the entry.
      */
     void
-    parse_parameter_file(ParameterHandler &prm, const std::string &filename);
+    read_parameter_file(ParameterHandler &prm, const std::string &filename);
     /**
      * `invertible-elasticity --mesh-info FILE.prm`: build the mesh of
      * `subsection Geometry` and print its cells, vertices, boundary and

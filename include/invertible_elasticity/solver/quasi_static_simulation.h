@@ -164,12 +164,14 @@ namespace InvertibleElasticity
       summarize(const VectorType &u, const bool fill_cell_data);
       void
       prepare_output_folder();
+      /// The fields of the solution at @p step, with the cell data of the
+      /// last summarize(solution, true).
       void
       write_output(const unsigned int step, const double t);
       void
       write_statistics(const StepRecord &record, const StateSummary &summary);
       void
-      report_final_state();
+      report_final_state(const StateSummary &summary);
       void
       publish_output_folder();
 
