@@ -159,6 +159,9 @@ namespace InvertibleElasticity
             64. * std::numeric_limits<double>::epsilon() * std::abs(energy);
           double alpha        = 1.;
           double trial_energy = 0.;
+          // Whether trial_residual already holds the residual at the step
+          // taken (the round-off branch computed it).
+          bool residual_known = false;
           while (true)
             {
               trial = u;
@@ -179,7 +182,10 @@ namespace InvertibleElasticity
                       problem.residual(trial, trial_residual) &&
                       trial_residual.l2_norm() <
                         (1. - armijo * alpha) * result.residual_norm)
-                    break;
+                    {
+                      residual_known = true;
+                      break;
+                    }
                 }
               alpha *= 0.5;
               if (alpha < parameters.minimum_step_length)
@@ -194,7 +200,9 @@ namespace InvertibleElasticity
             }
           u.swap(trial);
           energy = trial_energy;
-          if (!problem.residual(u, r))
+          if (residual_known)
+            r.swap(trial_residual);
+          else if (!problem.residual(u, r))
             {
               result.failure = "the residual is not defined";
               return result;
