@@ -321,23 +321,13 @@ namespace InvertibleElasticity
 
       if (!parameters.output.reference_displacement.empty())
         {
-          FunctionParser<dim> exact(dim);
-          exact.initialize(
-            expression_variables(dim),
-            split_vector_expression(parameters.output.reference_displacement,
-                                    dim,
-                                    "Output/Reference displacement"),
-            std::map<std::string, double>(),
-            true);
-          exact.set_time(time);
+          const auto exact =
+            make_vector_function<dim>(parameters.output.reference_displacement,
+                                      "Output/Reference displacement");
+          exact->set_time(time);
           VectorType error;
           reinit_vector(error);
-          set_nodal_values(
-            [&exact](const Point<dim> &X,
-                     const Point<dim> &,
-                     const unsigned int c) { return exact.value(X, c); },
-            nullptr,
-            error);
+          interpolate(*exact, error);
           error -= solution;
           out << "largest nodal error against Output/Reference displacement: "
               << std::setprecision(1) << error.linfty_norm() << '\n';

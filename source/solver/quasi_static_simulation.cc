@@ -277,17 +277,40 @@ namespace InvertibleElasticity
 
 
     template <int dim>
+    std::unique_ptr<FunctionParser<dim>>
+    make_vector_function(const std::string &expression,
+                         const std::string &entry)
+    {
+      auto f = std::make_unique<FunctionParser<dim>>(dim);
+      f->initialize(expression_variables(dim),
+                    split_vector_expression(expression, dim, entry),
+                    std::map<std::string, double>(),
+                    true);
+      return f;
+    }
+
+
+
+    template <int dim>
+    void
+    QuasiStaticSimulation<dim>::interpolate(const Function<dim> &f,
+                                            VectorType          &v) const
+    {
+      set_nodal_values([&f](const Point<dim> &X,
+                            const Point<dim> &,
+                            const unsigned int c) { return f.value(X, c); },
+                       nullptr,
+                       v);
+    }
+
+
+
+    template <int dim>
     void
     QuasiStaticSimulation<dim>::setup_loads()
     {
-      const std::string variables = expression_variables(dim);
-      auto make = [&](const std::string &expression, const std::string &entry) {
-        auto f = std::make_unique<FunctionParser<dim>>(dim);
-        f->initialize(variables,
-                      split_vector_expression(expression, dim, entry),
-                      std::map<std::string, double>(),
-                      true);
-        return f;
+      auto make = [](const std::string &expression, const std::string &entry) {
+        return make_vector_function<dim>(expression, entry);
       };
       body_force = make(parameters.loading.body_force, "Loading/Body force");
       for (unsigned int k = 0; k < parameters.boundary.traction.size(); ++k)
@@ -420,19 +443,9 @@ namespace InvertibleElasticity
         solution = 0.;
       else if (initial.type == "displacement")
         {
-          FunctionParser<dim> u0(dim);
-          u0.initialize(expression_variables(dim),
-                        split_vector_expression(initial.displacement,
-                                                dim,
-                                                "Initial state/Displacement"),
-                        std::map<std::string, double>(),
-                        true);
-          set_nodal_values(
-            [&u0](const Point<dim> &X,
-                  const Point<dim> &,
-                  const unsigned int c) { return u0.value(X, c); },
-            nullptr,
-            solution);
+          interpolate(*make_vector_function<dim>(initial.displacement,
+                                                 "Initial state/Displacement"),
+                      solution);
         }
       else if (initial.type == "collapsed")
         {
@@ -601,13 +614,7 @@ namespace InvertibleElasticity
       reinit_vector(x);
       try
         {
-          tangent_solver.initialize(
-            tangent_matrix,
-            [this]() { return near_null_space_for(solution); },
-            rigid_modes,
-            rigid_penalty,
-            dim,
-            parameters.finite_element.degree > 1);
+          initialize_tangent_solver(solution);
           tangent_solver.solve(rhs, x);
         }
       catch (const std::exception &)
@@ -809,6 +816,15 @@ namespace InvertibleElasticity
           }
       }
       TimerOutput::Scope scope(timer, "linear solver setup");
+      initialize_tangent_solver(u);
+    }
+
+
+
+    template <int dim>
+    void
+    QuasiStaticSimulation<dim>::initialize_tangent_solver(const VectorType &u)
+    {
       // The state the near null space is computed at, kept for a rebuild
       // of the preconditioner during a later solve.
       tangent_state = u;
@@ -1085,5 +1101,9 @@ namespace InvertibleElasticity
 
     template class QuasiStaticSimulation<2>;
     template class QuasiStaticSimulation<3>;
+    template std::unique_ptr<FunctionParser<2>>
+    make_vector_function<2>(const std::string &, const std::string &);
+    template std::unique_ptr<FunctionParser<3>>
+    make_vector_function<3>(const std::string &, const std::string &);
   } // namespace Solver
 } // namespace InvertibleElasticity

@@ -155,6 +155,16 @@ namespace InvertibleElasticity
                        const VectorType *displacement,
                        VectorType       &v) const;
 
+      /// The nodal interpolant of the vector function @p f (of the
+      /// reference coordinates) in @p v.
+      void
+      interpolate(const Function<dim> &f, VectorType &v) const;
+
+      /// Hand the tangent at @p u to the tangent solver (its near null
+      /// space, if the AMG hierarchy is rebuilt, is computed at @p u).
+      void
+      initialize_tangent_solver(const VectorType &u);
+
       /// The dim translations and the rotations about the centroid, at the
       /// current positions for @p displacement (or the reference positions).
       std::vector<VectorType>
@@ -230,6 +240,13 @@ namespace InvertibleElasticity
       std::vector<Vector<float>> cell_singular_values;
       unsigned int last_written_step = numbers::invalid_unsigned_int;
     };
+
+    /// The FunctionParser of a vector expression of x, y, (z), t (entries
+    /// are checked while parsing; @p entry names it in messages).
+    template <int dim>
+    std::unique_ptr<FunctionParser<dim>>
+    make_vector_function(const std::string &expression,
+                         const std::string &entry);
 
     /// Build and run the simulation of @p parameters in their dimension.
     void
