@@ -3,8 +3,7 @@
 #include <invertible_elasticity/app/material_point_driver.h>
 #include <invertible_elasticity/app/primary_contour.h>
 #include <invertible_elasticity/app/program_parameters.h>
-#include <invertible_elasticity/base/input_error.h>
-#include <invertible_elasticity/solver/quasi_static_simulation.h>
+#include <invertible_elasticity/base/errors.h>
 
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/mpi.h>
@@ -87,11 +86,17 @@ main(int argc, char **argv)
         std::cerr << "invertible-elasticity: error: " << e.what() << std::endl;
       return 1;
     }
-  catch (const Solver::SolverFailure &e)
+  catch (const SolverFailure &e)
     {
       if (root)
         std::cerr << "invertible-elasticity: error: " << e.what() << std::endl;
       return 4;
+    }
+  catch (const OutputError &e)
+    {
+      if (root)
+        std::cerr << "invertible-elasticity: error: " << e.what() << std::endl;
+      return 5;
     }
   catch (const dealii::ExceptionBase &e)
     {

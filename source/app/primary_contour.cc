@@ -1,6 +1,6 @@
 #include <invertible_elasticity/app/primary_contour.h>
 #include <invertible_elasticity/app/program_parameters.h>
-#include <invertible_elasticity/base/input_error.h>
+#include <invertible_elasticity/base/errors.h>
 #include <invertible_elasticity/kinematics/signed_svd.h>
 #include <invertible_elasticity/material/hyperelastic_material.h>
 

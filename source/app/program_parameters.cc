@@ -1,8 +1,8 @@
 #include <invertible_elasticity/app/program_parameters.h>
-#include <invertible_elasticity/base/input_error.h>
+#include <invertible_elasticity/base/errors.h>
 #include <invertible_elasticity/material/material_parameters.h>
 #include <invertible_elasticity/mesh/mesh_parameters.h>
-#include <invertible_elasticity/solver/quasi_static_simulation.h>
+#include <invertible_elasticity/simulation/simulation.h>
 #include <invertible_elasticity/solver/simulation_parameters.h>
 
 #include <deal.II/grid/tria.h>
@@ -129,7 +129,7 @@ namespace InvertibleElasticity
       read_parameter_file(prm, parameter_file);
       Solver::SimulationParameters parameters;
       parameters.parse_parameters(prm);
-      Solver::run_quasi_static_simulation(parameters, prm, MPI_COMM_WORLD);
+      Simulation::run_simulation(parameters, prm, MPI_COMM_WORLD);
       return 0;
     }
   } // namespace App

@@ -1,7 +1,8 @@
-#include <invertible_elasticity/base/input_error.h>
+#include <invertible_elasticity/base/errors.h>
 #include <invertible_elasticity/material/energy_registry.h>
 #include <invertible_elasticity/material/material_parameters.h>
 
+#include <cmath>
 #include <cstdlib>
 
 namespace InvertibleElasticity
@@ -67,6 +68,11 @@ namespace InvertibleElasticity
                         "k / E, the stiffness of the quadratic term of the C1 "
                         "extension as a multiple of Young's modulus "
                         "(dimensionless; the paper uses 20).");
+      prm.declare_entry("Density",
+                        "1000",
+                        Patterns::Double(0),
+                        "Mass density in kg/m^3 in the reference "
+                        "configuration (inertia, gravity); must be positive.");
       EnergyRegistry::declare_parameters(prm);
     }
 
@@ -89,12 +95,17 @@ namespace InvertibleElasticity
           "incompressible, which these models cannot represent), got " +
           prm.get("Poisson's ratio") + ".");
       const std::string extension_name = prm.get("Extension");
-      extension =
-        (extension_name == "c1" ?
-           Extension::c1 :
-           (extension_name == "c2" ?
-              Extension::c2 :
-              (extension_name == "ife" ? Extension::ife : Extension::none)));
+      if (extension_name == "none")
+        extension = Extension::none;
+      else if (extension_name == "c1")
+        extension = Extension::c1;
+      else if (extension_name == "c2")
+        extension = Extension::c2;
+      else if (extension_name == "ife")
+        extension = Extension::ife;
+      else
+        throw InputError(section + "/Extension: unknown extension '" +
+                         extension_name + "'.");
       const std::string threshold_text = prm.get("Threshold");
       if (threshold_text == "default")
         threshold = (extension == Extension::c1 ? 0.4 : 0.9);
@@ -109,8 +120,16 @@ namespace InvertibleElasticity
                              "number in (0, 1), got '" +
                              threshold_text + "'.");
         }
-      c1_stiffness                 = prm.get_double("C1 stiffness");
+      c1_stiffness = prm.get_double("C1 stiffness");
+      density      = prm.get_double("Density");
+      if (!(density > 0) || !std::isfinite(density))
+        throw InputError(section + "/Density: must be positive, got " +
+                         prm.get("Density") + ".");
       const std::string projection = prm.get("Tangent projection");
+      if (projection != "none" && projection != "blocks" &&
+          projection != "adaptive")
+        throw InputError(section + "/Tangent projection: unknown value '" +
+                         projection + "'.");
       tangent_projection = (projection == "blocks" ? TangentProjection::blocks :
                                                      TangentProjection::none);
       adaptive_projection = (projection == "adaptive");

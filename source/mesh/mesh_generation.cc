@@ -1,4 +1,4 @@
-#include <invertible_elasticity/base/input_error.h>
+#include <invertible_elasticity/base/errors.h>
 #include <invertible_elasticity/mesh/mesh_parameters.h>
 
 #include <deal.II/base/exceptions.h>

@@ -2,6 +2,7 @@
 // backtracking line search, and SUNDIALS KINSOL. Both talk to the discrete
 // problem only through NonlinearProblem, and this is the only file that
 // touches deal.II's KINSOL wrapper.
+#include <invertible_elasticity/base/errors.h>
 #include <invertible_elasticity/solver/nonlinear_solvers.h>
 
 #include <deal.II/base/mpi.h>
@@ -49,6 +50,41 @@ namespace InvertibleElasticity
         return true;
       }
     } // namespace
+
+
+
+    int
+    CallbackGuard::call(const std::function<int()> &f)
+    {
+      try
+        {
+          return f();
+        }
+      catch (const SolverFailure &e)
+        {
+          last_failure = e.what();
+          return 1;
+        }
+      catch (...)
+        {
+          if (!internal_error)
+            internal_error = std::current_exception();
+          return -1;
+        }
+    }
+
+
+
+    void
+    CallbackGuard::rethrow_internal_error()
+    {
+      if (internal_error)
+        {
+          const std::exception_ptr e = internal_error;
+          internal_error             = nullptr;
+          std::rethrow_exception(e);
+        }
+    }
 
 
 
@@ -110,7 +146,7 @@ namespace InvertibleElasticity
             {
               problem.setup_jacobian(u);
             }
-          catch (const std::exception &e)
+          catch (const SolverFailure &e)
             {
               result.failure =
                 std::string("the tangent could not be set up: ") + e.what();
@@ -142,7 +178,7 @@ namespace InvertibleElasticity
                         "indefinite tangent: set Material/Tangent projection "
                         "= blocks or adaptive)";
                 }
-              catch (const std::exception &e)
+              catch (const SolverFailure &e)
                 {
                   why = e.what();
                 }
@@ -236,7 +272,7 @@ namespace InvertibleElasticity
 
       using KINSOL = SUNDIALS::KINSOL<VectorType>;
       typename KINSOL::AdditionalData data(
-        parameters.kinsol_strategy == "newton" ?
+        parameters.kinsol_strategy == KinsolStrategy::newton ?
           KINSOL::AdditionalData::newton :
           KINSOL::AdditionalData::linesearch,
         parameters.max_iterations,
@@ -246,47 +282,38 @@ namespace InvertibleElasticity
         parameters.jacobian_interval);
       KINSOL solver(data, u.get_mpi_communicator());
 
+      // No exception may cross SUNDIALS' C frames. Every callback catches:
+      // a SolverFailure (a failed linear solve or tangent set-up) is
+      // recoverable (1: KINSOL shortens the step or stops), anything else is
+      // a bug, kept and rethrown after KINSOL returns (-1: fatal).
+      CallbackGuard guard;
       solver.reinit_vector = [&](VectorType &v) { problem.reinit_vector(v); };
-      // SUNDIALS 6 convention: 0 success, > 0 recoverable (KINSOL shortens
-      // the step), < 0 fatal.
       const MPI_Comm communicator = u.get_mpi_communicator();
       solver.residual = [&](const VectorType &x, VectorType &f) -> int {
-        if (!problem.residual(x, f))
-          return 1;
-        // Every rank must give KINSOL the same answer.
-        bool finite = true;
-        for (const auto value : f)
-          finite = finite && std::isfinite(value);
-        return Utilities::MPI::min(finite ? 1 : 0, communicator) == 1 ? 0 : 1;
+        return guard.call([&]() {
+          if (!problem.residual(x, f))
+            return 1;
+          // Every rank must give KINSOL the same answer.
+          bool finite = true;
+          for (const auto value : f)
+            finite = finite && std::isfinite(value);
+          return Utilities::MPI::min(finite ? 1 : 0, communicator) == 1 ? 0 : 1;
+        });
       };
-      // No exception may cross SUNDIALS' C frames: a failed set-up is
-      // recorded and reported after KINSOL returns.
-      std::string setup_failure;
       solver.setup_jacobian = [&](const VectorType &x,
                                   const VectorType &) -> int {
-        try
-          {
-            problem.setup_jacobian(x);
-          }
-        catch (const std::exception &e)
-          {
-            setup_failure = e.what();
-            return 1;
-          }
-        return 0;
+        return guard.call([&]() {
+          problem.setup_jacobian(x);
+          return 0;
+        });
       };
       solver.solve_with_jacobian =
         [&](const VectorType &rhs, VectorType &x, const double) -> int {
-        try
-          {
-            x = 0.;
-            result.linear_iterations += problem.solve_jacobian(rhs, x);
-          }
-        catch (const std::exception &)
-          {
-            return 1;
-          }
-        return 0;
+        return guard.call([&]() {
+          x = 0.;
+          result.linear_iterations += problem.solve_jacobian(rhs, x);
+          return 0;
+        });
       };
 
       VectorType solution(u);
@@ -296,6 +323,8 @@ namespace InvertibleElasticity
         }
       catch (const std::exception &e)
         {
+          // KINSOL reported failure (deal.II throws after KINSOL returned).
+          guard.rethrow_internal_error();
           std::string message  = e.what();
           const auto  position = message.find("KINSOL");
           result.failure =
@@ -304,19 +333,17 @@ namespace InvertibleElasticity
                std::string() :
                ": " + message.substr(position,
                                      message.find('\n', position) - position));
+          if (!guard.last_failure.empty())
+            result.failure += " (" + guard.last_failure + ")";
           return result;
         }
+      guard.rethrow_internal_error();
       if (!problem.residual(solution, r))
         {
           result.failure = "the residual is not defined at KINSOL's solution";
           return result;
         }
       result.residual_norm = r.l2_norm();
-      if (!setup_failure.empty())
-        {
-          result.failure = "the tangent could not be set up: " + setup_failure;
-          return result;
-        }
       // KINSOL also returns normally when its step stalls (KIN_STEP_LT_STPTOL),
       // which need not be a solution.
       if (!(result.residual_norm <= tolerance))

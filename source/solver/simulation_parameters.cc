@@ -1,9 +1,10 @@
-#include <invertible_elasticity/base/input_error.h>
+#include <invertible_elasticity/base/errors.h>
 #include <invertible_elasticity/solver/simulation_parameters.h>
 
 #include <deal.II/base/function_parser.h>
 #include <deal.II/base/utilities.h>
 
+#include <cmath>
 #include <sstream>
 
 namespace InvertibleElasticity
@@ -240,13 +241,20 @@ namespace InvertibleElasticity
         prm.declare_entry("End time",
                           "1",
                           Patterns::Double(0),
-                          "The pseudo-time (s) at which loading ends; the "
-                          "expressions see t in [0, End time].");
+                          "Older name of Time integration/End time, read "
+                          "where that is not set.");
         prm.declare_entry("Time step",
                           "1",
                           Patterns::Double(0),
-                          "Pseudo-time increment (s) of a load step; halved "
-                          "when a step fails to converge.");
+                          "Older name of Time integration/Time step, read "
+                          "where that is not set.");
+        prm.declare_entry("Gravity",
+                          "0, 0, 0",
+                          Patterns::List(Patterns::Double(), 2, 3),
+                          "The acceleration of gravity g in m/s^2 (dim "
+                          "numbers, e.g. 0, 0, -9.81): the body force "
+                          "density g of every material, added to Body "
+                          "force, in every scheme.");
         prm.declare_entry("Body force",
                           "0; 0; 0",
                           Patterns::Anything(),
@@ -273,6 +281,13 @@ namespace InvertibleElasticity
                           Patterns::Anything(),
                           "Initial displacement in m: dim expressions of x, "
                           "y, (z) (t = 0).");
+        prm.declare_entry("Velocity",
+                          "",
+                          Patterns::Anything(),
+                          "Initial velocity in m/s (dynamic schemes): dim "
+                          "expressions of x, y, (z) separated by ';'; empty: "
+                          "at rest. Dirichlet boundaries take the rate of "
+                          "their prescribed values.");
         prm.declare_entry("Collapse point",
                           "0, 0, 0",
                           Patterns::List(Patterns::Double(), 2, 3),
@@ -294,6 +309,8 @@ namespace InvertibleElasticity
                           "Seed of the scattered positions.");
       }
       prm.leave_subsection();
+
+      TimeIntegration::TimeIntegrationParameters::declare_parameters(prm);
 
       prm.enter_subsection("Nonlinear solver");
       {
@@ -410,6 +427,20 @@ namespace InvertibleElasticity
                           Patterns::Integer(1),
                           "Write the fields every this many load steps (and "
                           "always the first and the last).");
+        prm.declare_entry("Output time interval",
+                          "0",
+                          Patterns::Double(0),
+                          "If positive: write the fields whenever the time "
+                          "has advanced by this much (s) since the last "
+                          "output (for IDA's variable steps), instead of "
+                          "every Output interval steps.");
+        prm.declare_entry("Probe points",
+                          "",
+                          Patterns::Anything(),
+                          "Points in reference coordinates (m), dim numbers "
+                          "each, separated by ';' (e.g. '1, 0.5, 0.5; 0, 0, "
+                          "0'): their displacement and velocity go to "
+                          "probes.csv every step, in double precision.");
         prm.declare_entry("Write fields",
                           "true",
                           Patterns::Bool(),
@@ -474,14 +505,15 @@ namespace InvertibleElasticity
         }
 
       prm.enter_subsection("Boundary conditions");
-      boundary                       = BoundaryParameters();
-      boundary.rigid_body_constraint = prm.get("Rigid body constraint");
+      boundary                        = BoundaryParameters();
+      const std::string rigid_setting = prm.get("Rigid body constraint");
       for (unsigned int k = 1; k <= max_dirichlet_boundaries; ++k)
         {
           const std::string section = "Dirichlet " + std::to_string(k);
           prm.enter_subsection(section);
           const std::string prefix = "Boundary conditions/" + section + "/";
           DirichletBoundary d;
+          d.section = section;
           d.boundary_ids =
             parse_ids(prm.get("Boundary ids"), prefix + "Boundary ids");
           if (!d.boundary_ids.empty())
@@ -517,6 +549,7 @@ namespace InvertibleElasticity
           prm.enter_subsection(section);
           const std::string prefix = "Boundary conditions/" + section + "/";
           TractionBoundary  t;
+          t.section = section;
           t.boundary_ids =
             parse_ids(prm.get("Boundary ids"), prefix + "Boundary ids");
           if (!t.boundary_ids.empty())
@@ -531,25 +564,59 @@ namespace InvertibleElasticity
         }
       prm.leave_subsection();
 
+      time_integration.parse_parameters(prm);
+      const bool dynamic = time_integration.dynamic();
+
       prm.enter_subsection("Loading");
-      loading.end_time  = prm.get_double("End time");
-      loading.time_step = prm.get_double("Time step");
-      if (!(loading.end_time > 0))
-        throw InputError("Loading/End time: must be positive.");
-      if (!(loading.time_step > 0))
-        throw InputError("Loading/Time step: must be positive.");
+      {
+        std::string gravity = prm.get("Gravity");
+        if (dim == 2 && gravity == "0, 0, 0")
+          gravity = "0, 0";
+        loading.gravity = parse_numbers(gravity, "Loading/Gravity");
+        if (loading.gravity.size() != dim)
+          throw InputError("Loading/Gravity: needs " + std::to_string(dim) +
+                           " numbers, got '" + gravity + "'.");
+        for (const double g : loading.gravity)
+          if (!std::isfinite(g))
+            throw InputError("Loading/Gravity: not a finite number in '" +
+                             gravity + "'.");
+      }
       loading.body_force =
         get_vector_expression(prm, "Body force", dim, "Loading/Body force");
       prm.leave_subsection();
 
       prm.enter_subsection("Initial state");
-      initial_state.type = prm.get("Type");
+      {
+        const std::string type = prm.get("Type");
+        if (type == "rest")
+          initial_state.type = InitialStateType::rest;
+        else if (type == "displacement")
+          initial_state.type = InitialStateType::displacement;
+        else if (type == "collapsed")
+          initial_state.type = InitialStateType::collapsed;
+        else if (type == "scattered")
+          initial_state.type = InitialStateType::scattered;
+        else
+          throw InputError("Initial state/Type: unknown type '" + type + "'.");
+      }
       initial_state.displacement =
         get_vector_expression(prm,
                               "Displacement",
                               dim,
                               "Initial state/Displacement",
-                              initial_state.type == "displacement");
+                              initial_state.type ==
+                                InitialStateType::displacement);
+      initial_state.velocity = prm.get("Velocity");
+      if (!initial_state.velocity.empty())
+        {
+          check_expression(initial_state.velocity,
+                           dim,
+                           "Initial state/Velocity");
+          if (!dynamic)
+            throw InputError("Initial state/Velocity: needs a dynamic "
+                             "Time integration/Scheme (backward euler or "
+                             "ida); static has no velocity.");
+        }
       initial_state.collapse_point =
         parse_point(prm.get("Collapse point"),
                     dim,
@@ -577,8 +644,25 @@ namespace InvertibleElasticity
       prm.leave_subsection();
 
       prm.enter_subsection("Nonlinear solver");
-      nonlinear.method             = prm.get("Method");
-      nonlinear.kinsol_strategy    = prm.get("KINSOL strategy");
+      {
+        const std::string method = prm.get("Method");
+        if (method == "newton")
+          nonlinear.method = NonlinearMethod::newton;
+        else if (method == "kinsol")
+          nonlinear.method = NonlinearMethod::kinsol;
+        else
+          throw InputError("Nonlinear solver/Method: unknown method '" +
+                           method + "'.");
+        const std::string strategy = prm.get("KINSOL strategy");
+        if (strategy == "newton")
+          nonlinear.kinsol_strategy = KinsolStrategy::newton;
+        else if (strategy == "linesearch")
+          nonlinear.kinsol_strategy = KinsolStrategy::linesearch;
+        else
+          throw InputError("Nonlinear solver/KINSOL strategy: unknown "
+                           "strategy '" +
+                           strategy + "'.");
+      }
       nonlinear.max_iterations     = prm.get_integer("Maximum iterations");
       nonlinear.absolute_tolerance = prm.get_double("Absolute tolerance");
       nonlinear.relative_tolerance = prm.get_double("Relative tolerance");
@@ -601,31 +685,62 @@ namespace InvertibleElasticity
       bool any_ife = uses_ife(default_material);
       for (const auto &m : extra_materials)
         any_ife = any_ife || uses_ife(m);
-      if (any_ife && nonlinear.method == "newton")
+      if (any_ife && nonlinear.method == NonlinearMethod::newton &&
+          time_integration.scheme != TimeIntegration::Scheme::ida)
         throw InputError("Nonlinear solver/Method: newton minimizes the "
                          "energy, and Extension = ife has none; use kinsol.");
 
       prm.enter_subsection("Linear solver");
-      linear.type               = prm.get("Type");
+      {
+        const std::string type = prm.get("Type");
+        if (type == "cg")
+          linear.type = LinearSolverType::cg;
+        else if (type == "gmres")
+          linear.type = LinearSolverType::gmres;
+        else if (type == "direct")
+          linear.type = LinearSolverType::direct;
+        else
+          throw InputError("Linear solver/Type: unknown type '" + type + "'.");
+        const std::string modes = prm.get("Near null space");
+        if (modes == "none")
+          linear.near_null_space = NearNullSpace::none;
+        else if (modes == "translations")
+          linear.near_null_space = NearNullSpace::translations;
+        else if (modes == "rigid body modes")
+          linear.near_null_space = NearNullSpace::rigid_body_modes;
+        else
+          throw InputError("Linear solver/Near null space: unknown value '" +
+                           modes + "'.");
+      }
       linear.relative_tolerance = prm.get_double("Relative tolerance");
       linear.max_iterations     = prm.get_integer("Maximum iterations");
-      linear.near_null_space    = prm.get("Near null space");
       linear.aggregation_threshold =
         prm.get_double("AMG aggregation threshold");
       linear.smoother_sweeps      = prm.get_integer("AMG smoother sweeps");
       linear.reuse_preconditioner = prm.get_bool("Reuse preconditioner");
       prm.leave_subsection();
 
-      const std::string &rigid = boundary.rigid_body_constraint;
+      const std::string &rigid = rigid_setting;
+      if (rigid != "auto" && rigid != "on" && rigid != "off")
+        throw InputError("Boundary conditions/Rigid body constraint: unknown "
+                         "value '" +
+                         rigid + "'.");
+      if (rigid == "on" && dynamic)
+        throw InputError("Boundary conditions/Rigid body constraint: on is "
+                         "for static problems; with inertia (a dynamic "
+                         "Scheme) a free body needs no constraint; use auto.");
       if (rigid == "on" && !boundary.dirichlet.empty())
         throw InputError("Boundary conditions/Rigid body constraint: on holds "
                          "the rigid motions of a free body and cannot be "
                          "combined with a Dirichlet boundary; use auto.");
-      if (rigid == "off" && boundary.dirichlet.empty())
+      if (rigid == "off" && boundary.dirichlet.empty() && !dynamic)
         throw InputError("Boundary conditions/Rigid body constraint: off "
                          "without any Dirichlet boundary leaves the rigid "
                          "motions free (a singular tangent); use auto.");
-      if (any_ife && linear.type == "cg")
+      boundary.rigid_body_constraint =
+        (rigid == "on" ||
+         (rigid == "auto" && boundary.dirichlet.empty() && !dynamic));
+      if (any_ife && linear.type == LinearSolverType::cg)
         throw InputError("Linear solver/Type: cg needs a symmetric tangent, "
                          "and the one of Extension = ife is not; use gmres "
                          "or direct.");
@@ -635,8 +750,20 @@ namespace InvertibleElasticity
       // "results/" and "results" name the same folder.
       while (output.folder.size() > 1 && output.folder.back() == '/')
         output.folder.pop_back();
-      output.base_name              = prm.get("Base name");
-      output.interval               = prm.get_integer("Output interval");
+      output.base_name     = prm.get("Base name");
+      output.interval      = prm.get_integer("Output interval");
+      output.time_interval = prm.get_double("Output time interval");
+      output.probe_points.clear();
+      for (const auto &point :
+           Utilities::split_string_list(prm.get("Probe points"), ';'))
+        {
+          const auto values = parse_numbers(point, "Output/Probe points");
+          if (values.size() != dim)
+            throw InputError("Output/Probe points: each point needs " +
+                             std::to_string(dim) + " numbers, got '" + point +
+                             "'.");
+          output.probe_points.push_back(values);
+        }
       output.write_vtu              = prm.get_bool("Write fields");
       output.reference_displacement = prm.get("Reference displacement");
       output.timer_summary          = prm.get_bool("Timer summary");

@@ -1,3 +1,4 @@
+#include <invertible_elasticity/base/errors.h>
 #include <invertible_elasticity/solver/tangent_solver.h>
 
 #include <deal.II/lac/solver_cg.h>
@@ -104,7 +105,7 @@ namespace InvertibleElasticity
       data->n_components    = n_components;
       data->higher_order    = higher_order_elements;
 
-      if (parameters.type == "direct")
+      if (parameters.type == LinearSolverType::direct)
         {
           data->direct = std::make_unique<TrilinosWrappers::SolverDirect>(
             data->direct_control,
@@ -144,12 +145,13 @@ namespace InvertibleElasticity
       amg_data.set_parameters(ml_list, unused, matrix);
 
       const std::vector<TrilinosVector> modes =
-        parameters.near_null_space == "none" ? std::vector<TrilinosVector>() :
-                                               data->near_null_space();
+        parameters.near_null_space == NearNullSpace::none ?
+          std::vector<TrilinosVector>() :
+          data->near_null_space();
       std::size_t n_modes = 0;
-      if (parameters.near_null_space == "translations")
+      if (parameters.near_null_space == NearNullSpace::translations)
         n_modes = data->n_components;
-      else if (parameters.near_null_space == "rigid body modes")
+      else if (parameters.near_null_space == NearNullSpace::rigid_body_modes)
         n_modes = modes.size();
       n_modes = std::min(n_modes, modes.size());
       if (n_modes > 0)
@@ -183,7 +185,7 @@ namespace InvertibleElasticity
     unsigned int
     TangentSolver::solve(const TrilinosVector &rhs, TrilinosVector &x)
     {
-      if (parameters.type == "direct" && data->op.z == nullptr)
+      if (parameters.type == LinearSolverType::direct && data->op.z == nullptr)
         {
           data->direct->solve(x, rhs);
           return 1;
@@ -199,17 +201,18 @@ namespace InvertibleElasticity
           {
             if (attempt > 0)
               x = 0.;
-            if (parameters.type == "direct")
+            if (parameters.type == LinearSolverType::direct)
               {
                 // GMRES, not CG: the stress-only IFE tangent is not
-                // symmetric. It converges in a few iterations, the low-rank
-                // term being all that KLU does not factorize.
+                // symmetric (and an exact one need not be definite). It
+                // converges in a few iterations, the low-rank term being all
+                // that KLU does not factorize.
                 DirectPreconditioner preconditioner;
                 preconditioner.solver = data->direct.get();
                 SolverGMRES<TrilinosVector> gmres(control);
                 gmres.solve(data->op, x, rhs, preconditioner);
               }
-            else if (parameters.type == "cg")
+            else if (parameters.type == LinearSolverType::cg)
               {
                 SolverCG<TrilinosVector> cg(control);
                 cg.solve(data->op, x, rhs, data->amg);
@@ -229,8 +232,9 @@ namespace InvertibleElasticity
                 build_preconditioner();
                 continue;
               }
-            throw std::runtime_error(
-              "the linear solver (" + parameters.type +
+            throw SolverFailure(
+              std::string("the linear solver (") +
+              (parameters.type == LinearSolverType::cg ? "cg" : "gmres") +
               ") did not converge in " + std::to_string(e.last_step) +
               " iterations (residual " + std::to_string(e.last_residual) + ")");
           }

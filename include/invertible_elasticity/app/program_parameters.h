@@ -37,9 +37,10 @@ namespace InvertibleElasticity
     /**
      * `invertible-elasticity FILE.prm`: read and check every entry, build
      * the distributed mesh and the finite-element system, and run the
-     * quasi-static simulation. Bad input throws InputError before anything
-     * is written; a step that does not converge throws
-     * Solver::SolverFailure. Collective over MPI_COMM_WORLD.
+     * simulation (Simulation::run_simulation). Bad input throws InputError
+     * before anything is written; a step that does not converge throws
+     * SolverFailure, a result that cannot be written OutputError.
+     * Collective over MPI_COMM_WORLD.
      */
     int
     run_simulation(const std::string &parameter_file);

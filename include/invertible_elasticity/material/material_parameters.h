@@ -57,6 +57,8 @@ namespace InvertibleElasticity
       /// k/E, the stiffness of the C1 extension's quadratic term per Young's
       /// modulus (paper: 20).
       double c1_stiffness = 20.;
+      /// Mass density in kg/m^3 (reference configuration).
+      double density = 1000.;
 
       /// Declare the entries in the current subsection, including every
       /// registered model's own entries.

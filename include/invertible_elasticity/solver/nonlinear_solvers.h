@@ -5,6 +5,8 @@
 
 #include <deal.II/lac/trilinos_vector.h>
 
+#include <exception>
+#include <functional>
 #include <string>
 
 namespace InvertibleElasticity
@@ -43,7 +45,8 @@ namespace InvertibleElasticity
       virtual bool
       residual(const VectorType &u, VectorType &r) = 0;
 
-      /// Assemble the tangent at @p u and set up its preconditioner.
+      /// Assemble the tangent at @p u and set up its preconditioner; throws
+      /// SolverFailure where the tangent is not defined.
       virtual void
       setup_jacobian(const VectorType &u) = 0;
 
@@ -60,9 +63,27 @@ namespace InvertibleElasticity
       }
 
       /// Solve tangent * @p x = @p rhs; returns the iteration count and
-      /// throws InputError-free std::runtime_error when the solver fails.
+      /// throws SolverFailure when the linear solver fails.
       virtual unsigned int
       solve_jacobian(const VectorType &rhs, VectorType &x) = 0;
+    };
+
+    /**
+     * The one way SUNDIALS callbacks (KINSOL's and IDA's) call our code: a
+     * SolverFailure becomes the recoverable return code 1 (its message
+     * kept), any other exception the fatal -1, kept to be rethrown by
+     * rethrow_internal_error() once SUNDIALS has returned; nothing crosses
+     * SUNDIALS' C frames.
+     */
+    struct CallbackGuard
+    {
+      int
+      call(const std::function<int()> &f);
+      void
+      rethrow_internal_error();
+
+      std::string        last_failure;
+      std::exception_ptr internal_error;
     };
 
     /// The outcome of one nonlinear solve (one load step).

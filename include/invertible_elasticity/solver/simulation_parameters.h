@@ -3,6 +3,7 @@
 
 #include <invertible_elasticity/material/material_parameters.h>
 #include <invertible_elasticity/mesh/mesh_parameters.h>
+#include <invertible_elasticity/time_integration/time_integration_parameters.h>
 
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/types.h>
@@ -36,6 +37,8 @@ namespace InvertibleElasticity
     /// boundary ids and components.
     struct DirichletBoundary
     {
+      /// The subsection it comes from ("Dirichlet 3"), for messages.
+      std::string                     section;
       std::vector<types::boundary_id> boundary_ids;
       /// Which of x, y, z are prescribed.
       std::vector<bool> components;
@@ -46,6 +49,8 @@ namespace InvertibleElasticity
     /// One `subsection Traction k`: a nominal (reference) traction.
     struct TractionBoundary
     {
+      /// The subsection it comes from ("Traction 2"), for messages.
+      std::string                     section;
       std::vector<types::boundary_id> boundary_ids;
       std::string                     traction;
     };
@@ -55,56 +60,97 @@ namespace InvertibleElasticity
     {
       std::vector<DirichletBoundary> dirichlet;
       std::vector<TractionBoundary>  traction;
-      /// `auto`, `on` or `off`: whether the mean translation and rotation of
-      /// the displacement are held (needed without Dirichlet boundary).
-      std::string rigid_body_constraint = "auto";
+      /// Whether the mean translation and rotation of the displacement are
+      /// held (`Rigid body constraint`; auto resolved while parsing: on for
+      /// a static problem without Dirichlet boundary).
+      bool rigid_body_constraint = false;
     };
 
-    /// `subsection Loading`: pseudo-time stepping and the body force.
+    /// `subsection Loading`: the body force and gravity.
     struct LoadingParameters
     {
-      double      end_time  = 1.;
-      double      time_step = 1.;
       std::string body_force;
+      /// The acceleration of gravity (m/s^2), dim numbers.
+      std::vector<double> gravity;
+    };
+
+    /// `Initial state/Type`.
+    enum class InitialStateType
+    {
+      rest,
+      displacement,
+      collapsed,
+      scattered
     };
 
     /// `subsection Initial state`.
     struct InitialStateParameters
     {
-      /// rest, displacement, collapsed or scattered.
-      std::string         type = "rest";
-      std::string         displacement;
+      InitialStateType type = InitialStateType::rest;
+      std::string      displacement;
+      /// dim expressions of x, y, (z), or empty (at rest).
+      std::string         velocity;
       std::vector<double> collapse_point;
       /// Box of the scattered vertices; empty: the mesh's bounding box.
       std::vector<double> scatter_lower, scatter_upper;
       unsigned int        seed = 1;
     };
 
+    /// `Nonlinear solver/Method`.
+    enum class NonlinearMethod
+    {
+      /// Our Newton on the energy, with a backtracking line search.
+      newton,
+      /// SUNDIALS KINSOL on the residual.
+      kinsol
+    };
+
+    /// `Nonlinear solver/KINSOL strategy`.
+    enum class KinsolStrategy
+    {
+      newton,
+      linesearch
+    };
+
     /// `subsection Nonlinear solver`.
     struct NonlinearSolverParameters
     {
-      /// newton (our energy Newton with line search) or kinsol.
-      std::string  method              = "newton";
-      std::string  kinsol_strategy     = "linesearch";
-      unsigned int max_iterations      = 50;
-      double       absolute_tolerance  = 1e-10;
-      double       relative_tolerance  = 1e-9;
-      unsigned int jacobian_interval   = 1;
-      double       minimum_step_length = 1e-6;
-      unsigned int max_step_halvings   = 6;
+      NonlinearMethod method              = NonlinearMethod::newton;
+      KinsolStrategy  kinsol_strategy     = KinsolStrategy::linesearch;
+      unsigned int    max_iterations      = 50;
+      double          absolute_tolerance  = 1e-10;
+      double          relative_tolerance  = 1e-9;
+      unsigned int    jacobian_interval   = 1;
+      double          minimum_step_length = 1e-6;
+      unsigned int    max_step_halvings   = 6;
+    };
+
+    /// `Linear solver/Type`.
+    enum class LinearSolverType
+    {
+      cg,
+      gmres,
+      /// Amesos KLU.
+      direct
+    };
+
+    /// `Linear solver/Near null space`: what AMG is told.
+    enum class NearNullSpace
+    {
+      none,
+      translations,
+      rigid_body_modes
     };
 
     /// `subsection Linear solver`.
     struct LinearSolverParameters
     {
-      /// cg, gmres or direct.
-      std::string  type               = "cg";
-      double       relative_tolerance = 1e-8;
-      unsigned int max_iterations     = 1000;
-      /// none, translations or rigid body modes.
-      std::string  near_null_space       = "rigid body modes";
-      double       aggregation_threshold = 1e-4;
-      unsigned int smoother_sweeps       = 2;
+      LinearSolverType type                  = LinearSolverType::cg;
+      double           relative_tolerance    = 1e-8;
+      unsigned int     max_iterations        = 1000;
+      NearNullSpace    near_null_space       = NearNullSpace::rigid_body_modes;
+      double           aggregation_threshold = 1e-4;
+      unsigned int     smoother_sweeps       = 2;
       /// Keep the AMG hierarchy across Newton iterations while it works.
       bool reuse_preconditioner = true;
     };
@@ -115,7 +161,12 @@ namespace InvertibleElasticity
       std::string  folder    = "results";
       std::string  base_name = "solution";
       unsigned int interval  = 1;
-      bool         write_vtu = true;
+      /// Write the fields every this much time instead (0: by steps).
+      double time_interval = 0.;
+      /// Points (reference coordinates, dim numbers each) whose
+      /// displacement and velocity go to probes.csv every step.
+      std::vector<std::vector<double>> probe_points;
+      bool                             write_vtu = true;
       /// Optional exact displacement (dim expressions of x, y, (z,) t):
       /// the largest nodal error against it is printed at the end.
       std::string reference_displacement;
@@ -140,13 +191,14 @@ namespace InvertibleElasticity
       std::map<types::material_id, unsigned int> material_of_id;
       std::vector<Material::MaterialParameters>  extra_materials;
       /// The subsection ("Material k") each of extra_materials comes from.
-      std::vector<std::string>  extra_material_sections;
-      BoundaryParameters        boundary;
-      LoadingParameters         loading;
-      InitialStateParameters    initial_state;
-      NonlinearSolverParameters nonlinear;
-      LinearSolverParameters    linear;
-      OutputParameters          output;
+      std::vector<std::string>                   extra_material_sections;
+      BoundaryParameters                         boundary;
+      LoadingParameters                          loading;
+      TimeIntegration::TimeIntegrationParameters time_integration;
+      InitialStateParameters                     initial_state;
+      NonlinearSolverParameters                  nonlinear;
+      LinearSolverParameters                     linear;
+      OutputParameters                           output;
 
       /// Declare the entries of the subsections above (not Dimension,
       /// Geometry and Material, which declare_program_parameters declares).

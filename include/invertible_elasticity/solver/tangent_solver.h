@@ -55,7 +55,7 @@ namespace InvertibleElasticity
       n_preconditioner_builds() const;
 
       /// Solve; returns the iterations (1 for a direct solve). Throws
-      /// std::runtime_error when the iterative solver does not converge.
+      /// SolverFailure when the iterative solver does not converge.
       unsigned int
       solve(const TrilinosWrappers::MPI::Vector &rhs,
             TrilinosWrappers::MPI::Vector       &x);

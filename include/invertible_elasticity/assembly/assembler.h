@@ -1,0 +1,172 @@
+#ifndef invertible_elasticity_assembly_assembler_h
+#define invertible_elasticity_assembly_assembler_h
+
+#include <invertible_elasticity/solid/elastic_solid.h>
+
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/vector.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace InvertibleElasticity
+{
+  namespace Assembly
+  {
+    using namespace dealii;
+    using Solid::VectorType;
+
+    /**
+     * What one pass of the Assembler computes. The total "energy" is the
+     * functional whose gradient is the residual: for the static scheme the
+     * potential energy, for backward Euler the incremental potential. The
+     * tangent is \f$K(u) + c_M M + c_C C\f$, where the coefficients say how
+     * the acceleration and the velocity the state carries change with u
+     * (backward Euler: \f$1/\Delta t^2\f$ and \f$1/\Delta t\f$; IDA:
+     * \f$\alpha^2\f$ and \f$\alpha\f$ after the block reduction).
+     */
+    struct AssemblyRequest
+    {
+      bool energy   = false;
+      bool residual = false;
+      bool tangent  = false;
+      /// Zero the constrained rows of the residual (the unknowns' equations);
+      /// false: the raw forces there, for reactions and power.
+      bool apply_constraints = true;
+      /// Distribute the tangent and the residual together with these
+      /// (inhomogeneous) constraints instead of the solid's zero ones, so
+      /// that their inhomogeneities enter the residual (the predictor).
+      const AffineConstraints<double> *inhomogeneous_constraints = nullptr;
+      /// Use the blocks-projected tangent (`Tangent projection = adaptive`).
+      bool   projected_tangent   = false;
+      double mass_coefficient    = 0.;
+      double damping_coefficient = 0.;
+    };
+
+    /// The state an assembly is evaluated at.
+    struct AssemblyState
+    {
+      const VectorType *displacement = nullptr;
+      /// The time of the loads.
+      double time = 0.;
+      /// The acceleration the inertia term sees, and the velocity the
+      /// damping term sees (null: the term is not evaluated).
+      const VectorType *acceleration = nullptr;
+      const VectorType *velocity     = nullptr;
+    };
+
+    /// Where an assembly writes: the residual and the tangent are only
+    /// touched where the request asks for them.
+    struct AssemblyOutput
+    {
+      double                          energy   = 0.;
+      VectorType                     *residual = nullptr;
+      TrilinosWrappers::SparseMatrix *tangent  = nullptr;
+    };
+
+    /// What a cell term sees of one locally owned cell.
+    template <int dim>
+    struct CellData
+    {
+      typename DoFHandler<dim>::active_cell_iterator cell;
+      const FEValues<dim>                           *fe_values = nullptr;
+      /// Face values for the term to reinit on the faces it needs.
+      FEFaceValues<dim> *fe_face_values = nullptr;
+      /// The displacement (ghosted) and its values and gradients at the
+      /// quadrature points.
+      const VectorType                  *ghosted_displacement = nullptr;
+      const std::vector<Tensor<1, dim>> *u_values             = nullptr;
+      const std::vector<Tensor<2, dim>> *grad_u               = nullptr;
+      /// The vector component of each cell DoF.
+      const std::vector<unsigned int> *component = nullptr;
+      double                           time      = 0.;
+    };
+
+    /// A cell term's contributions, added up over the terms of a cell.
+    struct CellContribution
+    {
+      double             energy = 0.;
+      Vector<double>     residual;
+      FullMatrix<double> tangent;
+    };
+
+    /**
+     * One term of the discrete equations. Cell terms are visited in the
+     * assembler's loop over the locally owned cells (and add to the cell's
+     * vector and matrix); global terms act on whole vectors after the loop
+     * (matrix-based terms such as inertia and damping, and the rigid-body
+     * penalty). Contact will be the next term.
+     */
+    template <int dim>
+    class AssemblyTerm
+    {
+    public:
+      virtual ~AssemblyTerm() = default;
+
+      /// A name for messages and the architecture page.
+      virtual std::string
+      name() const = 0;
+
+      /// Add this term's share of one cell. Returns false where the term is
+      /// not defined (an inverted element of an energy without
+      /// extension).
+      virtual bool
+      add_cell(const CellData<dim> &,
+               const AssemblyRequest &,
+               CellContribution &) const
+      {
+        return true;
+      }
+
+      /// Add this term's whole-vector share (after the cell loop, with the
+      /// residual and tangent compressed; constrained rows are zeroed after
+      /// every global term has been added). @p local_energy is this rank's
+      /// share of the energy.
+      virtual void
+      add_global(const AssemblyRequest &,
+                 const AssemblyState &,
+                 double &local_energy,
+                 AssemblyOutput &) const
+      {
+        (void)local_energy;
+      }
+    };
+
+    /**
+     * The one assembler: a loop over the locally owned cells that evaluates
+     * the displacement there and lets each cell term add to the cell's
+     * energy, residual and tangent, then the global terms. Collective.
+     */
+    template <int dim>
+    class Assembler
+    {
+    public:
+      explicit Assembler(const Solid::ElasticSolid<dim> &solid);
+
+      /// Append @p term (kept for the assembler's lifetime).
+      void
+      add_term(std::shared_ptr<const AssemblyTerm<dim>> term);
+
+      /// The names of the terms, in order.
+      std::vector<std::string>
+      term_names() const;
+
+      /// Assemble what @p request asks for at @p state into @p output.
+      /// Returns false, collectively, where a term is undefined.
+      bool
+      assemble(const AssemblyRequest &request,
+               const AssemblyState   &state,
+               AssemblyOutput        &output) const;
+
+    private:
+      const Solid::ElasticSolid<dim>                       &solid;
+      std::vector<std::shared_ptr<const AssemblyTerm<dim>>> terms;
+      mutable VectorType                                    ghosted;
+    };
+  } // namespace Assembly
+} // namespace InvertibleElasticity
+
+#endif

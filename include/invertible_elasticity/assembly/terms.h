@@ -1,0 +1,213 @@
+#ifndef invertible_elasticity_assembly_terms_h
+#define invertible_elasticity_assembly_terms_h
+
+#include <invertible_elasticity/assembly/assembler.h>
+#include <invertible_elasticity/time_integration/time_integration_parameters.h>
+
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+
+#include <memory>
+#include <vector>
+
+namespace InvertibleElasticity
+{
+  namespace Assembly
+  {
+    /**
+     * The stored energy \f$\int_\Omega \Psi(I + \nabla u)\,dX\f$: its
+     * gradient \f$\int P : \nabla\delta u\f$ and the tangent
+     * \f$\int \nabla\delta u : \partial P/\partial F : \nabla \Delta u\f$
+     * (the blocks-projected one where the request asks for it). The
+     * tangent of every energy is symmetric and computed as a lower
+     * triangle; that of the stress-only IFE extension is not the
+     * derivative of a potential and is computed in full.
+     */
+    template <int dim>
+    class ElasticTerm : public AssemblyTerm<dim>
+    {
+    public:
+      explicit ElasticTerm(const Solid::ElasticSolid<dim> &solid);
+      std::string
+      name() const override;
+      bool
+      add_cell(const CellData<dim> &,
+               const AssemblyRequest &,
+               CellContribution &) const override;
+
+    private:
+      const Solid::ElasticSolid<dim> &solid;
+    };
+
+    /**
+     * Dead loads: the body force b(X, t) plus the weight \f$\rho g\f$ per
+     * reference volume, and the nominal tractions on their boundary ids.
+     * Energy \f$-\int b\cdot u - \int_{\Gamma_t} t\cdot u\f$, residual
+     * \f$-\int b\cdot\delta u - \ldots\f$, no tangent.
+     */
+    template <int dim>
+    class ExternalLoadTerm : public AssemblyTerm<dim>
+    {
+    public:
+      explicit ExternalLoadTerm(const Solid::ElasticSolid<dim> &solid);
+      std::string
+      name() const override;
+      bool
+      add_cell(const CellData<dim> &,
+               const AssemblyRequest &,
+               CellContribution &) const override;
+
+    private:
+      const Solid::ElasticSolid<dim> &solid;
+    };
+
+    /**
+     * The mass matrix \f$M_{ij} = \int \rho N_i N_j\f$, consistent or lumped
+     * (HRZ: the diagonal of each cell's consistent matrix scaled per
+     * component to the cell's mass, which stays positive for quadratic
+     * elements). Kept in full (it acts on prescribed accelerations too) and
+     * with the constrained rows and columns eliminated (for the tangent).
+     */
+    template <int dim>
+    class MassMatrix
+    {
+    public:
+      MassMatrix(const Solid::ElasticSolid<dim>   &solid,
+                 const TimeIntegration::MassMatrix type);
+
+      /// dst = M src.
+      void
+      vmult(VectorType &dst, const VectorType &src) const;
+      /// \f$x^T M x\f$.
+      double
+      norm_squared(const VectorType &x) const;
+      /// @p tangent += @p coefficient M, constrained rows eliminated.
+      void
+      add_to_tangent(TrilinosWrappers::SparseMatrix &tangent,
+                     const double                    coefficient) const;
+      /// Solve \f$M_{ff}\,dst_f = src_f\f$ on the free DoFs (zero on the
+      /// constrained ones): CG with Jacobi on the consistent matrix.
+      void
+      solve_free(VectorType &dst, const VectorType &src) const;
+      /// The lumped diagonal (empty for the consistent matrix).
+      const VectorType &
+      lumped_diagonal() const;
+      bool
+      is_lumped() const;
+
+    private:
+      const Solid::ElasticSolid<dim> &solid;
+      const bool                      lumped;
+      VectorType                      diagonal;
+      TrilinosWrappers::SparseMatrix  full, eliminated;
+    };
+
+    /**
+     * Rayleigh damping \f$C = a M + b K_0\f$, where \f$K_0\f$ is the elastic
+     * tangent of the reference configuration (symmetric positive definite
+     * for every model; constant, so that the dissipation \f$v^TCv \ge 0\f$
+     * holds however the body deforms).
+     */
+    template <int dim>
+    class DampingMatrix
+    {
+    public:
+      DampingMatrix(const Solid::ElasticSolid<dim> &solid,
+                    const MassMatrix<dim>          &mass,
+                    const double                    mass_coefficient,
+                    const double                    stiffness_coefficient);
+      bool
+      is_zero() const;
+      void
+      vmult(VectorType &dst, const VectorType &src) const;
+      double
+      norm_squared(const VectorType &x) const;
+      void
+      add_to_tangent(TrilinosWrappers::SparseMatrix &tangent,
+                     const double                    coefficient) const;
+
+    private:
+      const MassMatrix<dim>         &mass;
+      const double                   a, b;
+      TrilinosWrappers::SparseMatrix full, eliminated;
+    };
+
+    /**
+     * Inertia \f$M a\f$ with the acceleration of the state. As part of an
+     * energy (backward Euler, where \f$a = (u - \tilde u)/\Delta t^2\f$ and
+     * the request's mass coefficient is \f$1/\Delta t^2\f$):
+     * \f$\frac{1}{2 c_M} a^T M a\f$; tangent \f$c_M M\f$.
+     */
+    template <int dim>
+    class InertiaTerm : public AssemblyTerm<dim>
+    {
+    public:
+      explicit InertiaTerm(const MassMatrix<dim> &mass);
+      std::string
+      name() const override;
+      void
+      add_global(const AssemblyRequest &,
+                 const AssemblyState &,
+                 double &,
+                 AssemblyOutput &) const override;
+
+    private:
+      const MassMatrix<dim> &mass;
+    };
+
+    /// Damping \f$C w\f$ with the velocity w of the state; energy
+    /// \f$\frac{1}{2 c_C} w^T C w\f$, tangent \f$c_C C\f$ (as InertiaTerm).
+    template <int dim>
+    class DampingTerm : public AssemblyTerm<dim>
+    {
+    public:
+      explicit DampingTerm(const DampingMatrix<dim> &damping);
+      std::string
+      name() const override;
+      void
+      add_global(const AssemblyRequest &,
+                 const AssemblyState &,
+                 double &,
+                 AssemblyOutput &) const override;
+
+    private:
+      const DampingMatrix<dim> &damping;
+    };
+
+    /**
+     * The rigid body constraint of a static free body: the penalty
+     * \f$\frac{c}{2}|Z^T(u - u_0)|^2\f$ on the orthonormal translations and
+     * linearized rotations Z (zero on constrained DoFs), c = E h^{dim-2}.
+     * Its tangent \f$c ZZ^T\f$ is not assembled (the tangent solver applies
+     * it as a low-rank term); the assembled tangent is shifted by
+     * \f$10^{-8}c\f$ on the diagonal so that AMG's coarse solve and KLU
+     * stay regular.
+     */
+    template <int dim>
+    class RigidBodyPenaltyTerm : public AssemblyTerm<dim>
+    {
+    public:
+      RigidBodyPenaltyTerm(const Solid::ElasticSolid<dim> &solid,
+                           const VectorType &initial_displacement);
+      std::string
+      name() const override;
+      void
+      add_global(const AssemblyRequest &,
+                 const AssemblyState &,
+                 double &,
+                 AssemblyOutput &) const override;
+
+      const std::vector<VectorType> &
+      modes() const;
+      double
+      coefficient() const;
+
+    private:
+      const Solid::ElasticSolid<dim> &solid;
+      std::vector<VectorType>         z;
+      double                          penalty = 0.;
+      VectorType                      u0;
+    };
+  } // namespace Assembly
+} // namespace InvertibleElasticity
+
+#endif

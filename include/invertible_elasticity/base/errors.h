@@ -1,0 +1,66 @@
+#ifndef invertible_elasticity_base_errors_h
+#define invertible_elasticity_base_errors_h
+
+#include <deal.II/base/exceptions.h>
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace InvertibleElasticity
+{
+  /*
+   * The program's exception scheme. Three kinds of failure are expected and
+   * reported as one line with their own exit status (README): input the
+   * user can fix (InputError, 1), a solve that does not converge
+   * (SolverFailure, 4), a file that cannot be written (OutputError, 5).
+   * Everything else (deal.II's Assert/AssertThrow, std::bad_alloc, ...) is a
+   * bug and ends as an "internal error" (3). Solvers catch only
+   * SolverFailure from the problems they call; no exception crosses a
+   * SUNDIALS callback (each one records it and returns an error code).
+   */
+
+  /**
+   * An error the user caused and can fix: a bad parameter, a malformed input
+   * line, a missing file. The program prints its message as one line and
+   * exits with a non-zero status; the message names the entry or the line.
+   */
+  class InputError : public std::runtime_error
+  {
+  public:
+    using std::runtime_error::runtime_error;
+  };
+
+  /**
+   * A solve that did not converge: a linear solver past its iteration
+   * limit, a nonlinear solve that failed, a time step that failed after the
+   * allowed step halvings. Recoverable inside a solver (a shorter step may
+   * work); at the top it ends the run with exit status 4.
+   */
+  class SolverFailure : public std::runtime_error
+  {
+  public:
+    using std::runtime_error::runtime_error;
+  };
+
+  /// A file or folder of the results that cannot be written, created or
+  /// renamed; the message names it (exit status 5).
+  class OutputError : public std::runtime_error
+  {
+  public:
+    using std::runtime_error::runtime_error;
+  };
+
+  /// The "additional information" of a deal.II exception (e.g. a parse
+  /// error of ParameterHandler or GridIn) on one line, for an InputError.
+  std::string
+  single_line_message(const dealii::ExceptionBase &exception);
+
+  /// The comma-separated numbers of @p text; throws InputError naming
+  /// @p entry (e.g. "Geometry/Lower corner") at the first word that is not
+  /// a number.
+  std::vector<double>
+  parse_numbers(const std::string &text, const std::string &entry);
+} // namespace InvertibleElasticity
+
+#endif

@@ -1,0 +1,152 @@
+#ifndef invertible_elasticity_output_results_writer_h
+#define invertible_elasticity_output_results_writer_h
+
+#include <invertible_elasticity/assembly/assembler.h>
+#include <invertible_elasticity/solid/elastic_solid.h>
+
+#include <deal.II/base/timer.h>
+#include <deal.II/lac/vector.h>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace InvertibleElasticity
+{
+  namespace Output
+  {
+    using namespace dealii;
+    using Solid::VectorType;
+
+    /// Reduced quantities of a state, for the progress line, the
+    /// statistics and the output.
+    struct StateSummary
+    {
+      double       elastic_energy = 0.;
+      unsigned int inverted_cells = 0;
+      double       min_J          = 0.;
+    };
+
+    /// One row of statistics.csv (besides the StateSummary).
+    struct StepRecord
+    {
+      unsigned int step = 0;
+      double       time = 0.;
+      /// The step taken (IDA: its last internal step).
+      double       dt                = 0.;
+      unsigned int newton_iterations = 0;
+      unsigned int linear_iterations = 0;
+      double       kinetic_energy    = 0.;
+      /// Work done on the body by the loads and the Dirichlet boundaries
+      /// since t = 0, and the energy damping took out.
+      double external_work       = 0.;
+      double damping_dissipation = 0.;
+      /// (kinetic + elastic + dissipated - work) - (its value at t = 0).
+      double energy_balance_error = 0.;
+      /// IDA's BDF order of the last step (0 for the other schemes).
+      unsigned int order        = 0;
+      double       wall_seconds = 0.;
+    };
+
+    /**
+     * The results folder and what goes into it: VTU/PVTU per output step
+     * with a PVD series (displacement, velocity, and per cell J, signed
+     * singular values, inverted flag, energy density, material id, rank),
+     * statistics.csv, probes.csv. Everything is written into
+     * FOLDER.partial and renamed to FOLDER by publish(); an existing
+     * folder is replaced only if it holds a statistics.csv (an earlier
+     * run's results). File-system work is done on rank 0, which tells the
+     * others whether it failed. Failures throw OutputError naming the file.
+     */
+    template <int dim>
+    class ResultsWriter
+    {
+    public:
+      ResultsWriter(const Solid::ElasticSolid<dim> &solid,
+                    const Solver::OutputParameters &parameters,
+                    const bool                      dynamic,
+                    TimerOutput                    &timer);
+
+      /// Create FOLDER.partial with the header of statistics.csv (and of
+      /// probes.csv).
+      void
+      prepare_folder();
+
+      /// The summary of @p u; with @p fill_cell_data also the cell fields
+      /// of the next write_fields().
+      StateSummary
+      summarize(const VectorType &u, const bool fill_cell_data);
+
+      void
+      write_statistics(const StepRecord &record, const StateSummary &summary);
+
+      /// Whether the fields are due at @p step, time @p t (every Output
+      /// interval steps, or every Output time interval of time).
+      bool
+      fields_due(const unsigned int step, const double t) const;
+
+      /// The fields of @p u (and @p v, if given) at @p step and time @p t,
+      /// with the cell data of the last summarize(u, true).
+      void
+      write_fields(const unsigned int step,
+                   const double       t,
+                   const VectorType  &u,
+                   const VectorType  *v);
+
+      /// Displacement and velocity at the probe points, one row per call.
+      void
+      write_probes(const unsigned int step,
+                   const double       t,
+                   const VectorType  &u,
+                   const VectorType  *v);
+
+      /// The step of the last write_fields() (invalid_unsigned_int: none).
+      unsigned int
+      last_written_step() const;
+
+      /// Rename FOLDER.partial to FOLDER and say where the results are.
+      void
+      publish();
+
+      const std::string &
+      partial_folder() const;
+
+    private:
+      const Solid::ElasticSolid<dim>             &solid;
+      const Solver::OutputParameters             &parameters;
+      const bool                                  dynamic;
+      TimerOutput                                &timer;
+      std::string                                 partial;
+      std::vector<std::pair<double, std::string>> pvd_records;
+      unsigned int  last_step = numbers::invalid_unsigned_int;
+      double        last_time = 0.;
+      VectorType    ghosted;
+      Vector<float> cell_J, cell_inverted, cell_energy_density, cell_material,
+        cell_rank;
+      std::vector<Vector<float>> cell_singular_values;
+      /// The locally owned cell and its reference point of each probe
+      /// found on this rank.
+      std::vector<
+        std::pair<typename DoFHandler<dim>::active_cell_iterator, Point<dim>>>
+                                probe_cells;
+      std::vector<unsigned int> probe_index;
+    };
+
+    /**
+     * Print the final state: time, energy, inverted cells, min J, the
+     * reaction force on each Dirichlet subsection (the raw residual of
+     * @p assembler summed over its DoFs, per prescribed component), and,
+     * if Output/Reference displacement is set, the largest nodal error.
+     */
+    template <int dim>
+    void
+    report_final_state(const Solid::ElasticSolid<dim> &solid,
+                       const Assembly::Assembler<dim> &assembler,
+                       const Assembly::AssemblyState  &state,
+                       const StateSummary             &summary,
+                       const std::vector<std::string> &extra_lines,
+                       std::ostream                   &out);
+  } // namespace Output
+} // namespace InvertibleElasticity
+
+#endif

@@ -1,0 +1,31 @@
+#ifndef invertible_elasticity_simulation_simulation_h
+#define invertible_elasticity_simulation_simulation_h
+
+#include <invertible_elasticity/solver/simulation_parameters.h>
+
+#include <deal.II/base/mpi.h>
+
+namespace InvertibleElasticity
+{
+  namespace Simulation
+  {
+    using namespace dealii;
+
+    /**
+     * Build the parts of a simulation from checked @p parameters and run
+     * it: the elastic solid, the assembler with its terms (elastic,
+     * external load; inertia and damping for the dynamic schemes; the
+     * rigid-body penalty of a static free body), the tangent solver, the
+     * results writer, and the stepper of `Time integration/Scheme`.
+     * Collective over @p communicator. Throws InputError for input the mesh
+     * contradicts (before anything is written), SolverFailure when a step
+     * fails for good, OutputError when a result cannot be written.
+     */
+    void
+    run_simulation(const Solver::SimulationParameters &parameters,
+                   ParameterHandler                   &prm,
+                   const MPI_Comm                      communicator);
+  } // namespace Simulation
+} // namespace InvertibleElasticity
+
+#endif

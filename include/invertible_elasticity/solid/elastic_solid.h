@@ -1,0 +1,174 @@
+#ifndef invertible_elasticity_solid_elastic_solid_h
+#define invertible_elasticity_solid_elastic_solid_h
+
+#include <invertible_elasticity/material/hyperelastic_material.h>
+#include <invertible_elasticity/solver/simulation_parameters.h>
+
+#include <deal.II/base/function_parser.h>
+#include <deal.II/base/quadrature.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe.h>
+#include <deal.II/fe/mapping.h>
+#include <deal.II/grid/tria.h>
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/trilinos_sparsity_pattern.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <vector>
+
+namespace InvertibleElasticity
+{
+  namespace Solid
+  {
+    using namespace dealii;
+    using VectorType = TrilinosWrappers::MPI::Vector;
+
+    /**
+     * The discretized elastic body, and nothing about time: the distributed
+     * mesh, the finite element space, the Dirichlet constraints, the
+     * materials (with their densities) of every material id, and the loads
+     * (body force, gravity, tractions, prescribed displacements) as
+     * functions of a time the caller sets. Every time stepper and the
+     * assembler share one ElasticSolid; it is built once, from the checked
+     * parameters, and only read afterwards.
+     *
+     * The coarse mesh is built on every rank. Hexahedra go to p4est and are
+     * refined there; simplices (which p4est cannot hold) are refined in
+     * serial, partitioned with METIS and handed to a fully distributed
+     * triangulation. Vectors hold the locally owned DoFs.
+     */
+    template <int dim>
+    class ElasticSolid
+    {
+    public:
+      /// Build everything from @p parameters (@p prm is needed for the
+      /// models' own entries). Throws InputError for input the mesh
+      /// contradicts (an unknown boundary id, ...); writes nothing.
+      ElasticSolid(const Solver::SimulationParameters &parameters,
+                   ParameterHandler                   &prm,
+                   const MPI_Comm                      communicator);
+      ~ElasticSolid();
+
+      /// The index into materials of the cells with material id @p id.
+      unsigned int
+      material_index(const types::material_id id) const;
+
+      /// Give the time-dependent loads (body force, tractions) the time @p t.
+      void
+      set_load_time(const double t) const;
+
+      /// A vector of locally owned entries, and one with ghosts.
+      void
+      reinit_vector(VectorType &v) const;
+      void
+      reinit_ghosted(VectorType &v) const;
+
+      /// Call @p f(X, x, c) for every locally owned DoF with reference
+      /// support point X, current position x (with @p displacement, or X
+      /// when it is null) and component c, and store the result in @p v.
+      void
+      set_nodal_values(const std::function<double(const Point<dim> &,
+                                                  const Point<dim> &,
+                                                  const unsigned int)> &f,
+                       const VectorType *displacement,
+                       VectorType       &v) const;
+
+      /// The nodal interpolant of the vector function @p f (of the
+      /// reference coordinates) in @p v.
+      void
+      interpolate(const Function<dim> &f, VectorType &v) const;
+
+      /// The dim translations and the rotations about the centroid, at the
+      /// current positions for @p displacement (or the reference positions).
+      std::vector<VectorType>
+      rigid_body_modes(const VectorType *displacement) const;
+
+      /// Write the Dirichlet values at @p t into @p u.
+      void
+      apply_boundary_values(const double t, VectorType &u) const;
+
+      /// Write the time derivative of the Dirichlet values at @p t into
+      /// @p v: a central difference of the expressions with the step
+      /// \f$h = 10^{-6}\max(1, |t|)\f$ s (error \f$O(h^2)\f$; muParser
+      /// expressions are also defined at t < 0).
+      void
+      apply_boundary_velocities(const double t, VectorType &v) const;
+
+      /// The initial displacement of `subsection Initial state` (rest,
+      /// displacement, collapsed, scattered), with the Dirichlet values at
+      /// t = 0.
+      void
+      initial_displacement(VectorType &u) const;
+
+      /// The initial velocity (`Initial state/Velocity`), with the velocity
+      /// of the Dirichlet values at t = 0.
+      void
+      initial_velocity(VectorType &v) const;
+
+      const MPI_Comm                      communicator;
+      const Solver::SimulationParameters &parameters;
+
+      std::unique_ptr<Triangulation<dim>> triangulation;
+      /// Whether the cells are simplices (else hypercubes).
+      bool                                simplex = false;
+      std::unique_ptr<FiniteElement<dim>> fe;
+      std::unique_ptr<Mapping<dim>>       mapping;
+      Quadrature<dim>                     quadrature;
+      Quadrature<dim - 1>                 face_quadrature;
+      /// One point per cell, for the cell fields of the output.
+      Quadrature<dim>           center_quadrature;
+      DoFHandler<dim>           dof_handler;
+      IndexSet                  locally_owned_dofs;
+      IndexSet                  locally_relevant_dofs;
+      AffineConstraints<double> zero_constraints;
+      /// The pattern with the constrained rows and columns eliminated (the
+      /// tangent), and the full one (mass and damping matrices that act on
+      /// prescribed velocities and accelerations too).
+      TrilinosWrappers::SparsityPattern sparsity;
+      TrilinosWrappers::SparsityPattern full_sparsity;
+      /// The mean cell diameter of the refined mesh (m).
+      double mean_cell_size = 1.;
+
+      std::vector<Material::HyperelasticMaterial<dim>> materials;
+      /// The same materials with the blocks projection where `Tangent
+      /// projection = adaptive` (equal to materials elsewhere).
+      std::vector<Material::HyperelasticMaterial<dim>> projected_materials;
+      /// kg/m^3, per entry of materials.
+      std::vector<double> densities;
+      bool                adaptive_projection = false;
+      /// Whether every material has an energy (not the stress-only IFE).
+      bool   energy_defined     = true;
+      double max_youngs_modulus = 0.;
+
+      std::unique_ptr<FunctionParser<dim>>              body_force;
+      Tensor<1, dim>                                    gravity;
+      std::vector<std::unique_ptr<FunctionParser<dim>>> tractions;
+      std::map<types::boundary_id, unsigned int>        traction_of_boundary;
+      std::vector<std::unique_ptr<FunctionParser<dim>>> dirichlet_functions;
+
+    private:
+      void
+      make_mesh();
+      void
+      setup_materials(ParameterHandler &prm);
+      void
+      setup_system();
+      void
+      setup_loads();
+
+      std::map<types::material_id, unsigned int> material_of_id;
+    };
+
+    /// The FunctionParser of a vector expression of x, y, (z), t (entries
+    /// are checked while parsing; @p entry names it in messages).
+    template <int dim>
+    std::unique_ptr<FunctionParser<dim>>
+    make_vector_function(const std::string &expression,
+                         const std::string &entry);
+  } // namespace Solid
+} // namespace InvertibleElasticity
+
+#endif

@@ -1,0 +1,183 @@
+#ifndef invertible_elasticity_time_integration_stepper_h
+#define invertible_elasticity_time_integration_stepper_h
+
+#include <invertible_elasticity/assembly/assembler.h>
+#include <invertible_elasticity/assembly/terms.h>
+#include <invertible_elasticity/output/results_writer.h>
+#include <invertible_elasticity/solid/elastic_solid.h>
+#include <invertible_elasticity/solver/nonlinear_solvers.h>
+#include <invertible_elasticity/solver/tangent_solver.h>
+
+#include <deal.II/base/conditional_ostream.h>
+#include <deal.II/base/timer.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+
+#include <string>
+#include <vector>
+
+namespace InvertibleElasticity
+{
+  namespace TimeIntegration
+  {
+    using namespace dealii;
+    using Solid::VectorType;
+
+    /**
+     * The parts of a simulation every stepper works with; built by
+     * run_simulation() and only borrowed here. @p mass, @p damping are null
+     * for the static scheme, @p rigid_body_penalty is null unless the
+     * rigid body constraint holds.
+     */
+    template <int dim>
+    struct SimulationParts
+    {
+      const Solid::ElasticSolid<dim> &solid;
+      const Assembly::Assembler<dim> &assembler;
+      /// An assembler with the external loads only: their work.
+      const Assembly::Assembler<dim>            &load_assembler;
+      Solver::TangentSolver                     &tangent_solver;
+      Output::ResultsWriter<dim>                &writer;
+      TimerOutput                               &timer;
+      ConditionalOStream                        &pcout;
+      const Assembly::MassMatrix<dim>           *mass;
+      const Assembly::DampingMatrix<dim>        *damping;
+      const Assembly::RigidBodyPenaltyTerm<dim> *rigid_body_penalty;
+    };
+
+    /**
+     * The tangent every stepper's Newton iterations share: assembles
+     * \f$K(u) + c_M M + c_C C\f$ and hands it, with the near null space of
+     * the current configuration and the rigid-body penalty's low-rank
+     * term, to the tangent solver.
+     */
+    template <int dim>
+    class TangentSystem
+    {
+    public:
+      explicit TangentSystem(const SimulationParts<dim> &parts);
+
+      /// Assemble at @p state (only displacement and time are used) and set
+      /// up the solver; throws SolverFailure where the tangent is undefined.
+      void
+      setup(const Assembly::AssemblyState &state,
+            const double                   mass_coefficient,
+            const double                   damping_coefficient,
+            const bool                     projected);
+
+      /// Solve with the last set-up tangent; zero on constrained DoFs.
+      /// Throws SolverFailure when the linear solver fails.
+      unsigned int
+      solve(const VectorType &rhs, VectorType &x);
+
+      /// Hand the assembled @p matrix (the predictor's) to the solver at
+      /// the state @p u.
+      void
+      initialize_solver(const VectorType &u);
+
+      TrilinosWrappers::SparseMatrix matrix;
+
+    private:
+      const SimulationParts<dim> &parts;
+      VectorType                  tangent_state;
+    };
+
+    /**
+     * One step of the static or the backward Euler scheme as a
+     * NonlinearProblem in u: the energy is the potential energy plus, for
+     * backward Euler, \f$\frac{1}{2\Delta t^2}\|u - \tilde u\|_M^2 +
+     * \frac{1}{2\Delta t}\|u - u_n\|_C^2\f$, whose gradient is the residual
+     * \f$M a + C v + f_{int}(u) - f_{ext}(t)\f$ with \f$a = (u - \tilde u)/
+     * \Delta t^2\f$, \f$v = (u - u_n)/\Delta t\f$.
+     */
+    template <int dim>
+    class IncrementalProblem : public Solver::NonlinearProblem
+    {
+    public:
+      IncrementalProblem(const SimulationParts<dim> &parts,
+                         TangentSystem<dim>         &tangent);
+
+      /// The step to t; with @p dt > 0 (backward Euler) from the previous
+      /// displacement @p u_n with the inertial guess @p u_tilde (both kept
+      /// by reference).
+      void
+      set_step(const double      t,
+               const double      dt,
+               const VectorType *u_n,
+               const VectorType *u_tilde);
+
+      /// The state at @p u (acceleration and velocity in @p a, @p w).
+      Assembly::AssemblyState
+      state_at(const VectorType &u, VectorType &a, VectorType &w) const;
+
+      void
+      reinit_vector(VectorType &v) const override;
+      bool
+      has_energy() const override;
+      bool
+      energy(const VectorType &u, double &value) override;
+      bool
+      residual(const VectorType &u, VectorType &r) override;
+      void
+      setup_jacobian(const VectorType &u) override;
+      bool
+      project_tangent() override;
+      unsigned int
+      solve_jacobian(const VectorType &rhs, VectorType &x) override;
+
+      /// Newton iterations that used the projected tangent.
+      unsigned int n_projected_tangents = 0;
+
+    private:
+      const SimulationParts<dim> &parts;
+      TangentSystem<dim>         &tangent;
+      double                      time    = 0.;
+      double                      dt      = 0.;
+      const VectorType           *u_n     = nullptr;
+      const VectorType           *u_tilde = nullptr;
+      VectorType                  a, w, last_u;
+      bool                        projected = false;
+    };
+
+    /**
+     * The time axis shared by the static and backward Euler schemes: steps
+     * of `Time step` to `End time`, each solved by the energy Newton or
+     * KINSOL from the scheme's first guess; a step that fails is retried
+     * with half the step, up to `Maximum step halvings` times in a row
+     * (then SolverFailure: exit status 4, the last converged state in
+     * FOLDER.partial); after a success the step grows back by 2.
+     */
+    template <int dim>
+    class IncrementalStepper
+    {
+    public:
+      IncrementalStepper(const SimulationParts<dim> &parts);
+      virtual ~IncrementalStepper() = default;
+
+      /// Run from @p u (and @p v, dynamic schemes) to the end time.
+      void
+      run(VectorType &u, VectorType &v);
+
+    protected:
+      /// Prepare the step from the converged (@p u, @p v) at @p t to
+      /// t + @p dt: set the problem's step and overwrite @p u with the
+      /// first guess. Returns the force scale of the relative tolerance.
+      virtual double
+      begin_step(const double t, const double dt, VectorType &u) = 0;
+      /// Whether the scheme has a velocity (backward Euler).
+      virtual bool
+      dynamic() const = 0;
+
+      const SimulationParts<dim> &parts;
+      TangentSystem<dim>          tangent;
+      IncrementalProblem<dim>     problem;
+      /// The converged state at the start of the current step.
+      VectorType u_n, v_n;
+    };
+
+    /// A number in the progress lines' format.
+    std::string
+    scientific(const double x, const int digits = 3);
+  } // namespace TimeIntegration
+} // namespace InvertibleElasticity
+
+#endif

@@ -1,0 +1,96 @@
+#ifndef invertible_elasticity_time_integration_time_integration_parameters_h
+#define invertible_elasticity_time_integration_time_integration_parameters_h
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <string>
+
+namespace InvertibleElasticity
+{
+  namespace TimeIntegration
+  {
+    using namespace dealii;
+
+    /// `Scheme`: which stepper advances the solid.
+    enum class Scheme
+    {
+      /// Quasi-static load stepping: no inertia, t is a pseudo-time.
+      static_loading,
+      /// Implicit backward Euler as incremental-potential minimization.
+      backward_euler,
+      /// SUNDIALS IDA: variable-order, variable-step BDF.
+      ida
+    };
+
+    /// `Mass matrix`.
+    enum class MassMatrix
+    {
+      /// Diagonal, by HRZ scaling of the consistent diagonal (positive for
+      /// every element, quadratic ones included).
+      lumped,
+      consistent
+    };
+
+    /// `IDA/Initial condition`: how \f$\dot y(0)\f$ is made consistent.
+    enum class InitialCondition
+    {
+      /// The program solves \f$M a_0 = f_{ext} - f_{int}(u_0) - C v_0\f$
+      /// itself (one mass solve) and hands IDA a consistent pair.
+      computed,
+      /// IDA's IDACalcIC corrects the derivatives of the differential
+      /// components (use_y_diff).
+      ida,
+      /// \f$\dot v(0) = 0\f$ is handed over as it is (inconsistent unless
+      /// the body starts in equilibrium; IDA's first steps then shrink).
+      none
+    };
+
+    /**
+     * `subsection Time integration`: the scheme, the time axis (physical
+     * time for the dynamic schemes, pseudo-time for `static`), the mass
+     * matrix, Rayleigh damping and IDA's settings.
+     *
+     * `End time` and `Time step` used to live in `subsection Loading`;
+     * those entries are still read where this subsection leaves its own at
+     * the default, and setting both to different values is an error.
+     */
+    struct TimeIntegrationParameters
+    {
+      Scheme     scheme      = Scheme::static_loading;
+      double     end_time    = 1.;
+      double     time_step   = 1.;
+      MassMatrix mass_matrix = MassMatrix::lumped;
+      /// Rayleigh damping \f$C = a M + b K_0\f$ (\f$K_0\f$: the tangent of
+      /// the reference configuration): a in 1/s, b in s.
+      double mass_damping      = 0.;
+      double stiffness_damping = 0.;
+
+      double           ida_relative_tolerance           = 1e-6;
+      double           ida_absolute_tolerance           = 1e-8;
+      unsigned int     ida_maximum_order                = 5;
+      double           ida_initial_step                 = 0.;
+      double           ida_minimum_step                 = 1e-12;
+      unsigned int     ida_maximum_nonlinear_iterations = 10;
+      InitialCondition ida_initial_condition = InitialCondition::computed;
+
+      /// Whether the scheme has inertia.
+      bool
+      dynamic() const
+      {
+        return scheme != Scheme::static_loading;
+      }
+
+      /// Declare the entries of `subsection Time integration` in the
+      /// current (top-level) section.
+      static void
+      declare_parameters(ParameterHandler &prm);
+
+      /// Read and check them (and the older `Loading/End time` and
+      /// `Loading/Time step`); throws InputError naming the entry.
+      void
+      parse_parameters(ParameterHandler &prm);
+    };
+  } // namespace TimeIntegration
+} // namespace InvertibleElasticity
+
+#endif

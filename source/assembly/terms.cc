@@ -1,0 +1,677 @@
+// The terms of the discrete equations: the stored energy, the dead loads,
+// inertia, Rayleigh damping and the rigid-body penalty of a static free body.
+#include <invertible_elasticity/assembly/terms.h>
+#include <invertible_elasticity/base/errors.h>
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/lac/solver_cg.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/trilinos_precondition.h>
+#include <deal.II/lac/vector.h>
+
+#include <cmath>
+
+namespace InvertibleElasticity
+{
+  namespace Assembly
+  {
+    namespace
+    {
+      bool
+      is_root(const MPI_Comm communicator)
+      {
+        return Utilities::MPI::this_mpi_process(communicator) == 0;
+      }
+    } // namespace
+
+
+
+    // ------------------------------ elastic --------------------------------
+
+    template <int dim>
+    ElasticTerm<dim>::ElasticTerm(const Solid::ElasticSolid<dim> &solid)
+      : solid(solid)
+    {}
+
+
+
+    template <int dim>
+    std::string
+    ElasticTerm<dim>::name() const
+    {
+      return "elastic";
+    }
+
+
+
+    template <int dim>
+    bool
+    ElasticTerm<dim>::add_cell(const CellData<dim>   &data,
+                               const AssemblyRequest &request,
+                               CellContribution      &contribution) const
+    {
+      const FEValues<dim>             &fe_values = *data.fe_values;
+      const std::vector<unsigned int> &component = *data.component;
+      const unsigned int               n_dofs    = component.size();
+      const unsigned int               n_q = fe_values.n_quadrature_points;
+      const bool                       symmetric = solid.energy_defined;
+      const Material::HyperelasticMaterial<dim> &law =
+        (request.projected_tangent && request.tangent ?
+           solid.projected_materials :
+           solid.materials)[solid.material_index(data.cell->material_id())];
+
+      Material::MaterialPointResponse<dim> response;
+      std::vector<Tensor<1, dim>>          shape_gradient(n_dofs);
+      for (unsigned int q = 0; q < n_q; ++q)
+        {
+          Tensor<2, dim> F = (*data.grad_u)[q];
+          for (unsigned int i = 0; i < dim; ++i)
+            F[i][i] += 1.;
+          if (!law.evaluate(F, response, request.tangent))
+            return false;
+          const double JxW = fe_values.JxW(q);
+          if (request.energy)
+            contribution.energy += response.psi * JxW;
+          if (!request.residual && !request.tangent)
+            continue;
+          for (unsigned int i = 0; i < n_dofs; ++i)
+            shape_gradient[i] =
+              fe_values.shape_grad_component(i, q, component[i]);
+          if (request.residual)
+            for (unsigned int i = 0; i < n_dofs; ++i)
+              contribution.residual(i) +=
+                response.P[component[i]] * shape_gradient[i] * JxW;
+          if (request.tangent)
+            for (unsigned int i = 0; i < n_dofs; ++i)
+              {
+                const unsigned int a = component[i];
+                for (unsigned int j = 0; j < (symmetric ? i + 1 : n_dofs); ++j)
+                  {
+                    const unsigned int b     = component[j];
+                    double             value = 0.;
+                    for (unsigned int k = 0; k < dim; ++k)
+                      for (unsigned int l = 0; l < dim; ++l)
+                        value += response.dPdF[a][k][b][l] *
+                                 shape_gradient[i][k] * shape_gradient[j][l];
+                    contribution.tangent(i, j) += value * JxW;
+                  }
+              }
+        }
+      // The strictly upper triangle holds no other term's entries: no
+      // cell term before this one has a tangent.
+      if (symmetric && request.tangent)
+        for (unsigned int i = 0; i < n_dofs; ++i)
+          for (unsigned int j = i + 1; j < n_dofs; ++j)
+            contribution.tangent(i, j) = contribution.tangent(j, i);
+      return true;
+    }
+
+
+
+    // ------------------------------ loads ----------------------------------
+
+    template <int dim>
+    ExternalLoadTerm<dim>::ExternalLoadTerm(
+      const Solid::ElasticSolid<dim> &solid)
+      : solid(solid)
+    {}
+
+
+
+    template <int dim>
+    std::string
+    ExternalLoadTerm<dim>::name() const
+    {
+      return "external load";
+    }
+
+
+
+    template <int dim>
+    bool
+    ExternalLoadTerm<dim>::add_cell(const CellData<dim>   &data,
+                                    const AssemblyRequest &request,
+                                    CellContribution      &contribution) const
+    {
+      if (!request.energy && !request.residual)
+        return true;
+      const FEValues<dim>             &fe_values = *data.fe_values;
+      const std::vector<unsigned int> &component = *data.component;
+      const unsigned int               n_dofs    = component.size();
+      const double                     density =
+        solid.densities[solid.material_index(data.cell->material_id())];
+      Vector<double> load(dim);
+      for (unsigned int q = 0; q < fe_values.n_quadrature_points; ++q)
+        {
+          solid.body_force->vector_value(fe_values.quadrature_point(q), load);
+          for (unsigned int c = 0; c < dim; ++c)
+            load[c] += density * solid.gravity[c];
+          const double JxW = fe_values.JxW(q);
+          if (request.energy)
+            {
+              double work = 0.;
+              for (unsigned int c = 0; c < dim; ++c)
+                work += load[c] * (*data.u_values)[q][c];
+              contribution.energy -= work * JxW;
+            }
+          if (request.residual)
+            for (unsigned int i = 0; i < n_dofs; ++i)
+              contribution.residual(i) -=
+                load[component[i]] *
+                fe_values.shape_value_component(i, q, component[i]) * JxW;
+        }
+
+      // Dead tractions on the faces that carry one.
+      if (solid.tractions.empty())
+        return true;
+      FEFaceValues<dim>               &fe_face_values = *data.fe_face_values;
+      const FEValuesExtractors::Vector displacement(0);
+      std::vector<Tensor<1, dim>> face_u(fe_face_values.n_quadrature_points);
+      for (const auto f : data.cell->face_indices())
+        {
+          if (!data.cell->face(f)->at_boundary())
+            continue;
+          const auto t =
+            solid.traction_of_boundary.find(data.cell->face(f)->boundary_id());
+          if (t == solid.traction_of_boundary.end())
+            continue;
+          fe_face_values.reinit(data.cell, f);
+          fe_face_values[displacement].get_function_values(
+            *data.ghosted_displacement, face_u);
+          for (unsigned int q = 0; q < fe_face_values.n_quadrature_points; ++q)
+            {
+              solid.tractions[t->second]->vector_value(
+                fe_face_values.quadrature_point(q), load);
+              const double JxW = fe_face_values.JxW(q);
+              if (request.energy)
+                for (unsigned int c = 0; c < dim; ++c)
+                  contribution.energy -= load[c] * face_u[q][c] * JxW;
+              if (request.residual)
+                for (unsigned int i = 0; i < n_dofs; ++i)
+                  contribution.residual(i) -=
+                    load[component[i]] *
+                    fe_face_values.shape_value_component(i, q, component[i]) *
+                    JxW;
+            }
+        }
+      return true;
+    }
+
+
+
+    // ------------------------------ mass -----------------------------------
+
+    template <int dim>
+    MassMatrix<dim>::MassMatrix(const Solid::ElasticSolid<dim>   &solid,
+                                const TimeIntegration::MassMatrix type)
+      : solid(solid)
+      , lumped(type == TimeIntegration::MassMatrix::lumped)
+    {
+      if (lumped)
+        solid.reinit_vector(diagonal);
+      else
+        {
+          full.reinit(solid.full_sparsity);
+          eliminated.reinit(solid.sparsity);
+        }
+      const FiniteElement<dim>            &fe = *solid.fe;
+      FEValues<dim>                        fe_values(*solid.mapping,
+                              fe,
+                              solid.quadrature,
+                              update_values | update_JxW_values);
+      const unsigned int                   n_dofs = fe.n_dofs_per_cell();
+      FullMatrix<double>                   cell_matrix(n_dofs, n_dofs);
+      Vector<double>                       cell_diagonal(n_dofs);
+      std::vector<types::global_dof_index> dofs(n_dofs);
+      std::vector<unsigned int>            component(n_dofs);
+      for (unsigned int i = 0; i < n_dofs; ++i)
+        component[i] = fe.system_to_component_index(i).first;
+
+      for (const auto &cell : solid.dof_handler.active_cell_iterators())
+        {
+          if (!cell->is_locally_owned())
+            continue;
+          fe_values.reinit(cell);
+          cell->get_dof_indices(dofs);
+          const double rho =
+            solid.densities[solid.material_index(cell->material_id())];
+          cell_matrix      = 0.;
+          double cell_mass = 0.;
+          for (unsigned int q = 0; q < fe_values.n_quadrature_points; ++q)
+            {
+              const double JxW = fe_values.JxW(q);
+              cell_mass += rho * JxW;
+              for (unsigned int i = 0; i < n_dofs; ++i)
+                for (unsigned int j = 0; j < n_dofs; ++j)
+                  if (component[i] == component[j])
+                    cell_matrix(i, j) += rho * fe_values.shape_value(i, q) *
+                                         fe_values.shape_value(j, q) * JxW;
+            }
+          if (lumped)
+            {
+              // HRZ: the diagonal, scaled per component to the cell's mass.
+              std::vector<double> trace(dim, 0.);
+              for (unsigned int i = 0; i < n_dofs; ++i)
+                trace[component[i]] += cell_matrix(i, i);
+              for (unsigned int i = 0; i < n_dofs; ++i)
+                cell_diagonal(i) =
+                  cell_matrix(i, i) * cell_mass / trace[component[i]];
+              diagonal.add(dofs, cell_diagonal);
+            }
+          else
+            {
+              full.add(dofs, cell_matrix);
+              solid.zero_constraints.distribute_local_to_global(cell_matrix,
+                                                                dofs,
+                                                                eliminated);
+            }
+        }
+      if (lumped)
+        diagonal.compress(VectorOperation::add);
+      else
+        {
+          full.compress(VectorOperation::add);
+          eliminated.compress(VectorOperation::add);
+        }
+    }
+
+
+
+    template <int dim>
+    void
+    MassMatrix<dim>::vmult(VectorType &dst, const VectorType &src) const
+    {
+      if (lumped)
+        {
+          dst = src;
+          dst.scale(diagonal);
+        }
+      else
+        full.vmult(dst, src);
+    }
+
+
+
+    template <int dim>
+    double
+    MassMatrix<dim>::norm_squared(const VectorType &x) const
+    {
+      VectorType mx(x);
+      vmult(mx, x);
+      return mx * x;
+    }
+
+
+
+    template <int dim>
+    void
+    MassMatrix<dim>::add_to_tangent(TrilinosWrappers::SparseMatrix &tangent,
+                                    const double coefficient) const
+    {
+      if (coefficient == 0.)
+        return;
+      if (lumped)
+        {
+          for (const auto dof : diagonal.locally_owned_elements())
+            tangent.add(dof, dof, coefficient * diagonal[dof]);
+          tangent.compress(VectorOperation::add);
+        }
+      else
+        tangent.add(coefficient, eliminated);
+    }
+
+
+
+    template <int dim>
+    void
+    MassMatrix<dim>::solve_free(VectorType &dst, const VectorType &src) const
+    {
+      VectorType rhs(src);
+      solid.zero_constraints.set_zero(rhs);
+      if (lumped)
+        {
+          dst = rhs;
+          for (const auto dof : diagonal.locally_owned_elements())
+            dst[dof] /= diagonal[dof];
+          dst.compress(VectorOperation::insert);
+        }
+      else
+        {
+          dst = 0.;
+          SolverControl control(1000, 1e-12 * rhs.l2_norm(), false, false);
+          SolverCG<VectorType>                 cg(control);
+          TrilinosWrappers::PreconditionJacobi jacobi;
+          jacobi.initialize(eliminated);
+          try
+            {
+              cg.solve(eliminated, dst, rhs, jacobi);
+            }
+          catch (const SolverControl::NoConvergence &)
+            {
+              throw SolverFailure("the mass matrix solve for the initial "
+                                  "acceleration did not converge");
+            }
+        }
+      solid.zero_constraints.set_zero(dst);
+    }
+
+
+
+    template <int dim>
+    const VectorType &
+    MassMatrix<dim>::lumped_diagonal() const
+    {
+      return diagonal;
+    }
+
+
+
+    template <int dim>
+    bool
+    MassMatrix<dim>::is_lumped() const
+    {
+      return lumped;
+    }
+
+
+
+    // ------------------------------ damping --------------------------------
+
+    template <int dim>
+    DampingMatrix<dim>::DampingMatrix(const Solid::ElasticSolid<dim> &solid,
+                                      const MassMatrix<dim>          &mass,
+                                      const double mass_coefficient,
+                                      const double stiffness_coefficient)
+      : mass(mass)
+      , a(mass_coefficient)
+      , b(stiffness_coefficient)
+    {
+      if (b == 0.)
+        return;
+      // K0: the elastic tangent at u = 0, in full and eliminated.
+      Assembler<dim> assembler(solid);
+      assembler.add_term(std::make_shared<ElasticTerm<dim>>(solid));
+      VectorType zero;
+      solid.reinit_vector(zero);
+      AssemblyState state;
+      state.displacement = &zero;
+      AssemblyRequest request;
+      request.tangent = true;
+      full.reinit(solid.full_sparsity);
+      eliminated.reinit(solid.sparsity);
+      AssemblyOutput output;
+      request.apply_constraints = false;
+      output.tangent            = &full;
+      const bool defined        = assembler.assemble(request, state, output);
+      request.apply_constraints = true;
+      output.tangent            = &eliminated;
+      AssertThrow(defined && assembler.assemble(request, state, output),
+                  ExcInternalError());
+    }
+
+
+
+    template <int dim>
+    bool
+    DampingMatrix<dim>::is_zero() const
+    {
+      return a == 0. && b == 0.;
+    }
+
+
+
+    template <int dim>
+    void
+    DampingMatrix<dim>::vmult(VectorType &dst, const VectorType &src) const
+    {
+      dst = 0.;
+      if (a != 0.)
+        {
+          mass.vmult(dst, src);
+          dst *= a;
+        }
+      if (b != 0.)
+        {
+          VectorType k(src);
+          full.vmult(k, src);
+          dst.add(b, k);
+        }
+    }
+
+
+
+    template <int dim>
+    double
+    DampingMatrix<dim>::norm_squared(const VectorType &x) const
+    {
+      VectorType cx(x);
+      vmult(cx, x);
+      return cx * x;
+    }
+
+
+
+    template <int dim>
+    void
+    DampingMatrix<dim>::add_to_tangent(TrilinosWrappers::SparseMatrix &tangent,
+                                       const double coefficient) const
+    {
+      if (coefficient == 0.)
+        return;
+      mass.add_to_tangent(tangent, coefficient * a);
+      if (b != 0.)
+        tangent.add(coefficient * b, eliminated);
+    }
+
+
+
+    // ------------------------------ inertia, damping -----------------------
+
+    template <int dim>
+    InertiaTerm<dim>::InertiaTerm(const MassMatrix<dim> &mass)
+      : mass(mass)
+    {}
+
+
+
+    template <int dim>
+    std::string
+    InertiaTerm<dim>::name() const
+    {
+      return "inertia";
+    }
+
+
+
+    template <int dim>
+    void
+    InertiaTerm<dim>::add_global(const AssemblyRequest &request,
+                                 const AssemblyState   &state,
+                                 double                &local_energy,
+                                 AssemblyOutput        &output) const
+    {
+      if (state.acceleration == nullptr)
+        return;
+      if (request.energy || request.residual)
+        {
+          VectorType force(*state.acceleration);
+          mass.vmult(force, *state.acceleration);
+          if (request.residual)
+            output.residual->add(1., force);
+          if (request.energy)
+            {
+              Assert(request.mass_coefficient > 0, ExcInternalError());
+              const double value =
+                0.5 * (force * *state.acceleration) / request.mass_coefficient;
+              if (is_root(state.acceleration->get_mpi_communicator()))
+                local_energy += value;
+            }
+        }
+      if (request.tangent)
+        mass.add_to_tangent(*output.tangent, request.mass_coefficient);
+    }
+
+
+
+    template <int dim>
+    DampingTerm<dim>::DampingTerm(const DampingMatrix<dim> &damping)
+      : damping(damping)
+    {}
+
+
+
+    template <int dim>
+    std::string
+    DampingTerm<dim>::name() const
+    {
+      return "damping";
+    }
+
+
+
+    template <int dim>
+    void
+    DampingTerm<dim>::add_global(const AssemblyRequest &request,
+                                 const AssemblyState   &state,
+                                 double                &local_energy,
+                                 AssemblyOutput        &output) const
+    {
+      if (state.velocity == nullptr || damping.is_zero())
+        return;
+      if (request.energy || request.residual)
+        {
+          VectorType force(*state.velocity);
+          damping.vmult(force, *state.velocity);
+          if (request.residual)
+            output.residual->add(1., force);
+          if (request.energy)
+            {
+              Assert(request.damping_coefficient > 0, ExcInternalError());
+              const double value =
+                0.5 * (force * *state.velocity) / request.damping_coefficient;
+              if (is_root(state.velocity->get_mpi_communicator()))
+                local_energy += value;
+            }
+        }
+      if (request.tangent)
+        damping.add_to_tangent(*output.tangent, request.damping_coefficient);
+    }
+
+
+
+    // ------------------------------ rigid body penalty ---------------------
+
+    template <int dim>
+    RigidBodyPenaltyTerm<dim>::RigidBodyPenaltyTerm(
+      const Solid::ElasticSolid<dim> &solid,
+      const VectorType               &initial_displacement)
+      : solid(solid)
+      , u0(initial_displacement)
+    {
+      // Z: the rigid-body motions of the reference configuration, zero on
+      // constrained DoFs, orthonormalized (modified Gram-Schmidt).
+      std::vector<VectorType> modes = solid.rigid_body_modes(nullptr);
+      for (auto &m : modes)
+        {
+          for (const auto dof : solid.locally_owned_dofs)
+            if (solid.zero_constraints.is_constrained(dof))
+              m[dof] = 0.;
+          m.compress(VectorOperation::insert);
+        }
+      for (auto &m : modes)
+        {
+          for (const auto &q : z)
+            m.add(-(m * q), q);
+          const double norm = m.l2_norm();
+          if (norm > 1e-12 * std::sqrt(static_cast<double>(m.size())))
+            {
+              m /= norm;
+              z.push_back(m);
+            }
+        }
+      // c ~ the stiffness of one node: E h^(dim-2).
+      penalty =
+        solid.max_youngs_modulus * std::pow(solid.mean_cell_size, dim - 2.);
+    }
+
+
+
+    template <int dim>
+    std::string
+    RigidBodyPenaltyTerm<dim>::name() const
+    {
+      return "rigid body penalty";
+    }
+
+
+
+    template <int dim>
+    void
+    RigidBodyPenaltyTerm<dim>::add_global(const AssemblyRequest &request,
+                                          const AssemblyState   &state,
+                                          double                &local_energy,
+                                          AssemblyOutput        &output) const
+    {
+      if (request.energy || request.residual)
+        {
+          VectorType difference(*state.displacement);
+          difference -= u0;
+          double penalty_energy = 0.;
+          for (const auto &zk : z)
+            {
+              const double projection = zk * difference;
+              penalty_energy += 0.5 * penalty * projection * projection;
+              if (request.residual && request.apply_constraints)
+                output.residual->add(penalty * projection, zk);
+            }
+          if (request.energy && is_root(solid.communicator))
+            local_energy += penalty_energy;
+        }
+      if (request.tangent)
+        {
+          // The tangent of a free body is singular along the translations;
+          // a shift far below the penalty keeps the AMG coarse solve and KLU
+          // regular.
+          const double shift = 1e-8 * penalty;
+          for (const auto dof : solid.locally_owned_dofs)
+            output.tangent->add(dof, dof, shift);
+          output.tangent->compress(VectorOperation::add);
+        }
+    }
+
+
+
+    template <int dim>
+    const std::vector<VectorType> &
+    RigidBodyPenaltyTerm<dim>::modes() const
+    {
+      return z;
+    }
+
+
+
+    template <int dim>
+    double
+    RigidBodyPenaltyTerm<dim>::coefficient() const
+    {
+      return penalty;
+    }
+
+
+
+    template class ElasticTerm<2>;
+    template class ElasticTerm<3>;
+    template class ExternalLoadTerm<2>;
+    template class ExternalLoadTerm<3>;
+    template class MassMatrix<2>;
+    template class MassMatrix<3>;
+    template class DampingMatrix<2>;
+    template class DampingMatrix<3>;
+    template class InertiaTerm<2>;
+    template class InertiaTerm<3>;
+    template class DampingTerm<2>;
+    template class DampingTerm<3>;
+    template class RigidBodyPenaltyTerm<2>;
+    template class RigidBodyPenaltyTerm<3>;
+  } // namespace Assembly
+} // namespace InvertibleElasticity

@@ -1,0 +1,608 @@
+// The results folder: cell fields, VTU/PVTU/PVD, statistics.csv,
+// probes.csv, the final report, and the folder discipline that keeps a
+// failed run from overwriting results.
+#include <invertible_elasticity/base/errors.h>
+#include <invertible_elasticity/kinematics/signed_svd.h>
+#include <invertible_elasticity/output/results_writer.h>
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/utilities.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/fe/mapping.h>
+#include <deal.II/grid/grid_tools.h>
+#include <deal.II/numerics/data_out.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+namespace InvertibleElasticity
+{
+  namespace Output
+  {
+    namespace
+    {
+      bool
+      is_root(const MPI_Comm communicator)
+      {
+        return Utilities::MPI::this_mpi_process(communicator) == 0;
+      }
+
+
+
+      /// Write @p text to @p path through a temporary file and a rename, so
+      /// that a reader never sees half a file; returns what went wrong, or
+      /// an empty string.
+      std::string
+      write_atomically(const std::string &path, const std::string &text)
+      {
+        const std::string temporary = path + ".tmp";
+        {
+          std::ofstream out(temporary);
+          out << text;
+          if (!out)
+            return "cannot write '" + temporary + "'.";
+        }
+        std::error_code error;
+        std::filesystem::rename(temporary, path, error);
+        return error ? "cannot rename '" + temporary + "': " + error.message() :
+                       std::string();
+      }
+
+
+
+      /// Append @p text to @p path; what went wrong, or an empty string.
+      std::string
+      append(const std::string &path, const std::string &text)
+      {
+        std::ofstream out(path, std::ios::app);
+        out << text;
+        out.close();
+        return out ? std::string() : "cannot write '" + path + "'.";
+      }
+
+
+
+      /// Throw OutputError on every rank if rank 0 reported @p failure.
+      void
+      check_on_all_ranks(const MPI_Comm communicator, std::string failure)
+      {
+        failure = Utilities::MPI::broadcast(communicator, failure, 0);
+        if (!failure.empty())
+          throw OutputError("Output/Output folder: " + failure);
+      }
+    } // namespace
+
+
+
+    template <int dim>
+    ResultsWriter<dim>::ResultsWriter(
+      const Solid::ElasticSolid<dim> &solid,
+      const Solver::OutputParameters &parameters,
+      const bool                      dynamic,
+      TimerOutput                    &timer)
+      : solid(solid)
+      , parameters(parameters)
+      , dynamic(dynamic)
+      , timer(timer)
+      , partial(parameters.folder + ".partial")
+    {
+      solid.reinit_ghosted(ghosted);
+      // The probes: each is evaluated by the rank that owns a cell around it.
+      for (unsigned int k = 0; k < parameters.probe_points.size(); ++k)
+        {
+          Point<dim> p;
+          for (unsigned int c = 0; c < dim; ++c)
+            p[c] = parameters.probe_points[k][c];
+          unsigned int found = 0;
+          try
+            {
+              const auto cell_and_point =
+                GridTools::find_active_cell_around_point(*solid.mapping,
+                                                         solid.dof_handler,
+                                                         p);
+              if (cell_and_point.first.state() == IteratorState::valid &&
+                  cell_and_point.first->is_locally_owned())
+                found = 1;
+              if (found)
+                {
+                  probe_cells.emplace_back(cell_and_point.first,
+                                           cell_and_point.second);
+                  probe_index.push_back(k);
+                }
+            }
+          catch (const ExceptionBase &)
+            {}
+          // Exactly one rank evaluates each probe: the lowest that found it.
+          const unsigned int rank =
+            Utilities::MPI::this_mpi_process(solid.communicator);
+          const unsigned int owner =
+            Utilities::MPI::min(found ? rank : numbers::invalid_unsigned_int,
+                                solid.communicator);
+          if (owner == numbers::invalid_unsigned_int)
+            throw InputError("Output/Probe points: point " +
+                             std::to_string(k + 1) + " lies outside the mesh.");
+          if (found && owner != rank)
+            {
+              probe_cells.pop_back();
+              probe_index.pop_back();
+            }
+        }
+    }
+
+
+
+    template <int dim>
+    const std::string &
+    ResultsWriter<dim>::partial_folder() const
+    {
+      return partial;
+    }
+
+
+
+    template <int dim>
+    unsigned int
+    ResultsWriter<dim>::last_written_step() const
+    {
+      return last_step;
+    }
+
+
+
+    template <int dim>
+    StateSummary
+    ResultsWriter<dim>::summarize(const VectorType &u,
+                                  const bool        fill_cell_data)
+    {
+      TimerOutput::Scope scope(timer, "postprocessing");
+      ghosted                    = u;
+      const unsigned int n_cells = solid.triangulation->n_active_cells();
+      if (fill_cell_data)
+        {
+          cell_J.reinit(n_cells);
+          cell_inverted.reinit(n_cells);
+          cell_energy_density.reinit(n_cells);
+          cell_material.reinit(n_cells);
+          cell_rank.reinit(n_cells);
+          cell_singular_values.assign(dim, Vector<float>(n_cells));
+        }
+      FEValues<dim>                        fe_values(*solid.mapping,
+                              *solid.fe,
+                              solid.quadrature,
+                              update_gradients | update_JxW_values);
+      FEValues<dim>                        center_values(*solid.mapping,
+                                  *solid.fe,
+                                  solid.center_quadrature,
+                                  update_gradients);
+      const FEValuesExtractors::Vector     displacement(0);
+      std::vector<Tensor<2, dim>>          grad_u(solid.quadrature.size());
+      std::vector<Tensor<2, dim>>          grad_u_center(1);
+      Material::MaterialPointResponse<dim> response;
+
+      double       energy   = 0.;
+      unsigned int inverted = 0;
+      double       min_J    = std::numeric_limits<double>::max();
+      const auto   rank = Utilities::MPI::this_mpi_process(solid.communicator);
+      for (const auto &cell : solid.dof_handler.active_cell_iterators())
+        {
+          if (!cell->is_locally_owned())
+            continue;
+          fe_values.reinit(cell);
+          fe_values[displacement].get_function_gradients(ghosted, grad_u);
+          const Material::HyperelasticMaterial<dim> &law =
+            solid.materials[solid.material_index(cell->material_id())];
+          bool   cell_inverted_flag = false;
+          double cell_energy = 0., cell_volume = 0.;
+          for (unsigned int q = 0; q < solid.quadrature.size(); ++q)
+            {
+              Tensor<2, dim> F = grad_u[q];
+              for (unsigned int i = 0; i < dim; ++i)
+                F[i][i] += 1.;
+              const double J     = determinant(F);
+              min_J              = std::min(min_J, J);
+              cell_inverted_flag = cell_inverted_flag || !(J > 0);
+              const bool   ok    = law.evaluate(F, response, false);
+              const double psi   = (ok && response.has_energy) ?
+                                     response.psi :
+                                     std::numeric_limits<double>::quiet_NaN();
+              cell_energy += psi * fe_values.JxW(q);
+              cell_volume += fe_values.JxW(q);
+            }
+          energy += cell_energy;
+          inverted += cell_inverted_flag ? 1 : 0;
+          if (!fill_cell_data)
+            continue;
+          center_values.reinit(cell);
+          center_values[displacement].get_function_gradients(ghosted,
+                                                             grad_u_center);
+          Tensor<2, dim> F = grad_u_center[0];
+          for (unsigned int i = 0; i < dim; ++i)
+            F[i][i] += 1.;
+          const auto svd   = Kinematics::compute_signed_svd(F);
+          const auto index = cell->active_cell_index();
+          cell_J[index]    = determinant(F);
+          for (unsigned int i = 0; i < dim; ++i)
+            cell_singular_values[i][index] = svd.sigma[i];
+          cell_inverted[index]       = cell_inverted_flag ? 1 : 0;
+          cell_energy_density[index] = cell_energy / cell_volume;
+          cell_material[index]       = cell->material_id();
+          cell_rank[index]           = rank;
+        }
+      StateSummary summary;
+      summary.elastic_energy = Utilities::MPI::sum(energy, solid.communicator);
+      summary.inverted_cells =
+        Utilities::MPI::sum(inverted, solid.communicator);
+      summary.min_J = Utilities::MPI::min(min_J, solid.communicator);
+      return summary;
+    }
+
+
+
+    // An existing FOLDER, FOLDER.partial or FOLDER.old is only ever
+    // replaced if it holds a statistics.csv, i.e. is an earlier run's
+    // results: a typo in Output folder must not delete a folder of the
+    // user's. All file system work is done by rank 0, which tells the
+    // others whether it failed, so that every rank stops together.
+    template <int dim>
+    void
+    ResultsWriter<dim>::prepare_folder()
+    {
+      namespace fs             = std::filesystem;
+      const std::string folder = parameters.folder;
+      std::string       not_results, failure;
+      if (is_root(solid.communicator))
+        {
+          std::error_code error;
+          for (const std::string &path : {folder, partial, folder + ".old"})
+            if (not_results.empty() && fs::exists(path, error) &&
+                !(fs::is_directory(path, error) &&
+                  fs::exists(path + "/statistics.csv", error)))
+              not_results = "Output/Output folder: '" + path +
+                            "' exists and is not a results folder of this "
+                            "program (it has no statistics.csv); remove it or "
+                            "choose another Output folder.";
+          if (not_results.empty())
+            {
+              fs::remove_all(partial, error);
+              fs::create_directories(partial, error);
+              if (error)
+                failure =
+                  "cannot create '" + partial + "': " + error.message() + ".";
+              else
+                failure = append(
+                  partial + "/statistics.csv",
+                  "step,time,dt,newton_iterations,linear_iterations,elastic_"
+                  "energy,kinetic_energy,external_work,damping_dissipation,"
+                  "energy_balance_error,ida_order,inverted_cells,min_J,wall_"
+                  "seconds\n");
+              if (failure.empty() && !parameters.probe_points.empty())
+                {
+                  std::string header = "step,time,probe";
+                  for (const char *quantity : {"u", "v"})
+                    for (unsigned int c = 0; c < dim; ++c)
+                      header += std::string(",") + quantity + "_" + "xyz"[c];
+                  failure = append(partial + "/probes.csv", header + "\n");
+                }
+            }
+        }
+      not_results =
+        Utilities::MPI::broadcast(solid.communicator, not_results, 0);
+      if (!not_results.empty())
+        throw InputError(not_results);
+      check_on_all_ranks(solid.communicator, failure);
+    }
+
+
+
+    template <int dim>
+    void
+    ResultsWriter<dim>::write_statistics(const StepRecord   &record,
+                                         const StateSummary &summary)
+    {
+      std::string failure;
+      if (is_root(solid.communicator))
+        {
+          std::ostringstream row;
+          row << std::setprecision(12) << record.step << ',' << record.time
+              << ',' << record.dt << ',' << record.newton_iterations << ','
+              << record.linear_iterations << ',' << summary.elastic_energy
+              << ',' << record.kinetic_energy << ',' << record.external_work
+              << ',' << record.damping_dissipation << ','
+              << record.energy_balance_error << ',' << record.order << ','
+              << summary.inverted_cells << ',' << summary.min_J << ','
+              << std::setprecision(4) << record.wall_seconds << '\n';
+          failure = append(partial + "/statistics.csv", row.str());
+        }
+      check_on_all_ranks(solid.communicator, failure);
+    }
+
+
+
+    template <int dim>
+    bool
+    ResultsWriter<dim>::fields_due(const unsigned int step,
+                                   const double       t) const
+    {
+      if (parameters.time_interval > 0)
+        return last_step == numbers::invalid_unsigned_int ||
+               t >= last_time + parameters.time_interval * (1. - 1e-9);
+      return step % parameters.interval == 0;
+    }
+
+
+
+    template <int dim>
+    void
+    ResultsWriter<dim>::write_fields(const unsigned int step,
+                                     const double       t,
+                                     const VectorType  &u,
+                                     const VectorType  *v)
+    {
+      last_step = step;
+      last_time = t;
+      if (!parameters.write_vtu)
+        return;
+      TimerOutput::Scope scope(timer, "output");
+
+      DataOut<dim> data_out;
+      data_out.attach_dof_handler(solid.dof_handler);
+      const std::vector<
+        DataComponentInterpretation::DataComponentInterpretation>
+        interpretation(
+          dim, DataComponentInterpretation::component_is_part_of_vector);
+      ghosted = u;
+      data_out.add_data_vector(ghosted,
+                               std::vector<std::string>(dim, "displacement"),
+                               DataOut<dim>::type_dof_data,
+                               interpretation);
+      VectorType ghosted_velocity;
+      if (v != nullptr)
+        {
+          solid.reinit_ghosted(ghosted_velocity);
+          ghosted_velocity = *v;
+          data_out.add_data_vector(ghosted_velocity,
+                                   std::vector<std::string>(dim, "velocity"),
+                                   DataOut<dim>::type_dof_data,
+                                   interpretation);
+        }
+      data_out.add_data_vector(cell_J, "J");
+      for (unsigned int i = 0; i < dim; ++i)
+        data_out.add_data_vector(cell_singular_values[i],
+                                 "sigma_" + std::to_string(i + 1));
+      data_out.add_data_vector(cell_inverted, "inverted");
+      data_out.add_data_vector(cell_energy_density, "energy_density");
+      data_out.add_data_vector(cell_material, "material_id");
+      data_out.add_data_vector(cell_rank, "mpi_rank");
+      data_out.build_patches(*solid.mapping,
+                             solid.parameters.finite_element.degree);
+
+      std::string pvtu;
+      std::string failure;
+      try
+        {
+          pvtu = data_out.write_vtu_with_pvtu_record(
+            partial + "/", parameters.base_name, step, solid.communicator, 4);
+        }
+      catch (const ExceptionBase &)
+        {
+          failure = "cannot write the fields of step " + std::to_string(step) +
+                    " into '" + partial + "'.";
+        }
+      failure = Utilities::MPI::broadcast(solid.communicator, failure, 0);
+      if (!failure.empty())
+        throw OutputError("Output/Output folder: " + failure);
+      pvd_records.emplace_back(t, pvtu);
+      if (is_root(solid.communicator))
+        {
+          std::ostringstream pvd;
+          DataOutBase::write_pvd_record(pvd, pvd_records);
+          failure =
+            write_atomically(partial + "/" + parameters.base_name + ".pvd",
+                             pvd.str());
+        }
+      check_on_all_ranks(solid.communicator, failure);
+    }
+
+
+
+    template <int dim>
+    void
+    ResultsWriter<dim>::write_probes(const unsigned int step,
+                                     const double       t,
+                                     const VectorType  &u,
+                                     const VectorType  *v)
+    {
+      if (parameters.probe_points.empty())
+        return;
+      const unsigned int  n_probes = parameters.probe_points.size();
+      std::vector<double> values(n_probes * 2 * dim, 0.);
+      ghosted = u;
+      VectorType ghosted_velocity;
+      if (v != nullptr)
+        {
+          solid.reinit_ghosted(ghosted_velocity);
+          ghosted_velocity = *v;
+        }
+      std::vector<types::global_dof_index> dofs(solid.fe->n_dofs_per_cell());
+      for (unsigned int p = 0; p < probe_cells.size(); ++p)
+        {
+          const auto &[cell, reference] = probe_cells[p];
+          cell->get_dof_indices(dofs);
+          for (unsigned int i = 0; i < dofs.size(); ++i)
+            {
+              const unsigned int c =
+                solid.fe->system_to_component_index(i).first;
+              const double phi =
+                solid.fe->shape_value_component(i, reference, c);
+              const unsigned int k = probe_index[p];
+              values[(k * 2) * dim + c] += phi * ghosted[dofs[i]];
+              if (v != nullptr)
+                values[(k * 2 + 1) * dim + c] +=
+                  phi * ghosted_velocity[dofs[i]];
+            }
+        }
+      Utilities::MPI::sum(values, solid.communicator, values);
+      std::string failure;
+      if (is_root(solid.communicator))
+        {
+          std::ostringstream rows;
+          rows << std::setprecision(16);
+          for (unsigned int k = 0; k < n_probes; ++k)
+            {
+              rows << step << ',' << t << ',' << k + 1;
+              for (unsigned int j = 0; j < 2 * dim; ++j)
+                rows << ',' << values[k * 2 * dim + j];
+              rows << '\n';
+            }
+          failure = append(partial + "/probes.csv", rows.str());
+        }
+      check_on_all_ranks(solid.communicator, failure);
+    }
+
+
+
+    template <int dim>
+    void
+    ResultsWriter<dim>::publish()
+    {
+      std::string failure;
+      if (is_root(solid.communicator))
+        {
+          namespace fs            = std::filesystem;
+          const std::string final = parameters.folder;
+          const std::string old   = final + ".old";
+          std::error_code   error;
+          fs::remove_all(old, error);
+          if (fs::exists(final, error))
+            fs::rename(final, old, error);
+          if (!error)
+            fs::rename(partial, final, error);
+          if (error)
+            failure = "cannot rename '" + partial + "' to '" + final +
+                      "': " + error.message() + ".";
+          else
+            fs::remove_all(old, error);
+        }
+      check_on_all_ranks(solid.communicator, failure);
+      if (is_root(solid.communicator))
+        {
+          std::cout << "results: " << parameters.folder << "/statistics.csv";
+          if (!parameters.probe_points.empty())
+            std::cout << ", " << parameters.folder << "/probes.csv";
+          if (parameters.write_vtu)
+            std::cout << ", " << parameters.folder << "/"
+                      << parameters.base_name << ".pvd (open in ParaView)";
+          std::cout << std::endl;
+        }
+    }
+
+
+
+    template <int dim>
+    void
+    report_final_state(const Solid::ElasticSolid<dim> &solid,
+                       const Assembly::Assembler<dim> &assembler,
+                       const Assembly::AssemblyState  &state,
+                       const StateSummary             &summary,
+                       const std::vector<std::string> &extra_lines,
+                       std::ostream                   &stream)
+    {
+      const auto        &parameters = solid.parameters;
+      std::ostringstream out;
+      out << std::scientific << std::setprecision(12);
+      out << "final state: t = " << state.time
+          << ", elastic energy = " << summary.elastic_energy
+          << ", inverted cells = " << summary.inverted_cells
+          << ", min J = " << std::setprecision(6) << summary.min_J << '\n';
+
+      // Reaction forces: the internal minus the external force (plus
+      // inertia and damping in dynamics), summed over the DoFs of each
+      // Dirichlet subsection, per prescribed component.
+      if (!parameters.boundary.dirichlet.empty())
+        {
+          VectorType forces;
+          solid.reinit_vector(forces);
+          Assembly::AssemblyRequest request;
+          request.residual          = true;
+          request.apply_constraints = false;
+          Assembly::AssemblyOutput output;
+          output.residual = &forces;
+          if (!assembler.assemble(request, state, output))
+            forces = std::numeric_limits<double>::quiet_NaN();
+          std::vector<IndexSet> component_dofs;
+          for (unsigned int c = 0; c < dim; ++c)
+            {
+              std::vector<bool> mask(dim, false);
+              mask[c] = true;
+              component_dofs.push_back(
+                DoFTools::extract_dofs(solid.dof_handler, ComponentMask(mask)));
+            }
+          for (unsigned int k = 0; k < parameters.boundary.dirichlet.size();
+               ++k)
+            {
+              const auto &d = parameters.boundary.dirichlet[k];
+              const std::set<types::boundary_id> ids(d.boundary_ids.begin(),
+                                                     d.boundary_ids.end());
+              const IndexSet                     boundary_dofs =
+                DoFTools::extract_boundary_dofs(solid.dof_handler,
+                                                ComponentMask(),
+                                                ids);
+              out << "reaction force on " << d.section << ":";
+              for (unsigned int c = 0; c < dim; ++c)
+                if (d.components[c])
+                  {
+                    double sum = 0.;
+                    for (const auto dof : boundary_dofs)
+                      if (solid.locally_owned_dofs.is_element(dof) &&
+                          component_dofs[c].is_element(dof))
+                        sum += forces[dof];
+                    out << ' ' << "xyz"[c] << ' ' << std::setprecision(10)
+                        << Utilities::MPI::sum(sum, solid.communicator);
+                  }
+              out << '\n';
+            }
+        }
+      for (const auto &line : extra_lines)
+        out << line << '\n';
+
+      if (!parameters.output.reference_displacement.empty())
+        {
+          const auto exact = Solid::make_vector_function<dim>(
+            parameters.output.reference_displacement,
+            "Output/Reference displacement");
+          exact->set_time(state.time);
+          VectorType error;
+          solid.reinit_vector(error);
+          solid.interpolate(*exact, error);
+          error -= *state.displacement;
+          out << "largest nodal error against Output/Reference displacement: "
+              << std::setprecision(1) << error.linfty_norm() << '\n';
+        }
+      if (is_root(solid.communicator))
+        stream << out.str() << std::flush;
+    }
+
+
+
+    template class ResultsWriter<2>;
+    template class ResultsWriter<3>;
+    template void
+    report_final_state<2>(const Solid::ElasticSolid<2> &,
+                          const Assembly::Assembler<2> &,
+                          const Assembly::AssemblyState &,
+                          const StateSummary &,
+                          const std::vector<std::string> &,
+                          std::ostream &);
+    template void
+    report_final_state<3>(const Solid::ElasticSolid<3> &,
+                          const Assembly::Assembler<3> &,
+                          const Assembly::AssemblyState &,
+                          const StateSummary &,
+                          const std::vector<std::string> &,
+                          std::ostream &);
+  } // namespace Output
+} // namespace InvertibleElasticity

@@ -1,0 +1,142 @@
+// Where the parts of doc/architecture.md are put together.
+#include <invertible_elasticity/assembly/terms.h>
+#include <invertible_elasticity/output/results_writer.h>
+#include <invertible_elasticity/simulation/simulation.h>
+#include <invertible_elasticity/solid/elastic_solid.h>
+#include <invertible_elasticity/time_integration/backward_euler_stepper.h>
+#include <invertible_elasticity/time_integration/ida_stepper.h>
+#include <invertible_elasticity/time_integration/quasi_static_stepper.h>
+
+#include <deal.II/base/conditional_ostream.h>
+#include <deal.II/base/timer.h>
+
+#include <iostream>
+#include <memory>
+
+namespace InvertibleElasticity
+{
+  namespace Simulation
+  {
+    namespace
+    {
+      template <int dim>
+      void
+      run(const Solver::SimulationParameters &parameters,
+          ParameterHandler                   &prm,
+          const MPI_Comm                      communicator)
+      {
+        using namespace TimeIntegration;
+        ConditionalOStream pcout(
+          std::cout, Utilities::MPI::this_mpi_process(communicator) == 0);
+        // Without a communicator: the MPI statistics are gathered explicitly
+        // at the end, and a failed run must not meet a collective call in
+        // the destructor.
+        TimerOutput timer(pcout, TimerOutput::never, TimerOutput::wall_times);
+        const auto &time_axis = parameters.time_integration;
+
+        std::unique_ptr<Solid::ElasticSolid<dim>> solid;
+        {
+          TimerOutput::Scope scope(timer, "setup");
+          solid = std::make_unique<Solid::ElasticSolid<dim>>(parameters,
+                                                             prm,
+                                                             communicator);
+        }
+        pcout << "mesh: " << solid->triangulation->n_global_active_cells()
+              << (solid->simplex ? " simplex" : " tensor-product") << " cells, "
+              << solid->dof_handler.n_dofs() << " degrees of freedom ("
+              << (solid->simplex ? "FE_SimplexP" : "FE_Q") << " degree "
+              << parameters.finite_element.degree << "), "
+              << Utilities::MPI::n_mpi_processes(communicator) << " MPI rank(s)"
+              << std::endl;
+
+        Assembly::Assembler<dim> assembler(*solid);
+        Assembly::Assembler<dim> load_assembler(*solid);
+        assembler.add_term(
+          std::make_shared<Assembly::ElasticTerm<dim>>(*solid));
+        const auto loads =
+          std::make_shared<Assembly::ExternalLoadTerm<dim>>(*solid);
+        assembler.add_term(loads);
+        load_assembler.add_term(loads);
+
+        std::unique_ptr<Assembly::MassMatrix<dim>>    mass;
+        std::unique_ptr<Assembly::DampingMatrix<dim>> damping;
+        if (time_axis.dynamic())
+          {
+            TimerOutput::Scope scope(timer, "setup");
+            mass = std::make_unique<Assembly::MassMatrix<dim>>(
+              *solid, time_axis.mass_matrix);
+            damping = std::make_unique<Assembly::DampingMatrix<dim>>(
+              *solid,
+              *mass,
+              time_axis.mass_damping,
+              time_axis.stiffness_damping);
+            assembler.add_term(
+              std::make_shared<Assembly::InertiaTerm<dim>>(*mass));
+            assembler.add_term(
+              std::make_shared<Assembly::DampingTerm<dim>>(*damping));
+          }
+
+        Solid::VectorType u, v;
+        solid->reinit_vector(u);
+        solid->reinit_vector(v);
+        solid->initial_displacement(u);
+        if (time_axis.dynamic())
+          solid->initial_velocity(v);
+
+        std::shared_ptr<Assembly::RigidBodyPenaltyTerm<dim>> rigid;
+        if (parameters.boundary.rigid_body_constraint)
+          {
+            rigid =
+              std::make_shared<Assembly::RigidBodyPenaltyTerm<dim>>(*solid, u);
+            assembler.add_term(rigid);
+          }
+
+        Solver::TangentSolver      tangent_solver(parameters.linear);
+        Output::ResultsWriter<dim> writer(*solid,
+                                          parameters.output,
+                                          time_axis.dynamic(),
+                                          timer);
+        writer.prepare_folder();
+
+        const SimulationParts<dim> parts{*solid,
+                                         assembler,
+                                         load_assembler,
+                                         tangent_solver,
+                                         writer,
+                                         timer,
+                                         pcout,
+                                         mass.get(),
+                                         damping.get(),
+                                         rigid.get()};
+        switch (time_axis.scheme)
+          {
+            case Scheme::static_loading:
+              QuasiStaticStepper<dim>(parts).run(u, v);
+              break;
+            case Scheme::backward_euler:
+              BackwardEulerStepper<dim>(parts).run(u, v);
+              break;
+            case Scheme::ida:
+              IdaStepper<dim>(parts).run(u, v);
+              break;
+          }
+        writer.publish();
+        if (parameters.output.timer_summary)
+          timer.print_wall_time_statistics(communicator);
+      }
+    } // namespace
+
+
+
+    void
+    run_simulation(const Solver::SimulationParameters &parameters,
+                   ParameterHandler                   &prm,
+                   const MPI_Comm                      communicator)
+    {
+      if (parameters.dimension == 2)
+        run<2>(parameters, prm, communicator);
+      else
+        run<3>(parameters, prm, communicator);
+    }
+  } // namespace Simulation
+} // namespace InvertibleElasticity

@@ -1,0 +1,601 @@
+#include <invertible_elasticity/base/errors.h>
+#include <invertible_elasticity/solid/elastic_solid.h>
+
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/base/utilities.h>
+#include <deal.II/distributed/fully_distributed_tria.h>
+#include <deal.II/distributed/tria.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_simplex_p.h>
+#include <deal.II/fe/fe_system.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/fe/mapping_fe.h>
+#include <deal.II/fe/mapping_q.h>
+#include <deal.II/grid/grid_tools.h>
+#include <deal.II/grid/tria_description.h>
+#include <deal.II/numerics/vector_tools.h>
+
+#include <cmath>
+#include <cstdint>
+
+namespace InvertibleElasticity
+{
+  namespace Solid
+  {
+    namespace
+    {
+      /// A reproducible pseudo-random number in [0, 1) from a 64-bit key
+      /// (splitmix64 finalizer), so that a node's scattered position depends
+      /// on its coordinates and the seed only, not on the partition.
+      double
+      hash_to_unit(std::uint64_t key)
+      {
+        key += 0x9e3779b97f4a7c15ULL;
+        key = (key ^ (key >> 30)) * 0xbf58476d1ce4e5b9ULL;
+        key = (key ^ (key >> 27)) * 0x94d049bb133111ebULL;
+        key = key ^ (key >> 31);
+        return (key >> 11) * (1.0 / 9007199254740992.0);
+      }
+    } // namespace
+
+
+
+    template <int dim>
+    ElasticSolid<dim>::ElasticSolid(
+      const Solver::SimulationParameters &parameters,
+      ParameterHandler                   &prm,
+      const MPI_Comm                      communicator)
+      : communicator(communicator)
+      , parameters(parameters)
+    {
+      make_mesh();
+      setup_materials(prm);
+      setup_system();
+      setup_loads();
+    }
+
+
+
+    template <int dim>
+    ElasticSolid<dim>::~ElasticSolid()
+    {
+      dof_handler.clear();
+    }
+
+
+
+    template <int dim>
+    unsigned int
+    ElasticSolid<dim>::material_index(const types::material_id id) const
+    {
+      const auto material = material_of_id.find(id);
+      return material == material_of_id.end() ? 0 : material->second;
+    }
+
+
+
+    template <int dim>
+    void
+    ElasticSolid<dim>::set_load_time(const double t) const
+    {
+      for (auto &f : tractions)
+        f->set_time(t);
+      body_force->set_time(t);
+    }
+
+
+
+    template <int dim>
+    void
+    ElasticSolid<dim>::reinit_vector(VectorType &v) const
+    {
+      v.reinit(locally_owned_dofs, communicator);
+    }
+
+
+
+    template <int dim>
+    void
+    ElasticSolid<dim>::reinit_ghosted(VectorType &v) const
+    {
+      v.reinit(locally_owned_dofs, locally_relevant_dofs, communicator);
+    }
+
+
+
+    // The coarse mesh is built on every rank. Hexahedra go to p4est and are
+    // refined there; simplices (which p4est cannot hold) are refined in
+    // serial, partitioned with METIS and handed to a fully distributed
+    // triangulation.
+    template <int dim>
+    void
+    ElasticSolid<dim>::make_mesh()
+    {
+      Mesh::MeshParameters coarse_parameters = parameters.mesh;
+      coarse_parameters.global_refinement    = 0;
+      Triangulation<dim> serial(
+        Triangulation<dim>::limit_level_difference_at_vertices);
+      Mesh::create_mesh(coarse_parameters, serial);
+
+      if (serial.all_reference_cells_are_hyper_cube())
+        simplex = false;
+      else if (serial.all_reference_cells_are_simplex())
+        simplex = true;
+      else
+        throw InputError("Geometry/Mesh file: mixed cell types are not "
+                         "supported; use only hexahedra (quadrilaterals) or "
+                         "only tetrahedra (triangles).");
+
+      // Every boundary id a boundary condition names must exist.
+      const std::vector<types::boundary_id> mesh_ids =
+        serial.get_boundary_ids();
+      auto check_ids = [&](const std::vector<types::boundary_id> &ids,
+                           const std::string                     &entry) {
+        for (const auto id : ids)
+          if (std::find(mesh_ids.begin(), mesh_ids.end(), id) == mesh_ids.end())
+            {
+              std::string present;
+              for (const auto m : mesh_ids)
+                present += (present.empty() ? "" : ", ") + std::to_string(m);
+              throw InputError(entry + ": the mesh has no boundary id " +
+                               std::to_string(id) + " (it has " + present +
+                               ").");
+            }
+      };
+      for (unsigned int k = 0; k < parameters.boundary.dirichlet.size(); ++k)
+        check_ids(parameters.boundary.dirichlet[k].boundary_ids,
+                  "Boundary conditions/" +
+                    parameters.boundary.dirichlet[k].section + "/Boundary ids");
+      for (unsigned int k = 0; k < parameters.boundary.traction.size(); ++k)
+        check_ids(parameters.boundary.traction[k].boundary_ids,
+                  "Boundary conditions/" +
+                    parameters.boundary.traction[k].section + "/Boundary ids");
+
+      double volume = 0.;
+      for (const auto &cell : serial.active_cell_iterators())
+        volume += cell->measure();
+      mean_cell_size =
+        std::pow(volume / serial.n_active_cells(), 1. / dim) /
+        std::pow(2., static_cast<double>(parameters.mesh.global_refinement));
+
+      if (!simplex)
+        {
+          auto distributed =
+            std::make_unique<parallel::distributed::Triangulation<dim>>(
+              communicator);
+          distributed->copy_triangulation(serial);
+          distributed->refine_global(parameters.mesh.global_refinement);
+          triangulation = std::move(distributed);
+        }
+      else
+        {
+          serial.refine_global(parameters.mesh.global_refinement);
+          GridTools::partition_triangulation(
+            Utilities::MPI::n_mpi_processes(communicator), serial);
+          const auto description = TriangulationDescription::Utilities::
+            create_description_from_triangulation(serial, communicator);
+          auto distributed =
+            std::make_unique<parallel::fullydistributed::Triangulation<dim>>(
+              communicator);
+          distributed->create_triangulation(description);
+          triangulation = std::move(distributed);
+        }
+    }
+
+
+
+    template <int dim>
+    void
+    ElasticSolid<dim>::setup_materials(ParameterHandler &prm)
+    {
+      auto add = [&](const Material::MaterialParameters &m,
+                     const std::string                  &section) {
+        prm.enter_subsection(section);
+        materials.push_back(
+          Material::HyperelasticMaterial<dim>::create(m, prm));
+        // The twin with the projected tangent, for Tangent projection =
+        // adaptive (for the other settings it equals the material).
+        Material::MaterialParameters projected = m;
+        if (m.adaptive_projection)
+          projected.tangent_projection = Material::TangentProjection::blocks;
+        projected_materials.push_back(
+          Material::HyperelasticMaterial<dim>::create(projected, prm));
+        prm.leave_subsection();
+        adaptive_projection = adaptive_projection || m.adaptive_projection;
+        energy_defined =
+          energy_defined && m.extension != Material::Extension::ife;
+        max_youngs_modulus =
+          std::max(max_youngs_modulus, m.moduli.youngs_modulus);
+        densities.push_back(m.density);
+      };
+      add(parameters.default_material, "Material");
+      for (unsigned int k = 0; k < parameters.extra_materials.size(); ++k)
+        add(parameters.extra_materials[k],
+            parameters.extra_material_sections[k]);
+      for (const auto &[id, index] : parameters.material_of_id)
+        material_of_id[id] = index + 1;
+    }
+
+
+
+    template <int dim>
+    void
+    ElasticSolid<dim>::setup_system()
+    {
+      const unsigned int degree = parameters.finite_element.degree;
+      const unsigned int n_points =
+        parameters.finite_element.quadrature_points > 0 ?
+          parameters.finite_element.quadrature_points :
+          degree + 1;
+      if (simplex && n_points > 4)
+        throw InputError("Finite element/Quadrature points: simplex meshes "
+                         "take at most 4 (QGaussSimplex), got " +
+                         std::to_string(n_points) + ".");
+      if (simplex)
+        {
+          fe = std::make_unique<FESystem<dim>>(FE_SimplexP<dim>(degree), dim);
+          mapping    = std::make_unique<MappingFE<dim>>(FE_SimplexP<dim>(1));
+          quadrature = QGaussSimplex<dim>(n_points);
+          face_quadrature   = QGaussSimplex<dim - 1>(n_points);
+          center_quadrature = QGaussSimplex<dim>(1);
+        }
+      else
+        {
+          fe         = std::make_unique<FESystem<dim>>(FE_Q<dim>(degree), dim);
+          mapping    = std::make_unique<MappingQ<dim>>(1);
+          quadrature = QGauss<dim>(n_points);
+          face_quadrature   = QGauss<dim - 1>(n_points);
+          center_quadrature = QGauss<dim>(1);
+        }
+
+      dof_handler.reinit(*triangulation);
+      dof_handler.distribute_dofs(*fe);
+      locally_owned_dofs = dof_handler.locally_owned_dofs();
+      locally_relevant_dofs =
+        DoFTools::extract_locally_relevant_dofs(dof_handler);
+
+      zero_constraints.clear();
+      zero_constraints.reinit(locally_relevant_dofs);
+      for (const auto &d : parameters.boundary.dirichlet)
+        for (const auto id : d.boundary_ids)
+          VectorTools::interpolate_boundary_values(*mapping,
+                                                   dof_handler,
+                                                   id,
+                                                   Functions::ZeroFunction<dim>(
+                                                     dim),
+                                                   zero_constraints,
+                                                   ComponentMask(d.components));
+      zero_constraints.close();
+
+      sparsity.reinit(locally_owned_dofs,
+                      locally_owned_dofs,
+                      locally_relevant_dofs,
+                      communicator);
+      DoFTools::make_sparsity_pattern(dof_handler,
+                                      sparsity,
+                                      zero_constraints,
+                                      false,
+                                      Utilities::MPI::this_mpi_process(
+                                        communicator));
+      sparsity.compress();
+      full_sparsity.reinit(locally_owned_dofs,
+                           locally_owned_dofs,
+                           locally_relevant_dofs,
+                           communicator);
+      DoFTools::make_sparsity_pattern(dof_handler,
+                                      full_sparsity,
+                                      AffineConstraints<double>(),
+                                      true,
+                                      Utilities::MPI::this_mpi_process(
+                                        communicator));
+      full_sparsity.compress();
+    }
+
+
+
+    template <int dim>
+    std::unique_ptr<FunctionParser<dim>>
+    make_vector_function(const std::string &expression,
+                         const std::string &entry)
+    {
+      auto f = std::make_unique<FunctionParser<dim>>(dim);
+      f->initialize(Solver::expression_variables(dim),
+                    Solver::split_vector_expression(expression, dim, entry),
+                    std::map<std::string, double>(),
+                    true);
+      return f;
+    }
+
+
+
+    template <int dim>
+    void
+    ElasticSolid<dim>::interpolate(const Function<dim> &f, VectorType &v) const
+    {
+      set_nodal_values([&f](const Point<dim> &X,
+                            const Point<dim> &,
+                            const unsigned int c) { return f.value(X, c); },
+                       nullptr,
+                       v);
+    }
+
+
+
+    template <int dim>
+    void
+    ElasticSolid<dim>::setup_loads()
+    {
+      auto make = [](const std::string &expression, const std::string &entry) {
+        return make_vector_function<dim>(expression, entry);
+      };
+      body_force = make(parameters.loading.body_force, "Loading/Body force");
+      for (unsigned int k = 0; k < parameters.boundary.traction.size(); ++k)
+        {
+          const auto &t = parameters.boundary.traction[k];
+          tractions.push_back(
+            make(t.traction, "Boundary conditions/" + t.section + "/Traction"));
+          for (const auto id : t.boundary_ids)
+            if (!traction_of_boundary.emplace(id, k).second)
+              throw InputError("Boundary conditions/" + t.section +
+                               "/Boundary ids: id " + std::to_string(id) +
+                               " already carries a traction.");
+        }
+      for (const auto &d : parameters.boundary.dirichlet)
+        dirichlet_functions.push_back(
+          make(d.displacement,
+               "Boundary conditions/" + d.section + "/Displacement"));
+
+      for (unsigned int c = 0; c < dim; ++c)
+        gravity[c] = parameters.loading.gravity[c];
+    }
+
+
+
+    template <int dim>
+    void
+    ElasticSolid<dim>::set_nodal_values(
+      const std::function<
+        double(const Point<dim> &, const Point<dim> &, const unsigned int)> &f,
+      const VectorType *displacement,
+      VectorType       &v) const
+    {
+      VectorType displacement_ghosted;
+      if (displacement != nullptr)
+        {
+          displacement_ghosted.reinit(locally_owned_dofs,
+                                      locally_relevant_dofs,
+                                      communicator);
+          displacement_ghosted = *displacement;
+        }
+      const Quadrature<dim> support(fe->get_unit_support_points());
+      FEValues<dim> fe_values(*mapping, *fe, support, update_quadrature_points);
+      std::vector<types::global_dof_index> dofs(fe->n_dofs_per_cell());
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            fe_values.reinit(cell);
+            cell->get_dof_indices(dofs);
+            for (unsigned int i = 0; i < dofs.size(); ++i)
+              {
+                if (!locally_owned_dofs.is_element(dofs[i]))
+                  continue;
+                const auto [component, node] = fe->system_to_component_index(i);
+                const Point<dim> X           = fe_values.quadrature_point(i);
+                Point<dim>       x           = X;
+                if (displacement != nullptr)
+                  for (unsigned int c = 0; c < dim; ++c)
+                    x[c] += displacement_ghosted
+                      [dofs[fe->component_to_system_index(c, node)]];
+                v[dofs[i]] = f(X, x, component);
+              }
+          }
+      v.compress(VectorOperation::insert);
+    }
+
+
+
+    template <int dim>
+    std::vector<VectorType>
+    ElasticSolid<dim>::rigid_body_modes(const VectorType *displacement) const
+    {
+      std::vector<VectorType> modes;
+      for (unsigned int c = 0; c < dim; ++c)
+        {
+          modes.emplace_back(locally_owned_dofs, communicator);
+          set_nodal_values(
+            [c](const Point<dim> &, const Point<dim> &, const unsigned int k) {
+              return k == c ? 1. : 0.;
+            },
+            nullptr,
+            modes.back());
+        }
+      // The centroid of the nodes keeps the rotations well conditioned; the
+      // translation c picks the c-th coordinates out of the positions.
+      VectorType position(locally_owned_dofs, communicator);
+      set_nodal_values([](const Point<dim> &,
+                          const Point<dim>  &x,
+                          const unsigned int c) { return x[c]; },
+                       displacement,
+                       position);
+      Point<dim> centroid;
+      for (unsigned int c = 0; c < dim; ++c)
+        centroid[c] = (position * modes[c]) / modes[c].l1_norm();
+
+      // Rotation about axis a: e_a x (x - centroid); in 2D only a = z.
+      const unsigned int n_rotations = (dim == 2 ? 1 : 3);
+      for (unsigned int a = 0; a < n_rotations; ++a)
+        {
+          modes.emplace_back(locally_owned_dofs, communicator);
+          set_nodal_values(
+            [a, &centroid](const Point<dim> &,
+                           const Point<dim>  &x,
+                           const unsigned int k) -> double {
+              const Tensor<1, dim> r = x - centroid;
+              if (dim == 2)
+                return k == 0 ? -r[1] : r[0];
+              // (e_a x r)_k = eps_{a j k} r_j
+              const unsigned int j1 = (a + 1) % 3, j2 = (a + 2) % 3;
+              if (k == j2)
+                return r[j1];
+              if (k == j1)
+                return -r[j2];
+              return 0.;
+            },
+            displacement,
+            modes.back());
+        }
+      return modes;
+    }
+
+
+
+    template <int dim>
+    void
+    ElasticSolid<dim>::initial_displacement(VectorType &solution) const
+    {
+      const auto &initial = parameters.initial_state;
+      if (initial.type == Solver::InitialStateType::rest)
+        solution = 0.;
+      else if (initial.type == Solver::InitialStateType::displacement)
+        {
+          interpolate(*make_vector_function<dim>(initial.displacement,
+                                                 "Initial state/Displacement"),
+                      solution);
+        }
+      else if (initial.type == Solver::InitialStateType::collapsed)
+        {
+          const std::vector<double> &p = initial.collapse_point;
+          set_nodal_values([&p](const Point<dim> &X,
+                                const Point<dim> &,
+                                const unsigned int c) { return p[c] - X[c]; },
+                           nullptr,
+                           solution);
+        }
+      else
+        {
+          // The scatter box and a length scale for hashing the coordinates.
+          Point<dim> lower, upper;
+          const auto box = GridTools::compute_bounding_box(*triangulation);
+          Point<dim> box_lower = box.get_boundary_points().first;
+          Point<dim> box_upper = box.get_boundary_points().second;
+          for (unsigned int i = 0; i < dim; ++i)
+            {
+              box_lower[i] = Utilities::MPI::min(box_lower[i], communicator);
+              box_upper[i] = Utilities::MPI::max(box_upper[i], communicator);
+            }
+          for (unsigned int i = 0; i < dim; ++i)
+            {
+              lower[i] = initial.scatter_lower.empty() ?
+                           box_lower[i] :
+                           initial.scatter_lower[i];
+              upper[i] = initial.scatter_upper.empty() ?
+                           box_upper[i] :
+                           initial.scatter_upper[i];
+            }
+          const double        diameter = box_lower.distance(box_upper);
+          const std::uint64_t seed     = initial.seed;
+          set_nodal_values(
+            [&](const Point<dim> &X, const Point<dim> &, const unsigned int c) {
+              std::uint64_t key = seed * 0x100000001b3ULL + c;
+              for (unsigned int i = 0; i < dim; ++i)
+                {
+                  const auto q = static_cast<std::int64_t>(
+                    std::llround((X[i] - box_lower[i]) / diameter * 1e9));
+                  key =
+                    key * 0x9e3779b97f4a7c15ULL + static_cast<std::uint64_t>(q);
+                  key ^= key >> 29;
+                }
+              const double r = hash_to_unit(key);
+              return lower[c] + r * (upper[c] - lower[c]) - X[c];
+            },
+            nullptr,
+            solution);
+        }
+      apply_boundary_values(0., solution);
+    }
+
+
+
+    template <int dim>
+    void
+    ElasticSolid<dim>::apply_boundary_values(const double t,
+                                             VectorType  &u) const
+    {
+      std::map<types::global_dof_index, double> values;
+      for (unsigned int k = 0; k < parameters.boundary.dirichlet.size(); ++k)
+        {
+          const auto &d = parameters.boundary.dirichlet[k];
+          dirichlet_functions[k]->set_time(t);
+          for (const auto id : d.boundary_ids)
+            VectorTools::interpolate_boundary_values(*mapping,
+                                                     dof_handler,
+                                                     id,
+                                                     *dirichlet_functions[k],
+                                                     values,
+                                                     ComponentMask(
+                                                       d.components));
+        }
+      for (const auto &[dof, value] : values)
+        if (locally_owned_dofs.is_element(dof))
+          u[dof] = value;
+      u.compress(VectorOperation::insert);
+    }
+
+
+
+    template <int dim>
+    void
+    ElasticSolid<dim>::apply_boundary_velocities(const double t,
+                                                 VectorType  &v) const
+    {
+      const double h = 1e-6 * std::max(1., std::abs(t));
+      std::map<types::global_dof_index, double> after, before;
+      for (unsigned int k = 0; k < parameters.boundary.dirichlet.size(); ++k)
+        {
+          const auto &d = parameters.boundary.dirichlet[k];
+          for (const auto &[time, values] :
+               {std::make_pair(t + h, &after), std::make_pair(t - h, &before)})
+            {
+              dirichlet_functions[k]->set_time(time);
+              for (const auto id : d.boundary_ids)
+                VectorTools::interpolate_boundary_values(
+                  *mapping,
+                  dof_handler,
+                  id,
+                  *dirichlet_functions[k],
+                  *values,
+                  ComponentMask(d.components));
+            }
+        }
+      for (const auto &[dof, value] : after)
+        if (locally_owned_dofs.is_element(dof))
+          v[dof] = (value - before[dof]) / (2 * h);
+      v.compress(VectorOperation::insert);
+    }
+
+
+
+    template <int dim>
+    void
+    ElasticSolid<dim>::initial_velocity(VectorType &v) const
+    {
+      v                             = 0.;
+      const std::string &expression = parameters.initial_state.velocity;
+      if (!expression.empty())
+        interpolate(*make_vector_function<dim>(expression,
+                                               "Initial state/Velocity"),
+                    v);
+      apply_boundary_velocities(0., v);
+    }
+
+
+
+    template class ElasticSolid<2>;
+    template class ElasticSolid<3>;
+    template std::unique_ptr<FunctionParser<2>>
+    make_vector_function<2>(const std::string &, const std::string &);
+    template std::unique_ptr<FunctionParser<3>>
+    make_vector_function<3>(const std::string &, const std::string &);
+  } // namespace Solid
+} // namespace InvertibleElasticity

@@ -1,0 +1,476 @@
+// What the steppers share: the tangent system, one step of the static or
+// backward Euler scheme as a NonlinearProblem, and the step loop with step
+// halving and energy bookkeeping of those two schemes.
+#include <invertible_elasticity/base/errors.h>
+#include <invertible_elasticity/time_integration/stepper.h>
+
+#include <deal.II/base/mpi.h>
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace InvertibleElasticity
+{
+  namespace TimeIntegration
+  {
+    std::string
+    scientific(const double x, const int digits)
+    {
+      std::ostringstream s;
+      s << std::scientific << std::setprecision(digits) << x;
+      return s.str();
+    }
+
+
+
+    // ------------------------------ tangent --------------------------------
+
+    template <int dim>
+    TangentSystem<dim>::TangentSystem(const SimulationParts<dim> &parts)
+      : parts(parts)
+    {
+      matrix.reinit(parts.solid.sparsity);
+    }
+
+
+
+    template <int dim>
+    void
+    TangentSystem<dim>::setup(const Assembly::AssemblyState &state,
+                              const double                   mass_coefficient,
+                              const double damping_coefficient,
+                              const bool   projected)
+    {
+      {
+        TimerOutput::Scope        scope(parts.timer, "assembly: tangent");
+        Assembly::AssemblyRequest request;
+        request.tangent             = true;
+        request.projected_tangent   = projected;
+        request.mass_coefficient    = mass_coefficient;
+        request.damping_coefficient = damping_coefficient;
+        Assembly::AssemblyState tangent_state;
+        tangent_state.displacement = state.displacement;
+        tangent_state.time         = state.time;
+        // The mass and damping terms add their tangents without looking at
+        // the state's vectors; give them something to skip the force on.
+        tangent_state.acceleration = state.displacement;
+        tangent_state.velocity     = state.displacement;
+        Assembly::AssemblyOutput output;
+        output.tangent = &matrix;
+        if (!parts.assembler.assemble(request, tangent_state, output))
+          throw SolverFailure("the tangent is not defined at this state (an "
+                              "inverted element without extension?)");
+      }
+      TimerOutput::Scope scope(parts.timer, "linear solver setup");
+      initialize_solver(*state.displacement);
+    }
+
+
+
+    template <int dim>
+    void
+    TangentSystem<dim>::initialize_solver(const VectorType &u)
+    {
+      // The state the near null space is computed at, kept for a rebuild of
+      // the preconditioner during a later solve.
+      tangent_state = u;
+      static const std::vector<VectorType> no_modes;
+      const auto                          *rigid = parts.rigid_body_penalty;
+      const auto &linear = parts.solid.parameters.linear;
+      parts.tangent_solver.initialize(
+        matrix,
+        [this, &linear]() {
+          if (linear.type == Solver::LinearSolverType::direct ||
+              linear.near_null_space == Solver::NearNullSpace::none)
+            return std::vector<VectorType>();
+          return parts.solid.rigid_body_modes(&tangent_state);
+        },
+        rigid != nullptr ? rigid->modes() : no_modes,
+        rigid != nullptr ? rigid->coefficient() : 0.,
+        dim,
+        parts.solid.parameters.finite_element.degree > 1);
+    }
+
+
+
+    template <int dim>
+    unsigned int
+    TangentSystem<dim>::solve(const VectorType &rhs, VectorType &x)
+    {
+      TimerOutput::Scope scope(parts.timer, "linear solve");
+      const unsigned int iterations = parts.tangent_solver.solve(rhs, x);
+      parts.solid.zero_constraints.set_zero(x);
+      return iterations;
+    }
+
+
+
+    // ------------------------------ one step -------------------------------
+
+    template <int dim>
+    IncrementalProblem<dim>::IncrementalProblem(
+      const SimulationParts<dim> &parts,
+      TangentSystem<dim>         &tangent)
+      : parts(parts)
+      , tangent(tangent)
+    {
+      parts.solid.reinit_vector(a);
+      parts.solid.reinit_vector(w);
+    }
+
+
+
+    template <int dim>
+    void
+    IncrementalProblem<dim>::set_step(const double      t,
+                                      const double      step,
+                                      const VectorType *previous,
+                                      const VectorType *inertial_guess)
+    {
+      time    = t;
+      dt      = step;
+      u_n     = previous;
+      u_tilde = inertial_guess;
+    }
+
+
+
+    template <int dim>
+    Assembly::AssemblyState
+    IncrementalProblem<dim>::state_at(const VectorType &u,
+                                      VectorType       &acceleration,
+                                      VectorType       &velocity) const
+    {
+      Assembly::AssemblyState state;
+      state.displacement = &u;
+      state.time         = time;
+      if (dt > 0)
+        {
+          acceleration = u;
+          acceleration -= *u_tilde;
+          acceleration /= dt * dt;
+          velocity = u;
+          velocity -= *u_n;
+          velocity /= dt;
+          state.acceleration = &acceleration;
+          state.velocity     = &velocity;
+        }
+      return state;
+    }
+
+
+
+    template <int dim>
+    void
+    IncrementalProblem<dim>::reinit_vector(VectorType &v) const
+    {
+      parts.solid.reinit_vector(v);
+    }
+
+
+
+    template <int dim>
+    bool
+    IncrementalProblem<dim>::has_energy() const
+    {
+      return parts.solid.energy_defined;
+    }
+
+
+
+    template <int dim>
+    bool
+    IncrementalProblem<dim>::energy(const VectorType &u, double &value)
+    {
+      TimerOutput::Scope        scope(parts.timer, "assembly: energy");
+      Assembly::AssemblyRequest request;
+      request.energy              = true;
+      request.mass_coefficient    = dt > 0 ? 1. / (dt * dt) : 0.;
+      request.damping_coefficient = dt > 0 ? 1. / dt : 0.;
+      Assembly::AssemblyOutput output;
+      const bool               defined =
+        parts.assembler.assemble(request, state_at(u, a, w), output);
+      value = output.energy;
+      return defined;
+    }
+
+
+
+    template <int dim>
+    bool
+    IncrementalProblem<dim>::residual(const VectorType &u, VectorType &r)
+    {
+      TimerOutput::Scope        scope(parts.timer, "assembly: residual");
+      Assembly::AssemblyRequest request;
+      request.residual = true;
+      Assembly::AssemblyOutput output;
+      output.residual = &r;
+      return parts.assembler.assemble(request, state_at(u, a, w), output);
+    }
+
+
+
+    template <int dim>
+    void
+    IncrementalProblem<dim>::setup_jacobian(const VectorType &u)
+    {
+      last_u = u;
+      tangent.setup(state_at(u, a, w),
+                    dt > 0 ? 1. / (dt * dt) : 0.,
+                    dt > 0 ? 1. / dt : 0.,
+                    projected);
+    }
+
+
+
+    template <int dim>
+    bool
+    IncrementalProblem<dim>::project_tangent()
+    {
+      if (!parts.solid.adaptive_projection || projected)
+        return false;
+      projected = true;
+      try
+        {
+          setup_jacobian(last_u);
+        }
+      catch (...)
+        {
+          projected = false;
+          throw;
+        }
+      projected = false;
+      ++n_projected_tangents;
+      return true;
+    }
+
+
+
+    template <int dim>
+    unsigned int
+    IncrementalProblem<dim>::solve_jacobian(const VectorType &rhs,
+                                            VectorType       &x)
+    {
+      return tangent.solve(rhs, x);
+    }
+
+
+
+    // ------------------------------ the step loop --------------------------
+
+    template <int dim>
+    IncrementalStepper<dim>::IncrementalStepper(
+      const SimulationParts<dim> &parts)
+      : parts(parts)
+      , tangent(parts)
+      , problem(parts, tangent)
+    {}
+
+
+
+    template <int dim>
+    void
+    IncrementalStepper<dim>::run(VectorType &u, VectorType &v)
+    {
+      const auto &solid     = parts.solid;
+      const auto &time_axis = solid.parameters.time_integration;
+      const auto &nonlinear = solid.parameters.nonlinear;
+      auto       &writer    = parts.writer;
+      auto       &pcout     = parts.pcout;
+      const bool  inertia   = dynamic();
+
+      double       time = 0.;
+      unsigned int step = 0;
+      // Energy bookkeeping: the work of the loads and of the Dirichlet
+      // boundaries (their reactions) and the dissipation by damping.
+      double work = 0., dissipation = 0.;
+      auto   kinetic_energy = [&](const VectorType &velocity) {
+        return inertia ? 0.5 * parts.mass->norm_squared(velocity) : 0.;
+      };
+
+      Output::StepRecord   record;
+      Output::StateSummary summary = writer.summarize(u, true);
+      record.kinetic_energy        = kinetic_energy(v);
+      const double initial_total =
+        summary.elastic_energy + record.kinetic_energy;
+      writer.write_statistics(record, summary);
+      writer.write_fields(0, 0., u, inertia ? &v : nullptr);
+      writer.write_probes(0, 0., u, inertia ? &v : nullptr);
+      pcout << "step " << std::setw(4) << 0 << "  t = " << scientific(0.)
+            << "  initial state  energy "
+            << scientific(summary.elastic_energy, 10);
+      if (inertia)
+        pcout << "  kinetic " << scientific(record.kinetic_energy, 6);
+      pcout << "  inverted cells " << summary.inverted_cells << "  min J "
+            << scientific(summary.min_J) << std::endl;
+
+      double       dt       = time_axis.time_step;
+      unsigned int halvings = 0;
+      const double end      = time_axis.end_time;
+      VectorType   increment, a, w, forces;
+      solid.reinit_vector(forces);
+      while (time < end * (1. - 1e-12))
+        {
+          Timer        wall;
+          const double dt_try     = std::min(dt, end - time);
+          u_n                     = u;
+          v_n                     = v;
+          const double step_force = begin_step(time, dt_try, u);
+
+          Solver::NonlinearSolveResult result;
+          {
+            TimerOutput::Scope scope(parts.timer, "nonlinear solve");
+            result =
+              (nonlinear.method == Solver::NonlinearMethod::newton ?
+                 Solver::solve_energy_newton(
+                   problem, nonlinear, u, step_force) :
+                 Solver::solve_kinsol(problem, nonlinear, u, step_force));
+          }
+          if (!result.converged)
+            {
+              u = u_n;
+              v = v_n;
+              pcout << "step " << std::setw(4) << step + 1
+                    << "  t = " << scientific(time + dt_try)
+                    << "  not converged: " << result.failure << std::endl;
+              if (halvings == nonlinear.max_step_halvings)
+                {
+                  if (writer.last_written_step() != step)
+                    {
+                      writer.summarize(u, true);
+                      writer.write_fields(step,
+                                          time,
+                                          u,
+                                          inertia ? &v : nullptr);
+                    }
+                  throw SolverFailure(
+                    std::string(inertia ? "time step " : "load step ") +
+                    std::to_string(step + 1) +
+                    " (t = " + scientific(time + dt_try) +
+                    ") did not converge after " + std::to_string(halvings) +
+                    " step halvings: " + result.failure +
+                    ". The last converged state (t = " + scientific(time) +
+                    ") is in " + writer.partial_folder() + "/.");
+                }
+              ++halvings;
+              dt = dt_try / 2;
+              continue;
+            }
+          halvings = 0;
+          time += dt_try;
+          ++step;
+          // After a halving, grow back towards the requested step.
+          dt = std::min(2 * dt_try, time_axis.time_step);
+
+          // The work of the loads, f_ext(t) . (u - u_n) (the load energy is
+          // linear in u), and of the reactions, r_c . (u - u_n)_c with the
+          // raw residual r on the constrained DoFs.
+          increment = u;
+          increment -= u_n;
+          {
+            Assembly::AssemblyRequest request;
+            request.energy = true;
+            Assembly::AssemblyState load_state;
+            load_state.displacement = &increment;
+            load_state.time         = time;
+            Assembly::AssemblyOutput output;
+            parts.load_assembler.assemble(request, load_state, output);
+            work -= output.energy;
+          }
+          if (!solid.parameters.boundary.dirichlet.empty())
+            {
+              Assembly::AssemblyRequest request;
+              request.residual          = true;
+              request.apply_constraints = false;
+              Assembly::AssemblyOutput output;
+              output.residual = &forces;
+              solid.reinit_vector(a);
+              solid.reinit_vector(w);
+              parts.assembler.assemble(request,
+                                       problem.state_at(u, a, w),
+                                       output);
+              double local = 0.;
+              for (const auto dof : solid.locally_owned_dofs)
+                if (solid.zero_constraints.is_constrained(dof))
+                  local += forces[dof] * increment[dof];
+              work += Utilities::MPI::sum(local, solid.communicator);
+            }
+          if (inertia)
+            {
+              v = increment;
+              v /= dt_try;
+              if (parts.damping != nullptr && !parts.damping->is_zero())
+                dissipation += dt_try * parts.damping->norm_squared(v);
+            }
+
+          record.step                = step;
+          record.time                = time;
+          record.dt                  = dt_try;
+          record.newton_iterations   = result.iterations;
+          record.linear_iterations   = result.linear_iterations;
+          const bool last            = !(time < end * (1. - 1e-12));
+          const bool write           = last || writer.fields_due(step, time);
+          summary                    = writer.summarize(u, write);
+          record.kinetic_energy      = kinetic_energy(v);
+          record.external_work       = work;
+          record.damping_dissipation = dissipation;
+          record.energy_balance_error =
+            inertia ? summary.elastic_energy + record.kinetic_energy +
+                        dissipation - work - initial_total :
+                      0.;
+          record.wall_seconds = wall.wall_time();
+          writer.write_statistics(record, summary);
+          writer.write_probes(step, time, u, inertia ? &v : nullptr);
+          if (write)
+            writer.write_fields(step, time, u, inertia ? &v : nullptr);
+          pcout << "step " << std::setw(4) << step
+                << "  t = " << scientific(time)
+                << "  dt = " << scientific(dt_try) << "  nonlinear "
+                << std::setw(3) << result.iterations << "  linear "
+                << std::setw(4) << result.linear_iterations << "  energy "
+                << scientific(summary.elastic_energy, 10);
+          if (inertia)
+            pcout << "  kinetic " << scientific(record.kinetic_energy, 6);
+          pcout << "  inverted cells " << summary.inverted_cells << "  min J "
+                << scientific(summary.min_J) << std::endl;
+        }
+
+      std::vector<std::string> lines;
+      if (inertia)
+        {
+          std::ostringstream line;
+          line << std::scientific << std::setprecision(6)
+               << "energy balance: kinetic " << record.kinetic_energy
+               << ", work of loads and boundaries " << work
+               << ", dissipated by damping " << dissipation
+               << ", balance error " << record.energy_balance_error;
+          lines.push_back(line.str());
+        }
+      if (solid.adaptive_projection)
+        lines.push_back("Newton iterations with the projected tangent: " +
+                        std::to_string(problem.n_projected_tangents));
+      if (solid.parameters.linear.type != Solver::LinearSolverType::direct)
+        lines.push_back(
+          "AMG hierarchies built: " +
+          std::to_string(parts.tangent_solver.n_preconditioner_builds()));
+      solid.reinit_vector(a);
+      solid.reinit_vector(w);
+      Output::report_final_state(solid,
+                                 parts.assembler,
+                                 problem.state_at(u, a, w),
+                                 summary,
+                                 lines,
+                                 std::cout);
+    }
+
+
+
+    template class TangentSystem<2>;
+    template class TangentSystem<3>;
+    template class IncrementalProblem<2>;
+    template class IncrementalProblem<3>;
+    template class IncrementalStepper<2>;
+    template class IncrementalStepper<3>;
+  } // namespace TimeIntegration
+} // namespace InvertibleElasticity

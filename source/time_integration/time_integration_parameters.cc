@@ -1,0 +1,193 @@
+#include <invertible_elasticity/base/errors.h>
+#include <invertible_elasticity/time_integration/time_integration_parameters.h>
+
+#include <cmath>
+
+namespace InvertibleElasticity
+{
+  namespace TimeIntegration
+  {
+    void
+    TimeIntegrationParameters::declare_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Time integration");
+      prm.declare_entry(
+        "Scheme",
+        "static",
+        Patterns::Selection("static|backward euler|ida"),
+        "static: quasi-static load stepping (no inertia; t is a pseudo-time "
+        "and the expressions are evaluated at the end of each load step). "
+        "backward euler: implicit Euler as the minimization of the "
+        "incremental potential 1/(2 dt^2) |u - u_n - dt v_n|_M^2 + E(u) (+ "
+        "damping), with the energy Newton, line search and step halving of "
+        "the static scheme (the robust choice for inverted starts). ida: "
+        "SUNDIALS IDA, variable-order variable-step BDF on u' = v, M v' + C "
+        "v + f_int(u) = f_ext(t).");
+      prm.declare_entry("End time",
+                        "1",
+                        Patterns::Double(0),
+                        "The time (s) at which the run ends; the "
+                        "expressions see t in [0, End time].");
+      prm.declare_entry("Time step",
+                        "1",
+                        Patterns::Double(0),
+                        "static and backward euler: the step (s), halved "
+                        "when a step fails to converge; ida: the interval "
+                        "at which the state is reported (statistics, "
+                        "probes, output), IDA choosing its own steps.");
+      prm.declare_entry("Mass matrix",
+                        "lumped",
+                        Patterns::Selection("lumped|consistent"),
+                        "lumped: diagonal, the consistent diagonal scaled "
+                        "to the element mass (HRZ; positive for quadratic "
+                        "elements too); consistent: the full mass matrix.");
+      prm.declare_entry("Rayleigh mass coefficient",
+                        "0",
+                        Patterns::Double(0),
+                        "a in C = a M + b K0, in 1/s (K0: the tangent of the "
+                        "reference configuration).");
+      prm.declare_entry("Rayleigh stiffness coefficient",
+                        "0",
+                        Patterns::Double(0),
+                        "b in C = a M + b K0, in s.");
+      prm.enter_subsection("IDA");
+      prm.declare_entry("Relative tolerance",
+                        "1e-6",
+                        Patterns::Double(0, 1),
+                        "IDA's relative tolerance of the local error.");
+      prm.declare_entry("Absolute tolerance",
+                        "1e-8",
+                        Patterns::Double(0),
+                        "IDA's absolute tolerance of the local error (m for "
+                        "displacements, m/s for velocities).");
+      prm.declare_entry("Maximum order",
+                        "5",
+                        Patterns::Integer(1, 5),
+                        "The highest BDF order IDA may use.");
+      prm.declare_entry("Initial step",
+                        "0",
+                        Patterns::Double(0),
+                        "IDA's first step (s); 0: Time step / 100.");
+      prm.declare_entry("Minimum step",
+                        "1e-12",
+                        Patterns::Double(0),
+                        "IDA gives up (the run ends with status 4) below "
+                        "this step (s).");
+      prm.declare_entry("Maximum nonlinear iterations",
+                        "10",
+                        Patterns::Integer(1),
+                        "Newton iterations per IDA step before IDA shrinks "
+                        "the step.");
+      prm.declare_entry("Initial condition",
+                        "computed",
+                        Patterns::Selection("computed|ida|none"),
+                        "How the initial acceleration is made consistent: "
+                        "computed (solve M a = f_ext - f_int(u0) - C v0), "
+                        "ida (IDA's IDACalcIC on the differential "
+                        "components), none (start from a = 0).");
+      prm.leave_subsection();
+      prm.leave_subsection();
+    }
+
+
+
+    namespace
+    {
+      /// The value of @p name in subsection Time integration, or, where
+      /// that is at its default and the older entry of subsection Loading
+      /// is not, the older one.
+      double
+      get_time_entry(ParameterHandler &prm, const std::string &name)
+      {
+        prm.enter_subsection("Time integration");
+        const std::string current = prm.get(name);
+        prm.leave_subsection();
+        prm.enter_subsection("Loading");
+        const std::string older = prm.get(name);
+        prm.leave_subsection();
+        const bool        from_loading = (current == "1");
+        const std::string value        = (from_loading ? older : current);
+        if (!from_loading && older != "1" && older != current)
+          throw InputError("Time integration/" + name +
+                           ": also set as Loading/" + name +
+                           " with another value; set only one.");
+        const double x = std::stod(value);
+        if (!(x > 0) || !std::isfinite(x))
+          throw InputError((from_loading ? "Loading/" : "Time integration/") +
+                           name + ": must be positive.");
+        return x;
+      }
+    } // namespace
+
+
+
+    void
+    TimeIntegrationParameters::parse_parameters(ParameterHandler &prm)
+    {
+      end_time  = get_time_entry(prm, "End time");
+      time_step = get_time_entry(prm, "Time step");
+
+      prm.enter_subsection("Time integration");
+      const std::string name = prm.get("Scheme");
+      if (name == "static")
+        scheme = Scheme::static_loading;
+      else if (name == "backward euler")
+        scheme = Scheme::backward_euler;
+      else if (name == "ida")
+        scheme = Scheme::ida;
+      else
+        throw InputError("Time integration/Scheme: unknown scheme '" + name +
+                         "'.");
+      const std::string mass = prm.get("Mass matrix");
+      if (mass == "lumped")
+        mass_matrix = MassMatrix::lumped;
+      else if (mass == "consistent")
+        mass_matrix = MassMatrix::consistent;
+      else
+        throw InputError("Time integration/Mass matrix: unknown value '" +
+                         mass + "'.");
+      mass_damping      = prm.get_double("Rayleigh mass coefficient");
+      stiffness_damping = prm.get_double("Rayleigh stiffness coefficient");
+      if (!(mass_damping >= 0) || !std::isfinite(mass_damping))
+        throw InputError("Time integration/Rayleigh mass coefficient: must "
+                         "be a finite number >= 0.");
+      if (!(stiffness_damping >= 0) || !std::isfinite(stiffness_damping))
+        throw InputError("Time integration/Rayleigh stiffness coefficient: "
+                         "must be a finite number >= 0.");
+      if (!dynamic() && (mass_damping > 0 || stiffness_damping > 0))
+        throw InputError("Time integration/Rayleigh mass coefficient: "
+                         "damping needs a dynamic Scheme (backward euler or "
+                         "ida); static has no velocity.");
+
+      prm.enter_subsection("IDA");
+      ida_relative_tolerance = prm.get_double("Relative tolerance");
+      ida_absolute_tolerance = prm.get_double("Absolute tolerance");
+      ida_maximum_order      = prm.get_integer("Maximum order");
+      ida_initial_step       = prm.get_double("Initial step");
+      ida_minimum_step       = prm.get_double("Minimum step");
+      ida_maximum_nonlinear_iterations =
+        prm.get_integer("Maximum nonlinear iterations");
+      const std::string ic = prm.get("Initial condition");
+      if (ic == "computed")
+        ida_initial_condition = InitialCondition::computed;
+      else if (ic == "ida")
+        ida_initial_condition = InitialCondition::ida;
+      else if (ic == "none")
+        ida_initial_condition = InitialCondition::none;
+      else
+        throw InputError("Time integration/IDA/Initial condition: unknown "
+                         "value '" +
+                         ic + "'.");
+      if (!(ida_relative_tolerance > 0) && !(ida_absolute_tolerance > 0))
+        throw InputError("Time integration/IDA/Absolute tolerance: it and "
+                         "the relative tolerance cannot both be zero.");
+      if (ida_initial_step == 0.)
+        ida_initial_step = time_step / 100.;
+      if (!(ida_minimum_step < ida_initial_step))
+        throw InputError("Time integration/IDA/Minimum step: must be "
+                         "smaller than the initial step.");
+      prm.leave_subsection();
+      prm.leave_subsection();
+    }
+  } // namespace TimeIntegration
+} // namespace InvertibleElasticity
