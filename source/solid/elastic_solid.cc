@@ -152,7 +152,7 @@ namespace InvertibleElasticity
                   "Boundary conditions/" +
                     parameters.boundary.traction[k].section + "/Boundary ids");
 
-      double volume = 0.;
+      volume = 0.;
       for (const auto &cell : serial.active_cell_iterators())
         volume += cell->measure();
       mean_cell_size =

@@ -214,7 +214,8 @@ namespace InvertibleElasticity
                   // step that the energy does not visibly reject is taken
                   // if it reduces the residual norm instead.
                   if (std::abs(trial_energy - energy) <=
-                        1e-10 * (std::abs(energy) + energy_scale) &&
+                        1e-10 * (std::abs(energy) + energy_scale) +
+                          problem.energy_round_off() &&
                       problem.residual(trial, trial_residual) &&
                       trial_residual.l2_norm() <
                         (1. - armijo * alpha) * result.residual_norm)

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 
 namespace InvertibleElasticity
@@ -193,6 +194,16 @@ namespace InvertibleElasticity
         parts.assembler.assemble(request, state_at(u, a, w), output);
       value = output.energy;
       return defined;
+    }
+
+
+
+    template <int dim>
+    double
+    IncrementalProblem<dim>::energy_round_off() const
+    {
+      return 1e3 * std::numeric_limits<double>::epsilon() *
+             parts.solid.max_youngs_modulus * parts.solid.volume;
     }
 
 

@@ -131,6 +131,8 @@ namespace InvertibleElasticity
       TrilinosWrappers::SparsityPattern full_sparsity;
       /// The mean cell diameter of the refined mesh (m).
       double mean_cell_size = 1.;
+      /// The volume of the reference configuration (m^dim).
+      double volume = 0.;
 
       std::vector<Material::HyperelasticMaterial<dim>> materials;
       /// The same materials with the blocks projection where `Tangent

@@ -41,6 +41,15 @@ namespace InvertibleElasticity
       virtual bool
       energy(const VectorType &u, double &value) = 0;
 
+      /// The size of the round-off in energy(): energy differences below it
+      /// cannot be told from zero (the line search then looks at the
+      /// residual instead). Default: none known.
+      virtual double
+      energy_round_off() const
+      {
+        return 0.;
+      }
+
       /// The residual (energy gradient) at @p u; false where undefined.
       virtual bool
       residual(const VectorType &u, VectorType &r) = 0;

@@ -115,6 +115,10 @@ namespace InvertibleElasticity
       has_energy() const override;
       bool
       energy(const VectorType &u, double &value) override;
+      /// \f$10^3\epsilon\,E_{max}|\Omega|\f$: the stored energy sums terms
+      /// of the size of the moduli that cancel near rest.
+      double
+      energy_round_off() const override;
       bool
       residual(const VectorType &u, VectorType &r) override;
       void

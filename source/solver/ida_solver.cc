@@ -1,0 +1,165 @@
+// SUNDIALS IDA for a DaeProblem: the only file that touches deal.II's IDA
+// wrapper (and, for IDA's step statistics, IDA's C interface).
+#include <invertible_elasticity/base/errors.h>
+#include <invertible_elasticity/solver/ida_solver.h>
+#include <invertible_elasticity/solver/nonlinear_solvers.h>
+
+#include <deal.II/sundials/ida.h>
+
+#include <ida/ida.h>
+
+#include <iomanip>
+#include <sstream>
+
+namespace InvertibleElasticity
+{
+  namespace Solver
+  {
+    namespace
+    {
+      using IDA = SUNDIALS::IDA<BlockVectorType>;
+
+      // deal.II 9.4's IDA keeps IDA's memory private, and with it the
+      // order and step size of the last step, which statistics.csv reports.
+      // An explicit instantiation may name a private member ([temp.spec]
+      // in C++17); this one exposes IDA::ida_mem to this file only.
+      struct IdaMemoryTag
+      {
+        using type = void *IDA::*;
+        friend type
+        get(IdaMemoryTag);
+      };
+      template <typename Tag, typename Tag::type member>
+      struct ExposeMember
+      {
+        friend typename Tag::type
+        get(Tag)
+        {
+          return member;
+        }
+      };
+      template struct ExposeMember<IdaMemoryTag, &IDA::ida_mem>;
+
+      IdaStatistics
+      statistics_of(IDA &ida)
+      {
+        void         *memory = ida.*get(IdaMemoryTag());
+        IdaStatistics s;
+        if (memory == nullptr)
+          return s;
+        IDAGetNumSteps(memory, &s.steps);
+        IDAGetNumNonlinSolvIters(memory, &s.nonlinear_iterations);
+        IDAGetLastOrder(memory, &s.last_order);
+        IDAGetLastStep(memory, &s.last_step);
+        return s;
+      }
+    } // namespace
+
+
+
+    IdaStatistics
+    solve_dae_with_ida(DaeProblem        &problem,
+                       const IdaSettings &settings,
+                       BlockVectorType   &y,
+                       BlockVectorType   &y_dot)
+    {
+      // deal.II's loop reports while t < final time, with output times
+      // summed up from the period: a final time a hair below the requested
+      // one keeps round-off from adding an output after the last.
+      const double final_time =
+        settings.final_time -
+        1e-9 * std::min(settings.output_period, settings.final_time);
+      IDA::AdditionalData data(settings.initial_time,
+                               final_time,
+                               settings.initial_step,
+                               settings.output_period,
+                               settings.minimum_step,
+                               settings.maximum_order,
+                               settings.maximum_nonlinear_iterations,
+                               0.,
+                               settings.absolute_tolerance,
+                               settings.relative_tolerance,
+                               true,
+                               settings.correct_initial_condition ?
+                                 IDA::AdditionalData::use_y_diff :
+                                 IDA::AdditionalData::none,
+                               IDA::AdditionalData::none);
+      IDA ida(data, y.block(0).get_mpi_communicator());
+
+      // No exception crosses SUNDIALS: SolverFailure -> 1 (recoverable),
+      // anything else -> -1 and rethrown once IDA has returned.
+      CallbackGuard guard;
+      ida.reinit_vector = [&](BlockVectorType &v) { problem.reinit_vector(v); };
+      ida.differential_components = [&]() {
+        return problem.differential_components();
+      };
+      ida.residual = [&](const double           t,
+                         const BlockVectorType &y,
+                         const BlockVectorType &y_dot,
+                         BlockVectorType       &F) -> int {
+        return guard.call(
+          [&]() { return problem.residual(t, y, y_dot, F) ? 0 : 1; });
+      };
+      ida.setup_jacobian = [&](const double           t,
+                               const BlockVectorType &y,
+                               const BlockVectorType &y_dot,
+                               const double           alpha) -> int {
+        return guard.call([&]() {
+          problem.setup_jacobian(t, y, y_dot, alpha);
+          return 0;
+        });
+      };
+      ida.solve_with_jacobian = [&](const BlockVectorType &rhs,
+                                    BlockVectorType       &x,
+                                    const double) -> int {
+        return guard.call([&]() {
+          problem.solve_jacobian(rhs, x);
+          return 0;
+        });
+      };
+      double last_output_time = settings.initial_time;
+      ida.output_step         = [&](const double           t,
+                            const BlockVectorType &y,
+                            const BlockVectorType &y_dot,
+                            const unsigned int     step) {
+        problem.output(t, y, y_dot, step, statistics_of(ida));
+        last_output_time = t;
+      };
+
+      try
+        {
+          ida.solve_dae(y, y_dot);
+        }
+      catch (const SolverFailure &)
+        {
+          throw;
+        }
+      catch (const InputError &)
+        {
+          throw;
+        }
+      catch (const OutputError &)
+        {
+          throw;
+        }
+      catch (const std::exception &e)
+        {
+          guard.rethrow_internal_error();
+          std::string message  = e.what();
+          const auto  position = message.find("IDA");
+          message =
+            position == std::string::npos ?
+              std::string() :
+              ": " + message.substr(position,
+                                    message.find('\n', position) - position);
+          if (!guard.last_failure.empty())
+            message += " (" + guard.last_failure + ")";
+          std::ostringstream time;
+          time << std::scientific << std::setprecision(3) << last_output_time;
+          throw SolverFailure("IDA failed after t = " + time.str() + message);
+        }
+      guard.rethrow_internal_error();
+      return statistics_of(ida);
+    }
+  } // namespace Solver
+} // namespace InvertibleElasticity
