@@ -66,6 +66,7 @@ add_subdirectory(driver)
 add_subdirectory(contour)
 add_subdirectory(mesh)
 add_subdirectory(simulation)
+add_subdirectory(dynamics)
 
 # Formatting: every C++ file must be as clang-format (with .clang-format)
 # leaves it.

@@ -207,6 +207,8 @@ namespace InvertibleElasticity
       : solid(solid)
       , lumped(type == TimeIntegration::MassMatrix::lumped)
     {
+      translations = solid.rigid_body_modes(nullptr);
+      translations.resize(dim);
       if (lumped)
         solid.reinit_vector(diagonal);
       else
@@ -299,6 +301,20 @@ namespace InvertibleElasticity
       VectorType mx(x);
       vmult(mx, x);
       return mx * x;
+    }
+
+
+
+    template <int dim>
+    Tensor<1, dim>
+    MassMatrix<dim>::momentum(const VectorType &v) const
+    {
+      VectorType mv(v);
+      vmult(mv, v);
+      Tensor<1, dim> p;
+      for (unsigned int c = 0; c < dim; ++c)
+        p[c] = translations[c] * mv;
+      return p;
     }
 
 

@@ -302,7 +302,7 @@ namespace InvertibleElasticity
       auto f = std::make_unique<FunctionParser<dim>>(dim);
       f->initialize(Solver::expression_variables(dim),
                     Solver::split_vector_expression(expression, dim, entry),
-                    std::map<std::string, double>(),
+                    Solver::expression_constants(),
                     true);
       return f;
     }

@@ -7,7 +7,6 @@
 #include <deal.II/sundials/ida.h>
 
 #include <ida/ida.h>
-
 #include <iomanip>
 #include <sstream>
 
@@ -26,8 +25,7 @@ namespace InvertibleElasticity
       struct IdaMemoryTag
       {
         using type = void *IDA::*;
-        friend type
-        get(IdaMemoryTag);
+        friend type        get(IdaMemoryTag);
       };
       template <typename Tag, typename Tag::type member>
       struct ExposeMember
@@ -39,6 +37,19 @@ namespace InvertibleElasticity
         }
       };
       template struct ExposeMember<IdaMemoryTag, &IDA::ida_mem>;
+
+      /// IDA's error messages, kept for the SolverFailure instead of being
+      /// printed by SUNDIALS (on every rank).
+      void
+      keep_error_message(int,
+                         const char *,
+                         const char *function,
+                         char       *message,
+                         void       *kept)
+      {
+        *static_cast<std::string *>(kept) =
+          std::string(function) + ": " + message;
+      }
 
       IdaStatistics
       statistics_of(IDA &ida)
@@ -84,7 +95,7 @@ namespace InvertibleElasticity
                                  IDA::AdditionalData::use_y_diff :
                                  IDA::AdditionalData::none,
                                IDA::AdditionalData::none);
-      IDA ida(data, y.block(0).get_mpi_communicator());
+      IDA                 ida(data, y.block(0).get_mpi_communicator());
 
       // No exception crosses SUNDIALS: SolverFailure -> 1 (recoverable),
       // anything else -> -1 and rethrown once IDA has returned.
@@ -117,11 +128,37 @@ namespace InvertibleElasticity
           return 0;
         });
       };
-      double last_output_time = settings.initial_time;
-      ida.output_step         = [&](const double           t,
+      // deal.II 9.4 checks IDASolve's return value only in debug builds:
+      // an IDA that gave up (too many steps, repeated error test or Newton
+      // failures, the minimum step) returns short of the output time and
+      // the loop goes on. So every output time is checked here, and IDA's
+      // message is caught instead of printed.
+      double      last_output_time = settings.initial_time;
+      std::string ida_message;
+      ida.output_step = [&](const double           t,
                             const BlockVectorType &y,
                             const BlockVectorType &y_dot,
                             const unsigned int     step) {
+        if (step == 0)
+          {
+            void *memory = ida.*get(IdaMemoryTag());
+            IDASetErrHandlerFn(memory, keep_error_message, &ida_message);
+            IDASetMaxNumSteps(memory, settings.maximum_steps_per_output);
+          }
+        const double expected =
+          settings.initial_time + step * settings.output_period;
+        if (t < std::min(expected, final_time) - 1e-9 * settings.output_period)
+          {
+            guard.rethrow_internal_error();
+            std::ostringstream text;
+            text << std::scientific << std::setprecision(3)
+                 << "IDA stopped at t = " << t << ", short of t = " << expected;
+            if (!ida_message.empty())
+              text << " (" << ida_message << ")";
+            else if (!guard.last_failure.empty())
+              text << " (" << guard.last_failure << ")";
+            throw SolverFailure(text.str());
+          }
         problem.output(t, y, y_dot, step, statistics_of(ida));
         last_output_time = t;
       };

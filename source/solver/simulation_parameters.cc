@@ -72,10 +72,12 @@ namespace InvertibleElasticity
           {
             function.initialize(expression_variables(dim),
                                 split_vector_expression(expression, dim, entry),
-                                std::map<std::string, double>(),
+                                expression_constants(),
                                 true);
             Point<dim> p;
-            (void)function.value(p, 0);
+            // Every component: muParser compiles each one when first used.
+            for (unsigned int c = 0; c < dim; ++c)
+              (void)function.value(p, c);
           }
         catch (const InputError &)
           {
@@ -121,6 +123,14 @@ namespace InvertibleElasticity
         return expression;
       }
     } // namespace
+
+
+
+    std::map<std::string, double>
+    expression_constants()
+    {
+      return {{"pi", numbers::PI}};
+    }
 
 
 

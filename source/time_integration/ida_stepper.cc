@@ -33,8 +33,7 @@ namespace InvertibleElasticity
       class SolidDae : public Solver::DaeProblem
       {
       public:
-        SolidDae(const SimulationParts<dim> &parts,
-                 TangentSystem<dim>         &tangent)
+        SolidDae(const SimulationParts<dim> &parts, TangentSystem<dim> &tangent)
           : parts(parts)
           , solid(parts.solid)
           , tangent(tangent)
@@ -93,7 +92,9 @@ namespace InvertibleElasticity
           request.residual = true;
           Assembly::AssemblyOutput output;
           output.residual = &force;
-          if (!parts.assembler.assemble(request, state_of(0., y, y_dot), output))
+          if (!parts.assembler.assemble(request,
+                                        state_of(0., y, y_dot),
+                                        output))
             throw SolverFailure("the residual is not defined at the initial "
                                 "state (an inverted element without "
                                 "extension?)");
@@ -169,8 +170,8 @@ namespace InvertibleElasticity
             }
           reduced += b_v;
           solid.zero_constraints.set_zero(reduced);
-          VectorType &x_u = x.block(0);
-          x_u             = 0.;
+          VectorType &x_u               = x.block(0);
+          x_u                           = 0.;
           const unsigned int iterations = tangent.solve(reduced, x_u);
           linear_iterations += iterations;
           VectorType &x_v = x.block(1);
@@ -225,10 +226,10 @@ namespace InvertibleElasticity
         // dissipation rate v.Cv integrated by the trapezoidal rule between
         // outputs (so its error is O(output period^2), not IDA's).
         void
-        output(const double                  t,
-               const BlockVectorType        &y,
-               const BlockVectorType        &y_dot,
-               const unsigned int            step,
+        output(const double                 t,
+               const BlockVectorType       &y,
+               const BlockVectorType       &y_dot,
+               const unsigned int           step,
                const Solver::IdaStatistics &statistics) override
         {
           auto             &writer = parts.writer;
@@ -271,8 +272,7 @@ namespace InvertibleElasticity
           writer.write_probes(step, t, u, &v);
           if (write)
             writer.write_fields(step, t, u, &v);
-          pcout << "step " << std::setw(4) << step
-                << "  t = " << scientific(t);
+          pcout << "step " << std::setw(4) << step << "  t = " << scientific(t);
           if (step == 0)
             pcout << "  initial state";
           else
@@ -293,10 +293,10 @@ namespace InvertibleElasticity
           last_y_dot  = y_dot;
         }
 
-        const SimulationParts<dim>           &parts;
-        const Solid::ElasticSolid<dim>       &solid;
-        TangentSystem<dim>                   &tangent;
-        const types::global_dof_index         n_dofs;
+        const SimulationParts<dim>          &parts;
+        const Solid::ElasticSolid<dim>      &solid;
+        TangentSystem<dim>                  &tangent;
+        const types::global_dof_index        n_dofs;
         std::vector<types::global_dof_index> constrained;
         VectorType                           g, g_dot, scratch, force;
         double                               alpha             = 0.;
@@ -306,10 +306,10 @@ namespace InvertibleElasticity
         Output::StateSummary  summary;
         Solver::IdaStatistics last;
         unsigned int          last_linear = 0;
-        double last_time = 0., last_power = 0., last_rate = 0.;
-        double work = 0., dissipation = 0., initial_total = 0.;
-        BlockVectorType last_y, last_y_dot;
-        Timer           wall;
+        double                last_time = 0., last_power = 0., last_rate = 0.;
+        double                work = 0., dissipation = 0., initial_total = 0.;
+        BlockVectorType       last_y, last_y_dot;
+        Timer                 wall;
       };
     } // namespace
 
@@ -327,23 +327,24 @@ namespace InvertibleElasticity
     void
     IdaStepper<dim>::run(VectorType &u, VectorType &v)
     {
-      const auto   &time_axis = parts.solid.parameters.time_integration;
-      SolidDae<dim> dae(parts, tangent);
+      const auto     &time_axis = parts.solid.parameters.time_integration;
+      SolidDae<dim>   dae(parts, tangent);
       BlockVectorType y, y_dot;
       dae.reinit_vector(y);
       dae.reinit_vector(y_dot);
-      y.block(0)     = u;
-      y.block(1)     = v;
-      y_dot.block(0) = v;
+      y.block(0)                            = u;
+      y.block(1)                            = v;
+      y_dot.block(0)                        = v;
+      const Tensor<1, dim> initial_momentum = parts.mass->momentum(v);
       if (time_axis.ida_initial_condition == InitialCondition::computed)
         dae.consistent_acceleration(y, y_dot);
 
       Solver::IdaSettings settings;
-      settings.final_time                   = time_axis.end_time;
-      settings.initial_step                 = time_axis.ida_initial_step;
-      settings.output_period                = time_axis.time_step;
-      settings.minimum_step                 = time_axis.ida_minimum_step;
-      settings.maximum_order                = time_axis.ida_maximum_order;
+      settings.final_time    = time_axis.end_time;
+      settings.initial_step  = time_axis.ida_initial_step;
+      settings.output_period = time_axis.time_step;
+      settings.minimum_step  = time_axis.ida_minimum_step;
+      settings.maximum_order = time_axis.ida_maximum_order;
       settings.maximum_nonlinear_iterations =
         time_axis.ida_maximum_nonlinear_iterations;
       settings.absolute_tolerance = time_axis.ida_absolute_tolerance;
@@ -359,6 +360,15 @@ namespace InvertibleElasticity
         }
       catch (const SolverFailure &e)
         {
+          if (dae.last_y.size() > 0 &&
+              parts.writer.last_written_step() != dae.record.step)
+            {
+              parts.writer.summarize(dae.last_y.block(0), true);
+              parts.writer.write_fields(dae.record.step,
+                                        dae.last_time,
+                                        dae.last_y.block(0),
+                                        &dae.last_y.block(1));
+            }
           throw SolverFailure(std::string(e.what()) +
                               ". The last reported state is in " +
                               parts.writer.partial_folder() + "/.");
@@ -374,6 +384,7 @@ namespace InvertibleElasticity
            << ", dissipated by damping " << dae.dissipation
            << ", balance error " << dae.record.energy_balance_error;
       lines.push_back(line.str());
+      lines.push_back(momentum_line(initial_momentum, parts.mass->momentum(v)));
       lines.push_back("IDA: " + std::to_string(statistics.steps) + " steps, " +
                       std::to_string(statistics.nonlinear_iterations) +
                       " Newton iterations, " +

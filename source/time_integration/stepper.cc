@@ -25,6 +25,21 @@ namespace InvertibleElasticity
 
 
 
+    template <int dim>
+    std::string
+    momentum_line(const Tensor<1, dim> &initial, const Tensor<1, dim> &final)
+    {
+      std::ostringstream line;
+      line << std::scientific << std::setprecision(10) << "linear momentum:";
+      for (unsigned int c = 0; c < dim; ++c)
+        line << ' ' << "xyz"[c] << ' ' << final[c];
+      line << std::setprecision(2)
+           << " (change since t = 0: " << (final - initial).norm() << ")";
+      return line.str();
+    }
+
+
+
     // ------------------------------ tangent --------------------------------
 
     template <int dim>
@@ -305,6 +320,8 @@ namespace InvertibleElasticity
       record.kinetic_energy        = kinetic_energy(v);
       const double initial_total =
         summary.elastic_energy + record.kinetic_energy;
+      const Tensor<1, dim> initial_momentum =
+        inertia ? parts.mass->momentum(v) : Tensor<1, dim>();
       writer.write_statistics(record, summary);
       writer.write_fields(0, 0., u, inertia ? &v : nullptr);
       writer.write_probes(0, 0., u, inertia ? &v : nullptr);
@@ -457,6 +474,8 @@ namespace InvertibleElasticity
                << ", dissipated by damping " << dissipation
                << ", balance error " << record.energy_balance_error;
           lines.push_back(line.str());
+          lines.push_back(
+            momentum_line(initial_momentum, parts.mass->momentum(v)));
         }
       if (solid.adaptive_projection)
         lines.push_back("Newton iterations with the projected tangent: " +
@@ -477,6 +496,10 @@ namespace InvertibleElasticity
 
 
 
+    template std::string
+    momentum_line(const Tensor<1, 2> &, const Tensor<1, 2> &);
+    template std::string
+    momentum_line(const Tensor<1, 3> &, const Tensor<1, 3> &);
     template class TangentSystem<2>;
     template class TangentSystem<3>;
     template class IncrementalProblem<2>;

@@ -80,6 +80,9 @@ namespace InvertibleElasticity
       /// \f$x^T M x\f$.
       double
       norm_squared(const VectorType &x) const;
+      /// The linear momentum \f$\sum_i (M v)_i\f$ per component.
+      Tensor<1, dim>
+      momentum(const VectorType &v) const;
       /// @p tangent += @p coefficient M, constrained rows eliminated.
       void
       add_to_tangent(TrilinosWrappers::SparseMatrix &tangent,
@@ -99,6 +102,8 @@ namespace InvertibleElasticity
       const bool                      lumped;
       VectorType                      diagonal;
       TrilinosWrappers::SparseMatrix  full, eliminated;
+      /// The dim translations (one on every DoF of a component).
+      std::vector<VectorType> translations;
     };
 
     /**

@@ -14,8 +14,8 @@ namespace InvertibleElasticity
     /// IDA's counters after a step or at the end.
     struct IdaStatistics
     {
-      long   steps                = 0;
-      long   nonlinear_iterations = 0;
+      long steps                = 0;
+      long nonlinear_iterations = 0;
       /// BDF order and size of the last internal step.
       int    last_order = 0;
       double last_step  = 0.;
@@ -24,16 +24,18 @@ namespace InvertibleElasticity
     /// What solve_dae_with_ida() is told of the integration.
     struct IdaSettings
     {
-      double       initial_time                  = 0.;
-      double       final_time                    = 1.;
-      double       initial_step                  = 1e-2;
+      double initial_time = 0.;
+      double final_time   = 1.;
+      double initial_step = 1e-2;
       /// output() is called every this much time.
-      double       output_period                 = 1e-1;
-      double       minimum_step                  = 1e-12;
-      unsigned int maximum_order                 = 5;
-      unsigned int maximum_nonlinear_iterations  = 10;
-      double       absolute_tolerance            = 1e-8;
-      double       relative_tolerance            = 1e-6;
+      double       output_period                = 1e-1;
+      double       minimum_step                 = 1e-12;
+      unsigned int maximum_order                = 5;
+      unsigned int maximum_nonlinear_iterations = 10;
+      /// IDA gives up after this many internal steps between two outputs.
+      long   maximum_steps_per_output = 100000;
+      double absolute_tolerance       = 1e-8;
+      double relative_tolerance       = 1e-6;
       /// Let IDA make the derivatives of the differential components
       /// consistent (IDACalcIC with use_y_diff) before the first step.
       bool correct_initial_condition = false;

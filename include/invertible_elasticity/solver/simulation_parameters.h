@@ -210,6 +210,10 @@ namespace InvertibleElasticity
       parse_parameters(ParameterHandler &prm);
     };
 
+    /// The constants the expressions know: pi.
+    std::map<std::string, double>
+    expression_constants();
+
     /// "x,y,t" or "x,y,z,t": the variables of the expressions.
     std::string
     expression_variables(const unsigned int dim);

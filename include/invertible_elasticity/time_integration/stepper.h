@@ -178,6 +178,12 @@ namespace InvertibleElasticity
       VectorType u_n, v_n;
     };
 
+    /// "linear momentum: x .. y .. (change since t = 0: ..)" for the final
+    /// report.
+    template <int dim>
+    std::string
+    momentum_line(const Tensor<1, dim> &initial, const Tensor<1, dim> &final);
+
     /// A number in the progress lines' format.
     std::string
     scientific(const double x, const int digits = 3);

@@ -1,0 +1,1 @@
+@SOURCE_DIR@/bad_rigid_on_dynamic.prm

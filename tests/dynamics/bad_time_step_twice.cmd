@@ -1,0 +1,1 @@
+@SOURCE_DIR@/bad_time_step_twice.prm

@@ -1,0 +1,1 @@
+@SOURCE_DIR@/bar_vibration.prm

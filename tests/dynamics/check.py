@@ -1,0 +1,206 @@
+#!/usr/bin/python3
+"""Checks of the dynamic schemes that need the numbers of a run's probes.csv
+and statistics.csv, not just its standard output.
+
+Usage: check.py EXECUTABLE SOURCE_DIR CHECK
+
+Each check runs the program on parameter files of SOURCE_DIR (with some
+entries replaced), prints what it measured and exits non-zero when a bound
+is violated:
+
+  free_fall       backward Euler: u_z = -g t (t + dt) / 2 exactly; IDA:
+                  -g t^2 / 2 to IDA's tolerance (free_fall.prm)
+  bar_period      undamped bar, IDA, consistent mass: the period of the tip
+                  displacement against 4 L / sqrt(E / rho) under refinement
+                  (8, 16, 32 elements): the error is below 0.25 % at 8 and
+                  falls by at least 3x per refinement (bar_vibration.prm)
+  energy          the same bar: IDA keeps the total energy within 1e-5 of
+                  the initial energy; backward Euler's total energy never
+                  increases (no external work), and it loses energy
+  parallel        serial against 2 MPI ranks: the IDA bar (probes to 1e-6
+                  of the amplitude: IDA's step choice differs by round-off,
+                  and its error is ~1e-6 at rtol 1e-8) and the backward
+                  Euler scattered cube (probes to 1e-10)
+  rest_shape      the scattered cube (hex and tet) relaxes with damping
+                  under backward Euler and IDA: no inverted cell, elastic
+                  energy < 1e-6 of the initial, and the distances between
+                  the corner probes are those of the reference cube to 1e-4
+"""
+import csv
+import math
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+EXE, SOURCE = sys.argv[1], sys.argv[2]
+failures = []
+
+
+def check(condition, message):
+    print(("ok    " if condition else "FAIL  ") + message)
+    if not condition:
+        failures.append(message)
+
+
+def prm(name, folder, **entries):
+    """The parameter file NAME with the given entries replaced (underscores
+    in keys stand for spaces) and Output folder = FOLDER; returns its path."""
+    text = open(os.path.join(SOURCE, name)).read()
+    for key, value in entries.items():
+        key = key.replace("_", " ")
+        text, n = re.subn(r"(?m)^(\s*set %s\s*=).*$" % re.escape(key),
+                          r"\g<1> %s" % value, text)
+        assert n == 1, "%s: entry %s found %d times" % (name, key, n)
+    text = text.replace("subsection Output\n",
+                        "subsection Output\n  set Output folder = %s\n" % folder,
+                        1)
+    path = folder + ".prm"
+    open(path, "w").write(text)
+    return path
+
+
+def run(path, ranks=1):
+    command = [EXE, path]
+    env = dict(os.environ)
+    if ranks > 1:
+        command = [shutil.which("mpiexec") or "mpiexec", "-n", str(ranks)] + command
+        env.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+                   OMPI_MCA_rmaps_base_oversubscribe="1")
+    result = subprocess.run(command, capture_output=True, text=True, env=env)
+    if result.returncode != 0:
+        print(result.stdout[-3000:], result.stderr[-3000:])
+        raise SystemExit("%s: exit status %d" % (path, result.returncode))
+    return result.stdout
+
+
+def table(folder, name):
+    with open(os.path.join(folder, name)) as f:
+        return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(f)]
+
+
+def free_fall():
+    g, dt = 9.81, 0.01
+    run(prm("free_fall.prm", "be"))
+    rows = [r for r in table("be", "probes.csv")]
+    error = max(abs(r["u_z"] + 0.5 * g * r["time"] * (r["time"] + dt))
+                for r in rows)
+    check(error < 1e-13, "backward Euler: max |u_z + g t (t + dt)/2| = %.2e"
+          % error)
+    lateral = max(max(abs(r["u_x"]), abs(r["u_y"])) for r in rows)
+    check(lateral < 1e-13, "backward Euler: max lateral displacement %.2e"
+          % lateral)
+    run(prm("free_fall.prm", "ida", Scheme="ida"))
+    rows = table("ida", "probes.csv")
+    error = max(abs(r["u_z"] + 0.5 * g * r["time"] ** 2) for r in rows)
+    check(error < 1e-6, "IDA: max |u_z + g t^2/2| = %.2e (u_z(0.1) = %.6f)"
+          % (error, rows[-1]["u_z"]))
+
+
+def crossing_times(rows, key):
+    """Times where rows[key] changes sign, by linear interpolation."""
+    times = []
+    for a, b in zip(rows, rows[1:]):
+        if a[key] > 0 >= b[key] or a[key] < 0 <= b[key]:
+            s = a[key] / (a[key] - b[key])
+            times.append(a["time"] + s * (b["time"] - a["time"]))
+    return times
+
+
+def bar_period():
+    exact = 4 * 1.0 / math.sqrt(1e4 / 1.0)
+    errors = []
+    for n in (8, 16, 32):
+        folder = "bar%d" % n
+        run(prm("bar_vibration.prm", folder, Subdivisions="%d, 1, 1" % n))
+        rows = table(folder, "probes.csv")
+        crossings = [t for t in crossing_times(rows[1:], "u_x") if t > 1e-3]
+        period = crossings[1]  # u_x = a sin(w t): zeros at T/2, T
+        errors.append(abs(period - exact) / exact)
+        print("      %2d elements: period %.8f s, exact %.8f s, relative "
+              "error %.3e" % (n, period, exact, errors[-1]))
+    check(errors[0] < 2.5e-3, "period error %.2e < 2.5e-3 with 8 elements"
+          % errors[0])
+    check(errors[1] < errors[0] / 3 and errors[2] < errors[1] / 3,
+          "period error falls by more than 3x per refinement (%.2e, %.2e, "
+          "%.2e)" % tuple(errors))
+
+
+def energy():
+    run(prm("bar_vibration.prm", "ida_energy"))
+    rows = table("ida_energy", "statistics.csv")
+    e0 = rows[0]["kinetic_energy"] + rows[0]["elastic_energy"]
+    drift = max(abs(r["energy_balance_error"]) for r in rows) / e0
+    check(drift < 1e-5, "IDA (rtol 1e-8): max |energy balance error| / E0 = "
+          "%.2e < 1e-5" % drift)
+    run(prm("bar_vibration.prm", "be_energy", Scheme="backward euler",
+            Time_step="1e-3"))
+    rows = table("be_energy", "statistics.csv")
+    total = [r["kinetic_energy"] + r["elastic_energy"] for r in rows]
+    rise = max(b - a for a, b in zip(total, total[1:]))
+    check(rise <= 1e-12 * total[0], "backward Euler: the total energy never "
+          "increases (largest step-to-step change %.2e, E0 = %.3e)"
+          % (rise, total[0]))
+    check(total[-1] < 0.9 * total[0], "backward Euler dissipates: E(end)/E0 "
+          "= %.3f" % (total[-1] / total[0]))
+
+
+def parallel():
+    for name, scheme, bound in (("bar_vibration.prm", "ida", 1e-6),
+                                ("scattered_relax_hex_3d.prm",
+                                 "backward euler", 1e-10)):
+        rows = []
+        for ranks in (1, 2):
+            folder = "%s_%d" % (name[:-4], ranks)
+            run(prm(name, folder, Scheme=scheme), ranks)
+            rows.append(table(folder, "probes.csv"))
+        check(len(rows[0]) == len(rows[1]), "%s: %d and %d probe rows"
+              % (name, len(rows[0]), len(rows[1])))
+        difference = 0.
+        for q in "uv":
+            keys = [q + "_" + c for c in "xyz"]
+            scale = max(abs(r[k]) for r in rows[0] for k in keys)
+            difference = max(difference, max(abs(a[k] - b[k]) for a, b in
+                                             zip(*rows) for k in keys) / scale)
+        check(difference < bound, "%s (%s): 1 against 2 ranks, largest "
+              "probe difference / amplitude %.2e < %.0e"
+              % (name, scheme, difference, bound))
+
+
+def rest_shape():
+    reference = [(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1), (1, 1, 1)]
+    for mesh in ("hex", "tet"):
+        for scheme in ("backward euler", "ida"):
+            folder = "%s_%s" % (mesh, scheme.split()[0])
+            out = run(prm("scattered_relax_%s_3d.prm" % mesh, folder,
+                          Scheme=scheme))
+            stats = table(folder, "statistics.csv")
+            probes = table(folder, "probes.csv")
+            last = [r for r in probes if r["step"] == probes[-1]["step"]]
+            x = [[reference[int(r["probe"]) - 1][c] + r["u_" + "xyz"[c]]
+                  for c in range(3)] for r in last]
+            error = 0.
+            for i in range(len(x)):
+                for j in range(i):
+                    d = math.dist(x[i], x[j])
+                    d0 = math.dist(reference[i], reference[j])
+                    error = max(error, abs(d - d0))
+            label = "%s, %s:" % (mesh, scheme)
+            check(stats[0]["inverted_cells"] > 0 and
+                  stats[-1]["inverted_cells"] == 0,
+                  "%s inverted cells %d -> %d" % (label,
+                  stats[0]["inverted_cells"], stats[-1]["inverted_cells"]))
+            check(stats[-1]["elastic_energy"] < 1e-6 *
+                  stats[0]["elastic_energy"], "%s elastic energy %.3e -> "
+                  "%.2e" % (label, stats[0]["elastic_energy"],
+                            stats[-1]["elastic_energy"]))
+            check(error < 1e-4, "%s largest error of the corner distances "
+                  "%.2e" % (label, error))
+
+
+{"free_fall": free_fall, "bar_period": bar_period, "energy": energy,
+ "parallel": parallel, "rest_shape": rest_shape}[sys.argv[3]]()
+if failures:
+    sys.exit("%d check(s) failed" % len(failures))
+print("all checks passed")

@@ -1,0 +1,1 @@
+@SOURCE_DIR@/free_fall.prm

@@ -1,0 +1,1 @@
+@SOURCE_DIR@/scattered_relax_hex_3d.prm
