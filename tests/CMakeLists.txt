@@ -67,6 +67,7 @@ add_subdirectory(contour)
 add_subdirectory(mesh)
 add_subdirectory(simulation)
 add_subdirectory(dynamics)
+add_subdirectory(solver)
 
 # Formatting: every C++ file must be as clang-format (with .clang-format)
 # leaves it.
