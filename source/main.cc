@@ -18,6 +18,9 @@ namespace
     "  [mpirun -np N] invertible-elasticity FILE.prm\n"
     "      run the simulation of FILE.prm (see parameter_files/); results in\n"
     "      the folder set by 'Output/Output folder'\n"
+    "  [mpirun -np N] invertible-elasticity --restart FOLDER FILE.prm\n"
+    "      continue the run of FILE.prm from the checkpoint in FOLDER\n"
+    "      (Output/Checkpoint interval; e.g. results.partial of a killed run)\n"
     "  invertible-elasticity --material-point FILE.prm < F.txt\n"
     "      evaluate the material of FILE.prm at the deformation gradients\n"
     "      read from standard input (dim^2 numbers per line, row-major)\n"
@@ -72,6 +75,8 @@ main(int argc, char **argv)
         return App::run_mesh_info(argv[2], std::cout);
       if (mode == "--primary-contour" && argc == 3)
         return App::run_primary_contour(argv[2], std::cout);
+      if (mode == "--restart" && argc == 4)
+        return App::run_simulation(argv[3], argv[2]);
       if (argc == 2 && mode.rfind("-", 0) != 0)
         return App::run_simulation(argv[1]);
       std::cerr << "invertible-elasticity: unknown command line";

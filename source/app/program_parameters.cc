@@ -123,13 +123,17 @@ namespace InvertibleElasticity
 
 
     int
-    run_simulation(const std::string &parameter_file)
+    run_simulation(const std::string &parameter_file,
+                   const std::string &restart_folder)
     {
       ParameterHandler prm;
       read_parameter_file(prm, parameter_file);
       Solver::SimulationParameters parameters;
       parameters.parse_parameters(prm);
-      Simulation::run_simulation(parameters, prm, MPI_COMM_WORLD);
+      Simulation::run_simulation(parameters,
+                                 prm,
+                                 MPI_COMM_WORLD,
+                                 restart_folder);
       return 0;
     }
   } // namespace App

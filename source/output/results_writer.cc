@@ -248,12 +248,70 @@ namespace InvertibleElasticity
     // user's. All file system work is done by rank 0, which tells the
     // others whether it failed, so that every rank stops together.
     template <int dim>
+    const std::vector<std::pair<double, std::string>> &
+    ResultsWriter<dim>::written_fields() const
+    {
+      return pvd_records;
+    }
+
+
+
+    namespace
+    {
+      /// Keep the header and the rows of @p path whose first field (the
+      /// step) is at most @p step; what went wrong, or an empty string.
+      std::string
+      truncate_after_step(const std::string &path, const unsigned int step)
+      {
+        std::ifstream in(path);
+        if (!in)
+          return "cannot read '" + path + "'.";
+        std::string kept, line;
+        std::getline(in, line);
+        kept = line + '\n';
+        while (std::getline(in, line))
+          if (!line.empty() && std::stoul(line) <= step)
+            kept += line + '\n';
+        in.close();
+        std::ofstream out(path, std::ios::trunc);
+        out << kept;
+        out.close();
+        return out ? std::string() : "cannot write '" + path + "'.";
+      }
+    } // namespace
+
+
+
+    template <int dim>
     void
-    ResultsWriter<dim>::prepare_folder()
+    ResultsWriter<dim>::prepare_folder(const Checkpoint  *restart,
+                                       const std::string &restart_folder)
     {
       namespace fs             = std::filesystem;
       const std::string folder = parameters.folder;
       std::string       not_results, failure;
+      std::error_code   same_error;
+      const bool        in_place = restart != nullptr &&
+                            fs::equivalent(restart_folder, partial, same_error);
+      if (restart != nullptr)
+        {
+          last_step = restart->step;
+          last_time = restart->time;
+        }
+      if (in_place)
+        {
+          pvd_records = restart->pvd_records;
+          if (is_root(solid.communicator))
+            {
+              failure =
+                truncate_after_step(partial + "/statistics.csv", restart->step);
+              if (failure.empty() && !parameters.probe_points.empty())
+                failure =
+                  truncate_after_step(partial + "/probes.csv", restart->step);
+            }
+          check_on_all_ranks(solid.communicator, failure);
+          return;
+        }
       if (is_root(solid.communicator))
         {
           std::error_code error;

@@ -1,5 +1,7 @@
 // Where the parts of doc/architecture.md are put together.
 #include <invertible_elasticity/assembly/terms.h>
+#include <invertible_elasticity/base/errors.h>
+#include <invertible_elasticity/output/checkpoint.h>
 #include <invertible_elasticity/output/results_writer.h>
 #include <invertible_elasticity/simulation/simulation.h>
 #include <invertible_elasticity/solid/elastic_solid.h>
@@ -23,7 +25,8 @@ namespace InvertibleElasticity
       void
       run(const Solver::SimulationParameters &parameters,
           ParameterHandler                   &prm,
-          const MPI_Comm                      communicator)
+          const MPI_Comm                      communicator,
+          const std::string                  &restart_folder)
       {
         using namespace TimeIntegration;
         ConditionalOStream pcout(
@@ -91,12 +94,28 @@ namespace InvertibleElasticity
             assembler.add_term(rigid);
           }
 
+        // A restart reads its state now, before the results folder (which
+        // may hold the checkpoint) is prepared.
+        std::unique_ptr<Output::Checkpoint> restart;
+        if (!restart_folder.empty())
+          {
+            restart = std::make_unique<Output::Checkpoint>();
+            Output::read_checkpoint(restart_folder, *restart, u, v);
+            if (restart->scheme != scheme_name(time_axis.scheme))
+              throw InputError("--restart " + restart_folder +
+                               ": the checkpoint was written by Scheme " +
+                               restart->scheme +
+                               ", the parameter file asks "
+                               "for " +
+                               scheme_name(time_axis.scheme) + ".");
+          }
+
         Solver::TangentSolver      tangent_solver(parameters.linear);
         Output::ResultsWriter<dim> writer(*solid,
                                           parameters.output,
                                           time_axis.dynamic(),
                                           timer);
-        writer.prepare_folder();
+        writer.prepare_folder(restart.get(), restart_folder);
 
         const SimulationParts<dim> parts{*solid,
                                          assembler,
@@ -111,13 +130,13 @@ namespace InvertibleElasticity
         switch (time_axis.scheme)
           {
             case Scheme::static_loading:
-              QuasiStaticStepper<dim>(parts).run(u, v);
+              QuasiStaticStepper<dim>(parts).run(u, v, restart.get());
               break;
             case Scheme::backward_euler:
-              BackwardEulerStepper<dim>(parts).run(u, v);
+              BackwardEulerStepper<dim>(parts).run(u, v, restart.get());
               break;
             case Scheme::ida:
-              IdaStepper<dim>(parts).run(u, v);
+              IdaStepper<dim>(parts).run(u, v, restart.get());
               break;
           }
         writer.publish();
@@ -131,12 +150,13 @@ namespace InvertibleElasticity
     void
     run_simulation(const Solver::SimulationParameters &parameters,
                    ParameterHandler                   &prm,
-                   const MPI_Comm                      communicator)
+                   const MPI_Comm                      communicator,
+                   const std::string                  &restart_folder)
     {
       if (parameters.dimension == 2)
-        run<2>(parameters, prm, communicator);
+        run<2>(parameters, prm, communicator, restart_folder);
       else
-        run<3>(parameters, prm, communicator);
+        run<3>(parameters, prm, communicator, restart_folder);
     }
   } // namespace Simulation
 } // namespace InvertibleElasticity

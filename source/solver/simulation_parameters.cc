@@ -444,6 +444,14 @@ namespace InvertibleElasticity
                           "has advanced by this much (s) since the last "
                           "output (for IDA's variable steps), instead of "
                           "every Output interval steps.");
+        prm.declare_entry("Checkpoint interval",
+                          "0",
+                          Patterns::Integer(0),
+                          "Write the state (u, v, time, step, energy "
+                          "bookkeeping) to FOLDER.partial/checkpoint every "
+                          "this many steps (ida: reported times), atomically; "
+                          "'invertible-elasticity --restart FOLDER.partial "
+                          "FILE.prm' continues from it. 0: never.");
         prm.declare_entry("Probe points",
                           "",
                           Patterns::Anything(),
@@ -760,9 +768,10 @@ namespace InvertibleElasticity
       // "results/" and "results" name the same folder.
       while (output.folder.size() > 1 && output.folder.back() == '/')
         output.folder.pop_back();
-      output.base_name     = prm.get("Base name");
-      output.interval      = prm.get_integer("Output interval");
-      output.time_interval = prm.get_double("Output time interval");
+      output.base_name           = prm.get("Base name");
+      output.interval            = prm.get_integer("Output interval");
+      output.time_interval       = prm.get_double("Output time interval");
+      output.checkpoint_interval = prm.get_integer("Checkpoint interval");
       output.probe_points.clear();
       for (const auto &point :
            Utilities::split_string_list(prm.get("Probe points"), ';'))

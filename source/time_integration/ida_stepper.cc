@@ -84,7 +84,8 @@ namespace InvertibleElasticity
         /// The free rows of M a0 = f_ext - f_int(u0) - C v0 into
         /// y_dot.block(1) (a consistent initial acceleration).
         void
-        consistent_acceleration(const BlockVectorType &y,
+        consistent_acceleration(const double           t,
+                                const BlockVectorType &y,
                                 BlockVectorType       &y_dot)
         {
           y_dot.block(1) = 0.;
@@ -92,9 +93,7 @@ namespace InvertibleElasticity
           request.residual = true;
           Assembly::AssemblyOutput output;
           output.residual = &force;
-          if (!parts.assembler.assemble(request,
-                                        state_of(0., y, y_dot),
-                                        output))
+          if (!parts.assembler.assemble(request, state_of(t, y, y_dot), output))
             throw SolverFailure("the residual is not defined at the initial "
                                 "state (an inverted element without "
                                 "extension?)");
@@ -229,23 +228,34 @@ namespace InvertibleElasticity
         output(const double                 t,
                const BlockVectorType       &y,
                const BlockVectorType       &y_dot,
-               const unsigned int           step,
+               const unsigned int           ida_output,
                const Solver::IdaStatistics &statistics) override
         {
-          auto             &writer = parts.writer;
-          auto             &pcout  = parts.pcout;
-          const VectorType &u      = y.block(0);
-          const VectorType &v      = y.block(1);
-          const double      p      = power(t, y, y_dot);
-          const double      rate =
+          const unsigned int step   = first_step + ida_output;
+          auto              &writer = parts.writer;
+          auto              &pcout  = parts.pcout;
+          const VectorType  &u      = y.block(0);
+          const VectorType  &v      = y.block(1);
+          const double       p      = power(t, y, y_dot);
+          const double       rate =
             parts.damping->is_zero() ? 0. : parts.damping->norm_squared(v);
-          if (step > 0)
+          if (ida_output > 0)
             {
               work += 0.5 * (p + last_power) * (t - last_time);
               dissipation += 0.5 * (rate + last_rate) * (t - last_time);
             }
           last_power = p;
           last_rate  = rate;
+          if (ida_output == 0 && first_step > 0)
+            {
+              // A restart: this state is the checkpoint's, already reported.
+              last        = statistics;
+              last_linear = linear_iterations;
+              last_time   = t;
+              last_y      = y;
+              last_y_dot  = y_dot;
+              return;
+            }
 
           const double end   = solid.parameters.time_integration.end_time;
           const bool   final = !(t < end * (1. - 1e-9)) || step == 0;
@@ -291,7 +301,35 @@ namespace InvertibleElasticity
           last_time   = t;
           last_y      = y;
           last_y_dot  = y_dot;
+
+          const unsigned int interval =
+            solid.parameters.output.checkpoint_interval;
+          if (interval > 0 && step > 0 && step % interval == 0)
+            {
+              Output::Checkpoint checkpoint;
+              checkpoint.scheme = scheme_name(Scheme::ida);
+              checkpoint.n_ranks =
+                Utilities::MPI::n_mpi_processes(solid.communicator);
+              checkpoint.n_dofs        = n_dofs;
+              checkpoint.step          = step;
+              checkpoint.time          = t;
+              checkpoint.next_step     = statistics.last_step;
+              checkpoint.work          = work;
+              checkpoint.dissipation   = dissipation;
+              checkpoint.initial_total = initial_total;
+              for (unsigned int c = 0; c < dim; ++c)
+                checkpoint.initial_momentum[c] = initial_momentum[c];
+              checkpoint.pvd_records = writer.written_fields();
+              Output::write_checkpoint(writer.partial_folder(),
+                                       checkpoint,
+                                       u,
+                                       v);
+            }
         }
+
+        /// The step number of IDA's first output (the restart step).
+        unsigned int   first_step = 0;
+        Tensor<1, dim> initial_momentum;
 
         const SimulationParts<dim>          &parts;
         const Solid::ElasticSolid<dim>      &solid;
@@ -325,21 +363,41 @@ namespace InvertibleElasticity
 
     template <int dim>
     void
-    IdaStepper<dim>::run(VectorType &u, VectorType &v)
+    IdaStepper<dim>::run(VectorType               &u,
+                         VectorType               &v,
+                         const Output::Checkpoint *restart)
     {
       const auto     &time_axis = parts.solid.parameters.time_integration;
       SolidDae<dim>   dae(parts, tangent);
+      double          t0 = 0.;
       BlockVectorType y, y_dot;
       dae.reinit_vector(y);
       dae.reinit_vector(y_dot);
-      y.block(0)                            = u;
-      y.block(1)                            = v;
-      y_dot.block(0)                        = v;
-      const Tensor<1, dim> initial_momentum = parts.mass->momentum(v);
-      if (time_axis.ida_initial_condition == InitialCondition::computed)
-        dae.consistent_acceleration(y, y_dot);
+      y.block(0)                      = u;
+      y.block(1)                      = v;
+      y_dot.block(0)                  = v;
+      Tensor<1, dim> initial_momentum = parts.mass->momentum(v);
+      if (restart != nullptr)
+        {
+          t0                = restart->time;
+          dae.first_step    = restart->step;
+          dae.work          = restart->work;
+          dae.dissipation   = restart->dissipation;
+          dae.initial_total = restart->initial_total;
+          for (unsigned int c = 0; c < dim; ++c)
+            initial_momentum[c] = restart->initial_momentum[c];
+          parts.pcout << "restart at step " << restart->step
+                      << ", t = " << scientific(t0) << std::endl;
+        }
+      dae.initial_momentum = initial_momentum;
+      // A restart always starts from a consistent acceleration: IDA's
+      // history (order, step sizes) is not in the checkpoint.
+      if (time_axis.ida_initial_condition == InitialCondition::computed ||
+          restart != nullptr)
+        dae.consistent_acceleration(t0, y, y_dot);
 
       Solver::IdaSettings settings;
+      settings.initial_time  = t0;
       settings.final_time    = time_axis.end_time;
       settings.initial_step  = time_axis.ida_initial_step;
       settings.output_period = time_axis.time_step;
@@ -350,7 +408,8 @@ namespace InvertibleElasticity
       settings.absolute_tolerance = time_axis.ida_absolute_tolerance;
       settings.relative_tolerance = time_axis.ida_relative_tolerance;
       settings.correct_initial_condition =
-        (time_axis.ida_initial_condition == InitialCondition::ida);
+        (time_axis.ida_initial_condition == InitialCondition::ida &&
+         restart == nullptr);
 
       Solver::IdaStatistics statistics;
       try

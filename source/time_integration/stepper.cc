@@ -25,6 +25,23 @@ namespace InvertibleElasticity
 
 
 
+    std::string
+    scheme_name(const Scheme scheme)
+    {
+      switch (scheme)
+        {
+          case Scheme::static_loading:
+            return "static";
+          case Scheme::backward_euler:
+            return "backward_euler";
+          case Scheme::ida:
+            return "ida";
+        }
+      return "";
+    }
+
+
+
     template <int dim>
     std::string
     momentum_line(const Tensor<1, dim> &initial, const Tensor<1, dim> &final)
@@ -297,7 +314,9 @@ namespace InvertibleElasticity
 
     template <int dim>
     void
-    IncrementalStepper<dim>::run(VectorType &u, VectorType &v)
+    IncrementalStepper<dim>::run(VectorType               &u,
+                                 VectorType               &v,
+                                 const Output::Checkpoint *restart)
     {
       const auto &solid     = parts.solid;
       const auto &time_axis = solid.parameters.time_integration;
@@ -316,24 +335,39 @@ namespace InvertibleElasticity
       };
 
       Output::StepRecord   record;
-      Output::StateSummary summary = writer.summarize(u, true);
+      Output::StateSummary summary = writer.summarize(u, restart == nullptr);
       record.kinetic_energy        = kinetic_energy(v);
-      const double initial_total =
-        summary.elastic_energy + record.kinetic_energy;
-      const Tensor<1, dim> initial_momentum =
+      double initial_total = summary.elastic_energy + record.kinetic_energy;
+      Tensor<1, dim> initial_momentum =
         inertia ? parts.mass->momentum(v) : Tensor<1, dim>();
-      writer.write_statistics(record, summary);
-      writer.write_fields(0, 0., u, inertia ? &v : nullptr);
-      writer.write_probes(0, 0., u, inertia ? &v : nullptr);
-      pcout << "step " << std::setw(4) << 0 << "  t = " << scientific(0.)
-            << "  initial state  energy "
-            << scientific(summary.elastic_energy, 10);
-      if (inertia)
-        pcout << "  kinetic " << scientific(record.kinetic_energy, 6);
-      pcout << "  inverted cells " << summary.inverted_cells << "  min J "
-            << scientific(summary.min_J) << std::endl;
+      double dt = time_axis.time_step;
+      if (restart != nullptr)
+        {
+          step          = restart->step;
+          time          = restart->time;
+          dt            = restart->next_step;
+          work          = restart->work;
+          dissipation   = restart->dissipation;
+          initial_total = restart->initial_total;
+          for (unsigned int c = 0; c < dim; ++c)
+            initial_momentum[c] = restart->initial_momentum[c];
+          pcout << "restart at step " << step << ", t = " << scientific(time)
+                << std::endl;
+        }
+      else
+        {
+          writer.write_statistics(record, summary);
+          writer.write_fields(0, 0., u, inertia ? &v : nullptr);
+          writer.write_probes(0, 0., u, inertia ? &v : nullptr);
+          pcout << "step " << std::setw(4) << 0 << "  t = " << scientific(0.)
+                << "  initial state  energy "
+                << scientific(summary.elastic_energy, 10);
+          if (inertia)
+            pcout << "  kinetic " << scientific(record.kinetic_energy, 6);
+          pcout << "  inverted cells " << summary.inverted_cells << "  min J "
+                << scientific(summary.min_J) << std::endl;
+        }
 
-      double       dt       = time_axis.time_step;
       unsigned int halvings = 0;
       const double end      = time_axis.end_time;
       VectorType   increment, a, w, forces;
@@ -462,6 +496,32 @@ namespace InvertibleElasticity
             pcout << "  kinetic " << scientific(record.kinetic_energy, 6);
           pcout << "  inverted cells " << summary.inverted_cells << "  min J "
                 << scientific(summary.min_J) << std::endl;
+
+          const unsigned int interval =
+            solid.parameters.output.checkpoint_interval;
+          if (interval > 0 && step % interval == 0)
+            {
+              TimerOutput::Scope checkpoint_scope(parts.timer, "checkpoint");
+              Output::Checkpoint checkpoint;
+              checkpoint.scheme =
+                scheme_name(solid.parameters.time_integration.scheme);
+              checkpoint.n_ranks =
+                Utilities::MPI::n_mpi_processes(solid.communicator);
+              checkpoint.n_dofs        = solid.dof_handler.n_dofs();
+              checkpoint.step          = step;
+              checkpoint.time          = time;
+              checkpoint.next_step     = dt;
+              checkpoint.work          = work;
+              checkpoint.dissipation   = dissipation;
+              checkpoint.initial_total = initial_total;
+              for (unsigned int c = 0; c < dim; ++c)
+                checkpoint.initial_momentum[c] = initial_momentum[c];
+              checkpoint.pvd_records = writer.written_fields();
+              Output::write_checkpoint(writer.partial_folder(),
+                                       checkpoint,
+                                       u,
+                                       v);
+            }
         }
 
       std::vector<std::string> lines;

@@ -4,7 +4,7 @@
 add_command_tests()
 
 find_program(PYTHON3_EXECUTABLE NAMES python3 HINTS /usr/bin)
-foreach(_check free_fall bar_period energy parallel rest_shape)
+foreach(_check free_fall bar_period energy parallel restart rest_shape)
   set(_dir ${CMAKE_CURRENT_BINARY_DIR}/check_${_check})
   file(MAKE_DIRECTORY ${_dir})
   add_test(NAME dynamics/check_${_check}
@@ -12,7 +12,7 @@ foreach(_check free_fall bar_period energy parallel rest_shape)
       $<TARGET_FILE:invertible-elasticity> ${CMAKE_CURRENT_SOURCE_DIR} ${_check}
     WORKING_DIRECTORY ${_dir})
   set_tests_properties(dynamics/check_${_check} PROPERTIES TIMEOUT 600)
-  if(_check STREQUAL "parallel")
+  if(_check STREQUAL "parallel" OR _check STREQUAL "restart")
     set_tests_properties(dynamics/check_${_check} PROPERTIES PROCESSORS 2)
   endif()
 endforeach()

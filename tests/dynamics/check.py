@@ -21,6 +21,11 @@ is violated:
                   of the amplitude: IDA's step choice differs by round-off,
                   and its error is ~1e-6 at rtol 1e-8) and the backward
                   Euler scattered cube (probes to 1e-10)
+  restart         the backward Euler scattered cube, on 1 and 2 ranks, run
+                  with checkpoints, killed (SIGKILL) after its first
+                  checkpoint and continued with --restart, ends with the
+                  same probes (to 1e-12) and statistics rows as an
+                  uninterrupted run
   rest_shape      the scattered cube (hex and tet) relaxes with damping
                   under backward Euler and IDA: no inverted cell, elastic
                   energy < 1e-6 of the initial, and the distances between
@@ -61,13 +66,18 @@ def prm(name, folder, **entries):
     return path
 
 
-def run(path, ranks=1):
-    command = [EXE, path]
+def launcher(ranks):
+    if ranks == 1:
+        return [], dict(os.environ)
     env = dict(os.environ)
-    if ranks > 1:
-        command = [shutil.which("mpiexec") or "mpiexec", "-n", str(ranks)] + command
-        env.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-                   OMPI_MCA_rmaps_base_oversubscribe="1")
+    env.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+               OMPI_MCA_rmaps_base_oversubscribe="1")
+    return [shutil.which("mpiexec") or "mpiexec", "-n", str(ranks)], env
+
+
+def run(path, ranks=1):
+    prefix, env = launcher(ranks)
+    command = prefix + [EXE, path]
     result = subprocess.run(command, capture_output=True, text=True, env=env)
     if result.returncode != 0:
         print(result.stdout[-3000:], result.stderr[-3000:])
@@ -168,6 +178,52 @@ def parallel():
               % (name, scheme, difference, bound))
 
 
+def restart():
+    import signal
+    import time
+    for ranks in (1, 2):
+        full, killed = "full_%d" % ranks, "killed_%d" % ranks
+        run(prm("scattered_relax_hex_3d.prm", full, Checkpoint_interval=5),
+            ranks)
+        path = prm("scattered_relax_hex_3d.prm", killed, Checkpoint_interval=5)
+        prefix, env = launcher(ranks)
+        process = subprocess.Popen(prefix + [EXE, path], env=env,
+                                   stdout=subprocess.DEVNULL,
+                                   stderr=subprocess.DEVNULL,
+                                   start_new_session=True)
+        header = killed + ".partial/checkpoint/header.txt"
+        while process.poll() is None and not os.path.exists(header):
+            time.sleep(0.005)
+        was_killed = process.poll() is None
+        if was_killed:
+            os.killpg(process.pid, signal.SIGKILL)
+        process.wait()
+        check(was_killed, "%d rank(s): the run was killed after its first "
+              "checkpoint" % ranks)
+        folder = killed + ".partial" if was_killed else killed
+        result = subprocess.run(prefix + [EXE, "--restart", folder, path],
+                                env=env, capture_output=True, text=True)
+        check(result.returncode == 0, "%d rank(s): --restart %s exits 0%s"
+              % (ranks, folder, "" if result.returncode == 0 else
+                 ": " + result.stderr[-500:]))
+        if result.returncode != 0:
+            continue
+        a, b = table(full, "probes.csv"), table(killed, "probes.csv")
+        difference = max(abs(x[k] - y[k]) for x, y in zip(a, b)
+                         for k in x)
+        check(len(a) == len(b) and difference < 1e-12, "%d rank(s): "
+              "restarted and uninterrupted probes.csv agree (%d and %d rows,"
+              " largest difference %.1e)" % (ranks, len(a), len(b),
+                                              difference))
+        a, b = table(full, "statistics.csv"), table(killed, "statistics.csv")
+        difference = max(abs(x[k] - y[k]) / max(1., abs(x[k]))
+                         for x, y in zip(a, b) for k in x
+                         if k != "wall_seconds")
+        check(len(a) == len(b) and difference < 1e-12, "%d rank(s): and so "
+              "do the rows of statistics.csv (largest relative difference "
+              "%.1e)" % (ranks, difference))
+
+
 def rest_shape():
     reference = [(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1), (1, 1, 1)]
     for mesh in ("hex", "tet"):
@@ -200,7 +256,7 @@ def rest_shape():
 
 
 {"free_fall": free_fall, "bar_period": bar_period, "energy": energy,
- "parallel": parallel, "rest_shape": rest_shape}[sys.argv[3]]()
+ "parallel": parallel, "restart": restart, "rest_shape": rest_shape}[sys.argv[3]]()
 if failures:
     sys.exit("%d check(s) failed" % len(failures))
 print("all checks passed")

@@ -43,7 +43,8 @@ namespace InvertibleElasticity
      * Collective over MPI_COMM_WORLD.
      */
     int
-    run_simulation(const std::string &parameter_file);
+    run_simulation(const std::string &parameter_file,
+                   const std::string &restart_folder = "");
   } // namespace App
 } // namespace InvertibleElasticity
 

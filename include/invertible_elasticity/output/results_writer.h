@@ -2,6 +2,7 @@
 #define invertible_elasticity_output_results_writer_h
 
 #include <invertible_elasticity/assembly/assembler.h>
+#include <invertible_elasticity/output/checkpoint.h>
 #include <invertible_elasticity/solid/elastic_solid.h>
 
 #include <deal.II/base/timer.h>
@@ -68,9 +69,17 @@ namespace InvertibleElasticity
                     TimerOutput                    &timer);
 
       /// Create FOLDER.partial with the header of statistics.csv (and of
-      /// probes.csv).
+      /// probes.csv). With @p restart read from @p restart_folder: if that
+      /// is FOLDER.partial, continue there (the rows after the restart step
+      /// are dropped, the .pvd series kept); otherwise start a fresh
+      /// FOLDER.partial whose rows begin after the restart step.
       void
-      prepare_folder();
+      prepare_folder(const Checkpoint  *restart        = nullptr,
+                     const std::string &restart_folder = "");
+
+      /// The fields written so far (time, .pvtu file).
+      const std::vector<std::pair<double, std::string>> &
+      written_fields() const;
 
       /// The summary of @p u; with @p fill_cell_data also the cell fields
       /// of the next write_fields().

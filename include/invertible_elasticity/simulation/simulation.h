@@ -19,12 +19,15 @@ namespace InvertibleElasticity
      * results writer, and the stepper of `Time integration/Scheme`.
      * Collective over @p communicator. Throws InputError for input the mesh
      * contradicts (before anything is written), SolverFailure when a step
-     * fails for good, OutputError when a result cannot be written.
+     * fails for good, OutputError when a result cannot be written. With
+     * @p restart_folder, continue from the checkpoint there (written by a
+     * run of the same parameter file on as many ranks).
      */
     void
     run_simulation(const Solver::SimulationParameters &parameters,
                    ParameterHandler                   &prm,
-                   const MPI_Comm                      communicator);
+                   const MPI_Comm                      communicator,
+                   const std::string                  &restart_folder = "");
   } // namespace Simulation
 } // namespace InvertibleElasticity
 

@@ -161,6 +161,8 @@ namespace InvertibleElasticity
       std::string  folder    = "results";
       std::string  base_name = "solution";
       unsigned int interval  = 1;
+      /// Write a checkpoint every this many steps (IDA: outputs); 0: never.
+      unsigned int checkpoint_interval = 0;
       /// Write the fields every this much time instead (0: by steps).
       double time_interval = 0.;
       /// Points (reference coordinates, dim numbers each) whose

@@ -26,9 +26,10 @@ namespace InvertibleElasticity
     public:
       explicit IdaStepper(const SimulationParts<dim> &parts);
 
-      /// Run from (@p u, @p v) at t = 0 to the end time.
+      /// Run from (@p u, @p v) at t = 0, or at the time of @p restart, to
+      /// the end time.
       void
-      run(VectorType &u, VectorType &v);
+      run(VectorType &u, VectorType &v, const Output::Checkpoint *restart);
 
     private:
       const SimulationParts<dim> &parts;

@@ -157,9 +157,11 @@ namespace InvertibleElasticity
       IncrementalStepper(const SimulationParts<dim> &parts);
       virtual ~IncrementalStepper() = default;
 
-      /// Run from @p u (and @p v, dynamic schemes) to the end time.
+      /// Run from @p u (and @p v, dynamic schemes) to the end time; from
+      /// the step, time and bookkeeping of @p restart if given (then u and
+      /// v are its state).
       void
-      run(VectorType &u, VectorType &v);
+      run(VectorType &u, VectorType &v, const Output::Checkpoint *restart);
 
     protected:
       /// Prepare the step from the converged (@p u, @p v) at @p t to
@@ -183,6 +185,10 @@ namespace InvertibleElasticity
     template <int dim>
     std::string
     momentum_line(const Tensor<1, dim> &initial, const Tensor<1, dim> &final);
+
+    /// The name of @p scheme in checkpoints.
+    std::string
+    scheme_name(const Scheme scheme);
 
     /// A number in the progress lines' format.
     std::string
