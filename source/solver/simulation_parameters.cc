@@ -759,9 +759,11 @@ namespace InvertibleElasticity
         (rigid == "on" ||
          (rigid == "auto" && boundary.dirichlet.empty() && !dynamic));
       if (any_ife && linear.type == LinearSolverType::cg)
-        throw InputError("Linear solver/Type: cg needs a symmetric tangent, "
-                         "and the one of Extension = ife is not; use gmres "
-                         "or direct.");
+        throw InputError("Linear solver/Type: cg is refused with Extension = "
+                         "ife: its tangent (the base energy's Hessian at the "
+                         "clamped point) is not the Jacobian of the IFE "
+                         "residual and is indefinite in inverted states; use "
+                         "gmres or direct.");
 
       prm.enter_subsection("Output");
       output.folder = prm.get("Output folder");

@@ -203,10 +203,10 @@ namespace InvertibleElasticity
               x = 0.;
             if (parameters.type == LinearSolverType::direct)
               {
-                // GMRES, not CG: the stress-only IFE tangent is not
-                // symmetric (and an exact one need not be definite). It
-                // converges in a few iterations, the low-rank term being all
-                // that KLU does not factorize.
+                // GMRES, not CG: the IFE tangent is not the Jacobian
+                // of its residual (doc/architecture.md) and need not be
+                // definite. It converges in a few iterations, the
+                // low-rank term being all that KLU does not factorize.
                 DirectPreconditioner preconditioner;
                 preconditioner.solver = data->direct.get();
                 SolverGMRES<TrilinosVector> gmres(control);

@@ -19,8 +19,11 @@ namespace InvertibleElasticity
      * \f$\int \nabla\delta u : \partial P/\partial F : \nabla \Delta u\f$
      * (the blocks-projected one where the request asks for it). The
      * tangent of every energy is symmetric and computed as a lower
-     * triangle; that of the stress-only IFE extension is not the
-     * derivative of a potential and is computed in full.
+     * triangle. That of the stress-only IFE extension is symmetric too (the
+     * base energy's Hessian at the clamped point, with the extrapolated
+     * stress) but it is not the derivative of the IFE stress, which has a
+     * non-symmetric part from the moving clamp point; it is computed in
+     * full, and KINSOL runs an inexact Newton with it.
      */
     template <int dim>
     class ElasticTerm : public AssemblyTerm<dim>

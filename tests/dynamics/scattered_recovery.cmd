@@ -1,0 +1,1 @@
+@SOURCE_DIR@/../../parameter_files/scattered_recovery.prm

@@ -1,1 +1,0 @@
-@SOURCE_DIR@/scattered_relax_hex_3d.prm

@@ -1,0 +1,1 @@
+@SOURCE_DIR@/swinging_bar_short.prm
