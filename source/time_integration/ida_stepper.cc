@@ -186,41 +186,6 @@ namespace InvertibleElasticity
           return iterations;
         }
 
-        // The power of the loads, f_ext(t) . v (the load energy is linear),
-        // and of the Dirichlet reactions, r_c . v_c with the raw residual r.
-        double
-        power(const double           t,
-              const BlockVectorType &y,
-              const BlockVectorType &y_dot)
-        {
-          const VectorType &v = y.block(1);
-          double            p = 0.;
-          {
-            Assembly::AssemblyRequest request;
-            request.energy = true;
-            Assembly::AssemblyState load_state;
-            load_state.displacement = &v;
-            load_state.time         = t;
-            Assembly::AssemblyOutput output;
-            parts.load_assembler.assemble(request, load_state, output);
-            p -= output.energy;
-          }
-          if (!solid.parameters.boundary.dirichlet.empty())
-            {
-              Assembly::AssemblyRequest request;
-              request.residual          = true;
-              request.apply_constraints = false;
-              Assembly::AssemblyOutput output;
-              output.residual = &force;
-              parts.assembler.assemble(request, state_of(t, y, y_dot), output);
-              double local = 0.;
-              for (const auto dof : constrained)
-                local += force[dof] * v[dof];
-              p += Utilities::MPI::sum(local, solid.communicator);
-            }
-          return p;
-        }
-
         // Energy bookkeeping at the output times: the power and the
         // dissipation rate v.Cv integrated by the trapezoidal rule between
         // outputs (so its error is O(output period^2), not IDA's).
@@ -236,8 +201,8 @@ namespace InvertibleElasticity
           auto              &pcout  = parts.pcout;
           const VectorType  &u      = y.block(0);
           const VectorType  &v      = y.block(1);
-          const double       p      = power(t, y, y_dot);
-          const double       rate =
+          const double p = external_work_rate(parts, state_of(t, y, y_dot), v);
+          const double rate =
             parts.damping->is_zero() ? 0. : parts.damping->norm_squared(v);
           if (ida_output > 0)
             {
@@ -306,20 +271,15 @@ namespace InvertibleElasticity
             solid.parameters.output.checkpoint_interval;
           if (interval > 0 && step > 0 && step % interval == 0)
             {
-              Output::Checkpoint checkpoint;
-              checkpoint.scheme = scheme_name(Scheme::ida);
-              checkpoint.n_ranks =
-                Utilities::MPI::n_mpi_processes(solid.communicator);
-              checkpoint.n_dofs        = n_dofs;
-              checkpoint.step          = step;
-              checkpoint.time          = t;
-              checkpoint.next_step     = statistics.last_step;
-              checkpoint.work          = work;
-              checkpoint.dissipation   = dissipation;
-              checkpoint.initial_total = initial_total;
-              for (unsigned int c = 0; c < dim; ++c)
-                checkpoint.initial_momentum[c] = initial_momentum[c];
-              checkpoint.pvd_records = writer.written_fields();
+              const Output::Checkpoint checkpoint =
+                make_checkpoint(parts,
+                                step,
+                                t,
+                                statistics.last_step,
+                                work,
+                                dissipation,
+                                initial_total,
+                                initial_momentum);
               Output::write_checkpoint(writer.partial_folder(),
                                        checkpoint,
                                        u,
@@ -436,13 +396,8 @@ namespace InvertibleElasticity
       v = y.block(1);
 
       std::vector<std::string> lines;
-      std::ostringstream       line;
-      line << std::scientific << std::setprecision(6)
-           << "energy balance: kinetic " << dae.record.kinetic_energy
-           << ", work of loads and boundaries " << dae.work
-           << ", dissipated by damping " << dae.dissipation
-           << ", balance error " << dae.record.energy_balance_error;
-      lines.push_back(line.str());
+      lines.push_back(
+        energy_balance_line(dae.record, dae.work, dae.dissipation));
       lines.push_back(momentum_line(initial_momentum, parts.mass->momentum(v)));
       lines.push_back("IDA: " + std::to_string(statistics.steps) + " steps, " +
                       std::to_string(statistics.nonlinear_iterations) +

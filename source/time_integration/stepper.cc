@@ -57,6 +57,92 @@ namespace InvertibleElasticity
 
 
 
+    template <int dim>
+    double
+    external_work_rate(const SimulationParts<dim>    &parts,
+                       const Assembly::AssemblyState &state,
+                       const VectorType              &w)
+    {
+      const auto &solid = parts.solid;
+      double      rate  = 0.;
+      {
+        // The load energy is linear in u: its value at w is -f_ext . w.
+        Assembly::AssemblyRequest request;
+        request.energy = true;
+        Assembly::AssemblyState load_state;
+        load_state.displacement = &w;
+        load_state.time         = state.time;
+        Assembly::AssemblyOutput output;
+        parts.load_assembler.assemble(request, load_state, output);
+        rate -= output.energy;
+      }
+      if (!solid.parameters.boundary.dirichlet.empty())
+        {
+          VectorType forces;
+          solid.reinit_vector(forces);
+          Assembly::AssemblyRequest request;
+          request.residual          = true;
+          request.apply_constraints = false;
+          Assembly::AssemblyOutput output;
+          output.residual = &forces;
+          parts.assembler.assemble(request, state, output);
+          double local = 0.;
+          for (const auto dof : solid.locally_owned_dofs)
+            if (solid.zero_constraints.is_constrained(dof))
+              local += forces[dof] * w[dof];
+          rate += Utilities::MPI::sum(local, solid.communicator);
+        }
+      return rate;
+    }
+
+
+
+    template <int dim>
+    Output::Checkpoint
+    make_checkpoint(const SimulationParts<dim> &parts,
+                    const unsigned int          step,
+                    const double                time,
+                    const double                next_step,
+                    const double                work,
+                    const double                dissipation,
+                    const double                initial_total,
+                    const Tensor<1, dim>       &initial_momentum)
+    {
+      const auto        &solid = parts.solid;
+      Output::Checkpoint checkpoint;
+      checkpoint.scheme = scheme_name(solid.parameters.time_integration.scheme);
+      checkpoint.n_ranks = Utilities::MPI::n_mpi_processes(solid.communicator);
+      checkpoint.n_dofs  = solid.dof_handler.n_dofs();
+      checkpoint.step    = step;
+      checkpoint.time    = time;
+      checkpoint.next_step     = next_step;
+      checkpoint.work          = work;
+      checkpoint.dissipation   = dissipation;
+      checkpoint.initial_total = initial_total;
+      for (unsigned int c = 0; c < dim; ++c)
+        checkpoint.initial_momentum[c] = initial_momentum[c];
+      checkpoint.pvd_records = parts.writer.written_fields();
+      return checkpoint;
+    }
+
+
+
+    std::string
+    energy_balance_line(const Output::StepRecord &record,
+                        const double              work,
+                        const double              dissipation)
+    {
+      std::ostringstream line;
+      line << std::scientific << std::setprecision(6)
+           << "energy balance: kinetic " << record.kinetic_energy
+           << ", work of loads and boundaries " << work
+           << ", dissipated by damping " << dissipation << ", balance error "
+           << record.energy_balance_error;
+      return line.str();
+    }
+
+
+
     // ------------------------------ tangent --------------------------------
 
     template <int dim>
@@ -370,8 +456,7 @@ namespace InvertibleElasticity
 
       unsigned int halvings = 0;
       const double end      = time_axis.end_time;
-      VectorType   increment, a, w, forces;
-      solid.reinit_vector(forces);
+      VectorType   increment, a, w;
       while (time < end * (1. - 1e-12))
         {
           Timer        wall;
@@ -425,39 +510,12 @@ namespace InvertibleElasticity
           // After a halving, grow back towards the requested step.
           dt = std::min(2 * dt_try, time_axis.time_step);
 
-          // The work of the loads, f_ext(t) . (u - u_n) (the load energy is
-          // linear in u), and of the reactions, r_c . (u - u_n)_c with the
-          // raw residual r on the constrained DoFs.
           increment = u;
           increment -= u_n;
-          {
-            Assembly::AssemblyRequest request;
-            request.energy = true;
-            Assembly::AssemblyState load_state;
-            load_state.displacement = &increment;
-            load_state.time         = time;
-            Assembly::AssemblyOutput output;
-            parts.load_assembler.assemble(request, load_state, output);
-            work -= output.energy;
-          }
-          if (!solid.parameters.boundary.dirichlet.empty())
-            {
-              Assembly::AssemblyRequest request;
-              request.residual          = true;
-              request.apply_constraints = false;
-              Assembly::AssemblyOutput output;
-              output.residual = &forces;
-              solid.reinit_vector(a);
-              solid.reinit_vector(w);
-              parts.assembler.assemble(request,
-                                       problem.state_at(u, a, w),
-                                       output);
-              double local = 0.;
-              for (const auto dof : solid.locally_owned_dofs)
-                if (solid.zero_constraints.is_constrained(dof))
-                  local += forces[dof] * increment[dof];
-              work += Utilities::MPI::sum(local, solid.communicator);
-            }
+          solid.reinit_vector(a);
+          solid.reinit_vector(w);
+          work +=
+            external_work_rate(parts, problem.state_at(u, a, w), increment);
           if (inertia)
             {
               v = increment;
@@ -502,21 +560,15 @@ namespace InvertibleElasticity
           if (interval > 0 && step % interval == 0)
             {
               TimerOutput::Scope checkpoint_scope(parts.timer, "checkpoint");
-              Output::Checkpoint checkpoint;
-              checkpoint.scheme =
-                scheme_name(solid.parameters.time_integration.scheme);
-              checkpoint.n_ranks =
-                Utilities::MPI::n_mpi_processes(solid.communicator);
-              checkpoint.n_dofs        = solid.dof_handler.n_dofs();
-              checkpoint.step          = step;
-              checkpoint.time          = time;
-              checkpoint.next_step     = dt;
-              checkpoint.work          = work;
-              checkpoint.dissipation   = dissipation;
-              checkpoint.initial_total = initial_total;
-              for (unsigned int c = 0; c < dim; ++c)
-                checkpoint.initial_momentum[c] = initial_momentum[c];
-              checkpoint.pvd_records = writer.written_fields();
+              const Output::Checkpoint checkpoint =
+                make_checkpoint(parts,
+                                step,
+                                time,
+                                dt,
+                                work,
+                                dissipation,
+                                initial_total,
+                                initial_momentum);
               Output::write_checkpoint(writer.partial_folder(),
                                        checkpoint,
                                        u,
@@ -527,13 +579,7 @@ namespace InvertibleElasticity
       std::vector<std::string> lines;
       if (inertia)
         {
-          std::ostringstream line;
-          line << std::scientific << std::setprecision(6)
-               << "energy balance: kinetic " << record.kinetic_energy
-               << ", work of loads and boundaries " << work
-               << ", dissipated by damping " << dissipation
-               << ", balance error " << record.energy_balance_error;
-          lines.push_back(line.str());
+          lines.push_back(energy_balance_line(record, work, dissipation));
           lines.push_back(
             momentum_line(initial_momentum, parts.mass->momentum(v)));
         }
@@ -560,6 +606,21 @@ namespace InvertibleElasticity
     momentum_line(const Tensor<1, 2> &, const Tensor<1, 2> &);
     template std::string
     momentum_line(const Tensor<1, 3> &, const Tensor<1, 3> &);
+#define INSTANTIATE(dim)                                                          \
+  template double             external_work_rate(const SimulationParts<dim> &,    \
+                                                 const Assembly::AssemblyState &, \
+                                                 const VectorType &);             \
+  template Output::Checkpoint make_checkpoint(const SimulationParts<dim> &,       \
+                                              const unsigned int,                 \
+                                              const double,                       \
+                                              const double,                       \
+                                              const double,                       \
+                                              const double,                       \
+                                              const double,                       \
+                                              const Tensor<1, dim> &);
+    INSTANTIATE(2)
+    INSTANTIATE(3)
+#undef INSTANTIATE
     template class TangentSystem<2>;
     template class TangentSystem<3>;
     template class IncrementalProblem<2>;

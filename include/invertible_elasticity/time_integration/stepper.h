@@ -186,6 +186,36 @@ namespace InvertibleElasticity
     std::string
     momentum_line(const Tensor<1, dim> &initial, const Tensor<1, dim> &final);
 
+    /**
+     * The rate of work on @p w of the loads and of the Dirichlet boundaries
+     * at @p state: \f$f_{ext}(t)\cdot w + r_c\cdot w_c\f$ with the raw
+     * residual r (the reactions) on the constrained DoFs. With w = v the
+     * power, with w = u_{n+1} - u_n the work of a backward Euler step.
+     */
+    template <int dim>
+    double
+    external_work_rate(const SimulationParts<dim>    &parts,
+                       const Assembly::AssemblyState &state,
+                       const VectorType              &w);
+
+    /// The checkpoint of a step (the output series from the writer).
+    template <int dim>
+    Output::Checkpoint
+    make_checkpoint(const SimulationParts<dim> &parts,
+                    const unsigned int          step,
+                    const double                time,
+                    const double                next_step,
+                    const double                work,
+                    const double                dissipation,
+                    const double                initial_total,
+                    const Tensor<1, dim>       &initial_momentum);
+
+    /// "energy balance: kinetic .., work .., dissipated .., balance error .."
+    std::string
+    energy_balance_line(const Output::StepRecord &record,
+                        const double              work,
+                        const double              dissipation);
+
     /// The name of @p scheme in checkpoints.
     std::string
     scheme_name(const Scheme scheme);
