@@ -278,7 +278,11 @@ namespace InvertibleElasticity
           KINSOL::AdditionalData::linesearch,
         parameters.max_iterations,
         tolerance / std::sqrt(static_cast<double>(u.size())),
-        0.,
+        // KINSOL's default step tolerance (eps^(2/3) of the scaled step)
+        // stops a solve whose steps are small against u long before the
+        // residual is: with a mass term (backward Euler) a residual of
+        // 1e-5 is a step of 1e-9. Our residual test decides instead.
+        1e3 * std::numeric_limits<double>::epsilon(),
         false,
         parameters.jacobian_interval);
       KINSOL solver(data, u.get_mpi_communicator());

@@ -1,0 +1,1 @@
+@SOURCE_DIR@/collapsed_ife_backward_euler_2d.prm
