@@ -140,9 +140,9 @@ rss_mb() {
   awk -F': ' '/Maximum resident set size/ { printf "%.0f", $2 / 1024 }' "$1/time.txt"
 }
 
-# row CASE SCHEME RANKS NAME: one line of the main table.
+# row CASE SCHEME RANKS NAME DT_CFL: one line of the main table.
 row() {
-  local case=$1 scheme=$2 ranks=$3 dir="$work/$4"
+  local case=$1 scheme=$2 ranks=$3 dir="$work/$4" dtcfl=$5
   local w rss dofs steps newton linear rejected tend
   w=$(wall "$dir")
   rss=$(rss_mb "$dir")
@@ -157,14 +157,14 @@ row() {
   fi
   awk -v c="$case" -v sc="$scheme" -v r="$ranks" -v d="$dofs" -v te="$tend" \
       -v s="$steps" -v rj="$rejected" -v n="$newton" -v l="$linear" \
-      -v w="$w" -v m="$rss" 'BEGIN {
-    printf "| %s | %s | %d | %d | %g | %d | %d | %.2f | %.1f | %.2f | %.2f | %.3g | %.2f | %s |\n",
-      c, sc, r, d, te, s, rj, s / w, w, n / s, l / s, l / n, te / s, m }'
+      -v w="$w" -v m="$rss" -v cfl="$dtcfl" 'BEGIN {
+    printf "| %s | %s | %d | %d | %g | %d | %d | %.2f | %.1f | %.2f | %.2f | %.2f | %.4g | %.3g | %s |\n",
+      c, sc, r, d, te, s, rj, s / w, w, n / s, l / s, l / n, te / s, te / s / cfl, m }'
 }
 
 header() {
-  echo "| case | scheme | ranks | DoFs | simulated s | steps | rejected attempts | steps / s | wall s | Newton its / step | linear its / step | linear its / Newton it | mean dt (s) | peak RSS (MB) |"
-  echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+  echo "| case | scheme | ranks | DoFs | simulated s | steps | rejected attempts | steps / s | wall s | Newton its / step | linear its / step | linear its / Newton it | mean dt (s) | mean dt / dt_CFL | peak RSS (MB) |"
+  echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
 }
 
 # rest NAME: the first row at rest (see the top), or "not reached".
@@ -178,7 +178,7 @@ rest() {
         printf "%d %s %.3f %.6g", $c["step"], $c["time"], w, 1e-6 * e0; exit }' \
       "$dir/results/statistics.csv")
   if [ -z "$line" ]; then
-    echo "| $1 | not reached by t = $(awk -F, 'END { print $2 }' "$dir/results/statistics.csv") | | | |"
+    echo "| $1 | not reached by t = $(awk -F, 'END { printf "%g", $2 }' "$dir/results/statistics.csv") | | | | |"
     return
   fi
   local step t w threshold launch
@@ -189,13 +189,17 @@ rest() {
   echo "| $1 | $t | $step | $w | $launch | $threshold |"
 }
 
-# cfl CASE E NU RHO H
+# cfl E NU RHO H: "c_p dt_CFL", the dilatational wave speed
+# sqrt((lambda + 2 mu) / rho) and the estimate h_min / c_p of the explicit
+# stable step (h_min: the smallest edge of the Q1 hexahedra).
 cfl() {
-  awk -v c="$1" -v E="$2" -v nu="$3" -v rho="$4" -v h="$5" 'BEGIN {
+  awk -v E="$1" -v nu="$2" -v rho="$3" -v h="$4" 'BEGIN {
     lambda = E * nu / ((1 + nu) * (1 - 2 * nu)); mu = E / (2 * (1 + nu));
     cp = sqrt((lambda + 2 * mu) / rho);
-    printf "| %s | %g | %g | %g | %.4g | %.4g | %.4g |\n", c, E, nu, rho, h, cp, h / cp }'
+    printf "%.6g %.6g\n", cp, h / cp }'
 }
+read -r cube_cp cube_cfl < <(cfl 1000 0.3 1 0.25)
+read -r bar_cp bar_cfl < <(cfl 1e6 0.3 1000 0.03125)
 
 if [ "$mode" = all ] || [ "$mode" = cube ]; then
   cube_prm "backward euler" | run cube_be 1
@@ -211,14 +215,14 @@ fi
 
 header
 if [ "$mode" = all ] || [ "$mode" = cube ]; then
-  row "cube" "backward euler" 1 cube_be
-  row "cube" ida 1 cube_ida
-  row "cube, End time $cube_long_end" ida 1 cube_ida_long
+  row "cube" "backward euler" 1 cube_be "$cube_cfl"
+  row "cube" ida 1 cube_ida "$cube_cfl"
+  row "cube, End time $cube_long_end" ida 1 cube_ida_long "$cube_cfl"
 fi
 if [ "$mode" = all ] || [ "$mode" = bar ]; then
   for ranks in $bar_ranks; do
-    row "bar" "backward euler" "$ranks" "bar_be_np$ranks"
-    row "bar" ida "$ranks" "bar_ida_np$ranks"
+    row "bar" "backward euler" "$ranks" "bar_be_np$ranks" "$bar_cfl"
+    row "bar" ida "$ranks" "bar_ida_np$ranks" "$bar_cfl"
   done
 fi
 
@@ -234,8 +238,8 @@ fi
 echo
 echo "| case | E (Pa) | nu | rho (kg/m^3) | h_min (m) | c_p (m/s) | dt_CFL = h_min / c_p (s) |"
 echo "|---|---|---|---|---|---|---|"
-cfl "cube (4^3 on the unit cube, reference mesh)" 1000 0.3 1 0.25
-cfl "bar (128 x 16 x 16 on 4 x 0.5 x 0.5)" 1e6 0.3 1000 0.03125
+echo "| cube (4^3 on the unit cube, reference mesh) | 1000 | 0.3 | 1 | 0.25 | $cube_cp | $cube_cfl |"
+echo "| bar (128 x 16 x 16 on 4 x 0.5 x 0.5) | 1e6 | 0.3 | 1000 | 0.03125 | $bar_cp | $bar_cfl |"
 
 echo
 echo "energy balance lines (final report):"

@@ -163,23 +163,315 @@ namespace InvertibleElasticity
 
 
     void
+    FiniteElementParameters::declare_parameters(ParameterHandler &prm)
+    {
+      prm.declare_entry("Polynomial degree",
+                        "1",
+                        Patterns::Integer(1, 2),
+                        "Degree of the Lagrange elements: FE_Q on "
+                        "quadrilaterals/hexahedra, FE_SimplexP on "
+                        "triangles/tetrahedra.");
+      prm.declare_entry("Quadrature points",
+                        "0",
+                        Patterns::Integer(0, 6),
+                        "Gauss points per direction (tensor-product "
+                        "cells) or the QGaussSimplex order; 0 chooses "
+                        "degree + 1.");
+    }
+
+
+
+    void
+    FiniteElementParameters::parse_parameters(const ParameterHandler &prm)
+    {
+      degree            = prm.get_integer("Polynomial degree");
+      quadrature_points = prm.get_integer("Quadrature points");
+    }
+
+
+
+    void
+    NonlinearSolverParameters::declare_parameters(ParameterHandler &prm)
+    {
+      prm.declare_entry("Method",
+                        "newton",
+                        Patterns::Selection("newton|kinsol"),
+                        "newton: Newton's method on the total energy with "
+                        "a backtracking line search that rejects NaN and "
+                        "energy increases (needs an energy, so not with "
+                        "Extension = ife); kinsol: SUNDIALS KINSOL on the "
+                        "residual.");
+      prm.declare_entry("KINSOL strategy",
+                        "linesearch",
+                        Patterns::Selection("newton|linesearch"),
+                        "KINSOL's globalization: plain Newton or its line "
+                        "search on the residual norm.");
+      prm.declare_entry("Maximum iterations",
+                        "50",
+                        Patterns::Integer(1),
+                        "Nonlinear iterations per load step.");
+      prm.declare_entry("Absolute tolerance",
+                        "1e-10",
+                        Patterns::Double(0),
+                        "Converged when the Euclidean norm of the "
+                        "residual (N) is below this, or below Relative "
+                        "tolerance times the larger of the step's first "
+                        "residual and its force scale (the right-hand "
+                        "side of the step's predictor).");
+      prm.declare_entry("Relative tolerance",
+                        "1e-9",
+                        Patterns::Double(0, 1),
+                        "See Absolute tolerance.");
+      prm.declare_entry("Jacobian rebuild interval",
+                        "1",
+                        Patterns::Integer(1),
+                        "KINSOL: iterations between rebuilds of the "
+                        "Jacobian (1: every iteration, i.e. full Newton; "
+                        "KINSOL's own default would be 10).");
+      prm.declare_entry("Minimum step length",
+                        "1e-6",
+                        Patterns::Double(0, 1),
+                        "newton: the line search gives up below this "
+                        "fraction of the Newton step.");
+      prm.declare_entry("Maximum step halvings",
+                        "6",
+                        Patterns::Integer(0, 30),
+                        "A load step that fails is retried with half the "
+                        "time step, at most this many times in a row.");
+    }
+
+
+
+    void
+    NonlinearSolverParameters::parse_parameters(const ParameterHandler &prm)
+    {
+      {
+        const std::string method_name = prm.get("Method");
+        if (method_name == "newton")
+          method = NonlinearMethod::newton;
+        else if (method_name == "kinsol")
+          method = NonlinearMethod::kinsol;
+        else
+          throw InputError("Nonlinear solver/Method: unknown method '" +
+                           method_name + "'.");
+        const std::string strategy = prm.get("KINSOL strategy");
+        if (strategy == "newton")
+          kinsol_strategy = KinsolStrategy::newton;
+        else if (strategy == "linesearch")
+          kinsol_strategy = KinsolStrategy::linesearch;
+        else
+          throw InputError("Nonlinear solver/KINSOL strategy: unknown "
+                           "strategy '" +
+                           strategy + "'.");
+      }
+      max_iterations      = prm.get_integer("Maximum iterations");
+      absolute_tolerance  = prm.get_double("Absolute tolerance");
+      relative_tolerance  = prm.get_double("Relative tolerance");
+      jacobian_interval   = prm.get_integer("Jacobian rebuild interval");
+      minimum_step_length = prm.get_double("Minimum step length");
+      max_step_halvings   = prm.get_integer("Maximum step halvings");
+      if (!(minimum_step_length > 0))
+        throw InputError("Nonlinear solver/Minimum step length: must be "
+                         "positive.");
+      if (!(absolute_tolerance > 0) && !(relative_tolerance > 0))
+        throw InputError("Nonlinear solver/Absolute tolerance: it and "
+                         "Relative tolerance cannot both be zero.");
+    }
+
+
+
+    void
+    LinearSolverParameters::declare_parameters(ParameterHandler &prm)
+    {
+      prm.declare_entry("Type",
+                        "cg",
+                        Patterns::Selection("cg|gmres|direct"),
+                        "cg: conjugate gradients with ML AMG (needs a "
+                        "symmetric positive definite tangent: set "
+                        "Tangent projection = blocks when elements "
+                        "invert); gmres: GMRES with ML AMG; direct: "
+                        "Amesos KLU (small problems).");
+      prm.declare_entry("Relative tolerance",
+                        "1e-8",
+                        Patterns::Double(0, 1),
+                        "Iterative solvers stop at this residual relative "
+                        "to the right-hand side.");
+      prm.declare_entry("Maximum iterations",
+                        "1000",
+                        Patterns::Integer(1),
+                        "Iterative solvers give up after this many "
+                        "iterations.");
+      prm.declare_entry("Near null space",
+                        "rigid body modes",
+                        Patterns::Selection(
+                          "none|translations|rigid body modes"),
+                        "What ML's smoothed aggregation is told about the "
+                        "near null space of the tangent: nothing, the "
+                        "dim translations, or translations and rotations "
+                        "(in the current configuration).");
+      prm.declare_entry("AMG aggregation threshold",
+                        "1e-4",
+                        Patterns::Double(0, 1),
+                        "ML's aggregation threshold.");
+      prm.declare_entry("Reuse preconditioner",
+                        "true",
+                        Patterns::Bool(),
+                        "cg, gmres: keep the AMG hierarchy of an earlier "
+                        "tangent while CG needs at most max(5, 50 %) more "
+                        "iterations than right after it was built (its "
+                        "set-up costs several solves); false: rebuild it "
+                        "for every tangent.");
+      prm.declare_entry("AMG smoother sweeps",
+                        "2",
+                        Patterns::Integer(1, 10),
+                        "Chebyshev smoother sweeps per level.");
+    }
+
+
+
+    void
+    LinearSolverParameters::parse_parameters(const ParameterHandler &prm)
+    {
+      {
+        const std::string type_name = prm.get("Type");
+        if (type_name == "cg")
+          type = LinearSolverType::cg;
+        else if (type_name == "gmres")
+          type = LinearSolverType::gmres;
+        else if (type_name == "direct")
+          type = LinearSolverType::direct;
+        else
+          throw InputError("Linear solver/Type: unknown type '" + type_name +
+                           "'.");
+        const std::string modes = prm.get("Near null space");
+        if (modes == "none")
+          near_null_space = NearNullSpace::none;
+        else if (modes == "translations")
+          near_null_space = NearNullSpace::translations;
+        else if (modes == "rigid body modes")
+          near_null_space = NearNullSpace::rigid_body_modes;
+        else
+          throw InputError("Linear solver/Near null space: unknown value '" +
+                           modes + "'.");
+      }
+      relative_tolerance    = prm.get_double("Relative tolerance");
+      max_iterations        = prm.get_integer("Maximum iterations");
+      aggregation_threshold = prm.get_double("AMG aggregation threshold");
+      smoother_sweeps       = prm.get_integer("AMG smoother sweeps");
+      reuse_preconditioner  = prm.get_bool("Reuse preconditioner");
+    }
+
+
+
+    void
+    OutputParameters::declare_parameters(ParameterHandler &prm)
+    {
+      prm.declare_entry(
+        "Output folder",
+        "results",
+        Patterns::FileName(Patterns::FileName::output),
+        "Folder of the results (.pvd, .pvtu, .vtu, statistics.csv). The "
+        "run writes into FOLDER.partial and renames it to FOLDER only when "
+        "it succeeds, so a failed run leaves an earlier FOLDER intact.");
+      prm.declare_entry("Base name",
+                        "solution",
+                        Patterns::Anything(),
+                        "Name of the .pvd series and prefix of its files.");
+      prm.declare_entry("Output interval",
+                        "1",
+                        Patterns::Integer(1),
+                        "Write the fields every this many load steps (and "
+                        "always the first and the last).");
+      prm.declare_entry("Output time interval",
+                        "0",
+                        Patterns::Double(0),
+                        "If positive: write the fields whenever the time "
+                        "has advanced by this much (s) since the last "
+                        "output (for IDA's variable steps), instead of "
+                        "every Output interval steps.");
+      prm.declare_entry("Checkpoint interval",
+                        "0",
+                        Patterns::Integer(0),
+                        "Write the state (u, v, time, step, energy "
+                        "bookkeeping) to FOLDER.partial/checkpoint every "
+                        "this many steps (ida: reported times), atomically; "
+                        "'invertible-elasticity --restart FOLDER.partial "
+                        "FILE.prm' continues from it. 0: never.");
+      prm.declare_entry("Probe points",
+                        "",
+                        Patterns::Anything(),
+                        "Points in reference coordinates (m), dim numbers "
+                        "each, separated by ';' (e.g. '1, 0.5, 0.5; 0, 0, "
+                        "0'): their displacement and velocity go to "
+                        "probes.csv every step, in double precision.");
+      prm.declare_entry("Write fields",
+                        "true",
+                        Patterns::Bool(),
+                        "Whether to write VTU/PVTU/PVD files (statistics."
+                        "csv is always written).");
+      prm.declare_entry("Reference displacement",
+                        "",
+                        Patterns::Anything(),
+                        "Optional exact solution (dim expressions of x, "
+                        "y, (z), t): the largest nodal error of the final "
+                        "state is printed (patch and closed-form tests).");
+      prm.declare_entry("Timer summary",
+                        "true",
+                        Patterns::Bool(),
+                        "Print the wall-time summary at the end.");
+    }
+
+
+
+    void
+    OutputParameters::parse_parameters(const ParameterHandler &prm,
+                                       const unsigned int      dim)
+    {
+      folder = prm.get("Output folder");
+      // "results/" and "results" name the same folder.
+      while (folder.size() > 1 && folder.back() == '/')
+        folder.pop_back();
+      base_name           = prm.get("Base name");
+      interval            = prm.get_integer("Output interval");
+      time_interval       = prm.get_double("Output time interval");
+      checkpoint_interval = prm.get_integer("Checkpoint interval");
+      probe_points.clear();
+      for (const auto &point :
+           Utilities::split_string_list(prm.get("Probe points"), ';'))
+        {
+          const auto values = parse_numbers(point, "Output/Probe points");
+          if (values.size() != dim)
+            throw InputError("Output/Probe points: each point needs " +
+                             std::to_string(dim) + " numbers, got '" + point +
+                             "'.");
+          probe_points.push_back(values);
+        }
+      write_vtu              = prm.get_bool("Write fields");
+      reference_displacement = prm.get("Reference displacement");
+      timer_summary          = prm.get_bool("Timer summary");
+      const std::string last_component =
+        folder.substr(folder.find_last_of('/') + 1);
+      if (folder.empty() || last_component.empty() || last_component == "." ||
+          last_component == "..")
+        throw InputError("Output/Output folder: must name a folder of its "
+                         "own, got '" +
+                         folder + "'.");
+      if (base_name.empty() || base_name.find('/') != std::string::npos)
+        throw InputError("Output/Base name: must be a plain file name, got '" +
+                         base_name + "'.");
+      if (!reference_displacement.empty())
+        check_expression(reference_displacement,
+                         dim,
+                         "Output/Reference displacement");
+    }
+
+
+
+    void
     SimulationParameters::declare_parameters(ParameterHandler &prm)
     {
       prm.enter_subsection("Finite element");
-      {
-        prm.declare_entry("Polynomial degree",
-                          "1",
-                          Patterns::Integer(1, 2),
-                          "Degree of the Lagrange elements: FE_Q on "
-                          "quadrilaterals/hexahedra, FE_SimplexP on "
-                          "triangles/tetrahedra.");
-        prm.declare_entry("Quadrature points",
-                          "0",
-                          Patterns::Integer(0, 6),
-                          "Gauss points per direction (tensor-product "
-                          "cells) or the QGaussSimplex order; 0 chooses "
-                          "degree + 1.");
-      }
+      FiniteElementParameters::declare_parameters(prm);
       prm.leave_subsection();
 
       for (unsigned int k = 1; k <= max_extra_materials; ++k)
@@ -323,158 +615,15 @@ namespace InvertibleElasticity
       TimeIntegration::TimeIntegrationParameters::declare_parameters(prm);
 
       prm.enter_subsection("Nonlinear solver");
-      {
-        prm.declare_entry("Method",
-                          "newton",
-                          Patterns::Selection("newton|kinsol"),
-                          "newton: Newton's method on the total energy with "
-                          "a backtracking line search that rejects NaN and "
-                          "energy increases (needs an energy, so not with "
-                          "Extension = ife); kinsol: SUNDIALS KINSOL on the "
-                          "residual.");
-        prm.declare_entry("KINSOL strategy",
-                          "linesearch",
-                          Patterns::Selection("newton|linesearch"),
-                          "KINSOL's globalization: plain Newton or its line "
-                          "search on the residual norm.");
-        prm.declare_entry("Maximum iterations",
-                          "50",
-                          Patterns::Integer(1),
-                          "Nonlinear iterations per load step.");
-        prm.declare_entry("Absolute tolerance",
-                          "1e-10",
-                          Patterns::Double(0),
-                          "Converged when the Euclidean norm of the "
-                          "residual (N) is below this, or below Relative "
-                          "tolerance times the larger of the step's first "
-                          "residual and its force scale (the right-hand "
-                          "side of the step's predictor).");
-        prm.declare_entry("Relative tolerance",
-                          "1e-9",
-                          Patterns::Double(0, 1),
-                          "See Absolute tolerance.");
-        prm.declare_entry("Jacobian rebuild interval",
-                          "1",
-                          Patterns::Integer(1),
-                          "KINSOL: iterations between rebuilds of the "
-                          "Jacobian (1: every iteration, i.e. full Newton; "
-                          "KINSOL's own default would be 10).");
-        prm.declare_entry("Minimum step length",
-                          "1e-6",
-                          Patterns::Double(0, 1),
-                          "newton: the line search gives up below this "
-                          "fraction of the Newton step.");
-        prm.declare_entry("Maximum step halvings",
-                          "6",
-                          Patterns::Integer(0, 30),
-                          "A load step that fails is retried with half the "
-                          "time step, at most this many times in a row.");
-      }
+      NonlinearSolverParameters::declare_parameters(prm);
       prm.leave_subsection();
 
       prm.enter_subsection("Linear solver");
-      {
-        prm.declare_entry("Type",
-                          "cg",
-                          Patterns::Selection("cg|gmres|direct"),
-                          "cg: conjugate gradients with ML AMG (needs a "
-                          "symmetric positive definite tangent: set "
-                          "Tangent projection = blocks when elements "
-                          "invert); gmres: GMRES with ML AMG; direct: "
-                          "Amesos KLU (small problems).");
-        prm.declare_entry("Relative tolerance",
-                          "1e-8",
-                          Patterns::Double(0, 1),
-                          "Iterative solvers stop at this residual relative "
-                          "to the right-hand side.");
-        prm.declare_entry("Maximum iterations",
-                          "1000",
-                          Patterns::Integer(1),
-                          "Iterative solvers give up after this many "
-                          "iterations.");
-        prm.declare_entry("Near null space",
-                          "rigid body modes",
-                          Patterns::Selection(
-                            "none|translations|rigid body modes"),
-                          "What ML's smoothed aggregation is told about the "
-                          "near null space of the tangent: nothing, the "
-                          "dim translations, or translations and rotations "
-                          "(in the current configuration).");
-        prm.declare_entry("AMG aggregation threshold",
-                          "1e-4",
-                          Patterns::Double(0, 1),
-                          "ML's aggregation threshold.");
-        prm.declare_entry("Reuse preconditioner",
-                          "true",
-                          Patterns::Bool(),
-                          "cg, gmres: keep the AMG hierarchy of an earlier "
-                          "tangent while CG needs at most max(5, 50 %) more "
-                          "iterations than right after it was built (its "
-                          "set-up costs several solves); false: rebuild it "
-                          "for every tangent.");
-        prm.declare_entry("AMG smoother sweeps",
-                          "2",
-                          Patterns::Integer(1, 10),
-                          "Chebyshev smoother sweeps per level.");
-      }
+      LinearSolverParameters::declare_parameters(prm);
       prm.leave_subsection();
 
       prm.enter_subsection("Output");
-      {
-        prm.declare_entry(
-          "Output folder",
-          "results",
-          Patterns::FileName(Patterns::FileName::output),
-          "Folder of the results (.pvd, .pvtu, .vtu, statistics.csv). The "
-          "run writes into FOLDER.partial and renames it to FOLDER only when "
-          "it succeeds, so a failed run leaves an earlier FOLDER intact.");
-        prm.declare_entry("Base name",
-                          "solution",
-                          Patterns::Anything(),
-                          "Name of the .pvd series and prefix of its files.");
-        prm.declare_entry("Output interval",
-                          "1",
-                          Patterns::Integer(1),
-                          "Write the fields every this many load steps (and "
-                          "always the first and the last).");
-        prm.declare_entry("Output time interval",
-                          "0",
-                          Patterns::Double(0),
-                          "If positive: write the fields whenever the time "
-                          "has advanced by this much (s) since the last "
-                          "output (for IDA's variable steps), instead of "
-                          "every Output interval steps.");
-        prm.declare_entry("Checkpoint interval",
-                          "0",
-                          Patterns::Integer(0),
-                          "Write the state (u, v, time, step, energy "
-                          "bookkeeping) to FOLDER.partial/checkpoint every "
-                          "this many steps (ida: reported times), atomically; "
-                          "'invertible-elasticity --restart FOLDER.partial "
-                          "FILE.prm' continues from it. 0: never.");
-        prm.declare_entry("Probe points",
-                          "",
-                          Patterns::Anything(),
-                          "Points in reference coordinates (m), dim numbers "
-                          "each, separated by ';' (e.g. '1, 0.5, 0.5; 0, 0, "
-                          "0'): their displacement and velocity go to "
-                          "probes.csv every step, in double precision.");
-        prm.declare_entry("Write fields",
-                          "true",
-                          Patterns::Bool(),
-                          "Whether to write VTU/PVTU/PVD files (statistics."
-                          "csv is always written).");
-        prm.declare_entry("Reference displacement",
-                          "",
-                          Patterns::Anything(),
-                          "Optional exact solution (dim expressions of x, "
-                          "y, (z), t): the largest nodal error of the final "
-                          "state is printed (patch and closed-form tests).");
-        prm.declare_entry("Timer summary",
-                          "true",
-                          Patterns::Bool(),
-                          "Print the wall-time summary at the end.");
-      }
+      OutputParameters::declare_parameters(prm);
       prm.leave_subsection();
     }
 
@@ -491,8 +640,7 @@ namespace InvertibleElasticity
       prm.leave_subsection();
 
       prm.enter_subsection("Finite element");
-      finite_element.degree            = prm.get_integer("Polynomial degree");
-      finite_element.quadrature_points = prm.get_integer("Quadrature points");
+      finite_element.parse_parameters(prm);
       prm.leave_subsection();
 
       prm.enter_subsection("Material");
@@ -662,39 +810,7 @@ namespace InvertibleElasticity
       prm.leave_subsection();
 
       prm.enter_subsection("Nonlinear solver");
-      {
-        const std::string method = prm.get("Method");
-        if (method == "newton")
-          nonlinear.method = NonlinearMethod::newton;
-        else if (method == "kinsol")
-          nonlinear.method = NonlinearMethod::kinsol;
-        else
-          throw InputError("Nonlinear solver/Method: unknown method '" +
-                           method + "'.");
-        const std::string strategy = prm.get("KINSOL strategy");
-        if (strategy == "newton")
-          nonlinear.kinsol_strategy = KinsolStrategy::newton;
-        else if (strategy == "linesearch")
-          nonlinear.kinsol_strategy = KinsolStrategy::linesearch;
-        else
-          throw InputError("Nonlinear solver/KINSOL strategy: unknown "
-                           "strategy '" +
-                           strategy + "'.");
-      }
-      nonlinear.max_iterations     = prm.get_integer("Maximum iterations");
-      nonlinear.absolute_tolerance = prm.get_double("Absolute tolerance");
-      nonlinear.relative_tolerance = prm.get_double("Relative tolerance");
-      nonlinear.jacobian_interval =
-        prm.get_integer("Jacobian rebuild interval");
-      nonlinear.minimum_step_length = prm.get_double("Minimum step length");
-      nonlinear.max_step_halvings   = prm.get_integer("Maximum step halvings");
-      if (!(nonlinear.minimum_step_length > 0))
-        throw InputError("Nonlinear solver/Minimum step length: must be "
-                         "positive.");
-      if (!(nonlinear.absolute_tolerance > 0) &&
-          !(nonlinear.relative_tolerance > 0))
-        throw InputError("Nonlinear solver/Absolute tolerance: it and "
-                         "Relative tolerance cannot both be zero.");
+      nonlinear.parse_parameters(prm);
       prm.leave_subsection();
 
       auto uses_ife = [](const Material::MaterialParameters &m) {
@@ -709,33 +825,7 @@ namespace InvertibleElasticity
                          "energy, and Extension = ife has none; use kinsol.");
 
       prm.enter_subsection("Linear solver");
-      {
-        const std::string type = prm.get("Type");
-        if (type == "cg")
-          linear.type = LinearSolverType::cg;
-        else if (type == "gmres")
-          linear.type = LinearSolverType::gmres;
-        else if (type == "direct")
-          linear.type = LinearSolverType::direct;
-        else
-          throw InputError("Linear solver/Type: unknown type '" + type + "'.");
-        const std::string modes = prm.get("Near null space");
-        if (modes == "none")
-          linear.near_null_space = NearNullSpace::none;
-        else if (modes == "translations")
-          linear.near_null_space = NearNullSpace::translations;
-        else if (modes == "rigid body modes")
-          linear.near_null_space = NearNullSpace::rigid_body_modes;
-        else
-          throw InputError("Linear solver/Near null space: unknown value '" +
-                           modes + "'.");
-      }
-      linear.relative_tolerance = prm.get_double("Relative tolerance");
-      linear.max_iterations     = prm.get_integer("Maximum iterations");
-      linear.aggregation_threshold =
-        prm.get_double("AMG aggregation threshold");
-      linear.smoother_sweeps      = prm.get_integer("AMG smoother sweeps");
-      linear.reuse_preconditioner = prm.get_bool("Reuse preconditioner");
+      linear.parse_parameters(prm);
       prm.leave_subsection();
 
       const std::string &rigid = rigid_setting;
@@ -766,43 +856,7 @@ namespace InvertibleElasticity
                          "gmres or direct.");
 
       prm.enter_subsection("Output");
-      output.folder = prm.get("Output folder");
-      // "results/" and "results" name the same folder.
-      while (output.folder.size() > 1 && output.folder.back() == '/')
-        output.folder.pop_back();
-      output.base_name           = prm.get("Base name");
-      output.interval            = prm.get_integer("Output interval");
-      output.time_interval       = prm.get_double("Output time interval");
-      output.checkpoint_interval = prm.get_integer("Checkpoint interval");
-      output.probe_points.clear();
-      for (const auto &point :
-           Utilities::split_string_list(prm.get("Probe points"), ';'))
-        {
-          const auto values = parse_numbers(point, "Output/Probe points");
-          if (values.size() != dim)
-            throw InputError("Output/Probe points: each point needs " +
-                             std::to_string(dim) + " numbers, got '" + point +
-                             "'.");
-          output.probe_points.push_back(values);
-        }
-      output.write_vtu              = prm.get_bool("Write fields");
-      output.reference_displacement = prm.get("Reference displacement");
-      output.timer_summary          = prm.get_bool("Timer summary");
-      const std::string last_component =
-        output.folder.substr(output.folder.find_last_of('/') + 1);
-      if (output.folder.empty() || last_component.empty() ||
-          last_component == "." || last_component == "..")
-        throw InputError("Output/Output folder: must name a folder of its "
-                         "own, got '" +
-                         output.folder + "'.");
-      if (output.base_name.empty() ||
-          output.base_name.find('/') != std::string::npos)
-        throw InputError("Output/Base name: must be a plain file name, got '" +
-                         output.base_name + "'.");
-      if (!output.reference_displacement.empty())
-        check_expression(output.reference_displacement,
-                         dim,
-                         "Output/Reference displacement");
+      output.parse_parameters(prm, dim);
       prm.leave_subsection();
     }
   } // namespace Solver

@@ -31,6 +31,13 @@ namespace InvertibleElasticity
       unsigned int degree = 1;
       /// Points per direction of the Gauss rule; 0 means degree + 1.
       unsigned int quadrature_points = 0;
+
+      /// Declare the entries of `subsection Finite element` (in it).
+      static void
+      declare_parameters(ParameterHandler &prm);
+      /// Read and check them; throws InputError naming the entry.
+      void
+      parse_parameters(const ParameterHandler &prm);
     };
 
     /// One `subsection Dirichlet k`: a prescribed displacement on some
@@ -123,6 +130,13 @@ namespace InvertibleElasticity
       unsigned int    jacobian_interval   = 1;
       double          minimum_step_length = 1e-6;
       unsigned int    max_step_halvings   = 6;
+
+      /// Declare the entries of `subsection Nonlinear solver` (in it).
+      static void
+      declare_parameters(ParameterHandler &prm);
+      /// Read and check them; throws InputError naming the entry.
+      void
+      parse_parameters(const ParameterHandler &prm);
     };
 
     /// `Linear solver/Type`.
@@ -153,6 +167,13 @@ namespace InvertibleElasticity
       unsigned int     smoother_sweeps       = 2;
       /// Keep the AMG hierarchy across Newton iterations while it works.
       bool reuse_preconditioner = true;
+
+      /// Declare the entries of `subsection Linear solver` (in it).
+      static void
+      declare_parameters(ParameterHandler &prm);
+      /// Read and check them; throws InputError naming the entry.
+      void
+      parse_parameters(const ParameterHandler &prm);
     };
 
     /// `subsection Output`.
@@ -173,6 +194,13 @@ namespace InvertibleElasticity
       /// the largest nodal error against it is printed at the end.
       std::string reference_displacement;
       bool        timer_summary = true;
+
+      /// Declare the entries of `subsection Output` (in it).
+      static void
+      declare_parameters(ParameterHandler &prm);
+      /// Read and check them; throws InputError naming the entry.
+      void
+      parse_parameters(const ParameterHandler &prm, const unsigned int dim);
     };
 
     /**
