@@ -95,17 +95,12 @@ namespace InvertibleElasticity
           "incompressible, which these models cannot represent), got " +
           prm.get("Poisson's ratio") + ".");
       const std::string extension_name = prm.get("Extension");
-      if (extension_name == "none")
-        extension = Extension::none;
-      else if (extension_name == "c1")
-        extension = Extension::c1;
-      else if (extension_name == "c2")
-        extension = Extension::c2;
-      else if (extension_name == "ife")
-        extension = Extension::ife;
-      else
-        throw InputError(section + "/Extension: unknown extension '" +
-                         extension_name + "'.");
+      extension = parse_selection<Extension>(extension_name,
+                                             {{"none", Extension::none},
+                                              {"c1", Extension::c1},
+                                              {"c2", Extension::c2},
+                                              {"ife", Extension::ife}},
+                                             section + "/Extension");
       const std::string threshold_text = prm.get("Threshold");
       if (threshold_text == "default")
         threshold = (extension == Extension::c1 ? 0.4 : 0.9);

@@ -246,23 +246,18 @@ namespace InvertibleElasticity
     NonlinearSolverParameters::parse_parameters(const ParameterHandler &prm)
     {
       {
-        const std::string method_name = prm.get("Method");
-        if (method_name == "newton")
-          method = NonlinearMethod::newton;
-        else if (method_name == "kinsol")
-          method = NonlinearMethod::kinsol;
-        else
-          throw InputError("Nonlinear solver/Method: unknown method '" +
-                           method_name + "'.");
-        const std::string strategy = prm.get("KINSOL strategy");
-        if (strategy == "newton")
-          kinsol_strategy = KinsolStrategy::newton;
-        else if (strategy == "linesearch")
-          kinsol_strategy = KinsolStrategy::linesearch;
-        else
-          throw InputError("Nonlinear solver/KINSOL strategy: unknown "
-                           "strategy '" +
-                           strategy + "'.");
+        method =
+          parse_selection<NonlinearMethod>(prm.get("Method"),
+                                           {{"newton", NonlinearMethod::newton},
+                                            {"kinsol",
+                                             NonlinearMethod::kinsol}},
+                                           "Nonlinear solver/Method");
+        kinsol_strategy =
+          parse_selection<KinsolStrategy>(prm.get("KINSOL strategy"),
+                                          {{"newton", KinsolStrategy::newton},
+                                           {"linesearch",
+                                            KinsolStrategy::linesearch}},
+                                          "Nonlinear solver/KINSOL strategy");
       }
       max_iterations      = prm.get_integer("Maximum iterations");
       absolute_tolerance  = prm.get_double("Absolute tolerance");
@@ -333,26 +328,19 @@ namespace InvertibleElasticity
     LinearSolverParameters::parse_parameters(const ParameterHandler &prm)
     {
       {
-        const std::string type_name = prm.get("Type");
-        if (type_name == "cg")
-          type = LinearSolverType::cg;
-        else if (type_name == "gmres")
-          type = LinearSolverType::gmres;
-        else if (type_name == "direct")
-          type = LinearSolverType::direct;
-        else
-          throw InputError("Linear solver/Type: unknown type '" + type_name +
-                           "'.");
-        const std::string modes = prm.get("Near null space");
-        if (modes == "none")
-          near_null_space = NearNullSpace::none;
-        else if (modes == "translations")
-          near_null_space = NearNullSpace::translations;
-        else if (modes == "rigid body modes")
-          near_null_space = NearNullSpace::rigid_body_modes;
-        else
-          throw InputError("Linear solver/Near null space: unknown value '" +
-                           modes + "'.");
+        type =
+          parse_selection<LinearSolverType>(prm.get("Type"),
+                                            {{"cg", LinearSolverType::cg},
+                                             {"gmres", LinearSolverType::gmres},
+                                             {"direct",
+                                              LinearSolverType::direct}},
+                                            "Linear solver/Type");
+        near_null_space = parse_selection<NearNullSpace>(
+          prm.get("Near null space"),
+          {{"none", NearNullSpace::none},
+           {"translations", NearNullSpace::translations},
+           {"rigid body modes", NearNullSpace::rigid_body_modes}},
+          "Linear solver/Near null space");
       }
       relative_tolerance    = prm.get_double("Relative tolerance");
       max_iterations        = prm.get_integer("Maximum iterations");
@@ -753,17 +741,13 @@ namespace InvertibleElasticity
 
       prm.enter_subsection("Initial state");
       {
-        const std::string type = prm.get("Type");
-        if (type == "rest")
-          initial_state.type = InitialStateType::rest;
-        else if (type == "displacement")
-          initial_state.type = InitialStateType::displacement;
-        else if (type == "collapsed")
-          initial_state.type = InitialStateType::collapsed;
-        else if (type == "scattered")
-          initial_state.type = InitialStateType::scattered;
-        else
-          throw InputError("Initial state/Type: unknown type '" + type + "'.");
+        initial_state.type = parse_selection<InitialStateType>(
+          prm.get("Type"),
+          {{"rest", InitialStateType::rest},
+           {"displacement", InitialStateType::displacement},
+           {"collapsed", InitialStateType::collapsed},
+           {"scattered", InitialStateType::scattered}},
+          "Initial state/Type");
       }
       initial_state.displacement =
         get_vector_expression(prm,

@@ -128,24 +128,17 @@ namespace InvertibleElasticity
       time_step = get_time_entry(prm, "Time step");
 
       prm.enter_subsection("Time integration");
-      const std::string name = prm.get("Scheme");
-      if (name == "static")
-        scheme = Scheme::static_loading;
-      else if (name == "backward euler")
-        scheme = Scheme::backward_euler;
-      else if (name == "ida")
-        scheme = Scheme::ida;
-      else
-        throw InputError("Time integration/Scheme: unknown scheme '" + name +
-                         "'.");
-      const std::string mass = prm.get("Mass matrix");
-      if (mass == "lumped")
-        mass_matrix = MassMatrix::lumped;
-      else if (mass == "consistent")
-        mass_matrix = MassMatrix::consistent;
-      else
-        throw InputError("Time integration/Mass matrix: unknown value '" +
-                         mass + "'.");
+      scheme =
+        parse_selection<Scheme>(prm.get("Scheme"),
+                                {{"static", Scheme::static_loading},
+                                 {"backward euler", Scheme::backward_euler},
+                                 {"ida", Scheme::ida}},
+                                "Time integration/Scheme");
+      mass_matrix =
+        parse_selection<MassMatrix>(prm.get("Mass matrix"),
+                                    {{"lumped", MassMatrix::lumped},
+                                     {"consistent", MassMatrix::consistent}},
+                                    "Time integration/Mass matrix");
       mass_damping      = prm.get_double("Rayleigh mass coefficient");
       stiffness_damping = prm.get_double("Rayleigh stiffness coefficient");
       if (!(mass_damping >= 0) || !std::isfinite(mass_damping))
@@ -167,17 +160,12 @@ namespace InvertibleElasticity
       ida_minimum_step       = prm.get_double("Minimum step");
       ida_maximum_nonlinear_iterations =
         prm.get_integer("Maximum nonlinear iterations");
-      const std::string ic = prm.get("Initial condition");
-      if (ic == "computed")
-        ida_initial_condition = InitialCondition::computed;
-      else if (ic == "ida")
-        ida_initial_condition = InitialCondition::ida;
-      else if (ic == "none")
-        ida_initial_condition = InitialCondition::none;
-      else
-        throw InputError("Time integration/IDA/Initial condition: unknown "
-                         "value '" +
-                         ic + "'.");
+      ida_initial_condition = parse_selection<InitialCondition>(
+        prm.get("Initial condition"),
+        {{"computed", InitialCondition::computed},
+         {"ida", InitialCondition::ida},
+         {"none", InitialCondition::none}},
+        "Time integration/IDA/Initial condition");
       if (!(ida_relative_tolerance > 0) && !(ida_absolute_tolerance > 0))
         throw InputError("Time integration/IDA/Absolute tolerance: it and "
                          "the relative tolerance cannot both be zero.");

@@ -5,6 +5,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace InvertibleElasticity
@@ -50,6 +51,21 @@ namespace InvertibleElasticity
   public:
     using std::runtime_error::runtime_error;
   };
+
+  /// The value of @p choices named @p text (the value of a selection
+  /// entry); throws InputError naming @p entry for any other text, so that
+  /// no selection falls back to a default silently.
+  template <typename Enum>
+  Enum
+  parse_selection(const std::string                               &text,
+                  const std::vector<std::pair<std::string, Enum>> &choices,
+                  const std::string                               &entry)
+  {
+    for (const auto &[name, value] : choices)
+      if (text == name)
+        return value;
+    throw InputError(entry + ": unknown value '" + text + "'.");
+  }
 
   /// The "additional information" of a deal.II exception (e.g. a parse
   /// error of ParameterHandler or GridIn) on one line, for an InputError.
