@@ -9,6 +9,7 @@
 #include <deal.II/sundials/kinsol.h>
 
 #include <cmath>
+#include <kinsol/kinsol.h>
 #include <limits>
 #include <sstream>
 
@@ -18,6 +19,39 @@ namespace InvertibleElasticity
   {
     namespace
     {
+      using KINSOL = SUNDIALS::KINSOL<VectorType>;
+
+      // deal.II 9.4 keeps KINSOL's memory private, and SUNDIALS prints
+      // KINSOL's errors to stderr, also those that only make us halve a
+      // step. An explicit instantiation may name a private member
+      // ([temp.spec] in C++17): this one exposes KINSOL::kinsol_mem to this
+      // file only, to catch those messages and report them in one line.
+      struct KinsolMemoryTag
+      {
+        using type = void *KINSOL::*;
+        friend type        get(KinsolMemoryTag);
+      };
+      template <typename Tag, typename Tag::type member>
+      struct ExposeMember
+      {
+        friend typename Tag::type
+        get(Tag)
+        {
+          return member;
+        }
+      };
+      template struct ExposeMember<KinsolMemoryTag, &KINSOL::kinsol_mem>;
+
+      void
+      keep_kinsol_message(int,
+                          const char *,
+                          const char *,
+                          char *message,
+                          void *kept)
+      {
+        *static_cast<std::string *>(kept) = message;
+      }
+
       std::string
       format(const double x)
       {
@@ -271,7 +305,6 @@ namespace InvertibleElasticity
           return result;
         }
 
-      using KINSOL = SUNDIALS::KINSOL<VectorType>;
       typename KINSOL::AdditionalData data(
         parameters.kinsol_strategy == KinsolStrategy::newton ?
           KINSOL::AdditionalData::newton :
@@ -294,7 +327,18 @@ namespace InvertibleElasticity
       CallbackGuard guard;
       solver.reinit_vector = [&](VectorType &v) { problem.reinit_vector(v); };
       const MPI_Comm communicator = u.get_mpi_communicator();
+      // KINSOL's memory exists once it calls back: the first residual
+      // installs the handler that keeps KINSOL's error messages.
+      std::string kinsol_message;
+      bool        handler_installed = false;
       solver.residual = [&](const VectorType &x, VectorType &f) -> int {
+        if (!handler_installed)
+          {
+            KINSetErrHandlerFn(solver.*get(KinsolMemoryTag()),
+                               keep_kinsol_message,
+                               &kinsol_message);
+            handler_installed = true;
+          }
         return guard.call([&]() {
           if (!problem.residual(x, f))
             return 1;
@@ -338,7 +382,9 @@ namespace InvertibleElasticity
                std::string() :
                ": " + message.substr(position,
                                      message.find('\n', position) - position));
-          if (!guard.last_failure.empty())
+          if (!kinsol_message.empty())
+            result.failure += " (" + kinsol_message + ")";
+          else if (!guard.last_failure.empty())
             result.failure += " (" + guard.last_failure + ")";
           return result;
         }
@@ -356,6 +402,8 @@ namespace InvertibleElasticity
           result.failure = "KINSOL stopped at residual " +
                            format(result.residual_norm) + " (tolerance " +
                            format(tolerance) + ")";
+          if (!kinsol_message.empty())
+            result.failure += ": " + kinsol_message;
           return result;
         }
       u                = solution;
