@@ -93,7 +93,9 @@ namespace InvertibleElasticity
                  << "\ninitial_total " << checkpoint.initial_total
                  << "\ninitial_momentum " << checkpoint.initial_momentum[0]
                  << ' ' << checkpoint.initial_momentum[1] << ' '
-                 << checkpoint.initial_momentum[2] << '\n';
+                 << checkpoint.initial_momentum[2] << "\nfields "
+                 << checkpoint.last_field_step << ' '
+                 << checkpoint.last_field_time << '\n';
           for (const auto &[t, file] : checkpoint.pvd_records)
             header << "output " << t << ' ' << file << '\n';
           const std::string file = directory + "/header.txt";
@@ -168,6 +170,8 @@ namespace InvertibleElasticity
           else if (key == "initial_momentum")
             header >> checkpoint.initial_momentum[0] >>
               checkpoint.initial_momentum[1] >> checkpoint.initial_momentum[2];
+          else if (key == "fields")
+            header >> checkpoint.last_field_step >> checkpoint.last_field_time;
           else if (key == "output")
             {
               double      t;

@@ -154,6 +154,15 @@ namespace InvertibleElasticity
 
 
     template <int dim>
+    double
+    ResultsWriter<dim>::last_written_time() const
+    {
+      return last_time;
+    }
+
+
+
+    template <int dim>
     StateSummary
     ResultsWriter<dim>::summarize(const VectorType &u,
                                   const bool        fill_cell_data)
@@ -291,12 +300,36 @@ namespace InvertibleElasticity
       const std::string folder = parameters.folder;
       std::string       not_results, failure;
       std::error_code   same_error;
-      const bool        in_place = restart != nullptr &&
-                            fs::equivalent(restart_folder, partial, same_error);
+      bool              in_place = false;
       if (restart != nullptr)
         {
-          last_step = restart->step;
-          last_time = restart->time;
+          last_step = restart->last_field_step;
+          last_time = restart->last_field_time;
+          // A finished run's FOLDER goes back to FOLDER.partial first.
+          std::string refusal;
+          if (is_root(solid.communicator) &&
+              fs::equivalent(restart_folder, folder, same_error))
+            {
+              if (fs::exists(partial, same_error))
+                refusal = "--restart " + restart_folder + ": '" + partial +
+                          "' exists too; remove it, or restart from it.";
+              else
+                {
+                  fs::rename(folder, partial, same_error);
+                  if (same_error)
+                    failure = "cannot rename '" + folder + "' to '" + partial +
+                              "': " + same_error.message() + ".";
+                }
+            }
+          refusal = Utilities::MPI::broadcast(solid.communicator, refusal, 0);
+          if (!refusal.empty())
+            throw InputError(refusal);
+          check_on_all_ranks(solid.communicator, failure);
+          // After the rename FOLDER no longer exists: compare the names.
+          in_place = fs::equivalent(restart_folder, partial, same_error) ||
+                     fs::weakly_canonical(restart_folder, same_error) ==
+                       fs::weakly_canonical(folder, same_error);
+          in_place = Utilities::MPI::logical_or(in_place, solid.communicator);
         }
       if (in_place)
         {
@@ -308,6 +341,21 @@ namespace InvertibleElasticity
               if (failure.empty() && !parameters.probe_points.empty())
                 failure =
                   truncate_after_step(partial + "/probes.csv", restart->step);
+              // The field files of the steps after the restart step.
+              const std::string prefix = parameters.base_name + "_";
+              std::error_code   error;
+              for (const auto &entry : fs::directory_iterator(partial, error))
+                {
+                  const std::string name = entry.path().filename().string();
+                  if (name.rfind(prefix, 0) != 0 ||
+                      name.size() < prefix.size() + 4)
+                    continue;
+                  const std::string digits = name.substr(prefix.size(), 4);
+                  if (digits.find_first_not_of("0123456789") ==
+                        std::string::npos &&
+                      std::stoul(digits) > restart->step)
+                    fs::remove(entry.path(), error);
+                }
             }
           check_on_all_ranks(solid.communicator, failure);
           return;
@@ -450,9 +498,11 @@ namespace InvertibleElasticity
           failure = "cannot write the fields of step " + std::to_string(step) +
                     " into '" + partial + "'.";
         }
-      failure = Utilities::MPI::broadcast(solid.communicator, failure, 0);
-      if (!failure.empty())
-        throw OutputError("Output/Output folder: " + failure);
+      // Any rank may have failed to write its piece.
+      for (const auto &f :
+           Utilities::MPI::all_gather(solid.communicator, failure))
+        if (!f.empty())
+          throw OutputError("Output/Output folder: " + f);
       pvd_records.emplace_back(t, pvtu);
       if (is_root(solid.communicator))
         {

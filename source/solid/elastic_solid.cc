@@ -545,33 +545,58 @@ namespace InvertibleElasticity
 
 
     template <int dim>
+    std::map<types::global_dof_index, double>
+    ElasticSolid<dim>::boundary_values(const double t) const
+    {
+      std::map<types::global_dof_index, double> values;
+      for (unsigned int k = 0; k < parameters.boundary.dirichlet.size(); ++k)
+        {
+          const auto &d = parameters.boundary.dirichlet[k];
+          dirichlet_functions[k]->set_time(t);
+          for (const auto id : d.boundary_ids)
+            VectorTools::interpolate_boundary_values(*mapping,
+                                                     dof_handler,
+                                                     id,
+                                                     *dirichlet_functions[k],
+                                                     values,
+                                                     ComponentMask(
+                                                       d.components));
+        }
+      return values;
+    }
+
+
+
+    template <int dim>
     void
     ElasticSolid<dim>::apply_boundary_velocities(const double t,
                                                  VectorType  &v) const
     {
-      const double h = 1e-6 * std::max(1., std::abs(t));
-      std::map<types::global_dof_index, double> after, before;
-      for (unsigned int k = 0; k < parameters.boundary.dirichlet.size(); ++k)
-        {
-          const auto &d = parameters.boundary.dirichlet[k];
-          for (const auto &[time, values] :
-               {std::make_pair(t + h, &after), std::make_pair(t - h, &before)})
-            {
-              dirichlet_functions[k]->set_time(time);
-              for (const auto id : d.boundary_ids)
-                VectorTools::interpolate_boundary_values(
-                  *mapping,
-                  dof_handler,
-                  id,
-                  *dirichlet_functions[k],
-                  *values,
-                  ComponentMask(d.components));
-            }
-        }
+      const double h      = 1e-6 * std::max(1., std::abs(t));
+      const auto   after  = boundary_values(t + h);
+      auto         before = boundary_values(t - h);
       for (const auto &[dof, value] : after)
         if (locally_owned_dofs.is_element(dof))
           v[dof] = (value - before[dof]) / (2 * h);
       v.compress(VectorOperation::insert);
+    }
+
+
+
+    template <int dim>
+    void
+    ElasticSolid<dim>::apply_boundary_accelerations(const double t,
+                                                    VectorType  &a) const
+    {
+      // h^2 against the round-off of g / h^2: 1e-4 balances them at ~1e-8.
+      const double h      = 1e-4 * std::max(1., std::abs(t));
+      const auto   after  = boundary_values(t + h);
+      auto         now    = boundary_values(t);
+      auto         before = boundary_values(t - h);
+      for (const auto &[dof, value] : after)
+        if (locally_owned_dofs.is_element(dof))
+          a[dof] = (value - 2 * now[dof] + before[dof]) / (h * h);
+      a.compress(VectorOperation::insert);
     }
 
 

@@ -145,9 +145,13 @@ namespace InvertibleElasticity
             IDASetErrHandlerFn(memory, keep_error_message, &ida_message);
             IDASetMaxNumSteps(memory, settings.maximum_steps_per_output);
           }
+        // deal.II reports the initial state as t = 0 whatever the initial
+        // time (a restart starts later).
+        const double time = (step == 0 ? settings.initial_time : t);
         const double expected =
           settings.initial_time + step * settings.output_period;
-        if (t < std::min(expected, final_time) - 1e-9 * settings.output_period)
+        if (time <
+            std::min(expected, final_time) - 1e-9 * settings.output_period)
           {
             guard.rethrow_internal_error();
             std::ostringstream text;
@@ -159,8 +163,8 @@ namespace InvertibleElasticity
               text << " (" << guard.last_failure << ")";
             throw SolverFailure(text.str());
           }
-        problem.output(t, y, y_dot, step, statistics_of(ida));
-        last_output_time = t;
+        problem.output(time, y, y_dot, step, statistics_of(ida));
+        last_output_time = time;
       };
 
       try

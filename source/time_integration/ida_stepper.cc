@@ -88,7 +88,10 @@ namespace InvertibleElasticity
                                 const BlockVectorType &y,
                                 BlockVectorType       &y_dot)
         {
+          // The prescribed accelerations on the Dirichlet DoFs act on the
+          // free rows through M_fc.
           y_dot.block(1) = 0.;
+          solid.apply_boundary_accelerations(t, y_dot.block(1));
           Assembly::AssemblyRequest request;
           request.residual = true;
           Assembly::AssemblyOutput output;
@@ -98,7 +101,11 @@ namespace InvertibleElasticity
                                 "state (an inverted element without "
                                 "extension?)");
           force *= -1.;
-          parts.mass->solve_free(y_dot.block(1), force);
+          parts.mass->solve_free(scratch, force);
+          for (const auto dof : solid.locally_owned_dofs)
+            if (!solid.zero_constraints.is_constrained(dof))
+              y_dot.block(1)[dof] = scratch[dof];
+          y_dot.block(1).compress(VectorOperation::insert);
         }
 
         bool
@@ -341,6 +348,8 @@ namespace InvertibleElasticity
         {
           t0                = restart->time;
           dae.first_step    = restart->step;
+          dae.record.step   = restart->step;
+          dae.record.time   = t0;
           dae.work          = restart->work;
           dae.dissipation   = restart->dissipation;
           dae.initial_total = restart->initial_total;

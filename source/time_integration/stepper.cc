@@ -121,7 +121,9 @@ namespace InvertibleElasticity
       checkpoint.initial_total = initial_total;
       for (unsigned int c = 0; c < dim; ++c)
         checkpoint.initial_momentum[c] = initial_momentum[c];
-      checkpoint.pvd_records = parts.writer.written_fields();
+      checkpoint.pvd_records     = parts.writer.written_fields();
+      checkpoint.last_field_step = parts.writer.last_written_step();
+      checkpoint.last_field_time = parts.writer.last_written_time();
       return checkpoint;
     }
 

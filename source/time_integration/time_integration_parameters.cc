@@ -2,6 +2,7 @@
 #include <invertible_elasticity/time_integration/time_integration_parameters.h>
 
 #include <cmath>
+#include <cstdlib>
 
 namespace InvertibleElasticity
 {
@@ -24,17 +25,19 @@ namespace InvertibleElasticity
         "SUNDIALS IDA, variable-order variable-step BDF on u' = v, M v' + C "
         "v + f_int(u) = f_ext(t).");
       prm.declare_entry("End time",
-                        "1",
-                        Patterns::Double(0),
+                        "",
+                        Patterns::Anything(),
                         "The time (s) at which the run ends; the "
-                        "expressions see t in [0, End time].");
+                        "expressions see t in [0, End time]. Empty: "
+                        "Loading/End time (whose default is 1).");
       prm.declare_entry("Time step",
-                        "1",
-                        Patterns::Double(0),
+                        "",
+                        Patterns::Anything(),
                         "static and backward euler: the step (s), halved "
                         "when a step fails to converge; ida: the interval "
                         "at which the state is reported (statistics, "
-                        "probes, output), IDA choosing its own steps.");
+                        "probes, output), IDA choosing its own steps. Empty: "
+                        "Loading/Time step (whose default is 1).");
       prm.declare_entry("Mass matrix",
                         "lumped",
                         Patterns::Selection("lumped|consistent"),
@@ -94,8 +97,7 @@ namespace InvertibleElasticity
     namespace
     {
       /// The value of @p name in subsection Time integration, or, where
-      /// that is at its default and the older entry of subsection Loading
-      /// is not, the older one.
+      /// that is empty, the older entry of subsection Loading (default 1).
       double
       get_time_entry(ParameterHandler &prm, const std::string &name)
       {
@@ -105,16 +107,20 @@ namespace InvertibleElasticity
         prm.enter_subsection("Loading");
         const std::string older = prm.get(name);
         prm.leave_subsection();
-        const bool        from_loading = (current == "1");
+        const bool        from_loading = current.empty();
         const std::string value        = (from_loading ? older : current);
+        const std::string entry =
+          (from_loading ? "Loading/" : "Time integration/") + name;
         if (!from_loading && older != "1" && older != current)
           throw InputError("Time integration/" + name +
                            ": also set as Loading/" + name +
                            " with another value; set only one.");
-        const double x = std::stod(value);
+        char        *end = nullptr;
+        const double x   = std::strtod(value.c_str(), &end);
+        if (value.empty() || *end != '\0')
+          throw InputError(entry + ": '" + value + "' is not a number.");
         if (!(x > 0) || !std::isfinite(x))
-          throw InputError((from_loading ? "Loading/" : "Time integration/") +
-                           name + ": must be positive.");
+          throw InputError(entry + ": must be positive.");
         return x;
       }
     } // namespace

@@ -25,7 +25,10 @@ is violated:
                   with checkpoints, killed (SIGKILL) after its first
                   checkpoint and continued with --restart, ends with the
                   same probes (to 1e-12) and statistics rows as an
-                  uninterrupted run
+                  uninterrupted run; a finished run restarted from its
+                  published folder ends as it did; the IDA bar restarted
+                  from step 200 agrees with an uninterrupted run to 1e-5 of
+                  the amplitude (IDA starts afresh)
   rest_shape      the scattered cube (hex and tet) relaxes with damping
                   under backward Euler and IDA: no inverted cell, elastic
                   energy < 1e-6 of the initial, and the distances between
@@ -222,6 +225,36 @@ def restart():
         check(len(a) == len(b) and difference < 1e-12, "%d rank(s): and so "
               "do the rows of statistics.csv (largest relative difference "
               "%.1e)" % (ranks, difference))
+        # A finished run restarted from its published folder continues
+        # there from its last checkpoint and ends as it did.
+        before = table(full, "probes.csv")
+        run_restart = subprocess.run(prefix + [EXE, "--restart", full,
+                                               full + ".prm"],
+                                     env=env, capture_output=True, text=True)
+        after = table(full, "probes.csv") if run_restart.returncode == 0 \
+            else []
+        difference = max((abs(x[k] - y[k]) for x, y in zip(before, after)
+                          for k in x), default=1.)
+        check(run_restart.returncode == 0 and len(before) == len(after) and
+              difference < 1e-12, "%d rank(s): --restart from the published "
+              "folder continues in it and ends with the same probes (%d and "
+              "%d rows, largest difference %.1e)"
+              % (ranks, len(before), len(after), difference))
+
+    # IDA restarts with a fresh history: the same solution to IDA's
+    # tolerance, not bit for bit.
+    run(prm("bar_vibration.prm", "ida_plain"))
+    run(prm("bar_vibration.prm", "ida_restart", Checkpoint_interval=100))
+    result = subprocess.run([EXE, "--restart", "ida_restart",
+                             "ida_restart.prm"], capture_output=True, text=True)
+    check(result.returncode == 0, "IDA: --restart from step 200 exits 0%s"
+          % ("" if result.returncode == 0 else ": " + result.stderr[-300:]))
+    a, b = table("ida_plain", "probes.csv"), table("ida_restart", "probes.csv")
+    scale = max(abs(r["u_x"]) for r in a)
+    difference = max(abs(x["u_x"] - y["u_x"]) for x, y in zip(a, b)) / scale
+    check(len(a) == len(b) and difference < 1e-5, "IDA: restarted and "
+          "uninterrupted tip displacement agree to %.1e of the amplitude "
+          "(%d and %d rows)" % (difference, len(a), len(b)))
 
 
 def rest_shape():

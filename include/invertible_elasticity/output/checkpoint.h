@@ -36,6 +36,10 @@ namespace InvertibleElasticity
       double       next_step = 0.;
       double       work = 0., dissipation = 0., initial_total = 0.;
       Tensor<1, 3> initial_momentum;
+      /// The step and time of the last fields written (the output schedule
+      /// goes on from there).
+      unsigned int last_field_step = 0;
+      double       last_field_time = 0.;
       /// The fields written so far (time, file), for the .pvd.
       std::vector<std::pair<double, std::string>> pvd_records;
     };

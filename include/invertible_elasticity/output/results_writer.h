@@ -70,9 +70,11 @@ namespace InvertibleElasticity
 
       /// Create FOLDER.partial with the header of statistics.csv (and of
       /// probes.csv). With @p restart read from @p restart_folder: if that
-      /// is FOLDER.partial, continue there (the rows after the restart step
-      /// are dropped, the .pvd series kept); otherwise start a fresh
-      /// FOLDER.partial whose rows begin after the restart step.
+      /// is FOLDER.partial (a stopped run), or FOLDER (a finished one,
+      /// moved back to FOLDER.partial), continue there: the rows and field
+      /// files after the restart step are dropped, the .pvd series kept.
+      /// From any other folder start a fresh FOLDER.partial whose rows
+      /// begin after the restart step.
       void
       prepare_folder(const Checkpoint  *restart        = nullptr,
                      const std::string &restart_folder = "");
@@ -109,9 +111,12 @@ namespace InvertibleElasticity
                    const VectorType  &u,
                    const VectorType  *v);
 
-      /// The step of the last write_fields() (invalid_unsigned_int: none).
+      /// The step and time of the last write_fields()
+      /// (invalid_unsigned_int: none).
       unsigned int
       last_written_step() const;
+      double
+      last_written_time() const;
 
       /// Rename FOLDER.partial to FOLDER and say where the results are.
       void

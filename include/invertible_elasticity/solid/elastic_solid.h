@@ -97,6 +97,11 @@ namespace InvertibleElasticity
       void
       apply_boundary_velocities(const double t, VectorType &v) const;
 
+      /// Write the second time derivative of the Dirichlet values at @p t
+      /// into @p a (a central second difference, step 1e-4 max(1, |t|) s).
+      void
+      apply_boundary_accelerations(const double t, VectorType &a) const;
+
       /// The initial displacement of `subsection Initial state` (rest,
       /// displacement, collapsed, scattered), with the Dirichlet values at
       /// t = 0.
@@ -152,6 +157,9 @@ namespace InvertibleElasticity
       std::vector<std::unique_ptr<FunctionParser<dim>>> dirichlet_functions;
 
     private:
+      /// The Dirichlet values of the prescribed DoFs at @p t.
+      std::map<types::global_dof_index, double>
+      boundary_values(const double t) const;
       void
       make_mesh();
       void
