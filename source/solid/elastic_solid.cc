@@ -37,6 +37,18 @@ namespace InvertibleElasticity
         key = key ^ (key >> 31);
         return (key >> 11) * (1.0 / 9007199254740992.0);
       }
+      /// Throw InputError naming @p entry if @p v has a non-finite entry on
+      /// any rank.
+      void
+      check_finite(const VectorType &v, const std::string &entry)
+      {
+        bool finite = true;
+        for (const auto x : v)
+          finite = finite && std::isfinite(x);
+        if (Utilities::MPI::min(finite ? 1 : 0, v.get_mpi_communicator()) == 0)
+          throw InputError(entry + ": the expression is not finite at some "
+                                   "node (a division by zero, an overflow?).");
+      }
     } // namespace
 
 
@@ -513,6 +525,8 @@ namespace InvertibleElasticity
             solution);
         }
       apply_boundary_values(0., solution);
+      check_finite(solution,
+                   "Initial state (or a Dirichlet displacement at t = 0)");
     }
 
 
@@ -612,6 +626,7 @@ namespace InvertibleElasticity
                                                "Initial state/Velocity"),
                     v);
       apply_boundary_velocities(0., v);
+      check_finite(v, "Initial state/Velocity (or a Dirichlet rate at t = 0)");
     }
 
 

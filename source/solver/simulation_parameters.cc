@@ -428,6 +428,10 @@ namespace InvertibleElasticity
            Utilities::split_string_list(prm.get("Probe points"), ';'))
         {
           const auto values = parse_numbers(point, "Output/Probe points");
+          for (const double x : values)
+            if (!std::isfinite(x))
+              throw InputError("Output/Probe points: '" + point +
+                               "' is not a finite point.");
           if (values.size() != dim)
             throw InputError("Output/Probe points: each point needs " +
                              std::to_string(dim) + " numbers, got '" + point +
