@@ -60,8 +60,7 @@ namespace InvertibleElasticity
            solid.projected_materials :
            solid.materials)[solid.material_index(data.cell->material_id())];
 
-      Material::MaterialPointResponse<dim> response;
-      std::vector<Tensor<1, dim>>          shape_gradient(n_dofs);
+      shape_gradient.resize(n_dofs);
       for (unsigned int q = 0; q < n_q; ++q)
         {
           Tensor<2, dim> F = (*data.grad_u)[q];
@@ -140,7 +139,7 @@ namespace InvertibleElasticity
       const unsigned int               n_dofs    = component.size();
       const double                     density =
         solid.densities[solid.material_index(data.cell->material_id())];
-      Vector<double> load(dim);
+      load.reinit(dim, true);
       for (unsigned int q = 0; q < fe_values.n_quadrature_points; ++q)
         {
           solid.body_force->vector_value(fe_values.quadrature_point(q), load);
@@ -166,7 +165,7 @@ namespace InvertibleElasticity
         return true;
       FEFaceValues<dim>               &fe_face_values = *data.fe_face_values;
       const FEValuesExtractors::Vector displacement(0);
-      std::vector<Tensor<1, dim>> face_u(fe_face_values.n_quadrature_points);
+      face_u.resize(fe_face_values.n_quadrature_points);
       for (const auto f : data.cell->face_indices())
         {
           if (!data.cell->face(f)->at_boundary())

@@ -39,6 +39,9 @@ namespace InvertibleElasticity
 
     private:
       const Solid::ElasticSolid<dim> &solid;
+      /// Scratch of add_cell(), kept so that the cell loop allocates nothing.
+      mutable Material::MaterialPointResponse<dim> response;
+      mutable std::vector<Tensor<1, dim>>          shape_gradient;
     };
 
     /**
@@ -61,6 +64,9 @@ namespace InvertibleElasticity
 
     private:
       const Solid::ElasticSolid<dim> &solid;
+      /// Scratch of add_cell(), kept so that the cell loop allocates nothing.
+      mutable Vector<double>              load;
+      mutable std::vector<Tensor<1, dim>> face_u;
     };
 
     /**
