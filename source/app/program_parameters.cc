@@ -1,5 +1,6 @@
 #include <invertible_elasticity/app/program_parameters.h>
 #include <invertible_elasticity/base/errors.h>
+#include <invertible_elasticity/base/parameter_file.h>
 #include <invertible_elasticity/material/material_parameters.h>
 #include <invertible_elasticity/mesh/mesh_parameters.h>
 #include <invertible_elasticity/simulation/simulation.h>
@@ -71,6 +72,7 @@ namespace InvertibleElasticity
     read_parameter_file(ParameterHandler &prm, const std::string &filename)
     {
       declare_program_parameters(prm);
+      check_parameter_file(filename);
       std::ifstream file(filename);
       if (!file)
         throw InputError("cannot open the parameter file '" + filename + "'.");
