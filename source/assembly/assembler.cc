@@ -144,6 +144,9 @@ namespace InvertibleElasticity
         }
 
       defined = (Utilities::MPI::min(defined ? 1 : 0, solid.communicator) == 1);
+      // A load that became non-finite is the user's input, not a state the
+      // solver could avoid by a shorter step.
+      solid.check_expressions();
       if (request.residual)
         output.residual->compress(VectorOperation::add);
       if (request.tangent)

@@ -7,6 +7,19 @@
 
 namespace InvertibleElasticity
 {
+  CaptureStandardError::CaptureStandardError()
+    : original(std::cerr.rdbuf(captured.rdbuf()))
+  {}
+
+
+
+  CaptureStandardError::~CaptureStandardError()
+  {
+    std::cerr.rdbuf(original);
+  }
+
+
+
   std::string
   single_line_message(const dealii::ExceptionBase &exception)
   {

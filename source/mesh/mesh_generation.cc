@@ -1,4 +1,5 @@
 #include <invertible_elasticity/base/errors.h>
+#include <invertible_elasticity/base/resources.h>
 #include <invertible_elasticity/mesh/mesh_parameters.h>
 
 #include <deal.II/base/exceptions.h>
@@ -6,8 +7,10 @@
 #include <deal.II/grid/grid_in.h>
 #include <deal.II/grid/grid_tools.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -133,6 +136,113 @@ namespace InvertibleElasticity
 
 
 
+    namespace
+    {
+      double
+      refined_cells(const double       coarse_cells,
+                    const unsigned int dim,
+                    const unsigned int global_refinement)
+      {
+        return coarse_cells *
+               std::pow(2., static_cast<double>(dim * global_refinement));
+      }
+
+
+
+      // A serial Triangulation holds about 0.8 kB per active 3D cell
+      // (measured with --mesh-info on 64^3 and 8^3 boxes, /usr/bin/time -v:
+      // 368 and 164 MB); 1 kB per cell with the coarser levels.
+      constexpr double mesh_bytes_per_cell = 1024.;
+
+      void
+      check_mesh_size(const double          coarse_cells,
+                      const unsigned int    dim,
+                      const MeshParameters &parameters)
+      {
+        const double cells =
+          refined_cells(coarse_cells, dim, parameters.global_refinement);
+        Resources::check_memory(cells * mesh_bytes_per_cell,
+                                "Geometry: a mesh of " +
+                                  Resources::format_count(cells) + " cells (" +
+                                  Resources::format_count(coarse_cells) +
+                                  " coarse cells, Global refinement = " +
+                                  std::to_string(parameters.global_refinement) +
+                                  ")");
+        // Cell and vertex numbers of deal.II's Triangulation are 32-bit.
+        if (cells > 2e9)
+          throw InputError("Geometry: a mesh of " +
+                           Resources::format_count(cells) +
+                           " cells is more than deal.II's 2e9.");
+      }
+
+
+
+      template <int dim>
+      double
+      min_vertex_jacobian(
+        const typename Triangulation<dim>::active_cell_iterator &cell)
+      {
+        // The Jacobian of the linear map of the cell at each of its vertices:
+        // for a simplex the edges from vertex 0; for a quadrilateral or
+        // hexahedron (lexicographic vertices) the edges from vertex v along
+        // the reference axes, whose bit d of v tells the direction.
+        double min_det = std::numeric_limits<double>::max();
+        if (cell->reference_cell().is_simplex())
+          {
+            Tensor<2, dim> J;
+            for (unsigned int d = 0; d < dim; ++d)
+              for (unsigned int i = 0; i < dim; ++i)
+                J[i][d] = cell->vertex(d + 1)[i] - cell->vertex(0)[i];
+            return determinant(J);
+          }
+        for (unsigned int v = 0; v < cell->n_vertices(); ++v)
+          {
+            Tensor<2, dim> J;
+            for (unsigned int d = 0; d < dim; ++d)
+              {
+                const unsigned int w    = v ^ (1u << d);
+                const double       sign = (v & (1u << d)) ? -1. : 1.;
+                for (unsigned int i = 0; i < dim; ++i)
+                  J[i][d] = sign * (cell->vertex(w)[i] - cell->vertex(v)[i]);
+              }
+            min_det = std::min(min_det, determinant(J));
+          }
+        return min_det;
+      }
+
+
+
+      template <int dim>
+      void
+      check_cells(const Triangulation<dim> &mesh, const std::string &what)
+      {
+        for (const auto &v : mesh.get_vertices())
+          for (unsigned int i = 0; i < dim; ++i)
+            if (!std::isfinite(v[i]))
+              throw InputError(what +
+                               ": a vertex has a non-finite coordinate.");
+        for (const auto &cell : mesh.active_cell_iterators())
+          {
+            const double det = min_vertex_jacobian<dim>(cell);
+            const double h   = cell->diameter();
+            if (!(det > 1e-12 * std::pow(h, dim)))
+              throw InputError(
+                what + ": cell " + std::to_string(cell->active_cell_index()) +
+                " (first vertex at " +
+                Utilities::to_string(cell->vertex(0)[0]) + ", ...) is " +
+                (det < 0 ? "inverted (tangled or wrongly ordered nodes)" :
+                           "degenerate (coincident or collinear nodes)") +
+                ": its Jacobian at a vertex is " + Utilities::to_string(det) +
+                ".");
+          }
+      }
+
+
+
+    } // namespace
+
+
+
     template <int dim>
     void
     create_mesh(const MeshParameters &parameters, Triangulation<dim> &mesh)
@@ -166,6 +276,18 @@ namespace InvertibleElasticity
                                parameters.file +
                                "': " + single_line_message(e));
             }
+          catch (const std::exception &e)
+            {
+              // GridIn's readers also fail with std::exceptions (a number
+              // that does not parse, a missing node) whose what() may span
+              // lines.
+              std::string        message, word;
+              std::istringstream words(e.what());
+              while (words >> word)
+                message += (message.empty() ? "" : " ") + word;
+              throw InputError("Geometry/Mesh file: cannot read '" +
+                               parameters.file + "': " + message);
+            }
           if (mesh.n_active_cells() == 0)
             throw InputError("Geometry/Mesh file: '" + parameters.file +
                              "' holds no " + std::to_string(dim) + "D cells.");
@@ -176,6 +298,13 @@ namespace InvertibleElasticity
           Triangulation<dim> &target = simplex ? tensor_product : mesh;
           if (parameters.generator == "box")
             {
+              double boxes = 1.;
+              for (unsigned int i = 0; i < dim; ++i)
+                boxes *= parameters.subdivisions[i];
+              // Each box is split into at most 6 tetrahedra (2 triangles).
+              check_mesh_size(boxes * (simplex ? (dim == 3 ? 6. : 2.) : 1.),
+                              dim,
+                              parameters);
               Point<dim>                lower, upper;
               std::vector<unsigned int> repetitions(dim);
               for (unsigned int i = 0; i < dim; ++i)
@@ -228,6 +357,11 @@ namespace InvertibleElasticity
         }
       if (parameters.scale != 1.)
         GridTools::scale(parameters.scale, mesh);
+      check_mesh_size(mesh.n_active_cells(), dim, parameters);
+      check_cells(mesh,
+                  parameters.source == "file" ?
+                    "Geometry/Mesh file: '" + parameters.file + "'" :
+                    std::string("Geometry"));
       mesh.refine_global(parameters.global_refinement);
     }
 

@@ -1,6 +1,7 @@
 // Where the parts of doc/architecture.md are put together.
 #include <invertible_elasticity/assembly/terms.h>
 #include <invertible_elasticity/base/errors.h>
+#include <invertible_elasticity/base/resources.h>
 #include <invertible_elasticity/output/checkpoint.h>
 #include <invertible_elasticity/output/results_writer.h>
 #include <invertible_elasticity/simulation/simulation.h>
@@ -12,6 +13,7 @@
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/timer.h>
 
+#include <cmath>
 #include <iostream>
 #include <memory>
 
@@ -21,6 +23,53 @@ namespace InvertibleElasticity
   {
     namespace
     {
+      /**
+       * Refuse a run whose output cannot fit on the disk that holds its
+       * folder, before anything is written: the field files (VTU at about
+       * 300 bytes per cell, measured 134 for default.prm's 64 cells, plus a
+       * PVTU per output), statistics.csv and probes.csv rows and the
+       * checkpoint (16 bytes per unknown for u and v, twice while it is
+       * replaced).
+       */
+      void
+      check_output_size(const Solver::SimulationParameters &parameters,
+                        const double                        n_cells,
+                        const double                        n_dofs,
+                        const unsigned int                  n_ranks)
+      {
+        const auto  &time_axis = parameters.time_integration;
+        const auto  &output    = parameters.output;
+        const double steps =
+          std::ceil(time_axis.end_time / time_axis.time_step * (1. - 1e-12));
+        double outputs = 0.;
+        if (output.write_vtu)
+          outputs = (output.time_interval > 0. ?
+                       std::ceil(time_axis.end_time / output.time_interval) :
+                       std::ceil(steps / output.interval)) +
+                    2.;
+        const double bytes =
+          outputs * (300. * n_cells + 2000. * n_ranks) +
+          steps * (300. + 100. * output.probe_points.size()) +
+          (output.checkpoint_interval > 0 ? 32. * n_dofs : 0.);
+        const double available = Resources::available_disk(output.folder);
+        if (bytes > available)
+          throw InputError(
+            "Output/Output interval: the run would write " +
+            Resources::format_count(outputs) + " field outputs and " +
+            Resources::format_count(steps) + " steps of statistics, about " +
+            Resources::format_bytes(bytes) + ", and the disk of '" +
+            output.folder + "' has " + Resources::format_bytes(available) +
+            " free (raise Output interval or Output time interval, or set "
+            "Write fields = false).");
+        if (outputs * (n_ranks + 1) > 1e6)
+          throw InputError("Output/Output interval: the run would write " +
+                           Resources::format_count(outputs * (n_ranks + 1)) +
+                           " files into one folder, more than 1e6 (raise "
+                           "Output interval or Output time interval).");
+      }
+
+
+
       template <int dim>
       void
       run(const Solver::SimulationParameters &parameters,
@@ -44,6 +93,10 @@ namespace InvertibleElasticity
                                                              prm,
                                                              communicator);
         }
+        check_output_size(parameters,
+                          solid->triangulation->n_global_active_cells(),
+                          solid->dof_handler.n_dofs(),
+                          Utilities::MPI::n_mpi_processes(communicator));
         pcout << "mesh: " << solid->triangulation->n_global_active_cells()
               << (solid->simplex ? " simplex" : " tensor-product") << " cells, "
               << solid->dof_handler.n_dofs() << " degrees of freedom ("

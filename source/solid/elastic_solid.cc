@@ -1,4 +1,5 @@
 #include <invertible_elasticity/base/errors.h>
+#include <invertible_elasticity/base/resources.h>
 #include <invertible_elasticity/solid/elastic_solid.h>
 
 #include <deal.II/base/quadrature_lib.h>
@@ -18,6 +19,8 @@
 
 #include <cmath>
 #include <cstdint>
+#include <iomanip>
+#include <sstream>
 
 namespace InvertibleElasticity
 {
@@ -138,6 +141,35 @@ namespace InvertibleElasticity
         throw InputError("Geometry/Mesh file: mixed cell types are not "
                          "supported; use only hexahedra (quadrilaterals) or "
                          "only tetrahedra (triangles).");
+
+      // The memory the whole run will need, before refining: the mesh
+      // (about 1 kB per cell) and, per unknown, the two sparsity patterns,
+      // the matrix and the AMG hierarchy (about 36 bytes per coupling; a
+      // Q1 hexahedral unknown couples to dim 3^dim others). Measured on
+      // 12^3 and 32^3 Q1 boxes: 186 and 398 MB (/usr/bin/time -v), 2.2 kB
+      // per unknown against the 2.9 kB this estimates.
+      {
+        const unsigned int p = parameters.finite_element.degree;
+        const double       cells =
+          serial.n_active_cells() *
+          std::pow(2.,
+                   static_cast<double>(dim *
+                                       parameters.mesh.global_refinement));
+        // Unknowns per cell: dim p^dim for hexahedra; simplices share their
+        // vertices among about 5 (tetrahedra) or 2 (triangles) cells.
+        const double unknowns = cells * dim * std::pow(p, dim) /
+                                (simplex ? (dim == 3 ? 5. : 2.) : 1.);
+        const double couplings =
+          dim * (simplex ? (dim == 3 ? 15. : 7.) * std::pow(p, dim) :
+                           std::pow(2. * p + 1., dim));
+        Resources::check_memory(
+          cells * 1024. + unknowns * couplings * 36.,
+          "Geometry: the mesh of " + Resources::format_count(cells) +
+            " cells with about " + Resources::format_count(unknowns) +
+            " unknowns (Finite element/Polynomial degree = " +
+            std::to_string(p) + ", Global refinement = " +
+            std::to_string(parameters.mesh.global_refinement) + ")");
+      }
 
       // Every boundary id a boundary condition names must exist.
       const std::vector<types::boundary_id> mesh_ids =
@@ -322,6 +354,104 @@ namespace InvertibleElasticity
 
 
     template <int dim>
+    ExpressionFunction<dim>::ExpressionFunction(const std::string &expression,
+                                                const std::string &entry)
+      : Function<dim>(dim)
+      , parser(make_vector_function<dim>(expression, entry))
+      , entry(entry)
+    {}
+
+
+
+    template <int dim>
+    void
+    ExpressionFunction<dim>::set_time(const double t)
+    {
+      Function<dim>::set_time(t);
+      parser->set_time(t);
+    }
+
+
+
+    template <int dim>
+    double
+    ExpressionFunction<dim>::checked(const double       value,
+                                     const Point<dim>  &p,
+                                     const unsigned int c) const
+    {
+      if (std::isfinite(value))
+        return value;
+      if (first_failure.empty())
+        {
+          std::ostringstream text;
+          text << std::setprecision(6) << entry << ": component " << c + 1
+               << " is " << value << " at (";
+          for (unsigned int i = 0; i < dim; ++i)
+            text << (i > 0 ? ", " : "") << p[i];
+          text << "), t = " << this->get_time()
+               << "; the expression must be finite wherever and whenever "
+                  "it is used.";
+          first_failure = text.str();
+        }
+      return 0.;
+    }
+
+
+
+    template <int dim>
+    double
+    ExpressionFunction<dim>::value(const Point<dim>  &p,
+                                   const unsigned int component) const
+    {
+      return checked(parser->value(p, component), p, component);
+    }
+
+
+
+    template <int dim>
+    void
+    ExpressionFunction<dim>::vector_value(const Point<dim> &p,
+                                          Vector<double>   &values) const
+    {
+      parser->vector_value(p, values);
+      for (unsigned int c = 0; c < values.size(); ++c)
+        values[c] = checked(values[c], p, c);
+    }
+
+
+
+    template <int dim>
+    const std::string &
+    ExpressionFunction<dim>::failure() const
+    {
+      return first_failure;
+    }
+
+
+
+    template <int dim>
+    void
+    ElasticSolid<dim>::check_expressions() const
+    {
+      std::string failure = body_force->failure();
+      for (const auto &f : tractions)
+        if (failure.empty())
+          failure = f->failure();
+      for (const auto &f : dirichlet_functions)
+        if (failure.empty())
+          failure = f->failure();
+      const unsigned int rank  = Utilities::MPI::this_mpi_process(communicator);
+      const unsigned int first = Utilities::MPI::min(
+        failure.empty() ? numbers::invalid_unsigned_int : rank, communicator);
+      if (first == numbers::invalid_unsigned_int)
+        return;
+      failure = Utilities::MPI::broadcast(communicator, failure, first);
+      throw InputError(failure);
+    }
+
+
+
+    template <int dim>
     void
     ElasticSolid<dim>::interpolate(const Function<dim> &f, VectorType &v) const
     {
@@ -339,7 +469,7 @@ namespace InvertibleElasticity
     ElasticSolid<dim>::setup_loads()
     {
       auto make = [](const std::string &expression, const std::string &entry) {
-        return make_vector_function<dim>(expression, entry);
+        return std::make_unique<ExpressionFunction<dim>>(expression, entry);
       };
       body_force = make(parameters.loading.body_force, "Loading/Body force");
       for (unsigned int k = 0; k < parameters.boundary.traction.size(); ++k)
@@ -554,6 +684,7 @@ namespace InvertibleElasticity
         if (locally_owned_dofs.is_element(dof))
           u[dof] = value;
       u.compress(VectorOperation::insert);
+      check_expressions();
     }
 
 
@@ -593,6 +724,7 @@ namespace InvertibleElasticity
         if (locally_owned_dofs.is_element(dof))
           v[dof] = (value - before[dof]) / (2 * h);
       v.compress(VectorOperation::insert);
+      check_expressions();
     }
 
 
@@ -611,6 +743,7 @@ namespace InvertibleElasticity
         if (locally_owned_dofs.is_element(dof))
           a[dof] = (value - 2 * now[dof] + before[dof]) / (h * h);
       a.compress(VectorOperation::insert);
+      check_expressions();
     }
 
 
@@ -631,6 +764,8 @@ namespace InvertibleElasticity
 
 
 
+    template class ExpressionFunction<2>;
+    template class ExpressionFunction<3>;
     template class ElasticSolid<2>;
     template class ElasticSolid<3>;
     template std::unique_ptr<FunctionParser<2>>

@@ -67,7 +67,8 @@ namespace InvertibleElasticity
       void
       check_expression(const std::string &expression, const std::string &entry)
       {
-        FunctionParser<dim> function(dim);
+        FunctionParser<dim>  function(dim);
+        CaptureStandardError quiet;
         try
           {
             function.initialize(expression_variables(dim),

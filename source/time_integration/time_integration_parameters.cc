@@ -2,6 +2,7 @@
 #include <invertible_elasticity/time_integration/time_integration_parameters.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 namespace InvertibleElasticity
@@ -38,6 +39,13 @@ namespace InvertibleElasticity
                         "at which the state is reported (statistics, "
                         "probes, output), IDA choosing its own steps. Empty: "
                         "Loading/Time step (whose default is 1).");
+      prm.declare_entry("Maximum number of steps",
+                        "1000000",
+                        Patterns::Integer(1),
+                        "A run whose End time / Time step exceeds this is "
+                        "refused before it starts (a Time step of 1e-300 "
+                        "would never end); raise it for a run that really "
+                        "needs more steps.");
       prm.declare_entry("Mass matrix",
                         "lumped",
                         Patterns::Selection("lumped|consistent"),
@@ -134,6 +142,22 @@ namespace InvertibleElasticity
       time_step = get_time_entry(prm, "Time step");
 
       prm.enter_subsection("Time integration");
+      maximum_steps = prm.get_integer("Maximum number of steps");
+      {
+        const double steps = std::ceil(end_time / time_step * (1. - 1e-12));
+        if (!(steps <= maximum_steps))
+          {
+            char text[64];
+            std::snprintf(text, sizeof(text), "%.3g", steps);
+            throw InputError(
+              "Time integration/Time step: End time / Time step asks for " +
+              std::string(text) +
+              " steps, more than Time integration/Maximum number of steps "
+              "= " +
+              std::to_string(maximum_steps) +
+              " (raise it if the run really needs them).");
+          }
+      }
       scheme =
         parse_selection<Scheme>(prm.get("Scheme"),
                                 {{"static", Scheme::static_loading},

@@ -3,6 +3,8 @@
 
 #include <deal.II/base/exceptions.h>
 
+#include <iostream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -66,6 +68,26 @@ namespace InvertibleElasticity
         return value;
     throw InputError(entry + ": unknown value '" + text + "'.");
   }
+
+  /**
+   * Captures what is written to std::cerr while it lives. deal.II's
+   * FunctionParser prints muParser's five-line report of a syntax error to
+   * std::cerr before it throws; the program reports the error itself, on
+   * one line.
+   */
+  class CaptureStandardError
+  {
+  public:
+    CaptureStandardError();
+    ~CaptureStandardError();
+    CaptureStandardError(const CaptureStandardError &) = delete;
+    CaptureStandardError &
+    operator=(const CaptureStandardError &) = delete;
+
+  private:
+    std::stringstream captured;
+    std::streambuf   *original;
+  };
 
   /// The "additional information" of a deal.II exception (e.g. a parse
   /// error of ParameterHandler or GridIn) on one line, for an InputError.

@@ -13,6 +13,7 @@
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/trilinos_sparsity_pattern.h>
 #include <deal.II/lac/trilinos_vector.h>
+#include <deal.II/lac/vector.h>
 
 #include <functional>
 #include <map>
@@ -25,6 +26,44 @@ namespace InvertibleElasticity
   {
     using namespace dealii;
     using VectorType = TrilinosWrappers::MPI::Vector;
+
+    /**
+     * A vector expression of x, y, (z), t from the parameter file (a load,
+     * a prescribed displacement) that watches its values: the first
+     * non-finite value it returns (1/(t-1) at t = 1, sqrt(0.4-t) after
+     * t = 0.4) is recorded with the entry, the component, the point and
+     * the time, and 0 returned in its place. ElasticSolid::check_expressions()
+     * turns a recorded value into an InputError on every rank, so that no
+     * NaN is silently dropped or surfaces later as a solver failure.
+     */
+    template <int dim>
+    class ExpressionFunction : public Function<dim>
+    {
+    public:
+      ExpressionFunction(const std::string &expression,
+                         const std::string &entry);
+
+      double
+      value(const Point<dim> &p, const unsigned int component) const override;
+
+      void
+      vector_value(const Point<dim> &p, Vector<double> &values) const override;
+
+      void
+      set_time(const double t) override;
+
+      /// What was wrong with the first non-finite value, or "".
+      const std::string &
+      failure() const;
+
+    private:
+      double
+      checked(const double value, const Point<dim> &p, unsigned int c) const;
+
+      std::unique_ptr<FunctionParser<dim>> parser;
+      const std::string                    entry;
+      mutable std::string                  first_failure;
+    };
 
     /**
      * The discretized elastic body, and nothing about time: the distributed
@@ -150,11 +189,18 @@ namespace InvertibleElasticity
       bool   energy_defined     = true;
       double max_youngs_modulus = 0.;
 
-      std::unique_ptr<FunctionParser<dim>>              body_force;
-      Tensor<1, dim>                                    gravity;
-      std::vector<std::unique_ptr<FunctionParser<dim>>> tractions;
-      std::map<types::boundary_id, unsigned int>        traction_of_boundary;
-      std::vector<std::unique_ptr<FunctionParser<dim>>> dirichlet_functions;
+      std::unique_ptr<ExpressionFunction<dim>>              body_force;
+      Tensor<1, dim>                                        gravity;
+      std::vector<std::unique_ptr<ExpressionFunction<dim>>> tractions;
+      std::map<types::boundary_id, unsigned int> traction_of_boundary;
+      std::vector<std::unique_ptr<ExpressionFunction<dim>>> dirichlet_functions;
+
+      /// Collective: throws InputError on every rank if a load or a
+      /// prescribed displacement returned a non-finite value on any rank
+      /// (the message of the lowest such rank: entry, point, time). Called
+      /// after every assembly and every application of boundary values.
+      void
+      check_expressions() const;
 
     private:
       /// The Dirichlet values of the prescribed DoFs at @p t.

@@ -56,10 +56,13 @@ namespace InvertibleElasticity
      */
     struct TimeIntegrationParameters
     {
-      Scheme     scheme      = Scheme::static_loading;
-      double     end_time    = 1.;
-      double     time_step   = 1.;
-      MassMatrix mass_matrix = MassMatrix::lumped;
+      Scheme scheme    = Scheme::static_loading;
+      double end_time  = 1.;
+      double time_step = 1.;
+      /// Time integration/Maximum number of steps: End time / Time step may
+      /// not exceed it.
+      unsigned long maximum_steps = 1000000;
+      MassMatrix    mass_matrix   = MassMatrix::lumped;
       /// Rayleigh damping \f$C = a M + b K_0\f$ (\f$K_0\f$: the tangent of
       /// the reference configuration): a in 1/s, b in s.
       double mass_damping      = 0.;
