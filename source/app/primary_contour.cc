@@ -6,15 +6,21 @@
 
 #include <algorithm>
 #include <array>
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <limits>
 #include <numeric>
+#include <spawn.h>
+#include <sys/wait.h>
 #include <vector>
+
+extern char **environ;
 
 namespace InvertibleElasticity
 {
@@ -158,9 +164,17 @@ namespace InvertibleElasticity
         const std::string folder = prm.get("Output folder");
         const bool        plot   = prm.get_bool("Plot");
         prm.leave_subsection();
+        if (!std::isfinite(lo) || !std::isfinite(hi) || !std::isfinite(slice))
+          throw InputError("Primary contour: Minimum stretch, Maximum "
+                           "stretch and Slice stretch must be finite.");
         if (!(hi > lo))
           throw InputError("Primary contour/Maximum stretch: must exceed the "
                            "minimum stretch.");
+        if (hi - lo > 1e6)
+          throw InputError("Primary contour/Maximum stretch: the range of " +
+                           std::to_string(hi - lo) +
+                           " is wider than 1e6; the energy is not "
+                           "representable over it.");
 
         const double                spacing = (hi - lo) / (n - 1);
         std::vector<GridPoint<dim>> grid(n * n);
@@ -174,6 +188,22 @@ namespace InvertibleElasticity
                 sigma[0] = slice;
               grid[j * n + i] = analyse(material.get_energy(), sigma);
             }
+
+        {
+          unsigned int n_defined = 0;
+          for (const auto &p : grid)
+            n_defined += std::isfinite(p.v_dot_g);
+          if (n_defined == 0)
+            throw InputError(
+              "Primary contour: the energy of Material/Model = " +
+              material_parameters.model +
+              (extension_name == "none" ?
+                 std::string() :
+                 " with Extension = " + extension_name) +
+              " has no finite gradient and Hessian on any point of the "
+              "grid (Extension = ife has no energy), so there is no "
+              "contour to draw.");
+        }
 
         // Marching squares on v.g, in cells whose corners are all defined
         // and whose eigenvectors agree in orientation (v is only defined up
@@ -215,19 +245,39 @@ namespace InvertibleElasticity
 
         // Files: written under temporary names, then renamed, so that a
         // failed run leaves an earlier result intact.
-        std::filesystem::create_directories(folder);
+        {
+          std::error_code error;
+          std::filesystem::create_directories(folder, error);
+          if (error || !std::filesystem::is_directory(folder))
+            throw OutputError("Primary contour/Output folder: cannot create "
+                              "the folder '" +
+                              folder + "'" +
+                              (error ? ": " + error.message() : "") + ".");
+        }
         const auto write = [&](const std::string &name, const auto &writer) {
           const std::string path      = folder + "/" + name,
                             temporary = path + ".tmp";
-          {
-            std::ofstream file(temporary);
-            if (!file)
-              throw InputError("Primary contour/Output folder: cannot write '" +
-                               temporary + "'.");
-            file << std::setprecision(10);
-            writer(file);
-          }
-          std::filesystem::rename(temporary, path);
+          std::ofstream file(temporary);
+          if (!file)
+            throw OutputError("Primary contour/Output folder: cannot write '" +
+                              temporary + "'.");
+          file << std::setprecision(10);
+          writer(file);
+          file.close();
+          if (!file)
+            {
+              std::error_code ignored;
+              std::filesystem::remove(temporary, ignored);
+              throw OutputError("Primary contour/Output folder: writing '" +
+                                temporary +
+                                "' failed (disk full or file too large?).");
+            }
+          std::error_code error;
+          std::filesystem::rename(temporary, path, error);
+          if (error)
+            throw OutputError("Primary contour/Output folder: cannot rename '" +
+                              temporary + "' to '" + path +
+                              "': " + error.message() + ".");
         };
         write("grid.csv", [&](std::ostream &file) {
           for (unsigned int i = 0; i < dim; ++i)
@@ -310,20 +360,48 @@ namespace InvertibleElasticity
 
         if (plot)
           {
-            const std::string command =
-              "/usr/bin/python3 '" INVERTIBLE_ELASTICITY_SOURCE_DIR
-              "/scripts/plot_primary_contour.py' '" +
-              folder + "'";
-            if (std::system(command.c_str()) != 0)
+            // Run as an argument vector, never through a shell: the folder
+            // name is the user's text.
+            const std::string script = INVERTIBLE_ELASTICITY_SOURCE_DIR
+              "/scripts/plot_primary_contour.py";
+            const std::string status =
+              run_program({"/usr/bin/python3", script, folder});
+            if (!status.empty())
               throw InputError(
-                "Primary contour/Plot: drawing with " + command +
-                " failed (is python3-matplotlib installed? scripts/setup "
-                "installs it).");
+                "Primary contour/Plot: drawing with /usr/bin/python3 " +
+                script + " failed (" + status +
+                "; is python3-matplotlib installed? scripts/setup installs "
+                "it; or set Plot = false).");
             out << "  wrote " << folder << "/primary_contour.png" << std::endl;
           }
         return 0;
       }
     } // namespace
+
+
+
+    std::string
+    run_program(const std::vector<std::string> &arguments)
+    {
+      std::vector<char *> argv;
+      for (const auto &a : arguments)
+        argv.push_back(const_cast<char *>(a.c_str()));
+      argv.push_back(nullptr);
+      pid_t     pid = 0;
+      const int failed =
+        posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ);
+      if (failed != 0)
+        return "cannot start it: " + std::string(std::strerror(failed));
+      int status = 0;
+      while (waitpid(pid, &status, 0) < 0)
+        if (errno != EINTR)
+          return "cannot wait for it: " + std::string(std::strerror(errno));
+      if (WIFEXITED(status) && WEXITSTATUS(status) == 0)
+        return "";
+      if (WIFEXITED(status))
+        return "exit status " + std::to_string(WEXITSTATUS(status));
+      return "killed by signal " + std::to_string(WTERMSIG(status));
+    }
 
 
 

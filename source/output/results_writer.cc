@@ -18,6 +18,7 @@
 #include <iomanip>
 #include <limits>
 #include <sstream>
+#include <unistd.h>
 
 namespace InvertibleElasticity
 {
@@ -43,8 +44,9 @@ namespace InvertibleElasticity
         {
           std::ofstream out(temporary);
           out << text;
+          out.close();
           if (!out)
-            return "cannot write '" + temporary + "'.";
+            return "cannot write '" + temporary + "' (disk full?).";
         }
         std::error_code error;
         std::filesystem::rename(temporary, path, error);
@@ -61,7 +63,23 @@ namespace InvertibleElasticity
         std::ofstream out(path, std::ios::app);
         out << text;
         out.close();
-        return out ? std::string() : "cannot write '" + path + "'.";
+        return out ? std::string() :
+                     "cannot write '" + path + "' (disk full?).";
+      }
+
+
+
+      /// Whether @p path is a results folder of this program: a folder
+      /// whose statistics.csv starts with this program's header.
+      bool
+      is_results_folder(const std::string &path)
+      {
+        std::error_code error;
+        if (!std::filesystem::is_directory(path, error))
+          return false;
+        std::ifstream in(path + "/statistics.csv");
+        std::string   header;
+        return std::getline(in, header) && header.rfind("step,time,", 0) == 0;
       }
 
 
@@ -301,6 +319,9 @@ namespace InvertibleElasticity
       std::string       not_results, failure;
       std::error_code   same_error;
       bool              in_place = false;
+      if (is_root(solid.communicator))
+        failure = folder_lock.acquire(folder);
+      check_on_all_ranks(solid.communicator, failure);
       if (restart != nullptr)
         {
           last_step = restart->last_field_step;
@@ -363,14 +384,14 @@ namespace InvertibleElasticity
       if (is_root(solid.communicator))
         {
           std::error_code error;
-          for (const std::string &path : {folder, partial, folder + ".old"})
-            if (not_results.empty() && fs::exists(path, error) &&
-                !(fs::is_directory(path, error) &&
-                  fs::exists(path + "/statistics.csv", error)))
+          for (const std::string &path : {folder, partial})
+            if (not_results.empty() &&
+                (fs::exists(path, error) || fs::is_symlink(path, error)) &&
+                !is_results_folder(path))
               not_results = "Output/Output folder: '" + path +
                             "' exists and is not a results folder of this "
-                            "program (it has no statistics.csv); remove it or "
-                            "choose another Output folder.";
+                            "program (it has no statistics.csv of ours); "
+                            "remove it or choose another Output folder.";
           if (not_results.empty())
             {
               fs::remove_all(partial, error);
@@ -486,12 +507,45 @@ namespace InvertibleElasticity
       data_out.build_patches(*solid.mapping,
                              solid.parameters.finite_element.degree);
 
-      std::string pvtu;
-      std::string failure;
+      // Every rank writes its piece, rank 0 the .pvtu record; each stream
+      // is checked after it is closed (a full disk shows only then).
+      const unsigned int n_ranks =
+        Utilities::MPI::n_mpi_processes(solid.communicator);
+      const unsigned int rank =
+        Utilities::MPI::this_mpi_process(solid.communicator);
+      auto padded = [](const unsigned int value, const unsigned int digits) {
+        std::string text = std::to_string(value);
+        return std::string(text.size() < digits ? digits - text.size() : 0,
+                           '0') +
+               text;
+      };
+      const unsigned int rank_digits = std::to_string(n_ranks - 1).size();
+      const std::string  stem  = parameters.base_name + "_" + padded(step, 4);
+      auto               piece = [&](const unsigned int r) {
+        return stem + "." + padded(r, rank_digits) + ".vtu";
+      };
+      const std::string pvtu = stem + ".pvtu";
+      std::string       failure;
       try
         {
-          pvtu = data_out.write_vtu_with_pvtu_record(
-            partial + "/", parameters.base_name, step, solid.communicator, 4);
+          const std::string file = partial + "/" + piece(rank);
+          std::ofstream     out(file);
+          data_out.write_vtu(out);
+          out.close();
+          if (!out)
+            failure = "cannot write '" + file + "' (disk full?).";
+          if (failure.empty() && rank == 0)
+            {
+              std::vector<std::string> pieces;
+              for (unsigned int r = 0; r < n_ranks; ++r)
+                pieces.push_back(piece(r));
+              const std::string record = partial + "/" + pvtu;
+              std::ofstream     out(record);
+              data_out.write_pvtu_record(out, pieces);
+              out.close();
+              if (!out)
+                failure = "cannot write '" + record + "' (disk full?).";
+            }
         }
       catch (const ExceptionBase &)
         {
@@ -580,20 +634,48 @@ namespace InvertibleElasticity
       std::string failure;
       if (is_root(solid.communicator))
         {
+          // An earlier FOLDER is moved aside under a name no one uses,
+          // replaced, and only then removed: nothing but FOLDER (checked to
+          // be an earlier run's results) and our own FOLDER.partial is ever
+          // renamed or deleted.
           namespace fs            = std::filesystem;
           const std::string final = parameters.folder;
-          const std::string old   = final + ".old";
           std::error_code   error;
-          fs::remove_all(old, error);
-          if (fs::exists(final, error))
-            fs::rename(final, old, error);
-          if (!error)
-            fs::rename(partial, final, error);
-          if (error)
-            failure = "cannot rename '" + partial + "' to '" + final +
-                      "': " + error.message() + ".";
-          else
-            fs::remove_all(old, error);
+          std::string       aside;
+          if (fs::exists(final, error) || fs::is_symlink(final, error))
+            {
+              if (!is_results_folder(final))
+                failure = "'" + final +
+                          "' appeared during the run and is not a results "
+                          "folder of this program; the results stay in '" +
+                          partial + "'.";
+              else
+                {
+                  for (unsigned int k = 0;
+                       aside.empty() || fs::exists(aside, error);
+                       ++k)
+                    aside = final + ".replaced-" + std::to_string(::getpid()) +
+                            "-" + std::to_string(k);
+                  fs::rename(final, aside, error);
+                  if (error)
+                    failure = "cannot move the earlier '" + final +
+                              "' aside: " + error.message() + ".";
+                }
+            }
+          if (failure.empty())
+            {
+              fs::rename(partial, final, error);
+              if (error)
+                {
+                  failure = "cannot rename '" + partial + "' to '" + final +
+                            "': " + error.message() + ".";
+                  if (!aside.empty())
+                    fs::rename(aside, final, error);
+                }
+              else if (!aside.empty())
+                fs::remove_all(aside, error);
+            }
+          folder_lock.release();
         }
       check_on_all_ranks(solid.communicator, failure);
       if (is_root(solid.communicator))

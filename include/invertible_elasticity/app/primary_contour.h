@@ -3,6 +3,7 @@
 
 #include <iosfwd>
 #include <string>
+#include <vector>
 
 namespace InvertibleElasticity
 {
@@ -22,6 +23,13 @@ namespace InvertibleElasticity
      */
     int
     run_primary_contour(const std::string &parameter_file, std::ostream &out);
+
+    /// Run the program arguments[0] (an absolute path) with the arguments
+    /// that follow, as an argument vector (no shell sees them), and wait
+    /// for it; an empty string if it exited with status 0, else what
+    /// happened ("exit status 1", "killed by signal 9", "cannot start it").
+    std::string
+    run_program(const std::vector<std::string> &arguments);
   } // namespace App
 } // namespace InvertibleElasticity
 

@@ -3,6 +3,7 @@
 
 #include <invertible_elasticity/assembly/assembler.h>
 #include <invertible_elasticity/output/checkpoint.h>
+#include <invertible_elasticity/output/folder_lock.h>
 #include <invertible_elasticity/solid/elastic_solid.h>
 
 #include <deal.II/base/timer.h>
@@ -144,6 +145,8 @@ namespace InvertibleElasticity
         std::pair<typename DoFHandler<dim>::active_cell_iterator, Point<dim>>>
                                 probe_cells;
       std::vector<unsigned int> probe_index;
+      /// Rank 0's lock of the Output folder, from prepare_folder() on.
+      FolderLock folder_lock;
     };
 
     /**
