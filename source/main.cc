@@ -10,9 +10,23 @@
 
 #include <iostream>
 #include <string>
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace
 {
+  /// @p status, once what was written to std::cout has reached it (a full
+  /// disk or /dev/full as standard output is an I/O failure, status 5).
+  int
+  checked_output(const int status)
+  {
+    std::cout.flush();
+    if (!std::cout)
+      throw InvertibleElasticity::OutputError(
+        "cannot write the standard output.");
+    return status;
+  }
+
   const char *usage =
     "Usage:\n"
     "  [mpirun -np N] invertible-elasticity FILE.prm\n"
@@ -34,7 +48,7 @@ namespace
     "  invertible-elasticity --print-parameters\n"
     "      print every parameter with its default and documentation\n"
     "  invertible-elasticity --help\n";
-}
+} // namespace
 
 int
 main(int argc, char **argv)
@@ -60,29 +74,49 @@ main(int argc, char **argv)
         {
           dealii::ParameterHandler prm;
           App::declare_program_parameters(prm);
-          prm.print_parameters(
-            std::cout,
-            dealii::ParameterHandler::PRM |
-              dealii::ParameterHandler::KeepDeclarationOrder);
+          try
+            {
+              prm.print_parameters(
+                std::cout,
+                dealii::ParameterHandler::PRM |
+                  dealii::ParameterHandler::KeepDeclarationOrder);
+            }
+          catch (const dealii::ExceptionBase &)
+            {
+              throw OutputError("cannot write the standard output.");
+            }
+          std::cout.flush();
+          if (!std::cout)
+            throw OutputError("cannot write the standard output.");
           return 0;
         }
       if (mode == "--material-point" && argc == 3)
-        return App::run_material_point_driver(argv[2],
-                                              std::cin,
-                                              std::cout,
-                                              std::cerr);
+        {
+          struct stat status;
+          if (fstat(STDIN_FILENO, &status) == 0 && S_ISDIR(status.st_mode))
+            throw OutputError("cannot read the standard input: it is a "
+                              "folder.");
+          return App::run_material_point_driver(argv[2],
+                                                std::cin,
+                                                std::cout,
+                                                std::cerr);
+        }
       if (mode == "--mesh-info" && argc == 3)
-        return App::run_mesh_info(argv[2], std::cout);
+        return checked_output(App::run_mesh_info(argv[2], std::cout));
       if (mode == "--primary-contour" && argc == 3)
-        return App::run_primary_contour(argv[2], std::cout);
+        return checked_output(App::run_primary_contour(argv[2], std::cout));
       if (mode == "--restart" && argc == 4)
         return App::run_simulation(argv[3], argv[2]);
       if (argc == 2 && mode.rfind("-", 0) != 0)
         return App::run_simulation(argv[1]);
-      std::cerr << "invertible-elasticity: unknown command line";
-      for (int i = 1; i < argc; ++i)
-        std::cerr << ' ' << argv[i];
-      std::cerr << "\n" << usage;
+      if (root)
+        {
+          std::cerr << "invertible-elasticity: error: unknown command line '";
+          for (int i = 1; i < argc; ++i)
+            std::cerr << (i > 1 ? " " : "") << argv[i];
+          std::cerr << "'; 'invertible-elasticity --help' shows the usage."
+                    << std::endl;
+        }
       return 2;
     }
   catch (const InputError &e)
@@ -102,6 +136,12 @@ main(int argc, char **argv)
       if (root)
         std::cerr << "invertible-elasticity: error: " << e.what() << std::endl;
       return 5;
+    }
+  catch (const RequirementFailure &e)
+    {
+      if (root)
+        std::cerr << "invertible-elasticity: error: " << e.what() << std::endl;
+      return 6;
     }
   catch (const dealii::ExceptionBase &e)
     {

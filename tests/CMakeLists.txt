@@ -68,6 +68,7 @@ add_subdirectory(mesh)
 add_subdirectory(simulation)
 add_subdirectory(dynamics)
 add_subdirectory(solver)
+add_subdirectory(hostile)
 
 # Formatting: every C++ file must be as clang-format (with .clang-format)
 # leaves it.

@@ -1,5 +1,6 @@
 #include <invertible_elasticity/app/material_point_driver.h>
 #include <invertible_elasticity/app/program_parameters.h>
+#include <invertible_elasticity/base/errors.h>
 #include <invertible_elasticity/material/hyperelastic_material.h>
 
 #include <cerrno>
@@ -63,9 +64,16 @@ namespace InvertibleElasticity
                 reason = "'" + word + "' is not a number";
                 return false;
               }
-            if (errno == ERANGE || !std::isfinite(x))
+            if (!std::isfinite(x) || (errno == ERANGE && std::abs(x) >= 1.))
               {
                 reason = "'" + word + "' is not a finite double";
+                return false;
+              }
+            if (errno == ERANGE || std::fpclassify(x) == FP_SUBNORMAL)
+              {
+                reason = "'" + word +
+                         "' is subnormal or underflows (below 2.2e-308); "
+                         "write 0 or a normal number";
                 return false;
               }
             numbers.push_back(x);
@@ -102,10 +110,25 @@ namespace InvertibleElasticity
             const auto first = line.find_first_not_of(" \t\r");
             if (first == std::string::npos || line[first] == '#')
               continue;
+            // Deformation gradients are ASCII numbers: a control byte or a
+            // byte above 127 means binary input, which is refused as a
+            // whole rather than answered with an error per "line".
+            for (const char c : line)
+              {
+                const auto byte = static_cast<unsigned char>(c);
+                if ((byte < 0x20 && c != '\t' && c != '\r') || byte >= 0x7f)
+                  throw InputError("input line " + std::to_string(line_number) +
+                                   ": holds the byte " + std::to_string(byte) +
+                                   ", not ASCII text (binary input?).");
+              }
+            if (line.size() > 10000)
+              throw InputError("input line " + std::to_string(line_number) +
+                               ": " + std::to_string(line.size()) +
+                               " characters, too long for dim^2 numbers.");
             if (!parse_numbers(line, dim * dim, numbers, reason))
               {
-                err << "invertible-elasticity: input line " << line_number
-                    << ": " << reason << "." << std::endl;
+                err << "invertible-elasticity: error: input line "
+                    << line_number << ": " << reason << "." << std::endl;
                 ++n_failed;
                 continue;
               }
@@ -116,8 +139,8 @@ namespace InvertibleElasticity
 
             if (!material.evaluate(F, response))
               {
-                err << "invertible-elasticity: input line " << line_number
-                    << ": the model '" << parameters.model
+                err << "invertible-elasticity: error: input line "
+                    << line_number << ": the model '" << parameters.model
                     << "' is not defined at this F (J = " << response.J
                     << "; it needs "
                     << material.get_energy().domain_description() << ")."
@@ -142,6 +165,24 @@ namespace InvertibleElasticity
                         dPdF.push_back(response.dPdF[i][j][k][l]);
                   }
               }
+            // A response that overflows (F of 1e200) has no answer in
+            // doubles; null is reserved for "no energy" (IFE).
+            bool finite = std::isfinite(response.J) &&
+                          (!response.has_energy || std::isfinite(response.psi));
+            for (const double x : P)
+              finite = finite && std::isfinite(x);
+            for (const double x : dPdF)
+              finite = finite && std::isfinite(x);
+            if (!finite)
+              {
+                err << "invertible-elasticity: error: input line "
+                    << line_number
+                    << ": the energy, stress or its derivative overflows a "
+                       "double at this F (its entries are too large)."
+                    << std::endl;
+                ++n_failed;
+                continue;
+              }
             out << "{\"psi\": ";
             if (response.has_energy)
               write_number(out, response.psi);
@@ -158,9 +199,14 @@ namespace InvertibleElasticity
             out << "}\n";
           }
         out.flush();
-        if (n_failed > 0)
-          err << "invertible-elasticity: " << n_failed
-              << " input line(s) could not be answered." << std::endl;
+        if (in.bad())
+          throw OutputError("cannot read the standard input (is it a "
+                            "folder?).");
+        if (!out)
+          throw OutputError("cannot write the standard output.");
+        if (n_failed > 1)
+          err << "invertible-elasticity: error: " << n_failed
+              << " input lines could not be answered." << std::endl;
         return n_failed == 0 ? 0 : 1;
       }
     } // namespace

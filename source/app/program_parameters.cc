@@ -72,8 +72,8 @@ namespace InvertibleElasticity
     read_parameter_file(ParameterHandler &prm, const std::string &filename)
     {
       declare_program_parameters(prm);
-      check_parameter_file(filename);
-      std::ifstream file(filename);
+      const ParameterFileIndex index = check_parameter_file(filename);
+      std::ifstream            file(filename);
       if (!file)
         throw InputError("cannot open the parameter file '" + filename + "'.");
       try
@@ -82,7 +82,7 @@ namespace InvertibleElasticity
         }
       catch (const ExceptionBase &e)
         {
-          throw InputError(single_line_message(e));
+          throw InputError(index.rewrite(single_line_message(e)));
         }
     }
   } // namespace App

@@ -162,6 +162,8 @@ namespace InvertibleElasticity
         : max_bytes(max_bytes)
       {}
 
+      ParameterFileIndex index;
+
       void
       scan(const std::string &filename, const std::string &what)
       {
@@ -213,8 +215,17 @@ namespace InvertibleElasticity
               filename + ":" + std::to_string(first_line) + ": ";
 
             std::string rest;
+            auto        path_of = [&](const std::string &name) {
+              std::string path;
+              for (const auto &s : sections)
+                path += (path.empty() ? "" : "/") + s;
+              return name.empty() ? path : path + "/" + name;
+            };
             if (starts_with_keyword(line, "subsection", rest))
-              sections.push_back(normalize(rest));
+              {
+                sections.push_back(normalize(rest));
+                index.entries[{filename, first_line}] = path_of("");
+              }
             else if (starts_with_keyword(line, "end", rest))
               {
                 if (!sections.empty())
@@ -238,7 +249,8 @@ namespace InvertibleElasticity
                                    std::to_string(previous->second) +
                                    "); remove one of them.");
                 set_here.emplace(entry, first_line);
-                const std::string lower = lowercase(name);
+                index.entries[{filename, first_line}] = entry;
+                const std::string lower               = lowercase(name);
                 if (lower.find("file") == std::string::npos &&
                     lower.find("folder") == std::string::npos &&
                     lower.find("name") == std::string::npos)
@@ -335,11 +347,65 @@ namespace InvertibleElasticity
 
 
 
-  void
+  ParameterFileIndex
   check_parameter_file(const std::string   &filename,
                        const std::uintmax_t max_bytes)
   {
     Scanner scanner(max_bytes);
     scanner.scan(filename, "the parameter file ");
+    return scanner.index;
+  }
+
+
+
+  std::string
+  ParameterFileIndex::rewrite(const std::string &message) const
+  {
+    const std::string head = "Line <";
+    const auto        at   = message.find(head);
+    if (at == std::string::npos)
+      return message;
+    const auto line_end = message.find('>', at);
+    if (line_end == std::string::npos ||
+        message.compare(line_end + 1, 10, " of file <") != 0)
+      return message;
+    const auto file_end = message.find('>', line_end + 11);
+    if (file_end == std::string::npos)
+      return message;
+    const std::string number =
+      message.substr(at + head.size(), line_end - at - head.size());
+    const std::string file =
+      message.substr(line_end + 11, file_end - line_end - 11);
+    std::string rest = message.substr(file_end + 1);
+    while (!rest.empty() && (rest[0] == ':' || rest[0] == ' '))
+      rest.erase(0, 1);
+    unsigned long line = 0;
+    try
+      {
+        line = std::stoul(number);
+      }
+    catch (const std::exception &)
+      {
+        return message;
+      }
+    const auto entry = entries.find({file, static_cast<unsigned int>(line)});
+    return file + ":" + number + ": " +
+           (entry != entries.end() ? entry->second + ": " : std::string()) +
+           rest;
+  }
+
+
+
+  void
+  check_regular_file(const std::string &filename, const std::string &entry)
+  {
+    namespace fs = std::filesystem;
+    std::error_code       error;
+    const fs::file_status status = fs::status(filename, error);
+    if (error || !fs::exists(status))
+      throw InputError(entry + ": '" + filename + "' does not exist.");
+    if (!fs::is_regular_file(status))
+      throw InputError(entry + ": '" + filename +
+                       "' is not a regular file (a folder, device or FIFO).");
   }
 } // namespace InvertibleElasticity

@@ -39,7 +39,11 @@ namespace InvertibleElasticity
       while (!p.empty() && !fs::exists(p, error) && p != p.parent_path())
         p = p.parent_path();
       const fs::space_info space = fs::space(p, error);
-      return error ? INFINITY : static_cast<double>(space.available);
+      // A pseudo file system (/proc) has no capacity: creating the folder
+      // there fails and is reported as such.
+      if (error || space.capacity == 0)
+        return INFINITY;
+      return static_cast<double>(space.available);
     }
 
 

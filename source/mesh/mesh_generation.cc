@@ -1,4 +1,5 @@
 #include <invertible_elasticity/base/errors.h>
+#include <invertible_elasticity/base/parameter_file.h>
 #include <invertible_elasticity/base/resources.h>
 #include <invertible_elasticity/mesh/mesh_parameters.h>
 
@@ -218,13 +219,27 @@ namespace InvertibleElasticity
       {
         for (const auto &v : mesh.get_vertices())
           for (unsigned int i = 0; i < dim; ++i)
-            if (!std::isfinite(v[i]))
-              throw InputError(what +
-                               ": a vertex has a non-finite coordinate.");
+            {
+              if (!std::isfinite(v[i]))
+                throw InputError(what +
+                                 ": a vertex has a non-finite coordinate.");
+              // Volumes (h^dim) and energies must stay representable.
+              if (std::abs(v[i]) > 1e100)
+                throw InputError(what + ": a vertex coordinate of " +
+                                 Utilities::to_string(v[i]) +
+                                 " is beyond 1e100 (rescale with "
+                                 "Geometry/Scale).");
+            }
         for (const auto &cell : mesh.active_cell_iterators())
           {
             const double det = min_vertex_jacobian<dim>(cell);
             const double h   = cell->diameter();
+            if (!(h > 1e-100))
+              throw InputError(what + ": cell " +
+                               std::to_string(cell->active_cell_index()) +
+                               " has a diameter of " + Utilities::to_string(h) +
+                               ", below 1e-100 (coincident nodes, or rescale "
+                               "with Geometry/Scale).");
             if (!(det > 1e-12 * std::pow(h, dim)))
               throw InputError(
                 what + ": cell " + std::to_string(cell->active_cell_index()) +
@@ -250,6 +265,7 @@ namespace InvertibleElasticity
       const bool simplex = (parameters.cell_type == "simplex");
       if (parameters.source == "file")
         {
+          check_regular_file(parameters.file, "Geometry/Mesh file");
           std::ifstream in(parameters.file);
           if (!in)
             throw InputError("Geometry/Mesh file: cannot open '" +
@@ -257,6 +273,9 @@ namespace InvertibleElasticity
           const std::string extension =
             std::filesystem::path(parameters.file).extension().string();
           GridIn<dim> grid_in(mesh);
+          // GridIn's Abaqus reader prints a report with a stack trace to
+          // std::cerr before it throws; the error is reported on one line.
+          CaptureStandardError quiet;
           try
             {
               if (extension == ".msh")
@@ -272,9 +291,17 @@ namespace InvertibleElasticity
             }
           catch (const ExceptionBase &e)
             {
-              throw InputError("Geometry/Mesh file: cannot read '" +
-                               parameters.file +
-                               "': " + single_line_message(e));
+              const std::string message = single_line_message(e);
+              if (message.find("did not find any cells") != std::string::npos)
+                throw InputError("Geometry/Mesh file: '" + parameters.file +
+                                 "' holds no " + std::to_string(dim) +
+                                 "D cells (a mesh of another dimension? "
+                                 "Dimension = " +
+                                 std::to_string(dim) + ").");
+              throw InputError(
+                "Geometry/Mesh file: cannot read '" + parameters.file + "': " +
+                (message.empty() ? "not a valid " + extension + " mesh." :
+                                   message));
             }
           catch (const std::exception &e)
             {

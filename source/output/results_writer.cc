@@ -197,23 +197,28 @@ namespace InvertibleElasticity
           cell_rank.reinit(n_cells);
           cell_singular_values.assign(dim, Vector<float>(n_cells));
         }
-      FEValues<dim>                        fe_values(*solid.mapping,
+      FEValues<dim>               fe_values(*solid.mapping,
                               *solid.fe,
                               solid.quadrature,
                               update_gradients | update_JxW_values);
-      FEValues<dim>                        center_values(*solid.mapping,
+      FEValues<dim>               center_values(*solid.mapping,
                                   *solid.fe,
                                   solid.center_quadrature,
                                   update_gradients);
+      FEValues<dim>               vertex_values(*solid.mapping,
+                                  *solid.fe,
+                                  solid.vertex_quadrature,
+                                  update_gradients);
+      std::vector<Tensor<2, dim>> grad_u_vertex(solid.vertex_quadrature.size());
       const FEValuesExtractors::Vector     displacement(0);
       std::vector<Tensor<2, dim>>          grad_u(solid.quadrature.size());
       std::vector<Tensor<2, dim>>          grad_u_center(1);
       Material::MaterialPointResponse<dim> response;
 
       double       energy   = 0.;
-      unsigned int inverted = 0;
-      double       min_J    = std::numeric_limits<double>::max();
-      const auto   rank = Utilities::MPI::this_mpi_process(solid.communicator);
+      unsigned int inverted = 0, inverted_at_vertices = 0;
+      double       min_J = std::numeric_limits<double>::max();
+      const auto   rank  = Utilities::MPI::this_mpi_process(solid.communicator);
       for (const auto &cell : solid.dof_handler.active_cell_iterators())
         {
           if (!cell->is_locally_owned())
@@ -241,6 +246,21 @@ namespace InvertibleElasticity
             }
           energy += cell_energy;
           inverted += cell_inverted_flag ? 1 : 0;
+          vertex_values.reinit(cell);
+          vertex_values[displacement].get_function_gradients(ghosted,
+                                                             grad_u_vertex);
+          bool vertex_inverted = false;
+          for (const auto &G : grad_u_vertex)
+            {
+              Tensor<2, dim> F = G;
+              for (unsigned int i = 0; i < dim; ++i)
+                F[i][i] += 1.;
+              // The mapping's Jacobian too: J of x(X(xi)) relative to the
+              // reference cell's orientation is det(F) det(dX/dxi), and the
+              // mesh's cells are checked to have det(dX/dxi) > 0.
+              vertex_inverted = vertex_inverted || !(determinant(F) > 0);
+            }
+          inverted_at_vertices += vertex_inverted ? 1 : 0;
           if (!fill_cell_data)
             continue;
           center_values.reinit(cell);
@@ -263,7 +283,11 @@ namespace InvertibleElasticity
       summary.elastic_energy = Utilities::MPI::sum(energy, solid.communicator);
       summary.inverted_cells =
         Utilities::MPI::sum(inverted, solid.communicator);
-      summary.min_J = Utilities::MPI::min(min_J, solid.communicator);
+      summary.inverted_at_vertices =
+        Utilities::MPI::sum(inverted_at_vertices, solid.communicator);
+      summary.n_cells = solid.triangulation->n_global_active_cells();
+      summary.min_J   = Utilities::MPI::min(min_J, solid.communicator);
+      latest_summary  = summary;
       return summary;
     }
 
@@ -404,7 +428,8 @@ namespace InvertibleElasticity
                   partial + "/statistics.csv",
                   "step,time,dt,newton_iterations,linear_iterations,elastic_"
                   "energy,kinetic_energy,external_work,damping_dissipation,"
-                  "energy_balance_error,ida_order,inverted_cells,min_J,wall_"
+                  "energy_balance_error,ida_order,inverted_cells,inverted_at_"
+                  "vertices,min_J,wall_"
                   "seconds\n");
               if (failure.empty() && !parameters.probe_points.empty())
                 {
@@ -440,8 +465,9 @@ namespace InvertibleElasticity
               << ',' << record.kinetic_energy << ',' << record.external_work
               << ',' << record.damping_dissipation << ','
               << record.energy_balance_error << ',' << record.order << ','
-              << summary.inverted_cells << ',' << summary.min_J << ','
-              << std::setprecision(4) << record.wall_seconds << '\n';
+              << summary.inverted_cells << ',' << summary.inverted_at_vertices
+              << ',' << summary.min_J << ',' << std::setprecision(4)
+              << record.wall_seconds << '\n';
           failure = append(partial + "/statistics.csv", row.str());
         }
       check_on_all_ranks(solid.communicator, failure);
@@ -549,8 +575,8 @@ namespace InvertibleElasticity
         }
       catch (const ExceptionBase &)
         {
-          failure = "cannot write the fields of step " + std::to_string(step) +
-                    " into '" + partial + "'.";
+          failure =
+            "cannot write '" + partial + "/" + piece(rank) + "' (disk full?).";
         }
       // Any rank may have failed to write its piece.
       for (const auto &f :
@@ -773,7 +799,29 @@ namespace InvertibleElasticity
               << std::setprecision(1) << error.linfty_norm() << '\n';
         }
       if (is_root(solid.communicator))
-        stream << out.str() << std::flush;
+        {
+          stream << out.str() << std::flush;
+          if ((summary.inverted_cells > 0 ||
+               summary.inverted_at_vertices > 0) &&
+              !parameters.output.require_no_inverted)
+            std::cerr << "invertible-elasticity: warning: "
+                      << inverted_verdict(summary)
+                      << " at the end of the run: the body did not recover "
+                         "(Output/Require no inverted elements = true makes "
+                         "this an error)."
+                      << std::endl;
+        }
+    }
+
+
+
+    std::string
+    inverted_verdict(const StateSummary &summary)
+    {
+      return std::to_string(summary.inverted_cells) + " of " +
+             std::to_string(summary.n_cells) +
+             " cells are inverted at their quadrature points and " +
+             std::to_string(summary.inverted_at_vertices) + " at a vertex";
     }
 
 

@@ -51,10 +51,13 @@ namespace InvertibleElasticity
           outputs * (300. * n_cells + 2000. * n_ranks) +
           steps * (300. + 100. * output.probe_points.size()) +
           (output.checkpoint_interval > 0 ? 32. * n_dofs : 0.);
-        const double available = Resources::available_disk(output.folder);
+        const double      available = Resources::available_disk(output.folder);
+        const std::string entry     = output.time_interval > 0. ?
+                                        "Output/Output time interval" :
+                                        "Output/Output interval";
         if (bytes > available)
           throw InputError(
-            "Output/Output interval: the run would write " +
+            entry + ": the run would write " +
             Resources::format_count(outputs) + " field outputs and " +
             Resources::format_count(steps) + " steps of statistics, about " +
             Resources::format_bytes(bytes) + ", and the disk of '" +
@@ -62,7 +65,7 @@ namespace InvertibleElasticity
             " free (raise Output interval or Output time interval, or set "
             "Write fields = false).");
         if (outputs * (n_ranks + 1) > 1e6)
-          throw InputError("Output/Output interval: the run would write " +
+          throw InputError(entry + ": the run would write " +
                            Resources::format_count(outputs * (n_ranks + 1)) +
                            " files into one folder, more than 1e6 (raise "
                            "Output interval or Output time interval).");
@@ -192,6 +195,17 @@ namespace InvertibleElasticity
               IdaStepper<dim>(parts).run(u, v, restart.get());
               break;
           }
+        // A run that fails the file's requirement keeps its results in
+        // FOLDER.partial like any other failed run: only exit status 0
+        // publishes (and replaces an earlier FOLDER).
+        const Output::StateSummary &final = writer.final_summary();
+        if (parameters.output.require_no_inverted &&
+            (final.inverted_cells > 0 || final.inverted_at_vertices > 0))
+          throw RequirementFailure(
+            "Output/Require no inverted elements: " +
+            Output::inverted_verdict(final) +
+            " at the end of the run (its results are in '" +
+            writer.partial_folder() + "').");
         writer.publish();
         if (parameters.output.timer_summary)
           timer.print_wall_time_statistics(communicator);

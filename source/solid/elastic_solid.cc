@@ -272,6 +272,16 @@ namespace InvertibleElasticity
         parameters.finite_element.quadrature_points > 0 ?
           parameters.finite_element.quadrature_points :
           degree + 1;
+      // Fewer points under-integrate the stiffness: hourglass modes make
+      // the tangent singular.
+      const unsigned int needed = simplex ? degree : degree + 1;
+      if (n_points < needed)
+        throw InputError(
+          "Finite element/Quadrature points: " + std::to_string(n_points) +
+          (simplex ? " (QGaussSimplex order)" : " per direction") +
+          " under-integrate(s) degree-" + std::to_string(degree) +
+          " elements (hourglass modes, a singular tangent); use at least " +
+          std::to_string(needed) + ", or 0 for the default.");
       if (simplex && n_points > 4)
         throw InputError("Finite element/Quadrature points: simplex meshes "
                          "take at most 4 (QGaussSimplex), got " +
@@ -283,6 +293,8 @@ namespace InvertibleElasticity
           quadrature = QGaussSimplex<dim>(n_points);
           face_quadrature   = QGaussSimplex<dim - 1>(n_points);
           center_quadrature = QGaussSimplex<dim>(1);
+          vertex_quadrature =
+            Quadrature<dim>(FE_SimplexP<dim>(1).get_unit_support_points());
         }
       else
         {
@@ -291,6 +303,8 @@ namespace InvertibleElasticity
           quadrature = QGauss<dim>(n_points);
           face_quadrature   = QGauss<dim - 1>(n_points);
           center_quadrature = QGauss<dim>(1);
+          vertex_quadrature =
+            Quadrature<dim>(FE_Q<dim>(1).get_unit_support_points());
         }
 
       dof_handler.reinit(*triangulation);
@@ -440,6 +454,15 @@ namespace InvertibleElasticity
       for (const auto &f : dirichlet_functions)
         if (failure.empty())
           failure = f->failure();
+      throw_first_failure(failure);
+    }
+
+
+
+    template <int dim>
+    void
+    ElasticSolid<dim>::throw_first_failure(std::string failure) const
+    {
       const unsigned int rank  = Utilities::MPI::this_mpi_process(communicator);
       const unsigned int first = Utilities::MPI::min(
         failure.empty() ? numbers::invalid_unsigned_int : rank, communicator);
@@ -601,9 +624,10 @@ namespace InvertibleElasticity
         solution = 0.;
       else if (initial.type == Solver::InitialStateType::displacement)
         {
-          interpolate(*make_vector_function<dim>(initial.displacement,
-                                                 "Initial state/Displacement"),
-                      solution);
+          const ExpressionFunction<dim> f(initial.displacement,
+                                          "Initial state/Displacement");
+          interpolate(f, solution);
+          throw_first_failure(f.failure());
         }
       else if (initial.type == Solver::InitialStateType::collapsed)
         {
@@ -755,9 +779,11 @@ namespace InvertibleElasticity
       v                             = 0.;
       const std::string &expression = parameters.initial_state.velocity;
       if (!expression.empty())
-        interpolate(*make_vector_function<dim>(expression,
-                                               "Initial state/Velocity"),
-                    v);
+        {
+          const ExpressionFunction<dim> f(expression, "Initial state/Velocity");
+          interpolate(f, v);
+          throw_first_failure(f.failure());
+        }
       apply_boundary_velocities(0., v);
       check_finite(v, "Initial state/Velocity (or a Dirichlet rate at t = 0)");
     }

@@ -139,7 +139,8 @@ namespace InvertibleElasticity
       if (!problem.energy(u, energy) || !std::isfinite(energy))
         {
           result.failure = "the energy is not defined at the initial guess "
-                           "(an inverted element without extension?)";
+                           "(an inverted element without extension, or an "
+                           "energy that overflows a double?)";
           return result;
         }
       double tolerance = 0.;

@@ -5,6 +5,7 @@
 #include <deal.II/base/utilities.h>
 
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 
 namespace InvertibleElasticity
@@ -404,6 +405,14 @@ namespace InvertibleElasticity
                         "Optional exact solution (dim expressions of x, "
                         "y, (z), t): the largest nodal error of the final "
                         "state is printed (patch and closed-form tests).");
+      prm.declare_entry("Require no inverted elements",
+                        "false",
+                        Patterns::Bool(),
+                        "true: a run that ends with a cell inverted (J <= 0) "
+                        "at a quadrature point or at a vertex publishes its "
+                        "results but exits with status 6 instead of 0 (for "
+                        "scripts that test recovery). false: such a run "
+                        "prints a warning and exits with 0.");
       prm.declare_entry("Timer summary",
                         "true",
                         Patterns::Bool(),
@@ -442,6 +451,16 @@ namespace InvertibleElasticity
       write_vtu              = prm.get_bool("Write fields");
       reference_displacement = prm.get("Reference displacement");
       timer_summary          = prm.get_bool("Timer summary");
+      require_no_inverted    = prm.get_bool("Require no inverted elements");
+      // "./results/../results/" is "results": the folder, FOLDER.partial
+      // and FOLDER.lock must be siblings whatever the spelling.
+      {
+        std::string normal =
+          std::filesystem::path(folder).lexically_normal().string();
+        while (normal.size() > 1 && normal.back() == '/')
+          normal.pop_back();
+        folder = normal;
+      }
       const std::string last_component =
         folder.substr(folder.find_last_of('/') + 1);
       if (folder.empty() || last_component.empty() || last_component == "." ||
@@ -685,12 +704,34 @@ namespace InvertibleElasticity
               for (const auto &c :
                    Utilities::split_string_list(components, ','))
                 {
+                  if (c != "x" && c != "y" && c != "z")
+                    throw InputError(prefix + "Components: '" + c +
+                                     "' is not one of x, y, z.");
                   const unsigned int i = c[0] - 'x';
                   if (i >= dim)
                     throw InputError(prefix + "Components: '" + c +
                                      "' is not a component in 2D.");
+                  if (d.components[i])
+                    throw InputError(prefix + "Components: '" + c +
+                                     "' is listed twice.");
                   d.components[i] = true;
                 }
+              // One boundary id in two Dirichlet subsections would let the
+              // first one win silently where their components overlap.
+              for (const auto &other : boundary.dirichlet)
+                for (const auto id : d.boundary_ids)
+                  if (std::find(other.boundary_ids.begin(),
+                                other.boundary_ids.end(),
+                                id) != other.boundary_ids.end())
+                    for (unsigned int i = 0; i < dim; ++i)
+                      if (d.components[i] && other.components[i])
+                        throw InputError(
+                          prefix + "Boundary ids: id " + std::to_string(id) +
+                          " with component " + std::string(1, "xyz"[i]) +
+                          " is already prescribed by Boundary conditions/" +
+                          other.section +
+                          "; prescribe each component of a "
+                          "boundary in one subsection.");
               if (std::find(d.components.begin(), d.components.end(), true) ==
                   d.components.end())
                 throw InputError(prefix + "Components: none given.");

@@ -181,7 +181,8 @@ namespace InvertibleElasticity
         output.tangent = &matrix;
         if (!parts.assembler.assemble(request, tangent_state, output))
           throw SolverFailure("the tangent is not defined at this state (an "
-                              "inverted element without extension?)");
+                              "inverted element without extension, or an "
+                              "overflow?)");
       }
       TimerOutput::Scope scope(parts.timer, "linear solver setup");
       initialize_solver(*state.displacement);

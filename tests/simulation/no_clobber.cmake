@@ -25,7 +25,7 @@ foreach(_file statistics.csv solution.pvd solution_0000.pvtu solution_0000.0.vtu
   endif()
 endforeach()
 file(STRINGS no_clobber/results/statistics.csv _header LIMIT_COUNT 1)
-if(NOT _header STREQUAL "step,time,dt,newton_iterations,linear_iterations,elastic_energy,kinetic_energy,external_work,damping_dissipation,energy_balance_error,ida_order,inverted_cells,min_J,wall_seconds")
+if(NOT _header STREQUAL "step,time,dt,newton_iterations,linear_iterations,elastic_energy,kinetic_energy,external_work,damping_dissipation,energy_balance_error,ida_order,inverted_cells,inverted_at_vertices,min_J,wall_seconds")
   message(FATAL_ERROR "unexpected statistics.csv header: ${_header}")
 endif()
 file(READ no_clobber/results/solution.pvd _pvd)

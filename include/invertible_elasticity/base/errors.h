@@ -54,6 +54,15 @@ namespace InvertibleElasticity
     using std::runtime_error::runtime_error;
   };
 
+  /// A run that finished but whose result fails a requirement its
+  /// parameter file states (Output/Require no inverted elements): the
+  /// results are published, the exit status is 6.
+  class RequirementFailure : public std::runtime_error
+  {
+  public:
+    using std::runtime_error::runtime_error;
+  };
+
   /// The value of @p choices named @p text (the value of a selection
   /// entry); throws InputError naming @p entry for any other text, so that
   /// no selection falls back to a default silently.

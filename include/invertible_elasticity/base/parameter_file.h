@@ -2,7 +2,9 @@
 #define invertible_elasticity_base_parameter_file_h
 
 #include <cstdint>
+#include <map>
 #include <string>
+#include <utility>
 
 namespace InvertibleElasticity
 {
@@ -31,9 +33,37 @@ namespace InvertibleElasticity
    * joins the next line, '#' starts a comment, tabs are spaces, and
    * included files are opened relative to the working folder.
    */
-  void
+  struct ParameterFileIndex;
+
+  ParameterFileIndex
   check_parameter_file(const std::string &filename,
                        std::uintmax_t     max_bytes = 4u << 20);
+
+  /**
+   * What check_parameter_file() learnt of a file: the entry ("Material/
+   * Young's modulus") or subsection ("Material 1") each line of each file
+   * sets or opens, for messages of ParameterHandler that name only a line
+   * and the bare entry name.
+   */
+  struct ParameterFileIndex
+  {
+    std::map<std::pair<std::string, unsigned int>, std::string> entries;
+
+    /// ParameterHandler's message @p message ("Line <6> of file <a.prm>:
+    /// The entry value nan for the entry named Young's modulus does not
+    /// match ...") as "a.prm:6: Material/Young's modulus: The entry value
+    /// nan ..."; unchanged if it names no known line.
+    std::string
+    rewrite(const std::string &message) const;
+  };
+
+  /**
+   * Throws InputError (naming @p entry) unless @p filename is an existing
+   * regular file: a folder, device or FIFO given as a mesh would be read
+   * as garbage or block forever.
+   */
+  void
+  check_regular_file(const std::string &filename, const std::string &entry);
 
   /**
    * The first number in @p text that overflows a double or is subnormal or

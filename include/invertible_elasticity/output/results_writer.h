@@ -24,9 +24,14 @@ namespace InvertibleElasticity
     /// statistics and the output.
     struct StateSummary
     {
-      double       elastic_energy = 0.;
+      double elastic_energy = 0.;
+      /// Cells with J <= 0 at a quadrature point.
       unsigned int inverted_cells = 0;
-      double       min_J          = 0.;
+      /// Cells with J <= 0 at a vertex (a hexahedron can be inverted at a
+      /// corner with J > 0 at all its Gauss points).
+      unsigned int inverted_at_vertices = 0;
+      unsigned int n_cells              = 0;
+      double       min_J                = 0.;
     };
 
     /// One row of statistics.csv (besides the StateSummary).
@@ -79,6 +84,14 @@ namespace InvertibleElasticity
       void
       prepare_folder(const Checkpoint  *restart        = nullptr,
                      const std::string &restart_folder = "");
+
+      /// The summary of the state summarize() saw last (the final state
+      /// once a stepper has finished).
+      const StateSummary &
+      final_summary() const
+      {
+        return latest_summary;
+      }
 
       /// The fields written so far (time, .pvtu file).
       const std::vector<std::pair<double, std::string>> &
@@ -145,6 +158,7 @@ namespace InvertibleElasticity
         std::pair<typename DoFHandler<dim>::active_cell_iterator, Point<dim>>>
                                 probe_cells;
       std::vector<unsigned int> probe_index;
+      StateSummary              latest_summary;
       /// Rank 0's lock of the Output folder, from prepare_folder() on.
       FolderLock folder_lock;
     };
@@ -155,6 +169,11 @@ namespace InvertibleElasticity
      * @p assembler summed over its DoFs, per prescribed component), and,
      * if Output/Reference displacement is set, the largest nodal error.
      */
+    /// "3 of 64 cells are inverted at their quadrature points and 5 at a
+    /// vertex".
+    std::string
+    inverted_verdict(const StateSummary &summary);
+
     template <int dim>
     void
     report_final_state(const Solid::ElasticSolid<dim> &solid,

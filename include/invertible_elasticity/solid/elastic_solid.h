@@ -163,7 +163,10 @@ namespace InvertibleElasticity
       Quadrature<dim>                     quadrature;
       Quadrature<dim - 1>                 face_quadrature;
       /// One point per cell, for the cell fields of the output.
-      Quadrature<dim>           center_quadrature;
+      Quadrature<dim> center_quadrature;
+      /// The vertices of the reference cell, where a hexahedron may be
+      /// inverted although J > 0 at all its Gauss points.
+      Quadrature<dim>           vertex_quadrature;
       DoFHandler<dim>           dof_handler;
       IndexSet                  locally_owned_dofs;
       IndexSet                  locally_relevant_dofs;
@@ -201,6 +204,11 @@ namespace InvertibleElasticity
       /// after every assembly and every application of boundary values.
       void
       check_expressions() const;
+
+      /// Collective: throws InputError with the @p failure of the lowest
+      /// rank whose @p failure is not empty, on every rank.
+      void
+      throw_first_failure(std::string failure) const;
 
     private:
       /// The Dirichlet values of the prescribed DoFs at @p t.

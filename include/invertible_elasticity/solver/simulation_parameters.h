@@ -194,6 +194,9 @@ namespace InvertibleElasticity
       /// the largest nodal error against it is printed at the end.
       std::string reference_displacement;
       bool        timer_summary = true;
+      /// Output/Require no inverted elements: a run that ends with a cell
+      /// inverted at a quadrature point or a vertex exits with status 6.
+      bool require_no_inverted = false;
 
       /// Declare the entries of `subsection Output` (in it).
       static void

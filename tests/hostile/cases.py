@@ -1,0 +1,676 @@
+#!/usr/bin/env python3
+"""The hostile-input cases of invertible-elasticity: one entry per case.
+
+Usage: cases.py --list        one line per case: NAME PROCESSORS
+       cases.py --show NAME   the case as Python data
+
+Every case is a dict (made by case() below) with:
+
+  name      the test's name (ctest: hostile/<name>)
+  args      the command line after the executable; the parameter file of
+            the case is 'case.prm' in the working folder
+  prm       the text of case.prm (None: no case.prm)
+  files     {path: content} created before the run: str or bytes is a
+            file, DIR is a folder, FIFO a named pipe
+  pre_runs  [(args, status)]: runs of the program (serial) made before the
+            snapshot, e.g. an earlier run that published results/
+  after_pre {path: content} created (overwritten) after the pre-runs, e.g.
+            a user's marker in results/ or a damaged checkpoint header
+  stdin     str/bytes fed to standard input, DIR (a directory as stdin) or
+            None (/dev/null)
+  stdout_to a path standard output is redirected to (e.g. /dev/full);
+            stdout is then not checked
+  env       extra environment
+  fsize     RLIMIT_FSIZE in bytes (SIGXFSZ ignored: a full disk)
+  ranks     1, or 2 to run under mpiexec -n 2
+  status    the expected exit status (an int, or a tuple of allowed ones)
+  error     a regex the single error line (status != 0) must match; for
+            status 0, a regex that stdout + stderr must match (e.g. a
+            warning), or None
+  stdout_forbid  a regex standard output must not match (default: a nan or
+            inf as a word)
+  stdout_require a regex standard output must match
+  absent    paths that must not exist after the run (e.g. PWNED)
+  present   paths that must exist after the run
+  forbid_in_files {path: regex}: if the file exists it must not match
+  replaced  top-level names that a successful run may replace (an earlier
+            results/ is replaced by a new one)
+  special   None, 'lock' (a second run into the folder of a running one),
+            'stale_lock' (a run after one killed by SIGKILL)
+  timeout   seconds (a hang is a failure)
+  needs     a note when the case needs something the program does not
+            have yet (a new entry)
+  doc       one line: what the case attacks
+
+Exit statuses (the specification): 0 ok, 1 bad input, 2 bad command line,
+3 a bug (no case expects it), 4 non-convergence, 5 I/O failure naming the
+file, 6 a finished run that fails a requirement of the file
+(Output/Require no inverted elements).
+"""
+import re
+import sys
+
+DIR = ("dir",)
+FIFO = ("fifo",)
+NEW_ENTRY = "new entry Output/Require no inverted elements"
+
+CASES = []
+
+
+def case(name, args=("case.prm",), prm=None, status=1, error=None, **kw):
+    c = dict(name=name, args=list(args), prm=prm, status=status, error=error,
+             files={}, pre_runs=[], after_pre={}, stdin=None, stdout_to=None,
+             env={}, fsize=None, ranks=1, stdout_forbid=r"(?i)(?<![a-z_])[-+]?(nan|inf)(?![a-z_])",
+             stdout_require=None, absent=[], present=[], forbid_in_files={},
+             replaced=[], special=None, timeout=10, needs=None, doc="")
+    for key in kw:
+        assert key in c, "unknown case key %s" % key
+    c.update(kw)
+    for pattern in [c["error"], c["stdout_forbid"], c["stdout_require"]] + list(c["forbid_in_files"].values()):
+        if pattern:
+            re.compile(pattern)
+    assert not any(x["name"] == name for x in CASES), name
+    CASES.append(c)
+    return c
+
+
+def mpi(name, **kw):
+    """A case on 2 MPI ranks."""
+    return case(name, ranks=2, **kw)
+
+
+# ----------------------------------------------------------------------
+# Parameter file builders.
+def P(dim=2, geometry="", output="", rest="", subdivisions=None):
+    """A tiny parameter file: Dimension, Geometry (1 subdivision per
+    direction unless given), the rest, Output (no timer table)."""
+    if subdivisions is None and "Subdivisions" not in geometry:
+        subdivisions = ", ".join(["1"] * dim)
+    g = ("  set Subdivisions = %s\n" % subdivisions) if subdivisions else ""
+    return ("set Dimension = %d\nsubsection Geometry\n%s%send\n%s"
+            "subsection Output\n  set Timer summary = false\n%send\n"
+            % (dim, g, geometry, rest, output))
+
+
+def sec(name, body):
+    return "subsection %s\n%send\n" % (name, body)
+
+
+def s(entry, value):
+    return "  set %s = %s\n" % (entry, value)
+
+
+def material(*entries):
+    return sec("Material", "".join(s(k, v) for k, v in entries))
+
+
+def fixed_left(extra=""):
+    """Dirichlet 1 on boundary 0 (x = 0) plus EXTRA inside Boundary
+    conditions."""
+    return sec("Boundary conditions",
+               "  subsection Dirichlet 1\n    set Boundary ids = 0\n  end\n"
+               + extra)
+
+
+def static_steps(end="1", dt="0.5"):
+    return sec("Loading", s("End time", end) + s("Time step", dt))
+
+
+def dynamic(end="0.2", dt="0.1", scheme="backward euler", extra=""):
+    return sec("Time integration", s("Scheme", scheme) + s("End time", end)
+               + s("Time step", dt) + extra)
+
+
+# A small dynamic run of many cheap steps (a clamped square under gravity,
+# no field output): about 0.5 ms per step; STEPS = 6000 takes ~3 s.
+def long_run(steps=6000):
+    return P(2, subdivisions="2, 2",
+             rest=material(("Young's modulus", "1000"), ("Density", "1"))
+             + fixed_left()
+             + sec("Loading", s("Gravity", "0, -1"))
+             + dynamic(end=str(steps), dt="1")
+             + sec("Linear solver", s("Type", "direct")),
+             output=s("Write fields", "false"))
+
+
+# A run with checkpoints (2D scattered square, backward Euler, 4 steps).
+CHECKPOINTED = P(2, subdivisions="2, 2",
+                 rest=material(("Extension", "c2"),
+                               ("Tangent projection", "blocks"),
+                               ("Young's modulus", "1000"), ("Density", "1"))
+                 + sec("Initial state", s("Type", "scattered"))
+                 + dynamic(end="0.2", dt="0.05")
+                 + sec("Linear solver", s("Type", "direct")),
+                 output=s("Checkpoint interval", "1"))
+
+
+# ----------------------------------------------------------------------
+# Meshes, inline.
+def gmsh(nodes, elements):
+    """A Gmsh 2.2 ASCII file; NODES: [(x, y, z)], ELEMENTS: [(type,
+    physical, [node numbers])]."""
+    out = ["$MeshFormat", "2.2 0 8", "$EndMeshFormat", "$Nodes",
+           str(len(nodes))]
+    out += ["%d %s %s %s" % ((i + 1,) + tuple(n)) for i, n in enumerate(nodes)]
+    out += ["$EndNodes", "$Elements", str(len(elements))]
+    for i, (t, phys, ns) in enumerate(elements):
+        out.append("%d %d 2 %d %d %s" % (i + 1, t, phys, phys,
+                                         " ".join(map(str, ns))))
+    out += ["$EndElements"]
+    return "\n".join(out) + "\n"
+
+
+SQUARE_NODES = [(0, 0, 0), (1, 0, 0), (1, 1, 0), (0, 1, 0)]
+SQUARE = gmsh(SQUARE_NODES, [(3, 1, [1, 2, 3, 4])])
+CUBE_NODES = [(0, 0, 0), (1, 0, 0), (1, 1, 0), (0, 1, 0),
+              (0, 0, 1), (1, 0, 1), (1, 1, 1), (0, 1, 1)]
+CUBE = gmsh(CUBE_NODES, [(5, 1, [1, 2, 3, 4, 5, 6, 7, 8])])
+
+
+def mesh_prm(name, dim=2, mode_rest=""):
+    return P(dim, geometry=s("Mesh source", "file") + s("Mesh file", name),
+             subdivisions="", rest=mode_rest)
+
+
+# ======================================================================
+# Command line: exit status 2, one line.
+case("cli_no_arguments", args=[], status=2, error=r"(?i)usage|argument|command line",
+     doc="no argument at all")
+case("cli_unknown_option", args=["--frobnicate", "case.prm"], prm=P(), status=2,
+     error=r"--frobnicate", doc="an unknown option")
+case("cli_mesh_info_without_file", args=["--mesh-info"], status=2,
+     error=r"--mesh-info", doc="--mesh-info and no file")
+case("cli_material_point_without_file", args=["--material-point"], status=2,
+     error=r"--material-point", doc="--material-point and no file")
+case("cli_restart_without_file", args=["--restart", "results"], status=2,
+     error=r"--restart", doc="--restart FOLDER and no parameter file")
+case("cli_too_many_arguments", args=["case.prm", "case.prm"], prm=P(), status=2,
+     error=r"(?i)argument|command line", doc="two parameter files")
+case("cli_print_parameters_extra", args=["--print-parameters", "x.prm"],
+     status=2, error=r"--print-parameters|x\.prm",
+     doc="--print-parameters takes no argument")
+case("cli_missing_parameter_file", args=["nothere.prm"], status=1,
+     error=r"nothere\.prm", doc="a parameter file that does not exist")
+case("cli_print_parameters_ok", args=["--print-parameters"], status=0,
+     stdout_require=r"subsection Material", stdout_forbid=None,
+     doc="control: --print-parameters works")
+case("cli_print_parameters_lists_new_entry", args=["--print-parameters"],
+     status=0, stdout_require=r"Require no inverted elements",
+     stdout_forbid=None, needs=NEW_ENTRY,
+     doc="--print-parameters documents Output/Require no inverted elements")
+case("cli_stdout_full", args=["--print-parameters"], stdout_to="/dev/full",
+     status=5, error=r"(?i)stdout|standard output",
+     doc="standard output on a full device: an I/O failure (5), not a bug (own attack)")
+
+# ======================================================================
+# Parameter files.
+case("prm_self_include", prm="set Dimension = 2\ninclude case.prm\n",
+     error=r"(?i)include.*case\.prm|case\.prm.*include",
+     doc="a file that includes itself (segfaulted with an earlier binary)")
+case("prm_include_cycle", prm="set Dimension = 2\ninclude b.prm\n",
+     files={"b.prm": "include case.prm\n"}, error=r"(?i)include",
+     doc="two files that include each other")
+case("prm_include_missing", prm="set Dimension = 2\ninclude nothere.prm\n",
+     error=r"(?i)include.*nothere\.prm|nothere\.prm.*include",
+     doc="an include of a missing file")
+case("prm_include_then_override_ok",
+     prm="include base.prm\nsubsection Material\n  set Young's modulus = 2e6\nend\n",
+     files={"base.prm": P()}, status=0, present=["results/statistics.csv"],
+     doc="decision: a base file included, then an entry overridden, is not "
+         "'set twice in one file' (exit 0)")
+case("prm_directory", args=["adir"], files={"adir": DIR}, error=r"adir",
+     doc="a directory as parameter file (ran with defaults, exit 0, with an earlier binary)")
+case("prm_dev_zero", args=["/dev/zero"], error=r"/dev/zero",
+     doc="/dev/zero as parameter file (hangs)")
+case("prm_fifo", args=["pipe.prm"], files={"pipe.prm": FIFO}, error=r"pipe\.prm",
+     doc="a named pipe with no writer: refused, not a hang")
+case("prm_dev_null", args=["/dev/null"], error=r"/dev/null",
+     doc="decision: a parameter file must be a regular file, so /dev/null is refused")
+case("prm_empty_file_defaults", prm="", status=0,
+     present=["results/statistics.csv"],
+     doc="decision: an empty regular file means all defaults (exit 0)")
+case("prm_binary", prm=None, files={"case.prm": bytes((i * 97 + 13) % 256 for i in range(600))},
+     error=r"case\.prm", doc="a binary file: one printable line")
+case("prm_nul_byte", prm=None, files={"case.prm": b"set Dimension = 2\x00\nsubsection Geometry\nend\n"},
+     error=r"case\.prm|Dimension", doc="a NUL byte in a line (stderr must not carry it)")
+case("prm_unknown_entry", prm=P(rest=material(("Frobnicate", "1"))),
+     error=r"Material/Frobnicate", doc="an unknown entry, named with its section")
+case("prm_unknown_subsection", prm=P(rest=sec("Materials", s("Model", "stvk"))),
+     error=r"Materials", doc="an unknown subsection")
+case("prm_missing_end", prm="set Dimension = 2\nsubsection Material\n  set Model = stvk\n",
+     error=r"(?i)\bend\b|subsection", doc="a subsection without end")
+case("prm_entry_twice", prm=P(rest=material(("Young's modulus", "1e6"),
+                                            ("Young's modulus", "2e6"))),
+     error=r"Material/Young's modulus.*(?i:twice)",
+     doc="the same entry set twice in one file")
+case("prm_dirichlet_same_boundary_twice",
+     prm=P(rest=fixed_left("  subsection Dirichlet 2\n    set Boundary ids = 0\n  end\n")),
+     error=r"Boundary conditions/Dirichlet [12]/Boundary ids.*\b0\b",
+     doc="the same boundary id in Dirichlet 1 and Dirichlet 2 (accepted today)")
+case("prm_dirichlet3_bad_id",
+     prm=P(rest=fixed_left("  subsection Dirichlet 3\n    set Boundary ids = 9\n  end\n")),
+     error=r"Boundary conditions/Dirichlet 3/Boundary ids.*9",
+     doc="a bad boundary id named as Dirichlet 3")
+case("prm_vector_second_component_syntax",
+     prm=P(rest=fixed_left("  subsection Dirichlet 2\n    set Boundary ids = 1\n"
+                           "    set Displacement = 0; 0.1*(t\n  end\n")),
+     error=r"Boundary conditions/Dirichlet 2/Displacement",
+     doc="a syntax error in the second component: exit 1 at parse time")
+case("prm_muparser_unknown_function",
+     prm=P(rest=fixed_left() + sec("Loading", s("Body force", "0; foo(x)"))),
+     error=r"Loading/Body force", doc="an unknown function: one line")
+case("prm_undefined_variable",
+     prm=P(rest=sec("Initial state", s("Type", "displacement")
+                    + s("Displacement", "0.1*w; 0"))),
+     error=r"Initial state/Displacement.*\bw\b",
+     doc="an undefined variable: one line, no muParser block")
+case("prm_undefined_variable_traction",
+     prm=P(rest=fixed_left("  subsection Traction 1\n    set Boundary ids = 1\n"
+                           "    set Traction = q; 0\n  end\n")),
+     error=r"Boundary conditions/Traction 1/Traction",
+     doc="an undefined variable in a traction")
+case("prm_expression_three_components_2d",
+     prm=P(rest=fixed_left() + sec("Loading", s("Body force", "0; -9.81; 0"))),
+     error=r"Loading/Body force.*2 expressions",
+     doc="3 body force components in 2D (the text of the 3D default, '0; 0; 0', is taken as zero)")
+case("prm_unknown_model", prm=P(rest=material(("Model", "rubber"))),
+     error=r"Material/Model", doc="an unknown model")
+
+# ======================================================================
+# Numbers: refused naming the entry (overflow and subnormal as such).
+OVERFLOW, SUBNORMAL = r".*(?i:overflow)", r".*(?i:subnormal)"
+for tag, value, what in [("nan", "nan", ""), ("inf", "inf", ""),
+                         ("overflow", "1e309", OVERFLOW),
+                         ("subnormal", "1e-310", SUBNORMAL)]:
+    case("num_youngs_modulus_" + tag,
+         prm=P(rest=material(("Young's modulus", value))),
+         error=r"Material/Young's modulus" + what, doc="Young's modulus = " + value)
+for tag, value in [("nan", "nan"), ("half", "0.5")]:
+    case("num_poissons_ratio_" + tag, prm=P(rest=material(("Poisson's ratio", value))),
+         error=r"Material/Poisson's ratio", doc="Poisson's ratio = " + value)
+for tag, value, what in [("inf", "inf", ""), ("subnormal", "1e-310", SUBNORMAL)]:
+    case("num_density_" + tag,
+         prm=P(rest=material(("Density", value)) + fixed_left() + dynamic()),
+         error=r"Material/Density" + what, doc="Density = " + value)
+for tag, value, what in [("nan", "nan", ""), ("zero", "0", ""),
+                         ("subnormal", "1e-310", SUBNORMAL),
+                         ("overflow", "1e309", OVERFLOW)]:
+    case("num_time_step_" + tag, prm=P(rest=fixed_left() + dynamic(dt=value)),
+         error=r"Time integration/Time step" + what, doc="Time step = " + value)
+case("num_corner_nan", prm=P(geometry=s("Lower corner", "nan, 0")),
+     error=r"Geometry/Lower corner", doc="a NaN corner")
+case("num_corner_overflow", prm=P(geometry=s("Upper corner", "1e309, 1")),
+     error=r"Geometry/Upper corner" + OVERFLOW, doc="an overflowing corner")
+case("num_corner_subnormal", prm=P(geometry=s("Upper corner", "1e-310, 1")),
+     error=r"Geometry/Upper corner" + SUBNORMAL, doc="a subnormal corner")
+case("num_lower_above_upper",
+     prm=P(geometry=s("Lower corner", "1, 1") + s("Upper corner", "0, 0")),
+     error=r"Geometry/(Upper|Lower) corner", doc="lower corner above upper corner")
+case("num_subdivisions_zero", prm=P(subdivisions="0, 1"),
+     error=r"Geometry/Subdivisions", doc="zero subdivisions")
+case("num_probe_inf", prm=P(rest=fixed_left() + dynamic(), output=s("Probe points", "inf, 0.5")),
+     error=r"Output/Probe points", doc="an infinite probe point")
+case("num_probe_overflow", prm=P(rest=fixed_left() + dynamic(), output=s("Probe points", "0.5, 1e309")),
+     error=r"Output/Probe points" + OVERFLOW, doc="an overflowing probe point")
+case("num_material_1_youngs_modulus_inf",
+     prm=P(rest=sec("Material 1", s("Material ids", "0") + s("Young's modulus", "inf"))),
+     error=r"Material 1/Young's modulus", doc="E = inf in Material 1, named as Material 1")
+
+# ======================================================================
+# Resources: refused up front (exit 1, quickly), saying how much was asked
+# and how much is available; the mesh size may be blamed on the section
+# Geometry (the product of several entries).
+RES = r".*\d.*(?i:available|at most|limit|maximum|exceed|too many|too large|free|only)"
+case("res_subdivisions_huge", prm=P(3, subdivisions="10000, 10000, 10000"),
+     error=r"Geometry\b" + RES, timeout=6,
+     doc="10^12 cells (allocates gigabytes)")
+case("res_subdivisions_huge_mesh_info", args=["--mesh-info", "case.prm"],
+     prm=P(3, subdivisions="10000, 10000, 10000"),
+     error=r"Geometry\b" + RES, timeout=6, doc="the same in --mesh-info")
+case("res_global_refinement_12", prm=P(3, geometry=s("Global refinement", "12")),
+     error=r"Geometry\b" + RES, timeout=6, doc="8^12 cells")
+case("res_time_step_tiny", prm=P(rest=static_steps("1", "1e-300")),
+     error=r"(Loading|Time integration)/Time step" + RES, timeout=6,
+     doc="10^300 static steps")
+case("res_end_time_huge", prm=P(rest=static_steps("1e308", "1")),
+     error=r"(Loading|Time integration)/(End time|Time step)" + RES, timeout=6,
+     doc="10^308 steps")
+case("res_steps_1e9_output_files", prm=P(rest=fixed_left() + dynamic(end="1e9", dt="1"),
+                                         output=s("Output interval", "1")),
+     error=r"(Time integration/(End time|Time step)|Output/Output interval)" + RES,
+     timeout=6, doc="10^9 steps, each writing field files")
+case("res_output_time_interval_files",
+     prm=P(rest=fixed_left() + dynamic(end="1", dt="0.5", scheme="ida"),
+           output=s("Output time interval", "1e-9")),
+     error=r"Output/Output time interval" + RES, timeout=6,
+     doc="IDA output every 1e-9 s for 1 s: 10^9 field files")
+case("res_contour_resolution_huge", args=["--primary-contour", "case.prm"],
+     prm=P(rest=sec("Primary contour", s("Resolution", "10000000") + s("Plot", "false"))),
+     error=r"Primary contour/Resolution.*(Integer range 3\.\.\.4001)", timeout=6,
+     doc="a 10^7 x 10^7 contour grid (own attack)")
+
+# ======================================================================
+# Meshes.
+CUT = SQUARE[:SQUARE.index("$Elements") + 12]
+case("mesh_missing_file", prm=mesh_prm("nothere.msh"),
+     error=r"Geometry/Mesh file.*nothere\.msh", doc="a missing mesh file")
+case("mesh_empty_file", prm=mesh_prm("empty.msh"), files={"empty.msh": ""},
+     error=r"Geometry/Mesh file.*empty\.msh", doc="an empty mesh file")
+case("mesh_truncated_gmsh", prm=mesh_prm("cut.msh"), files={"cut.msh": CUT},
+     error=r"Geometry/Mesh file.*cut\.msh", doc="a Gmsh file cut in $Elements")
+case("mesh_coincident_nodes", prm=mesh_prm("flat.msh"),
+     files={"flat.msh": gmsh([(0, 0, 0), (1, 0, 0), (1, 0, 0), (0, 1, 0)],
+                             [(3, 1, [1, 2, 3, 4])])},
+     error=r"Geometry/Mesh file.*flat\.msh.*(?i:cell)",
+     doc="a quadrilateral with two coincident nodes (accepted today)")
+case("mesh_repeated_node", prm=mesh_prm("rep.msh"),
+     files={"rep.msh": gmsh(SQUARE_NODES, [(3, 1, [1, 2, 2, 4])])},
+     error=r"Geometry/Mesh file.*rep\.msh", doc="a cell naming one node twice")
+case("mesh_nan_coordinates_mesh_info", args=["--mesh-info", "case.prm"],
+     prm=mesh_prm("nan.msh"),
+     files={"nan.msh": gmsh([(0, 0, 0), ("nan", 0, 0), (1, 1, 0), (0, 1, 0)],
+                            [(3, 1, [1, 2, 3, 4])])},
+     error=r"Geometry/Mesh file.*nan\.msh", doc="NaN coordinates: refused, no nan bounds")
+case("mesh_huge_coordinates_mesh_info", args=["--mesh-info", "case.prm"],
+     prm=mesh_prm("huge.msh"),
+     files={"huge.msh": gmsh([(0, 0, 0), ("1e309", 0, 0), (1, 1, 0), (0, 1, 0)],
+                             [(3, 1, [1, 2, 3, 4])])},
+     error=r"Geometry/Mesh file.*huge\.msh", doc="an overflowing coordinate (own attack)")
+case("mesh_abaqus_bad", prm=mesh_prm("bad.inp"),
+     files={"bad.inp": "*Heading\n*Node\n1, 0, 0\n2, 1, 0\n*Element, type=CPS4\n1, 1, 2, 3, 4\n"},
+     error=r"Geometry/Mesh file.*bad\.inp",
+     doc="an Abaqus file naming missing nodes: one line, no deal.II block")
+case("mesh_abaqus_garbage", args=["--mesh-info", "case.prm"], prm=mesh_prm("junk.inp"),
+     files={"junk.inp": "garbage\n"},
+     error=r"Geometry/Mesh file.*junk\.inp", doc="an Abaqus file of garbage, --mesh-info")
+case("mesh_2d_file_in_3d", prm=mesh_prm("square.msh", dim=3), files={"square.msh": SQUARE},
+     error=r"Geometry/Mesh file.*(?i:dimension|2d|3d|two|three)",
+     doc="a 2D mesh with Dimension = 3: say so")
+case("mesh_fifo", prm=mesh_prm("pipe.msh"), files={"pipe.msh": FIFO},
+     error=r"Geometry/Mesh file.*pipe\.msh", doc="a named pipe as mesh file: refused, no hang")
+case("mesh_ok_gmsh", args=["--mesh-info", "case.prm"], prm=mesh_prm("square.msh"),
+     files={"square.msh": SQUARE}, status=0, stdout_require=r"1 cells",
+     doc="control: the good square")
+
+# ======================================================================
+# Non-finite values during the run: exit 1 naming the entry, the point and
+# the time (the regex asks for the entry and 't = number').
+AT_T = r".*\bt\s*=\s*[-+0-9.eE]+"
+DIRICHLET_2 = "  subsection Dirichlet 2\n    set Boundary ids = 1\n    set Displacement = %s\n  end\n"
+case("rt_dirichlet_sqrt_negative",
+     prm=P(rest=fixed_left(DIRICHLET_2 % "0; sqrt(0.4-t)") + static_steps()),
+     error=r"Boundary conditions/Dirichlet 2/Displacement" + AT_T,
+     doc="a Dirichlet value NaN for t > 0.4 (exit 0 today)")
+case("rt_dirichlet_pole",
+     prm=P(rest=fixed_left(DIRICHLET_2 % "0; 0.01/(t-0.5)") + static_steps()),
+     error=r"Boundary conditions/Dirichlet 2/Displacement" + AT_T,
+     doc="a Dirichlet value infinite at t = 0.5")
+case("rt_dirichlet_nan_in_space",
+     prm=P(rest=fixed_left(DIRICHLET_2 % "0; 0.01*sqrt(0.5-y)") + static_steps()),
+     error=r"Boundary conditions/Dirichlet 2/Displacement",
+     doc="a Dirichlet value NaN at y > 0.5 at every time")
+case("rt_body_force_log",
+     prm=P(rest=fixed_left() + sec("Loading", s("End time", "1") + s("Time step", "0.5")
+                                   + s("Body force", "0; log(0.6-t)"))),
+     error=r"Loading/Body force" + AT_T,
+     doc="a body force NaN for t > 0.6 (hangs: Zeno steps towards t = 0.6)")
+case("rt_traction_nan",
+     prm=P(rest=fixed_left("  subsection Traction 1\n    set Boundary ids = 1\n"
+                           "    set Traction = 0; 1000*sqrt(0.4-t)\n  end\n") + static_steps()),
+     error=r"Boundary conditions/Traction 1/Traction" + AT_T,
+     doc="a traction NaN for t > 0.4")
+case("rt_dirichlet_nan_backward_euler",
+     prm=P(rest=material(("Density", "1")) + fixed_left(DIRICHLET_2 % "0; sqrt(0.15-t)")
+           + dynamic()),
+     error=r"Boundary conditions/Dirichlet 2/Displacement" + AT_T,
+     doc="a Dirichlet value NaN at t > 0.15 with backward Euler")
+case("rt_dirichlet_nan_ida",
+     prm=P(rest=material(("Density", "1")) + fixed_left(DIRICHLET_2 % "0; sqrt(0.15-t)")
+           + dynamic(scheme="ida")),
+     error=r"Boundary conditions/Dirichlet 2/Displacement" + AT_T,
+     doc="the same with IDA")
+case("rt_initial_velocity_nan",
+     prm=P(rest=material(("Density", "1")) + fixed_left()
+           + sec("Initial state", s("Velocity", "0; sqrt(-1-x)")) + dynamic()),
+     error=r"Initial state/Velocity", doc="an initial velocity NaN everywhere")
+case("rt_initial_displacement_nan",
+     prm=P(rest=sec("Initial state", s("Type", "displacement")
+                    + s("Displacement", "0; log(x-0.5)"))),
+     error=r"Initial state/Displacement", doc="an initial displacement NaN at x < 0.5")
+
+# ======================================================================
+# Elements.
+case("fe_degree2_one_quadrature_point",
+     prm=P(rest=fixed_left() + sec("Finite element", s("Polynomial degree", "2")
+                                   + s("Quadrature points", "1"))),
+     error=r"Finite element/Quadrature points",
+     doc="Q2 with 1 Gauss point: a singular stiffness (accepted today)")
+case("fe_degree_9", prm=P(rest=sec("Finite element", s("Polynomial degree", "9"))),
+     error=r"Finite element/Polynomial degree", doc="a degree that does not exist")
+case("fe_cell_type_unknown", prm=P(geometry=s("Cell type", "hexagon")),
+     error=r"Geometry/Cell type", doc="a cell type that does not exist")
+
+# ======================================================================
+# --material-point: one error line naming the input line.
+MP = ["--material-point", "case.prm"]
+MP_PRM = "set Dimension = 2\n"
+NO_NULL = r"(?i)\bnull\b|(?<![a-z_])[-+]?(nan|inf)(?![a-z_])"
+case("mp_malformed_line", args=MP, prm=MP_PRM, stdin="1 0 x 1\n",
+     error=r"(?i)line 1", stdout_forbid=NO_NULL, doc="a word among the numbers")
+case("mp_too_few_numbers", args=MP, prm=MP_PRM, stdin="1 0 0\n",
+     error=r"(?i)line 1.*\b4\b", stdout_forbid=NO_NULL, doc="3 numbers in 2D")
+case("mp_overflowing_F", args=MP, prm=MP_PRM, stdin="1e200 0 0 1e200\n",
+     error=r"(?i)line 1", stdout_forbid=NO_NULL,
+     doc="J = 1e400: not 'null' with exit 0")
+case("mp_nan_in_F", args=MP, prm=MP_PRM, stdin="nan 0 0 1\n",
+     error=r"(?i)line 1", stdout_forbid=NO_NULL, doc="NaN in F")
+case("mp_second_line_bad", args=MP, prm=MP_PRM, stdin="1 0 0 1\n# c\n1 0 0\n",
+     error=r"(?i)line 3", stdout_require=r'^\{"psi"', stdout_forbid=NO_NULL,
+     doc="a good line, a comment, a bad line: line 1 answered, one error line naming line 3")
+case("mp_stdin_directory", args=MP, prm=MP_PRM, stdin=DIR, status=(1, 5),
+     error=r"(?i)standard input|stdin", doc="standard input is a directory (exit 0 today)")
+case("mp_binary_stdin", args=MP, prm=MP_PRM,
+     stdin=bytes((i * 31 + 7) % 256 for i in range(300)), error=r"(?i)line",
+     stdout_forbid=NO_NULL, doc="binary standard input: printable error line(s)")
+case("mp_huge_line", args=MP, prm=MP_PRM, stdin="1 " * 500000 + "\n",
+     error=r"(?i)line 1", stdout_forbid=NO_NULL, doc="a line of half a million numbers")
+case("mp_huge_modulus_tangent_overflow", args=MP,
+     prm="set Dimension = 2\n" + material(("Young's modulus", "1.7e308")),
+     stdin="1.5 0 0 1\n", error=r"(?i)line 1|Young's modulus|overflow", stdout_forbid=NO_NULL,
+     doc="E = 1.7e308 at F = diag(1.5, 1): a null in dPdF with exit 0 today (own attack)")
+case("mp_bad_parameter_file", args=MP, prm=P(rest=material(("Young's modulus", "nan"))),
+     stdin="1 0 0 1\n", error=r"Material/Young's modulus",
+     doc="--material-point with a bad parameter file")
+
+# ======================================================================
+# --primary-contour.
+PC = ["--primary-contour", "case.prm"]
+
+
+def pc(body, plot="false"):
+    return "set Dimension = 2\n" + sec("Primary contour", s("Resolution", "11")
+                                       + s("Plot", plot) + body)
+
+
+case("pc_min_above_max", args=PC, prm=pc(s("Minimum stretch", "2") + s("Maximum stretch", "1")),
+     error=r"Primary contour/(Minimum|Maximum) stretch", doc="min stretch > max stretch")
+case("pc_nan_range", args=PC, prm=pc(s("Minimum stretch", "nan")),
+     error=r"Primary contour/Minimum stretch", doc="a NaN range")
+case("pc_ife_no_nan_grid", args=PC,
+     prm=pc("") + material(("Extension", "ife")), status=(0, 1),
+     forbid_in_files={"primary_contour/grid.csv": r"(?i)nan|inf",
+                      "primary_contour/contour.csv": r"(?i)nan|inf"},
+     doc="IFE has no energy: refused (1) or a finite field (0), never a grid of NaN")
+case("pc_shell_injection_quote", args=PC,
+     prm=pc(s("Output folder", "x'; touch PWNED; echo '"), plot="true"), status=0,
+     absent=["PWNED"], present=["x'; touch PWNED; echo '/primary_contour.png"],
+     timeout=30, doc="a shell command in the folder name must not run (ran with an earlier binary)")
+case("pc_shell_injection_dollar", args=PC,
+     prm=pc(s("Output folder", "y$(touch PWNED)"), plot="true"), status=0,
+     absent=["PWNED"], present=["y$(touch PWNED)/primary_contour.png"], timeout=30,
+     doc="$(...) in the folder name")
+case("pc_apostrophe_folder", args=PC, prm=pc(s("Output folder", "it's mine"), plot="true"),
+     status=0, present=["it's mine/primary_contour.png"], timeout=30,
+     doc="an apostrophe in the folder name must work")
+case("pc_output_folder_under_file", args=PC, prm=pc(s("Output folder", "afile/contour")),
+     files={"afile": "x\n"}, status=5, error=r"afile", doc="a folder under a regular file")
+
+# ======================================================================
+# Results folders.
+GOOD = P()
+NONCONVERGING = P(rest=fixed_left(DIRICHLET_2 % "-3*t; 0")
+                  + sec("Nonlinear solver", s("Maximum iterations", "2")
+                        + s("Maximum step halvings", "1")))
+EARLIER = {"results/marker": "earlier run\n"}
+USERS_OLD = {"results/marker": "earlier run\n", "results.old/marker": "the user's\n"}
+case("out_results_old_survives_success", prm=GOOD, pre_runs=[(["case.prm"], 0)],
+     after_pre=USERS_OLD, status=0, replaced=["results"], present=["results/statistics.csv"],
+     doc="a user's results.old/ survives a successful run (refused today)")
+case("out_results_old_survives_failure", prm=P(rest=material(("Young's modulus", "nan"))),
+     files={"good.prm": GOOD}, pre_runs=[(["good.prm"], 0)], after_pre=USERS_OLD,
+     error=r"Material/Young's modulus", doc="results/ and results.old/ survive a bad-input run")
+case("out_results_untouched_by_nonconvergence", prm=NONCONVERGING,
+     files={"good.prm": GOOD}, pre_runs=[(["good.prm"], 0)], after_pre=EARLIER,
+     status=4, error=r"(?i)converge",
+     doc="an earlier results/ survives a run that does not converge")
+case("out_results_untouched_by_runtime_nan",
+     prm=P(rest=fixed_left(DIRICHLET_2 % "0; sqrt(0.4-t)") + static_steps()),
+     files={"good.prm": GOOD}, pre_runs=[(["good.prm"], 0)], after_pre=USERS_OLD,
+     error=r"Boundary conditions/Dirichlet 2/Displacement",
+     doc="results/ and results.old/ survive a run stopped by a NaN boundary value")
+LOCKED = r"(?i)(lock|running|in use|busy).*results|results.*(lock|running|in use|busy)"
+case("out_lock_concurrent", prm=GOOD, files={"long.prm": long_run()}, special="lock",
+     status=(1, 5), error=LOCKED, timeout=30,
+     doc="a second run into the folder of a running one is refused; the first completes")
+case("out_stale_lock_after_sigkill", prm=GOOD, files={"long.prm": long_run()},
+     special="stale_lock", status=0, present=["results/statistics.csv"], timeout=30,
+     doc="a lock left by a run killed by SIGKILL does not block the next run")
+FULL = dict(fsize=1500, status=5, error=r"(?i)\.(vtu|pvtu|pvd|csv)\b")
+case("out_full_disk", prm=GOOD, doc="RLIMIT_FSIZE 1500 B: exit 5 naming the file, nothing published",
+     **FULL)
+case("out_full_disk_keeps_results", prm=GOOD, files={"good.prm": GOOD},
+     pre_runs=[(["good.prm"], 0)], after_pre=EARLIER,
+     doc="a full disk leaves an earlier results/ untouched", **FULL)
+case("out_full_disk_statistics", prm=P(output=s("Write fields", "false")), fsize=100,
+     status=5, error=r"statistics\.csv", doc="not even statistics.csv's header fits")
+case("out_unwritable_proc", prm=P(output=s("Output folder", "/proc/forbidden/x")),
+     status=5, error=r"/proc/forbidden/x", doc="an output folder that cannot be created")
+case("out_under_regular_file", prm=P(output=s("Output folder", "afile/x")),
+     files={"afile": "x\n"}, status=5, error=r"afile/x",
+     doc="an output folder under a regular file")
+case("out_folder_is_user_file", prm=P(output=s("Output folder", "notes.txt")),
+     files={"notes.txt": "mine\n"}, status=1, error=r"Output/Output folder.*notes\.txt",
+     doc="an Output folder that is the user's file: refused, the file kept")
+case("out_folder_dotdot", prm=P(output=s("Output folder", "./results/../results")),
+     status=(0, 1), absent=["results.old"],
+     doc="a non-normalized folder name works or is refused, never exit 5 with "
+         "results.old and results.partial left behind (own attack)")
+
+# ======================================================================
+# Restart.
+case("rs_missing_folder", args=["--restart", "nothere", "case.prm"], prm=CHECKPOINTED,
+     error=r"nothere", doc="restart from a folder that does not exist")
+case("rs_folder_without_checkpoint", args=["--restart", "empty", "case.prm"],
+     prm=CHECKPOINTED, files={"empty": DIR}, error=r"empty.*(?i:checkpoint)",
+     doc="restart from a folder without checkpoint")
+case("rs_damaged_header", args=["--restart", "results", "case.prm"], prm=CHECKPOINTED,
+     pre_runs=[(["case.prm"], 0)],
+     after_pre={"results/checkpoint/header.txt": "scheme backward_euler\nranks 1\ndofs eighteen\n"},
+     error=r"(?i)checkpoint", doc="a damaged checkpoint header; results/ untouched")
+case("rs_header_nan_time", args=["--restart", "results", "case.prm"], prm=CHECKPOINTED,
+     pre_runs=[(["case.prm"], 0)],
+     after_pre={"results/checkpoint/header.txt":
+                "scheme backward_euler\nranks 1\ndofs 18\nstep 7\ntime nan\nnext_step 0.0125\n"
+                "work 0\ndissipation 0\ninitial_total 920\ninitial_momentum 0 0 0\nfields 7 0.2\n"},
+     error=r"(?i)checkpoint", doc="a NaN time in the checkpoint header (own attack)")
+case("rs_truncated_vectors", args=["--restart", "results", "case.prm"], prm=CHECKPOINTED,
+     pre_runs=[(["case.prm"], 0)],
+     after_pre={"results/checkpoint/vectors.0.bin": b"\x01\x02\x03"},
+     error=r"(?i)checkpoint|vectors", doc="a truncated vector file")
+case("rs_other_mesh", args=["--restart", "results", "other.prm"], prm=CHECKPOINTED,
+     files={"other.prm": CHECKPOINTED.replace("Subdivisions = 2, 2", "Subdivisions = 3, 3")},
+     pre_runs=[(["case.prm"], 0)], error=r"(?i)checkpoint|degrees of freedom",
+     doc="a checkpoint from another mesh")
+
+# ======================================================================
+# Verdicts: inverted elements at the end. The warning may be on stdout or
+# stderr ('warning:' at the start of a line, optionally after the program's
+# name); Output/Require no inverted elements = true turns it into exit 6.
+INVERTED = P(rest=material(("Extension", "c2")) + fixed_left(DIRICHLET_2 % "-2*t; 0"))
+REQUIRE = s("Require no inverted elements", "true")
+REQUIRED = INVERTED.replace("  set Timer summary = false\n",
+                            "  set Timer summary = false\n" + REQUIRE)
+WARNING = r"(?m)^(invertible-elasticity: )?warning:.*(?i:invert)"
+case("verdict_inverted_warns", prm=INVERTED, status=0, error=WARNING,
+     present=["results/statistics.csv"],
+     doc="a run ending with an inverted element (boundary pushed through) warns and exits 0")
+case("verdict_inverted_required", prm=REQUIRED, status=6, error=r"(?i)invert", needs=NEW_ENTRY,
+     doc="the same with Require no inverted elements = true: exit 6")
+case("verdict_required_ok", prm=P(output=REQUIRE), status=0, needs=NEW_ENTRY,
+     present=["results/statistics.csv"], doc="the requirement met: exit 0")
+case("verdict_scattered_one_small_step", prm=P(
+    2, subdivisions="2, 2",
+    rest=material(("Extension", "c2"), ("Tangent projection", "blocks"),
+                  ("Young's modulus", "1000"), ("Density", "1"))
+    + sec("Initial state", s("Type", "scattered")) + dynamic(end="1e-4", dt="1e-4")
+    + sec("Linear solver", s("Type", "direct"))),
+     status=0, error=WARNING,
+     doc="a scattered square after one tiny step is still inverted: a warning")
+
+# ======================================================================
+# Two MPI ranks: exactly one error line (rank 0's), no hang.
+mpi("mpi_bad_entry", prm=P(rest=material(("Young's modulus", "nan"))),
+    error=r"Material/Young's modulus", doc="a bad entry on 2 ranks")
+mpi("mpi_include_cycle", prm="set Dimension = 2\ninclude b.prm\n",
+    files={"b.prm": "include case.prm\n"}, error=r"(?i)include", timeout=15,
+    doc="an include cycle on 2 ranks")
+mpi("mpi_runtime_nan_dirichlet",
+    prm=P(subdivisions="2, 2", rest=fixed_left(DIRICHLET_2 % "0; sqrt(0.4-t)") + static_steps()),
+    error=r"Boundary conditions/Dirichlet 2/Displacement" + AT_T, timeout=15,
+    doc="a NaN Dirichlet value at t > 0.4 on 2 ranks")
+mpi("mpi_body_force_nonfinite",
+    prm=P(subdivisions="2, 2", rest=fixed_left() + sec(
+        "Loading", s("End time", "1") + s("Time step", "0.5") + s("Body force", "0; log(0.6-t)"))),
+    error=r"Loading/Body force" + AT_T, timeout=15,
+    doc="a body force non-finite during the run on 2 ranks")
+mpi("mpi_bad_mesh", prm=mesh_prm("cut.msh"), files={"cut.msh": CUT},
+    error=r"Geometry/Mesh file.*cut\.msh", timeout=15, doc="a truncated mesh on 2 ranks")
+mpi("mpi_abaqus_bad", prm=mesh_prm("bad.inp"),
+    files={"bad.inp": "*Heading\n*Node\n1, 0, 0\n2, 1, 0\n*Element, type=CPS4\n1, 1, 2, 3, 4\n"},
+    error=r"Geometry/Mesh file.*bad\.inp", timeout=15, doc="a bad Abaqus file on 2 ranks")
+mpi("mpi_lock", prm=GOOD, files={"long.prm": long_run(15000)}, special="lock",
+    status=(1, 5), error=LOCKED, timeout=30,
+    doc="a 2-rank run into the folder of a running serial run")
+mpi("mpi_restart_other_ranks", args=["--restart", "results", "case.prm"], prm=CHECKPOINTED,
+    pre_runs=[(["case.prm"], 0)], error=r"(?i)rank", timeout=15,
+    doc="a serial checkpoint restarted on 2 ranks")
+mpi("mpi_resources_huge", prm=P(3, subdivisions="10000, 10000, 10000"),
+    error=r"Geometry\b" + RES, timeout=10, doc="10^12 cells on 2 ranks")
+mpi("mpi_verdict_required", prm=REQUIRED, status=6, error=r"(?i)invert", needs=NEW_ENTRY,
+    timeout=15, doc="exit 6 on 2 ranks")
+mpi("mpi_bad_command_line", args=["--frobnicate", "case.prm"], prm=P(), status=2,
+    error=r"--frobnicate", doc="a bad command line on 2 ranks")
+mpi("mpi_ok_control", prm=P(subdivisions="2, 2"), status=0,
+    present=["results/statistics.csv"], timeout=15, doc="control: a good run on 2 ranks")
+
+
+def processors(c):
+    return 2 if c["ranks"] == 2 or c["special"] in ("lock",) else 1
+
+
+def get(name):
+    for c in CASES:
+        if c["name"] == name:
+            return c
+    raise KeyError(name)
+
+
+if __name__ == "__main__":
+    if len(sys.argv) == 2 and sys.argv[1] == "--list":
+        for c in CASES:
+            print(c["name"], processors(c))
+    elif len(sys.argv) == 3 and sys.argv[1] == "--show":
+        import pprint
+        pprint.pprint(get(sys.argv[2]))
+    else:
+        sys.exit(__doc__)
