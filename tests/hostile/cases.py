@@ -196,7 +196,7 @@ case("cli_print_parameters_ok", args=["--print-parameters"], status=0,
      doc="control: --print-parameters works")
 case("cli_print_parameters_lists_new_entry", args=["--print-parameters"],
      status=0, stdout_require=r"Require no inverted elements",
-     stdout_forbid=None, needs=NEW_ENTRY,
+     stdout_forbid=None,
      doc="--print-parameters documents Output/Require no inverted elements")
 case("cli_stdout_full", args=["--print-parameters"], stdout_to="/dev/full",
      status=5, error=r"(?i)stdout|standard output",
@@ -246,7 +246,7 @@ case("prm_entry_twice", prm=P(rest=material(("Young's modulus", "1e6"),
 case("prm_dirichlet_same_boundary_twice",
      prm=P(rest=fixed_left("  subsection Dirichlet 2\n    set Boundary ids = 0\n  end\n")),
      error=r"Boundary conditions/Dirichlet [12]/Boundary ids.*\b0\b",
-     doc="the same boundary id in Dirichlet 1 and Dirichlet 2 (accepted today)")
+     doc="the same boundary id in Dirichlet 1 and Dirichlet 2 (was accepted)")
 case("prm_dirichlet3_bad_id",
      prm=P(rest=fixed_left("  subsection Dirichlet 3\n    set Boundary ids = 9\n  end\n")),
      error=r"Boundary conditions/Dirichlet 3/Boundary ids.*9",
@@ -362,7 +362,7 @@ case("mesh_coincident_nodes", prm=mesh_prm("flat.msh"),
      files={"flat.msh": gmsh([(0, 0, 0), (1, 0, 0), (1, 0, 0), (0, 1, 0)],
                              [(3, 1, [1, 2, 3, 4])])},
      error=r"Geometry/Mesh file.*flat\.msh.*(?i:cell)",
-     doc="a quadrilateral with two coincident nodes (accepted today)")
+     doc="a quadrilateral with two coincident nodes (was accepted)")
 case("mesh_repeated_node", prm=mesh_prm("rep.msh"),
      files={"rep.msh": gmsh(SQUARE_NODES, [(3, 1, [1, 2, 2, 4])])},
      error=r"Geometry/Mesh file.*rep\.msh", doc="a cell naming one node twice")
@@ -400,7 +400,7 @@ DIRICHLET_2 = "  subsection Dirichlet 2\n    set Boundary ids = 1\n    set Displ
 case("rt_dirichlet_sqrt_negative",
      prm=P(rest=fixed_left(DIRICHLET_2 % "0; sqrt(0.4-t)") + static_steps()),
      error=r"Boundary conditions/Dirichlet 2/Displacement" + AT_T,
-     doc="a Dirichlet value NaN for t > 0.4 (exit 0 today)")
+     doc="a Dirichlet value NaN for t > 0.4 (was exit 0)")
 case("rt_dirichlet_pole",
      prm=P(rest=fixed_left(DIRICHLET_2 % "0; 0.01/(t-0.5)") + static_steps()),
      error=r"Boundary conditions/Dirichlet 2/Displacement" + AT_T,
@@ -444,7 +444,7 @@ case("fe_degree2_one_quadrature_point",
      prm=P(rest=fixed_left() + sec("Finite element", s("Polynomial degree", "2")
                                    + s("Quadrature points", "1"))),
      error=r"Finite element/Quadrature points",
-     doc="Q2 with 1 Gauss point: a singular stiffness (accepted today)")
+     doc="Q2 with 1 Gauss point: a singular stiffness (was accepted)")
 case("fe_degree_9", prm=P(rest=sec("Finite element", s("Polynomial degree", "9"))),
      error=r"Finite element/Polynomial degree", doc="a degree that does not exist")
 case("fe_cell_type_unknown", prm=P(geometry=s("Cell type", "hexagon")),
@@ -468,7 +468,7 @@ case("mp_second_line_bad", args=MP, prm=MP_PRM, stdin="1 0 0 1\n# c\n1 0 0\n",
      error=r"(?i)line 3", stdout_require=r'^\{"psi"', stdout_forbid=NO_NULL,
      doc="a good line, a comment, a bad line: line 1 answered, one error line naming line 3")
 case("mp_stdin_directory", args=MP, prm=MP_PRM, stdin=DIR, status=(1, 5),
-     error=r"(?i)standard input|stdin", doc="standard input is a directory (exit 0 today)")
+     error=r"(?i)standard input|stdin", doc="standard input is a directory (was exit 0)")
 case("mp_binary_stdin", args=MP, prm=MP_PRM,
      stdin=bytes((i * 31 + 7) % 256 for i in range(300)), error=r"(?i)line",
      stdout_forbid=NO_NULL, doc="binary standard input: printable error line(s)")
@@ -477,7 +477,7 @@ case("mp_huge_line", args=MP, prm=MP_PRM, stdin="1 " * 500000 + "\n",
 case("mp_huge_modulus_tangent_overflow", args=MP,
      prm="set Dimension = 2\n" + material(("Young's modulus", "1.7e308")),
      stdin="1.5 0 0 1\n", error=r"(?i)line 1|Young's modulus|overflow", stdout_forbid=NO_NULL,
-     doc="E = 1.7e308 at F = diag(1.5, 1): a null in dPdF with exit 0 today (own attack)")
+     doc="E = 1.7e308 at F = diag(1.5, 1): a null in dPdF with exit 0 before (own attack)")
 case("mp_bad_parameter_file", args=MP, prm=P(rest=material(("Young's modulus", "nan"))),
      stdin="1 0 0 1\n", error=r"Material/Young's modulus",
      doc="--material-point with a bad parameter file")
@@ -525,7 +525,7 @@ EARLIER = {"results/marker": "earlier run\n"}
 USERS_OLD = {"results/marker": "earlier run\n", "results.old/marker": "the user's\n"}
 case("out_results_old_survives_success", prm=GOOD, pre_runs=[(["case.prm"], 0)],
      after_pre=USERS_OLD, status=0, replaced=["results"], present=["results/statistics.csv"],
-     doc="a user's results.old/ survives a successful run (refused today)")
+     doc="a user's results.old/ survives a successful run (was deleted or refused)")
 case("out_results_old_survives_failure", prm=P(rest=material(("Young's modulus", "nan"))),
      files={"good.prm": GOOD}, pre_runs=[(["good.prm"], 0)], after_pre=USERS_OLD,
      error=r"Material/Young's modulus", doc="results/ and results.old/ survive a bad-input run")
@@ -604,9 +604,9 @@ WARNING = r"(?m)^(invertible-elasticity: )?warning:.*(?i:invert)"
 case("verdict_inverted_warns", prm=INVERTED, status=0, error=WARNING,
      present=["results/statistics.csv"],
      doc="a run ending with an inverted element (boundary pushed through) warns and exits 0")
-case("verdict_inverted_required", prm=REQUIRED, status=6, error=r"(?i)invert", needs=NEW_ENTRY,
+case("verdict_inverted_required", prm=REQUIRED, status=6, error=r"(?i)invert",
      doc="the same with Require no inverted elements = true: exit 6")
-case("verdict_required_ok", prm=P(output=REQUIRE), status=0, needs=NEW_ENTRY,
+case("verdict_required_ok", prm=P(output=REQUIRE), status=0,
      present=["results/statistics.csv"], doc="the requirement met: exit 0")
 case("verdict_scattered_one_small_step", prm=P(
     2, subdivisions="2, 2",
@@ -646,7 +646,7 @@ mpi("mpi_restart_other_ranks", args=["--restart", "results", "case.prm"], prm=CH
     doc="a serial checkpoint restarted on 2 ranks")
 mpi("mpi_resources_huge", prm=P(3, subdivisions="10000, 10000, 10000"),
     error=r"Geometry\b" + RES, timeout=10, doc="10^12 cells on 2 ranks")
-mpi("mpi_verdict_required", prm=REQUIRED, status=6, error=r"(?i)invert", needs=NEW_ENTRY,
+mpi("mpi_verdict_required", prm=REQUIRED, status=6, error=r"(?i)invert",
     timeout=15, doc="exit 6 on 2 ranks")
 mpi("mpi_bad_command_line", args=["--frobnicate", "case.prm"], prm=P(), status=2,
     error=r"--frobnicate", doc="a bad command line on 2 ranks")
