@@ -239,6 +239,35 @@ check_model(const EnergyEntry &entry)
       << Testing::yes_no(max_projection_change <= 1e-12) << std::endl;
   out << "  finite at F = 0 and rank-1 F where defined: "
       << Testing::yes_no(special_finite) << std::endl;
+
+  // At rest every model is stress free and its tangent is that of linear
+  // elasticity with the Lame parameters of E and nu: mu (d_ik d_jl + d_il
+  // d_jk) + lambda d_ij d_kl. Catches wrong constants (a rest-stability
+  // shift, a reparameterization) that finite differences cannot.
+  {
+    MaterialPointResponse<dim> r;
+    const bool ok             = exact.evaluate(unit_symmetric_tensor<dim>(), r);
+    double     stress_at_rest = 0., tangent_at_rest = 0.;
+    for (unsigned int i = 0; i < dim; ++i)
+      for (unsigned int j = 0; j < dim; ++j)
+        {
+          stress_at_rest = std::max(stress_at_rest, std::abs(r.P[i][j]));
+          for (unsigned int k = 0; k < dim; ++k)
+            for (unsigned int l = 0; l < dim; ++l)
+              tangent_at_rest =
+                std::max(tangent_at_rest,
+                         std::abs(
+                           r.dPdF[i][j][k][l] -
+                           (mu * ((i == k && j == l) + (i == l && j == k)) +
+                            lambda * (i == j && k == l))));
+        }
+    const double scale = 2 * mu + lambda;
+    out << "  at rest: P = 0 and dP/dF = linear elasticity with mu, lambda "
+           "of E, nu (1e-12): "
+        << Testing::yes_no(ok && stress_at_rest < 1e-12 * scale &&
+                           tangent_at_rest < 1e-12 * scale)
+        << std::endl;
+  }
   std::cerr << entry.name << " dim " << dim << ": stress " << max_stress_error
             << ", tangent " << max_tangent_error << ", closed form "
             << max_closed_form << ", invariance " << max_invariance
