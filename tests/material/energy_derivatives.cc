@@ -262,9 +262,10 @@ check_model(const EnergyEntry &entry)
                             lambda * (i == j && k == l))));
         }
     const double scale = 2 * mu + lambda;
-    out << "  at rest: P = 0 and dP/dF = linear elasticity with mu, lambda "
-           "of E, nu (1e-12): "
-        << Testing::yes_no(ok && stress_at_rest < 1e-12 * scale &&
+    out << "  at rest: Psi = 0, P = 0 and dP/dF = linear elasticity with mu, "
+           "lambda of E, nu (1e-12): "
+        << Testing::yes_no(ok && std::abs(r.psi) < 1e-12 * scale &&
+                           stress_at_rest < 1e-12 * scale &&
                            tangent_at_rest < 1e-12 * scale)
         << std::endl;
   }

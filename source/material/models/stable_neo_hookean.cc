@@ -1,7 +1,8 @@
 // Stable Neo-Hookean energy of Smith, de Goes and Kim, "Stable Neo-Hookean
 // Flesh Simulation", ACM Trans. Graph. 37(2), 2018, in principal stretches:
 // Psi = mu'/2 (I_C - d) - mu'/2 ln(I_C + 1) + lambda'/2 (J - alpha)^2,
-// with I_C = sum sigma_i^2, J = prod sigma_i. It is finite for every F,
+// with I_C = sum sigma_i^2, J = prod sigma_i (minus its value at rest,
+// so that Psi(I) = 0). It is finite for every F,
 // inverted or not, and needs no extension.
 #include <invertible_elasticity/material/principal_stretch_model.templates.h>
 
@@ -49,6 +50,8 @@ namespace InvertibleElasticity
         , lambda(moduli.lambda() +
                  (dim + 2.) * (dim - 1.) / ((dim + 1.) * (dim + 1.)) * mu)
         , alpha(1. + dim / (dim + 1.) * mu / lambda)
+        , psi_at_rest(-0.5 * mu * std::log(dim + 1.) +
+                      0.5 * lambda * (1. - alpha) * (1. - alpha))
       {}
 
       static void
@@ -67,7 +70,7 @@ namespace InvertibleElasticity
             J *= sigma[i];
           }
         return 0.5 * mu * (I_C - double(dim)) - 0.5 * mu * log(I_C + 1.) +
-               0.5 * lambda * (J - alpha) * (J - alpha);
+               0.5 * lambda * (J - alpha) * (J - alpha) - psi_at_rest;
       }
 
       template <typename Number>
@@ -134,6 +137,9 @@ namespace InvertibleElasticity
       const double mu;
       const double lambda;
       const double alpha;
+      /// Psi(I) of the formula, subtracted so that the rest state has zero
+      /// energy like every other model (energies and balances compare).
+      const double psi_at_rest;
     };
 
     INVERTIBLE_ELASTICITY_REGISTER_ENERGY(
