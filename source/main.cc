@@ -65,6 +65,13 @@ main(int argc, char **argv)
   try
     {
       const std::string mode = (argc > 1 ? argv[1] : "");
+      // The modes other than the simulation are serial: under mpirun only
+      // rank 0 runs them (the others would print, and write the contour's
+      // files, a second time).
+      if (!root && (mode == "--help" || mode == "-h" ||
+                    mode == "--print-parameters" || mode == "--mesh-info" ||
+                    mode == "--primary-contour" || mode == "--material-point"))
+        return 0;
       if (mode == "--help" || mode == "-h")
         {
           std::cout << usage;

@@ -2,6 +2,7 @@
 // folder_lock.h.
 #include <invertible_elasticity/output/folder_lock.h>
 
+#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <fcntl.h>
@@ -31,8 +32,15 @@ namespace InvertibleElasticity
       // the path still names the locked file afterwards.
       for (unsigned int attempt = 0; attempt < 10; ++attempt)
         {
-          const int fd =
-            ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+          // Never through a symbolic link, and never a file of the user's:
+          // a lock file is empty or holds the pid of the run that made it.
+          const int fd = ::open(file.c_str(),
+                                O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW,
+                                0644);
+          if (fd < 0 && errno == ELOOP)
+            return "'" + file +
+                   "' is a symbolic link, not a lock file of this program; "
+                   "remove it or choose another Output folder.";
           if (fd < 0)
             return "cannot create the lock file '" + file +
                    "': " + std::strerror(errno) + ".";
@@ -60,6 +68,24 @@ namespace InvertibleElasticity
                      ".";
             }
           struct stat by_descriptor, by_path;
+          {
+            char       content[64] = {0};
+            const auto n    = ::pread(fd, content, sizeof(content) - 1, 0);
+            bool       ours = true;
+            for (ssize_t i = 0; i < n; ++i)
+              ours =
+                ours && (std::isdigit(static_cast<unsigned char>(content[i])) ||
+                         content[i] == '\n');
+            if (::fstat(fd, &by_descriptor) != 0 ||
+                !S_ISREG(by_descriptor.st_mode) || n < 0 ||
+                by_descriptor.st_size > 32 || !ours)
+              {
+                ::close(fd);
+                return "'" + file +
+                       "' exists and is not a lock file of this program; "
+                       "remove it or choose another Output folder.";
+              }
+          }
           if (::fstat(fd, &by_descriptor) == 0 &&
               ::stat(file.c_str(), &by_path) == 0 &&
               by_descriptor.st_dev == by_path.st_dev &&

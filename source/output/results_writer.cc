@@ -321,8 +321,23 @@ namespace InvertibleElasticity
         std::getline(in, line);
         kept = line + '\n';
         while (std::getline(in, line))
-          if (!line.empty() && std::stoul(line) <= step)
-            kept += line + '\n';
+          {
+            if (line.empty())
+              continue;
+            unsigned long row_step = 0;
+            try
+              {
+                row_step = std::stoul(line);
+              }
+            catch (const std::exception &)
+              {
+                return "'" + path + "' holds a row that is not this " +
+                       "program's ('" + line.substr(0, 40) +
+                       "'); restore the file or restart from another folder.";
+              }
+            if (row_step <= step)
+              kept += line + '\n';
+          }
         in.close();
         std::ofstream out(path, std::ios::trunc);
         out << kept;
@@ -344,7 +359,14 @@ namespace InvertibleElasticity
       std::error_code   same_error;
       bool              in_place = false;
       if (is_root(solid.communicator))
-        failure = folder_lock.acquire(folder);
+        {
+          // The folder's parent may not exist yet ("runs/case1").
+          const auto      parent = fs::path(folder).parent_path();
+          std::error_code error;
+          if (!parent.empty())
+            fs::create_directories(parent, error);
+          failure = folder_lock.acquire(folder);
+        }
       check_on_all_ranks(solid.communicator, failure);
       if (restart != nullptr)
         {
@@ -795,6 +817,12 @@ namespace InvertibleElasticity
           solid.reinit_vector(error);
           solid.interpolate(*exact, error);
           error -= *state.displacement;
+          if (!std::isfinite(error.linfty_norm()))
+            throw InputError("Output/Reference displacement: not finite at "
+                             "some node at t = " +
+                             std::to_string(state.time) +
+                             " (a division by zero, a root of a negative "
+                             "number, an overflow?).");
           out << "largest nodal error against Output/Reference displacement: "
               << std::setprecision(1) << error.linfty_norm() << '\n';
         }

@@ -484,7 +484,17 @@ namespace InvertibleElasticity
               pcout << "step " << std::setw(4) << step + 1
                     << "  t = " << scientific(time + dt_try)
                     << "  not converged: " << result.failure << std::endl;
-              if (halvings == nonlinear.max_step_halvings)
+              // The step may not shrink below Time step / 2^(Maximum step
+              // halvings) in total (halvings in a row reset after every
+              // accepted step, so alone they let the steps creep towards a
+              // singular time with ever smaller steps), nor below the
+              // resolution of t.
+              const double smallest_step =
+                time_axis.time_step *
+                std::ldexp(1., -static_cast<int>(nonlinear.max_step_halvings));
+              if (halvings == nonlinear.max_step_halvings ||
+                  dt_try / 2 < smallest_step * (1. - 1e-12) ||
+                  !(time + dt_try / 2 > time))
                 {
                   if (writer.last_written_step() != step)
                     {
@@ -498,8 +508,11 @@ namespace InvertibleElasticity
                     std::string(inertia ? "time step " : "load step ") +
                     std::to_string(step + 1) +
                     " (t = " + scientific(time + dt_try) +
-                    ") did not converge after " + std::to_string(halvings) +
-                    " step halvings: " + result.failure +
+                    ") did not converge with a step of " + scientific(dt_try) +
+                    " (" + std::to_string(halvings) +
+                    " halvings in a row; steps may shrink to Time step / 2^" +
+                    std::to_string(nonlinear.max_step_halvings) +
+                    "): " + result.failure +
                     ". The last converged state (t = " + scientific(time) +
                     ") is in " + writer.partial_folder() + "/.");
                 }

@@ -199,11 +199,31 @@ namespace InvertibleElasticity
       if (!(ida_relative_tolerance > 0) && !(ida_absolute_tolerance > 0))
         throw InputError("Time integration/IDA/Absolute tolerance: it and "
                          "the relative tolerance cannot both be zero.");
+      if (scheme == Scheme::ida)
+        {
+          if (!(end_time > 100. * ida_minimum_step))
+            throw InputError("Time integration/End time: must exceed 100 "
+                             "times Time integration/IDA/Minimum step (" +
+                             std::to_string(ida_minimum_step) +
+                             " s) for IDA to take a step.");
+        }
       if (ida_initial_step == 0.)
-        ida_initial_step = time_step / 100.;
+        ida_initial_step = std::min(time_step, end_time) / 100.;
       if (!(ida_minimum_step < ida_initial_step))
         throw InputError("Time integration/IDA/Minimum step: must be "
                          "smaller than the initial step.");
+      if (scheme == Scheme::ida)
+        {
+          // IDA weighs errors by 1/(rtol |y| + atol): a zero atol makes the
+          // weight of every component at rest infinite.
+          if (!(ida_absolute_tolerance > 0))
+            throw InputError("Time integration/IDA/Absolute tolerance: must "
+                             "be positive (the state starts at rest, where "
+                             "only it bounds the error weights).");
+          if (!(ida_initial_step <= end_time))
+            throw InputError("Time integration/IDA/Initial step: must not "
+                             "exceed the End time.");
+        }
       prm.leave_subsection();
       prm.leave_subsection();
     }

@@ -573,6 +573,37 @@ case("rs_missing_folder", args=["--restart", "nothere", "case.prm"], prm=CHECKPO
 case("rs_folder_without_checkpoint", args=["--restart", "empty", "case.prm"],
      prm=CHECKPOINTED, files={"empty": DIR}, error=r"empty.*(?i:checkpoint)",
      doc="restart from a folder without checkpoint")
+# Found by the second attack (session 4).
+case("zeno_push_through_itself",
+     prm=P(rest=fixed_left(DIRICHLET_2 % "-2*t; 0")),
+     status=4, error=r"did not converge with a step of", timeout=20,
+     doc="a boundary pushed through the body: steps crept towards t = 0.5 with dt = 1e-17 forever")
+case("ida_end_time_tiny",
+     prm=P(rest=material(("Density", "1")) + fixed_left()
+           + sec("Loading", s("Gravity", "0, -1"))
+           + dynamic(end="1e-300", dt="0.1", scheme="ida")),
+     error=r"Time integration/End time", doc="IDA with End time 1e-300 hung at t = 0")
+case("ida_absolute_tolerance_zero",
+     prm=P(rest=material(("Density", "1")) + fixed_left()
+           + dynamic(scheme="ida", extra="  subsection IDA\n" + s("Absolute tolerance", "0")
+                     + "  end\n")),
+     error=r"Time integration/IDA/Absolute tolerance", doc="atol = 0: IDA's ewt = 0 at rest (was exit 4)")
+case("out_lock_is_user_file", prm=P(), files={"results.lock": "my notes\n"},
+     error=r"results\.lock.*not a lock file", status=5,
+     doc="a user's file named FOLDER.lock was truncated and deleted")
+case("out_lock_is_symlink", prm=P(),
+     files={"precious.txt": "keep\n", "results.lock": ("symlink", "precious.txt")},
+     status=5, error=r"results\.lock.*symbolic link",
+     doc="FOLDER.lock a symbolic link: its target got the pid")
+case("out_folder_parent_missing", prm=P(output=s("Output folder", "runs/deep/case1")),
+     status=0, present=["runs/deep/case1/statistics.csv"],
+     doc="an Output folder whose parents do not exist is created")
+case("out_reference_displacement_nan",
+     prm=P(rest=fixed_left(), output=s("Reference displacement", "sqrt(-x-1); 0")),
+     error=r"Output/Reference displacement", doc="a NaN reference solution (was exit 0 printing nan)")
+mpi("mpi_mesh_info_once", args=["--mesh-info", "case.prm"], prm=P(), status=0,
+    stdout_require=r"^mesh: ",
+    doc="--mesh-info under mpirun prints once")
 case("rs_damaged_header", args=["--restart", "results", "case.prm"], prm=CHECKPOINTED,
      pre_runs=[(["case.prm"], 0)],
      after_pre={"results/checkpoint/header.txt": "scheme backward_euler\nranks 1\ndofs eighteen\n"},

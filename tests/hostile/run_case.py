@@ -56,6 +56,8 @@ def write_files(root, files):
             os.makedirs(full, exist_ok=True)
         elif content == cases.FIFO:
             os.mkfifo(full)
+        elif isinstance(content, tuple) and content[0] == "symlink":
+            os.symlink(content[1], full)
         else:
             data = content.encode() if isinstance(content, str) else content
             with open(full, "wb") as f:
