@@ -690,21 +690,7 @@ namespace InvertibleElasticity
     ElasticSolid<dim>::apply_boundary_values(const double t,
                                              VectorType  &u) const
     {
-      std::map<types::global_dof_index, double> values;
-      for (unsigned int k = 0; k < parameters.boundary.dirichlet.size(); ++k)
-        {
-          const auto &d = parameters.boundary.dirichlet[k];
-          dirichlet_functions[k]->set_time(t);
-          for (const auto id : d.boundary_ids)
-            VectorTools::interpolate_boundary_values(*mapping,
-                                                     dof_handler,
-                                                     id,
-                                                     *dirichlet_functions[k],
-                                                     values,
-                                                     ComponentMask(
-                                                       d.components));
-        }
-      for (const auto &[dof, value] : values)
+      for (const auto &[dof, value] : boundary_values(t))
         if (locally_owned_dofs.is_element(dof))
           u[dof] = value;
       u.compress(VectorOperation::insert);
