@@ -59,9 +59,14 @@ namespace InvertibleElasticity
             char *end      = nullptr;
             errno          = 0;
             const double x = std::strtod(word.c_str(), &end);
-            if (end == word.c_str() || *end != '\0')
+            // strtod also reads C's hexadecimal floats ("0x1p3").
+            if (end == word.c_str() || *end != '\0' ||
+                word.find_first_of("xX") != std::string::npos)
               {
-                reason = "'" + word + "' is not a number";
+                reason = "'" + word + "' is not a " +
+                         (word.find_first_of("xX") != std::string::npos ?
+                            "decimal number" :
+                            "number");
                 return false;
               }
             if (!std::isfinite(x) || (errno == ERANGE && std::abs(x) >= 1.))

@@ -1,6 +1,7 @@
 #include <invertible_elasticity/app/primary_contour.h>
 #include <invertible_elasticity/app/program_parameters.h>
 #include <invertible_elasticity/base/errors.h>
+#include <invertible_elasticity/base/resources.h>
 #include <invertible_elasticity/kinematics/signed_svd.h>
 #include <invertible_elasticity/material/hyperelastic_material.h>
 
@@ -17,6 +18,7 @@
 #include <limits>
 #include <numeric>
 #include <spawn.h>
+#include <sstream>
 #include <sys/wait.h>
 #include <vector>
 
@@ -36,6 +38,8 @@ namespace InvertibleElasticity
         double         v_dot_g  = std::numeric_limits<double>::quiet_NaN();
         bool           valid    = false; // reachable under the sign convention
         bool           inverted = false; // J < 0
+        /// The energy is defined here but its derivatives are not finite.
+        bool overflow = false;
       };
 
       /**
@@ -117,6 +121,13 @@ namespace InvertibleElasticity
           return point;
         Material::PrincipalStretchDerivatives<dim> d;
         energy.evaluate(c, d);
+        for (unsigned int i = 0; i < dim; ++i)
+          for (unsigned int j = 0; j < dim; ++j)
+            if (!std::isfinite(d.gradient[i]) ||
+                !std::isfinite(d.hessian[i][j]))
+              point.overflow = true;
+        if (point.overflow)
+          return point;
         SymmetricTensor<2, dim> H;
         for (unsigned int i = 0; i < dim; ++i)
           {
@@ -176,6 +187,21 @@ namespace InvertibleElasticity
                            " is wider than 1e6; the energy is not "
                            "representable over it.");
 
+        // The grid file: at most about 10 bytes per number of a row (measured:
+        // 81 bytes per row of 12 numbers in 3D at Resolution 4001).
+        {
+          const double bytes     = double(n) * n * (3. * dim + 3.) * 10.;
+          const double available = Resources::available_disk(folder);
+          if (bytes > available)
+            throw InputError(
+              "Primary contour/Resolution: a grid of " +
+              Resources::format_count(double(n) * n) + " points writes about " +
+              Resources::format_bytes(bytes) +
+              " to grid.csv, and the disk of '" + folder + "' has " +
+              Resources::format_bytes(available) + " free.");
+          Resources::check_memory(double(n) * n * (3. * dim + 2.) * 8.,
+                                  "Primary contour/Resolution: the grid");
+        }
         const double                spacing = (hi - lo) / (n - 1);
         std::vector<GridPoint<dim>> grid(n * n);
         for (unsigned int j = 0; j < n; ++j)
@@ -190,6 +216,33 @@ namespace InvertibleElasticity
             }
 
         {
+          unsigned int          n_overflow = 0;
+          const GridPoint<dim> *first      = nullptr;
+          for (const auto &p : grid)
+            if (p.overflow)
+              {
+                ++n_overflow;
+                if (first == nullptr)
+                  first = &p;
+              }
+          if (n_overflow > 0)
+            {
+              std::ostringstream where;
+              where << "sigma = (";
+              for (unsigned int i = 0; i < dim; ++i)
+                where << (i > 0 ? ", " : "") << first->sigma[i];
+              where << ")";
+              throw InputError(
+                "Primary contour: the energy of Material/Model = " +
+                material_parameters.model +
+                (extension_name == "none" ?
+                   std::string() :
+                   " with Extension = " + extension_name) +
+                " is defined but its derivatives overflow a double at " +
+                std::to_string(n_overflow) + " grid point(s), first at " +
+                where.str() +
+                "; check Material/Threshold and Young's modulus.");
+            }
           unsigned int n_defined = 0;
           for (const auto &p : grid)
             n_defined += std::isfinite(p.v_dot_g);

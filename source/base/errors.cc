@@ -42,7 +42,9 @@ namespace InvertibleElasticity
       {
         char        *end = nullptr;
         const double x   = std::strtod(word.c_str(), &end);
-        if (word.empty() || *end != '\0')
+        // strtod also reads C's hexadecimal floats ("0x1p3"): not ours.
+        if (word.empty() || *end != '\0' ||
+            word.find_first_of("xX") != std::string::npos)
           throw InputError(entry + ": '" + word + "' is not a number.");
         values.push_back(x);
       }

@@ -59,8 +59,10 @@ namespace InvertibleElasticity
         "Threshold",
         "default",
         Patterns::Anything(),
-        "The threshold epsilon of the extension, a number in (0, 1): a "
-        "principal stretch for c1, a volume ratio J for c2 and ife. "
+        "The threshold epsilon of the extension, a number in [1e-6, 1): a "
+        "principal stretch for c1, a volume ratio J for c2 and ife (below "
+        "1e-6 the base energy's derivatives there leave the range where "
+        "the extension can be evaluated in double precision). "
         "default: the paper's values, 0.4 for c1 and 0.9 for c2 and ife.");
       prm.declare_entry("C1 stiffness",
                         "20",
@@ -88,6 +90,14 @@ namespace InvertibleElasticity
       if (!(moduli.youngs_modulus > 0))
         throw InputError(section + "/Young's modulus: must be positive, got " +
                          prm.get("Young's modulus") + ".");
+      // Energies, stresses and their squares (norms) must stay far from
+      // the range of a double; no material in any unit system comes near.
+      if (!(moduli.youngs_modulus >= 1e-100 && moduli.youngs_modulus <= 1e100))
+        throw InputError(section +
+                         "/Young's modulus: " + prm.get("Young's modulus") +
+                         " lies outside [1e-100, 1e100], where energies and "
+                         "stiffnesses overflow or underflow a double; use "
+                         "other units.");
       if (!(moduli.poissons_ratio >= 0 && moduli.poissons_ratio < 0.5))
         throw InputError(
           section +
@@ -109,17 +119,27 @@ namespace InvertibleElasticity
           char *end = nullptr;
           threshold = std::strtod(threshold_text.c_str(), &end);
           if (end == threshold_text.c_str() || *end != '\0' ||
-              !(threshold > 0 && threshold < 1))
+              !(threshold >= 1e-6 && threshold < 1))
             throw InputError(section +
                              "/Threshold: must be 'default' or a "
-                             "number in (0, 1), got '" +
+                             "number in [1e-6, 1), got '" +
                              threshold_text + "'.");
         }
       c1_stiffness = prm.get_double("C1 stiffness");
-      density      = prm.get_double("Density");
+      if (extension == Extension::c1 &&
+          !(c1_stiffness * moduli.youngs_modulus <= 1e100))
+        throw InputError(section + "/C1 stiffness: " + prm.get("C1 stiffness") +
+                         " x Young's modulus exceeds 1e100, where the "
+                         "extension's energy overflows a double.");
+      density = prm.get_double("Density");
       if (!(density > 0) || !std::isfinite(density))
         throw InputError(section + "/Density: must be positive, got " +
                          prm.get("Density") + ".");
+      if (!(density >= 1e-100 && density <= 1e100))
+        throw InputError(section + "/Density: " + prm.get("Density") +
+                         " lies outside [1e-100, 1e100], where masses and "
+                         "loads overflow or underflow a double; use other "
+                         "units.");
       const std::string projection = prm.get("Tangent projection");
       if (projection != "none" && projection != "blocks" &&
           projection != "adaptive")

@@ -318,6 +318,30 @@ namespace InvertibleElasticity
           if (mesh.n_active_cells() == 0)
             throw InputError("Geometry/Mesh file: '" + parameters.file +
                              "' holds no " + std::to_string(dim) + "D cells.");
+          // The parameter file names ids in [0, 254]; a negative physical
+          // tag arrives as a huge unsigned id.
+          for (const auto &cell : mesh.active_cell_iterators())
+            {
+              if (cell->material_id() > 254)
+                throw InputError(
+                  "Geometry/Mesh file: '" + parameters.file +
+                  "' gives a cell the material id (physical tag) " +
+                  std::to_string(static_cast<int>(cell->material_id())) +
+                  "; ids must lie in [0, 254] to be named in the parameter "
+                  "file.");
+              for (const auto f : cell->face_indices())
+                if (cell->face(f)->at_boundary() &&
+                    cell->face(f)->boundary_id() > 254 &&
+                    cell->face(f)->boundary_id() !=
+                      numbers::internal_face_boundary_id)
+                  throw InputError(
+                    "Geometry/Mesh file: '" + parameters.file +
+                    "' gives a boundary face the id (physical tag) " +
+                    std::to_string(
+                      static_cast<int>(cell->face(f)->boundary_id())) +
+                    "; ids must lie in [0, 254] to be named in the parameter "
+                    "file.");
+            }
         }
       else
         {

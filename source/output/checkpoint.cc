@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <map>
 #include <sstream>
 
 namespace InvertibleElasticity
@@ -80,7 +81,19 @@ namespace InvertibleElasticity
       }
       agree(communicator, failure);
 
-      // The header last: a checkpoint without it is incomplete.
+      // The problem's entries, then the header last: a checkpoint without
+      // it is incomplete.
+      if (rank == 0)
+        {
+          const std::string parameters = directory + "/parameters.txt";
+          std::ofstream     out(parameters);
+          for (const auto &entry : checkpoint.physics)
+            out << entry << '\n';
+          out.close();
+          if (!out)
+            failure = "cannot write '" + parameters + "'";
+        }
+      agree(communicator, failure);
       if (rank == 0)
         {
           std::ostringstream header;
@@ -188,6 +201,15 @@ namespace InvertibleElasticity
             throw InputError(where + "damaged checkpoint header (entry '" +
                              key + "').");
         }
+      {
+        std::ifstream parameters(directory + "/parameters.txt");
+        if (!parameters)
+          throw InputError(where + "damaged checkpoint (no " + directory +
+                           "/parameters.txt).");
+        std::string line;
+        while (std::getline(parameters, line))
+          checkpoint.physics.push_back(line);
+      }
       const unsigned int n_ranks =
         Utilities::MPI::n_mpi_processes(communicator);
       if (checkpoint.n_ranks != n_ranks)
@@ -233,6 +255,39 @@ namespace InvertibleElasticity
           throw InputError(where + "damaged checkpoint: " + f + ".");
       u.compress(VectorOperation::insert);
       v.compress(VectorOperation::insert);
+    }
+
+
+
+    void
+    check_same_problem(const Checkpoint               &restart,
+                       const std::vector<std::string> &current,
+                       const std::string              &restart_folder)
+    {
+      const auto name = [](const std::string &entry) {
+        return entry.substr(0, entry.find(" = "));
+      };
+      const auto value = [](const std::string &entry) {
+        const auto equal = entry.find(" = ");
+        return equal == std::string::npos ? std::string() :
+                                            entry.substr(equal + 3);
+      };
+      std::map<std::string, std::string> written;
+      for (const auto &entry : restart.physics)
+        written[name(entry)] = value(entry);
+      for (const auto &entry : current)
+        {
+          const auto found = written.find(name(entry));
+          if (found == written.end() || found->second != value(entry))
+            throw InputError(
+              "--restart " + restart_folder + ": " + name(entry) + " is '" +
+              value(entry) + "' in this parameter file but " +
+              (found == written.end() ? std::string("unknown") :
+                                        "'" + found->second + "'") +
+              " in the run that wrote the checkpoint; a restart continues "
+              "the same problem (only end times, step sizes, solvers and "
+              "output may change).");
+        }
     }
   } // namespace Output
 } // namespace InvertibleElasticity

@@ -311,8 +311,11 @@ namespace InvertibleElasticity
     {
       /// Keep the header and the rows of @p path whose first field (the
       /// step) is at most @p step; what went wrong, or an empty string.
+      /// With @p check_only, only read the file and tell what is wrong.
       std::string
-      truncate_after_step(const std::string &path, const unsigned int step)
+      truncate_after_step(const std::string &path,
+                          const unsigned int step,
+                          const bool         check_only = false)
       {
         std::ifstream in(path);
         if (!in)
@@ -339,6 +342,8 @@ namespace InvertibleElasticity
               kept += line + '\n';
           }
         in.close();
+        if (check_only)
+          return std::string();
         std::ofstream out(path, std::ios::trunc);
         out << kept;
         out.close();
@@ -381,6 +386,18 @@ namespace InvertibleElasticity
                 refusal = "--restart " + restart_folder + ": '" + partial +
                           "' exists too; remove it, or restart from it.";
               else
+                {
+                  // What the restart will cut must be readable before the
+                  // finished folder is moved.
+                  failure = truncate_after_step(folder + "/statistics.csv",
+                                                restart->step,
+                                                true);
+                  if (failure.empty() && !parameters.probe_points.empty())
+                    failure = truncate_after_step(folder + "/probes.csv",
+                                                  restart->step,
+                                                  true);
+                }
+              if (refusal.empty() && failure.empty())
                 {
                   fs::rename(folder, partial, same_error);
                   if (same_error)
@@ -752,9 +769,12 @@ namespace InvertibleElasticity
       const auto        &parameters = solid.parameters;
       std::ostringstream out;
       out << std::scientific << std::setprecision(12);
-      out << "final state: t = " << state.time
-          << ", elastic energy = " << summary.elastic_energy
-          << ", inverted cells = " << summary.inverted_cells
+      out << "final state: t = " << state.time << ", elastic energy = ";
+      if (std::isfinite(summary.elastic_energy))
+        out << summary.elastic_energy;
+      else
+        out << "n/a (Extension = ife has no energy below its threshold)";
+      out << ", inverted cells = " << summary.inverted_cells
           << ", min J = " << std::setprecision(6) << summary.min_J << '\n';
 
       // Reaction forces: the internal minus the external force (plus

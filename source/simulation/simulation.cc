@@ -47,23 +47,48 @@ namespace InvertibleElasticity
                        std::ceil(time_axis.end_time / output.time_interval) :
                        std::ceil(steps / output.interval)) +
                     2.;
-        const double bytes =
-          outputs * (300. * n_cells + 2000. * n_ranks) +
-          steps * (300. + 100. * output.probe_points.size()) +
+        const double field_bytes = outputs * (300. * n_cells + 2000. * n_ranks);
+        const double row_bytes =
+          steps * (300. + 100. * output.probe_points.size());
+        const double checkpoint_bytes =
           (output.checkpoint_interval > 0 ? 32. * n_dofs : 0.);
+        const double      bytes = field_bytes + row_bytes + checkpoint_bytes;
         const double      available = Resources::available_disk(output.folder);
         const std::string entry     = output.time_interval > 0. ?
                                         "Output/Output time interval" :
                                         "Output/Output interval";
         if (bytes > available)
-          throw InputError(
-            entry + ": the run would write " +
-            Resources::format_count(outputs) + " field outputs and " +
-            Resources::format_count(steps) + " steps of statistics, about " +
-            Resources::format_bytes(bytes) + ", and the disk of '" +
-            output.folder + "' has " + Resources::format_bytes(available) +
-            " free (raise Output interval or Output time interval, or set "
-            "Write fields = false).");
+          {
+            // Name what writes the most.
+            std::string driver, advice;
+            if (field_bytes >= row_bytes && field_bytes >= checkpoint_bytes)
+              {
+                driver = entry;
+                advice = "raise Output interval or Output time interval, or "
+                         "set Write fields = false";
+              }
+            else if (row_bytes >= checkpoint_bytes)
+              {
+                driver = "Time integration/Time step";
+                advice = output.probe_points.empty() ?
+                           "take fewer, larger steps" :
+                           "take fewer, larger steps or fewer Output/Probe "
+                           "points";
+              }
+            else
+              {
+                driver = "Output/Checkpoint interval";
+                advice = "set Checkpoint interval = 0";
+              }
+            throw InputError(
+              driver + ": the run would write " +
+              Resources::format_count(outputs) + " field outputs and " +
+              Resources::format_count(steps) + " rows of statistics" +
+              (output.probe_points.empty() ? std::string() : " and probes") +
+              ", about " + Resources::format_bytes(bytes) +
+              ", and the disk of '" + output.folder + "' has " +
+              Resources::format_bytes(available) + " free (" + advice + ").");
+          }
         if (outputs * (n_ranks + 1) > 1e6)
           throw InputError(entry + ": the run would write " +
                            Resources::format_count(outputs * (n_ranks + 1)) +
@@ -164,6 +189,9 @@ namespace InvertibleElasticity
                                ", the parameter file asks "
                                "for " +
                                scheme_name(time_axis.scheme) + ".");
+            Output::check_same_problem(*restart,
+                                       parameters.physics,
+                                       restart_folder);
           }
 
         Solver::TangentSolver      tangent_solver(parameters.linear);

@@ -659,8 +659,23 @@ namespace InvertibleElasticity
                            box_upper[i] :
                            initial.scatter_upper[i];
             }
-          const double        diameter = box_lower.distance(box_upper);
-          const std::uint64_t seed     = initial.seed;
+          const double diameter = box_lower.distance(box_upper);
+          // Positions far beyond the body's size make energies (J^2 and
+          // more) overflow a double.
+          for (unsigned int i = 0; i < dim; ++i)
+            if (!(std::max(std::abs(lower[i] - box_lower[i]),
+                           std::abs(upper[i] - box_upper[i])) <=
+                  1e6 * diameter))
+              {
+                char size[32];
+                std::snprintf(size, sizeof(size), "%.3g", diameter);
+                throw InputError(
+                  "Initial state/Scatter upper corner: the scatter box "
+                  "reaches more than 1e6 times the body's size (" +
+                  std::string(size) +
+                  ") beyond the body, where energies overflow a double.");
+              }
+          const std::uint64_t seed = initial.seed;
           set_nodal_values(
             [&](const Point<dim> &X, const Point<dim> &, const unsigned int c) {
               std::uint64_t key = seed * 0x100000001b3ULL + c;

@@ -47,8 +47,15 @@ namespace InvertibleElasticity
                          char       *message,
                          void       *kept)
       {
-        *static_cast<std::string *>(kept) =
-          std::string(function) + ": " + message;
+        // The first message is the cause (IDACalcIC's failure is followed
+        // by IDASolve's "repeated recoverable residual errors").
+        auto &text = *static_cast<std::string *>(kept);
+        if (text.empty())
+          {
+            text = std::string(function) + ": " + message;
+            while (!text.empty() && (text.back() == ' ' || text.back() == '.'))
+              text.pop_back();
+          }
       }
 
       IdaStatistics
@@ -100,16 +107,27 @@ namespace InvertibleElasticity
       // No exception crosses SUNDIALS: SolverFailure -> 1 (recoverable),
       // anything else -> -1 and rethrown once IDA has returned.
       CallbackGuard guard;
+      std::string   ida_message;
       ida.reinit_vector = [&](BlockVectorType &v) { problem.reinit_vector(v); };
+      // Called by IDA::reset() after IDAInit and before IDACalcIC: the
+      // first moment the memory exists, so that IDACalcIC's messages are
+      // caught too instead of printed by SUNDIALS.
       ida.differential_components = [&]() {
+        if (void *memory = ida.*get(IdaMemoryTag()))
+          IDASetErrHandlerFn(memory, keep_error_message, &ida_message);
         return problem.differential_components();
       };
       ida.residual = [&](const double           t,
                          const BlockVectorType &y,
                          const BlockVectorType &y_dot,
                          BlockVectorType       &F) -> int {
-        return guard.call(
-          [&]() { return problem.residual(t, y, y_dot, F) ? 0 : 1; });
+        return guard.call([&]() {
+          if (problem.residual(t, y, y_dot, F))
+            return 0;
+          guard.last_failure = "the residual is not defined at that state "
+                               "(an inverted element without extension?)";
+          return 1;
+        });
       };
       ida.setup_jacobian = [&](const double           t,
                                const BlockVectorType &y,
@@ -133,9 +151,8 @@ namespace InvertibleElasticity
       // failures, the minimum step) returns short of the output time and
       // the loop goes on. So every output time is checked here, and IDA's
       // message is caught instead of printed.
-      double      last_output_time = settings.initial_time;
-      std::string ida_message;
-      ida.output_step = [&](const double           t,
+      double last_output_time = settings.initial_time;
+      ida.output_step         = [&](const double           t,
                             const BlockVectorType &y,
                             const BlockVectorType &y_dot,
                             const unsigned int     step) {
@@ -158,7 +175,10 @@ namespace InvertibleElasticity
             text << std::scientific << std::setprecision(3)
                  << "IDA stopped at t = " << t << ", short of t = " << expected;
             if (!ida_message.empty())
-              text << " (" << ida_message << ")";
+              text << " (" << ida_message
+                   << (guard.last_failure.empty() ? "" :
+                                                            "; " + guard.last_failure)
+                   << ")";
             else if (!guard.last_failure.empty())
               text << " (" << guard.last_failure << ")";
             throw SolverFailure(text.str());

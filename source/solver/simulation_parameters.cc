@@ -4,6 +4,7 @@
 #include <deal.II/base/function_parser.h>
 #include <deal.II/base/utilities.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -25,6 +26,10 @@ namespace InvertibleElasticity
             if (word.empty() || *end != '\0' || id < 0 || id > 254)
               throw InputError(entry + ": '" + word +
                                "' is not an id in [0, 254].");
+            if (std::find(ids.begin(),
+                          ids.end(),
+                          static_cast<types::boundary_id>(id)) != ids.end())
+              throw InputError(entry + ": id " + word + " is listed twice.");
             ids.push_back(static_cast<types::boundary_id>(id));
           }
         return ids;
@@ -41,6 +46,13 @@ namespace InvertibleElasticity
         if (values.size() < dim)
           throw InputError(entry + ": needs " + std::to_string(dim) +
                            " numbers, got '" + text + "'.");
+        // A third zero is the 3D default text; anything else there is a
+        // coordinate a 2D problem does not have.
+        for (unsigned int i = dim; i < values.size(); ++i)
+          if (values[i] != 0.)
+            throw InputError(entry + ": needs " + std::to_string(dim) +
+                             " numbers in " + std::to_string(dim) + "D, got '" +
+                             text + "'.");
         values.resize(dim);
         return values;
       }
@@ -471,6 +483,24 @@ namespace InvertibleElasticity
       if (base_name.empty() || base_name.find('/') != std::string::npos)
         throw InputError("Output/Base name: must be a plain file name, got '" +
                          base_name + "'.");
+      // File names are at most 255 bytes: the field files add
+      // "_0000.0000.vtu", the folder ".replaced-<pid>-<k>".
+      if (base_name.size() > 200)
+        throw InputError(
+          "Output/Base name: " + std::to_string(base_name.size()) +
+          " characters, more than 200 (file names are at most "
+          "255 bytes).");
+      for (const auto &component : std::filesystem::path(folder))
+        if (component.string().size() > 200)
+          throw InputError("Output/Output folder: a component of " +
+                           std::to_string(component.string().size()) +
+                           " characters, more than 200 (file names are at "
+                           "most 255 bytes).");
+      if (folder.size() > 3500)
+        throw InputError(
+          "Output/Output folder: " + std::to_string(folder.size()) +
+          " characters, more than 3500 (paths are at most "
+          "4096 bytes with the file names).");
       if (!reference_displacement.empty())
         check_expression(reference_displacement,
                          dim,
@@ -641,9 +671,65 @@ namespace InvertibleElasticity
 
 
 
+    namespace
+    {
+      /// The entries of @p prm that define the problem (see
+      /// SimulationParameters::physics), read from its printed form.
+      std::vector<std::string>
+      physics_entries(const ParameterHandler &prm)
+      {
+        std::ostringstream printed;
+        prm.print_parameters(printed, ParameterHandler::ShortPRM);
+        std::istringstream       in(printed.str());
+        std::vector<std::string> sections, entries;
+        std::string              line;
+        const auto               trim = [](const std::string &s) {
+          const auto begin = s.find_first_not_of(" \t");
+          if (begin == std::string::npos)
+            return std::string();
+          return s.substr(begin, s.find_last_not_of(" \t") - begin + 1);
+        };
+        while (std::getline(in, line))
+          {
+            line = trim(line);
+            if (line.rfind("subsection ", 0) == 0)
+              sections.push_back(trim(line.substr(11)));
+            else if (line == "end" && !sections.empty())
+              sections.pop_back();
+            else if (line.rfind("set ", 0) == 0)
+              {
+                const auto  equal = line.find('=');
+                std::string path;
+                for (const auto &s : sections)
+                  path += s + "/";
+                const std::string name = trim(line.substr(4, equal - 4));
+                path += name;
+                const std::string top = sections.empty() ? name : sections[0];
+                bool              used =
+                  top == "Dimension" || top == "Geometry" ||
+                  top == "Finite element" || top.rfind("Material", 0) == 0 ||
+                  top == "Boundary conditions" || top == "Initial state" ||
+                  (top == "Loading" && name != "End time" &&
+                   name != "Time step");
+                if (top == "Time integration")
+                  used = sections.size() == 1 &&
+                         (name == "Scheme" || name == "Mass matrix" ||
+                          name.rfind("Rayleigh", 0) == 0);
+                if (used)
+                  entries.push_back(path + " = " +
+                                    trim(line.substr(equal + 1)));
+              }
+          }
+        return entries;
+      }
+    } // namespace
+
+
+
     void
     SimulationParameters::parse_parameters(ParameterHandler &prm)
     {
+      physics                = physics_entries(prm);
       dimension              = prm.get_integer("Dimension");
       const unsigned int dim = dimension;
 
@@ -678,6 +764,12 @@ namespace InvertibleElasticity
                                    " is listed in two subsections.");
               extra_materials.push_back(material);
               extra_material_sections.push_back(section);
+            }
+          else
+            {
+              // An unused subsection's values are checked too.
+              Material::MaterialParameters unused;
+              unused.parse_parameters(prm, section);
             }
           prm.leave_subsection();
         }
@@ -741,6 +833,13 @@ namespace InvertibleElasticity
                                                      prefix + "Displacement");
               boundary.dirichlet.push_back(d);
             }
+          else
+            // An unused subsection's expression is checked too: a typo
+            // would otherwise surface only when the subsection is used.
+            get_vector_expression(prm,
+                                  "Displacement",
+                                  dim,
+                                  prefix + "Displacement");
           prm.leave_subsection();
         }
       for (unsigned int k = 1; k <= max_traction_boundaries; ++k)
@@ -760,6 +859,8 @@ namespace InvertibleElasticity
                                                  prefix + "Traction");
               boundary.traction.push_back(t);
             }
+          else
+            get_vector_expression(prm, "Traction", dim, prefix + "Traction");
           prm.leave_subsection();
         }
       prm.leave_subsection();
@@ -885,9 +986,53 @@ namespace InvertibleElasticity
                          "residual and is indefinite in inverted states; use "
                          "gmres or direct.");
 
+      check_scales();
+
       prm.enter_subsection("Output");
       output.parse_parameters(prm, dim);
       prm.leave_subsection();
+    }
+
+
+
+    void
+    SimulationParameters::check_scales() const
+    {
+      // Products of the inputs the assembly forms (rho g, rho / dt^2) must
+      // stay far from the range of a double: their squares enter the norms.
+      const double limit       = 1e100;
+      double       max_density = default_material.density;
+      for (const auto &m : extra_materials)
+        max_density = std::max(max_density, m.density);
+      const auto text = [](const double x) {
+        if (!std::isfinite(x))
+          return std::string("more than 1e308");
+        char buffer[32];
+        std::snprintf(buffer, sizeof(buffer), "%.3g", x);
+        return std::string(buffer);
+      };
+      double g = 0;
+      for (const double c : loading.gravity)
+        g = std::max(g, std::abs(c));
+      if (!(g <= limit) || !(max_density * g <= limit))
+        throw InputError(
+          "Loading/Gravity: Density x |Gravity| = " + text(max_density * g) +
+          " N/m^3 exceeds 1e100, where loads and energies "
+          "overflow a double; use other units.");
+      if (time_integration.scheme == TimeIntegration::Scheme::backward_euler)
+        {
+          const double smallest_step =
+            std::ldexp(time_integration.time_step,
+                       -static_cast<int>(nonlinear.max_step_halvings));
+          const double inertia = max_density / (smallest_step * smallest_step);
+          if (!(inertia <= limit))
+            throw InputError(
+              "Time integration/Time step: Density / (Time step / 2^" +
+              std::to_string(nonlinear.max_step_halvings) +
+              ")^2 = " + text(inertia) +
+              " exceeds 1e100, where the inertia term overflows a double; "
+              "use a larger step or other units.");
+        }
     }
   } // namespace Solver
 } // namespace InvertibleElasticity

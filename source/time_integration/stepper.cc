@@ -18,6 +18,11 @@ namespace InvertibleElasticity
     std::string
     scientific(const double x, const int digits)
     {
+      // Not a number only where a quantity is not defined (Extension = ife
+      // has no energy): every state is checked finite before it is
+      // reported.
+      if (std::isnan(x))
+        return "n/a";
       std::ostringstream s;
       s << std::scientific << std::setprecision(digits) << x;
       return s.str();
@@ -124,6 +129,7 @@ namespace InvertibleElasticity
       checkpoint.pvd_records     = parts.writer.written_fields();
       checkpoint.last_field_step = parts.writer.last_written_step();
       checkpoint.last_field_time = parts.writer.last_written_time();
+      checkpoint.physics         = solid.parameters.physics;
       return checkpoint;
     }
 
@@ -134,13 +140,10 @@ namespace InvertibleElasticity
                         const double              work,
                         const double              dissipation)
     {
-      std::ostringstream line;
-      line << std::scientific << std::setprecision(6)
-           << "energy balance: kinetic " << record.kinetic_energy
-           << ", work of loads and boundaries " << work
-           << ", dissipated by damping " << dissipation << ", balance error "
-           << record.energy_balance_error;
-      return line.str();
+      return "energy balance: kinetic " + scientific(record.kinetic_energy, 6) +
+             ", work of loads and boundaries " + scientific(work, 6) +
+             ", dissipated by damping " + scientific(dissipation, 6) +
+             ", balance error " + scientific(record.energy_balance_error, 6);
     }
 
 

@@ -209,11 +209,11 @@ namespace InvertibleElasticity
         }
       if (ida_initial_step == 0.)
         ida_initial_step = std::min(time_step, end_time) / 100.;
-      if (!(ida_minimum_step < ida_initial_step))
-        throw InputError("Time integration/IDA/Minimum step: must be "
-                         "smaller than the initial step.");
       if (scheme == Scheme::ida)
         {
+          if (!(ida_minimum_step < ida_initial_step))
+            throw InputError("Time integration/IDA/Minimum step: must be "
+                             "smaller than the initial step.");
           // IDA weighs errors by 1/(rtol |y| + atol): a zero atol makes the
           // weight of every component at rest infinite.
           if (!(ida_absolute_tolerance > 0))

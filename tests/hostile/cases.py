@@ -622,6 +622,23 @@ case("rs_other_mesh", args=["--restart", "results", "other.prm"], prm=CHECKPOINT
      files={"other.prm": CHECKPOINTED.replace("Subdivisions = 2, 2", "Subdivisions = 3, 3")},
      pre_runs=[(["case.prm"], 0)], error=r"(?i)checkpoint|degrees of freedom",
      doc="a checkpoint from another mesh")
+case("rs_changed_material", args=["--restart", "results", "other.prm"], prm=CHECKPOINTED,
+     files={"other.prm": CHECKPOINTED.replace("set Young's modulus = 1000", "set Young's modulus = 2000")},
+     pre_runs=[(["case.prm"], 0)], error=r"Material/Young's modulus.*'2000'.*'1000'",
+     doc="a restart with another Young's modulus was accepted silently")
+case("rs_changed_extension", args=["--restart", "results", "other.prm"], prm=CHECKPOINTED,
+     files={"other.prm": CHECKPOINTED.replace("set Extension = c2", "set Extension = c1")},
+     pre_runs=[(["case.prm"], 0)], error=r"Material/Extension",
+     doc="a restart with another extension was accepted silently")
+case("rs_longer_end_time", args=["--restart", "results", "other.prm"], prm=CHECKPOINTED,
+     files={"other.prm": CHECKPOINTED.replace("set End time = 0.2", "set End time = 0.3")},
+     pre_runs=[(["case.prm"], 0)], status=0, replaced=["results"],
+     present=["results/statistics.csv"], absent=["results.partial"],
+     doc="a restart may go on to a later End time")
+case("rs_damaged_statistics", args=["--restart", "results", "case.prm"], prm=CHECKPOINTED,
+     pre_runs=[(["case.prm"], 0)], after_pre={"results/statistics.csv": "step,time,\nbroken row\n"},
+     status=5, error=r"statistics\.csv", absent=["results.partial"],
+     doc="a damaged statistics.csv moved the finished folder to FOLDER.partial before failing")
 
 # ======================================================================
 # Verdicts: inverted elements at the end. The warning may be on stdout or
@@ -683,6 +700,81 @@ mpi("mpi_bad_command_line", args=["--frobnicate", "case.prm"], prm=P(), status=2
     error=r"--frobnicate", doc="a bad command line on 2 ranks")
 mpi("mpi_ok_control", prm=P(subdivisions="2, 2"), status=0,
     present=["results/statistics.csv"], timeout=15, doc="control: a good run on 2 ranks")
+
+mpi("mpi_ida_initial_condition_fails",
+    prm=P(subdivisions="2, 2", rest=material(("Density", "1"))
+          + sec("Initial state", s("Type", "collapsed"))
+          + dynamic(scheme="ida", extra="  subsection IDA\n" + s("Initial condition", "ida") + "  end\n")),
+    status=4, error=r"IDACalcIC.*not defined", timeout=15,
+    doc="IDACalcIC's failure on 2 ranks: one line, not SUNDIALS' block per rank")
+
+# ======================================================================
+# Third round (session 5): overflowing scales, the contour's NaN rows,
+# unchecked text, IDACalcIC.
+case("scale_gravity_overflow",
+     prm=P(rest=material(("Density", "1e10")) + fixed_left() + sec("Loading", s("Gravity", "0, -1e300"))),
+     error=r"Loading/Gravity.*1e100", doc="rho g = 1e310 ended as exit 4 'energy not defined'")
+case("scale_density_huge",
+     prm=P(rest=material(("Density", "1e308")) + fixed_left() + dynamic()),
+     error=r"Material/Density.*1e100", doc="Density 1e308: exit 4 before")
+case("scale_youngs_modulus_huge",
+     prm=P(rest=material(("Young's modulus", "1e308")) + fixed_left(DIRICHLET_2 % "0.1*t; 0")),
+     error=r"Material/Young's modulus.*1e100", doc="E = 1e308 under load")
+case("scale_youngs_modulus_tiny", prm=P(rest=material(("Young's modulus", "1e-200"))),
+     error=r"Material/Young's modulus", doc="E = 1e-200: energies below any tolerance")
+case("scale_backward_euler_step_tiny",
+     prm=P(rest=material(("Density", "1")) + fixed_left() + dynamic(end="1e-300", dt="1e-301")),
+     error=r"Time integration/Time step.*1e100",
+     doc="1/dt^2 overflows (was a message about IDA's Minimum step with backward Euler)")
+case("scale_scatter_box_huge",
+     prm=P(rest=material(("Extension", "c2")) + sec("Initial state", s("Type", "scattered")
+           + s("Scatter lower corner", "-1e300, -1e300") + s("Scatter upper corner", "1e300, 1e300"))),
+     error=r"Initial state/Scatter upper corner", doc="a scatter box of 1e300 (exit 4 before)")
+case("scale_c1_stiffness_huge",
+     prm=P(rest=material(("Extension", "c1"), ("C1 stiffness", "1e200"))),
+     error=r"Material/C1 stiffness", doc="k = 1e200 E")
+case("pc_threshold_tiny", args=PC, prm=pc("") + material(("Extension", "c2"), ("Threshold", "1e-15")),
+     error=r"Material/Threshold", doc="c2 Threshold 1e-15 wrote NaN rows with exit 0")
+case("pc_overflow_refused", args=PC,
+     prm=pc(s("Minimum stretch", "-100000") + s("Maximum stretch", "100000")).replace("Dimension = 2", "Dimension = 3")
+     .replace("Resolution = 11", "Resolution = 41")
+     + material(("Young's modulus", "1e100"), ("Extension", "c2"), ("Threshold", "1e-6")),
+     error=r"Primary contour.*overflow", absent=["primary_contour/grid.csv"],
+     doc="derivatives that overflow on part of the grid wrote NaN rows with exit 0")
+case("ida_initial_condition_fails",
+     prm=P(rest=material(("Density", "1")) + sec("Initial state", s("Type", "collapsed"))
+           + dynamic(scheme="ida", extra="  subsection IDA\n" + s("Initial condition", "ida") + "  end\n")),
+     status=4, error=r"IDACalcIC.*not defined",
+     doc="IDACalcIC's failure printed SUNDIALS' 3-line block and blamed IDASolve")
+case("ids_listed_twice", prm=P(rest=sec("Boundary conditions",
+                                       "  subsection Dirichlet 1\n    set Boundary ids = 0, 0\n  end\n")),
+     error=r"Dirichlet 1/Boundary ids.*twice", doc="'0, 0' was accepted")
+case("scatter_corner_three_numbers_2d",
+     prm=P(rest=sec("Initial state", s("Type", "scattered") + s("Scatter lower corner", "0, 0, 5")
+                    + s("Scatter upper corner", "1, 1, 6"))),
+     error=r"Initial state/Scatter (lower|upper) corner.*2D", doc="a third coordinate in 2D was dropped")
+case("unused_traction_bad_expression",
+     prm=P(rest=sec("Boundary conditions", "  subsection Traction 3\n    set Traction = sin(; 0\n  end\n")),
+     error=r"Traction 3/Traction", doc="a broken expression in an unused subsection was never checked")
+case("unused_material_bad_value", prm=P(rest=sec("Material 2", s("Poisson's ratio", "0.7"))),
+     error=r"Material 2/Poisson's ratio", doc="a bad value in an unused Material subsection")
+case("out_base_name_too_long", prm=P(output=s("Base name", "b" * 250)),
+     error=r"Output/Base name.*200", doc="a 250-character base name failed at the first write (exit 5)")
+case("out_folder_component_too_long", prm=P(output=s("Output folder", "f" * 250)),
+     error=r"Output/Output folder.*200", doc="a 250-character folder name")
+case("mp_hexadecimal", args=MP, prm=MP_PRM, stdin="0x1 0 0 1\n", error=r"(?i)line 1.*0x1",
+     stdout_forbid=NO_NULL, doc="C hexadecimal floats are not input numbers")
+case("prm_hexadecimal_gravity", prm=P(rest=sec("Loading", s("Gravity", "0x1p3, 0"))),
+     error=r"Loading/Gravity", doc="0x1p3 read as 8")
+case("mesh_physical_tag_huge", prm=mesh_prm("big.msh"),
+     files={"big.msh": gmsh(SQUARE_NODES, [(3, 300, [1, 2, 3, 4])])},
+     error=r"Geometry/Mesh file.*300", doc="a physical tag the parameter file cannot name")
+case("ife_energy_not_nan",
+     prm=P(rest=material(("Extension", "ife"), ("Density", "1")) + sec("Initial state", s("Type", "collapsed"))
+           + dynamic(end="0.1") + sec("Nonlinear solver", s("Method", "kinsol"))
+           + sec("Linear solver", s("Type", "direct"))),
+     status=(0, 4), stdout_require=r"initial state +energy n/a",
+     doc="IFE has no energy: printed as nan before, now n/a")
 
 
 def processors(c):

@@ -80,7 +80,7 @@ namespace InvertibleElasticity
      * \f$\sum_{kl}A_{kl}D_k\otimes D_l + \sum_{i<j} m_{ij}T_{ij}\otimes T_{ij}
      * + p_{ij}L_{ij}\otimes L_{ij}\f$ with \f$D_k = u_kv_k^T\f$,
      * \f$T_{ij}, L_{ij} = (u_iv_j^T \pm u_jv_i^T)/\sqrt2\f$: the eigenvector
-     * form of the block structure (paper §2, ../shared/PAPER-NOTES.md).
+     * form of the block structure (paper §2).
      * With TangentProjection::blocks the negative eigenvalues of A and the
      * negative \f$m_{ij}, p_{ij}\f$ are replaced by zero. Every entry of
      * @p dPdF is written.

@@ -57,8 +57,7 @@ namespace InvertibleElasticity
      * What the stress and the tangent need from \f$\hat\Psi(\sigma)\f$:
      * the value, the gradient \f$\hat\Psi_i\f$, the Hessian
      * \f$\hat\Psi_{ij}\f$, and per pair i < j the two quotients that make up
-     * the 2x2 blocks of \f$\partial P/\partial F\f$ (see
-     * ../shared/PAPER-NOTES.md):
+     * the 2x2 blocks of \f$\partial P/\partial F\f$ (paper §2):
      * \f$m_{ij} = (\hat\Psi_i - \hat\Psi_j)/(\sigma_i - \sigma_j)\f$, finite
      * at \f$\sigma_i = \sigma_j\f$, and
      * \f$p_{ij} = (\hat\Psi_i + \hat\Psi_j)/(\sigma_i + \sigma_j)\f$.
@@ -135,8 +134,7 @@ namespace InvertibleElasticity
        * where \f$\sigma_{min} \ge\f$ @p smallest_stretch is certified:
        * \f$\|F^{-1}\|_F \le 1/\f$smallest_stretch, since
        * \f$1/\sigma_{min} = \|F^{-1}\|_2 \le \|F^{-1}\|_F\f$ (in 2D this is
-       * \f$J^2 \ge \varepsilon^2 I_1\f$, in 3D \f$J^2 \ge \varepsilon^2 I_2\f$,
-       * ../shared/PAPER-NOTES.md). Returns false, computing nothing, where
+       * \f$J^2 \ge \varepsilon^2 I_1\f$, in 3D \f$J^2 \ge \varepsilon^2 I_2\f$). Returns false, computing nothing, where
        * the energy cannot: no invariant form, F outside the model's domain
        * or the certificate not met. The default returns false.
        */

@@ -42,7 +42,21 @@ namespace InvertibleElasticity
       double       last_field_time = 0.;
       /// The fields written so far (time, file), for the .pvd.
       std::vector<std::pair<double, std::string>> pvd_records;
+      /// The entries that define the problem
+      /// (Solver::SimulationParameters::physics), in parameters.txt.
+      std::vector<std::string> physics;
     };
+
+    /**
+     * Throw InputError naming the first entry of @p current that differs
+     * from (or is missing in) the checkpoint's @p restart.physics: a restart
+     * continues the same problem; only the end time, the step size, the
+     * solvers and the output may change.
+     */
+    void
+    check_same_problem(const Checkpoint               &restart,
+                       const std::vector<std::string> &current,
+                       const std::string              &restart_folder);
 
     /**
      * Write @p checkpoint with @p u and @p v into FOLDER/checkpoint,

@@ -232,6 +232,13 @@ namespace InvertibleElasticity
       NonlinearSolverParameters                  nonlinear;
       LinearSolverParameters                     linear;
       OutputParameters                           output;
+      /// The entries that define the problem ("Material/Young's modulus =
+      /// 1e6", one per entry, in the file's order): a restart must find
+      /// them unchanged. Everything in Dimension, Geometry, Finite element,
+      /// Material*, Boundary conditions, Loading, Initial state, and
+      /// Time integration's Scheme, Mass matrix and Rayleigh coefficients;
+      /// not the end time or step size, the solvers or the output.
+      std::vector<std::string> physics;
 
       /// Declare the entries of the subsections above (not Dimension,
       /// Geometry and Material, which declare_program_parameters declares).
@@ -241,6 +248,12 @@ namespace InvertibleElasticity
       /// Read and check every entry; throws InputError naming the entry.
       void
       parse_parameters(ParameterHandler &prm);
+
+    private:
+      /// Refuse inputs whose products in the assembly (rho g, rho / dt^2)
+      /// would overflow a double, naming the entry.
+      void
+      check_scales() const;
     };
 
     /// The constants the expressions know: pi.

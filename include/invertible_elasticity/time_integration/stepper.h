@@ -220,7 +220,8 @@ namespace InvertibleElasticity
     std::string
     scheme_name(const Scheme scheme);
 
-    /// A number in the progress lines' format.
+    /// A number in the progress lines' format; "n/a" for a NaN (a
+    /// quantity that is not defined, as the energy with Extension = ife).
     std::string
     scientific(const double x, const int digits = 3);
   } // namespace TimeIntegration
