@@ -1,11 +1,15 @@
 #!/usr/bin/python3
 """Draw the primary contour written by `invertible-elasticity --primary-contour`.
 
-Usage: plot_primary_contour.py FOLDER   (reads grid.csv and contour.csv there,
-writes primary_contour.png). Like Figs. 1, 2 and 8 of Stomakhin et al. 2012:
+Usage: plot_primary_contour.py FOLDER [PROBES.csv[:LABEL] ...] [-o PNG]
+(reads grid.csv and contour.csv of FOLDER, writes FOLDER/primary_contour.png
+or PNG). Like Figs. 1, 2 and 8 of Stomakhin et al. 2012:
 the downhill direction -grad Psi as arrows, the primary contour v.g = 0 in
 yellow, the region that the sign convention excludes in gray, the inverted
-region (J < 0) hatched in red, the rest state as a dot.
+region (J < 0) hatched in red, the rest state as a dot. Each PROBES.csv (a
+simulation's probes.csv, 2D) adds the trajectory of every probe in sigma
+space, one line per probe from the rest state (dot) to the last step
+(cross), labelled LABEL in the legend.
 """
 import csv
 import sys
@@ -23,7 +27,19 @@ def read(path):
     return rows[0], np.array([[float(x) for x in r] for r in rows[1:]])
 
 
-def main(folder):
+def trajectories(path):
+    """{probe: array of (sigma_1, sigma_2)} of a 2D probes.csv."""
+    header, rows = read(path)
+    if "sigma_1" not in header or "sigma_3" in header:
+        sys.exit("%s: not the probes.csv of a 2D run with sigma columns" % path)
+    probe, s1, s2 = (header.index(h) for h in ("probe", "sigma_1", "sigma_2"))
+    out = {}
+    for k in np.unique(rows[:, probe]):
+        out[int(k)] = rows[rows[:, probe] == k][:, [s1, s2]]
+    return out
+
+
+def main(folder, probe_files=(), png=None):
     header, grid = read(folder + "/grid.csv")
     dim = sum(1 for h in header if h.startswith("sigma_"))
     n = int(round(np.sqrt(len(grid))))
@@ -52,6 +68,17 @@ def main(folder):
         for s in np.unique(contour[:, 0]):
             seg = contour[contour[:, 0] == s]
             ax.plot(seg[:, dim - 1], seg[:, dim], color="gold", linewidth=2)
+    colors = ["tab:blue", "tab:green", "tab:purple", "tab:brown", "k"]
+    for f, spec in enumerate(probe_files):
+        path, _, label = spec.partition(":")
+        for k, path_k in sorted(trajectories(path).items()):
+            color = colors[f % len(colors)]
+            ax.plot(path_k[:, 0], path_k[:, 1], color=color, linewidth=1.2,
+                    marker=".", markersize=3, zorder=4,
+                    label=(label or path) if k == 1 else None)
+            ax.plot(path_k[-1, 0], path_k[-1, 1], "x", color=color, zorder=4)
+    if probe_files:
+        ax.legend(loc="upper right", fontsize=8)
     ax.plot([1], [1], "o", color="yellow", markeredgecolor="k", zorder=5)
     ax.axhline(0, color="k", linewidth=0.5)
     ax.axvline(0, color="k", linewidth=0.5)
@@ -67,10 +94,18 @@ def main(folder):
     ax.set_ylim(y.min(), y.max())
     del names
     fig.tight_layout()
-    fig.savefig(folder + "/primary_contour.png", dpi=110)
+    fig.savefig(png or folder + "/primary_contour.png", dpi=110)
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 2:
-        sys.exit("usage: plot_primary_contour.py FOLDER")
-    main(sys.argv[1])
+    args = sys.argv[1:]
+    png = None
+    if "-o" in args:
+        i = args.index("-o")
+        if i + 1 >= len(args):
+            sys.exit("usage: plot_primary_contour.py FOLDER [PROBES.csv[:LABEL] ...] [-o PNG]")
+        png = args[i + 1]
+        del args[i:i + 2]
+    if len(args) < 1:
+        sys.exit("usage: plot_primary_contour.py FOLDER [PROBES.csv[:LABEL] ...] [-o PNG]")
+    main(args[0], args[1:], png)

@@ -69,6 +69,7 @@ add_subdirectory(simulation)
 add_subdirectory(dynamics)
 add_subdirectory(solver)
 add_subdirectory(hostile)
+add_subdirectory(experiments)
 
 # Formatting: every C++ file must be as clang-format (with .clang-format)
 # leaves it.

@@ -476,6 +476,9 @@ namespace InvertibleElasticity
                   for (const char *quantity : {"u", "v"})
                     for (unsigned int c = 0; c < dim; ++c)
                       header += std::string(",") + quantity + "_" + "xyz"[c];
+                  for (unsigned int i = 0; i < dim; ++i)
+                    header += ",sigma_" + std::to_string(i + 1);
+                  header += ",J";
                   failure = append(partial + "/probes.csv", header + "\n");
                 }
             }
@@ -645,8 +648,12 @@ namespace InvertibleElasticity
     {
       if (parameters.probe_points.empty())
         return;
-      const unsigned int  n_probes = parameters.probe_points.size();
-      std::vector<double> values(n_probes * 2 * dim, 0.);
+      const unsigned int n_probes = parameters.probe_points.size();
+      // Per probe: u, v (dim each), then the signed singular values of F
+      // there (the sign convention of Kinematics::compute_signed_svd) and
+      // J: the trajectory of the point in sigma space (paper Figs. 1, 2).
+      const unsigned int  width = 3 * dim + 1;
+      std::vector<double> values(n_probes * width, 0.);
       ghosted = u;
       VectorType ghosted_velocity;
       if (v != nullptr)
@@ -666,11 +673,27 @@ namespace InvertibleElasticity
               const double phi =
                 solid.fe->shape_value_component(i, reference, c);
               const unsigned int k = probe_index[p];
-              values[(k * 2) * dim + c] += phi * ghosted[dofs[i]];
+              values[k * width + c] += phi * ghosted[dofs[i]];
               if (v != nullptr)
-                values[(k * 2 + 1) * dim + c] +=
-                  phi * ghosted_velocity[dofs[i]];
+                values[k * width + dim + c] += phi * ghosted_velocity[dofs[i]];
             }
+          const Quadrature<dim> at_probe(std::vector<Point<dim>>{reference});
+          FEValues<dim>         probe_values(*solid.mapping,
+                                     *solid.fe,
+                                     at_probe,
+                                     update_gradients);
+          probe_values.reinit(cell);
+          std::vector<Tensor<2, dim>> grad_u(1);
+          probe_values[FEValuesExtractors::Vector(0)].get_function_gradients(
+            ghosted, grad_u);
+          Tensor<2, dim> F = grad_u[0];
+          for (unsigned int i = 0; i < dim; ++i)
+            F[i][i] += 1.;
+          const auto         svd = Kinematics::compute_signed_svd(F);
+          const unsigned int k   = probe_index[p];
+          for (unsigned int i = 0; i < dim; ++i)
+            values[k * width + 2 * dim + i] = svd.sigma[i];
+          values[k * width + 3 * dim] = determinant(F);
         }
       Utilities::MPI::sum(values, solid.communicator, values);
       std::string failure;
@@ -681,8 +704,8 @@ namespace InvertibleElasticity
           for (unsigned int k = 0; k < n_probes; ++k)
             {
               rows << step << ',' << t << ',' << k + 1;
-              for (unsigned int j = 0; j < 2 * dim; ++j)
-                rows << ',' << values[k * 2 * dim + j];
+              for (unsigned int j = 0; j < width; ++j)
+                rows << ',' << values[k * width + j];
               rows << '\n';
             }
           failure = append(partial + "/probes.csv", rows.str());

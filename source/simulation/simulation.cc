@@ -49,7 +49,7 @@ namespace InvertibleElasticity
                     2.;
         const double field_bytes = outputs * (300. * n_cells + 2000. * n_ranks);
         const double row_bytes =
-          steps * (300. + 100. * output.probe_points.size());
+          steps * (300. + 250. * output.probe_points.size());
         const double checkpoint_bytes =
           (output.checkpoint_interval > 0 ? 32. * n_dofs : 0.);
         const double      bytes = field_bytes + row_bytes + checkpoint_bytes;

@@ -34,13 +34,13 @@ is violated:
                   energy < 1e-6 of the initial, and the distances between
                   the corner probes are those of the reference cube to 1e-4
 """
-import csv
 import math
 import os
-import re
-import shutil
 import subprocess
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+import check_tools  # noqa: E402
 
 EXE, SOURCE = sys.argv[1], sys.argv[2]
 failures = []
@@ -53,44 +53,18 @@ def check(condition, message):
 
 
 def prm(name, folder, **entries):
-    """The parameter file NAME with the given entries replaced (underscores
-    in keys stand for spaces) and Output folder = FOLDER; returns its path."""
-    text = open(os.path.join(SOURCE, name)).read()
-    for key, value in entries.items():
-        key = key.replace("_", " ")
-        text, n = re.subn(r"(?m)^(\s*set %s\s*=).*$" % re.escape(key),
-                          r"\g<1> %s" % value, text)
-        assert n == 1, "%s: entry %s found %d times" % (name, key, n)
-    text = text.replace("subsection Output\n",
-                        "subsection Output\n  set Output folder = %s\n" % folder,
-                        1)
-    path = folder + ".prm"
-    open(path, "w").write(text)
-    return path
-
-
-def launcher(ranks):
-    if ranks == 1:
-        return [], dict(os.environ)
-    env = dict(os.environ)
-    env.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-               OMPI_MCA_rmaps_base_oversubscribe="1")
-    return [shutil.which("mpiexec") or "mpiexec", "-n", str(ranks)], env
+    """The parameter file NAME of SOURCE with the given entries replaced
+    (underscores in keys stand for spaces) and Output folder = FOLDER;
+    returns its path."""
+    return check_tools.make_prm(os.path.join(SOURCE, name), folder, **entries)
 
 
 def run(path, ranks=1):
-    prefix, env = launcher(ranks)
-    command = prefix + [EXE, path]
-    result = subprocess.run(command, capture_output=True, text=True, env=env)
-    if result.returncode != 0:
-        print(result.stdout[-3000:], result.stderr[-3000:])
-        raise SystemExit("%s: exit status %d" % (path, result.returncode))
-    return result.stdout
+    return check_tools.run(EXE, path, ranks)[1]
 
 
-def table(folder, name):
-    with open(os.path.join(folder, name)) as f:
-        return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(f)]
+launcher = check_tools.launcher
+table = check_tools.table
 
 
 def free_fall():
