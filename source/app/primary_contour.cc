@@ -254,8 +254,12 @@ namespace InvertibleElasticity
                  std::string() :
                  " with Extension = " + extension_name) +
               " has no finite gradient and Hessian on any point of the "
-              "grid (Extension = ife has no energy), so there is no "
-              "contour to draw.");
+              "grid" +
+              (extension_name == "ife" ?
+                 std::string(" (Extension = ife has no energy)") :
+                 std::string(" (is J <= 0 on all of it? In 3D, check Primary "
+                             "contour/Slice stretch)")) +
+              ", so there is no contour to draw.");
         }
 
         // Marching squares on v.g, in cells whose corners are all defined

@@ -7,6 +7,7 @@
 #include <deal.II/grid/grid_generator.h>
 #include <deal.II/grid/grid_in.h>
 #include <deal.II/grid/grid_tools.h>
+#include <deal.II/grid/manifold_lib.h>
 
 #include <cmath>
 #include <filesystem>
@@ -254,6 +255,28 @@ namespace InvertibleElasticity
 
 
 
+      /// The simplex ball and cylinder come from converted hexahedral meshes
+      /// and lose their manifolds: put the curved boundary back, so that
+      /// refinement places new boundary vertices on the sphere or the
+      /// cylinder (the interior stays flat).
+      template <int dim>
+      void
+      curve_simplex_boundary(const MeshParameters &parameters,
+                             Triangulation<dim>   &mesh)
+      {
+        const double half_length = parameters.half_length;
+        for (const auto &cell : mesh.active_cell_iterators())
+          for (const auto f : cell->face_indices())
+            if (cell->face(f)->at_boundary() &&
+                (parameters.generator == "ball" ||
+                 std::abs(cell->face(f)->center()[0]) <
+                   half_length * (1. - 1e-10)))
+              cell->face(f)->set_all_manifold_ids(0);
+        if (parameters.generator == "ball")
+          mesh.set_manifold(0, SphericalManifold<dim>(Point<dim>()));
+        else if constexpr (dim == 3)
+          mesh.set_manifold(0, CylindricalManifold<dim>(0));
+      }
     } // namespace
 
 
@@ -318,6 +341,36 @@ namespace InvertibleElasticity
           if (mesh.n_active_cells() == 0)
             throw InputError("Geometry/Mesh file: '" + parameters.file +
                              "' holds no " + std::to_string(dim) + "D cells.");
+          // A 2D reader drops z: a mesh off the plane z = 0 (or a 3D
+          // surface) would be flattened without a word.
+          if constexpr (dim == 2)
+            if (extension == ".msh" || extension == ".vtk")
+              {
+                Triangulation<2, 3>  surface;
+                GridIn<2, 3>         surface_in(surface);
+                std::ifstream        again(parameters.file);
+                CaptureStandardError quiet_again;
+                try
+                  {
+                    if (extension == ".msh")
+                      surface_in.read_msh(again);
+                    else
+                      surface_in.read_vtk(again);
+                  }
+                catch (...)
+                  {
+                    // The 2D read succeeded; nothing more to learn here.
+                  }
+                double z = 0.;
+                for (const auto &v : surface.get_vertices())
+                  z = std::max(z, std::abs(v[2]));
+                if (z > 0.)
+                  throw InputError(
+                    "Geometry/Mesh file: '" + parameters.file +
+                    "' has vertices off the plane z = 0 (|z| up to " +
+                    Utilities::to_string(z) +
+                    "); with Dimension = 2 they would be flattened.");
+              }
           // The parameter file names ids in [0, 254]; a negative physical
           // tag arrives as a huge unsigned id.
           for (const auto &cell : mesh.active_cell_iterators())
@@ -402,8 +455,11 @@ namespace InvertibleElasticity
                                         parameters.radius,
                                         parameters.half_length);
               if (simplex)
-                GridGenerator::convert_hypercube_to_simplex_mesh(tensor_product,
-                                                                 mesh);
+                {
+                  GridGenerator::convert_hypercube_to_simplex_mesh(
+                    tensor_product, mesh);
+                  curve_simplex_boundary(parameters, mesh);
+                }
             }
         }
       if (parameters.scale != 1.)

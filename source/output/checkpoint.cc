@@ -286,7 +286,7 @@ namespace InvertibleElasticity
                                         "'" + found->second + "'") +
               " in the run that wrote the checkpoint; a restart continues "
               "the same problem (only end times, step sizes, solvers and "
-              "output may change).");
+              "output other than Probe points and Base name may change).");
         }
     }
   } // namespace Output

@@ -377,7 +377,9 @@ namespace InvertibleElasticity
         {
           last_step = restart->last_field_step;
           last_time = restart->last_field_time;
-          // A finished run's FOLDER goes back to FOLDER.partial first.
+          // A finished run's FOLDER is copied to FOLDER.partial, where the
+          // restart continues; FOLDER itself stays until a successful end
+          // publishes over it (a failed restart leaves it as it was).
           std::string refusal;
           if (is_root(solid.communicator) &&
               fs::equivalent(restart_folder, folder, same_error))
@@ -399,17 +401,24 @@ namespace InvertibleElasticity
                 }
               if (refusal.empty() && failure.empty())
                 {
-                  fs::rename(folder, partial, same_error);
+                  fs::copy(folder,
+                           partial,
+                           fs::copy_options::recursive,
+                           same_error);
                   if (same_error)
-                    failure = "cannot rename '" + folder + "' to '" + partial +
-                              "': " + same_error.message() + ".";
+                    {
+                      failure = "cannot copy '" + folder + "' to '" + partial +
+                                "': " + same_error.message() + ".";
+                      std::error_code ignored;
+                      fs::remove_all(partial, ignored);
+                    }
                 }
             }
           refusal = Utilities::MPI::broadcast(solid.communicator, refusal, 0);
           if (!refusal.empty())
             throw InputError(refusal);
           check_on_all_ranks(solid.communicator, failure);
-          // After the rename FOLDER no longer exists: compare the names.
+          // FOLDER.partial may not exist yet: compare the names too.
           in_place = fs::equivalent(restart_folder, partial, same_error) ||
                      fs::weakly_canonical(restart_folder, same_error) ==
                        fs::weakly_canonical(folder, same_error);

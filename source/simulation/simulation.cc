@@ -16,6 +16,7 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 namespace InvertibleElasticity
 {
@@ -192,6 +193,16 @@ namespace InvertibleElasticity
             Output::check_same_problem(*restart,
                                        parameters.physics,
                                        restart_folder);
+            if (time_axis.end_time < restart->time - 1e-9 * time_axis.time_step)
+              {
+                std::ostringstream text;
+                text << "--restart " << restart_folder
+                     << ": the checkpoint is at t = " << restart->time
+                     << ", after the End time " << time_axis.end_time
+                     << " of this parameter file; a restart can only go on "
+                        "(set a later End time).";
+                throw InputError(text.str());
+              }
           }
 
         Solver::TangentSolver      tangent_solver(parameters.linear);

@@ -15,11 +15,13 @@
 #include <deal.II/fe/mapping_q.h>
 #include <deal.II/grid/grid_tools.h>
 #include <deal.II/grid/tria_description.h>
+#include <deal.II/lac/lapack_full_matrix.h>
 #include <deal.II/numerics/vector_tools.h>
 
 #include <cmath>
 #include <cstdint>
 #include <iomanip>
+#include <set>
 #include <sstream>
 
 namespace InvertibleElasticity
@@ -67,7 +69,64 @@ namespace InvertibleElasticity
       make_mesh();
       setup_materials(prm);
       setup_system();
+      check_rigid_motions_fixed();
       setup_loads();
+    }
+
+
+
+    template <int dim>
+    void
+    ElasticSolid<dim>::check_rigid_motions_fixed() const
+    {
+      if (parameters.time_integration.dynamic() ||
+          parameters.boundary.rigid_body_constraint)
+        return;
+      // Orthonormalize the rigid motions, then measure how much of each
+      // combination lies on constrained DoFs: the eigenvalues of the Gram
+      // matrix of their constrained parts. A zero eigenvalue is a motion
+      // that no Dirichlet value holds.
+      std::vector<VectorType> modes = rigid_body_modes(nullptr);
+      const unsigned int      n     = modes.size();
+      for (unsigned int a = 0; a < n; ++a)
+        {
+          for (unsigned int b = 0; b < a; ++b)
+            modes[a].add(-(modes[a] * modes[b]), modes[b]);
+          const double norm = modes[a].l2_norm();
+          if (norm > 0)
+            modes[a] /= norm;
+        }
+      std::vector<double> gram(n * n, 0.);
+      for (const auto dof : locally_owned_dofs)
+        if (zero_constraints.is_constrained(dof))
+          for (unsigned int a = 0; a < n; ++a)
+            for (unsigned int b = 0; b < n; ++b)
+              gram[a * n + b] += modes[a][dof] * modes[b][dof];
+      Utilities::MPI::sum(gram, communicator, gram);
+      LAPACKFullMatrix<double> g(n, n);
+      for (unsigned int a = 0; a < n; ++a)
+        for (unsigned int b = 0; b < n; ++b)
+          g(a, b) = gram[a * n + b];
+      g.compute_eigenvalues();
+      unsigned int free = 0;
+      for (unsigned int a = 0; a < n; ++a)
+        free += (std::abs(g.eigenvalue(a)) < 1e-10);
+      if (free == 0)
+        return;
+      // Name a free translation if there is one (its mode is the first
+      // dim orthonormal ones, unchanged by the orthonormalization).
+      std::string which;
+      for (unsigned int c = 0; c < dim && which.empty(); ++c)
+        if (gram[c * n + c] < 1e-10)
+          which = std::string(" (the translation in ") + "xyz"[c] + ")";
+      if (which.empty())
+        which = " (a rotation)";
+      throw InputError(
+        "Boundary conditions: the Dirichlet boundaries leave " +
+        std::to_string(free) + " rigid motion(s) of the body free" + which +
+        ", so the static problem has no unique solution; prescribe more "
+        "components or boundaries (a free body without any Dirichlet "
+        "boundary gets Rigid body constraint = auto).");
     }
 
 
@@ -129,8 +188,10 @@ namespace InvertibleElasticity
     {
       Mesh::MeshParameters coarse_parameters = parameters.mesh;
       coarse_parameters.global_refinement    = 0;
-      Triangulation<dim> serial(
-        Triangulation<dim>::limit_level_difference_at_vertices);
+      // No mesh smoothing: hexahedra are refined by p4est (with its own),
+      // and deal.II 9.4 crashes refining simplices with
+      // limit_level_difference_at_vertices.
+      Triangulation<dim> serial;
       Mesh::create_mesh(coarse_parameters, serial);
 
       if (serial.all_reference_cells_are_hyper_cube())
@@ -195,6 +256,24 @@ namespace InvertibleElasticity
         check_ids(parameters.boundary.traction[k].boundary_ids,
                   "Boundary conditions/" +
                     parameters.boundary.traction[k].section + "/Boundary ids");
+
+      // Every material id a Material k subsection names must exist too.
+      {
+        std::set<types::material_id> present;
+        for (const auto &cell : serial.active_cell_iterators())
+          present.insert(cell->material_id());
+        for (const auto &[id, index] : parameters.material_of_id)
+          if (present.count(id) == 0)
+            {
+              std::string ids;
+              for (const auto m : present)
+                ids += (ids.empty() ? "" : ", ") + std::to_string(m);
+              throw InputError(parameters.extra_material_sections[index] +
+                               "/Material ids: the mesh has no cell with "
+                               "material id " +
+                               std::to_string(id) + " (it has " + ids + ").");
+            }
+      }
 
       volume = 0.;
       for (const auto &cell : serial.active_cell_iterators())

@@ -77,10 +77,13 @@ namespace InvertibleElasticity
             result.failure = "the residual is not defined at the initial guess";
             return false;
           }
-        result.residual_norm = r.l2_norm();
-        tolerance            = std::max(parameters.absolute_tolerance,
-                             parameters.relative_tolerance *
-                               std::max(result.residual_norm, reference_norm));
+        result.residual_norm  = r.l2_norm();
+        const double scale    = std::max(result.residual_norm, reference_norm);
+        double       absolute = parameters.absolute_tolerance;
+        if (parameters.force_floor > 0.)
+          absolute =
+            std::min(absolute, std::max(1e-6 * scale, parameters.force_floor));
+        tolerance = std::max(absolute, parameters.relative_tolerance * scale);
         return true;
       }
     } // namespace

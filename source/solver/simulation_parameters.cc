@@ -231,7 +231,10 @@ namespace InvertibleElasticity
                         "residual (N) is below this, or below Relative "
                         "tolerance times the larger of the step's first "
                         "residual and its force scale (the right-hand "
-                        "side of the step's predictor).");
+                        "side of the step's predictor). It is lowered to "
+                        "1e-6 of that force scale where that is smaller "
+                        "(small bodies, soft materials), but not below "
+                        "round-off, 1e-14 E |body|^((dim-1)/dim).");
       prm.declare_entry("Relative tolerance",
                         "1e-9",
                         Patterns::Double(0, 1),
@@ -480,8 +483,10 @@ namespace InvertibleElasticity
         throw InputError("Output/Output folder: must name a folder of its "
                          "own, got '" +
                          folder + "'.");
-      if (base_name.empty() || base_name.find('/') != std::string::npos)
-        throw InputError("Output/Base name: must be a plain file name, got '" +
+      if (base_name.empty() || base_name.find('/') != std::string::npos ||
+          base_name[0] == '.')
+        throw InputError("Output/Base name: must be a plain file name, not "
+                         "starting with '.', got '" +
                          base_name + "'.");
       // File names are at most 255 bytes: the field files add
       // "_0000.0000.vtu", the folder ".replaced-<pid>-<k>".
@@ -711,6 +716,11 @@ namespace InvertibleElasticity
                   top == "Boundary conditions" || top == "Initial state" ||
                   (top == "Loading" && name != "End time" &&
                    name != "Time step");
+                // Output entries that must go on as they were: the probe
+                // rows and field files of both parts share one series.
+                if (top == "Output")
+                  used = sections.size() == 1 &&
+                         (name == "Probe points" || name == "Base name");
                 if (top == "Time integration")
                   used = sections.size() == 1 &&
                          (name == "Scheme" || name == "Mass matrix" ||

@@ -208,16 +208,25 @@ namespace InvertibleElasticity
           auto              &pcout  = parts.pcout;
           const VectorType  &u      = y.block(0);
           const VectorType  &v      = y.block(1);
-          const double p = external_work_rate(parts, state_of(t, y, y_dot), v);
-          const double rate =
+          const double       rate =
             parts.damping->is_zero() ? 0. : parts.damping->norm_squared(v);
           if (ida_output > 0)
             {
-              work += 0.5 * (p + last_power) * (t - last_time);
+              // The work as the trapezoid of f . du between reported states
+              // (exact for dead loads), not of the power f . v: the reported
+              // velocities alias a vibration faster than the reporting
+              // interval, and their trapezoid gave gravity negative work.
+              VectorType increment = u;
+              increment -= last_y.block(0);
+              work +=
+                0.5 *
+                (external_work_rate(parts, state_of(t, y, y_dot), increment) +
+                 external_work_rate(parts,
+                                    state_of(last_time, last_y, last_y_dot),
+                                    increment));
               dissipation += 0.5 * (rate + last_rate) * (t - last_time);
             }
-          last_power = p;
-          last_rate  = rate;
+          last_rate = rate;
           if (ida_output == 0 && first_step > 0)
             {
               // A restart: this state is the checkpoint's, already reported.
@@ -311,7 +320,7 @@ namespace InvertibleElasticity
         Output::StateSummary  summary;
         Solver::IdaStatistics last;
         unsigned int          last_linear = 0;
-        double                last_time = 0., last_power = 0., last_rate = 0.;
+        double                last_time = 0., last_rate = 0.;
         double                work = 0., dissipation = 0., initial_total = 0.;
         BlockVectorType       last_y, last_y_dot;
         Timer                 wall;

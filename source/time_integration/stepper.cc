@@ -412,10 +412,13 @@ namespace InvertibleElasticity
     {
       const auto &solid     = parts.solid;
       const auto &time_axis = solid.parameters.time_integration;
-      const auto &nonlinear = solid.parameters.nonlinear;
-      auto       &writer    = parts.writer;
-      auto       &pcout     = parts.pcout;
-      const bool  inertia   = dynamic();
+      Solver::NonlinearSolverParameters nonlinear = solid.parameters.nonlinear;
+      nonlinear.force_floor =
+        1e-14 * solid.max_youngs_modulus *
+        std::pow(solid.volume, (dim - 1.) / static_cast<double>(dim));
+      auto      &writer  = parts.writer;
+      auto      &pcout   = parts.pcout;
+      const bool inertia = dynamic();
 
       double       time = 0.;
       unsigned int step = 0;

@@ -16,7 +16,10 @@ is violated:
                   falls by at least 3x per refinement (bar_vibration.prm)
   energy          the same bar: IDA keeps the total energy within 1e-5 of
                   the initial energy; backward Euler's total energy never
-                  increases (no external work), and it loses energy
+                  increases (no external work), and it loses energy; a
+                  clamped square under gravity (IDA, reporting slower than
+                  it vibrates): the work of gravity is positive and the
+                  balance error below 5 % of it
   parallel        serial against 2 MPI ranks: the IDA bar (probes to 1e-6
                   of the amplitude: IDA's step choice differs by round-off,
                   and its error is ~1e-6 at rtol 1e-8) and the backward
@@ -131,6 +134,28 @@ def energy():
           % (rise, total[0]))
     check(total[-1] < 0.9 * total[0], "backward Euler dissipates: E(end)/E0 "
           "= %.3f" % (total[-1] / total[0]))
+    # A stiff clamped square under gravity vibrates faster than IDA
+    # reports: the work of gravity, f . (u - u0) for a dead load, must be
+    # positive and balance the energy (the trapezoid of f . v over aliased
+    # reported velocities gave -2.5e-5 against 3.5e-7).
+    open("gravity.prm", "w").write(
+        "set Dimension = 2\nsubsection Material\n  set Density = 1\nend\n"
+        "subsection Boundary conditions\n  subsection Dirichlet 1\n"
+        "    set Boundary ids = 0\n  end\nend\n"
+        "subsection Loading\n  set Gravity = 0, -1\nend\n"
+        "subsection Time integration\n  set Scheme = ida\n  set End time = 0.1\n"
+        "  set Time step = 0.01\nend\n"
+        "subsection Output\n  set Output folder = ida_gravity\n"
+        "  set Timer summary = false\n  set Write fields = false\nend\n")
+    run("gravity.prm")
+    rows = table("ida_gravity", "statistics.csv")
+    last = rows[-1]
+    check(all(r["external_work"] >= 0 for r in rows) and last["external_work"] > 0,
+          "IDA under gravity: the work of gravity is positive (%.3e at the end)"
+          % last["external_work"])
+    check(abs(last["energy_balance_error"]) < 0.05 * last["external_work"],
+          "IDA under gravity: |balance error| %.2e < 5 %% of the work"
+          % abs(last["energy_balance_error"]))
 
 
 def parallel():

@@ -776,6 +776,48 @@ case("ife_energy_not_nan",
      status=(0, 4), stdout_require=r"initial state +energy n/a",
      doc="IFE has no energy: printed as nan before, now n/a")
 
+# Found by the third attack (session 5).
+case("simplex_global_refinement", prm=P(geometry=s("Cell type", "simplex") + s("Global refinement", "1")),
+     status=0, present=["results/statistics.csv"], doc="any simplex mesh with Global refinement >= 1 segfaulted")
+mpi("mpi_simplex_global_refinement", prm=P(3, geometry=s("Cell type", "simplex") + s("Global refinement", "1")),
+    status=0, present=["results/statistics.csv"], timeout=20, doc="the same in 3D on 2 ranks")
+case("rs_failed_restart_keeps_results", args=["--restart", "results", "other.prm"], prm=CHECKPOINTED,
+     files={"other.prm": CHECKPOINTED.replace("set End time = 0.2", "set End time = 0.4")
+            .replace("subsection Linear solver", "subsection Nonlinear solver\n  set Maximum iterations = 1\n"
+                     "  set Maximum step halvings = 0\nend\nsubsection Linear solver")},
+     pre_runs=[(["case.prm"], 0)], status=4, error=r"did not converge",
+     present=["results/statistics.csv", "results/checkpoint/header.txt"],
+     doc="a failed restart of a finished run left only results.partial (the published results were moved)")
+case("rs_end_time_before_checkpoint", args=["--restart", "results", "other.prm"], prm=CHECKPOINTED,
+     files={"other.prm": CHECKPOINTED.replace("set End time = 0.2", "set End time = 0.1")},
+     pre_runs=[(["case.prm"], 0)], error=r"--restart results.*End time",
+     doc="a restart before the checkpoint's time reported t = 0 with exit 0 and republished")
+case("rs_changed_probe_points", args=["--restart", "results", "other.prm"], prm=CHECKPOINTED,
+     files={"other.prm": CHECKPOINTED.replace("set Checkpoint interval = 1", "set Checkpoint interval = 1\n  set Probe points = 0.5, 0.5")},
+     pre_runs=[(["case.prm"], 0)], error=r"Output/Probe points",
+     doc="probes.csv silently mixed two probe sets")
+case("static_free_rigid_motion",
+     prm=P(rest=sec("Boundary conditions", "  subsection Dirichlet 1\n    set Boundary ids = 0\n    set Components = x\n  end\n"
+                    "  subsection Dirichlet 2\n    set Boundary ids = 1\n    set Components = x\n    set Displacement = 0.1*t; 0\n  end\n")),
+     error=r"Boundary conditions.*rigid motion.*translation in y",
+     doc="x-only Dirichlet faces left y free: exit 0 with a solver-dependent answer")
+case("mesh_2d_off_plane", prm=mesh_prm("z.msh"),
+     files={"z.msh": gmsh([(0, 0, 5), (1, 0, 5), (1, 1, 5), (0, 1, 5)], [(3, 1, [1, 2, 3, 4])])},
+     error=r"Geometry/Mesh file.*z = 0", doc="a 2D mesh at z = 5 was flattened silently")
+case("material_ids_absent", prm=P(rest=sec("Material 1", s("Material ids", "7"))),
+     error=r"Material 1/Material ids.*7", doc="an id no cell has was accepted (the default material used)")
+case("pc_slice_stretch_zero", args=PC,
+     prm=pc(s("Slice stretch", "0")).replace("Dimension = 2", "Dimension = 3"),
+     error=r"Primary contour.*Slice stretch", doc="the message blamed IFE for J = 0 on the whole slice")
+case("out_base_name_dot", prm=P(output=s("Base name", ".")), error=r"Output/Base name",
+     doc="Base name = . wrote hidden files ..pvd")
+case("small_body_converges",
+     prm=P(3, geometry=s("Scale", "1e-7"), rest=material(("Poisson's ratio", "0"))
+           + sec("Boundary conditions", "  subsection Dirichlet 1\n    set Boundary ids = 0\n  end\n"
+                 "  subsection Traction 1\n    set Boundary ids = 1\n    set Traction = 1e5; 0; 0\n  end\n")),
+     status=0, stdout_require=r"nonlinear +[2-9]",
+     doc="a 0.1 um cube stopped after one Newton iteration, 7 % off (absolute tolerance 1e-10 N)")
+
 
 def processors(c):
     return 2 if c["ranks"] == 2 or c["special"] in ("lock",) else 1

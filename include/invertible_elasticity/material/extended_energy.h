@@ -105,11 +105,12 @@ namespace InvertibleElasticity
      * \nabla\hat\Psi(q)\cdot(\sigma-q)
      * + \frac12(\sigma-q)^T\nabla^2\hat\Psi(q)(\sigma-q)\f$ (the Taylor
      * polynomial about q: the paper's "+ h u.grad" with u pointing from
-     * sigma towards (1, ..., 1) needs a minus, since sigma - q = -h u). Energy, stress and stress derivative are
-     * continuous across \f$J = \varepsilon\f$. The stress needs the third
-     * derivatives of \f$\hat\Psi\f$ at q and the tangent the fourth, both by
-     * automatic differentiation of the model's Hessian, and the first and
-     * second derivatives of s(\f$\sigma\f$) by implicit differentiation.
+     * sigma towards (1, ..., 1) needs a minus, since sigma - q = -h u). Energy,
+     * stress and stress derivative are continuous across \f$J = \varepsilon\f$.
+     * The stress needs the third derivatives of \f$\hat\Psi\f$ at q and the
+     * tangent the fourth, both by automatic differentiation of the model's
+     * Hessian, and the first and second derivatives of s(\f$\sigma\f$) by
+     * implicit differentiation.
      */
     template <int dim>
     class ExtendedEnergyC2 : public ExtendedEnergy<dim>

@@ -134,9 +134,10 @@ namespace InvertibleElasticity
        * where \f$\sigma_{min} \ge\f$ @p smallest_stretch is certified:
        * \f$\|F^{-1}\|_F \le 1/\f$smallest_stretch, since
        * \f$1/\sigma_{min} = \|F^{-1}\|_2 \le \|F^{-1}\|_F\f$ (in 2D this is
-       * \f$J^2 \ge \varepsilon^2 I_1\f$, in 3D \f$J^2 \ge \varepsilon^2 I_2\f$). Returns false, computing nothing, where
-       * the energy cannot: no invariant form, F outside the model's domain
-       * or the certificate not met. The default returns false.
+       * \f$J^2 \ge \varepsilon^2 I_1\f$, in 3D \f$J^2 \ge \varepsilon^2
+       * I_2\f$). Returns false, computing nothing, where the energy cannot: no
+       * invariant form, F outside the model's domain or the certificate not
+       * met. The default returns false.
        */
       virtual bool
       evaluate_without_svd(const Tensor<2, dim> &F,

@@ -220,6 +220,10 @@ namespace InvertibleElasticity
       setup_materials(ParameterHandler &prm);
       void
       setup_system();
+      /// A static problem whose Dirichlet boundaries leave a rigid motion
+      /// free has a singular tangent: refused, naming the motion.
+      void
+      check_rigid_motions_fixed() const;
       void
       setup_loads();
 

@@ -130,6 +130,12 @@ namespace InvertibleElasticity
       unsigned int    jacobian_interval   = 1;
       double          minimum_step_length = 1e-6;
       unsigned int    max_step_halvings   = 6;
+      /// Not an entry: the round-off level of the residual (N), set by the
+      /// stepper to 1e-14 E_max |body|^((dim-1)/dim). Where it is positive
+      /// the absolute tolerance is at most 1e-6 of the step's force scale
+      /// (but not below this floor): a fixed tolerance in newtons would
+      /// stop a micrometre body or a soft material after one iteration.
+      double force_floor = 0.;
 
       /// Declare the entries of `subsection Nonlinear solver` (in it).
       static void
@@ -236,8 +242,9 @@ namespace InvertibleElasticity
       /// 1e6", one per entry, in the file's order): a restart must find
       /// them unchanged. Everything in Dimension, Geometry, Finite element,
       /// Material*, Boundary conditions, Loading, Initial state, and
-      /// Time integration's Scheme, Mass matrix and Rayleigh coefficients;
-      /// not the end time or step size, the solvers or the output.
+      /// Time integration's Scheme, Mass matrix and Rayleigh coefficients,
+      /// and Output's Probe points and Base name (their series go on); not
+      /// the end time or step size, the solvers or the other output.
       std::vector<std::string> physics;
 
       /// Declare the entries of the subsections above (not Dimension,
