@@ -12,8 +12,18 @@ Usage: check.py EXECUTABLE EXPERIMENTS_DIR CHECK
          Neo-Hookean never invert (no cell at a quadrature point or vertex
          in any step, J > 0 at every probe) and thin in width (sigma_2 < 0.5
          at the centre at the end)
+  study  scripts/robustness_study on a 2D subset (hex and tet, static and
+         backward Euler, nu = 0.3, collapsed and one scatter; c2
+         Neo-Hookean, corotated, Stable Neo-Hookean): its CSV has one row
+         per case, study.md and a heat map per variant exist; c2
+         Neo-Hookean with backward Euler recovers from both starts on both
+         meshes; Stable Neo-Hookean's collapsed start is reported as not
+         recovered although the run exits with 0 (F = 0 is a stationary
+         point of that energy: P(0) = 0), which the verdict must catch
 """
+import csv
 import os
+import subprocess
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
@@ -61,7 +71,39 @@ def fig1():
                   % (model, last["sigma_1"], last["sigma_2"]))
 
 
-CHECKS = {"fig1": fig1}
+def study():
+    script = os.path.join(SOURCE, "..", "..", "scripts", "robustness_study")
+    variants = ["neo_hookean+c2", "corotated", "stable_neo_hookean"]
+    result = subprocess.run(
+        ["/usr/bin/python3", script, "study", "--exe", EXE, "--variants",
+         ",".join(variants), "--dims", "2", "--meshes", "hex,tet",
+         "--schemes", "static,be", "--nu", "0.3",
+         "--starts", "collapsed,scatter1"], capture_output=True, text=True)
+    print(result.stdout.strip())
+    check(result.returncode == 0, "robustness_study exits with 0 (%d)"
+          % result.returncode)
+    with open(os.path.join("study", "study.csv")) as f:
+        rows = list(csv.DictReader(f))
+    check(len(rows) == 3 * 2 * 2 * 2, "study.csv has %d rows (24)" % len(rows))
+    for name in ["study.md"] + ["heatmap_%s.png" % v for v in variants]:
+        check(os.path.getsize(os.path.join("study", name)) > 0, name + " written")
+
+    def pick(variant, scheme, start):
+        return [r for r in rows if r["variant"] == variant and
+                r["scheme"] == scheme and r["start"] == start]
+    c2 = pick("neo_hookean+c2", "be", "collapsed") + pick("neo_hookean+c2", "be", "scatter1")
+    check(len(c2) == 4 and all(r["recovered"] == "1" for r in c2),
+          "c2 Neo-Hookean, backward Euler: %s of 4 recovered"
+          % sum(r["recovered"] == "1" for r in c2))
+    collapsed = pick("stable_neo_hookean", "static", "collapsed")
+    check(len(collapsed) == 2 and all(r["status"] == "0" and r["recovered"] == "0"
+                                      and int(r["inverted_cells"]) > 0
+                                      for r in collapsed),
+          "Stable Neo-Hookean from the collapse: exit 0, every cell still "
+          "inverted, not recovered")
+
+
+CHECKS = {"fig1": fig1, "study": study}
 if len(sys.argv) != 4 or sys.argv[3] not in CHECKS:
     sys.exit(__doc__)
 CHECKS[sys.argv[3]]()
