@@ -6,6 +6,16 @@ import re
 import shutil
 import subprocess
 
+# The failed checks of this run (check() appends; the script exits non-zero
+# if there are any).
+failures = []
+
+
+def check(condition, message):
+    print(("ok    " if condition else "FAIL  ") + message)
+    if not condition:
+        failures.append(message)
+
 
 def make_prm(path, folder, **entries):
     """The parameter file PATH with the given entries replaced (underscores

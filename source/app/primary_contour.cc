@@ -225,6 +225,11 @@ namespace InvertibleElasticity
                 if (first == nullptr)
                   first = &p;
               }
+          const std::string energy_name =
+            "Primary contour: the energy of Material/Model = " +
+            material_parameters.model +
+            (extension_name == "none" ? std::string() :
+                                        " with Extension = " + extension_name);
           if (n_overflow > 0)
             {
               std::ostringstream where;
@@ -233,11 +238,7 @@ namespace InvertibleElasticity
                 where << (i > 0 ? ", " : "") << first->sigma[i];
               where << ")";
               throw InputError(
-                "Primary contour: the energy of Material/Model = " +
-                material_parameters.model +
-                (extension_name == "none" ?
-                   std::string() :
-                   " with Extension = " + extension_name) +
+                energy_name +
                 " is defined but its derivatives overflow a double at " +
                 std::to_string(n_overflow) + " grid point(s), first at " +
                 where.str() +
@@ -248,11 +249,7 @@ namespace InvertibleElasticity
             n_defined += std::isfinite(p.v_dot_g);
           if (n_defined == 0)
             throw InputError(
-              "Primary contour: the energy of Material/Model = " +
-              material_parameters.model +
-              (extension_name == "none" ?
-                 std::string() :
-                 " with Extension = " + extension_name) +
+              energy_name +
               " has no finite gradient and Hessian on any point of the "
               "grid" +
               (extension_name == "ife" ?

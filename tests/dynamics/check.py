@@ -44,15 +44,9 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 import check_tools  # noqa: E402
+from check_tools import check, failures  # noqa: E402
 
 EXE, SOURCE = sys.argv[1], sys.argv[2]
-failures = []
-
-
-def check(condition, message):
-    print(("ok    " if condition else "FAIL  ") + message)
-    if not condition:
-        failures.append(message)
 
 
 def prm(name, folder, **entries):
