@@ -12,6 +12,11 @@ Usage: check.py EXECUTABLE EXPERIMENTS_DIR CHECK
          Neo-Hookean never invert (no cell at a quadrature point or vertex
          in any step, J > 0 at every probe) and thin in width (sigma_2 < 0.5
          at the centre at the end)
+  fig6   the bar pulled to 4x its length with inertia (as shipped, 8 x 2 x
+         2): corotated inverts (an inverted cell in some step, or the run
+         stops with exit 4 once it does) before reaching 3.2x; fixed
+         corotated and c2 Neo-Hookean end at t = 1.5 with no inverted cell
+         in any step and min J > 0.5
   study  scripts/robustness_study on a 2D subset (hex and tet, static and
          backward Euler, nu = 0.3, collapsed and one scatter; c2
          Neo-Hookean, corotated, Stable Neo-Hookean): its CSV has one row
@@ -65,6 +70,30 @@ def fig1():
                   % (model, last["sigma_1"], last["sigma_2"]))
 
 
+def fig6():
+    for model in ("corotated", "fixed_corotated", "neo_hookean_c2"):
+        path = check_tools.make_prm(
+            os.path.join(SOURCE, "fig6_bar_%s.prm" % model), model)
+        status, _, _ = check_tools.run(EXE, path, allowed=(0, 4))
+        folder = model if status == 0 else model + ".partial"
+        stats = check_tools.table(folder, "statistics.csv")
+        inverted = max(r["inverted_cells"] + r["inverted_at_vertices"] for r in stats)
+        if model == "corotated":
+            length = 1 + 12 * min(stats[-1]["time"], 1) / 4
+            check(status == 4 or inverted > 0,
+                  "corotated inverts: exit %d, largest inverted count %d"
+                  % (status, inverted))
+            check(length < 3.2, "corotated: the last converged state is at "
+                  "%.2fx the length" % length)
+        else:
+            check(status == 0 and abs(stats[-1]["time"] - 1.5) < 1e-9,
+                  "%s reaches t = 1.5 (exit %d)" % (model, status))
+            check(inverted == 0, "%s: no inverted cell in any step (%d)"
+                  % (model, inverted))
+            check(stats[-1]["min_J"] > 0.5, "%s: min J = %.3f at the end"
+                  % (model, stats[-1]["min_J"]))
+
+
 def study():
     script = os.path.join(SOURCE, "..", "..", "scripts", "robustness_study")
     variants = ["neo_hookean+c2", "corotated", "stable_neo_hookean"]
@@ -97,7 +126,7 @@ def study():
           "inverted, not recovered")
 
 
-CHECKS = {"fig1": fig1, "study": study}
+CHECKS = {"fig1": fig1, "fig6": fig6, "study": study}
 if len(sys.argv) != 4 or sys.argv[3] not in CHECKS:
     sys.exit(__doc__)
 CHECKS[sys.argv[3]]()
