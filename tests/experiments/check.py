@@ -12,6 +12,11 @@ Usage: check.py EXECUTABLE EXPERIMENTS_DIR CHECK
          Neo-Hookean never invert (no cell at a quadrature point or vertex
          in any step, J > 0 at every probe) and thin in width (sigma_2 < 0.5
          at the centre at the end)
+  fig2   three triangles relax from deformed states (heavy damping): the
+         corotated one that starts at sigma = (3, 0.05) inverts (sigma_2 <
+         0 in some step), the c2 Neo-Hookean one never has J <= 0 and its
+         sigma_2 grows in the first step; all six end at rest (sigma = 1
+         within 1e-3)
   fig6   the bar pulled to 4x its length with inertia (as shipped, 8 x 2 x
          2): corotated inverts (an inverted cell in some step, or the run
          stops with exit 4 once it does) before reaching 3.2x; fixed
@@ -70,6 +75,30 @@ def fig1():
                   % (model, last["sigma_1"], last["sigma_2"]))
 
 
+def fig2():
+    mesh = os.path.join(SOURCE, "fig2_triangles.msh")
+    for model in ("corotated", "neo_hookean_c2"):
+        path = check_tools.make_prm(
+            os.path.join(SOURCE, "fig2_triangles_%s.prm" % model), model,
+            Mesh_file=mesh)
+        check_tools.run(EXE, path)
+        probes = check_tools.table(model, "probes.csv")
+        first = [r for r in probes if r["probe"] == 1]
+        if model == "corotated":
+            low = min(r["sigma_2"] for r in first)
+            check(low < 0, "corotated: the first triangle inverts (sigma_2 "
+                  "down to %.3f)" % low)
+        else:
+            low = min(r["J"] for r in first)
+            check(low > 0 and first[1]["sigma_2"] > first[0]["sigma_2"],
+                  "c2 Neo-Hookean: J >= %.3f, sigma_2 %.3f -> %.3f in the "
+                  "first step" % (low, first[0]["sigma_2"], first[1]["sigma_2"]))
+        last = [r for r in probes if r["step"] == probes[-1]["step"]]
+        error = max(abs(r["sigma_%d" % i] - 1) for r in last for i in (1, 2))
+        check(error < 1e-3, "%s: all three at rest at the end (|sigma - 1| "
+              "<= %.1e)" % (model, error))
+
+
 def fig6():
     for model in ("corotated", "fixed_corotated", "neo_hookean_c2"):
         path = check_tools.make_prm(
@@ -126,7 +155,7 @@ def study():
           "inverted, not recovered")
 
 
-CHECKS = {"fig1": fig1, "fig6": fig6, "study": study}
+CHECKS = {"fig1": fig1, "fig2": fig2, "fig6": fig6, "study": study}
 if len(sys.argv) != 4 or sys.argv[3] not in CHECKS:
     sys.exit(__doc__)
 CHECKS[sys.argv[3]]()
