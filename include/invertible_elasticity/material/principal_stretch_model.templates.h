@@ -17,6 +17,37 @@ namespace InvertibleElasticity
   namespace Material
   {
     /**
+     * The derivatives of J = prod sigma_k that models in J use (fixed
+     * corotated, Stable Neo-Hookean), without dividing by a stretch (which
+     * may vanish): J_i = prod_{k != i} sigma_k, and J_ij (i != j) = 1 in
+     * 2D, the third stretch in 3D.
+     */
+    template <int dim, typename Number>
+    Tensor<1, dim, Number>
+    volume_gradient(const Tensor<1, dim, Number> &sigma)
+    {
+      Tensor<1, dim, Number> J_i;
+      for (unsigned int i = 0; i < dim; ++i)
+        {
+          J_i[i] = 1.;
+          for (unsigned int k = 0; k < dim; ++k)
+            if (k != i)
+              J_i[i] *= sigma[k];
+        }
+      return J_i;
+    }
+
+    /// See volume_gradient(); @p i != @p j.
+    template <int dim, typename Number>
+    Number
+    volume_mixed_derivative(const Tensor<1, dim, Number> &sigma,
+                            const unsigned int            i,
+                            const unsigned int            j)
+    {
+      return dim == 2 ? Number(1.) : sigma[3 - i - j];
+    }
+
+    /**
      * The part of every principal-stretch model that follows from three
      * functions the model writes (the curiously recurring template pattern):
      *

@@ -49,22 +49,14 @@ namespace InvertibleElasticity
         Number J = 1.;
         for (unsigned int i = 0; i < dim; ++i)
           J *= sigma[i];
-        // J_i and J_ij without dividing by sigma (which may vanish).
-        Tensor<1, dim, Number> J_i;
-        for (unsigned int i = 0; i < dim; ++i)
-          {
-            J_i[i] = 1.;
-            for (unsigned int k = 0; k < dim; ++k)
-              if (k != i)
-                J_i[i] *= sigma[k];
-          }
+        const Tensor<1, dim, Number> J_i = volume_gradient(sigma);
         for (unsigned int i = 0; i < dim; ++i)
           {
             g[i]    = 2. * mu * (sigma[i] - 1.) + lambda * (J - 1.) * J_i[i];
             H[i][i] = 2. * mu + lambda * J_i[i] * J_i[i];
             for (unsigned int j = i + 1; j < dim; ++j)
               {
-                const Number J_ij = (dim == 2 ? Number(1.) : sigma[3 - i - j]);
+                const Number J_ij = volume_mixed_derivative(sigma, i, j);
                 H[i][j]           = H[j][i] =
                   lambda * (J_i[i] * J_i[j] + (J - 1.) * J_ij);
               }
@@ -83,7 +75,7 @@ namespace InvertibleElasticity
         for (unsigned int k = 0; k < n_stretch_pairs<dim>; ++k)
           {
             const auto   ij   = stretch_pair<dim>(k);
-            const double J_ij = (dim == 2 ? 1. : sigma[3 - ij[0] - ij[1]]);
+            const double J_ij = volume_mixed_derivative(sigma, ij[0], ij[1]);
             const double c    = lambda * (J - 1.) * J_ij;
             m[k]              = 2. * mu - c;
             p[k]              = 2. * mu + c -

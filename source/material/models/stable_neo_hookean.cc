@@ -85,15 +85,8 @@ namespace InvertibleElasticity
             I_C += sigma[i] * sigma[i];
             J *= sigma[i];
           }
-        const Number           q = 1. / (I_C + 1.);
-        Tensor<1, dim, Number> J_i;
-        for (unsigned int i = 0; i < dim; ++i)
-          {
-            J_i[i] = 1.;
-            for (unsigned int k = 0; k < dim; ++k)
-              if (k != i)
-                J_i[i] *= sigma[k];
-          }
+        const Number                 q   = 1. / (I_C + 1.);
+        const Tensor<1, dim, Number> J_i = volume_gradient(sigma);
         for (unsigned int i = 0; i < dim; ++i)
           {
             g[i]    = mu * (1. - q) * sigma[i] + lambda * (J - alpha) * J_i[i];
@@ -101,7 +94,7 @@ namespace InvertibleElasticity
                       lambda * J_i[i] * J_i[i];
             for (unsigned int j = i + 1; j < dim; ++j)
               {
-                const Number J_ij = (dim == 2 ? Number(1.) : sigma[3 - i - j]);
+                const Number J_ij = volume_mixed_derivative(sigma, i, j);
                 H[i][j]           = H[j][i] =
                   2. * mu * q * q * sigma[i] * sigma[j] +
                   lambda * (J_i[i] * J_i[j] + (J - alpha) * J_ij);
@@ -125,7 +118,7 @@ namespace InvertibleElasticity
         for (unsigned int k = 0; k < n_stretch_pairs<dim>; ++k)
           {
             const auto   ij   = stretch_pair<dim>(k);
-            const double J_ij = (dim == 2 ? 1. : sigma[3 - ij[0] - ij[1]]);
+            const double J_ij = volume_mixed_derivative(sigma, ij[0], ij[1]);
             const double c    = lambda * (J - alpha) * J_ij;
             m[k]              = shear - c;
             p[k]              = shear + c;
