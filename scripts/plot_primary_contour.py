@@ -108,4 +108,7 @@ if __name__ == "__main__":
         del args[i:i + 2]
     if len(args) < 1:
         sys.exit("usage: plot_primary_contour.py FOLDER [PROBES.csv[:LABEL] ...] [-o PNG]")
-    main(args[0], args[1:], png)
+    try:
+        main(args[0], args[1:], png)
+    except (OSError, ValueError, IndexError) as e:
+        sys.exit("plot_primary_contour.py: %s" % e)
