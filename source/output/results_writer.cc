@@ -837,10 +837,15 @@ namespace InvertibleElasticity
               const auto &d = parameters.boundary.dirichlet[k];
               const std::set<types::boundary_id> ids(d.boundary_ids.begin(),
                                                      d.boundary_ids.end());
-              const IndexSet                     boundary_dofs =
-                DoFTools::extract_boundary_dofs(solid.dof_handler,
-                                                ComponentMask(),
-                                                ids);
+              // An empty set of ids would mean every boundary to deal.II.
+              IndexSet boundary_dofs(solid.dof_handler.n_dofs());
+              if (!ids.empty())
+                boundary_dofs =
+                  DoFTools::extract_boundary_dofs(solid.dof_handler,
+                                                  ComponentMask(),
+                                                  ids);
+              for (const auto &vertex : solid.dirichlet_vertex_dofs[k])
+                boundary_dofs.add_index(vertex.first);
               out << "reaction force on " << d.section << ":";
               for (unsigned int c = 0; c < dim; ++c)
                 if (d.components[c])

@@ -403,6 +403,7 @@ namespace InvertibleElasticity
                                                      dim),
                                                    zero_constraints,
                                                    ComponentMask(d.components));
+      constrain_dirichlet_vertices();
       zero_constraints.close();
 
       sparsity.reinit(locally_owned_dofs,
@@ -427,6 +428,128 @@ namespace InvertibleElasticity
                                       Utilities::MPI::this_mpi_process(
                                         communicator));
       full_sparsity.compress();
+    }
+
+
+
+    template <int dim>
+    void
+    ElasticSolid<dim>::constrain_dirichlet_vertices()
+    {
+      const auto &dirichlet = parameters.boundary.dirichlet;
+      dirichlet_vertex_dofs.assign(dirichlet.size(), {});
+      bool any = false;
+      for (const auto &d : dirichlet)
+        any = any || !d.vertices.empty();
+      if (!any)
+        return;
+
+      // The body's size (the diagonal of its bounding box) sets the
+      // tolerance within which a point is a vertex.
+      Point<dim> lower, upper;
+      for (unsigned int c = 0; c < dim; ++c)
+        {
+          lower[c] = std::numeric_limits<double>::max();
+          upper[c] = -std::numeric_limits<double>::max();
+        }
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          for (const unsigned int v : cell->vertex_indices())
+            for (unsigned int c = 0; c < dim; ++c)
+              {
+                lower[c] = std::min(lower[c], cell->vertex(v)[c]);
+                upper[c] = std::max(upper[c], cell->vertex(v)[c]);
+              }
+      double size = 0.;
+      for (unsigned int c = 0; c < dim; ++c)
+        size += Utilities::fixed_power<2>(
+          Utilities::MPI::max(upper[c], communicator) -
+          Utilities::MPI::min(lower[c], communicator));
+      const double tolerance = 1e-6 * std::sqrt(size);
+
+      const auto name = [&](const unsigned int k, const unsigned int p) {
+        std::ostringstream text;
+        text << std::setprecision(10);
+        for (unsigned int c = 0; c < dim; ++c)
+          text << (c ? ", " : "") << dirichlet[k].vertices[p][c];
+        return text.str();
+      };
+      const auto distance = [&](const unsigned int k,
+                                const unsigned int p,
+                                const Point<dim>  &x) {
+        double sum = 0.;
+        for (unsigned int c = 0; c < dim; ++c)
+          sum += Utilities::fixed_power<2>(dirichlet[k].vertices[p][c] - x[c]);
+        return std::sqrt(sum);
+      };
+      // Two subsections prescribing one component at one vertex: which one
+      // wins would be an accident of the order.
+      for (unsigned int k = 0; k < dirichlet.size(); ++k)
+        for (unsigned int p = 0; p < dirichlet[k].vertices.size(); ++p)
+          for (unsigned int l = 0; l < k; ++l)
+            for (unsigned int q = 0; q < dirichlet[l].vertices.size(); ++q)
+              {
+                Point<dim> x;
+                for (unsigned int c = 0; c < dim; ++c)
+                  x[c] = dirichlet[l].vertices[q][c];
+                if (distance(k, p, x) > 2 * tolerance)
+                  continue;
+                for (unsigned int c = 0; c < dim; ++c)
+                  if (dirichlet[k].components[c] && dirichlet[l].components[c])
+                    throw InputError("Boundary conditions/" +
+                                     dirichlet[k].section + "/Vertices: '" +
+                                     name(k, p) + "' with component " +
+                                     std::string(1, "xyz"[c]) +
+                                     " is already prescribed by Boundary "
+                                     "conditions/" +
+                                     dirichlet[l].section + "/Vertices.");
+              }
+
+      // Vertex DoFs come first in a cell's local numbering, dofs_per_vertex
+      // per vertex.
+      const unsigned int                   per_vertex = fe->n_dofs_per_vertex();
+      std::vector<types::global_dof_index> dofs(fe->n_dofs_per_cell());
+      for (unsigned int k = 0; k < dirichlet.size(); ++k)
+        for (unsigned int p = 0; p < dirichlet[k].vertices.size(); ++p)
+          {
+            double nearest = std::numeric_limits<double>::max();
+            for (const auto &cell : dof_handler.active_cell_iterators())
+              if (!cell->is_artificial())
+                {
+                  cell->get_dof_indices(dofs);
+                  for (const unsigned int v : cell->vertex_indices())
+                    {
+                      const double r = distance(k, p, cell->vertex(v));
+                      nearest        = std::min(nearest, r);
+                      if (r > tolerance)
+                        continue;
+                      for (unsigned int j = 0; j < per_vertex; ++j)
+                        {
+                          const unsigned int i = v * per_vertex + j;
+                          const unsigned int c =
+                            fe->system_to_component_index(i).first;
+                          if (!dirichlet[k].components[c])
+                            continue;
+                          dirichlet_vertex_dofs[k][dofs[i]] = {c,
+                                                               cell->vertex(v)};
+                          if (!zero_constraints.is_constrained(dofs[i]))
+                            zero_constraints.add_line(dofs[i]);
+                        }
+                    }
+                }
+            nearest = Utilities::MPI::min(nearest, communicator);
+            if (nearest > tolerance)
+              {
+                std::ostringstream message;
+                message << "Boundary conditions/" << dirichlet[k].section
+                        << "/Vertices: '" << name(k, p)
+                        << "' is not a vertex of the mesh (the nearest vertex "
+                           "is "
+                        << std::setprecision(3) << nearest
+                        << " m away; the tolerance is " << tolerance << " m).";
+                throw InputError(message.str());
+              }
+          }
     }
 
 
@@ -811,6 +934,11 @@ namespace InvertibleElasticity
                                                      ComponentMask(
                                                        d.components));
         }
+      // After every boundary: a vertex condition replaces them there.
+      for (unsigned int k = 0; k < dirichlet_vertex_dofs.size(); ++k)
+        for (const auto &[dof, vertex] : dirichlet_vertex_dofs[k])
+          values[dof] =
+            dirichlet_functions[k]->value(vertex.second, vertex.first);
       return values;
     }
 

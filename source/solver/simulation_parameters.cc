@@ -43,7 +43,7 @@ namespace InvertibleElasticity
                   const std::string &entry)
       {
         std::vector<double> values = parse_numbers(text, entry);
-        if (values.size() < dim)
+        if (values.size() < dim || values.size() > 3)
           throw InputError(entry + ": needs " + std::to_string(dim) +
                            " numbers, got '" + text + "'.");
         // A third zero is the 3D default text; anything else there is a
@@ -551,7 +551,18 @@ namespace InvertibleElasticity
             declare_id_list(prm,
                             "Boundary ids",
                             "Boundary ids on which the displacement is "
-                            "prescribed; empty: the subsection is unused.");
+                            "prescribed; empty (and no Vertices): the "
+                            "subsection is unused.");
+            prm.declare_entry(
+              "Vertices",
+              "",
+              Patterns::Anything(),
+              "Points at mesh vertices (dim coordinates in m each, points "
+              "separated by ';', e.g. '0, 0, 1; 1, 0, 0') whose displacement "
+              "is prescribed as well: a pulled vertex or a point support. "
+              "Each point must be a vertex of the mesh (within 1e-6 of the "
+              "body's size); a vertex condition replaces a boundary "
+              "condition of the same component at that vertex.");
             prm.declare_entry("Components",
                               "x, y, z",
                               Patterns::MultipleSelection("x|y|z"),
@@ -796,7 +807,21 @@ namespace InvertibleElasticity
           d.section = section;
           d.boundary_ids =
             parse_ids(prm.get("Boundary ids"), prefix + "Boundary ids");
-          if (!d.boundary_ids.empty())
+          for (const auto &point :
+               Utilities::split_string_list(prm.get("Vertices"), ';'))
+            {
+              const auto values = parse_point(point, dim, prefix + "Vertices");
+              for (const double x : values)
+                if (!std::isfinite(x))
+                  throw InputError(prefix + "Vertices: '" + point +
+                                   "' is not a finite point.");
+              if (std::find(d.vertices.begin(), d.vertices.end(), values) !=
+                  d.vertices.end())
+                throw InputError(prefix + "Vertices: '" + point +
+                                 "' is listed twice.");
+              d.vertices.push_back(values);
+            }
+          if (!d.boundary_ids.empty() || !d.vertices.empty())
             {
               d.components.assign(dim, false);
               std::string components = prm.get("Components");

@@ -17,6 +17,13 @@ Usage: check.py EXECUTABLE EXPERIMENTS_DIR CHECK
          0 in some step), the c2 Neo-Hookean one never has J <= 0 and its
          sigma_2 grows in the first step; all six end at rest (sigma = 1
          within 1e-3)
+  fig3   one tetrahedron, base sliding on a plane, top vertex pulled along
+         the axis (to 3.55x its height at t = 0.85, IDA): corotated's
+         lateral stretch follows its uniaxial minimum s(c) = (2 mu +
+         lambda (3 - c)) / (2 mu + 2 lambda) within 0.02 up to c = 3 and
+         sits at the kink (|s| < 0.01) from c = 3.35 on; fixed corotated
+         and c2 Neo-Hookean keep s > 0.5 and J > 0.9, with sigma_2 =
+         sigma_3 (the symmetric solution)
   fig6   the bar pulled to 4x its length with inertia (as shipped, 8 x 2 x
          2): corotated inverts (an inverted cell in some step, or the run
          stops with exit 4 once it does) before reaching 3.2x; fixed
@@ -99,6 +106,37 @@ def fig2():
               "<= %.1e)" % (model, error))
 
 
+def fig3():
+    nu = 0.45
+    mu, lam = 1 / (2 * (1 + nu)), nu / ((1 + nu) * (1 - 2 * nu))
+    mesh = os.path.join(SOURCE, "fig3_tetrahedron.msh")
+    for model in ("corotated", "fixed_corotated", "neo_hookean_c2"):
+        path = check_tools.make_prm(
+            os.path.join(SOURCE, "fig3_tetrahedron_%s.prm" % model), model,
+            Mesh_file=mesh, End_time="0.85")
+        check_tools.run(EXE, path)
+        probes = check_tools.table(model, "probes.csv")
+        stretch = [(1 + 3 * r["time"], r["sigma_2"], r["sigma_3"], r["J"])
+                   for r in probes]
+        check(abs(probes[-1]["time"] - 0.85) < 1e-9 and len(probes) == 171,
+              "%s: 171 reports up to t = 0.85 (%d)" % (model, len(probes)))
+        if model == "corotated":
+            error = max(abs(s - (2 * mu + lam * (3 - c)) / (2 * mu + 2 * lam))
+                        for c, s, _, _ in stretch if c <= 3)
+            check(error < 0.02, "corotated: lateral stretch on its uniaxial "
+                  "minimum up to c = 3 (error %.2e)" % error)
+            kink = max(max(abs(s), abs(t)) for c, s, t, _ in stretch if c >= 3.35)
+            check(kink < 0.01, "corotated: at the kink from c = 3.35 on "
+                  "(|sigma_2|, |sigma_3| <= %.1e)" % kink)
+        else:
+            low = min(min(s, t) for _, s, t, _ in stretch)
+            j = min(r[3] for r in stretch)
+            asym = max(abs(s - t) for _, s, t, _ in stretch)
+            check(low > 0.5 and j > 0.9 and asym < 1e-6,
+                  "%s: lateral stretch >= %.3f, J >= %.3f, |sigma_2 - "
+                  "sigma_3| <= %.1e" % (model, low, j, asym))
+
+
 def fig6():
     for model in ("corotated", "fixed_corotated", "neo_hookean_c2"):
         path = check_tools.make_prm(
@@ -155,7 +193,7 @@ def study():
           "inverted, not recovered")
 
 
-CHECKS = {"fig1": fig1, "fig2": fig2, "fig6": fig6, "study": study}
+CHECKS = {"fig1": fig1, "fig2": fig2, "fig3": fig3, "fig6": fig6, "study": study}
 if len(sys.argv) != 4 or sys.argv[3] not in CHECKS:
     sys.exit(__doc__)
 CHECKS[sys.argv[3]]()

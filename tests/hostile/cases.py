@@ -251,6 +251,45 @@ case("prm_dirichlet3_bad_id",
      prm=P(rest=fixed_left("  subsection Dirichlet 3\n    set Boundary ids = 9\n  end\n")),
      error=r"Boundary conditions/Dirichlet 3/Boundary ids.*9",
      doc="a bad boundary id named as Dirichlet 3")
+VERTEX_2 = "  subsection Dirichlet 2\n    set Vertices = %s\n  end\n"
+case("prm_dirichlet_vertex_not_a_vertex",
+     prm=P(rest=fixed_left(VERTEX_2 % "0.5, 0.5")),
+     error=r"Boundary conditions/Dirichlet 2/Vertices: '0.5, 0.5' is not a "
+           r"vertex of the mesh \(the nearest vertex is 0.707 m away",
+     doc="a pulled point that is no mesh vertex, with the distance to the nearest")
+mpi("mpi_dirichlet_vertex_not_a_vertex",
+    prm=P(subdivisions="4, 4", rest=fixed_left(VERTEX_2 % "1, 1; 0.9, 0.1")),
+    error=r"Boundary conditions/Dirichlet 2/Vertices: '0.9, 0.1' is not a vertex",
+    doc="the second point no vertex, on 2 ranks (one rank sees no cell near it): no hang")
+case("prm_dirichlet_vertex_malformed",
+     prm=P(rest=fixed_left(VERTEX_2 % "1, one")),
+     error=r"Boundary conditions/Dirichlet 2/Vertices: 'one' is not a number",
+     doc="a vertex coordinate that is not a number")
+case("prm_dirichlet_vertex_3d_point_in_2d",
+     prm=P(rest=fixed_left(VERTEX_2 % "1, 1, 1")),
+     error=r"Boundary conditions/Dirichlet 2/Vertices: needs 2 numbers in 2D",
+     doc="a 3D point as a vertex of a 2D problem")
+case("prm_dirichlet_vertex_infinite",
+     prm=P(rest=fixed_left(VERTEX_2 % "1, inf")),
+     error=r"Boundary conditions/Dirichlet 2/Vertices: '1, inf' is not a finite point",
+     doc="an infinite vertex coordinate")
+case("prm_dirichlet_vertex_twice",
+     prm=P(rest=fixed_left(VERTEX_2 % "1, 1; 1, 1")),
+     error=r"Boundary conditions/Dirichlet 2/Vertices: '1, 1' is listed twice",
+     doc="one vertex listed twice in one subsection")
+case("prm_dirichlet_vertex_in_two_subsections",
+     prm=P(rest=fixed_left(VERTEX_2 % "1, 1" +
+                           "  subsection Dirichlet 3\n    set Vertices = 1, 1\n"
+                           "    set Components = y\n  end\n")),
+     error=r"Boundary conditions/Dirichlet 3/Vertices: '1, 1' with component y "
+           r"is already prescribed by Boundary conditions/Dirichlet 2",
+     doc="one vertex component prescribed by two subsections (which wins?)")
+case("prm_dirichlet_vertex_only_static_free_rotation",
+     prm=P(rest=sec("Boundary conditions",
+                    VERTEX_2 % "0, 0" + "  subsection Dirichlet 3\n"
+                    "    set Vertices = 1, 0\n    set Components = x\n  end\n")),
+     error=r"Boundary conditions: the Dirichlet boundaries leave 1 rigid motion",
+     doc="two pinned vertices that leave a rotation free in a static problem")
 case("prm_vector_second_component_syntax",
      prm=P(rest=fixed_left("  subsection Dirichlet 2\n    set Boundary ids = 1\n"
                            "    set Displacement = 0; 0.1*(t\n  end\n")),

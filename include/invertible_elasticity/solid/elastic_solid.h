@@ -197,6 +197,11 @@ namespace InvertibleElasticity
       std::vector<std::unique_ptr<ExpressionFunction<dim>>> tractions;
       std::map<types::boundary_id, unsigned int> traction_of_boundary;
       std::vector<std::unique_ptr<ExpressionFunction<dim>>> dirichlet_functions;
+      /// Per Dirichlet subsection: the locally relevant DoFs that its
+      /// Vertices prescribe, each with its component and its vertex.
+      std::vector<
+        std::map<types::global_dof_index, std::pair<unsigned int, Point<dim>>>>
+        dirichlet_vertex_dofs;
 
       /// Collective: throws InputError on every rank if a load or a
       /// prescribed displacement returned a non-finite value on any rank
@@ -220,6 +225,11 @@ namespace InvertibleElasticity
       setup_materials(ParameterHandler &prm);
       void
       setup_system();
+      /// Finds the mesh vertex of every point of the Dirichlet subsections'
+      /// Vertices (an InputError names a point that is not one), fills
+      /// dirichlet_vertex_dofs and constrains those DoFs in zero_constraints.
+      void
+      constrain_dirichlet_vertices();
       /// A static problem whose Dirichlet boundaries leave a rigid motion
       /// free has a singular tangent: refused, naming the motion.
       void

@@ -47,6 +47,9 @@ namespace InvertibleElasticity
       /// The subsection it comes from ("Dirichlet 3"), for messages.
       std::string                     section;
       std::vector<types::boundary_id> boundary_ids;
+      /// Points (dim coordinates each) at mesh vertices whose displacement
+      /// is prescribed too: a point-like support or a pulled vertex.
+      std::vector<std::vector<double>> vertices;
       /// Which of x, y, z are prescribed.
       std::vector<bool> components;
       /// dim muParser expressions of x, y, (z,) t, separated by ';'.
