@@ -1,6 +1,7 @@
 #include <invertible_elasticity/base/errors.h>
 #include <invertible_elasticity/base/parameter_file.h>
 #include <invertible_elasticity/base/resources.h>
+#include <invertible_elasticity/mesh/gmsh_script.h>
 #include <invertible_elasticity/mesh/mesh_parameters.h>
 
 #include <deal.II/base/exceptions.h>
@@ -68,13 +69,22 @@ namespace InvertibleElasticity
                         "1",
                         Patterns::Double(0),
                         "cylinder: half its length in m.");
-      prm.declare_entry("Mesh file",
-                        "",
-                        Patterns::Anything(),
-                        "Mesh file source: a Gmsh (.msh), VTK (.vtk) or "
-                        "Abaqus (.inp) file, read by its extension; "
-                        "physical tags become boundary and material ids. "
-                        "A relative path is taken from the working folder.");
+      prm.declare_entry(
+        "Mesh file",
+        "",
+        Patterns::Anything(),
+        "Mesh file source: a Gmsh (.msh), VTK (.vtk) or "
+        "Abaqus (.inp) file, read by its extension, or a "
+        "Gmsh geometry script (.geo), meshed with Gmsh at "
+        "run time into triangles or tetrahedra; physical "
+        "tags become boundary and material ids. A relative path is taken from the "
+        "working folder.");
+      prm.declare_entry("Mesh size factor",
+                        "1",
+                        Patterns::Double(0),
+                        "For a Gmsh geometry script: the factor on its "
+                        "element sizes (Gmsh's Mesh.MeshSizeFactor; 0.5 "
+                        "halves them).");
       prm.declare_entry("Global refinement",
                         "0",
                         Patterns::Integer(0, 12),
@@ -108,6 +118,9 @@ namespace InvertibleElasticity
       file              = prm.get("Mesh file");
       global_refinement = prm.get_integer("Global refinement");
       scale             = prm.get_double("Scale");
+      mesh_size_factor  = prm.get_double("Mesh size factor");
+      if (!(mesh_size_factor >= 1e-3 && mesh_size_factor <= 1e3))
+        throw InputError("Geometry/Mesh size factor: must lie in [1e-3, 1e3].");
 
       if (!(scale > 0))
         throw InputError("Geometry/Scale: must be positive.");
@@ -289,13 +302,25 @@ namespace InvertibleElasticity
       if (parameters.source == "file")
         {
           check_regular_file(parameters.file, "Geometry/Mesh file");
-          std::ifstream in(parameters.file);
-          if (!in)
+          std::ifstream file_in(parameters.file);
+          if (!file_in)
             throw InputError("Geometry/Mesh file: cannot open '" +
                              parameters.file + "'.");
-          const std::string extension =
+          const std::string file_extension =
             std::filesystem::path(parameters.file).extension().string();
-          GridIn<dim> grid_in(mesh);
+          // A Gmsh geometry script is meshed now; its mesh is read as a
+          // .msh file would be.
+          const bool        script = (file_extension == ".geo");
+          const std::string text =
+            script ? mesh_geometry_script(parameters.file,
+                                          dim,
+                                          parameters.mesh_size_factor) :
+                     std::string();
+          std::istringstream text_in(text);
+          std::istream     &in = script ? static_cast<std::istream &>(text_in) :
+                                          static_cast<std::istream &>(file_in);
+          const std::string extension = script ? ".msh" : file_extension;
+          GridIn<dim>       grid_in(mesh);
           // GridIn's Abaqus reader prints a report with a stack trace to
           // std::cerr before it throws; the error is reported on one line.
           CaptureStandardError quiet;
@@ -310,7 +335,8 @@ namespace InvertibleElasticity
               else
                 throw InputError("Geometry/Mesh file: unknown format '" +
                                  extension + "' of '" + parameters.file +
-                                 "' (use .msh, .vtk or .inp).");
+                                 "' (use .msh, .vtk, .inp or a Gmsh "
+                                 "geometry script .geo).");
             }
           catch (const ExceptionBase &e)
             {
@@ -346,9 +372,13 @@ namespace InvertibleElasticity
           if constexpr (dim == 2)
             if (extension == ".msh" || extension == ".vtk")
               {
-                Triangulation<2, 3>  surface;
-                GridIn<2, 3>         surface_in(surface);
-                std::ifstream        again(parameters.file);
+                Triangulation<2, 3> surface;
+                GridIn<2, 3>        surface_in(surface);
+                std::ifstream       again_file(parameters.file);
+                std::istringstream  again_text(text);
+                std::istream       &again =
+                  script ? static_cast<std::istream &>(again_text) :
+                                 static_cast<std::istream &>(again_file);
                 CaptureStandardError quiet_again;
                 try
                   {

@@ -234,7 +234,7 @@ namespace InvertibleElasticity
                         "side of the step's predictor). It is lowered to "
                         "1e-6 of that force scale where that is smaller "
                         "(small bodies, soft materials), but not below "
-                        "round-off, 1e-14 E |body|^((dim-1)/dim).");
+                        "round-off, 1e-12 E |body|^((dim-1)/dim).");
       prm.declare_entry("Relative tolerance",
                         "1e-9",
                         Patterns::Double(0, 1),

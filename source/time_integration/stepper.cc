@@ -414,7 +414,7 @@ namespace InvertibleElasticity
       const auto &time_axis = solid.parameters.time_integration;
       Solver::NonlinearSolverParameters nonlinear = solid.parameters.nonlinear;
       nonlinear.force_floor =
-        1e-14 * solid.max_youngs_modulus *
+        1e-12 * solid.max_youngs_modulus *
         std::pow(solid.volume, (dim - 1.) / static_cast<double>(dim));
       auto      &writer  = parts.writer;
       auto      &pcout   = parts.pcout;

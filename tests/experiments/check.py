@@ -29,6 +29,13 @@ Usage: check.py EXECUTABLE EXPERIMENTS_DIR CHECK
          stops with exit 4 once it does) before reaching 3.2x; fixed
          corotated and c2 Neo-Hookean end at t = 1.5 with no inverted cell
          in any step and min J > 0.5
+  fig7   the character of fig7_character.geo, meshed by Gmsh at run time
+         (Mesh size factor 2: ~300 tetrahedra), scattered at random,
+         relaxing with c2 Neo-Hookean to t = 1.5 on 1 and on 2 MPI ranks:
+         at least a third of the cells inverted at the start, none (at
+         quadrature points or vertices) at the end, the elastic energy
+         below 1e-9 of its start and min J > 0.999; both runs see the same
+         mesh and start (the same initial energy)
   study  scripts/robustness_study on a 2D subset (hex and tet, static and
          backward Euler, nu = 0.3, collapsed and one scatter; c2
          Neo-Hookean, corotated, Stable Neo-Hookean): its CSV has one row
@@ -161,6 +168,31 @@ def fig6():
                   % (model, stats[-1]["min_J"]))
 
 
+def fig7():
+    geo = os.path.join(SOURCE, "fig7_character.geo")
+    start = {}
+    for ranks in (1, 2):
+        folder = "character_%d" % ranks
+        path = check_tools.make_prm(
+            os.path.join(SOURCE, "fig7_character_neo_hookean_c2.prm"), folder,
+            Mesh_file=geo, Mesh_size_factor="2", End_time="1.5")
+        check_tools.run(EXE, path, ranks=ranks)
+        stats = check_tools.table(folder, "statistics.csv")
+        first, last = stats[0], stats[-1]
+        start[ranks] = first["elastic_energy"]
+        check(first["inverted_cells"] > 90,
+              "%d rank(s): %d cells inverted at the start" % (ranks, first["inverted_cells"]))
+        check(last["inverted_cells"] == 0 and last["inverted_at_vertices"] == 0,
+              "%d rank(s): no inverted cell at the end" % ranks)
+        check(last["elastic_energy"] < 1e-9 * first["elastic_energy"]
+              and last["min_J"] > 0.999,
+              "%d rank(s): elastic energy %.3e -> %.3e, min J %.6f"
+              % (ranks, first["elastic_energy"], last["elastic_energy"], last["min_J"]))
+    check(abs(start[1] - start[2]) <= 1e-9 * start[1],
+          "the same mesh and scatter on 1 and 2 ranks (initial energy %.10e, %.10e)"
+          % (start[1], start[2]))
+
+
 def study():
     script = os.path.join(SOURCE, "..", "..", "scripts", "robustness_study")
     variants = ["neo_hookean+c2", "corotated", "stable_neo_hookean"]
@@ -193,7 +225,7 @@ def study():
           "inverted, not recovered")
 
 
-CHECKS = {"fig1": fig1, "fig2": fig2, "fig3": fig3, "fig6": fig6, "study": study}
+CHECKS = {"fig1": fig1, "fig2": fig2, "fig3": fig3, "fig6": fig6, "fig7": fig7, "study": study}
 if len(sys.argv) != 4 or sys.argv[3] not in CHECKS:
     sys.exit(__doc__)
 CHECKS[sys.argv[3]]()

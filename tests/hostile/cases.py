@@ -397,6 +397,31 @@ case("mesh_empty_file", prm=mesh_prm("empty.msh"), files={"empty.msh": ""},
      error=r"Geometry/Mesh file.*empty\.msh", doc="an empty mesh file")
 case("mesh_truncated_gmsh", prm=mesh_prm("cut.msh"), files={"cut.msh": CUT},
      error=r"Geometry/Mesh file.*cut\.msh", doc="a Gmsh file cut in $Elements")
+SQUARE_GEO = ("Point(1) = {0, 0, 0};\nPoint(2) = {1, 0, 0};\nPoint(3) = {1, 1, 0};\n"
+              "Point(4) = {0, 1, 0};\nLine(1) = {1, 2};\nLine(2) = {2, 3};\n"
+              "Line(3) = {3, 4};\nLine(4) = {4, 1};\nCurve Loop(1) = {1, 2, 3, 4};\n"
+              "Plane Surface(1) = {1};\nPhysical Surface(1) = {1};\n"
+              "Physical Curve(0) = {4};\nMesh.MeshSizeMax = 0.5;\n")
+case("mesh_geo_syntax_error", prm=mesh_prm("bad.geo"),
+     files={"bad.geo": "Point(1) = {0, 0, 0\n"},
+     error=r"Geometry/Mesh file: Gmsh cannot mesh 'bad.geo': 'bad.geo', line \d+: syntax error",
+     doc="a Gmsh geometry script with a syntax error: Gmsh's message on one line")
+case("mesh_geo_no_volume_in_3d", prm=mesh_prm("square.geo", dim=3),
+     files={"square.geo": SQUARE_GEO},
+     error=r"Geometry/Mesh file: the Gmsh script 'square.geo' yields no 3D elements",
+     doc="a 2D geometry script with Dimension = 3")
+case("mesh_geo_missing", prm=mesh_prm("nothere.geo"),
+     error=r"Geometry/Mesh file.*nothere\.geo", doc="a missing geometry script")
+case("mesh_geo_size_factor_zero",
+     prm=P(2, geometry=s("Mesh source", "file") + s("Mesh file", "square.geo")
+           + s("Mesh size factor", "0"), subdivisions=""),
+     files={"square.geo": SQUARE_GEO},
+     error=r"Geometry/Mesh size factor: must lie in \[1e-3, 1e3\]",
+     doc="a zero mesh size factor (Gmsh would mesh forever or fail)")
+case("mesh_geo_square_runs", prm=mesh_prm("square.geo", mode_rest=fixed_left()),
+     files={"square.geo": SQUARE_GEO}, status=0,
+     stdout_require=r"mesh: \d+ simplex cells",
+     doc="a 2D Gmsh script meshed at run time; boundary id 0 from its physical curve")
 case("mesh_coincident_nodes", prm=mesh_prm("flat.msh"),
      files={"flat.msh": gmsh([(0, 0, 0), (1, 0, 0), (1, 0, 0), (0, 1, 0)],
                              [(3, 1, [1, 2, 3, 4])])},

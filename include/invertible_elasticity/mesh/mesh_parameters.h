@@ -31,6 +31,8 @@ namespace InvertibleElasticity
       std::string               file;
       unsigned int              global_refinement = 0;
       double                    scale             = 1.;
+      /// Gmsh's Mesh.MeshSizeFactor for a geometry script (.geo).
+      double mesh_size_factor = 1.;
 
       static void
       declare_parameters(ParameterHandler &prm);

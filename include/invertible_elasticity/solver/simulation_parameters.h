@@ -134,7 +134,7 @@ namespace InvertibleElasticity
       double          minimum_step_length = 1e-6;
       unsigned int    max_step_halvings   = 6;
       /// Not an entry: the round-off level of the residual (N), set by the
-      /// stepper to 1e-14 E_max |body|^((dim-1)/dim). Where it is positive
+      /// stepper to 1e-12 E_max |body|^((dim-1)/dim). Where it is positive
       /// the absolute tolerance is at most 1e-6 of the step's force scale
       /// (but not below this floor): a fixed tolerance in newtons would
       /// stop a micrometre body or a soft material after one iteration.
