@@ -41,18 +41,22 @@ namespace InvertibleElasticity
       /// IDA's error messages, kept for the SolverFailure instead of being
       /// printed by SUNDIALS (on every rank).
       void
-      keep_error_message(int,
+      keep_error_message(int error_code,
                          const char *,
                          const char *function,
                          char       *message,
                          void       *kept)
       {
-        // The first message is the cause (IDACalcIC's failure is followed
-        // by IDASolve's "repeated recoverable residual errors").
-        auto &text = *static_cast<std::string *>(kept);
-        if (text.empty())
+        // The first error is the cause (IDACalcIC's failure is followed by
+        // IDASolve's "repeated recoverable residual errors"). A warning
+        // (error_code > 0, e.g. idaLsPerf's "poor iterative algorithm
+        // performance" long before the failure) is kept, marked by a
+        // leading '\1', only until an error comes.
+        auto      &text    = *static_cast<std::string *>(kept);
+        const bool warning = (error_code > 0);
+        if (text.empty() || (!warning && text[0] == '\1'))
           {
-            text = std::string(function) + ": " + message;
+            text = std::string(warning ? "\1" : "") + function + ": " + message;
             while (!text.empty() && (text.back() == ' ' || text.back() == '.'))
               text.pop_back();
           }
@@ -174,6 +178,8 @@ namespace InvertibleElasticity
             std::ostringstream text;
             text << std::scientific << std::setprecision(3)
                  << "IDA stopped at t = " << t << ", short of t = " << expected;
+            if (!ida_message.empty() && ida_message[0] == '\1')
+              ida_message = "warning: " + ida_message.substr(1);
             if (!ida_message.empty())
               text << " (" << ida_message
                    << (guard.last_failure.empty() ? "" :
