@@ -261,22 +261,19 @@ mpi("mpi_dirichlet_vertex_not_a_vertex",
     prm=P(subdivisions="4, 4", rest=fixed_left(VERTEX_2 % "1, 1; 0.9, 0.1")),
     error=r"Boundary conditions/Dirichlet 2/Vertices: '0.9, 0.1' is not a vertex",
     doc="the second point no vertex, on 2 ranks (one rank sees no cell near it): no hang")
-case("prm_dirichlet_vertex_malformed",
-     prm=P(rest=fixed_left(VERTEX_2 % "1, one")),
-     error=r"Boundary conditions/Dirichlet 2/Vertices: 'one' is not a number",
-     doc="a vertex coordinate that is not a number")
-case("prm_dirichlet_vertex_3d_point_in_2d",
-     prm=P(rest=fixed_left(VERTEX_2 % "1, 1, 1")),
-     error=r"Boundary conditions/Dirichlet 2/Vertices: needs 2 numbers in 2D",
-     doc="a 3D point as a vertex of a 2D problem")
-case("prm_dirichlet_vertex_infinite",
-     prm=P(rest=fixed_left(VERTEX_2 % "1, inf")),
-     error=r"Boundary conditions/Dirichlet 2/Vertices: '1, inf' is not a finite point",
-     doc="an infinite vertex coordinate")
-case("prm_dirichlet_vertex_twice",
-     prm=P(rest=fixed_left(VERTEX_2 % "1, 1; 1, 1")),
-     error=r"Boundary conditions/Dirichlet 2/Vertices: '1, 1' is listed twice",
-     doc="one vertex listed twice in one subsection")
+# Malformed Vertices entries: (name, value, message after the entry, doc).
+for _name, _value, _message, _doc in [
+        ("malformed", "1, one", r"'one' is not a number",
+         "a vertex coordinate that is not a number"),
+        ("3d_point_in_2d", "1, 1, 1", r"needs 2 numbers in 2D",
+         "a 3D point as a vertex of a 2D problem"),
+        ("infinite", "1, inf", r"'1, inf' is not a finite point",
+         "an infinite vertex coordinate"),
+        ("twice", "1, 1; 1, 1", r"'1, 1' is listed twice",
+         "one vertex listed twice in one subsection")]:
+    case("prm_dirichlet_vertex_" + _name,
+         prm=P(rest=fixed_left(VERTEX_2 % _value)),
+         error=r"Boundary conditions/Dirichlet 2/Vertices: " + _message, doc=_doc)
 case("prm_dirichlet_vertex_in_two_subsections",
      prm=P(rest=fixed_left(VERTEX_2 % "1, 1" +
                            "  subsection Dirichlet 3\n    set Vertices = 1, 1\n"
