@@ -433,6 +433,23 @@ namespace InvertibleElasticity
 
 
     template <int dim>
+    std::pair<Point<dim>, Point<dim>>
+    ElasticSolid<dim>::global_bounding_box() const
+    {
+      const auto box   = GridTools::compute_bounding_box(*triangulation);
+      Point<dim> lower = box.get_boundary_points().first;
+      Point<dim> upper = box.get_boundary_points().second;
+      for (unsigned int i = 0; i < dim; ++i)
+        {
+          lower[i] = Utilities::MPI::min(lower[i], communicator);
+          upper[i] = Utilities::MPI::max(upper[i], communicator);
+        }
+      return {lower, upper};
+    }
+
+
+
+    template <int dim>
     void
     ElasticSolid<dim>::constrain_dirichlet_vertices()
     {
@@ -446,26 +463,8 @@ namespace InvertibleElasticity
 
       // The body's size (the diagonal of its bounding box) sets the
       // tolerance within which a point is a vertex.
-      Point<dim> lower, upper;
-      for (unsigned int c = 0; c < dim; ++c)
-        {
-          lower[c] = std::numeric_limits<double>::max();
-          upper[c] = -std::numeric_limits<double>::max();
-        }
-      for (const auto &cell : dof_handler.active_cell_iterators())
-        if (cell->is_locally_owned())
-          for (const unsigned int v : cell->vertex_indices())
-            for (unsigned int c = 0; c < dim; ++c)
-              {
-                lower[c] = std::min(lower[c], cell->vertex(v)[c]);
-                upper[c] = std::max(upper[c], cell->vertex(v)[c]);
-              }
-      double size = 0.;
-      for (unsigned int c = 0; c < dim; ++c)
-        size += Utilities::fixed_power<2>(
-          Utilities::MPI::max(upper[c], communicator) -
-          Utilities::MPI::min(lower[c], communicator));
-      const double tolerance = 1e-6 * std::sqrt(size);
+      const auto   box       = global_bounding_box();
+      const double tolerance = 1e-6 * box.first.distance(box.second);
 
       const auto name = [&](const unsigned int k, const unsigned int p) {
         std::ostringstream text;
@@ -843,15 +842,10 @@ namespace InvertibleElasticity
       else
         {
           // The scatter box and a length scale for hashing the coordinates.
-          Point<dim> lower, upper;
-          const auto box = GridTools::compute_bounding_box(*triangulation);
-          Point<dim> box_lower = box.get_boundary_points().first;
-          Point<dim> box_upper = box.get_boundary_points().second;
-          for (unsigned int i = 0; i < dim; ++i)
-            {
-              box_lower[i] = Utilities::MPI::min(box_lower[i], communicator);
-              box_upper[i] = Utilities::MPI::max(box_upper[i], communicator);
-            }
+          Point<dim>       lower, upper;
+          const auto       box       = global_bounding_box();
+          const Point<dim> box_lower = box.first;
+          const Point<dim> box_upper = box.second;
           for (unsigned int i = 0; i < dim; ++i)
             {
               lower[i] = initial.scatter_lower.empty() ?

@@ -230,6 +230,10 @@ namespace InvertibleElasticity
       /// dirichlet_vertex_dofs and constrains those DoFs in zero_constraints.
       void
       constrain_dirichlet_vertices();
+      /// Collective: the lower and upper corners of the whole mesh's
+      /// bounding box.
+      std::pair<Point<dim>, Point<dim>>
+      global_bounding_box() const;
       /// A static problem whose Dirichlet boundaries leave a rigid motion
       /// free has a singular tangent: refused, naming the motion.
       void
