@@ -3,6 +3,7 @@
 // failed run from overwriting results.
 #include <invertible_elasticity/base/errors.h>
 #include <invertible_elasticity/kinematics/signed_svd.h>
+#include <invertible_elasticity/output/checkpoint.h>
 #include <invertible_elasticity/output/results_writer.h>
 
 #include <deal.II/base/mpi.h>
@@ -75,11 +76,14 @@ namespace InvertibleElasticity
       is_results_folder(const std::string &path)
       {
         std::error_code error;
-        if (!std::filesystem::is_directory(path, error))
+        if (!std::filesystem::is_directory(
+              std::filesystem::symlink_status(path, error)))
           return false;
-        std::ifstream in(path + "/statistics.csv");
-        std::string   header;
-        return std::getline(in, header) && header.rfind("step,time,", 0) == 0;
+        std::string content;
+        if (!read_regular_file(path + "/statistics.csv", content, 64, true)
+               .empty())
+          return false;
+        return content.rfind("step,time,", 0) == 0;
       }
 
 
@@ -309,47 +313,162 @@ namespace InvertibleElasticity
 
     namespace
     {
-      /// Keep the header and the rows of @p path whose first field (the
-      /// step) is at most @p step; what went wrong, or an empty string.
-      /// With @p check_only, only read the file and tell what is wrong.
-      std::string
-      truncate_after_step(const std::string &path,
-                          const unsigned int step,
-                          const bool         check_only = false)
+      namespace fs = std::filesystem;
+
+      /// The rows of a CSV file of ours (statistics.csv, probes.csv):
+      /// read safely (a regular file, never through a link or from a
+      /// FIFO), each row's step checked.
+      struct StepRows
       {
-        std::ifstream in(path);
-        if (!in)
-          return "cannot read '" + path + "'.";
-        std::string kept, line;
-        std::getline(in, line);
-        kept = line + '\n';
+        std::string                header;
+        std::vector<std::string>   rows;
+        std::vector<unsigned long> steps;
+      };
+
+      /// Read @p path into @p table; what went wrong, or an empty string.
+      std::string
+      read_step_rows(const std::string &path, StepRows &table)
+      {
+        std::string       content;
+        const std::string failure =
+          read_regular_file(path, content, std::size_t(1) << 34);
+        if (!failure.empty())
+          return failure + ".";
+        std::istringstream in(content);
+        std::string        line;
+        if (!std::getline(in, table.header) ||
+            table.header.rfind("step,", 0) != 0)
+          return "'" + path + "' has no header of this program.";
         while (std::getline(in, line))
           {
             if (line.empty())
               continue;
-            unsigned long row_step = 0;
+            std::size_t   used = 0;
+            unsigned long step = 0;
             try
               {
-                row_step = std::stoul(line);
+                step = std::stoul(line, &used);
               }
             catch (const std::exception &)
               {
-                return "'" + path + "' holds a row that is not this " +
-                       "program's ('" + line.substr(0, 40) +
-                       "'); restore the file or restart from another folder.";
+                used = 0;
               }
-            if (row_step <= step)
-              kept += line + '\n';
+            if (used == 0 || used >= line.size() || line[used] != ',' ||
+                !std::isdigit(static_cast<unsigned char>(line[0])))
+              return "'" + path + "' holds a row that is not this " +
+                     "program's ('" + line.substr(0, 40) +
+                     "'); restore the file or restart from another folder.";
+            table.rows.push_back(line);
+            table.steps.push_back(step);
           }
-        in.close();
-        if (check_only)
-          return std::string();
-        std::ofstream out(path, std::ios::trunc);
-        out << kept;
-        out.close();
-        return out ? std::string() : "cannot write '" + path + "'.";
+        return "";
+      }
+
+
+
+      /// Rewrite @p path with the rows of @p table up to @p step.
+      std::string
+      keep_rows_up_to(const std::string &path,
+                      const StepRows    &table,
+                      const unsigned int step)
+      {
+        std::string kept = table.header + '\n';
+        for (std::size_t i = 0; i < table.rows.size(); ++i)
+          if (table.steps[i] <= step)
+            kept += table.rows[i] + '\n';
+        return write_atomically(path, kept);
+      }
+
+
+
+      /// The first entry of @p folder (and of its checkpoint folders) that
+      /// is not a regular file or a folder, as a refusal; or "".
+      std::string
+      special_entry(const std::string &folder)
+      {
+        std::error_code error;
+        for (const std::string &path :
+             {folder, folder + "/checkpoint", folder + "/checkpoint.old"})
+          {
+            if (!special_file_kind(path).empty())
+              return "'" + path + "' is " + special_file_kind(path) +
+                     ", not a file of this program";
+            if (!fs::is_directory(fs::symlink_status(path, error)))
+              continue;
+            for (const auto &entry : fs::directory_iterator(path, error))
+              {
+                const std::string kind =
+                  special_file_kind(entry.path().string());
+                if (!kind.empty())
+                  return "'" + entry.path().string() + "' is " + kind +
+                         ", not a file of this program; remove it";
+              }
+          }
+        return "";
+      }
+
+
+
+      /// @p path as an absolute, normal path without a trailing '/'.
+      std::string
+      normal_path(const std::string &path)
+      {
+        std::error_code error;
+        fs::path        normal = fs::absolute(path, error).lexically_normal();
+        std::string     text   = normal.string();
+        while (text.size() > 1 && text.back() == '/')
+          text.pop_back();
+        return text;
+      }
+
+
+
+      /// Whether @p a and @p b name the same folder: the same normal path,
+      /// or the same file when both exist.
+      bool
+      same_folder(const std::string &a, const std::string &b)
+      {
+        std::error_code error;
+        return normal_path(a) == normal_path(b) || fs::equivalent(a, b, error);
       }
     } // namespace
+
+
+
+    template <int dim>
+    void
+    ResultsWriter<dim>::lock_folder(const std::string &restart_folder)
+    {
+      const std::string folder = parameters.folder;
+      std::string       refusal, failure;
+      if (is_root(solid.communicator) && !folder_lock.held())
+        {
+          if (!restart_folder.empty() && !same_folder(restart_folder, folder) &&
+              !same_folder(restart_folder, partial))
+            refusal =
+              "--restart " + restart_folder +
+              ": the parameter file's Output/"
+              "Output folder is '" +
+              folder +
+              "'; a restart continues in the folder of the run it continues "
+              "(give --restart " +
+              folder + " or " + partial +
+              ", or set Output folder to the run's folder).";
+          else
+            {
+              // The folder's parent may not exist yet ("runs/case1").
+              const auto      parent = fs::path(folder).parent_path();
+              std::error_code error;
+              if (!parent.empty())
+                fs::create_directories(parent, error);
+              failure = folder_lock.acquire(folder);
+            }
+        }
+      refusal = Utilities::MPI::broadcast(solid.communicator, refusal, 0);
+      if (!refusal.empty())
+        throw InputError(refusal);
+      check_on_all_ranks(solid.communicator, failure);
+    }
 
 
 
@@ -358,98 +477,100 @@ namespace InvertibleElasticity
     ResultsWriter<dim>::prepare_folder(const Checkpoint  *restart,
                                        const std::string &restart_folder)
     {
-      namespace fs             = std::filesystem;
       const std::string folder = parameters.folder;
-      std::string       not_results, failure;
-      std::error_code   same_error;
-      bool              in_place = false;
-      if (is_root(solid.communicator))
-        {
-          // The folder's parent may not exist yet ("runs/case1").
-          const auto      parent = fs::path(folder).parent_path();
-          std::error_code error;
-          if (!parent.empty())
-            fs::create_directories(parent, error);
-          failure = folder_lock.acquire(folder);
-        }
-      check_on_all_ranks(solid.communicator, failure);
+      lock_folder(restart_folder);
+      std::string not_results, failure, refusal;
       if (restart != nullptr)
         {
-          last_step = restart->last_field_step;
-          last_time = restart->last_field_time;
+          last_step   = restart->last_field_step;
+          last_time   = restart->last_field_time;
+          pvd_records = restart->pvd_records;
           // A finished run's FOLDER is copied to FOLDER.partial, where the
           // restart continues; FOLDER itself stays until a successful end
           // publishes over it (a failed restart leaves it as it was).
-          std::string refusal;
-          if (is_root(solid.communicator) &&
-              fs::equivalent(restart_folder, folder, same_error))
+          // Everything is checked before any file is changed.
+          if (is_root(solid.communicator))
             {
-              if (fs::exists(partial, same_error))
+              const bool        finished = same_folder(restart_folder, folder);
+              const std::string source   = finished ? folder : partial;
+              std::error_code   error;
+              StepRows          statistics, probes;
+              if (finished && (fs::exists(fs::symlink_status(partial, error)) ||
+                               fs::is_symlink(partial, error)))
                 refusal = "--restart " + restart_folder + ": '" + partial +
                           "' exists too; remove it, or restart from it.";
+              else if (!(refusal = special_entry(source)).empty())
+                refusal = "--restart " + restart_folder + ": " + refusal + ".";
               else
                 {
-                  // What the restart will cut must be readable before the
-                  // finished folder is moved.
-                  failure = truncate_after_step(folder + "/statistics.csv",
-                                                restart->step,
-                                                true);
+                  failure =
+                    read_step_rows(source + "/statistics.csv", statistics);
                   if (failure.empty() && !parameters.probe_points.empty())
-                    failure = truncate_after_step(folder + "/probes.csv",
-                                                  restart->step,
-                                                  true);
+                    failure = read_step_rows(source + "/probes.csv", probes);
                 }
               if (refusal.empty() && failure.empty())
                 {
-                  fs::copy(folder,
-                           partial,
-                           fs::copy_options::recursive,
-                           same_error);
-                  if (same_error)
+                  // The checkpoint's row: the same bytes as when it was
+                  // written (a checkpoint of another run, or rows of
+                  // another run, do not match).
+                  bool found = false;
+                  for (std::size_t i = 0; i < statistics.rows.size(); ++i)
+                    if (statistics.steps[i] == restart->step)
+                      found = found || crc64(statistics.rows[i] + '\n') ==
+                                         restart->statistics_row;
+                  if (!found)
+                    refusal = "--restart " + restart_folder + ": '" + source +
+                              "/statistics.csv' has no row of step " +
+                              std::to_string(restart->step) +
+                              " as the checkpoint recorded it: the checkpoint "
+                              "belongs to another run, or the file was "
+                              "changed; restart from the folder the "
+                              "checkpoint was written in.";
+                }
+              if (refusal.empty() && failure.empty() && finished)
+                {
+                  fs::copy(folder, partial, fs::copy_options::recursive, error);
+                  if (error)
                     {
                       failure = "cannot copy '" + folder + "' to '" + partial +
-                                "': " + same_error.message() + ".";
+                                "': " + error.message() + ".";
                       std::error_code ignored;
                       fs::remove_all(partial, ignored);
+                    }
+                }
+              if (refusal.empty() && failure.empty())
+                {
+                  failure = keep_rows_up_to(partial + "/statistics.csv",
+                                            statistics,
+                                            restart->step);
+                  if (failure.empty() && !parameters.probe_points.empty())
+                    failure = keep_rows_up_to(partial + "/probes.csv",
+                                              probes,
+                                              restart->step);
+                }
+              if (refusal.empty() && failure.empty())
+                {
+                  // The field files of the steps after the restart step.
+                  const std::string prefix = parameters.base_name + "_";
+                  for (const auto &entry :
+                       fs::directory_iterator(partial, error))
+                    {
+                      const std::string name = entry.path().filename().string();
+                      if (name.rfind(prefix, 0) != 0 ||
+                          name.size() < prefix.size() + 4 ||
+                          !entry.is_regular_file(error))
+                        continue;
+                      const std::string digits = name.substr(prefix.size(), 4);
+                      if (digits.find_first_not_of("0123456789") ==
+                            std::string::npos &&
+                          std::stoul(digits) > restart->step)
+                        fs::remove(entry.path(), error);
                     }
                 }
             }
           refusal = Utilities::MPI::broadcast(solid.communicator, refusal, 0);
           if (!refusal.empty())
             throw InputError(refusal);
-          check_on_all_ranks(solid.communicator, failure);
-          // FOLDER.partial may not exist yet: compare the names too.
-          in_place = fs::equivalent(restart_folder, partial, same_error) ||
-                     fs::weakly_canonical(restart_folder, same_error) ==
-                       fs::weakly_canonical(folder, same_error);
-          in_place = Utilities::MPI::logical_or(in_place, solid.communicator);
-        }
-      if (in_place)
-        {
-          pvd_records = restart->pvd_records;
-          if (is_root(solid.communicator))
-            {
-              failure =
-                truncate_after_step(partial + "/statistics.csv", restart->step);
-              if (failure.empty() && !parameters.probe_points.empty())
-                failure =
-                  truncate_after_step(partial + "/probes.csv", restart->step);
-              // The field files of the steps after the restart step.
-              const std::string prefix = parameters.base_name + "_";
-              std::error_code   error;
-              for (const auto &entry : fs::directory_iterator(partial, error))
-                {
-                  const std::string name = entry.path().filename().string();
-                  if (name.rfind(prefix, 0) != 0 ||
-                      name.size() < prefix.size() + 4)
-                    continue;
-                  const std::string digits = name.substr(prefix.size(), 4);
-                  if (digits.find_first_not_of("0123456789") ==
-                        std::string::npos &&
-                      std::stoul(digits) > restart->step)
-                    fs::remove(entry.path(), error);
-                }
-            }
           check_on_all_ranks(solid.communicator, failure);
           return;
         }
@@ -519,7 +640,8 @@ namespace InvertibleElasticity
               << summary.inverted_cells << ',' << summary.inverted_at_vertices
               << ',' << summary.min_J << ',' << std::setprecision(4)
               << record.wall_seconds << '\n';
-          failure = append(partial + "/statistics.csv", row.str());
+          statistics_row_crc = crc64(row.str());
+          failure            = append(partial + "/statistics.csv", row.str());
         }
       check_on_all_ranks(solid.communicator, failure);
     }

@@ -176,8 +176,15 @@ namespace InvertibleElasticity
             assembler.add_term(rigid);
           }
 
-        // A restart reads its state now, before the results folder (which
-        // may hold the checkpoint) is prepared.
+        Solver::TangentSolver      tangent_solver(parameters.linear);
+        Output::ResultsWriter<dim> writer(*solid,
+                                          parameters.output,
+                                          time_axis.dynamic(),
+                                          timer);
+        // A restart takes the folder's lock, then reads and verifies its
+        // checkpoint, and only then prepares the folder (which holds the
+        // checkpoint): nothing is changed before all of it is checked.
+        writer.lock_folder(restart_folder);
         std::unique_ptr<Output::Checkpoint> restart;
         if (!restart_folder.empty())
           {
@@ -204,12 +211,6 @@ namespace InvertibleElasticity
                 throw InputError(text.str());
               }
           }
-
-        Solver::TangentSolver      tangent_solver(parameters.linear);
-        Output::ResultsWriter<dim> writer(*solid,
-                                          parameters.output,
-                                          time_axis.dynamic(),
-                                          timer);
         writer.prepare_folder(restart.get(), restart_folder);
 
         const SimulationParts<dim> parts{*solid,

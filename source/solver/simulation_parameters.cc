@@ -721,21 +721,26 @@ namespace InvertibleElasticity
                 const std::string name = trim(line.substr(4, equal - 4));
                 path += name;
                 const std::string top = sections.empty() ? name : sections[0];
-                bool              used =
-                  top == "Dimension" || top == "Geometry" ||
-                  top == "Finite element" || top.rfind("Material", 0) == 0 ||
-                  top == "Boundary conditions" || top == "Initial state" ||
-                  (top == "Loading" && name != "End time" &&
-                   name != "Time step");
-                // Output entries that must go on as they were: the probe
+                // Every entry defines the problem unless its part lists it
+                // as free to change on a restart: a section added later
+                // counts until it says otherwise.
+                const bool direct = sections.size() == 1;
+                bool       used   = true;
+                if (top == "Nonlinear solver" || top == "Linear solver" ||
+                    top == "Primary contour")
+                  used = false;
+                if (top == "Loading" && direct && name == "End time")
+                  used = false;
+                // Output entries other than these may change: the probe
                 // rows and field files of both parts share one series.
                 if (top == "Output")
-                  used = sections.size() == 1 &&
-                         (name == "Probe points" || name == "Base name");
+                  used =
+                    direct && (name == "Probe points" || name == "Base name");
+                // Time integration: the solver settings of IDA, the step
+                // limit and the end time may change.
                 if (top == "Time integration")
-                  used = sections.size() == 1 &&
-                         (name == "Scheme" || name == "Mass matrix" ||
-                          name.rfind("Rayleigh", 0) == 0);
+                  used = direct && name != "End time" &&
+                         name != "Maximum number of steps";
                 if (used)
                   entries.push_back(path + " = " +
                                     trim(line.substr(equal + 1)));

@@ -390,26 +390,44 @@ namespace InvertibleElasticity
          restart == nullptr);
 
       Solver::IdaStatistics statistics;
-      try
+      const bool            finished =
+        restart != nullptr && !(t0 < time_axis.end_time * (1. - 1e-9));
+      if (finished)
         {
-          TimerOutput::Scope scope(parts.timer, "IDA");
-          statistics = Solver::solve_dae_with_ida(dae, settings, y, y_dot);
+          // A finished run restarted with the same End time: nothing is
+          // left to integrate; the report is the checkpoint's state.
+          dae.summary                    = parts.writer.summarize(u, false);
+          dae.record.kinetic_energy      = 0.5 * parts.mass->norm_squared(v);
+          dae.record.external_work       = dae.work;
+          dae.record.damping_dissipation = dae.dissipation;
+          dae.record.energy_balance_error =
+            dae.summary.elastic_energy + dae.record.kinetic_energy +
+            dae.dissipation - dae.work - dae.initial_total;
+          dae.last_y     = y;
+          dae.last_y_dot = y_dot;
+          dae.last_time  = t0;
         }
-      catch (const SolverFailure &e)
-        {
-          if (dae.last_y.size() > 0 &&
-              parts.writer.last_written_step() != dae.record.step)
-            {
-              parts.writer.summarize(dae.last_y.block(0), true);
-              parts.writer.write_fields(dae.record.step,
-                                        dae.last_time,
-                                        dae.last_y.block(0),
-                                        &dae.last_y.block(1));
-            }
-          throw SolverFailure(std::string(e.what()) +
-                              ". The last reported state is in " +
-                              parts.writer.partial_folder() + "/.");
-        }
+      else
+        try
+          {
+            TimerOutput::Scope scope(parts.timer, "IDA");
+            statistics = Solver::solve_dae_with_ida(dae, settings, y, y_dot);
+          }
+        catch (const SolverFailure &e)
+          {
+            if (dae.last_y.size() > 0 &&
+                parts.writer.last_written_step() != dae.record.step)
+              {
+                parts.writer.summarize(dae.last_y.block(0), true);
+                parts.writer.write_fields(dae.record.step,
+                                          dae.last_time,
+                                          dae.last_y.block(0),
+                                          &dae.last_y.block(1));
+              }
+            throw SolverFailure(std::string(e.what()) +
+                                ". The last reported state is in " +
+                                parts.writer.partial_folder() + "/.");
+          }
       u = y.block(0);
       v = y.block(1);
 

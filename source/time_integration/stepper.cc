@@ -130,6 +130,7 @@ namespace InvertibleElasticity
       checkpoint.last_field_step = parts.writer.last_written_step();
       checkpoint.last_field_time = parts.writer.last_written_time();
       checkpoint.physics         = solid.parameters.physics;
+      checkpoint.statistics_row  = parts.writer.last_statistics_row();
       return checkpoint;
     }
 
@@ -448,6 +449,17 @@ namespace InvertibleElasticity
             initial_momentum[c] = restart->initial_momentum[c];
           pcout << "restart at step " << step << ", t = " << scientific(time)
                 << std::endl;
+          // The checkpoint's state, as the final report sees it if no step
+          // is left (a finished run restarted with the same End time).
+          problem.set_step(time, 0., nullptr, nullptr);
+          record.step                = step;
+          record.time                = time;
+          record.external_work       = work;
+          record.damping_dissipation = dissipation;
+          record.energy_balance_error =
+            inertia ? summary.elastic_energy + record.kinetic_energy +
+                        dissipation - work - initial_total :
+                      0.;
         }
       else
         {

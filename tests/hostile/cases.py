@@ -12,10 +12,17 @@ Every case is a dict (made by case() below) with:
   prm       the text of case.prm (None: no case.prm)
   files     {path: content} created before the run: str or bytes is a
             file, DIR is a folder, FIFO a named pipe
-  pre_runs  [(args, status)]: runs of the program (serial) made before the
-            snapshot, e.g. an earlier run that published results/
+  pre_runs  [(args, status[, ranks])]: runs of the program (serial unless
+            ranks is given) made before the snapshot, e.g. an earlier run
+            that published results/
   after_pre {path: content} created (overwritten) after the pre-runs, e.g.
             a user's marker in results/ or a damaged checkpoint header
+  ops       [(op, path, ...)] applied after the pre-runs, before after_pre:
+            ('copy', dst, src), ('move', src, dst), ('remove', path),
+            ('flip', path, offset) (one bit of a byte; offset < 0 from the
+            end), ('keep_lines', path, n), ('header_edit', path, key,
+            value or None) (a checkpoint header with that key's line
+            replaced or dropped and a valid checksum)
   stdin     str/bytes fed to standard input, DIR (a directory as stdin) or
             None (/dev/null)
   stdout_to a path standard output is redirected to (e.g. /dev/full);
@@ -59,7 +66,7 @@ CASES = []
 
 def case(name, args=("case.prm",), prm=None, status=1, error=None, **kw):
     c = dict(name=name, args=list(args), prm=prm, status=status, error=error,
-             files={}, pre_runs=[], after_pre={}, stdin=None, stdout_to=None,
+             files={}, pre_runs=[], after_pre={}, ops=[], stdin=None, stdout_to=None,
              env={}, fsize=None, ranks=1, stdout_forbid=r"(?i)(?<![a-z_])[-+]?(nan|inf)(?![a-z_])",
              stdout_require=None, absent=[], present=[], forbid_in_files={},
              replaced=[], special=None, timeout=10, needs=None, doc="")
@@ -631,8 +638,8 @@ case("out_folder_dotdot", prm=P(output=s("Output folder", "./results/../results"
 # Restart.
 case("rs_missing_folder", args=["--restart", "nothere", "case.prm"], prm=CHECKPOINTED,
      error=r"nothere", doc="restart from a folder that does not exist")
-case("rs_folder_without_checkpoint", args=["--restart", "empty", "case.prm"],
-     prm=CHECKPOINTED, files={"empty": DIR}, error=r"empty.*(?i:checkpoint)",
+case("rs_folder_without_checkpoint", args=["--restart", "results", "case.prm"],
+     prm=CHECKPOINTED, files={"results": DIR}, error=r"results.*(?i:no checkpoint)",
      doc="restart from a folder without checkpoint")
 # Found by the second attack (session 4).
 case("zeno_push_through_itself",
@@ -878,6 +885,144 @@ case("small_body_converges",
                  "  subsection Traction 1\n    set Boundary ids = 1\n    set Traction = 1e5; 0; 0\n  end\n")),
      status=0, stdout_require=r"nonlinear +[2-9]",
      doc="a 0.1 um cube stopped after one Newton iteration, 7 % off (absolute tolerance 1e-10 N)")
+
+
+# ======================================================================
+# Issue 16, class 1: a checkpoint is verified before anything is trusted
+# or touched. KILLED: a finished run's folder renamed to results.partial,
+# as a run killed after its last checkpoint leaves it.
+KILLED = [("move", "results", "results.partial")]
+KILLED_ARGS = ["--restart", "results.partial", "case.prm"]
+CK = "results.partial/checkpoint/"
+DAMAGED = r"(?i)--restart results\.partial: damaged checkpoint: .*"
+OTHER_E = CHECKPOINTED.replace("set Young's modulus = 1000", "set Young's modulus = 2000") \
+    .replace("  set Checkpoint interval = 1", "  set Checkpoint interval = 1\n  set Output folder = other")
+TWIN = CHECKPOINTED.replace("  set Checkpoint interval = 1",
+                            "  set Checkpoint interval = 1\n  set Output folder = twin")
+LONGER = CHECKPOINTED.replace("set End time = 0.2", "set End time = 0.3")
+case("ck_vectors_bit_flip", args=KILLED_ARGS, prm=CHECKPOINTED, pre_runs=[(["case.prm"], 0)],
+     ops=KILLED + [("flip", CK + "vectors.0.bin", 100)],
+     error=DAMAGED + r"vectors\.0\.bin.*checksum",
+     doc="one flipped bit in the vectors was restarted with exit 0 and answers off by 1e-3")
+case("ck_vectors_flip_last_byte", args=KILLED_ARGS, prm=CHECKPOINTED, pre_runs=[(["case.prm"], 0)],
+     ops=KILLED + [("flip", CK + "vectors.0.bin", -1)], error=DAMAGED + r"vectors\.0\.bin",
+     doc="a flipped bit in the stored checksum itself")
+case("ck_vectors_of_other_problem", args=KILLED_ARGS, prm=CHECKPOINTED,
+     files={"other.prm": OTHER_E}, pre_runs=[(["case.prm"], 0), (["other.prm"], 0)],
+     ops=KILLED + [("copy", CK + "vectors.0.bin", "other/checkpoint/vectors.0.bin")],
+     error=DAMAGED + r"vectors\.0\.bin.*another checkpoint",
+     doc="the vectors of a run with another Young's modulus were accepted")
+case("ck_vectors_of_twin_run", args=KILLED_ARGS, prm=CHECKPOINTED,
+     files={"twin.prm": TWIN}, pre_runs=[(["case.prm"], 0), (["twin.prm"], 0)],
+     ops=KILLED + [("copy", CK + "vectors.0.bin", "twin/checkpoint/vectors.0.bin")],
+     error=DAMAGED + r"vectors\.0\.bin.*another checkpoint",
+     doc="the vectors of another checkpoint of the same problem (its own id)")
+case("ck_checkpoint_of_twin_run", args=KILLED_ARGS, prm=CHECKPOINTED,
+     files={"twin.prm": TWIN}, pre_runs=[(["case.prm"], 0), (["twin.prm"], 0)],
+     ops=KILLED + [("copy", CK + f, "twin/checkpoint/" + f)
+                   for f in ("vectors.0.bin", "header.txt", "parameters.txt")],
+     error=r"--restart results\.partial: .*statistics\.csv.*no row of step [0-9]+",
+     doc="a whole checkpoint of another run put into this run's folder")
+case("ck_header_cut_short", args=KILLED_ARGS, prm=CHECKPOINTED, pre_runs=[(["case.prm"], 0)],
+     ops=KILLED + [("keep_lines", CK + "header.txt", 4)], error=DAMAGED + r"header\.txt.*checksum",
+     doc="a header cut short restarted from step 0 and truncated statistics.csv to two rows")
+case("ck_header_empty", args=KILLED_ARGS, prm=CHECKPOINTED, pre_runs=[(["case.prm"], 0)],
+     ops=KILLED + [("keep_lines", CK + "header.txt", 0)], error=DAMAGED + r"header\.txt.*empty",
+     doc="an empty header was 'written by 0 ranks'")
+for key in ("ranks", "dofs", "step", "time", "work", "identity", "statistics_row", "vectors"):
+    case("ck_header_without_" + key, args=KILLED_ARGS, prm=CHECKPOINTED, pre_runs=[(["case.prm"], 0)],
+         ops=KILLED + [("header_edit", CK + "header.txt", key, None)],
+         error=DAMAGED + r"header\.txt.*'%s'.*missing" % key,
+         doc="a header without its '%s' line (valid checksum) is refused by name" % key)
+case("ck_header_other_step", args=KILLED_ARGS, prm=CHECKPOINTED, pre_runs=[(["case.prm"], 0)],
+     ops=KILLED + [("header_edit", CK + "header.txt", "step", "2")],
+     error=DAMAGED + r"vectors\.0\.bin.*another checkpoint",
+     doc="a header whose step was changed (valid checksum): the vectors are of step 4")
+case("ck_header_nan_work", args=KILLED_ARGS, prm=CHECKPOINTED, pre_runs=[(["case.prm"], 0)],
+     ops=KILLED + [("header_edit", CK + "header.txt", "work", "nan")],
+     error=DAMAGED + r"'work' is not a finite number",
+     doc="a NaN in the header (valid checksum)")
+case("ck_header_duplicate_key", args=KILLED_ARGS, prm=CHECKPOINTED, pre_runs=[(["case.prm"], 0)],
+     ops=KILLED + [("header_edit", CK + "header.txt", "scheme", "backward_euler\nscheme static")],
+     error=DAMAGED + r"'scheme' is there twice", doc="a key twice (valid checksum)")
+case("ck_parameters_edited", args=KILLED_ARGS, prm=CHECKPOINTED, pre_runs=[(["case.prm"], 0)],
+     ops=KILLED + [("flip", CK + "parameters.txt", 3)],
+     error=DAMAGED + r"parameters\.txt.*checksum", doc="parameters.txt changed by hand")
+case("ck_statistics_of_other_run", args=KILLED_ARGS, prm=CHECKPOINTED,
+     files={"other.prm": OTHER_E}, pre_runs=[(["case.prm"], 0), (["other.prm"], 0)],
+     ops=KILLED + [("copy", "results.partial/statistics.csv", "other/statistics.csv")],
+     error=r"statistics\.csv.*no row of step [0-9]+ as the checkpoint recorded it",
+     doc="the statistics.csv of another run in the folder being continued")
+case("ck_header_fifo", args=KILLED_ARGS, prm=CHECKPOINTED, pre_runs=[(["case.prm"], 0)],
+     ops=KILLED + [("remove", CK + "header.txt")], after_pre={CK + "header.txt": FIFO},
+     error=r"header\.txt' is a FIFO", doc="a FIFO as header.txt must not block the restart")
+case("ck_vectors_symlink", args=KILLED_ARGS, prm=CHECKPOINTED, pre_runs=[(["case.prm"], 0)],
+     ops=KILLED + [("move", CK + "vectors.0.bin", "elsewhere.bin")],
+     after_pre={CK + "vectors.0.bin": ("symlink", "../../elsewhere.bin")},
+     error=r"vectors\.0\.bin' is a symbolic link", doc="a symbolic link in the checkpoint")
+case("ck_statistics_fifo", args=KILLED_ARGS, prm=CHECKPOINTED, pre_runs=[(["case.prm"], 0)],
+     ops=KILLED + [("remove", "results.partial/statistics.csv")],
+     after_pre={"results.partial/statistics.csv": FIFO},
+     error=r"statistics\.csv' is a FIFO", doc="a FIFO as statistics.csv must not block the restart")
+case("ck_results_fifo_entry", args=["--restart", "results", "other.prm"], prm=CHECKPOINTED,
+     files={"other.prm": LONGER}, pre_runs=[(["case.prm"], 0)],
+     after_pre={"results/pipe": FIFO}, error=r"results/pipe' is a FIFO", absent=["results.partial"],
+     doc="a FIFO in the finished folder (copied to results.partial) must not block")
+case("ck_checkpoint_folder_symlink", args=KILLED_ARGS, prm=CHECKPOINTED, pre_runs=[(["case.prm"], 0)],
+     ops=KILLED + [("move", "results.partial/checkpoint", "elsewhere")],
+     after_pre={"results.partial/checkpoint": ("symlink", "../elsewhere")},
+     error=r"checkpoint' is a symbolic link", doc="the checkpoint folder as a symbolic link")
+case("ck_other_output_folder", args=["--restart", "results", "other.prm"], prm=CHECKPOINTED,
+     files={"other.prm": CHECKPOINTED.replace("set End time = 0.2", "set End time = 0.3").replace(
+         "  set Checkpoint interval = 1", "  set Checkpoint interval = 1\n  set Output folder = elsewhere")},
+     pre_runs=[(["case.prm"], 0)], error=r"--restart results: .*Output folder is 'elsewhere'",
+     absent=["elsewhere", "elsewhere.partial"],
+     doc="a restart into another Output folder continued there with only the later rows")
+case("ck_values_not_text", args=["--restart", "results", "other.prm"], prm=CHECKPOINTED,
+     files={"other.prm": LONGER.replace("set Young's modulus = 1000", "set Young's modulus = 1e3")
+            .replace("set Subdivisions = 2, 2", "set Subdivisions = 2,2")},
+     pre_runs=[(["case.prm"], 0)], status=0, replaced=["results"], present=["results/statistics.csv"],
+     doc="entries are compared as values: 1e3 is 1000 and '2,2' is '2, 2'")
+case("ck_changed_time_step", args=["--restart", "results", "other.prm"], prm=CHECKPOINTED,
+     files={"other.prm": LONGER.replace("set Time step = 0.05", "set Time step = 0.025")},
+     pre_runs=[(["case.prm"], 0)], error=r"Time integration/Time step is '0\.025'.*'0\.05'",
+     doc="a restart with another Time step was silently ignored")
+case("ck_changed_initial_state", args=["--restart", "results", "other.prm"], prm=CHECKPOINTED,
+     files={"other.prm": LONGER.replace("set Type = scattered", "set Type = scattered\n  set Random seed = 7")},
+     pre_runs=[(["case.prm"], 0)], error=r"Initial state/Random seed",
+     doc="any problem-defining entry of any section is compared")
+case("ck_changed_rayleigh", args=["--restart", "results", "other.prm"], prm=CHECKPOINTED,
+     files={"other.prm": LONGER.replace("set Time step = 0.05", "set Time step = 0.05\n  set Rayleigh mass coefficient = 1")},
+     pre_runs=[(["case.prm"], 0)], error=r"Time integration/Rayleigh mass coefficient",
+     doc="damping is part of the problem")
+case("ck_finished_same_end_time", args=["--restart", "results", "case.prm"], prm=CHECKPOINTED,
+     pre_runs=[(["case.prm"], 0)], status=0, replaced=["results"],
+     stdout_require=r"restart at step [0-9]+, t = 2\.0+e-01(.|\n)*energy balance",
+     stdout_forbid=r"(?i)(?<![a-z_])[-+]?(nan|inf)(?![a-z_])|t = 0\.0+e\+00",
+     doc="a finished run restarted with the same End time reported t = 0 and balance 0")
+case("ck_finished_same_end_time_ida", args=["--restart", "results", "case.prm"],
+     prm=CHECKPOINTED.replace("set Scheme = backward euler", "set Scheme = ida"),
+     pre_runs=[(["case.prm"], 0)], status=0, replaced=["results"],
+     stdout_require=r"restart at step [0-9]+, t = 2\.0+e-01(.|\n)*final state: t = 2\.0+e-01(.|\n)*energy balance",
+     doc="the same under IDA: the checkpoint's final state is reported")
+case("ck_base_name_with_spaces", args=["--restart", "results", "other.prm"],
+     prm=CHECKPOINTED.replace("  set Checkpoint interval = 1", "  set Checkpoint interval = 1\n  set Base name = my run"),
+     files={"other.prm": LONGER.replace("  set Checkpoint interval = 1",
+                                        "  set Checkpoint interval = 1\n  set Base name = my run")},
+     pre_runs=[(["case.prm"], 0)], status=0, replaced=["results"],
+     present=["results/my run_0006.pvtu"], forbid_in_files={"results/my run.pvd": r'file="run'},
+     doc="a Base name with spaces broke the checkpoint's list of field files")
+LONG_CHECKPOINTED = long_run(300).replace("  set Timer summary = false",
+                                            "  set Timer summary = false\n  set Checkpoint interval = 1")
+case("ck_restart_racing_writer", args=["--restart", "results.partial", "long.prm"], prm=GOOD,
+     files={"long.prm": LONG_CHECKPOINTED}, special="lock", status=5, error=LOCKED, timeout=30,
+     doc="a restart racing a running writer read its checkpoint before taking the lock (exit 1)")
+mpi("mpi_ck_vectors_bit_flip", args=KILLED_ARGS, prm=CHECKPOINTED, pre_runs=[(["case.prm"], 0, 2)],
+    ops=KILLED + [("flip", CK + "vectors.1.bin", 120)], error=DAMAGED + r"vectors\.1\.bin.*checksum",
+    timeout=15, doc="a flipped bit on 2 ranks: every rank stops, one line")
+mpi("mpi_ck_header_cut_short", args=KILLED_ARGS, prm=CHECKPOINTED, pre_runs=[(["case.prm"], 0, 2)],
+    ops=KILLED + [("keep_lines", CK + "header.txt", 6)], error=DAMAGED + r"header\.txt",
+    timeout=15, doc="a header cut short on 2 ranks")
 
 
 def processors(c):

@@ -64,6 +64,58 @@ def write_files(root, files):
                 f.write(data)
 
 
+def crc64(data):
+    """CRC-64 as the program computes it (ECMA-182 reflected, as in xz)."""
+    crc = 0xFFFFFFFFFFFFFFFF
+    for byte in data:
+        crc ^= byte
+        for _ in range(8):
+            crc = (crc >> 1) ^ 0xC96C5795D7870F42 if crc & 1 else crc >> 1
+    return crc ^ 0xFFFFFFFFFFFFFFFF
+
+
+def apply_ops(root, ops):
+    """The case's 'ops' after the pre-runs: edits of the files they left."""
+    for op in ops:
+        kind, path = op[0], os.path.join(root, op[1])
+        if kind == "copy":
+            shutil.copyfile(os.path.join(root, op[2]), path)
+        elif kind == "move":
+            os.rename(path, os.path.join(root, op[2]))
+        elif kind == "remove":
+            os.remove(path)
+        elif kind == "flip":
+            with open(path, "r+b") as f:
+                f.seek(op[2], os.SEEK_SET if op[2] >= 0 else os.SEEK_END)
+                byte = f.read(1)
+                f.seek(-1, os.SEEK_CUR)
+                f.write(bytes([byte[0] ^ 0x10]))
+        elif kind == "keep_lines":
+            with open(path, "rb") as f:
+                lines = f.read().split(b"\n")
+            with open(path, "wb") as f:
+                f.write(b"\n".join(lines[:op[2]]) + (b"\n" if op[2] else b""))
+        elif kind == "header_edit":
+            # Replace (or with None drop) the line of a header key and
+            # write a valid checksum again: what is then refused is the
+            # content, not the checksum.
+            with open(path) as f:
+                lines = [l for l in f.read().split("\n") if l and not l.startswith("checksum ")]
+            out = []
+            for line in lines:
+                if line.split(" ")[0] == op[2]:
+                    if op[3] is not None:
+                        out.append(op[2] + " " + op[3])
+                else:
+                    out.append(line)
+            text = "\n".join(out) + "\n"
+            text += "checksum %016x\n" % crc64(text.encode())
+            with open(path, "w") as f:
+                f.write(text)
+        else:
+            raise ValueError("unknown op %s" % kind)
+
+
 def snapshot(root):
     """{relative path: sha256 of a file, 'dir' or 'fifo'}."""
     result = {}
@@ -334,12 +386,14 @@ def run_case(c, exe, mpiexec, work, keep):
         if c["prm"] is not None:
             files["case.prm"] = c["prm"]
         write_files(root, files)
-        for args, expected in c["pre_runs"]:
-            p = runner.start(c, args)
+        for entry in c["pre_runs"]:
+            args, expected = entry[0], entry[1]
+            p = runner.start(c, args, ranks=entry[2] if len(entry) > 2 else 1)
             st, out, err, _, _, _ = runner.finish(p, 30)
             if st != expected:
                 raise Failure("pre-run %s: exit status %d, expected %d:\n%s"
                               % (args, st, expected, show(err, 600)))
+        apply_ops(root, c["ops"])
         write_files(root, c["after_pre"])
         before = snapshot(root)
 

@@ -5,6 +5,7 @@
 #include <deal.II/base/tensor.h>
 #include <deal.II/lac/trilinos_vector.h>
 
+#include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
@@ -25,6 +26,14 @@ namespace InvertibleElasticity
      * stored per rank in the order of the locally owned DoFs, so a restart
      * needs the same parameter file and the same number of ranks (both
      * checked).
+     *
+     * The trust model (doc/simulation.md, "Checkpoints and restarts"):
+     * every file of a checkpoint carries a CRC-64 of its bytes and the
+     * checkpoint's identity (a random id drawn when it is written, and a
+     * hash of the problem's entries, the rank and DoF counts); the header
+     * lists every key once, the CRCs of the other files and the CRC of the
+     * row of statistics.csv written at the checkpoint's step. Reading
+     * verifies all of it before the restart touches any file.
      */
     struct Checkpoint
     {
@@ -45,13 +54,55 @@ namespace InvertibleElasticity
       /// The entries that define the problem
       /// (Solver::SimulationParameters::physics), in parameters.txt.
       std::vector<std::string> physics;
+      /// The CRC-64 of the row of statistics.csv written at @p step (with
+      /// its newline): binds the checkpoint to its results folder.
+      std::uint64_t statistics_row = 0;
     };
+
+    /// CRC-64 (the polynomial of ECMA-182, reflected, as in xz) of
+    /// @p size bytes at @p data, continuing from @p crc.
+    std::uint64_t
+    crc64(const void *data, std::size_t size, std::uint64_t crc = 0);
+
+    /// crc64() of a string.
+    std::uint64_t
+    crc64(const std::string &text);
+
+    /**
+     * Read the file @p path whole into @p content, never through a
+     * symbolic link and never blocking: a FIFO, device, socket, folder or
+     * symbolic link is refused, and so is a file of more than @p max_bytes
+     * (with @p prefix_only, only its first @p max_bytes are read). Returns
+     * what is wrong (empty when the file was read).
+     */
+    std::string
+    read_regular_file(const std::string &path,
+                      std::string       &content,
+                      std::size_t        max_bytes,
+                      bool               prefix_only = false);
+
+    /**
+     * What @p path is when it is not a regular file or a folder (for
+     * example "a FIFO" or "a symbolic link"), or empty (also when it does
+     * not exist). Symbolic links are not followed.
+     */
+    std::string
+    special_file_kind(const std::string &path);
+
+    /**
+     * The canonical form of a parameter value for comparisons: white space
+     * dropped except between two words, numbers by their value (`1e3` and
+     * `1000`, `0,-1` and `0, -1` are the same).
+     */
+    std::string
+    canonical_value(const std::string &value);
 
     /**
      * Throw InputError naming the first entry of @p current that differs
-     * from (or is missing in) the checkpoint's @p restart.physics: a restart
-     * continues the same problem; only the end time, the step size, the
-     * solvers and the output may change.
+     * in value (canonical_value()) from the checkpoint's @p restart.physics,
+     * or that one of them has and the other has not: a restart continues
+     * the same problem; only the entries that each part lists as free
+     * (end time, solvers, output) may change.
      */
     void
     check_same_problem(const Checkpoint               &restart,
@@ -60,8 +111,9 @@ namespace InvertibleElasticity
 
     /**
      * Write @p checkpoint with @p u and @p v into FOLDER/checkpoint,
-     * atomically: into FOLDER/checkpoint.new, whose header.txt is written
-     * last, then renamed over the previous checkpoint. Collective; throws
+     * atomically: into FOLDER/checkpoint.new, every file written with its
+     * CRC and synced to the disk, the header last, then renamed over the
+     * previous checkpoint (and the folder synced). Collective; throws
      * OutputError naming the file that could not be written.
      */
     void
@@ -71,11 +123,14 @@ namespace InvertibleElasticity
                      const VectorType  &v);
 
     /**
-     * Read the checkpoint of @p folder (FOLDER/checkpoint, or, if a writer
-     * was stopped between its renames, FOLDER/checkpoint.old) into
-     * @p checkpoint, @p u and @p v (laid out already). Throws InputError
-     * naming the folder when there is none, it is damaged, or it was
-     * written by another number of ranks or for another number of DoFs.
+     * Read and verify the checkpoint of @p folder (FOLDER/checkpoint, or,
+     * if a writer was stopped between its renames, FOLDER/checkpoint.old)
+     * into @p checkpoint, @p u and @p v (laid out already). Collective.
+     * Throws InputError naming the file and what is wrong when there is
+     * no checkpoint, any of its files is damaged, not a regular file, or
+     * belongs to another checkpoint, or it was written by another number of
+     * ranks or for another number of DoFs. Reads only; the caller holds
+     * the folder's lock.
      */
     void
     read_checkpoint(const std::string &folder,

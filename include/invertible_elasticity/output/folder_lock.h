@@ -30,6 +30,13 @@ namespace InvertibleElasticity
       std::string
       acquire(const std::string &folder);
 
+      /// Whether this object holds a lock.
+      bool
+      held() const
+      {
+        return descriptor >= 0;
+      }
+
       /// Give the lock up and remove the lock file (also the destructor).
       void
       release();

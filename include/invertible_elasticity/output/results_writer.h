@@ -85,6 +85,21 @@ namespace InvertibleElasticity
       prepare_folder(const Checkpoint  *restart        = nullptr,
                      const std::string &restart_folder = "");
 
+      /// Take the Output folder's lock (rank 0; collective), unless it is
+      /// held already. With @p restart_folder, refuse first unless it names
+      /// FOLDER or FOLDER.partial: a restart continues in its own folder.
+      /// A restart takes the lock before it reads the checkpoint.
+      void
+      lock_folder(const std::string &restart_folder = "");
+
+      /// The CRC-64 of the last row written to statistics.csv (rank 0):
+      /// a checkpoint records it, a restart finds it again.
+      std::uint64_t
+      last_statistics_row() const
+      {
+        return statistics_row_crc;
+      }
+
       /// The summary of the state summarize() saw last (the final state
       /// once a stepper has finished).
       const StateSummary &
@@ -159,6 +174,7 @@ namespace InvertibleElasticity
                                 probe_cells;
       std::vector<unsigned int> probe_index;
       StateSummary              latest_summary;
+      std::uint64_t             statistics_row_crc = 0;
       /// Rank 0's lock of the Output folder, from prepare_folder() on.
       FolderLock folder_lock;
     };
