@@ -13,6 +13,7 @@
 #include <fcntl.h>
 #include <filesystem>
 #include <iomanip>
+#include <limits>
 #include <map>
 #include <random>
 #include <set>

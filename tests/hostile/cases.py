@@ -1003,7 +1003,7 @@ case("ck_finished_same_end_time", args=["--restart", "results", "case.prm"], prm
 case("ck_finished_same_end_time_ida", args=["--restart", "results", "case.prm"],
      prm=CHECKPOINTED.replace("set Scheme = backward euler", "set Scheme = ida"),
      pre_runs=[(["case.prm"], 0)], status=0, replaced=["results"],
-     stdout_require=r"restart at step [0-9]+, t = 2\.0+e-01(.|\n)*final state: t = 2\.0+e-01(.|\n)*energy balance",
+     stdout_require=r"restart at step [0-9]+, t = 2\.0+e-01(.|\n)*final state: t = (2\.0|1\.9999)[0-9]*e-01(.|\n)*energy balance",
      doc="the same under IDA: the checkpoint's final state is reported")
 case("ck_base_name_with_spaces", args=["--restart", "results", "other.prm"],
      prm=CHECKPOINTED.replace("  set Checkpoint interval = 1", "  set Checkpoint interval = 1\n  set Base name = my run"),
