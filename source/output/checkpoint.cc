@@ -5,6 +5,7 @@
 
 #include <deal.II/base/utilities.h>
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <cmath>
@@ -31,6 +32,24 @@ namespace InvertibleElasticity
 
       /// The first line of every header this program writes.
       const std::string header_format = "invertible-elasticity checkpoint 2";
+      /// The keys every header has (once each, but `vectors` once per
+      /// rank); besides them only `output` lines (the field series).
+      const std::vector<std::string> header_keys = {"id",
+                                                    "identity",
+                                                    "scheme",
+                                                    "ranks",
+                                                    "dofs",
+                                                    "step",
+                                                    "time",
+                                                    "next_step",
+                                                    "work",
+                                                    "dissipation",
+                                                    "initial_total",
+                                                    "initial_momentum",
+                                                    "fields",
+                                                    "statistics_row",
+                                                    "parameters",
+                                                    "vectors"};
       /// The first bytes of every vector file.
       const char vector_magic[8] = {'I', 'E', 'C', 'K', 'P', 'T', '0', '2'};
 
@@ -215,30 +234,15 @@ namespace InvertibleElasticity
               std::string key   = line.substr(0, space);
               std::string value =
                 space == std::string::npos ? "" : line.substr(space + 1);
-              static const std::set<std::string> keys = {"id",
-                                                         "identity",
-                                                         "scheme",
-                                                         "ranks",
-                                                         "dofs",
-                                                         "step",
-                                                         "time",
-                                                         "next_step",
-                                                         "work",
-                                                         "dissipation",
-                                                         "initial_total",
-                                                         "initial_momentum",
-                                                         "fields",
-                                                         "statistics_row",
-                                                         "parameters",
-                                                         "vectors",
-                                                         "output"};
-              if (keys.count(key) == 0)
+              if (key != "output" &&
+                  std::find(header_keys.begin(), header_keys.end(), key) ==
+                    header_keys.end())
                 fail("unknown entry '" + key.substr(0, 40) + "'");
               if (key != "output" && key != "vectors" && values.count(key))
                 fail("entry '" + key + "' is there twice");
               values[key].push_back(value);
             }
-          for (const auto &key : keys_required)
+          for (const auto &key : header_keys)
             if (values.count(key) == 0)
               fail("entry '" + key + "' is missing");
         }
@@ -293,22 +297,6 @@ namespace InvertibleElasticity
       private:
         const std::string                               file;
         std::map<std::string, std::vector<std::string>> values;
-        const std::vector<std::string>                  keys_required = {"id",
-                                                                         "identity",
-                                                                         "scheme",
-                                                                         "ranks",
-                                                                         "dofs",
-                                                                         "step",
-                                                                         "time",
-                                                                         "next_step",
-                                                                         "work",
-                                                                         "dissipation",
-                                                                         "initial_total",
-                                                                         "initial_momentum",
-                                                                         "fields",
-                                                                         "statistics_row",
-                                                                         "parameters",
-                                                                         "vectors"};
       };
     } // namespace
 
