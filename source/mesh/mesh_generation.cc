@@ -169,15 +169,18 @@ namespace InvertibleElasticity
       // 368 and 164 MB); 1 kB per cell with the coarser levels.
       constexpr double mesh_bytes_per_cell = 1024.;
 
+      /// Refuses a mesh of @p coarse_cells that would not fit; @p source
+      /// starts the message ("Geometry", or where an estimate comes from).
       void
       check_mesh_size(const double          coarse_cells,
                       const unsigned int    dim,
-                      const MeshParameters &parameters)
+                      const MeshParameters &parameters,
+                      const std::string    &source = "Geometry")
       {
         const double cells =
           refined_cells(coarse_cells, dim, parameters.global_refinement);
         Resources::check_memory(cells * mesh_bytes_per_cell,
-                                "Geometry: a mesh of " +
+                                source + ": a mesh of " +
                                   Resources::format_count(cells) + " cells (" +
                                   Resources::format_count(coarse_cells) +
                                   " coarse cells, Global refinement = " +
@@ -185,7 +188,7 @@ namespace InvertibleElasticity
                                   ")");
         // Cell and vertex numbers of deal.II's Triangulation are 32-bit.
         if (cells > 2e9)
-          throw InputError("Geometry: a mesh of " +
+          throw InputError(source + ": a mesh of " +
                            Resources::format_count(cells) +
                            " cells is more than deal.II's 2e9.");
       }
@@ -312,9 +315,13 @@ namespace InvertibleElasticity
           // .msh file would be.
           const bool        script = (file_extension == ".geo");
           const std::string text =
-            script ? mesh_geometry_script(parameters.file,
-                                          dim,
-                                          parameters.mesh_size_factor) :
+            script ? mesh_geometry_script(
+                       parameters.file,
+                       dim,
+                       parameters.mesh_size_factor,
+                       [&](const double cells, const std::string &source) {
+                         check_mesh_size(cells, dim, parameters, source);
+                       }) :
                      std::string();
           std::istringstream text_in(text);
           std::istream     &in = script ? static_cast<std::istream &>(text_in) :

@@ -880,6 +880,147 @@ case("small_body_converges",
      doc="a 0.1 um cube stopped after one Newton iteration, 7 % off (absolute tolerance 1e-10 N)")
 
 
+# ======================================================================
+# Issue 16, class 2: a Gmsh geometry script is a mesh description, not a
+# program (doc/simulation.md, "the trust model of a .geo script"). Every
+# refused command is an input error naming FILE:LINE, and no user file is
+# written: run_case checks that files made before the run are unchanged.
+GEO_REFUSED = " a \.geo script may only describe geometry"
+VICTIM = {"victim.txt": "precious\n"}
+
+
+def geo_case(name, line, error, extra_files=None, **kw):
+    """SQUARE_GEO (13 lines) with LINE appended as line 14."""
+    files = {"square.geo": SQUARE_GEO + line + "\n"}
+    files.update(VICTIM)
+    files.update(extra_files or {})
+    kw.setdefault("absent", ["PWNED"])
+    return case(name, prm=mesh_prm("square.geo", mode_rest=fixed_left()),
+                files=files, error=error, **kw)
+
+
+geo_case("geo_systemcall", 'SystemCall "touch PWNED";',
+         r"Geometry/Mesh file: square\.geo:14: 'SystemCall' runs a shell command;" + GEO_REFUSED,
+         doc="SystemCall ran a shell command")
+geo_case("geo_system", 'System "touch PWNED";',
+         r"square\.geo:14: 'System' runs a shell command", doc="the old name of SystemCall")
+geo_case("geo_nonblocking_systemcall", 'NonBlockingSystemCall "touch PWNED";',
+         r"square\.geo:14: 'NonBlockingSystemCall' runs a shell command",
+         doc="a shell command in the background")
+geo_case("geo_onelabrun", 'OnelabRun("x", "touch PWNED");',
+         r"square\.geo:14: 'OnelabRun' runs a program", doc="OnelabRun starts a program")
+geo_case("geo_save", 'Save "victim.txt";', r"square\.geo:14: 'Save' writes a file",
+         doc="Save overwrote a user's file with a mesh")
+geo_case("geo_print", 'Print "victim.txt";', r"square\.geo:14: 'Print' writes a file",
+         doc="Print writes a picture")
+geo_case("geo_printf_to_file", 'Printf("pwned %g", 1) > "victim.txt";',
+         r"square\.geo:14: 'Printf\(\.\.\.\) >' writes a file", doc="Printf > file overwrote a file")
+geo_case("geo_printf_append", 'Printf("pwned") >> "victim.txt";',
+         r"square\.geo:14: 'Printf\(\.\.\.\) >>' writes a file", doc="Printf >> file appended to a file")
+geo_case("geo_printf_plain_runs", 'Printf("hello %g", 1 > 0);', None, status=0,
+         stdout_forbid=r"hello", stdout_require=r"mesh: \d+ simplex cells",
+         doc="Printf without a file (a '>' inside it is a comparison) is allowed and prints nothing")
+geo_case("geo_exit", 'Exit;', r"square\.geo:14: 'Exit' ends the program",
+         doc="Exit ended the program with status 0 and no output")
+geo_case("geo_abort", 'Abort;', r"square\.geo:14: 'Abort' stops the script",
+         doc="Abort stopped the script quietly")
+geo_case("geo_createdir", 'CreateDir "PWNED";', r"square\.geo:14: 'CreateDir' creates a folder",
+         doc="CreateDir made a folder")
+geo_case("geo_sleep", 'Sleep 1000;', r"square\.geo:14: 'Sleep' waits", doc="Sleep waited 1000 s")
+geo_case("geo_plugin", 'Plugin(NewView).Run;', r"square\.geo:14: 'Plugin' runs a Gmsh plugin",
+         doc="a plugin (some write files)")
+geo_case("geo_general_option", 'General.ErrorFileName = "victim.txt";',
+         r"square\.geo:14: 'General' sets General options",
+         doc="General.ErrorFileName names a file Gmsh writes its log to")
+geo_case("geo_solver_option", 'Solver.Executable0 = "/bin/sh";',
+         r"square\.geo:14: 'Solver' sets solver options", doc="a program for OnelabRun")
+geo_case("geo_mesh_command", 'Mesh 2;', r"square\.geo:14: 'Mesh' meshes in the script",
+         doc="Mesh 2 in the script meshed before the size checks")
+geo_case("geo_refinemesh", 'RefineMesh;', r"square\.geo:14: 'RefineMesh' meshes in the script",
+         doc="RefineMesh multiplies the elements")
+geo_case("geo_comments_and_strings_run",
+         '// SystemCall "touch PWNED"; Exit;\n/* Save "victim.txt";\nExit; */\n'
+         'name = "SystemCall Exit Save";\nMesh.Algorithm = 6;',
+         None, status=0, stdout_require=r"mesh: \d+ simplex cells",
+         doc="refused words in comments and strings, and Mesh options, are allowed")
+geo_case("geo_merge_script", 'Merge "other.geo";',
+         r"square\.geo:14: 'Merge \"other\.geo\"': only CAD files",
+         extra_files={"other.geo": 'SystemCall "touch PWNED";\n'},
+         doc="Merge of a .geo ran it unscanned")
+geo_case("geo_include_literal_only", 'Include StrCat("oth", "er.geo");',
+         r"square\.geo:14: 'Include' needs a file name in quotes",
+         extra_files={"other.geo": 'SystemCall "touch PWNED";\n'},
+         doc="an Include of a computed name would not be scanned")
+geo_case("geo_include_missing", 'Include "parts/none.geo";',
+         r"square\.geo:14: 'Include \"parts/none\.geo\"': 'parts/none\.geo' does not exist",
+         doc="an Include of a missing file")
+geo_case("geo_include_self", 'Include "square.geo";',
+         r"square\.geo:14: 'Include \"square\.geo\"' closes a cycle of includes \(square\.geo -> square\.geo\)",
+         timeout=10, doc="a script including itself looped until Gmsh failed with a misleading message")
+case("geo_include_mutual", prm=mesh_prm("a.geo"),
+     files={"a.geo": 'Include "sub/b.geo";\n', "sub/b.geo": '// b\nInclude "../a.geo";\n'},
+     error=r"sub/b\.geo:2: 'Include \"\.\./a\.geo\"' closes a cycle of includes "
+           r"\(a\.geo -> sub/b\.geo -> a\.geo\)",
+     doc="two scripts including each other")
+case("geo_include_evil_part", prm=mesh_prm("main.geo"),
+     files={"main.geo": 'Include "parts/evil.geo";\n', "parts/evil.geo": '\nSystemCall "touch PWNED";\n'},
+     absent=["PWNED", "parts/PWNED"],
+     error=r"parts/evil\.geo:2: 'SystemCall' runs a shell command",
+     doc="a refused command in an included file names that file and line")
+SUB_GEO = {"main.geo": 'Include "parts/square.geo";\n',
+           "parts/square.geo": SQUARE_GEO.replace("Mesh.MeshSizeMax = 0.5;\n", 'Include "sizes.geo";\n'),
+           "parts/sizes.geo": "Mesh.MeshSizeMax = 0.5;\n"}
+case("geo_include_subfolder_runs", prm=mesh_prm("main.geo", mode_rest=fixed_left()),
+     files=SUB_GEO, status=0, stdout_require=r"mesh: \d+ simplex cells",
+     doc="includes are resolved relative to the including script (parts/sizes.geo from parts/square.geo)")
+mpi("mpi_geo_include_subfolder_runs", prm=mesh_prm("main.geo", mode_rest=fixed_left()),
+    files=SUB_GEO, status=0, timeout=20, doc="the same on 2 ranks")
+mpi("mpi_geo_systemcall", prm=mesh_prm("square.geo", mode_rest=fixed_left()),
+    files={"square.geo": SQUARE_GEO + 'SystemCall "touch PWNED";\n'}, absent=["PWNED"],
+    error=r"square\.geo:14: 'SystemCall' runs a shell command", timeout=20,
+    doc="SystemCall on 2 ranks: one line, no command run")
+CUBE_GEO = ("SetFactory(\"OpenCASCADE\");\nBox(1) = {0, 0, 0, 1, 1, 1};\n"
+            "Physical Volume(1) = {1};\nPhysical Surface(0) = {1};\n")
+case("geo_huge_3d", prm=mesh_prm("cube.geo", dim=3),
+     files={"cube.geo": CUBE_GEO + "Mesh.MeshSizeMax = 1e-3;\n"}, timeout=10,
+     error=r"Geometry/Mesh file: the Gmsh script 'cube\.geo' would make about \S+ tetrahedra "
+           r"\(estimated from its 1D mesh; Mesh size factor = 1\): a mesh of .* would need about .* of memory",
+     doc="a unit cube at mesh size 1e-3 (about 1e10 tetrahedra) ran Gmsh until memory ran out")
+mpi("mpi_geo_huge_3d", prm=mesh_prm("cube.geo", dim=3),
+    files={"cube.geo": CUBE_GEO + "Mesh.MeshSizeMax = 1e-3;\n"}, timeout=20,
+    error=r"'cube\.geo' would make about \S+ tetrahedra \(estimated from its 1D mesh",
+    doc="the same on 2 ranks")
+case("geo_huge_2d", prm=mesh_prm("square.geo"),
+     files={"square.geo": SQUARE_GEO.replace("0.5;", "1e-5;")}, timeout=10,
+     error=r"'square\.geo' would make about \S+ triangles \(estimated from its 1D mesh",
+     doc="a unit square at mesh size 1e-5 (about 1e10 triangles)")
+case("geo_cube_runs", prm=mesh_prm("cube.geo", dim=3,
+                                   mode_rest=sec("Boundary conditions", "  subsection Dirichlet 1\n    set Boundary ids = 0\n  end\n")),
+     files={"cube.geo": CUBE_GEO + "Mesh.MeshSizeMax = 0.5;\n"}, status=0,
+     stdout_require=r"mesh: \d+ simplex cells", timeout=20,
+     doc="control: a small OpenCASCADE cube passes the estimates")
+case("geo_gmsh_fails", prm=mesh_prm("bad.geo"),
+     files={"bad.geo": "Point(1) = {0, 0, 0};\nLine(1) = {1, 7};\n"},
+     error=r"Geometry/Mesh file: Gmsh cannot mesh 'bad\.geo': .*",
+     doc="a script Gmsh refuses (a line to a missing point): Gmsh's message on one line")
+TWO_SQUARES = SQUARE_GEO.replace("Mesh.MeshSizeMax = 0.5;\n", "") + (
+    "Point(5) = {2, 0, 0};\nPoint(6) = {2, 1, 0};\nLine(5) = {2, 5};\nLine(6) = {5, 6};\n"
+    "Line(7) = {6, 3};\nCurve Loop(2) = {5, 6, 7, -2};\nPlane Surface(2) = {2};\n"
+    "Mesh.MeshSizeMax = 0.5;\n")
+case("geo_surface_without_group", prm=mesh_prm("two.geo"), files={"two.geo": TWO_SQUARES},
+     error=r"Geometry/Mesh file: the Gmsh script 'two\.geo': surface 2 has no physical group",
+     doc="a surface outside every physical group was dropped from the mesh silently")
+case("geo_volume_without_group", prm=mesh_prm("cubes.geo", dim=3),
+     files={"cubes.geo": "SetFactory(\"OpenCASCADE\");\nBox(1) = {0, 0, 0, 1, 1, 1};\n"
+            "Box(2) = {2, 0, 0, 1, 1, 1};\nPhysical Volume(1) = {1};\nMesh.MeshSizeMax = 0.5;\n"},
+     error=r"'cubes\.geo': volume 2 has no physical group", doc="the same for a volume")
+case("geo_tmpdir_a_file", prm=mesh_prm("square.geo"),
+     files={"square.geo": SQUARE_GEO, "notafolder": "a file\n", "mpi": DIR},
+     env={"TMPDIR": "notafolder", "OMPI_MCA_orte_tmpdir_base": "mpi"},
+     status=5, error=r"TMPDIR: 'notafolder' is not a folder",
+     doc="a TMPDIR that is a file ended as an internal error (exit 3)")
+
+
 def processors(c):
     return 2 if c["ranks"] == 2 or c["special"] in ("lock",) else 1
 

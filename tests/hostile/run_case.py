@@ -105,8 +105,9 @@ class Runner:
             # singletons all use the session folder .../jf.0, so each case
             # gets its own TMPDIR (short: Open MPI puts sockets there).
             env.setdefault("OMPI_MCA_ess_singleton_isolated", "1")
-            env["TMPDIR"] = os.path.join(self.tmpdir, tag)
-            os.makedirs(env["TMPDIR"])
+            if "TMPDIR" not in c.get("env", {}):
+                env["TMPDIR"] = os.path.join(self.tmpdir, tag)
+                os.makedirs(env["TMPDIR"])
         return env
 
     def command(self, args, ranks, tag):
