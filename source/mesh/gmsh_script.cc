@@ -46,6 +46,8 @@ namespace InvertibleElasticity
 
       const std::string entry = "Geometry/Mesh file: ";
 
+#ifdef DEAL_II_GMSH_WITH_API
+
       /// Gmsh may take this long (wall time and processor time) to mesh.
       constexpr int time_limit_seconds = 1800;
 
@@ -610,7 +612,6 @@ namespace InvertibleElasticity
 
 
 
-#ifdef DEAL_II_GMSH_WITH_API
       /// Gmsh's library state for one meshing: initialized quietly, with
       /// its log recorded, finalized on every way out.
       struct GmshSession
@@ -858,7 +859,6 @@ namespace InvertibleElasticity
             throw gmsh_error();
           }
       }
-#endif
 
 
 
@@ -877,6 +877,7 @@ namespace InvertibleElasticity
             done += static_cast<std::size_t>(n);
           }
       }
+#endif
     } // namespace
 
 
