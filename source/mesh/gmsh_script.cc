@@ -108,8 +108,9 @@ namespace InvertibleElasticity
 
       // ------------------------------------------------------------------
       // The scan of a script's text. Gmsh's lexer (src/parser/Gmsh.l of
-      // Gmsh 4.8) knows // and /* */ comments and strings in " or ' without
-      // escapes; everything else that matters here is a word.
+      // current Gmsh; the library here is 4.8) knows // and /* */ comments and
+      // strings in " or ' without escapes; everything else that matters here is
+      // a word.
       struct Token
       {
         enum Kind
