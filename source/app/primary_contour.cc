@@ -415,11 +415,11 @@ namespace InvertibleElasticity
         if (plot)
           {
             // Run as an argument vector, never through a shell: the folder
-            // name is the user's text.
+            // name is the user's text ("--": even one starting with '-').
             const std::string script = INVERTIBLE_ELASTICITY_SOURCE_DIR
               "/scripts/plot_primary_contour.py";
             const std::string status =
-              run_program({"/usr/bin/python3", script, folder});
+              run_program({"/usr/bin/python3", script, "--", folder});
             if (!status.empty())
               throw InputError(
                 "Primary contour/Plot: drawing with /usr/bin/python3 " +

@@ -295,6 +295,22 @@ namespace InvertibleElasticity
            std::isdigit(static_cast<unsigned char>(text[i + 1])));
         if (!starts || (i > 0 && is_word_character(text[i - 1])))
           continue;
+        // C's hexadecimal floats ("0x1p3", "0X.8"), which strtod reads and
+        // Patterns::Double does not: refused alike in every entry, whether
+        // the program reads it with ParameterHandler, strtod or muParser.
+        if (text[i] == '0' && i + 2 < n &&
+            (text[i + 1] == 'x' || text[i + 1] == 'X') &&
+            (std::isxdigit(static_cast<unsigned char>(text[i + 2])) ||
+             text[i + 2] == '.'))
+          {
+            std::size_t j = i + 2;
+            while (j < n && (is_word_character(text[j]) ||
+                             ((text[j] == '+' || text[j] == '-') &&
+                              (text[j - 1] == 'p' || text[j - 1] == 'P'))))
+              ++j;
+            return "the number " + text.substr(i, j - i) +
+                   " is hexadecimal; write numbers in decimal.";
+          }
         std::size_t j = i;
         while (j < n && std::isdigit(static_cast<unsigned char>(text[j])))
           ++j;

@@ -116,10 +116,17 @@ namespace InvertibleElasticity
         threshold = (extension == Extension::c1 ? 0.4 : 0.9);
       else
         {
-          char *end = nullptr;
-          threshold = std::strtod(threshold_text.c_str(), &end);
-          if (end == threshold_text.c_str() || *end != '\0' ||
-              !(threshold >= 1e-6 && threshold < 1))
+          bool number = true;
+          try
+            {
+              threshold = parse_number(threshold_text, section + "/Threshold");
+            }
+          catch (const InputError &)
+            {
+              // Reported below, with what the entry may hold.
+              number = false;
+            }
+          if (!number || !(threshold >= 1e-6 && threshold < 1))
             throw InputError(section +
                              "/Threshold: must be 'default' or a "
                              "number in [1e-6, 1), got '" +

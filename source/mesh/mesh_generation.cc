@@ -320,7 +320,12 @@ namespace InvertibleElasticity
           std::istream     &in = script ? static_cast<std::istream &>(text_in) :
                                           static_cast<std::istream &>(file_in);
           const std::string extension = script ? ".msh" : file_extension;
-          GridIn<dim>       grid_in(mesh);
+          if (extension != ".msh" && extension != ".vtk" && extension != ".inp")
+            throw InputError("Geometry/Mesh file: unknown format '" +
+                             extension + "' of '" + parameters.file +
+                             "' (use .msh, .vtk, .inp or a Gmsh geometry "
+                             "script .geo).");
+          GridIn<dim> grid_in(mesh);
           // GridIn's Abaqus reader prints a report with a stack trace to
           // std::cerr before it throws; the error is reported on one line.
           CaptureStandardError quiet;
@@ -330,13 +335,17 @@ namespace InvertibleElasticity
                 grid_in.read_msh(in);
               else if (extension == ".vtk")
                 grid_in.read_vtk(in);
-              else if (extension == ".inp")
-                grid_in.read_abaqus(in);
               else
-                throw InputError("Geometry/Mesh file: unknown format '" +
-                                 extension + "' of '" + parameters.file +
-                                 "' (use .msh, .vtk, .inp or a Gmsh "
-                                 "geometry script .geo).");
+                grid_in.read_abaqus(in);
+            }
+          catch (const InputError &)
+            {
+              // Ours, already naming the entry: not wrapped again.
+              throw;
+            }
+          catch (const OutputError &)
+            {
+              throw;
             }
           catch (const ExceptionBase &e)
             {

@@ -424,10 +424,12 @@ namespace InvertibleElasticity
                         "false",
                         Patterns::Bool(),
                         "true: a run that ends with a cell inverted (J <= 0) "
-                        "at a quadrature point or at a vertex publishes its "
-                        "results but exits with status 6 instead of 0 (for "
-                        "scripts that test recovery). false: such a run "
-                        "prints a warning and exits with 0.");
+                        "at a quadrature point or at a vertex exits with "
+                        "status 6 instead of 0 and is not published: its "
+                        "results stay in FOLDER.partial and an earlier "
+                        "FOLDER is left as it was (for scripts that test "
+                        "recovery). false: such a run prints a warning, "
+                        "exits with 0 and publishes FOLDER.");
       prm.declare_entry("Timer summary",
                         "true",
                         Patterns::Bool(),

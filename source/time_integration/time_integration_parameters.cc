@@ -123,10 +123,7 @@ namespace InvertibleElasticity
           throw InputError("Time integration/" + name +
                            ": also set as Loading/" + name +
                            " with another value; set only one.");
-        char        *end = nullptr;
-        const double x   = std::strtod(value.c_str(), &end);
-        if (value.empty() || *end != '\0')
-          throw InputError(entry + ": '" + value + "' is not a number.");
+        const double x = parse_number(value, entry);
         if (!(x > 0) || !std::isfinite(x))
           throw InputError(entry + ": must be positive.");
         return x;

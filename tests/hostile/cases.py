@@ -880,6 +880,76 @@ case("small_body_converges",
      doc="a 0.1 um cube stopped after one Newton iteration, 7 % off (absolute tolerance 1e-10 N)")
 
 
+# ======================================================================
+# Issue 16, smaller classes: every numeric entry refuses C hexadecimal
+# floats with the same line (before, Time integration/Time step and End
+# time took 0x1p-3 as 0.125); a mesh file of an unknown format is named once
+# (it was "Geometry/Mesh file: cannot read ...: Geometry/Mesh file: unknown
+# format"); Require no inverted elements publishes nothing; a primary
+# contour folder whose name starts with '-' is plotted.
+def hexadecimal(entry, literal):
+    """The one line every entry gives for a hexadecimal literal."""
+    return (r"^invertible-elasticity: error: case\.prm:\d+: %s: the number %s "
+            r"is hexadecimal; write numbers in decimal\.$"
+            % (re.escape(entry), re.escape(literal)))
+
+
+for tag, prm, entry, literal in [
+        ("time_step", P(rest=fixed_left() + dynamic(dt="0x1p-3")),
+         "Time integration/Time step", "0x1p-3"),
+        ("end_time", P(rest=fixed_left() + dynamic(end="0x1p-2")),
+         "Time integration/End time", "0x1p-2"),
+        ("static_end_time", P(rest=fixed_left() + static_steps(end="0x1")),
+         "Loading/End time", "0x1"),
+        ("static_time_step", P(rest=fixed_left() + static_steps(dt="0X.8P0")),
+         "Loading/Time step", "0X.8P0"),
+        ("youngs_modulus", P(rest=material(("Young's modulus", "0x1p10"))),
+         "Material/Young's modulus", "0x1p10"),
+        ("threshold", P(rest=material(("Extension", "c2"), ("Threshold", "0x1.cp-1"))),
+         "Material/Threshold", "0x1.cp-1"),
+        ("negative_density", P(rest=material(("Density", "-0x1p0")) + fixed_left() + dynamic()),
+         "Material/Density", "0x1p0"),
+        ("subdivisions", P(subdivisions="0x2, 1"), "Geometry/Subdivisions", "0x2"),
+        ("probe_points", P(output=s("Probe points", "0.5, 0.5; 0x1p-1, 0.25")),
+         "Output/Probe points", "0x1p-1"),
+        ("body_force", P(rest=fixed_left() + sec("Loading", s("Body force", "0x1p3*t; 0"))),
+         "Loading/Body force", "0x1p3"),
+        ("random_seed", P(rest=sec("Initial state", s("Type", "scattered") + s("Random seed", "0x10"))),
+         "Initial state/Random seed", "0x10"),
+        ("ida_initial_step", P(rest=fixed_left() + dynamic(scheme="ida", extra=s("Initial step", "0x1p-10"))),
+         "Time integration/Initial step", "0x1p-10")]:
+    case("num_hexadecimal_" + tag, prm=prm, error=hexadecimal(entry, literal),
+         doc="%s = %s: refused like every entry's hexadecimal float" % (entry, literal))
+mpi("mpi_num_hexadecimal_time_step", prm=P(rest=fixed_left() + dynamic(dt="0x1p-3")),
+    error=hexadecimal("Time integration/Time step", "0x1p-3"), timeout=15,
+    doc="Time step = 0x1p-3 on 2 ranks: one line, rank 0's")
+case("num_hexadecimal_in_base_name", prm=P(output=s("Base name", "0x1p3")), status=0,
+     present=["results/0x1p3.pvd"], doc="control: a name is not a number")
+case("num_hexadecimal_like_word", prm=P(rest=material(("Model", "0xylophone"))),
+     error=r"Material/Model: The entry value 0xylophone ",
+     doc="control: '0x' before a letter that is no hex digit is a word, not a number")
+# A mesh file of an unknown format: the entry once.
+ONE_MESH_FILE = r"^invertible-elasticity: error: Geometry/Mesh file: unknown format '%s' of '%s'(?!.*Geometry/Mesh file)"
+case("mesh_unknown_extension_named_once", prm=mesh_prm("square.stl"), files={"square.stl": SQUARE},
+     error=ONE_MESH_FILE % (r"\.stl", r"square\.stl"),
+     doc="'Geometry/Mesh file: cannot read ...: Geometry/Mesh file: unknown format'")
+case("mesh_no_extension_named_once", args=["--mesh-info", "case.prm"], prm=mesh_prm("square"),
+     files={"square": SQUARE}, error=ONE_MESH_FILE % ("", "square"),
+     doc="a mesh file without extension, --mesh-info")
+mpi("mpi_mesh_unknown_extension_named_once", prm=mesh_prm("square.stl"), files={"square.stl": SQUARE},
+    error=ONE_MESH_FILE % (r"\.stl", r"square\.stl"), timeout=15, doc="the same on 2 ranks")
+# Exit 6 publishes nothing: the earlier results/ stays (checked
+# byte for byte), the failed run's state is in results.partial/.
+case("verdict_required_keeps_earlier_results", prm=REQUIRED, files={"ok.prm": P()},
+     pre_runs=[(["ok.prm"], 0)], status=6,
+     error=r"^invertible-elasticity: error: Output/Require no inverted elements: .*results\.partial",
+     present=["results/statistics.csv", "results.partial/statistics.csv"],
+     doc="README/doc say exit 6 leaves the results in FOLDER.partial (the entry's doc said published)")
+case("pc_plot_folder_leading_dash", args=PC, prm=pc(s("Output folder", "-pc out"), plot="true"),
+     status=0, present=["-pc out/primary_contour.png"], timeout=30,
+     doc="the plotting script took a folder starting with '-' for an option")
+
+
 def processors(c):
     return 2 if c["ranks"] == 2 or c["special"] in ("lock",) else 1
 

@@ -56,7 +56,8 @@ namespace InvertibleElasticity
 
   /// A run that finished but whose result fails a requirement its
   /// parameter file states (Output/Require no inverted elements): the
-  /// results are published, the exit status is 6.
+  /// results are not published (they stay in FOLDER.partial, an earlier
+  /// FOLDER is left as it was), the exit status is 6.
   class RequirementFailure : public std::runtime_error
   {
   public:
@@ -103,9 +104,16 @@ namespace InvertibleElasticity
   std::string
   single_line_message(const dealii::ExceptionBase &exception);
 
-  /// The comma-separated numbers of @p text; throws InputError naming
-  /// @p entry (e.g. "Geometry/Lower corner") at the first word that is not
-  /// a number.
+  /// The number @p text (spaces around it allowed) as strtod reads it,
+  /// but not a C hexadecimal float ("0x1p3"); throws InputError naming
+  /// @p entry for trailing text or an empty @p text. "inf" and "nan" come
+  /// back as such, for the caller's range check to name.
+  double
+  parse_number(const std::string &text, const std::string &entry);
+
+  /// The comma-separated numbers of @p text (each as parse_number());
+  /// throws InputError naming @p entry (e.g. "Geometry/Lower corner") at
+  /// the first word that is not a number.
   std::vector<double>
   parse_numbers(const std::string &text, const std::string &entry);
 } // namespace InvertibleElasticity

@@ -25,7 +25,12 @@ namespace InvertibleElasticity
    *   the `include` in the including file: that is how a case overrides a
    *   shared base file;
    * - a number that overflows a double (1e309) or is subnormal or
-   *   underflows (1e-310): they would be read as inf, a denormal or 0.
+   *   underflows (1e-310): they would be read as inf, a denormal or 0;
+   * - a C hexadecimal float (0x1p3, 0X.8): strtod reads it, deal.II's
+   *   patterns do not, so without this check some entries took it as a
+   *   number and others refused it with different messages. Every entry
+   *   (selections, lists, expressions, entries declared later) is checked
+   *   here alike.
    *   Entries whose names contain "file", "folder" or "name" hold names,
    *   not numbers, and are not searched for numbers.
    *
@@ -66,9 +71,10 @@ namespace InvertibleElasticity
   check_regular_file(const std::string &filename, const std::string &entry);
 
   /**
-   * The first number in @p text that overflows a double or is subnormal or
-   * underflows to zero, with what is wrong with it ("the number 1e-310 is
-   * subnormal ..."); an empty string when there is none. Numbers are the
+   * The first number in @p text that overflows a double, is subnormal or
+   * underflows to zero, or is a C hexadecimal float (0x1p3), with what is
+   * wrong with it ("the number 1e-310 is subnormal ...", "the number 0x1p3
+   * is hexadecimal; ..."); an empty string when there is none. Numbers are the
    * decimal literals that do not touch a letter, digit, '_' or '.' on
    * either side, so that "mesh_1e400.msh" or "x1" are no numbers.
    */

@@ -204,7 +204,8 @@ namespace InvertibleElasticity
       std::string reference_displacement;
       bool        timer_summary = true;
       /// Output/Require no inverted elements: a run that ends with a cell
-      /// inverted at a quadrature point or a vertex exits with status 6.
+      /// inverted at a quadrature point or a vertex exits with status 6 and
+      /// leaves its results in FOLDER.partial (not published).
       bool require_no_inverted = false;
 
       /// Declare the entries of `subsection Output` (in it).
