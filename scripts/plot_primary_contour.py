@@ -2,16 +2,19 @@
 """Draw the primary contour written by `invertible-elasticity --primary-contour`.
 
 Usage: plot_primary_contour.py FOLDER [PROBES.csv[:LABEL] ...] [-o PNG]
-(reads grid.csv and contour.csv of FOLDER, writes FOLDER/primary_contour.png
-or PNG). Like Figs. 1, 2 and 8 of Stomakhin et al. 2012:
-the downhill direction -grad Psi as arrows, the primary contour v.g = 0 in
-yellow, the region that the sign convention excludes in gray, the inverted
-region (J < 0) hatched in red, the rest state as a dot. Each PROBES.csv (a
-simulation's probes.csv, 2D) adds the trajectory of every probe in sigma
-space, one line per probe from the rest state (dot) to the last step
-(cross), labelled LABEL in the legend.
+
+Reads grid.csv and contour.csv of FOLDER and writes FOLDER/primary_contour.png
+(or PNG), like Figs. 1, 2 and 8 of Stomakhin et al. 2012: the downhill
+direction -grad Psi as arrows, the primary contour v.g = 0 in yellow, the
+region that the sign convention excludes in gray, the inverted region (J < 0)
+hatched in red, the rest state as a dot. Each PROBES.csv (a simulation's
+probes.csv, 2D) adds the trajectory of every probe in sigma space, one line
+per probe from the rest state (dot) to the last step (cross), labelled LABEL
+in the legend.
 """
+import argparse
 import csv
+import os
 import sys
 
 import matplotlib
@@ -40,7 +43,7 @@ def trajectories(path):
 
 
 def main(folder, probe_files=(), png=None):
-    header, grid = read(folder + "/grid.csv")
+    header, grid = read(os.path.join(folder, "grid.csv"))
     dim = sum(1 for h in header if h.startswith("sigma_"))
     n = int(round(np.sqrt(len(grid))))
     # The plotted plane: the last two stretches (3D: sigma_1 is fixed).
@@ -63,14 +66,13 @@ def main(folder, probe_files=(), png=None):
     ax.quiver(x[::step, ::step], y[::step, ::step],
               (-gx / norm)[::step, ::step], (-gy / norm)[::step, ::step],
               color="tab:orange", angles="xy", scale=40, width=0.003)
-    _, contour = read(folder + "/contour.csv")
+    _, contour = read(os.path.join(folder, "contour.csv"))
     if len(contour):
         for s in np.unique(contour[:, 0]):
             seg = contour[contour[:, 0] == s]
             ax.plot(seg[:, dim - 1], seg[:, dim], color="gold", linewidth=2)
     colors = ["tab:blue", "tab:green", "tab:purple", "tab:brown", "k"]
-    for f, spec in enumerate(probe_files):
-        path, _, label = spec.partition(":")
+    for f, (path, label) in enumerate(probe_files):
         for k, path_k in sorted(trajectories(path).items()):
             color = colors[f % len(colors)]
             ax.plot(path_k[:, 0], path_k[:, 1], color=color, linewidth=1.2,
@@ -94,21 +96,40 @@ def main(folder, probe_files=(), png=None):
     ax.set_ylim(y.min(), y.max())
     del names
     fig.tight_layout()
-    fig.savefig(png or folder + "/primary_contour.png", dpi=110)
+    fig.savefig(png or os.path.join(folder, "primary_contour.png"), dpi=110)
+
+
+def probe_file_and_label(spec):
+    """PROBES.csv[:LABEL]: a SPEC that names an existing file is a file
+    (its name may hold a ':'); else split at the first ':' whose left part
+    is a file, else at the first ':'."""
+    if os.path.isfile(spec):
+        return spec, ""
+    for i, c in enumerate(spec):
+        if c == ":" and os.path.isfile(spec[:i]):
+            return spec[:i], spec[i + 1:]
+    path, _, label = spec.partition(":")
+    return path, label
 
 
 if __name__ == "__main__":
-    args = sys.argv[1:]
-    png = None
-    if "-o" in args:
-        i = args.index("-o")
-        if i + 1 >= len(args):
-            sys.exit("usage: plot_primary_contour.py FOLDER [PROBES.csv[:LABEL] ...] [-o PNG]")
-        png = args[i + 1]
-        del args[i:i + 2]
-    if len(args) < 1:
-        sys.exit("usage: plot_primary_contour.py FOLDER [PROBES.csv[:LABEL] ...] [-o PNG]")
+    parser = argparse.ArgumentParser(
+        prog="plot_primary_contour.py",
+        description="\n\n".join(__doc__.split("\n\n")[::2]),
+        formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("folder", metavar="FOLDER",
+                        help="the Primary contour/Output folder of a "
+                        "--primary-contour run (holds grid.csv and "
+                        "contour.csv)")
+    parser.add_argument("probes", metavar="PROBES.csv[:LABEL]", nargs="*",
+                        help="the probes.csv of a 2D simulation, drawn as "
+                        "one sigma trajectory per probe; LABEL names it in "
+                        "the legend (default: the file name)")
+    parser.add_argument("-o", dest="png", metavar="PNG",
+                        help="the picture to write (default: "
+                        "FOLDER/primary_contour.png)")
+    a = parser.parse_args()
     try:
-        main(args[0], args[1:], png)
+        main(a.folder, [probe_file_and_label(s) for s in a.probes], a.png)
     except (OSError, ValueError, IndexError) as e:
         sys.exit("plot_primary_contour.py: %s" % e)

@@ -70,6 +70,7 @@ add_subdirectory(dynamics)
 add_subdirectory(solver)
 add_subdirectory(hostile)
 add_subdirectory(experiments)
+add_subdirectory(scripts)
 
 # Formatting: every C++ file must be as clang-format (with .clang-format)
 # leaves it.
