@@ -1012,10 +1012,11 @@ case("ck_base_name_with_spaces", args=["--restart", "results", "other.prm"],
      pre_runs=[(["case.prm"], 0)], status=0, replaced=["results"],
      present=["results/my run_0006.pvtu"], forbid_in_files={"results/my run.pvd": r'file="run'},
      doc="a Base name with spaces broke the checkpoint's list of field files")
-LONG_CHECKPOINTED = long_run(300).replace("  set Timer summary = false",
-                                            "  set Timer summary = false\n  set Checkpoint interval = 1")
+# The running writer has no checkpoint yet: a restart that reads before it
+# locks says "no checkpoint" (exit 1); one that locks first is refused as
+# locked (exit 5), whatever the disk's speed.
 case("ck_restart_racing_writer", args=["--restart", "results.partial", "long.prm"], prm=GOOD,
-     files={"long.prm": LONG_CHECKPOINTED}, special="lock", status=5, error=LOCKED, timeout=30,
+     files={"long.prm": long_run()}, special="lock", status=5, error=LOCKED, timeout=30,
      doc="a restart racing a running writer read its checkpoint before taking the lock (exit 1)")
 mpi("mpi_ck_vectors_bit_flip", args=KILLED_ARGS, prm=CHECKPOINTED, pre_runs=[(["case.prm"], 0, 2)],
     ops=KILLED + [("flip", CK + "vectors.1.bin", 120)], error=DAMAGED + r"vectors\.1\.bin.*checksum",
