@@ -111,9 +111,14 @@ namespace InvertibleElasticity
 
     template <int dim>
     ExternalLoadTerm<dim>::ExternalLoadTerm(
-      const Solid::ElasticSolid<dim> &solid)
+      const Solid::ElasticSolid<dim> &solid,
+      const MassMatrix<dim>          *mass)
       : solid(solid)
-    {}
+      , lumped_weight(mass != nullptr && mass->is_lumped())
+    {
+      if (lumped_weight)
+        mass->uniform_acceleration_force(solid.gravity, weight);
+    }
 
 
 
@@ -143,8 +148,9 @@ namespace InvertibleElasticity
       for (unsigned int q = 0; q < fe_values.n_quadrature_points; ++q)
         {
           solid.body_force->vector_value(fe_values.quadrature_point(q), load);
-          for (unsigned int c = 0; c < dim; ++c)
-            load[c] += density * solid.gravity[c];
+          if (!lumped_weight)
+            for (unsigned int c = 0; c < dim; ++c)
+              load[c] += density * solid.gravity[c];
           const double JxW = fe_values.JxW(q);
           if (request.energy)
             {
@@ -194,6 +200,27 @@ namespace InvertibleElasticity
             }
         }
       return true;
+    }
+
+
+
+    template <int dim>
+    void
+    ExternalLoadTerm<dim>::add_global(const AssemblyRequest &request,
+                                      const AssemblyState   &state,
+                                      double                &local_energy,
+                                      AssemblyOutput        &output) const
+    {
+      if (!lumped_weight)
+        return;
+      if (request.residual)
+        output.residual->add(-1., weight);
+      if (request.energy)
+        {
+          const double work = weight * *state.displacement;
+          if (is_root(solid.communicator))
+            local_energy -= work;
+        }
     }
 
 
@@ -368,6 +395,21 @@ namespace InvertibleElasticity
             }
         }
       solid.zero_constraints.set_zero(dst);
+    }
+
+
+
+    template <int dim>
+    void
+    MassMatrix<dim>::uniform_acceleration_force(const Tensor<1, dim> &g,
+                                                VectorType           &dst) const
+    {
+      VectorType nodal(translations[0]);
+      nodal = 0.;
+      for (unsigned int c = 0; c < dim; ++c)
+        nodal.add(g[c], translations[c]);
+      solid.reinit_vector(dst);
+      vmult(dst, nodal);
     }
 
 

@@ -134,15 +134,6 @@ namespace InvertibleElasticity
               << Utilities::MPI::n_mpi_processes(communicator) << " MPI rank(s)"
               << std::endl;
 
-        Assembly::Assembler<dim> assembler(*solid);
-        Assembly::Assembler<dim> load_assembler(*solid);
-        assembler.add_term(
-          std::make_shared<Assembly::ElasticTerm<dim>>(*solid));
-        const auto loads =
-          std::make_shared<Assembly::ExternalLoadTerm<dim>>(*solid);
-        assembler.add_term(loads);
-        load_assembler.add_term(loads);
-
         std::unique_ptr<Assembly::MassMatrix<dim>>    mass;
         std::unique_ptr<Assembly::DampingMatrix<dim>> damping;
         if (time_axis.dynamic())
@@ -150,6 +141,22 @@ namespace InvertibleElasticity
             TimerOutput::Scope scope(timer, "setup");
             mass = std::make_unique<Assembly::MassMatrix<dim>>(
               *solid, time_axis.mass_matrix);
+          }
+
+        // The loads see the mass: with a lumped one the weight is M_L g.
+        // The work of the loads (load_assembler) uses the same vector.
+        Assembly::Assembler<dim> assembler(*solid);
+        Assembly::Assembler<dim> load_assembler(*solid);
+        assembler.add_term(
+          std::make_shared<Assembly::ElasticTerm<dim>>(*solid));
+        const auto loads =
+          std::make_shared<Assembly::ExternalLoadTerm<dim>>(*solid, mass.get());
+        assembler.add_term(loads);
+        load_assembler.add_term(loads);
+
+        if (time_axis.dynamic())
+          {
+            TimerOutput::Scope scope(timer, "setup");
             damping = std::make_unique<Assembly::DampingMatrix<dim>>(
               *solid,
               *mass,

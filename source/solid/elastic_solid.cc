@@ -18,8 +18,10 @@
 #include <deal.II/lac/lapack_full_matrix.h>
 #include <deal.II/numerics/vector_tools.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <iomanip>
 #include <set>
 #include <sstream>
@@ -943,12 +945,29 @@ namespace InvertibleElasticity
     ElasticSolid<dim>::apply_boundary_velocities(const double t,
                                                  VectorType  &v) const
     {
-      const double h      = 1e-6 * std::max(1., std::abs(t));
-      const auto   after  = boundary_values(t + h);
-      auto         before = boundary_values(t - h);
-      for (const auto &[dof, value] : after)
-        if (locally_owned_dofs.is_element(dof))
-          v[dof] = (value - before[dof]) / (2 * h);
+      // The expressions are evaluated on [0, End time] only: central where
+      // t -+ h is inside, otherwise one-sided of the same order,
+      // g'(t) = (-3 g(t) + 4 g(t + s h) - g(t + 2 s h)) / (2 s h).
+      const double end = parameters.time_integration.end_time;
+      const double h   = std::min(1e-6 * std::max(1., std::abs(t)), end / 4);
+      if (t - h >= 0. && t + h <= end)
+        {
+          const auto after  = boundary_values(t + h);
+          auto       before = boundary_values(t - h);
+          for (const auto &[dof, value] : after)
+            if (locally_owned_dofs.is_element(dof))
+              v[dof] = (value - before[dof]) / (2 * h);
+        }
+      else
+        {
+          const double s   = (t + 2 * h <= end ? 1. : -1.);
+          const auto   now = boundary_values(t);
+          auto         one = boundary_values(t + s * h);
+          auto         two = boundary_values(t + 2 * s * h);
+          for (const auto &[dof, value] : now)
+            if (locally_owned_dofs.is_element(dof))
+              v[dof] = (-3 * value + 4 * one[dof] - two[dof]) / (2 * s * h);
+        }
       v.compress(VectorOperation::insert);
       check_expressions();
     }
@@ -961,13 +980,30 @@ namespace InvertibleElasticity
                                                     VectorType  &a) const
     {
       // h^2 against the round-off of g / h^2: 1e-4 balances them at ~1e-8.
-      const double h      = 1e-4 * std::max(1., std::abs(t));
-      const auto   after  = boundary_values(t + h);
-      auto         now    = boundary_values(t);
-      auto         before = boundary_values(t - h);
-      for (const auto &[dof, value] : after)
-        if (locally_owned_dofs.is_element(dof))
-          a[dof] = (value - 2 * now[dof] + before[dof]) / (h * h);
+      // Near an end of the time axis the one-sided second difference
+      // g''(t) = (2 g(t) - 5 g(t + s h) + 4 g(t + 2 s h) - g(t + 3 s h)) / h^2.
+      const double end = parameters.time_integration.end_time;
+      const double h   = std::min(1e-4 * std::max(1., std::abs(t)), end / 6);
+      const auto   now = boundary_values(t);
+      if (t - h >= 0. && t + h <= end)
+        {
+          auto after  = boundary_values(t + h);
+          auto before = boundary_values(t - h);
+          for (const auto &[dof, value] : now)
+            if (locally_owned_dofs.is_element(dof))
+              a[dof] = (after[dof] - 2 * value + before[dof]) / (h * h);
+        }
+      else
+        {
+          const double s     = (t + 3 * h <= end ? 1. : -1.);
+          auto         one   = boundary_values(t + s * h);
+          auto         two   = boundary_values(t + 2 * s * h);
+          auto         three = boundary_values(t + 3 * s * h);
+          for (const auto &[dof, value] : now)
+            if (locally_owned_dofs.is_element(dof))
+              a[dof] = (2 * value - 5 * one[dof] + 4 * two[dof] - three[dof]) /
+                       (h * h);
+        }
       a.compress(VectorOperation::insert);
       check_expressions();
     }
@@ -988,6 +1024,26 @@ namespace InvertibleElasticity
         }
       apply_boundary_velocities(0., v);
       check_finite(v, "Initial state/Velocity (or a Dirichlet rate at t = 0)");
+      // The kinetic energy density rho |v|^2 / 2 (and its square in the
+      // norms) must stay far from the range of a double, as rho g does.
+      const double speed = Utilities::MPI::max(v.linfty_norm(), communicator);
+      const double max_density =
+        *std::max_element(densities.begin(), densities.end());
+      if (!(max_density * speed * speed <= 1e100))
+        {
+          char text[32];
+          std::snprintf(text,
+                        sizeof(text),
+                        "%.3g",
+                        max_density * speed * speed);
+          throw InputError(
+            std::string("Initial state/Velocity (or a Dirichlet rate at t = "
+                        "0): Density x |velocity|^2 = ") +
+            (std::isfinite(max_density * speed * speed) ? text :
+                                                          "more than 1e308") +
+            " J/m^3 exceeds 1e100, where the kinetic energy overflows a "
+            "double; use other units.");
+        }
     }
 
 

@@ -87,7 +87,9 @@ namespace InvertibleElasticity
     {
       // deal.II's loop reports while t < final time, with output times
       // summed up from the period: a final time a hair below the requested
-      // one keeps round-off from adding an output after the last.
+      // one keeps round-off from adding an output after the last (the
+      // caller merges a remainder of the period's round-off size into the
+      // last interval).
       const double final_time =
         settings.final_time -
         1e-9 * std::min(settings.output_period, settings.final_time);
@@ -165,10 +167,19 @@ namespace InvertibleElasticity
             void *memory = ida.*get(IdaMemoryTag());
             IDASetErrHandlerFn(memory, keep_error_message, &ida_message);
             IDASetMaxNumSteps(memory, settings.maximum_steps_per_output);
+            // IDA steps past an output time and interpolates back: the stop
+            // time keeps it (and the expressions it evaluates) inside the
+            // time axis, and returns there exactly when the last output
+            // time passes it.
+            IDASetStopTime(memory, settings.final_time);
           }
         // deal.II reports the initial state as t = 0 whatever the initial
-        // time (a restart starts later).
-        const double time = (step == 0 ? settings.initial_time : t);
+        // time (a restart starts later). The last output time, summed up
+        // from the period, may fall short of the final time by round-off:
+        // it is reported as the final time.
+        const double time =
+          (step == 0 ? settings.initial_time :
+                               (t >= final_time ? settings.final_time : t));
         const double expected =
           settings.initial_time + step * settings.output_period;
         if (time <

@@ -1054,11 +1054,41 @@ namespace InvertibleElasticity
           "Loading/Gravity: Density x |Gravity| = " + text(max_density * g) +
           " N/m^3 exceeds 1e100, where loads and energies "
           "overflow a double; use other units.");
-      if (time_integration.scheme == TimeIntegration::Scheme::backward_euler)
+      // Rayleigh damping C = a M + b K0: a rho and b E are its scales, and
+      // backward Euler divides them by the step.
+      double max_modulus = default_material.moduli.youngs_modulus;
+      for (const auto &m : extra_materials)
+        max_modulus = std::max(max_modulus, m.moduli.youngs_modulus);
+      const auto &ti = time_integration;
+      const bool  backward_euler =
+        (ti.scheme == TimeIntegration::Scheme::backward_euler);
+      const double smallest_step =
+        std::ldexp(ti.time_step,
+                   -static_cast<int>(nonlinear.max_step_halvings));
+      const double      per_step = backward_euler ? 1. / smallest_step : 1.;
+      const std::string per_step_text =
+        backward_euler ? " / (Time step / 2^" +
+                           std::to_string(nonlinear.max_step_halvings) + ")" :
+                         std::string();
+      if (ti.mass_damping > 0 &&
+          !(ti.mass_damping * max_density * per_step <= limit))
+        throw InputError(
+          "Time integration/Rayleigh mass coefficient: a x Density" +
+          per_step_text + " = " +
+          text(ti.mass_damping * max_density * per_step) +
+          " exceeds 1e100, where the damping term overflows a double; use "
+          "other units.");
+      if (ti.stiffness_damping > 0 &&
+          !(ti.stiffness_damping * max_modulus * per_step <= limit))
+        throw InputError(
+          "Time integration/Rayleigh stiffness coefficient: b x Young's "
+          "modulus" +
+          per_step_text + " = " +
+          text(ti.stiffness_damping * max_modulus * per_step) +
+          " exceeds 1e100, where the damping term overflows a double; use "
+          "other units.");
+      if (backward_euler)
         {
-          const double smallest_step =
-            std::ldexp(time_integration.time_step,
-                       -static_cast<int>(nonlinear.max_step_halvings));
           const double inertia = max_density / (smallest_step * smallest_step);
           if (!(inertia <= limit))
             throw InputError(

@@ -6,15 +6,15 @@ namespace InvertibleElasticity
   {
     template <int dim>
     double
-    BackwardEulerStepper<dim>::begin_step(const double t,
+    BackwardEulerStepper<dim>::begin_step(const double t_new,
                                           const double dt,
                                           VectorType  &u)
     {
       u_tilde = this->u_n;
       u_tilde.add(dt, this->v_n);
       u = u_tilde;
-      this->parts.solid.apply_boundary_values(t + dt, u);
-      this->problem.set_step(t + dt, dt, &this->u_n, &u_tilde);
+      this->parts.solid.apply_boundary_values(t_new, u);
+      this->problem.set_step(t_new, dt, &this->u_n, &u_tilde);
       return 0.;
     }
 

@@ -375,10 +375,18 @@ namespace InvertibleElasticity
         dae.consistent_acceleration(t0, y, y_dot);
 
       Solver::IdaSettings settings;
-      settings.initial_time  = t0;
-      settings.final_time    = time_axis.end_time;
-      settings.initial_step  = time_axis.ida_initial_step;
-      settings.output_period = time_axis.time_step;
+      settings.initial_time = t0;
+      settings.final_time   = time_axis.end_time;
+      settings.initial_step = time_axis.ida_initial_step;
+      // Reports every Time step, the last one at End time; where End time
+      // leaves a remainder shorter than end_merge_fraction Time step, the
+      // reports are spread evenly instead (each interval longer by less
+      // than that fraction), so that no report is a sliver of its own.
+      const double rest    = time_axis.end_time - t0;
+      const double reports = time_axis.steps_from(t0);
+      settings.output_period =
+        (reports * time_axis.time_step > rest ? time_axis.time_step :
+                                                rest / reports);
       settings.minimum_step  = time_axis.ida_minimum_step;
       settings.maximum_order = time_axis.ida_maximum_order;
       settings.maximum_nonlinear_iterations =

@@ -14,13 +14,12 @@ namespace InvertibleElasticity
     // side, the force scale of the relative tolerance.
     template <int dim>
     double
-    QuasiStaticStepper<dim>::begin_step(const double t,
-                                        const double dt,
-                                        VectorType  &solution)
+    QuasiStaticStepper<dim>::begin_step(const double t_new,
+                                        const double,
+                                        VectorType &solution)
     {
-      const auto  &parts = this->parts;
-      const auto  &solid = parts.solid;
-      const double t_new = t + dt;
+      const auto &parts = this->parts;
+      const auto &solid = parts.solid;
       this->problem.set_step(t_new, 0., nullptr, nullptr);
       if (solid.parameters.boundary.dirichlet.empty())
         return 0.;

@@ -464,15 +464,25 @@ namespace InvertibleElasticity
         }
 
       unsigned int halvings = 0;
-      const double end      = time_axis.end_time;
       VectorType   increment, a, w;
-      while (time < end * (1. - 1e-12))
+      // Steps of the full Time step are counted from the last time another
+      // step ended (t = anchor + n Time step, no drift of summed steps); the
+      // last step ends exactly at End time, a remainder shorter than
+      // end_merge_fraction Time step merged into it.
+      double       anchor    = time;
+      unsigned int n_uniform = 0;
+      while (!time_axis.at_end(time))
         {
           Timer        wall;
-          const double dt_try     = std::min(dt, end - time);
+          const double t_end = time_axis.step_end(time, dt);
+          const bool   uniform =
+            (t_end != time_axis.end_time && dt == time_axis.time_step);
+          const double t_new =
+            uniform ? anchor + (n_uniform + 1) * time_axis.time_step : t_end;
+          const double dt_try     = t_new - time;
           u_n                     = u;
           v_n                     = v;
-          const double step_force = begin_step(time, dt_try, u);
+          const double step_force = begin_step(t_new, dt_try, u);
 
           Solver::NonlinearSolveResult result;
           {
@@ -488,7 +498,7 @@ namespace InvertibleElasticity
               u = u_n;
               v = v_n;
               pcout << "step " << std::setw(4) << step + 1
-                    << "  t = " << scientific(time + dt_try)
+                    << "  t = " << scientific(t_new)
                     << "  not converged: " << result.failure << std::endl;
               // The step may not shrink below Time step / 2^(Maximum step
               // halvings) in total (halvings in a row reset after every
@@ -512,8 +522,7 @@ namespace InvertibleElasticity
                     }
                   throw SolverFailure(
                     std::string(inertia ? "time step " : "load step ") +
-                    std::to_string(step + 1) +
-                    " (t = " + scientific(time + dt_try) +
+                    std::to_string(step + 1) + " (t = " + scientific(t_new) +
                     ") did not converge with a step of " + scientific(dt_try) +
                     " (" + std::to_string(halvings) +
                     " halvings in a row; steps may shrink to Time step / 2^" +
@@ -527,8 +536,15 @@ namespace InvertibleElasticity
               continue;
             }
           halvings = 0;
-          time += dt_try;
+          time     = t_new;
           ++step;
+          if (uniform)
+            ++n_uniform;
+          else
+            {
+              anchor    = time;
+              n_uniform = 0;
+            }
           // After a halving, grow back towards the requested step.
           dt = std::min(2 * dt_try, time_axis.time_step);
 
@@ -551,7 +567,7 @@ namespace InvertibleElasticity
           record.dt                  = dt_try;
           record.newton_iterations   = result.iterations;
           record.linear_iterations   = result.linear_iterations;
-          const bool last            = !(time < end * (1. - 1e-12));
+          const bool last            = time_axis.at_end(time);
           const bool write           = last || writer.fields_due(step, time);
           summary                    = writer.summarize(u, write);
           record.kinetic_energy      = kinetic_energy(v);

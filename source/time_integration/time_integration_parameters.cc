@@ -28,9 +28,12 @@ namespace InvertibleElasticity
       prm.declare_entry("End time",
                         "",
                         Patterns::Anything(),
-                        "The time (s) at which the run ends; the "
-                        "expressions see t in [0, End time]. Empty: "
-                        "Loading/End time (whose default is 1).");
+                        "The time (s) at which the run ends, exactly: "
+                        "the last step (or IDA report) ends there, a "
+                        "remainder shorter than 0.01 Time step being "
+                        "merged into it; the expressions see t in [0, End "
+                        "time]. Empty: Loading/End time (whose default is "
+                        "1).");
       prm.declare_entry("Time step",
                         "",
                         Patterns::Anything(),
@@ -144,7 +147,7 @@ namespace InvertibleElasticity
       prm.enter_subsection("Time integration");
       maximum_steps = prm.get_integer("Maximum number of steps");
       {
-        const double steps = std::ceil(end_time / time_step * (1. - 1e-12));
+        const double steps = steps_from(0.);
         if (!(steps <= maximum_steps))
           {
             char text[64];

@@ -4,7 +4,7 @@
 add_command_tests()
 
 find_program(PYTHON3_EXECUTABLE NAMES python3 HINTS /usr/bin)
-foreach(_check free_fall bar_period energy parallel restart rest_shape)
+foreach(_check free_fall free_fall_2d free_fall_3d time_axis bar_period energy parallel restart rest_shape)
   set(_dir ${CMAKE_CURRENT_BINARY_DIR}/check_${_check})
   file(MAKE_DIRECTORY ${_dir})
   add_test(NAME dynamics/check_${_check}

@@ -10,6 +10,21 @@ is violated:
 
   free_fall       backward Euler: u_z = -g t (t + dt) / 2 exactly; IDA:
                   -g t^2 / 2 to IDA's tolerance (free_fall.prm)
+  free_fall_2d, free_fall_3d
+                  a free body under gravity (2D: a ball of non-affine
+                  quadrilaterals or triangles; 3D: a box of hexahedra or
+                  tetrahedra) for Q1, Q2, P1, P2, lumped and consistent
+                  mass, backward Euler (and IDA for P2 lumped, in 2D also
+                  Q2 consistent): no strain energy (below 1e-12 of the
+                  kinetic energy; 6.7 J of 120 J for 3D P2 lumped before
+                  the weight was M_L g) and u = -g t (t + dt) / 2 to 1e-12
+                  (backward Euler) or -g t^2 / 2 to 1e-6 (IDA, whose
+                  energy balance error stays below 1e-5 of the work)
+  time_axis       End time and Time step as rounded decimals that leave a
+                  remainder of 2e-11 s after 800 steps: the run ends with
+                  exit 0 after 800 steps, its last row at exactly End time
+                  (backward Euler and IDA); a Dirichlet displacement
+                  0.1*t^1.5 (undefined at t < 0) runs from t = 0 under both
   bar_period      undamped bar, IDA, consistent mass: the period of the tip
                   displacement against 4 L / sqrt(E / rho) under refinement
                   (8, 16, 32 elements): the error is below 0.25 % at 8 and
@@ -80,6 +95,131 @@ def free_fall():
     error = max(abs(r["u_z"] + 0.5 * g * r["time"] ** 2) for r in rows)
     check(error < 1e-6, "IDA: max |u_z + g t^2/2| = %.2e (u_z(0.1) = %.6f)"
           % (error, rows[-1]["u_z"]))
+
+
+def falling_body(folder, dim, simplex, degree, mass, scheme, end="0.05",
+                 dt="0.01"):
+    """A free body under gravity (2D: a ball of non-affine quadrilaterals
+    or the triangles split from it; 3D: a box of hexahedra or tetrahedra)
+    of the given element, mass matrix and scheme; returns (stdout,
+    statistics rows, probe rows)."""
+    g = "0, -9.81" if dim == 2 else "0, 0, -9.81"
+    if dim == 2:
+        geometry = "  set Generator = ball\n"
+    else:
+        geometry = "  set Subdivisions = %s\n" % ("1, 1, 1" if simplex
+                                                  else "2, 1, 1")
+    if simplex:
+        geometry += "  set Cell type = simplex\n"
+    probes = "0.1, 0.2; 0, 0" if dim == 2 else "0.5, 0.5, 0.5; 1, 1, 1"
+    open(folder + ".prm", "w").write(
+        "set Dimension = %d\nsubsection Geometry\n%send\n"
+        "subsection Finite element\n  set Polynomial degree = %d\nend\n"
+        "subsection Material\n  set Young's modulus = 1e6\n"
+        "  set Density = 1000\nend\n"
+        "subsection Loading\n  set Gravity = %s\nend\n"
+        "subsection Time integration\n  set Scheme = %s\n"
+        "  set End time = %s\n  set Time step = %s\n"
+        "  set Mass matrix = %s\nend\n"
+        "subsection Linear solver\n  set Type = direct\nend\n"
+        "subsection Output\n  set Output folder = %s\n"
+        "  set Probe points = %s\n  set Write fields = false\n"
+        "  set Timer summary = false\nend\n"
+        % (dim, geometry, degree, g, scheme, end, dt, mass, folder, probes))
+    out = run(folder + ".prm")
+    return out, table(folder, "statistics.csv"), table(folder, "probes.csv")
+
+
+def free_fall_elements(dim):
+    """Every element (Q1, Q2, P1, P2) in DIM dimensions, lumped and
+    consistent: the body falls rigidly (no strain energy) and exactly as
+    the scheme's discrete free fall."""
+    g, dt = 9.81, 0.01
+    cases = [(dim, simplex, degree, mass, "backward euler")
+             for simplex in (False, True)
+             for degree in (1, 2) for mass in ("lumped", "consistent")]
+    cases += [(dim, True, 2, "lumped", "ida")]
+    if dim == 2:
+        cases += [(2, False, 2, "consistent", "ida")]
+    for dim, simplex, degree, mass, scheme in cases:
+        label = "%dD %s%d %s, %s:" % (dim, "P" if simplex else "Q", degree,
+                                      mass, scheme)
+        folder = "fall_%d%s%d_%s_%s" % (dim, "p" if simplex else "q", degree,
+                                        mass, scheme.split()[0])
+        out, stats, probes = falling_body(folder, dim, simplex, degree, mass,
+                                          scheme)
+        strain = max(r["elastic_energy"] for r in stats)
+        kinetic = stats[-1]["kinetic_energy"]
+        z = "u_" + "xyz"[dim - 1]
+        if scheme == "ida":
+            exact = [-0.5 * g * r["time"] ** 2 for r in probes]
+            bound = 1e-6
+        else:
+            exact = [-0.5 * g * r["time"] * (r["time"] + dt) for r in probes]
+            bound = 1e-12
+        error = max(abs(r[z] - e) for r, e in zip(probes, exact))
+        check(strain < 1e-12 * kinetic and error < bound,
+              "%s strain energy %.1e J (kinetic %.3e J), max |u - u_exact| "
+              "%.1e" % (label, strain, kinetic, error))
+        if scheme == "ida":
+            balance = abs(stats[-1]["energy_balance_error"])
+            check(balance < 1e-5 * stats[-1]["external_work"],
+                  "%s energy balance error %.1e J of the work %.3e J"
+                  % (label, balance, stats[-1]["external_work"]))
+
+
+def clamped_square(folder, scheme, end, dt, right=None):
+    """A square clamped at x = 0 under gravity (2 x 2 Q1 cells), its right
+    side x = 1 prescribed to RIGHT if given; returns (statistics rows,
+    probe rows at (1, 0.5))."""
+    dirichlet = "  subsection Dirichlet 1\n    set Boundary ids = 0\n  end\n"
+    if right:
+        dirichlet += ("  subsection Dirichlet 2\n    set Boundary ids = 1\n"
+                      "    set Displacement = %s\n  end\n" % right)
+    open(folder + ".prm", "w").write(
+        "set Dimension = 2\nsubsection Geometry\n  set Subdivisions = 2, 2\n"
+        "end\nsubsection Material\n  set Young's modulus = 1000\n"
+        "  set Density = 1\nend\n"
+        "subsection Boundary conditions\n%send\n"
+        "subsection Loading\n  set Gravity = 0, -1\nend\n"
+        "subsection Time integration\n  set Scheme = %s\n"
+        "  set End time = %s\n  set Time step = %s\nend\n"
+        "subsection Linear solver\n  set Type = direct\nend\n"
+        "subsection Output\n  set Output folder = %s\n"
+        "  set Probe points = 1, 0.5\n  set Write fields = false\n"
+        "  set Timer summary = false\nend\n"
+        % (dirichlet, scheme, end, dt, folder))
+    run(folder + ".prm")
+    return table(folder, "statistics.csv"), table(folder, "probes.csv")
+
+
+def time_axis():
+    # 2T and T/400 (T = 0.4 pi) to 11 digits: 800 steps and 2e-11 s,
+    # whose step alone never converged (exit 4).
+    end, dt = "2.5132741229", "0.0031415926536"
+    for scheme in ("backward euler", "ida"):
+        stats, _ = clamped_square("axis_" + scheme.split()[0], scheme, end,
+                                  dt)
+        check(len(stats) == 801 and stats[-1]["time"] == float(end),
+              "%s, End time %s, Time step %s: %d steps, the last at t = "
+              "%.12g" % (scheme, end, dt, len(stats) - 1, stats[-1]["time"]))
+    # End time not a multiple of Time step: the last step (IDA: report) is
+    # shorter and ends at End time (IDA reported t = 0.3 before).
+    for scheme in ("backward euler", "ida"):
+        stats, _ = clamped_square("short_" + scheme.split()[0], scheme,
+                                  "0.25", "0.1")
+        check([r["time"] for r in stats] == [0, 0.1, 0.2, 0.25],
+              "%s, End time 0.25, Time step 0.1: reported times %s"
+              % (scheme, [r["time"] for r in stats]))
+    # A prescribed displacement with no value at t < 0: its rate at t = 0
+    # is a one-sided difference.
+    for scheme in ("backward euler", "ida"):
+        stats, probes = clamped_square("sqrt_" + scheme.split()[0], scheme,
+                                       "0.1", "0.01", "0.1*t^1.5; 0")
+        error = max(abs(r["u_x"] - 0.1 * r["time"] ** 1.5) for r in probes)
+        check(len(stats) == 11 and error < 1e-8,
+              "%s, Dirichlet 0.1*t^1.5 from t = 0: %d steps, max |u_x - "
+              "0.1 t^1.5| at x = 1: %.1e" % (scheme, len(stats) - 1, error))
 
 
 def crossing_times(rows, key):
@@ -281,7 +421,9 @@ def rest_shape():
                   "%.2e" % (label, error))
 
 
-{"free_fall": free_fall, "bar_period": bar_period, "energy": energy,
+{"free_fall": free_fall, "free_fall_2d": lambda: free_fall_elements(2),
+ "free_fall_3d": lambda: free_fall_elements(3),
+ "time_axis": time_axis, "bar_period": bar_period, "energy": energy,
  "parallel": parallel, "restart": restart, "rest_shape": rest_shape}[sys.argv[3]]()
 if failures:
     sys.exit("%d check(s) failed" % len(failures))

@@ -880,6 +880,45 @@ case("small_body_converges",
      doc="a 0.1 um cube stopped after one Newton iteration, 7 % off (absolute tolerance 1e-10 N)")
 
 
+# ======================================================================
+# Issue 16, class 3: dynamics for every expression. Overflowing damping and
+# initial velocity refused by entry; rates of a displacement with no value
+# at t < 0; the remainder of the time axis.
+def damped(scheme, entry, value):
+    return P(rest=material(("Density", "1000")) + fixed_left()
+             + sec("Loading", s("Gravity", "0, -9.81"))
+             + dynamic(scheme=scheme, extra=s(entry, value)))
+
+
+for _scheme in ("backward euler", "ida"):
+    _tag = _scheme.split()[0]
+    case("dyn_rayleigh_mass_overflow_" + _tag,
+         prm=damped(_scheme, "Rayleigh mass coefficient", "1e160"),
+         error=r"Time integration/Rayleigh mass coefficient.*1e100",
+         doc="a = 1e160 ran to exit 0 with a subnormal kinetic energy")
+    case("dyn_rayleigh_stiffness_overflow_" + _tag,
+         prm=damped(_scheme, "Rayleigh stiffness coefficient", "1e160"),
+         error=r"Time integration/Rayleigh stiffness coefficient.*1e100",
+         doc="b = 1e160 ran to exit 0 with a damping term of 1e166")
+    case("dyn_initial_velocity_overflow_" + _tag,
+         prm=P(rest=material(("Density", "1000")) + fixed_left()
+               + sec("Initial state", s("Velocity", "1e160; 0"))
+               + dynamic(scheme=_scheme)),
+         error=r"Initial state/Velocity.*1e100",
+         doc="v0 = 1e160: exit 4 (backward Euler) or exit 0 with kinetic inf (IDA)")
+    case("dyn_rate_sqrt_at_zero_" + _tag,
+         prm=P(rest=material(("Density", "1"))
+               + fixed_left(DIRICHLET_2 % "0.1*t^1.5; 0")
+               + dynamic(scheme=_scheme)),
+         status=0, present=["results/statistics.csv"],
+         doc="the rate of 0.1*t^1.5 at t = 0 was a difference at t = -1e-6 (NaN, exit 1)")
+case("dyn_ida_end_between_reports",
+     prm=P(rest=material(("Density", "1")) + fixed_left()
+           + sec("Loading", s("Gravity", "0, -1"))
+           + dynamic(scheme="ida", end="0.25", dt="0.1")),
+     status=0, stdout_require=r"final state: t = 2\.500000000000e-01",
+     doc="IDA's last report was at 0.2499999999, a hair before End time")
+
 def processors(c):
     return 2 if c["ranks"] == 2 or c["special"] in ("lock",) else 1
 

@@ -44,26 +44,50 @@ namespace InvertibleElasticity
       mutable std::vector<Tensor<1, dim>>          shape_gradient;
     };
 
+    template <int dim>
+    class MassMatrix;
+
     /**
      * Dead loads: the body force b(X, t) plus the weight \f$\rho g\f$ per
      * reference volume, and the nominal tractions on their boundary ids.
      * Energy \f$-\int b\cdot u - \int_{\Gamma_t} t\cdot u\f$, residual
      * \f$-\int b\cdot\delta u - \ldots\f$, no tangent.
+     *
+     * With a lumped mass matrix the weight is the nodal \f$M_L g\f$ (a
+     * global term) instead of the consistent \f$\int\rho g N_i\f$: the
+     * load is then consistent with the inertia, \f$M_L a = M_L g\f$ gives
+     * every node the acceleration g, and a free body falls rigidly for
+     * every element (the consistent load of quadratic simplices is zero or
+     * negative at the vertices, where HRZ lumps positive masses). With the
+     * consistent mass, \f$M g\f$ is the consistent load itself. The body
+     * force b is a force per volume, not proportional to the density, and
+     * stays the consistent load.
      */
     template <int dim>
     class ExternalLoadTerm : public AssemblyTerm<dim>
     {
     public:
-      explicit ExternalLoadTerm(const Solid::ElasticSolid<dim> &solid);
+      /// @p mass: the mass matrix of a dynamic scheme (null: static).
+      explicit ExternalLoadTerm(const Solid::ElasticSolid<dim> &solid,
+                                const MassMatrix<dim>          *mass = nullptr);
       std::string
       name() const override;
       bool
       add_cell(const CellData<dim> &,
                const AssemblyRequest &,
                CellContribution &) const override;
+      /// The lumped weight \f$M_L g\f$ (nothing without it).
+      void
+      add_global(const AssemblyRequest &,
+                 const AssemblyState &,
+                 double &,
+                 AssemblyOutput &) const override;
 
     private:
       const Solid::ElasticSolid<dim> &solid;
+      /// The weight is the nodal \f$M_L g\f$ in add_global().
+      bool       lumped_weight = false;
+      VectorType weight;
       /// Scratch of add_cell(), kept so that the cell loop allocates nothing.
       mutable Vector<double>              load;
       mutable std::vector<Tensor<1, dim>> face_u;
@@ -100,6 +124,10 @@ namespace InvertibleElasticity
       /// constrained ones): CG with Jacobi on the consistent matrix.
       void
       solve_free(VectorType &dst, const VectorType &src) const;
+      /// dst = M g_h, g_h the uniform acceleration @p g on every node.
+      void
+      uniform_acceleration_force(const Tensor<1, dim> &g,
+                                 VectorType           &dst) const;
       /// The lumped diagonal (empty for the consistent matrix).
       const VectorType &
       lumped_diagonal() const;

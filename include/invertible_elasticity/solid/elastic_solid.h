@@ -130,14 +130,19 @@ namespace InvertibleElasticity
       apply_boundary_values(const double t, VectorType &u) const;
 
       /// Write the time derivative of the Dirichlet values at @p t into
-      /// @p v: a central difference of the expressions with the step
-      /// \f$h = 10^{-6}\max(1, |t|)\f$ s (error \f$O(h^2)\f$; muParser
-      /// expressions are also defined at t < 0).
+      /// @p v: a difference of the expressions with the step
+      /// \f$h = 10^{-6}\max(1, |t|)\f$ s (at most End time / 4), error
+      /// \f$O(h^2)\f$. Central inside [h, End time - h], one-sided of
+      /// second order near the ends (at t, t + h, t + 2h or t, t - h,
+      /// t - 2h), so that no expression is evaluated outside [0, End time]
+      /// (e.g. 0.1*t^1.5 has no value at t < 0).
       void
       apply_boundary_velocities(const double t, VectorType &v) const;
 
       /// Write the second time derivative of the Dirichlet values at @p t
-      /// into @p a (a central second difference, step 1e-4 max(1, |t|) s).
+      /// into @p a: a second difference, step 1e-4 max(1, |t|) s (at most
+      /// End time / 6), central inside the time axis and one-sided of
+      /// second order (four points) near its ends.
       void
       apply_boundary_accelerations(const double t, VectorType &a) const;
 

@@ -25,9 +25,12 @@ namespace InvertibleElasticity
     struct IdaSettings
     {
       double initial_time = 0.;
+      /// IDA's stop time: it never steps past it, and the last output is
+      /// reported at exactly this time.
       double final_time   = 1.;
       double initial_step = 1e-2;
-      /// output() is called every this much time.
+      /// output() is called every this much time (the last interval may
+      /// be shorter, ending at final_time).
       double       output_period                = 1e-1;
       double       minimum_step                 = 1e-12;
       unsigned int maximum_order                = 5;

@@ -23,7 +23,7 @@ namespace InvertibleElasticity
 
     protected:
       double
-      begin_step(const double t, const double dt, VectorType &u) override;
+      begin_step(const double t_new, const double dt, VectorType &u) override;
       bool
       dynamic() const override;
     };

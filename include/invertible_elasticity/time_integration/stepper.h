@@ -164,11 +164,13 @@ namespace InvertibleElasticity
       run(VectorType &u, VectorType &v, const Output::Checkpoint *restart);
 
     protected:
-      /// Prepare the step from the converged (@p u, @p v) at @p t to
-      /// t + @p dt: set the problem's step and overwrite @p u with the
-      /// first guess. Returns the force scale of the relative tolerance.
+      /// Prepare the step of length @p dt from the converged (@p u, @p v)
+      /// to @p t_new (given, not t + dt, so that the last step ends
+      /// exactly at End time): set the problem's step and overwrite @p u
+      /// with the first guess. Returns the force scale of the relative
+      /// tolerance.
       virtual double
-      begin_step(const double t, const double dt, VectorType &u) = 0;
+      begin_step(const double t_new, const double dt, VectorType &u) = 0;
       /// Whether the scheme has a velocity (backward Euler).
       virtual bool
       dynamic() const = 0;

@@ -3,6 +3,8 @@
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 namespace InvertibleElasticity
@@ -75,6 +77,47 @@ namespace InvertibleElasticity
       double           ida_minimum_step                 = 1e-12;
       unsigned int     ida_maximum_nonlinear_iterations = 10;
       InitialCondition ida_initial_condition = InitialCondition::computed;
+
+      /**
+       * The end rule of the time axis: a remainder shorter than this
+       * fraction of Time step is never a step (or an IDA report) of its
+       * own but merged into the last one, which ends exactly at End time
+       * (End time = 2T and Time step = T/400 given as rounded decimals
+       * leave a remainder of 2e-11 s after 800 steps). One percent: a
+       * backward Euler step alone of 1e-3 Time step and less fails to
+       * converge where the inertia term M/dt^2 puts the round-off of the
+       * residual above the absolute tolerance; 1e-2 converges.
+       */
+      static constexpr double end_merge_fraction = 1e-2;
+
+      /// The end of a step of length @p step from @p t: End time where the
+      /// rest of the axis after t + step would be shorter than
+      /// end_merge_fraction Time step (or t + step passes End time),
+      /// otherwise t + step.
+      double
+      step_end(const double t, const double step) const
+      {
+        if (end_time - t - step < end_merge_fraction * time_step)
+          return end_time;
+        return t + step;
+      }
+
+      /// Whether t is at End time (no step is left under the end rule).
+      bool
+      at_end(const double t) const
+      {
+        return !(end_time - t > end_merge_fraction * time_step);
+      }
+
+      /// The number of steps of Time step from @p start to End time under
+      /// the end rule (at least 1).
+      double
+      steps_from(const double start) const
+      {
+        return std::max(1.,
+                        std::ceil((end_time - start) / time_step -
+                                  end_merge_fraction));
+      }
 
       /// Whether the scheme has inertia.
       bool
