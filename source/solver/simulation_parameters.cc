@@ -614,12 +614,16 @@ namespace InvertibleElasticity
                           "The acceleration of gravity g in m/s^2 (dim "
                           "numbers, e.g. 0, 0, -9.81): the body force "
                           "density g of every material, added to Body "
-                          "force, in every scheme.");
+                          "force, in every scheme; with Mass matrix = "
+                          "lumped its load is the nodal M g (a free body "
+                          "falls rigidly for every element).");
         prm.declare_entry("Body force",
                           "0; 0; 0",
                           Patterns::Anything(),
                           "Body force per reference volume in N/m^3 (a dead "
-                          "load): dim expressions of x, y, (z), t.");
+                          "load, not proportional to the density: always "
+                          "the consistent load): dim expressions of x, y, "
+                          "(z), t.");
       }
       prm.leave_subsection();
 
