@@ -48,6 +48,7 @@ namespace InvertibleElasticity
                                                     "initial_momentum",
                                                     "fields",
                                                     "statistics_row",
+                                                    "anchor",
                                                     "parameters",
                                                     "vectors"};
       /// The first bytes of every vector file.
@@ -588,8 +589,9 @@ namespace InvertibleElasticity
                  << checkpoint.initial_momentum[2] << "\nfields "
                  << checkpoint.last_field_step << ' '
                  << checkpoint.last_field_time << "\nstatistics_row "
-                 << hex(checkpoint.statistics_row) << "\nparameters "
-                 << hex(crc64(parameters)) << '\n';
+                 << hex(checkpoint.statistics_row) << "\nanchor "
+                 << checkpoint.time_anchor << ' ' << checkpoint.uniform_steps
+                 << "\nparameters " << hex(crc64(parameters)) << '\n';
           for (unsigned int r = 0; r < n_ranks; ++r)
             header << "vectors " << r << ' ' << hex(vector_crcs[r]) << '\n';
           // The file name is the rest of the line (it may hold spaces).
@@ -729,6 +731,19 @@ namespace InvertibleElasticity
             checkpoint.last_field_step = static_cast<unsigned int>(step);
           }
           checkpoint.statistics_row = header.count("statistics_row", 16);
+          {
+            const std::string &anchor = header.get("anchor");
+            const auto         space  = anchor.find(' ');
+            std::uint64_t      n      = 0;
+            if (space == std::string::npos ||
+                !parse_number(anchor.substr(0, space),
+                              checkpoint.time_anchor) ||
+                !parse_count(anchor.substr(space + 1), n) ||
+                n > checkpoint.step || checkpoint.time_anchor < 0 ||
+                checkpoint.time_anchor > checkpoint.time)
+              header.fail("entry 'anchor' is damaged");
+            checkpoint.uniform_steps = static_cast<unsigned int>(n);
+          }
           if (header.count("parameters", 16) != crc64(parameters))
             header.fail("parameters.txt does not match its checksum in the "
                         "header (changed or from another checkpoint)");

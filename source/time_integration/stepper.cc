@@ -131,6 +131,8 @@ namespace InvertibleElasticity
       checkpoint.last_field_time = parts.writer.last_written_time();
       checkpoint.physics         = solid.parameters.physics;
       checkpoint.statistics_row  = parts.writer.last_statistics_row();
+      checkpoint.time_anchor     = time;
+      checkpoint.uniform_steps   = 0;
       return checkpoint;
     }
 
@@ -481,8 +483,10 @@ namespace InvertibleElasticity
       // step ended (t = anchor + n Time step, no drift of summed steps); the
       // last step ends exactly at End time, a remainder shorter than
       // end_merge_fraction Time step merged into it.
-      double       anchor    = time;
-      unsigned int n_uniform = 0;
+      // A restart goes on counting from the checkpoint's anchor, so that its
+      // times are those of the uninterrupted run bit for bit.
+      double       anchor    = restart ? restart->time_anchor : time;
+      unsigned int n_uniform = restart ? restart->uniform_steps : 0;
       while (!time_axis.at_end(time))
         {
           Timer        wall;
@@ -610,15 +614,16 @@ namespace InvertibleElasticity
           if (interval > 0 && step % interval == 0)
             {
               TimerOutput::Scope checkpoint_scope(parts.timer, "checkpoint");
-              const Output::Checkpoint checkpoint =
-                make_checkpoint(parts,
-                                step,
-                                time,
-                                dt,
-                                work,
-                                dissipation,
-                                initial_total,
-                                initial_momentum);
+              Output::Checkpoint checkpoint = make_checkpoint(parts,
+                                                              step,
+                                                              time,
+                                                              dt,
+                                                              work,
+                                                              dissipation,
+                                                              initial_total,
+                                                              initial_momentum);
+              checkpoint.time_anchor        = anchor;
+              checkpoint.uniform_steps      = n_uniform;
               Output::write_checkpoint(writer.partial_folder(),
                                        checkpoint,
                                        u,

@@ -929,7 +929,7 @@ case("ck_header_cut_short", args=KILLED_ARGS, prm=CHECKPOINTED, pre_runs=[(["cas
 case("ck_header_empty", args=KILLED_ARGS, prm=CHECKPOINTED, pre_runs=[(["case.prm"], 0)],
      ops=KILLED + [("keep_lines", CK + "header.txt", 0)], error=DAMAGED + r"header\.txt.*empty",
      doc="an empty header was 'written by 0 ranks'")
-for key in ("ranks", "dofs", "step", "time", "work", "identity", "statistics_row", "vectors"):
+for key in ("ranks", "dofs", "step", "time", "work", "identity", "statistics_row", "anchor", "vectors"):
     case("ck_header_without_" + key, args=KILLED_ARGS, prm=CHECKPOINTED, pre_runs=[(["case.prm"], 0)],
          ops=KILLED + [("header_edit", CK + "header.txt", key, None)],
          error=DAMAGED + r"header\.txt.*'%s'.*missing" % key,

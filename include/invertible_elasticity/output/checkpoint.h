@@ -57,6 +57,10 @@ namespace InvertibleElasticity
       /// The CRC-64 of the row of statistics.csv written at @p step (with
       /// its newline): binds the checkpoint to its results folder.
       std::uint64_t statistics_row = 0;
+      /// The time axis: full steps end at time_anchor + n Time step, and
+      /// @p uniform_steps of them have been taken since the anchor.
+      double       time_anchor   = 0.;
+      unsigned int uniform_steps = 0;
     };
 
     /// CRC-64 (the polynomial of ECMA-182, reflected, as in xz) of
