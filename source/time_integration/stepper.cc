@@ -439,6 +439,17 @@ namespace InvertibleElasticity
       Tensor<1, dim> initial_momentum =
         inertia ? parts.mass->momentum(v) : Tensor<1, dim>();
       double dt = time_axis.time_step;
+      // The energy columns of a row: the work and dissipation so far and
+      // the balance against the initial total (dynamic schemes).
+      const auto account = [&](Output::StepRecord         &row,
+                               const Output::StateSummary &state) {
+        row.external_work        = work;
+        row.damping_dissipation  = dissipation;
+        row.energy_balance_error = inertia ?
+                                     state.elastic_energy + row.kinetic_energy +
+                                       dissipation - work - initial_total :
+                                     0.;
+      };
       if (restart != nullptr)
         {
           step          = restart->step;
@@ -454,14 +465,9 @@ namespace InvertibleElasticity
           // The checkpoint's state, as the final report sees it if no step
           // is left (a finished run restarted with the same End time).
           problem.set_step(time, 0., nullptr, nullptr);
-          record.step                = step;
-          record.time                = time;
-          record.external_work       = work;
-          record.damping_dissipation = dissipation;
-          record.energy_balance_error =
-            inertia ? summary.elastic_energy + record.kinetic_energy +
-                        dissipation - work - initial_total :
-                      0.;
+          record.step = step;
+          record.time = time;
+          account(record, summary);
         }
       else
         {
@@ -578,21 +584,16 @@ namespace InvertibleElasticity
                 dissipation += dt_try * parts.damping->norm_squared(v);
             }
 
-          record.step                = step;
-          record.time                = time;
-          record.dt                  = dt_try;
-          record.newton_iterations   = result.iterations;
-          record.linear_iterations   = result.linear_iterations;
-          const bool last            = time_axis.at_end(time);
-          const bool write           = last || writer.fields_due(step, time);
-          summary                    = writer.summarize(u, write);
-          record.kinetic_energy      = kinetic_energy(v);
-          record.external_work       = work;
-          record.damping_dissipation = dissipation;
-          record.energy_balance_error =
-            inertia ? summary.elastic_energy + record.kinetic_energy +
-                        dissipation - work - initial_total :
-                      0.;
+          record.step              = step;
+          record.time              = time;
+          record.dt                = dt_try;
+          record.newton_iterations = result.iterations;
+          record.linear_iterations = result.linear_iterations;
+          const bool last          = time_axis.at_end(time);
+          const bool write         = last || writer.fields_due(step, time);
+          summary                  = writer.summarize(u, write);
+          record.kinetic_energy    = kinetic_energy(v);
+          account(record, summary);
           record.wall_seconds = wall.wall_time();
           writer.write_statistics(record, summary);
           writer.write_probes(step, time, u, inertia ? &v : nullptr);
