@@ -60,6 +60,28 @@ function(add_command_tests)
   endforeach()
 endfunction()
 
+# label_tests(): every test of the current folder gets the label of its
+# name's first part (kinematics/signed_svd.release -> kinematics), unless it
+# has labels already, and the label "quick" if quick.txt lists it. Called at
+# the end of every folder's CMakeLists.txt (set_tests_properties only sees
+# the tests of its own folder).
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/quick.txt _quick_tests REGEX "^[^#]")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/quick.txt)
+function(label_tests)
+  get_property(_tests DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR} PROPERTY TESTS)
+  foreach(_test ${_tests})
+    get_test_property(${_test} LABELS _labels)
+    if(NOT _labels)
+      string(REGEX REPLACE "/.*$" "" _labels ${_test})
+    endif()
+    if(_test IN_LIST _quick_tests)
+      list(APPEND _labels quick)
+    endif()
+    set_tests_properties(${_test} PROPERTIES LABELS "${_labels}")
+  endforeach()
+endfunction()
+
 add_subdirectory(kinematics)
 add_subdirectory(material)
 add_subdirectory(driver)
@@ -86,3 +108,5 @@ if(CLANG_FORMAT_EXECUTABLE)
 else()
   message(WARNING "clang-format not found: the formatting test is not run")
 endif()
+
+label_tests()

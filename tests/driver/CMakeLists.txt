@@ -1,1 +1,3 @@
 add_command_tests()
+
+label_tests()

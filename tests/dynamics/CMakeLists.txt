@@ -16,3 +16,5 @@ foreach(_check free_fall free_fall_2d free_fall_3d time_axis bar_period energy p
     set_tests_properties(dynamics/check_${_check} PROPERTIES PROCESSORS 2)
   endif()
 endforeach()
+
+label_tests()

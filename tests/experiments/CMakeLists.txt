@@ -11,3 +11,5 @@ foreach(_check fig1 fig2 fig3 fig6 fig7 study)
     WORKING_DIRECTORY ${_dir})
   set_tests_properties(experiments/${_check} PROPERTIES LABELS experiments TIMEOUT 600)
 endforeach()
+
+label_tests()

@@ -43,3 +43,5 @@ foreach(_line ${_hostile_cases})
     set_tests_properties(hostile/${_name} PROPERTIES PROCESSORS ${_processors})
   endif()
 endforeach()
+
+label_tests()

@@ -8,3 +8,5 @@ foreach(_check help options study figure1 figure3)
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(scripts/${_check} PROPERTIES LABELS scripts TIMEOUT 300)
 endforeach()
+
+label_tests()
