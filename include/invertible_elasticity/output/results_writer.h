@@ -75,12 +75,12 @@ namespace InvertibleElasticity
                     TimerOutput                    &timer);
 
       /// Create FOLDER.partial with the header of statistics.csv (and of
-      /// probes.csv). With @p restart read from @p restart_folder: if that
-      /// is FOLDER.partial (a stopped run), or FOLDER (a finished one,
-      /// moved back to FOLDER.partial), continue there: the rows and field
-      /// files after the restart step are dropped, the .pvd series kept.
-      /// From any other folder start a fresh FOLDER.partial whose rows
-      /// begin after the restart step.
+      /// probes.csv), after taking the folder's lock (lock_folder()). With
+      /// @p restart read from @p restart_folder (FOLDER.partial, a stopped
+      /// run, or FOLDER, a finished one, copied to FOLDER.partial), check
+      /// the folder first (no special files, statistics.csv holding the
+      /// checkpoint's row), then continue there: the rows and field files
+      /// after the restart step are dropped, the .pvd series kept.
       void
       prepare_folder(const Checkpoint  *restart        = nullptr,
                      const std::string &restart_folder = "");
@@ -175,7 +175,7 @@ namespace InvertibleElasticity
       std::vector<unsigned int> probe_index;
       StateSummary              latest_summary;
       std::uint64_t             statistics_row_crc = 0;
-      /// Rank 0's lock of the Output folder, from prepare_folder() on.
+      /// Rank 0's lock of the Output folder, from lock_folder() on.
       FolderLock folder_lock;
     };
 
