@@ -39,9 +39,12 @@ list(REMOVE_ITEM _library_sources ${CMAKE_SOURCE_DIR}/source/main.cc)
 add_library(invertible-elasticity-lib SHARED ${_library_sources})
 set_target_properties(invertible-elasticity-lib PROPERTIES OUTPUT_NAME invertible_elasticity)
 target_include_directories(invertible-elasticity-lib PUBLIC ${CMAKE_SOURCE_DIR}/include)
-# Where the primary-contour tool finds its plotting script.
-target_compile_definitions(invertible-elasticity-lib PRIVATE
-  INVERTIBLE_ELASTICITY_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# Where the primary-contour tool finds its plotting script (only that file
+# gets the absolute path, so that the other objects do not depend on where
+# the checkout is and a compiler cache can share them between checkouts).
+set_source_files_properties(${CMAKE_SOURCE_DIR}/source/app/primary_contour.cc
+  PROPERTIES COMPILE_DEFINITIONS
+  "INVERTIBLE_ELASTICITY_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\"")
 deal_ii_setup_target(invertible-elasticity-lib)
 # The per-quadrature-point kernels are small fixed-size loops that GCC
 # vectorises only beyond -O2's "very cheap" cost model.
