@@ -167,25 +167,14 @@ namespace InvertibleElasticity
           Material::HyperelasticMaterial<dim>::create(material_parameters, prm);
         prm.leave_subsection();
 
-        prm.enter_subsection("Primary contour");
-        const double      lo     = prm.get_double("Minimum stretch");
-        const double      hi     = prm.get_double("Maximum stretch");
-        const unsigned    n      = prm.get_integer("Resolution");
-        const double      slice  = prm.get_double("Slice stretch");
-        const std::string folder = prm.get("Output folder");
-        const bool        plot   = prm.get_bool("Plot");
-        prm.leave_subsection();
-        if (!std::isfinite(lo) || !std::isfinite(hi) || !std::isfinite(slice))
-          throw InputError("Primary contour: Minimum stretch, Maximum "
-                           "stretch and Slice stretch must be finite.");
-        if (!(hi > lo))
-          throw InputError("Primary contour/Maximum stretch: must exceed the "
-                           "minimum stretch.");
-        if (hi - lo > 1e6)
-          throw InputError("Primary contour/Maximum stretch: the range of " +
-                           std::to_string(hi - lo) +
-                           " is wider than 1e6; the energy is not "
-                           "representable over it.");
+        ContourParameters contour;
+        contour.parse_parameters(prm);
+        const double       lo     = contour.minimum_stretch;
+        const double       hi     = contour.maximum_stretch;
+        const unsigned int n      = contour.resolution;
+        const double       slice  = contour.slice_stretch;
+        const std::string &folder = contour.folder;
+        const bool         plot   = contour.plot;
 
         // The grid file: at most about 10 bytes per number of a row (measured:
         // 81 bytes per row of 12 numbers in 3D at Resolution 4001).
@@ -455,6 +444,80 @@ namespace InvertibleElasticity
       if (WIFEXITED(status))
         return "exit status " + std::to_string(WEXITSTATUS(status));
       return "killed by signal " + std::to_string(WTERMSIG(status));
+    }
+
+
+
+    void
+    ContourParameters::declare_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Primary contour");
+      prm.declare_entry("Minimum stretch",
+                        "-1.5",
+                        Patterns::Double(),
+                        "Lower end of the plotted range of each principal "
+                        "stretch (dimensionless).");
+      prm.declare_entry("Maximum stretch",
+                        "2.5",
+                        Patterns::Double(),
+                        "Upper end of the plotted range of each principal "
+                        "stretch (dimensionless).");
+      prm.declare_entry("Resolution",
+                        "161",
+                        Patterns::Integer(3, 4001),
+                        "Number of grid points along each axis.");
+      prm.declare_entry("Slice stretch",
+                        "1.5",
+                        Patterns::Double(),
+                        "3D only: the value of sigma_1 on the plotted slice "
+                        "(the paper's constraint planes, Fig. 3).");
+      prm.declare_entry("Output folder",
+                        "primary_contour",
+                        Patterns::FileName(Patterns::FileName::output),
+                        "Folder for grid.csv, contour.csv and "
+                        "primary_contour.png; created if missing.");
+      prm.declare_entry("Plot",
+                        "true",
+                        Patterns::Bool(),
+                        "Whether to draw primary_contour.png with "
+                        "scripts/plot_primary_contour.py (python3 with "
+                        "matplotlib).");
+      prm.leave_subsection();
+    }
+
+
+
+    void
+    ContourParameters::parse_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Primary contour");
+      minimum_stretch = prm.get_double("Minimum stretch");
+      maximum_stretch = prm.get_double("Maximum stretch");
+      resolution      = prm.get_integer("Resolution");
+      slice_stretch   = prm.get_double("Slice stretch");
+      folder          = prm.get("Output folder");
+      plot            = prm.get_bool("Plot");
+      prm.leave_subsection();
+      if (!std::isfinite(minimum_stretch) || !std::isfinite(maximum_stretch) ||
+          !std::isfinite(slice_stretch))
+        throw InputError("Primary contour: Minimum stretch, Maximum "
+                         "stretch and Slice stretch must be finite.");
+      if (!(maximum_stretch > minimum_stretch))
+        throw InputError("Primary contour/Maximum stretch: must exceed the "
+                         "minimum stretch.");
+      if (maximum_stretch - minimum_stretch > 1e6)
+        throw InputError("Primary contour/Maximum stretch: the range of " +
+                         std::to_string(maximum_stretch - minimum_stretch) +
+                         " is wider than 1e6; the energy is not "
+                         "representable over it.");
+    }
+
+
+
+    std::vector<std::string>
+    ContourParameters::free_on_restart()
+    {
+      return {"Primary contour/"};
     }
 
 

@@ -1,10 +1,9 @@
+#include <invertible_elasticity/app/primary_contour.h>
 #include <invertible_elasticity/app/program_parameters.h>
 #include <invertible_elasticity/base/errors.h>
 #include <invertible_elasticity/base/parameter_file.h>
-#include <invertible_elasticity/material/material_parameters.h>
 #include <invertible_elasticity/mesh/mesh_parameters.h>
 #include <invertible_elasticity/simulation/simulation.h>
-#include <invertible_elasticity/solver/simulation_parameters.h>
 
 #include <deal.II/grid/tria.h>
 
@@ -18,52 +17,8 @@ namespace InvertibleElasticity
     void
     declare_program_parameters(ParameterHandler &prm)
     {
-      prm.declare_entry("Dimension",
-                        "3",
-                        Patterns::Integer(2, 3),
-                        "Spatial dimension of the problem: 2 or 3.");
-      prm.enter_subsection("Geometry");
-      Mesh::MeshParameters::declare_parameters(prm);
-      prm.leave_subsection();
-
-      prm.enter_subsection("Material");
-      Material::MaterialParameters::declare_parameters(prm);
-      prm.leave_subsection();
-
-      Solver::SimulationParameters::declare_parameters(prm);
-
-      prm.enter_subsection("Primary contour");
-      prm.declare_entry("Minimum stretch",
-                        "-1.5",
-                        Patterns::Double(),
-                        "Lower end of the plotted range of each principal "
-                        "stretch (dimensionless).");
-      prm.declare_entry("Maximum stretch",
-                        "2.5",
-                        Patterns::Double(),
-                        "Upper end of the plotted range of each principal "
-                        "stretch (dimensionless).");
-      prm.declare_entry("Resolution",
-                        "161",
-                        Patterns::Integer(3, 4001),
-                        "Number of grid points along each axis.");
-      prm.declare_entry("Slice stretch",
-                        "1.5",
-                        Patterns::Double(),
-                        "3D only: the value of sigma_1 on the plotted slice "
-                        "(the paper's constraint planes, Fig. 3).");
-      prm.declare_entry("Output folder",
-                        "primary_contour",
-                        Patterns::FileName(Patterns::FileName::output),
-                        "Folder for grid.csv, contour.csv and "
-                        "primary_contour.png; created if missing.");
-      prm.declare_entry("Plot",
-                        "true",
-                        Patterns::Bool(),
-                        "Whether to draw primary_contour.png with "
-                        "scripts/plot_primary_contour.py (python3 with "
-                        "matplotlib).");
-      prm.leave_subsection();
+      Simulation::Parameters::declare_parameters(prm);
+      ContourParameters::declare_parameters(prm);
     }
 
 
@@ -96,7 +51,7 @@ namespace InvertibleElasticity
     {
       template <int dim>
       int
-      mesh_info(const ParameterHandler &prm, std::ostream &out)
+      mesh_info(ParameterHandler &prm, std::ostream &out)
       {
         Mesh::MeshParameters parameters;
         parameters.parse_parameters(prm, dim);
@@ -115,11 +70,7 @@ namespace InvertibleElasticity
       ParameterHandler prm;
       read_parameter_file(prm, parameter_file);
       const int dim = prm.get_integer("Dimension");
-      prm.enter_subsection("Geometry");
-      const int status =
-        (dim == 2 ? mesh_info<2>(prm, out) : mesh_info<3>(prm, out));
-      prm.leave_subsection();
-      return status;
+      return (dim == 2 ? mesh_info<2>(prm, out) : mesh_info<3>(prm, out));
     }
 
 
@@ -130,8 +81,8 @@ namespace InvertibleElasticity
     {
       ParameterHandler prm;
       read_parameter_file(prm, parameter_file);
-      Solver::SimulationParameters parameters;
-      parameters.parse_parameters(prm);
+      Simulation::Parameters parameters;
+      parameters.parse_parameters(prm, ContourParameters::free_on_restart());
       Simulation::run_simulation(parameters,
                                  prm,
                                  MPI_COMM_WORLD,

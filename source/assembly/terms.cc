@@ -228,10 +228,10 @@ namespace InvertibleElasticity
     // ------------------------------ mass -----------------------------------
 
     template <int dim>
-    MassMatrix<dim>::MassMatrix(const Solid::ElasticSolid<dim>   &solid,
-                                const TimeIntegration::MassMatrix type)
+    MassMatrix<dim>::MassMatrix(const Solid::ElasticSolid<dim> &solid,
+                                const MassMatrixType            type)
       : solid(solid)
-      , lumped(type == TimeIntegration::MassMatrix::lumped)
+      , lumped(type == MassMatrixType::lumped)
     {
       translations = solid.rigid_body_modes(nullptr);
       translations.resize(dim);

@@ -27,6 +27,7 @@ namespace InvertibleElasticity
     void
     MeshParameters::declare_parameters(ParameterHandler &prm)
     {
+      prm.enter_subsection("Geometry");
       prm.declare_entry("Mesh source",
                         "generator",
                         Patterns::Selection("generator|file"),
@@ -94,14 +95,16 @@ namespace InvertibleElasticity
                         Patterns::Double(0),
                         "Factor applied to all coordinates (e.g. 0.001 for a "
                         "file in mm); must be positive.");
+      prm.leave_subsection();
     }
 
 
 
     void
-    MeshParameters::parse_parameters(const ParameterHandler &prm,
-                                     const unsigned int      dim)
+    MeshParameters::parse_parameters(ParameterHandler  &prm,
+                                     const unsigned int dim)
     {
+      prm.enter_subsection("Geometry");
       source    = prm.get("Mesh source");
       generator = prm.get("Generator");
       cell_type = prm.get("Cell type");
@@ -147,6 +150,7 @@ namespace InvertibleElasticity
         }
       else if (file.empty())
         throw InputError("Geometry/Mesh file: empty, but Mesh source = file.");
+      prm.leave_subsection();
     }
 
 

@@ -101,11 +101,10 @@ namespace InvertibleElasticity
 
 
     template <int dim>
-    ResultsWriter<dim>::ResultsWriter(
-      const Solid::ElasticSolid<dim> &solid,
-      const Solver::OutputParameters &parameters,
-      const bool                      dynamic,
-      TimerOutput                    &timer)
+    ResultsWriter<dim>::ResultsWriter(const Solid::ElasticSolid<dim> &solid,
+                                      const OutputParameters &parameters,
+                                      const bool              dynamic,
+                                      TimerOutput            &timer)
       : solid(solid)
       , parameters(parameters)
       , dynamic(dynamic)
@@ -914,6 +913,7 @@ namespace InvertibleElasticity
     template <int dim>
     void
     report_final_state(const Solid::ElasticSolid<dim> &solid,
+                       const OutputParameters         &output,
                        const Assembly::Assembler<dim> &assembler,
                        const Assembly::AssemblyState  &state,
                        const StateSummary             &summary,
@@ -986,11 +986,11 @@ namespace InvertibleElasticity
       for (const auto &line : extra_lines)
         out << line << '\n';
 
-      if (!parameters.output.reference_displacement.empty())
+      if (!output.reference_displacement.empty())
         {
-          const auto exact = Solid::make_vector_function<dim>(
-            parameters.output.reference_displacement,
-            "Output/Reference displacement");
+          const auto exact =
+            Solid::make_vector_function<dim>(output.reference_displacement,
+                                             "Output/Reference displacement");
           exact->set_time(state.time);
           VectorType error;
           solid.reinit_vector(error);
@@ -1010,7 +1010,7 @@ namespace InvertibleElasticity
           stream << out.str() << std::flush;
           if ((summary.inverted_cells > 0 ||
                summary.inverted_at_vertices > 0) &&
-              !parameters.output.require_no_inverted)
+              !output.require_no_inverted)
             std::cerr << "invertible-elasticity: warning: "
                       << inverted_verdict(summary)
                       << " at the end of the run: the body did not recover "
@@ -1037,6 +1037,7 @@ namespace InvertibleElasticity
     template class ResultsWriter<3>;
     template void
     report_final_state<2>(const Solid::ElasticSolid<2> &,
+                          const OutputParameters &,
                           const Assembly::Assembler<2> &,
                           const Assembly::AssemblyState &,
                           const StateSummary &,
@@ -1044,6 +1045,7 @@ namespace InvertibleElasticity
                           std::ostream &);
     template void
     report_final_state<3>(const Solid::ElasticSolid<3> &,
+                          const OutputParameters &,
                           const Assembly::Assembler<3> &,
                           const Assembly::AssemblyState &,
                           const StateSummary &,

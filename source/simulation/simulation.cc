@@ -33,10 +33,10 @@ namespace InvertibleElasticity
        * replaced).
        */
       void
-      check_output_size(const Solver::SimulationParameters &parameters,
-                        const double                        n_cells,
-                        const double                        n_dofs,
-                        const unsigned int                  n_ranks)
+      check_output_size(const Parameters  &parameters,
+                        const double       n_cells,
+                        const double       n_dofs,
+                        const unsigned int n_ranks)
       {
         const auto  &time_axis = parameters.time_integration;
         const auto  &output    = parameters.output;
@@ -101,10 +101,10 @@ namespace InvertibleElasticity
 
       template <int dim>
       void
-      run(const Solver::SimulationParameters &parameters,
-          ParameterHandler                   &prm,
-          const MPI_Comm                      communicator,
-          const std::string                  &restart_folder)
+      run(const Parameters  &parameters,
+          ParameterHandler  &prm,
+          const MPI_Comm     communicator,
+          const std::string &restart_folder)
       {
         using namespace TimeIntegration;
         ConditionalOStream pcout(
@@ -118,9 +118,12 @@ namespace InvertibleElasticity
         std::unique_ptr<Solid::ElasticSolid<dim>> solid;
         {
           TimerOutput::Scope scope(timer, "setup");
-          solid = std::make_unique<Solid::ElasticSolid<dim>>(parameters,
-                                                             prm,
-                                                             communicator);
+          solid =
+            std::make_unique<Solid::ElasticSolid<dim>>(parameters.solid,
+                                                       parameters.free_body(),
+                                                       time_axis.end_time,
+                                                       prm,
+                                                       communicator);
         }
         check_output_size(parameters,
                           solid->triangulation->n_global_active_cells(),
@@ -130,7 +133,7 @@ namespace InvertibleElasticity
               << (solid->simplex ? " simplex" : " tensor-product") << " cells, "
               << solid->dof_handler.n_dofs() << " degrees of freedom ("
               << (solid->simplex ? "FE_SimplexP" : "FE_Q") << " degree "
-              << parameters.finite_element.degree << "), "
+              << parameters.solid.finite_element.degree << "), "
               << Utilities::MPI::n_mpi_processes(communicator) << " MPI rank(s)"
               << std::endl;
 
@@ -176,7 +179,7 @@ namespace InvertibleElasticity
           solid->initial_velocity(v);
 
         std::shared_ptr<Assembly::RigidBodyPenaltyTerm<dim>> rigid;
-        if (parameters.boundary.rigid_body_constraint)
+        if (parameters.rigid_body_constraint())
           {
             rigid =
               std::make_shared<Assembly::RigidBodyPenaltyTerm<dim>>(*solid, u);
@@ -229,7 +232,12 @@ namespace InvertibleElasticity
                                          pcout,
                                          mass.get(),
                                          damping.get(),
-                                         rigid.get()};
+                                         rigid.get(),
+                                         parameters.time_integration,
+                                         parameters.nonlinear,
+                                         parameters.linear,
+                                         parameters.output,
+                                         parameters.physics};
         switch (time_axis.scheme)
           {
             case Scheme::static_loading:
@@ -262,12 +270,12 @@ namespace InvertibleElasticity
 
 
     void
-    run_simulation(const Solver::SimulationParameters &parameters,
-                   ParameterHandler                   &prm,
-                   const MPI_Comm                      communicator,
-                   const std::string                  &restart_folder)
+    run_simulation(const Parameters  &parameters,
+                   ParameterHandler  &prm,
+                   const MPI_Comm     communicator,
+                   const std::string &restart_folder)
     {
-      if (parameters.dimension == 2)
+      if (parameters.solid.dimension == 2)
         run<2>(parameters, prm, communicator, restart_folder);
       else
         run<3>(parameters, prm, communicator, restart_folder);

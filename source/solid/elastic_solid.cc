@@ -1,4 +1,5 @@
 #include <invertible_elasticity/base/errors.h>
+#include <invertible_elasticity/base/expressions.h>
 #include <invertible_elasticity/base/resources.h>
 #include <invertible_elasticity/solid/elastic_solid.h>
 
@@ -61,12 +62,15 @@ namespace InvertibleElasticity
 
 
     template <int dim>
-    ElasticSolid<dim>::ElasticSolid(
-      const Solver::SimulationParameters &parameters,
-      ParameterHandler                   &prm,
-      const MPI_Comm                      communicator)
+    ElasticSolid<dim>::ElasticSolid(const SolidParameters &parameters,
+                                    const bool             free_body,
+                                    const double           end_time,
+                                    ParameterHandler      &prm,
+                                    const MPI_Comm         communicator)
       : communicator(communicator)
       , parameters(parameters)
+      , free_body(free_body)
+      , end_time(end_time)
     {
       make_mesh();
       setup_materials(prm);
@@ -81,8 +85,7 @@ namespace InvertibleElasticity
     void
     ElasticSolid<dim>::check_rigid_motions_fixed() const
     {
-      if (parameters.time_integration.dynamic() ||
-          parameters.boundary.rigid_body_constraint)
+      if (free_body)
         return;
       // Orthonormalize the rigid motions, then measure how much of each
       // combination lies on constrained DoFs: the eigenvalues of the Gram
@@ -264,16 +267,17 @@ namespace InvertibleElasticity
         std::set<types::material_id> present;
         for (const auto &cell : serial.active_cell_iterators())
           present.insert(cell->material_id());
-        for (const auto &[id, index] : parameters.material_of_id)
+        for (const auto &[id, index] : parameters.materials.material_of_id)
           if (present.count(id) == 0)
             {
               std::string ids;
               for (const auto m : present)
                 ids += (ids.empty() ? "" : ", ") + std::to_string(m);
-              throw InputError(parameters.extra_material_sections[index] +
-                               "/Material ids: the mesh has no cell with "
-                               "material id " +
-                               std::to_string(id) + " (it has " + ids + ").");
+              throw InputError(
+                parameters.materials.extra_material_sections[index] +
+                "/Material ids: the mesh has no cell with "
+                "material id " +
+                std::to_string(id) + " (it has " + ids + ").");
             }
       }
 
@@ -334,11 +338,12 @@ namespace InvertibleElasticity
           std::max(max_youngs_modulus, m.moduli.youngs_modulus);
         densities.push_back(m.density);
       };
-      add(parameters.default_material, "Material");
-      for (unsigned int k = 0; k < parameters.extra_materials.size(); ++k)
-        add(parameters.extra_materials[k],
-            parameters.extra_material_sections[k]);
-      for (const auto &[id, index] : parameters.material_of_id)
+      add(parameters.materials.default_material, "Material");
+      for (unsigned int k = 0; k < parameters.materials.extra_materials.size();
+           ++k)
+        add(parameters.materials.extra_materials[k],
+            parameters.materials.extra_material_sections[k]);
+      for (const auto &[id, index] : parameters.materials.material_of_id)
         material_of_id[id] = index + 1;
     }
 
@@ -561,9 +566,9 @@ namespace InvertibleElasticity
                          const std::string &entry)
     {
       auto f = std::make_unique<FunctionParser<dim>>(dim);
-      f->initialize(Solver::expression_variables(dim),
-                    Solver::split_vector_expression(expression, dim, entry),
-                    Solver::expression_constants(),
+      f->initialize(expression_variables(dim),
+                    split_vector_expression(expression, dim, entry),
+                    expression_constants(),
                     true);
       return f;
     }
@@ -823,16 +828,16 @@ namespace InvertibleElasticity
     ElasticSolid<dim>::initial_displacement(VectorType &solution) const
     {
       const auto &initial = parameters.initial_state;
-      if (initial.type == Solver::InitialStateType::rest)
+      if (initial.type == InitialStateType::rest)
         solution = 0.;
-      else if (initial.type == Solver::InitialStateType::displacement)
+      else if (initial.type == InitialStateType::displacement)
         {
           const ExpressionFunction<dim> f(initial.displacement,
                                           "Initial state/Displacement");
           interpolate(f, solution);
           throw_first_failure(f.failure());
         }
-      else if (initial.type == Solver::InitialStateType::collapsed)
+      else if (initial.type == InitialStateType::collapsed)
         {
           const std::vector<double> &p = initial.collapse_point;
           set_nodal_values([&p](const Point<dim> &X,
@@ -948,7 +953,7 @@ namespace InvertibleElasticity
       // The expressions are evaluated on [0, End time] only: central where
       // t -+ h is inside, otherwise one-sided of the same order,
       // g'(t) = (-3 g(t) + 4 g(t + s h) - g(t + 2 s h)) / (2 s h).
-      const double end = parameters.time_integration.end_time;
+      const double end = end_time;
       const double h   = std::min(1e-6 * std::max(1., std::abs(t)), end / 4);
       if (t - h >= 0. && t + h <= end)
         {
@@ -982,7 +987,7 @@ namespace InvertibleElasticity
       // h^2 against the round-off of g / h^2: 1e-4 balances them at ~1e-8.
       // Near an end of the time axis the one-sided second difference
       // g''(t) = (2 g(t) - 5 g(t + s h) + 4 g(t + 2 s h) - g(t + 3 s h)) / h^2.
-      const double end = parameters.time_integration.end_time;
+      const double end = end_time;
       const double h   = std::min(1e-4 * std::max(1., std::abs(t)), end / 6);
       const auto   now = boundary_values(t);
       if (t - h >= 0. && t + h <= end)

@@ -80,9 +80,9 @@ namespace InvertibleElasticity
         result.residual_norm  = r.l2_norm();
         const double scale    = std::max(result.residual_norm, reference_norm);
         double       absolute = parameters.absolute_tolerance;
-        if (parameters.force_floor > 0.)
-          absolute =
-            std::min(absolute, std::max(1e-6 * scale, parameters.force_floor));
+        const double floor    = problem.residual_round_off();
+        if (floor > 0.)
+          absolute = std::min(absolute, std::max(1e-6 * scale, floor));
         tolerance = std::max(absolute, parameters.relative_tolerance * scale);
         return true;
       }

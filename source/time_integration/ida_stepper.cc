@@ -238,7 +238,7 @@ namespace InvertibleElasticity
               return;
             }
 
-          const double end   = solid.parameters.time_integration.end_time;
+          const double end   = parts.time_integration.end_time;
           const bool   final = !(t < end * (1. - 1e-9)) || step == 0;
           const bool   write = final || writer.fields_due(step, t);
           summary            = writer.summarize(u, write);
@@ -283,8 +283,7 @@ namespace InvertibleElasticity
           last_y      = y;
           last_y_dot  = y_dot;
 
-          const unsigned int interval =
-            solid.parameters.output.checkpoint_interval;
+          const unsigned int interval = parts.output.checkpoint_interval;
           if (interval > 0 && step > 0 && step % interval == 0)
             {
               const Output::Checkpoint checkpoint =
@@ -343,7 +342,7 @@ namespace InvertibleElasticity
                          VectorType               &v,
                          const Output::Checkpoint *restart)
     {
-      const auto     &time_axis = parts.solid.parameters.time_integration;
+      const auto     &time_axis = parts.time_integration;
       SolidDae<dim>   dae(parts, tangent);
       double          t0 = 0.;
       BlockVectorType y, y_dot;
@@ -448,12 +447,12 @@ namespace InvertibleElasticity
                       " Newton iterations, " +
                       std::to_string(dae.linear_iterations) +
                       " linear iterations");
-      if (parts.solid.parameters.linear.type !=
-          Solver::LinearSolverType::direct)
+      if (parts.linear.type != Solver::LinearSolverType::direct)
         lines.push_back(
           "AMG hierarchies built: " +
           std::to_string(parts.tangent_solver.n_preconditioner_builds()));
       Output::report_final_state(parts.solid,
+                                 parts.output,
                                  parts.assembler,
                                  dae.state_of(dae.last_time,
                                               dae.last_y,

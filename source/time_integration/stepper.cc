@@ -115,7 +115,7 @@ namespace InvertibleElasticity
     {
       const auto        &solid = parts.solid;
       Output::Checkpoint checkpoint;
-      checkpoint.scheme = scheme_name(solid.parameters.time_integration.scheme);
+      checkpoint.scheme  = scheme_name(parts.time_integration.scheme);
       checkpoint.n_ranks = Utilities::MPI::n_mpi_processes(solid.communicator);
       checkpoint.n_dofs  = solid.dof_handler.n_dofs();
       checkpoint.step    = step;
@@ -129,7 +129,7 @@ namespace InvertibleElasticity
       checkpoint.pvd_records     = parts.writer.written_fields();
       checkpoint.last_field_step = parts.writer.last_written_step();
       checkpoint.last_field_time = parts.writer.last_written_time();
-      checkpoint.physics         = solid.parameters.physics;
+      checkpoint.physics         = parts.physics;
       checkpoint.statistics_row  = parts.writer.last_statistics_row();
       checkpoint.time_anchor     = time;
       checkpoint.uniform_steps   = 0;
@@ -204,8 +204,8 @@ namespace InvertibleElasticity
       // the preconditioner during a later solve.
       tangent_state = u;
       static const std::vector<VectorType> no_modes;
-      const auto                          *rigid = parts.rigid_body_penalty;
-      const auto &linear = parts.solid.parameters.linear;
+      const auto                          *rigid  = parts.rigid_body_penalty;
+      const auto                          &linear = parts.linear;
       parts.tangent_solver.initialize(
         matrix,
         [this, &linear]() {
@@ -336,6 +336,18 @@ namespace InvertibleElasticity
 
 
     template <int dim>
+    double
+    IncrementalProblem<dim>::residual_round_off() const
+    {
+      // The nodal forces are stresses of the size of E times areas.
+      return 1e-12 * parts.solid.max_youngs_modulus *
+             std::pow(parts.solid.volume,
+                      (dim - 1.) / static_cast<double>(dim));
+    }
+
+
+
+    template <int dim>
     bool
     IncrementalProblem<dim>::residual(const VectorType &u, VectorType &r)
     {
@@ -414,14 +426,11 @@ namespace InvertibleElasticity
                                  const Output::Checkpoint *restart)
     {
       const auto &solid     = parts.solid;
-      const auto &time_axis = solid.parameters.time_integration;
-      Solver::NonlinearSolverParameters nonlinear = solid.parameters.nonlinear;
-      nonlinear.force_floor =
-        1e-12 * solid.max_youngs_modulus *
-        std::pow(solid.volume, (dim - 1.) / static_cast<double>(dim));
-      auto      &writer  = parts.writer;
-      auto      &pcout   = parts.pcout;
-      const bool inertia = dynamic();
+      const auto &time_axis = parts.time_integration;
+      const Solver::NonlinearSolverParameters &nonlinear = parts.nonlinear;
+      auto                                    &writer    = parts.writer;
+      auto                                    &pcout     = parts.pcout;
+      const bool                               inertia   = dynamic();
 
       double       time = 0.;
       unsigned int step = 0;
@@ -610,8 +619,7 @@ namespace InvertibleElasticity
           pcout << "  inverted cells " << summary.inverted_cells << "  min J "
                 << scientific(summary.min_J) << std::endl;
 
-          const unsigned int interval =
-            solid.parameters.output.checkpoint_interval;
+          const unsigned int interval = parts.output.checkpoint_interval;
           if (interval > 0 && step % interval == 0)
             {
               TimerOutput::Scope checkpoint_scope(parts.timer, "checkpoint");
@@ -642,13 +650,14 @@ namespace InvertibleElasticity
       if (solid.adaptive_projection)
         lines.push_back("Newton iterations with the projected tangent: " +
                         std::to_string(problem.n_projected_tangents));
-      if (solid.parameters.linear.type != Solver::LinearSolverType::direct)
+      if (parts.linear.type != Solver::LinearSolverType::direct)
         lines.push_back(
           "AMG hierarchies built: " +
           std::to_string(parts.tangent_solver.n_preconditioner_builds()));
       solid.reinit_vector(a);
       solid.reinit_vector(w);
       Output::report_final_state(solid,
+                                 parts.output,
                                  parts.assembler,
                                  problem.state_at(u, a, w),
                                  summary,

@@ -101,6 +101,33 @@ namespace InvertibleElasticity
                         "components), none (start from a = 0).");
       prm.leave_subsection();
       prm.leave_subsection();
+
+      prm.enter_subsection("Loading");
+      prm.declare_entry("End time",
+                        "1",
+                        Patterns::Double(0),
+                        "Older name of Time integration/End time, read "
+                        "where that is not set.");
+      prm.declare_entry("Time step",
+                        "1",
+                        Patterns::Double(0),
+                        "Older name of Time integration/Time step, read "
+                        "where that is not set.");
+      prm.leave_subsection();
+    }
+
+
+
+    std::vector<std::string>
+    TimeIntegrationParameters::free_on_restart()
+    {
+      // The step size defines the time axis a restart continues (a changed
+      // Time step is refused); the end, the step limit and IDA's solver
+      // settings do not define the problem.
+      return {"Time integration/End time",
+              "Time integration/Maximum number of steps",
+              "Time integration/IDA/",
+              "Loading/End time"};
     }
 
 
@@ -164,11 +191,11 @@ namespace InvertibleElasticity
                                  {"backward euler", Scheme::backward_euler},
                                  {"ida", Scheme::ida}},
                                 "Time integration/Scheme");
-      mass_matrix =
-        parse_selection<MassMatrix>(prm.get("Mass matrix"),
-                                    {{"lumped", MassMatrix::lumped},
-                                     {"consistent", MassMatrix::consistent}},
-                                    "Time integration/Mass matrix");
+      mass_matrix = parse_selection<Assembly::MassMatrixType>(
+        prm.get("Mass matrix"),
+        {{"lumped", Assembly::MassMatrixType::lumped},
+         {"consistent", Assembly::MassMatrixType::consistent}},
+        "Time integration/Mass matrix");
       mass_damping      = prm.get_double("Rayleigh mass coefficient");
       stiffness_damping = prm.get_double("Rayleigh stiffness coefficient");
       if (!(mass_damping >= 0) || !std::isfinite(mass_damping))

@@ -1,6 +1,8 @@
 #ifndef invertible_elasticity_app_primary_contour_h
 #define invertible_elasticity_app_primary_contour_h
 
+#include <deal.II/base/parameter_handler.h>
+
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -9,6 +11,31 @@ namespace InvertibleElasticity
 {
   namespace App
   {
+    using namespace dealii;
+
+    /// `subsection Primary contour`: the grid of principal stretches, the
+    /// output folder and whether to plot.
+    struct ContourParameters
+    {
+      double       minimum_stretch = -1.5;
+      double       maximum_stretch = 2.5;
+      unsigned int resolution      = 161;
+      double       slice_stretch   = 1.5;
+      std::string  folder          = "primary_contour";
+      bool         plot            = true;
+
+      /// Declare the entries of `subsection Primary contour`.
+      static void
+      declare_parameters(ParameterHandler &prm);
+      /// Read and check them; throws InputError naming the entry.
+      void
+      parse_parameters(ParameterHandler &prm);
+      /// The entries a simulation's restart may change: all of them (the
+      /// contour tool does not take part in a simulation).
+      static std::vector<std::string>
+      free_on_restart();
+    };
+
     /**
      * `invertible-elasticity --primary-contour FILE.prm` (paper §3.2): on a
      * grid of principal stretches (the (sigma_1, sigma_2) plane in 2D, the

@@ -11,10 +11,9 @@ namespace InvertibleElasticity
   {
     using namespace dealii;
 
-    /// Declare every entry the program reads: `Dimension` at the top level,
-    /// `subsection Geometry`, `subsection Material`, the simulation's
-    /// subsections (Solver::SimulationParameters) and `subsection Primary
-    /// contour`.
+    /// Declare every entry the program reads: the simulation's
+    /// (Simulation::Parameters, from Dimension to Output) and `subsection
+    /// Primary contour` (ContourParameters).
     void
     declare_program_parameters(ParameterHandler &prm);
 

@@ -2,7 +2,7 @@
 #define invertible_elasticity_assembly_terms_h
 
 #include <invertible_elasticity/assembly/assembler.h>
-#include <invertible_elasticity/time_integration/time_integration_parameters.h>
+#include <invertible_elasticity/assembly/mass_matrix_type.h>
 
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 
@@ -104,8 +104,8 @@ namespace InvertibleElasticity
     class MassMatrix
     {
     public:
-      MassMatrix(const Solid::ElasticSolid<dim>   &solid,
-                 const TimeIntegration::MassMatrix type);
+      MassMatrix(const Solid::ElasticSolid<dim> &solid,
+                 const MassMatrixType            type);
 
       /// dst = M src.
       void

@@ -34,13 +34,13 @@ namespace InvertibleElasticity
       /// Gmsh's Mesh.MeshSizeFactor for a geometry script (.geo).
       double mesh_size_factor = 1.;
 
+      /// Declare the entries of `subsection Geometry`.
       static void
       declare_parameters(ParameterHandler &prm);
 
-      /// Read and check the entries of the current subsection; throws
-      /// InputError naming the entry.
+      /// Read and check them; throws InputError naming the entry.
       void
-      parse_parameters(const ParameterHandler &prm, const unsigned int dim);
+      parse_parameters(ParameterHandler &prm, const unsigned int dim);
     };
 
     /**

@@ -52,7 +52,7 @@ namespace InvertibleElasticity
       /// The fields written so far (time, file), for the .pvd.
       std::vector<std::pair<double, std::string>> pvd_records;
       /// The entries that define the problem
-      /// (Solver::SimulationParameters::physics), in parameters.txt.
+      /// (Simulation::Parameters::physics), in parameters.txt.
       std::vector<std::string> physics;
       /// The CRC-64 of the row of statistics.csv written at @p step (with
       /// its newline): binds the checkpoint to its results folder.

@@ -4,6 +4,7 @@
 #include <invertible_elasticity/assembly/assembler.h>
 #include <invertible_elasticity/output/checkpoint.h>
 #include <invertible_elasticity/output/folder_lock.h>
+#include <invertible_elasticity/output/output_parameters.h>
 #include <invertible_elasticity/solid/elastic_solid.h>
 
 #include <deal.II/base/timer.h>
@@ -70,7 +71,7 @@ namespace InvertibleElasticity
     {
     public:
       ResultsWriter(const Solid::ElasticSolid<dim> &solid,
-                    const Solver::OutputParameters &parameters,
+                    const OutputParameters         &parameters,
                     const bool                      dynamic,
                     TimerOutput                    &timer);
 
@@ -156,7 +157,7 @@ namespace InvertibleElasticity
 
     private:
       const Solid::ElasticSolid<dim>             &solid;
-      const Solver::OutputParameters             &parameters;
+      const OutputParameters                     &parameters;
       const bool                                  dynamic;
       TimerOutput                                &timer;
       std::string                                 partial;
@@ -193,6 +194,7 @@ namespace InvertibleElasticity
     template <int dim>
     void
     report_final_state(const Solid::ElasticSolid<dim> &solid,
+                       const OutputParameters         &output,
                        const Assembly::Assembler<dim> &assembler,
                        const Assembly::AssemblyState  &state,
                        const StateSummary             &summary,

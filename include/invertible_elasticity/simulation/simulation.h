@@ -1,7 +1,7 @@
 #ifndef invertible_elasticity_simulation_simulation_h
 #define invertible_elasticity_simulation_simulation_h
 
-#include <invertible_elasticity/solver/simulation_parameters.h>
+#include <invertible_elasticity/simulation/parameters.h>
 
 #include <deal.II/base/mpi.h>
 
@@ -24,10 +24,10 @@ namespace InvertibleElasticity
      * run of the same parameter file on as many ranks).
      */
     void
-    run_simulation(const Solver::SimulationParameters &parameters,
-                   ParameterHandler                   &prm,
-                   const MPI_Comm                      communicator,
-                   const std::string                  &restart_folder = "");
+    run_simulation(const Parameters  &parameters,
+                   ParameterHandler  &prm,
+                   const MPI_Comm     communicator,
+                   const std::string &restart_folder = "");
   } // namespace Simulation
 } // namespace InvertibleElasticity
 

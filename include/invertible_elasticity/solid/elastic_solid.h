@@ -2,7 +2,7 @@
 #define invertible_elasticity_solid_elastic_solid_h
 
 #include <invertible_elasticity/material/hyperelastic_material.h>
-#include <invertible_elasticity/solver/simulation_parameters.h>
+#include <invertible_elasticity/solid/solid_parameters.h>
 
 #include <deal.II/base/function_parser.h>
 #include <deal.II/base/quadrature.h>
@@ -84,11 +84,17 @@ namespace InvertibleElasticity
     {
     public:
       /// Build everything from @p parameters (@p prm is needed for the
-      /// models' own entries). Throws InputError for input the mesh
-      /// contradicts (an unknown boundary id, ...); writes nothing.
-      ElasticSolid(const Solver::SimulationParameters &parameters,
-                   ParameterHandler                   &prm,
-                   const MPI_Comm                      communicator);
+      /// models' own entries). Unless @p free_body (a dynamic scheme, or a
+      /// rigid-body penalty holds the body), the Dirichlet boundaries must
+      /// fix every rigid motion. The expressions of the loads and of the
+      /// prescribed displacements are evaluated on [0, @p end_time] only.
+      /// Throws InputError for input the mesh contradicts (an unknown
+      /// boundary id, ...); writes nothing.
+      ElasticSolid(const SolidParameters &parameters,
+                   const bool             free_body,
+                   const double           end_time,
+                   ParameterHandler      &prm,
+                   const MPI_Comm         communicator);
       ~ElasticSolid();
 
       /// The index into materials of the cells with material id @p id.
@@ -157,8 +163,14 @@ namespace InvertibleElasticity
       void
       initial_velocity(VectorType &v) const;
 
-      const MPI_Comm                      communicator;
-      const Solver::SimulationParameters &parameters;
+      const MPI_Comm         communicator;
+      const SolidParameters &parameters;
+      /// Whether the body may move rigidly (no check of the Dirichlet
+      /// boundaries against the rigid motions).
+      const bool free_body;
+      /// The end of the time axis: the expressions are evaluated on
+      /// [0, end_time].
+      const double end_time;
 
       std::unique_ptr<Triangulation<dim>> triangulation;
       /// Whether the cells are simplices (else hypercubes).

@@ -1,7 +1,7 @@
 #ifndef invertible_elasticity_solver_nonlinear_solvers_h
 #define invertible_elasticity_solver_nonlinear_solvers_h
 
-#include <invertible_elasticity/solver/simulation_parameters.h>
+#include <invertible_elasticity/solver/solver_parameters.h>
 
 #include <deal.II/lac/trilinos_vector.h>
 
@@ -46,6 +46,17 @@ namespace InvertibleElasticity
       /// residual instead). Default: none known.
       virtual double
       energy_round_off() const
+      {
+        return 0.;
+      }
+
+      /// The round-off level of residual() in its units: where positive,
+      /// the absolute tolerance is at most 1e-6 of the step's force scale
+      /// (but not below this floor), since a fixed tolerance in newtons
+      /// would stop a micrometre body or a soft material after one
+      /// iteration. Default: none known (the absolute tolerance holds).
+      virtual double
+      residual_round_off() const
       {
         return 0.;
       }

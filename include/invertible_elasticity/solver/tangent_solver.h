@@ -1,7 +1,7 @@
 #ifndef invertible_elasticity_solver_tangent_solver_h
 #define invertible_elasticity_solver_tangent_solver_h
 
-#include <invertible_elasticity/solver/simulation_parameters.h>
+#include <invertible_elasticity/solver/solver_parameters.h>
 
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>

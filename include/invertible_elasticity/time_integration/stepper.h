@@ -6,7 +6,9 @@
 #include <invertible_elasticity/output/results_writer.h>
 #include <invertible_elasticity/solid/elastic_solid.h>
 #include <invertible_elasticity/solver/nonlinear_solvers.h>
+#include <invertible_elasticity/solver/solver_parameters.h>
 #include <invertible_elasticity/solver/tangent_solver.h>
+#include <invertible_elasticity/time_integration/time_integration_parameters.h>
 
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/timer.h>
@@ -26,7 +28,9 @@ namespace InvertibleElasticity
      * The parts of a simulation every stepper works with; built by
      * run_simulation() and only borrowed here. @p mass, @p damping are null
      * for the static scheme, @p rigid_body_penalty is null unless the
-     * rigid body constraint holds.
+     * rigid body constraint holds. The parameters are those of the parts
+     * a stepper drives (the solid's are in @p solid); @p physics are the
+     * entries that define the problem, for the checkpoints.
      */
     template <int dim>
     struct SimulationParts
@@ -42,6 +46,11 @@ namespace InvertibleElasticity
       const Assembly::MassMatrix<dim>           *mass;
       const Assembly::DampingMatrix<dim>        *damping;
       const Assembly::RigidBodyPenaltyTerm<dim> *rigid_body_penalty;
+      const TimeIntegrationParameters           &time_integration;
+      const Solver::NonlinearSolverParameters   &nonlinear;
+      const Solver::LinearSolverParameters      &linear;
+      const Output::OutputParameters            &output;
+      const std::vector<std::string>            &physics;
     };
 
     /**
@@ -119,6 +128,10 @@ namespace InvertibleElasticity
       /// of the size of the moduli that cancel near rest.
       double
       energy_round_off() const override;
+      /// \f$10^{-12}E_{max}|\Omega|^{(d-1)/d}\f$: the nodal forces are of
+      /// the size of the moduli times areas.
+      double
+      residual_round_off() const override;
       bool
       residual(const VectorType &u, VectorType &r) override;
       void

@@ -1,11 +1,14 @@
 #ifndef invertible_elasticity_time_integration_time_integration_parameters_h
 #define invertible_elasticity_time_integration_time_integration_parameters_h
 
+#include <invertible_elasticity/assembly/mass_matrix_type.h>
+
 #include <deal.II/base/parameter_handler.h>
 
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 namespace InvertibleElasticity
 {
@@ -22,15 +25,6 @@ namespace InvertibleElasticity
       backward_euler,
       /// SUNDIALS IDA: variable-order, variable-step BDF.
       ida
-    };
-
-    /// `Mass matrix`.
-    enum class MassMatrix
-    {
-      /// Diagonal, by HRZ scaling of the consistent diagonal (positive for
-      /// every element, quadratic ones included).
-      lumped,
-      consistent
     };
 
     /// `IDA/Initial condition`: how \f$\dot y(0)\f$ is made consistent.
@@ -63,8 +57,8 @@ namespace InvertibleElasticity
       double time_step = 1.;
       /// Time integration/Maximum number of steps: End time / Time step may
       /// not exceed it.
-      unsigned long maximum_steps = 1000000;
-      MassMatrix    mass_matrix   = MassMatrix::lumped;
+      unsigned long            maximum_steps = 1000000;
+      Assembly::MassMatrixType mass_matrix   = Assembly::MassMatrixType::lumped;
       /// Rayleigh damping \f$C = a M + b K_0\f$ (\f$K_0\f$: the tangent of
       /// the reference configuration): a in 1/s, b in s.
       double mass_damping      = 0.;
@@ -126,10 +120,16 @@ namespace InvertibleElasticity
         return scheme != Scheme::static_loading;
       }
 
-      /// Declare the entries of `subsection Time integration` in the
-      /// current (top-level) section.
+      /// Declare the entries of `subsection Time integration` (and the
+      /// older `Loading/End time` and `Loading/Time step`) in the current
+      /// (top-level) section.
       static void
       declare_parameters(ParameterHandler &prm);
+
+      /// The entries a restart may change (a trailing '/' stands for a
+      /// whole subsection).
+      static std::vector<std::string>
+      free_on_restart();
 
       /// Read and check them (and the older `Loading/End time` and
       /// `Loading/Time step`); throws InputError naming the entry.

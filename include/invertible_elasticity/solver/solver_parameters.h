@@ -1,0 +1,98 @@
+#ifndef invertible_elasticity_solver_solver_parameters_h
+#define invertible_elasticity_solver_solver_parameters_h
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <string>
+#include <vector>
+
+namespace InvertibleElasticity
+{
+  namespace Solver
+  {
+    using namespace dealii;
+
+    /// `Nonlinear solver/Method`.
+    enum class NonlinearMethod
+    {
+      /// Our Newton on the energy, with a backtracking line search.
+      newton,
+      /// SUNDIALS KINSOL on the residual.
+      kinsol
+    };
+
+    /// `Nonlinear solver/KINSOL strategy`.
+    enum class KinsolStrategy
+    {
+      newton,
+      linesearch
+    };
+
+    /// `subsection Nonlinear solver`.
+    struct NonlinearSolverParameters
+    {
+      NonlinearMethod method              = NonlinearMethod::newton;
+      KinsolStrategy  kinsol_strategy     = KinsolStrategy::linesearch;
+      unsigned int    max_iterations      = 50;
+      double          absolute_tolerance  = 1e-10;
+      double          relative_tolerance  = 1e-9;
+      unsigned int    jacobian_interval   = 1;
+      double          minimum_step_length = 1e-6;
+      unsigned int    max_step_halvings   = 6;
+      /// Declare the entries of `subsection Nonlinear solver`.
+      static void
+      declare_parameters(ParameterHandler &prm);
+      /// Read and check them; throws InputError naming the entry.
+      void
+      parse_parameters(ParameterHandler &prm);
+
+      /// The entries a restart may change: all of them (the solver does
+      /// not define the problem).
+      static std::vector<std::string>
+      free_on_restart();
+    };
+
+    /// `Linear solver/Type`.
+    enum class LinearSolverType
+    {
+      cg,
+      gmres,
+      /// Amesos KLU.
+      direct
+    };
+
+    /// `Linear solver/Near null space`: what AMG is told.
+    enum class NearNullSpace
+    {
+      none,
+      translations,
+      rigid_body_modes
+    };
+
+    /// `subsection Linear solver`.
+    struct LinearSolverParameters
+    {
+      LinearSolverType type                  = LinearSolverType::cg;
+      double           relative_tolerance    = 1e-8;
+      unsigned int     max_iterations        = 1000;
+      NearNullSpace    near_null_space       = NearNullSpace::rigid_body_modes;
+      double           aggregation_threshold = 1e-4;
+      unsigned int     smoother_sweeps       = 2;
+      /// Keep the AMG hierarchy across Newton iterations while it works.
+      bool reuse_preconditioner = true;
+
+      /// Declare the entries of `subsection Linear solver`.
+      static void
+      declare_parameters(ParameterHandler &prm);
+      /// Read and check them; throws InputError naming the entry.
+      void
+      parse_parameters(ParameterHandler &prm);
+
+      /// The entries a restart may change: all of them.
+      static std::vector<std::string>
+      free_on_restart();
+    };
+  } // namespace Solver
+} // namespace InvertibleElasticity
+
+#endif

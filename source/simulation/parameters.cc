@@ -1,0 +1,262 @@
+#include <invertible_elasticity/base/errors.h>
+#include <invertible_elasticity/simulation/parameters.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace InvertibleElasticity
+{
+  namespace Simulation
+  {
+    void
+    Parameters::declare_parameters(ParameterHandler &prm)
+    {
+      // The printed order of the sections (ParameterHandler prints in the
+      // order of first declaration): create them empty, in this order,
+      // before the parts fill them.
+      for (const std::string section : {"Geometry",
+                                        "Material",
+                                        "Finite element",
+                                        "Material 1",
+                                        "Material 2",
+                                        "Material 3",
+                                        "Boundary conditions",
+                                        "Loading",
+                                        "Initial state",
+                                        "Time integration",
+                                        "Nonlinear solver",
+                                        "Linear solver",
+                                        "Output"})
+        {
+          prm.enter_subsection(section);
+          prm.leave_subsection();
+        }
+      // Time integration first: its older entries End time and Time step
+      // come first in subsection Loading.
+      TimeIntegration::TimeIntegrationParameters::declare_parameters(prm);
+      Solid::SolidParameters::declare_parameters(prm);
+      Solver::NonlinearSolverParameters::declare_parameters(prm);
+      Solver::LinearSolverParameters::declare_parameters(prm);
+      Output::OutputParameters::declare_parameters(prm);
+    }
+
+
+
+    std::vector<std::string>
+    Parameters::free_on_restart()
+    {
+      std::vector<std::string> free;
+      for (const auto &part :
+           {TimeIntegration::TimeIntegrationParameters::free_on_restart(),
+            Solver::NonlinearSolverParameters::free_on_restart(),
+            Solver::LinearSolverParameters::free_on_restart(),
+            Output::OutputParameters::free_on_restart()})
+        free.insert(free.end(), part.begin(), part.end());
+      return free;
+    }
+
+
+
+    namespace
+    {
+      /// Whether @p path ("Time integration/IDA/Maximum order") is one of
+      /// @p free: equal to an entry, or inside a section "Section/".
+      bool
+      is_free(const std::string &path, const std::vector<std::string> &free)
+      {
+        for (const auto &f : free)
+          if (path == f ||
+              (!f.empty() && f.back() == '/' && path.rfind(f, 0) == 0))
+            return true;
+        return false;
+      }
+
+
+
+      /// The entries of @p prm that define the problem (see
+      /// Parameters::physics), read from its printed form.
+      std::vector<std::string>
+      physics_entries(const ParameterHandler         &prm,
+                      const std::vector<std::string> &free)
+      {
+        std::ostringstream printed;
+        prm.print_parameters(printed, ParameterHandler::ShortPRM);
+        std::istringstream       in(printed.str());
+        std::vector<std::string> sections, entries;
+        std::string              line;
+        const auto               trim = [](const std::string &s) {
+          const auto begin = s.find_first_not_of(" \t");
+          if (begin == std::string::npos)
+            return std::string();
+          return s.substr(begin, s.find_last_not_of(" \t") - begin + 1);
+        };
+        while (std::getline(in, line))
+          {
+            line = trim(line);
+            if (line.rfind("subsection ", 0) == 0)
+              sections.push_back(trim(line.substr(11)));
+            else if (line == "end" && !sections.empty())
+              sections.pop_back();
+            else if (line.rfind("set ", 0) == 0)
+              {
+                const auto  equal = line.find('=');
+                std::string path;
+                for (const auto &s : sections)
+                  path += s + "/";
+                path += trim(line.substr(4, equal - 4));
+                if (!is_free(path, free))
+                  entries.push_back(path + " = " +
+                                    trim(line.substr(equal + 1)));
+              }
+          }
+        return entries;
+      }
+    } // namespace
+
+
+
+    void
+    Parameters::parse_parameters(ParameterHandler               &prm,
+                                 const std::vector<std::string> &also_free)
+    {
+      std::vector<std::string> free = free_on_restart();
+      free.insert(free.end(), also_free.begin(), also_free.end());
+      physics = physics_entries(prm, free);
+
+      solid.parse_parameters(prm);
+      const unsigned int dim = solid.dimension;
+      time_integration.parse_parameters(prm);
+      const bool dynamic = time_integration.dynamic();
+
+      if (!solid.initial_state.velocity.empty() && !dynamic)
+        throw InputError("Initial state/Velocity: needs a dynamic "
+                         "Time integration/Scheme (backward euler or "
+                         "ida); static has no velocity.");
+
+      nonlinear.parse_parameters(prm);
+      const bool any_ife = solid.materials.any_ife();
+      if (any_ife && nonlinear.method == Solver::NonlinearMethod::newton &&
+          time_integration.scheme != TimeIntegration::Scheme::ida)
+        throw InputError("Nonlinear solver/Method: newton minimizes the "
+                         "energy, and Extension = ife has none; use kinsol.");
+
+      linear.parse_parameters(prm);
+
+      using Solid::RigidBodyConstraint;
+      const RigidBodyConstraint rigid = solid.boundary.rigid_body_constraint;
+      const bool                no_dirichlet = solid.boundary.dirichlet.empty();
+      if (rigid == RigidBodyConstraint::on && dynamic)
+        throw InputError("Boundary conditions/Rigid body constraint: on is "
+                         "for static problems; with inertia (a dynamic "
+                         "Scheme) a free body needs no constraint; use auto.");
+      if (rigid == RigidBodyConstraint::on && !no_dirichlet)
+        throw InputError("Boundary conditions/Rigid body constraint: on holds "
+                         "the rigid motions of a free body and cannot be "
+                         "combined with a Dirichlet boundary; use auto.");
+      if (rigid == RigidBodyConstraint::off && no_dirichlet && !dynamic)
+        throw InputError("Boundary conditions/Rigid body constraint: off "
+                         "without any Dirichlet boundary leaves the rigid "
+                         "motions free (a singular tangent); use auto.");
+      if (any_ife && linear.type == Solver::LinearSolverType::cg)
+        throw InputError("Linear solver/Type: cg is refused with Extension = "
+                         "ife: its tangent (the base energy's Hessian at the "
+                         "clamped point) is not the Jacobian of the IFE "
+                         "residual and is indefinite in inverted states; use "
+                         "gmres or direct.");
+
+      check_scales();
+
+      output.parse_parameters(prm, dim);
+    }
+
+
+
+    bool
+    Parameters::rigid_body_constraint() const
+    {
+      using Solid::RigidBodyConstraint;
+      const RigidBodyConstraint rigid = solid.boundary.rigid_body_constraint;
+      return rigid == RigidBodyConstraint::on ||
+             (rigid == RigidBodyConstraint::automatic &&
+              solid.boundary.dirichlet.empty() && !time_integration.dynamic());
+    }
+
+
+
+    bool
+    Parameters::free_body() const
+    {
+      return time_integration.dynamic() || rigid_body_constraint();
+    }
+
+
+
+    void
+    Parameters::check_scales() const
+    {
+      // Products of the inputs the assembly forms (rho g, rho / dt^2) must
+      // stay far from the range of a double: their squares enter the norms.
+      const double limit       = 1e100;
+      const double max_density = solid.materials.max_density();
+      const auto   text        = [](const double x) {
+        if (!std::isfinite(x))
+          return std::string("more than 1e308");
+        char buffer[32];
+        std::snprintf(buffer, sizeof(buffer), "%.3g", x);
+        return std::string(buffer);
+      };
+      double g = 0;
+      for (const double c : solid.loading.gravity)
+        g = std::max(g, std::abs(c));
+      if (!(g <= limit) || !(max_density * g <= limit))
+        throw InputError(
+          "Loading/Gravity: Density x |Gravity| = " + text(max_density * g) +
+          " N/m^3 exceeds 1e100, where loads and energies "
+          "overflow a double; use other units.");
+      // Rayleigh damping C = a M + b K0: a rho and b E are its scales, and
+      // backward Euler divides them by the step.
+      const double max_modulus = solid.materials.max_youngs_modulus();
+      const auto  &ti          = time_integration;
+      const bool   backward_euler =
+        (ti.scheme == TimeIntegration::Scheme::backward_euler);
+      const double smallest_step =
+        std::ldexp(ti.time_step,
+                   -static_cast<int>(nonlinear.max_step_halvings));
+      const double      per_step = backward_euler ? 1. / smallest_step : 1.;
+      const std::string per_step_text =
+        backward_euler ? " / (Time step / 2^" +
+                           std::to_string(nonlinear.max_step_halvings) + ")" :
+                         std::string();
+      if (ti.mass_damping > 0 &&
+          !(ti.mass_damping * max_density * per_step <= limit))
+        throw InputError(
+          "Time integration/Rayleigh mass coefficient: a x Density" +
+          per_step_text + " = " +
+          text(ti.mass_damping * max_density * per_step) +
+          " exceeds 1e100, where the damping term overflows a double; use "
+          "other units.");
+      if (ti.stiffness_damping > 0 &&
+          !(ti.stiffness_damping * max_modulus * per_step <= limit))
+        throw InputError(
+          "Time integration/Rayleigh stiffness coefficient: b x Young's "
+          "modulus" +
+          per_step_text + " = " +
+          text(ti.stiffness_damping * max_modulus * per_step) +
+          " exceeds 1e100, where the damping term overflows a double; use "
+          "other units.");
+      if (backward_euler)
+        {
+          const double inertia = max_density / (smallest_step * smallest_step);
+          if (!(inertia <= limit))
+            throw InputError(
+              "Time integration/Time step: Density / (Time step / 2^" +
+              std::to_string(nonlinear.max_step_halvings) +
+              ")^2 = " + text(inertia) +
+              " exceeds 1e100, where the inertia term overflows a double; "
+              "use a larger step or other units.");
+        }
+    }
+  } // namespace Simulation
+} // namespace InvertibleElasticity

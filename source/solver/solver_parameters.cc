@@ -1,0 +1,194 @@
+#include <invertible_elasticity/base/errors.h>
+#include <invertible_elasticity/solver/solver_parameters.h>
+
+namespace InvertibleElasticity
+{
+  namespace Solver
+  {
+    void
+    NonlinearSolverParameters::declare_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Nonlinear solver");
+      prm.declare_entry("Method",
+                        "newton",
+                        Patterns::Selection("newton|kinsol"),
+                        "newton: Newton's method on the total energy with "
+                        "a backtracking line search that rejects NaN and "
+                        "energy increases (needs an energy, so not with "
+                        "Extension = ife); kinsol: SUNDIALS KINSOL on the "
+                        "residual.");
+      prm.declare_entry("KINSOL strategy",
+                        "linesearch",
+                        Patterns::Selection("newton|linesearch"),
+                        "KINSOL's globalization: plain Newton or its line "
+                        "search on the residual norm.");
+      prm.declare_entry("Maximum iterations",
+                        "50",
+                        Patterns::Integer(1),
+                        "Nonlinear iterations per load step.");
+      prm.declare_entry("Absolute tolerance",
+                        "1e-10",
+                        Patterns::Double(0),
+                        "Converged when the Euclidean norm of the "
+                        "residual (N) is below this, or below Relative "
+                        "tolerance times the larger of the step's first "
+                        "residual and its force scale (the right-hand "
+                        "side of the step's predictor). It is lowered to "
+                        "1e-6 of that force scale where that is smaller "
+                        "(small bodies, soft materials), but not below "
+                        "round-off, 1e-12 E |body|^((dim-1)/dim).");
+      prm.declare_entry("Relative tolerance",
+                        "1e-9",
+                        Patterns::Double(0, 1),
+                        "See Absolute tolerance.");
+      prm.declare_entry("Jacobian rebuild interval",
+                        "1",
+                        Patterns::Integer(1),
+                        "KINSOL: iterations between rebuilds of the "
+                        "Jacobian (1: every iteration, i.e. full Newton; "
+                        "KINSOL's own default would be 10).");
+      prm.declare_entry("Minimum step length",
+                        "1e-6",
+                        Patterns::Double(0, 1),
+                        "newton: the line search gives up below this "
+                        "fraction of the Newton step.");
+      prm.declare_entry("Maximum step halvings",
+                        "6",
+                        Patterns::Integer(0, 30),
+                        "A load step that fails is retried with half the "
+                        "time step, at most this many times in a row.");
+      prm.leave_subsection();
+    }
+
+
+
+    void
+    NonlinearSolverParameters::parse_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Nonlinear solver");
+      {
+        method =
+          parse_selection<NonlinearMethod>(prm.get("Method"),
+                                           {{"newton", NonlinearMethod::newton},
+                                            {"kinsol",
+                                             NonlinearMethod::kinsol}},
+                                           "Nonlinear solver/Method");
+        kinsol_strategy =
+          parse_selection<KinsolStrategy>(prm.get("KINSOL strategy"),
+                                          {{"newton", KinsolStrategy::newton},
+                                           {"linesearch",
+                                            KinsolStrategy::linesearch}},
+                                          "Nonlinear solver/KINSOL strategy");
+      }
+      max_iterations      = prm.get_integer("Maximum iterations");
+      absolute_tolerance  = prm.get_double("Absolute tolerance");
+      relative_tolerance  = prm.get_double("Relative tolerance");
+      jacobian_interval   = prm.get_integer("Jacobian rebuild interval");
+      minimum_step_length = prm.get_double("Minimum step length");
+      max_step_halvings   = prm.get_integer("Maximum step halvings");
+      if (!(minimum_step_length > 0))
+        throw InputError("Nonlinear solver/Minimum step length: must be "
+                         "positive.");
+      if (!(absolute_tolerance > 0) && !(relative_tolerance > 0))
+        throw InputError("Nonlinear solver/Absolute tolerance: it and "
+                         "Relative tolerance cannot both be zero.");
+      prm.leave_subsection();
+    }
+
+
+
+    void
+    LinearSolverParameters::declare_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Linear solver");
+      prm.declare_entry("Type",
+                        "cg",
+                        Patterns::Selection("cg|gmres|direct"),
+                        "cg: conjugate gradients with ML AMG (needs a "
+                        "symmetric positive definite tangent: set "
+                        "Tangent projection = blocks when elements "
+                        "invert); gmres: GMRES with ML AMG; direct: "
+                        "Amesos KLU (small problems).");
+      prm.declare_entry("Relative tolerance",
+                        "1e-8",
+                        Patterns::Double(0, 1),
+                        "Iterative solvers stop at this residual relative "
+                        "to the right-hand side.");
+      prm.declare_entry("Maximum iterations",
+                        "1000",
+                        Patterns::Integer(1),
+                        "Iterative solvers give up after this many "
+                        "iterations.");
+      prm.declare_entry("Near null space",
+                        "rigid body modes",
+                        Patterns::Selection(
+                          "none|translations|rigid body modes"),
+                        "What ML's smoothed aggregation is told about the "
+                        "near null space of the tangent: nothing, the "
+                        "dim translations, or translations and rotations "
+                        "(in the current configuration).");
+      prm.declare_entry("AMG aggregation threshold",
+                        "1e-4",
+                        Patterns::Double(0, 1),
+                        "ML's aggregation threshold.");
+      prm.declare_entry("Reuse preconditioner",
+                        "true",
+                        Patterns::Bool(),
+                        "cg, gmres: keep the AMG hierarchy of an earlier "
+                        "tangent while CG needs at most max(5, 50 %) more "
+                        "iterations than right after it was built (its "
+                        "set-up costs several solves); false: rebuild it "
+                        "for every tangent.");
+      prm.declare_entry("AMG smoother sweeps",
+                        "2",
+                        Patterns::Integer(1, 10),
+                        "Chebyshev smoother sweeps per level.");
+      prm.leave_subsection();
+    }
+
+
+
+    void
+    LinearSolverParameters::parse_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Linear solver");
+      {
+        type =
+          parse_selection<LinearSolverType>(prm.get("Type"),
+                                            {{"cg", LinearSolverType::cg},
+                                             {"gmres", LinearSolverType::gmres},
+                                             {"direct",
+                                              LinearSolverType::direct}},
+                                            "Linear solver/Type");
+        near_null_space = parse_selection<NearNullSpace>(
+          prm.get("Near null space"),
+          {{"none", NearNullSpace::none},
+           {"translations", NearNullSpace::translations},
+           {"rigid body modes", NearNullSpace::rigid_body_modes}},
+          "Linear solver/Near null space");
+      }
+      relative_tolerance    = prm.get_double("Relative tolerance");
+      max_iterations        = prm.get_integer("Maximum iterations");
+      aggregation_threshold = prm.get_double("AMG aggregation threshold");
+      smoother_sweeps       = prm.get_integer("AMG smoother sweeps");
+      reuse_preconditioner  = prm.get_bool("Reuse preconditioner");
+      prm.leave_subsection();
+    }
+
+
+
+    std::vector<std::string>
+    NonlinearSolverParameters::free_on_restart()
+    {
+      return {"Nonlinear solver/"};
+    }
+
+
+
+    std::vector<std::string>
+    LinearSolverParameters::free_on_restart()
+    {
+      return {"Linear solver/"};
+    }
+  } // namespace Solver
+} // namespace InvertibleElasticity
