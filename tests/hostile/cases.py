@@ -995,6 +995,21 @@ case("ck_changed_rayleigh", args=["--restart", "results", "other.prm"], prm=CHEC
      files={"other.prm": LONGER.replace("set Time step = 0.05", "set Time step = 0.05\n  set Rayleigh mass coefficient = 1")},
      pre_runs=[(["case.prm"], 0)], error=r"Time integration/Rayleigh mass coefficient",
      doc="damping is part of the problem")
+case("ck_changed_quadrature", args=["--restart", "results", "other.prm"], prm=CHECKPOINTED,
+     files={"other.prm": LONGER.replace("subsection Linear solver", "subsection Finite element\n  set Quadrature points = 3\nend\nsubsection Linear solver")},
+     pre_runs=[(["case.prm"], 0)], error=r"Finite element/Quadrature points",
+     doc="every section defines the problem unless its part lists the entry as free")
+case("ck_changed_gravity", args=["--restart", "results", "other.prm"], prm=CHECKPOINTED,
+     files={"other.prm": LONGER.replace("subsection Linear solver", "subsection Loading\n  set Gravity = 0, -1\nend\nsubsection Linear solver")},
+     pre_runs=[(["case.prm"], 0)], error=r"Loading/Gravity",
+     doc="the loads define the problem")
+case("ck_free_entries_changed", args=["--restart", "results", "other.prm"], prm=CHECKPOINTED,
+     files={"other.prm": LONGER.replace("set Type = direct", "set Type = gmres")
+            .replace("subsection Linear solver", "subsection Nonlinear solver\n  set Relative tolerance = 1e-10\n  set Maximum iterations = 40\nend\n"
+                     "subsection Primary contour\n  set Resolution = 21\nend\nsubsection Linear solver")
+            .replace("set Checkpoint interval = 1", "set Checkpoint interval = 2")},
+     pre_runs=[(["case.prm"], 0)], status=0, replaced=["results"], present=["results/statistics.csv"],
+     doc="the end time, the solvers, the primary contour and most output entries are free to change on a restart")
 case("ck_finished_same_end_time", args=["--restart", "results", "case.prm"], prm=CHECKPOINTED,
      pre_runs=[(["case.prm"], 0)], status=0, replaced=["results"],
      stdout_require=r"restart at step [0-9]+, t = 2\.0+e-01(.|\n)*energy balance",
