@@ -109,4 +109,9 @@ else()
   message(WARNING "clang-format not found: the formatting test is not run")
 endif()
 
+# The include rule of doc/architecture.md: each folder includes only its own
+# and lower layers.
+add_test(NAME style/layering
+  COMMAND python3 ${CMAKE_SOURCE_DIR}/tests/check_layering.py ${CMAKE_SOURCE_DIR})
+
 label_tests()
