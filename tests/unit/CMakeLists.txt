@@ -1,0 +1,3 @@
+deal_ii_pickup_tests()
+
+label_tests()
