@@ -2,10 +2,12 @@
 # (Stomakhin, Howes, Schroeder, Teran, SCA 2012) on deal.II 9.4.
 cmake_minimum_required(VERSION 3.13.4)
 
+# deal.II 9.4 exactly: solver/sundials_support.h reaches private members of
+# its SUNDIALS wrappers and stops the build (#error) with another version.
 find_package(deal.II 9.4.0 QUIET
   HINTS ${deal.II_DIR} ${DEAL_II_DIR} ../ ../../ $ENV{DEAL_II_DIR})
 if(NOT ${deal.II_FOUND})
-  message(FATAL_ERROR "\n*** Could not find deal.II 9.4 or newer. On Debian 12: "
+  message(FATAL_ERROR "\n*** Could not find deal.II 9.4. On Debian 12: "
     "apt-get install libdeal.ii-dev (scripts/setup does this), or pass "
     "-DDEAL_II_DIR=/path/to/deal.II.\n")
 endif()

@@ -2,7 +2,7 @@
 // wrapper (and, for IDA's step statistics, IDA's C interface).
 #include <invertible_elasticity/base/errors.h>
 #include <invertible_elasticity/solver/ida_solver.h>
-#include <invertible_elasticity/solver/nonlinear_solvers.h>
+#include <invertible_elasticity/solver/sundials_support.h>
 
 #include <deal.II/sundials/ida.h>
 
@@ -14,30 +14,20 @@ namespace InvertibleElasticity
 {
   namespace Solver
   {
+    using IDA = SUNDIALS::IDA<BlockVectorType>;
+
+    // deal.II 9.4's IDA keeps IDA's memory private, and with it the order
+    // and step size of the last step, which statistics.csv reports: it is
+    // reached through solver/sundials_support.h.
+    struct IdaMemoryTag
+    {
+      using type = void *IDA::*;
+      friend type        get(IdaMemoryTag);
+    };
+    template struct ExposeMember<IdaMemoryTag, &IDA::ida_mem>;
+
     namespace
     {
-      using IDA = SUNDIALS::IDA<BlockVectorType>;
-
-      // deal.II 9.4's IDA keeps IDA's memory private, and with it the
-      // order and step size of the last step, which statistics.csv reports.
-      // An explicit instantiation may name a private member ([temp.spec]
-      // in C++17); this one exposes IDA::ida_mem to this file only.
-      struct IdaMemoryTag
-      {
-        using type = void *IDA::*;
-        friend type        get(IdaMemoryTag);
-      };
-      template <typename Tag, typename Tag::type member>
-      struct ExposeMember
-      {
-        friend typename Tag::type
-        get(Tag)
-        {
-          return member;
-        }
-      };
-      template struct ExposeMember<IdaMemoryTag, &IDA::ida_mem>;
-
       /// IDA's error messages, kept for the SolverFailure instead of being
       /// printed by SUNDIALS (on every rank).
       void
@@ -110,8 +100,9 @@ namespace InvertibleElasticity
                                IDA::AdditionalData::none);
       IDA                 ida(data, y.block(0).get_mpi_communicator());
 
-      // No exception crosses SUNDIALS: SolverFailure -> 1 (recoverable),
-      // anything else -> -1 and rethrown once IDA has returned.
+      // Every callback IDA calls runs through the guard: SolverFailure -> 1
+      // (recoverable), anything else -> -1 and rethrown once IDA has
+      // returned.
       CallbackGuard guard;
       std::string   ida_message;
       ida.reinit_vector = [&](BlockVectorType &v) { problem.reinit_vector(v); };
@@ -185,7 +176,7 @@ namespace InvertibleElasticity
         if (time <
             std::min(expected, final_time) - 1e-9 * settings.output_period)
           {
-            guard.rethrow_internal_error();
+            guard.rethrow_kept_exception();
             std::ostringstream text;
             text << std::scientific << std::setprecision(3)
                  << "IDA stopped at t = " << t << ", short of t = " << expected;
@@ -204,39 +195,21 @@ namespace InvertibleElasticity
         last_output_time = time;
       };
 
-      try
+      if (const auto report = guard.solve([&]() { ida.solve_dae(y, y_dot); }))
         {
-          ida.solve_dae(y, y_dot);
-        }
-      catch (const SolverFailure &)
-        {
-          throw;
-        }
-      catch (const InputError &)
-        {
-          throw;
-        }
-      catch (const OutputError &)
-        {
-          throw;
-        }
-      catch (const std::exception &e)
-        {
-          guard.rethrow_internal_error();
-          std::string message  = e.what();
-          const auto  position = message.find("IDA");
-          message =
+          // deal.II's report that IDA failed.
+          const auto  position = report->find("IDA");
+          std::string message =
             position == std::string::npos ?
               std::string() :
-              ": " + message.substr(position,
-                                    message.find('\n', position) - position);
+              ": " + report->substr(position,
+                                    report->find('\n', position) - position);
           if (!guard.last_failure.empty())
             message += " (" + guard.last_failure + ")";
           std::ostringstream time;
           time << std::scientific << std::setprecision(3) << last_output_time;
           throw SolverFailure("IDA failed after t = " + time.str() + message);
         }
-      guard.rethrow_internal_error();
       return statistics_of(ida);
     }
   } // namespace Solver

@@ -4,6 +4,7 @@
 // touches deal.II's KINSOL wrapper.
 #include <invertible_elasticity/base/errors.h>
 #include <invertible_elasticity/solver/nonlinear_solvers.h>
+#include <invertible_elasticity/solver/sundials_support.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/sundials/kinsol.h>
@@ -17,31 +18,21 @@ namespace InvertibleElasticity
 {
   namespace Solver
   {
+    using KINSOL = SUNDIALS::KINSOL<VectorType>;
+
+    // deal.II 9.4 keeps KINSOL's memory private, and SUNDIALS prints
+    // KINSOL's errors to stderr, also those that only make us halve a step:
+    // the memory is reached (solver/sundials_support.h) to catch those
+    // messages and report them in one line.
+    struct KinsolMemoryTag
+    {
+      using type = void *KINSOL::*;
+      friend type        get(KinsolMemoryTag);
+    };
+    template struct ExposeMember<KinsolMemoryTag, &KINSOL::kinsol_mem>;
+
     namespace
     {
-      using KINSOL = SUNDIALS::KINSOL<VectorType>;
-
-      // deal.II 9.4 keeps KINSOL's memory private, and SUNDIALS prints
-      // KINSOL's errors to stderr, also those that only make us halve a
-      // step. An explicit instantiation may name a private member
-      // ([temp.spec] in C++17): this one exposes KINSOL::kinsol_mem to this
-      // file only, to catch those messages and report them in one line.
-      struct KinsolMemoryTag
-      {
-        using type = void *KINSOL::*;
-        friend type        get(KinsolMemoryTag);
-      };
-      template <typename Tag, typename Tag::type member>
-      struct ExposeMember
-      {
-        friend typename Tag::type
-        get(Tag)
-        {
-          return member;
-        }
-      };
-      template struct ExposeMember<KinsolMemoryTag, &KINSOL::kinsol_mem>;
-
       void
       keep_kinsol_message(int,
                           const char *,
@@ -87,41 +78,6 @@ namespace InvertibleElasticity
         return true;
       }
     } // namespace
-
-
-
-    int
-    CallbackGuard::call(const std::function<int()> &f)
-    {
-      try
-        {
-          return f();
-        }
-      catch (const SolverFailure &e)
-        {
-          last_failure = e.what();
-          return 1;
-        }
-      catch (...)
-        {
-          if (!internal_error)
-            internal_error = std::current_exception();
-          return -1;
-        }
-    }
-
-
-
-    void
-    CallbackGuard::rethrow_internal_error()
-    {
-      if (internal_error)
-        {
-          const std::exception_ptr e = internal_error;
-          internal_error             = nullptr;
-          std::rethrow_exception(e);
-        }
-    }
 
 
 
@@ -324,10 +280,10 @@ namespace InvertibleElasticity
         parameters.jacobian_interval);
       KINSOL solver(data, u.get_mpi_communicator());
 
-      // No exception may cross SUNDIALS' C frames. Every callback catches:
-      // a SolverFailure (a failed linear solve or tangent set-up) is
-      // recoverable (1: KINSOL shortens the step or stops), anything else is
-      // a bug, kept and rethrown after KINSOL returns (-1: fatal).
+      // Every callback runs through the guard: a SolverFailure (a failed
+      // linear solve or tangent set-up) is recoverable (1: KINSOL shortens
+      // the step or stops), anything else is kept and rethrown after KINSOL
+      // returns (-1: fatal).
       CallbackGuard guard;
       solver.reinit_vector = [&](VectorType &v) { problem.reinit_vector(v); };
       const MPI_Comm communicator = u.get_mpi_communicator();
@@ -370,29 +326,23 @@ namespace InvertibleElasticity
       };
 
       VectorType solution(u);
-      try
+      if (const auto report =
+            guard.solve([&]() { result.iterations = solver.solve(solution); }))
         {
-          result.iterations = solver.solve(solution);
-        }
-      catch (const std::exception &e)
-        {
-          // KINSOL reported failure (deal.II throws after KINSOL returned).
-          guard.rethrow_internal_error();
-          std::string message  = e.what();
-          const auto  position = message.find("KINSOL");
+          // deal.II's report that KINSOL failed.
+          const auto position = report->find("KINSOL");
           result.failure =
             "KINSOL failed" +
             (position == std::string::npos ?
                std::string() :
-               ": " + message.substr(position,
-                                     message.find('\n', position) - position));
+               ": " + report->substr(position,
+                                     report->find('\n', position) - position));
           if (!kinsol_message.empty())
             result.failure += " (" + kinsol_message + ")";
           else if (!guard.last_failure.empty())
             result.failure += " (" + guard.last_failure + ")";
           return result;
         }
-      guard.rethrow_internal_error();
       if (!problem.residual(solution, r))
         {
           result.failure = "the residual is not defined at KINSOL's solution";

@@ -5,8 +5,6 @@
 
 #include <deal.II/lac/trilinos_vector.h>
 
-#include <exception>
-#include <functional>
 #include <string>
 
 namespace InvertibleElasticity
@@ -75,24 +73,6 @@ namespace InvertibleElasticity
       /// throws SolverFailure when the linear solver fails.
       virtual unsigned int
       solve_jacobian(const VectorType &rhs, VectorType &x) = 0;
-    };
-
-    /**
-     * The one way SUNDIALS callbacks (KINSOL's and IDA's) call our code: a
-     * SolverFailure becomes the recoverable return code 1 (its message
-     * kept), any other exception the fatal -1, kept to be rethrown by
-     * rethrow_internal_error() once SUNDIALS has returned; nothing crosses
-     * SUNDIALS' C frames.
-     */
-    struct CallbackGuard
-    {
-      int
-      call(const std::function<int()> &f);
-      void
-      rethrow_internal_error();
-
-      std::string        last_failure;
-      std::exception_ptr internal_error;
     };
 
     /// The outcome of one nonlinear solve (one load step).
