@@ -126,29 +126,12 @@ main(int argc, char **argv)
         }
       return 2;
     }
-  catch (const InputError &e)
+  catch (const Error &e)
     {
       if (root)
-        std::cerr << "invertible-elasticity: error: " << e.what() << std::endl;
-      return 1;
-    }
-  catch (const SolverFailure &e)
-    {
-      if (root)
-        std::cerr << "invertible-elasticity: error: " << e.what() << std::endl;
-      return 4;
-    }
-  catch (const OutputError &e)
-    {
-      if (root)
-        std::cerr << "invertible-elasticity: error: " << e.what() << std::endl;
-      return 5;
-    }
-  catch (const RequirementFailure &e)
-    {
-      if (root)
-        std::cerr << "invertible-elasticity: error: " << e.what() << std::endl;
-      return 6;
+        std::cerr << "invertible-elasticity: " << e.kind() << ": " << e.what()
+                  << std::endl;
+      return e.exit_status();
     }
   catch (const dealii::ExceptionBase &e)
     {
@@ -161,6 +144,14 @@ main(int argc, char **argv)
     {
       if (root)
         std::cerr << "invertible-elasticity: internal error: " << e.what()
+                  << std::endl;
+      return 3;
+    }
+  catch (...)
+    {
+      if (root)
+        std::cerr << "invertible-elasticity: internal error: an exception "
+                     "that is not a std::exception."
                   << std::endl;
       return 3;
     }

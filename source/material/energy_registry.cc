@@ -29,8 +29,8 @@ namespace InvertibleElasticity
         auto &list = registered_entries();
         for (const auto &existing : list)
           if (existing.name == entry.name)
-            throw std::logic_error("The energy '" + entry.name +
-                                   "' is registered twice.");
+            throw InternalError("The energy '" + entry.name +
+                                "' is registered twice.");
         list.push_back(entry);
         std::sort(list.begin(),
                   list.end(),
@@ -137,8 +137,8 @@ namespace InvertibleElasticity
     {
       // Only the registered base models have them; an extension of an
       // extension is not a configuration the program can build.
-      throw std::logic_error("Third and fourth derivatives are available "
-                             "for the registered base models only.");
+      throw InternalError("Third and fourth derivatives are available "
+                          "for the registered base models only.");
     }
 
     template <int dim>

@@ -1,9 +1,9 @@
+#include <invertible_elasticity/base/errors.h>
 #include <invertible_elasticity/material/extended_energy.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <stdexcept>
 #include <vector>
 
 namespace InvertibleElasticity
@@ -77,7 +77,7 @@ namespace InvertibleElasticity
             case 4:
               return D.fourth[indices[0]][indices[1]][indices[2]][indices[3]];
             default:
-              throw std::logic_error("derivative of order > 4 requested");
+              throw InternalError("derivative of order > 4 requested");
           }
       }
     } // namespace

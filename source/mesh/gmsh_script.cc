@@ -842,11 +842,7 @@ namespace InvertibleElasticity
             if (!error.empty())
               throw gmsh_error();
           }
-        catch (const InputError &)
-          {
-            throw;
-          }
-        catch (const OutputError &)
+        catch (const Error &)
           {
             throw;
           }

@@ -345,13 +345,9 @@ namespace InvertibleElasticity
               else
                 grid_in.read_abaqus(in);
             }
-          catch (const InputError &)
+          catch (const Error &)
             {
               // Ours, already naming the entry: not wrapped again.
-              throw;
-            }
-          catch (const OutputError &)
-            {
               throw;
             }
           catch (const ExceptionBase &e)

@@ -13,25 +13,53 @@
 namespace InvertibleElasticity
 {
   /*
-   * The program's exception scheme. Three kinds of failure are expected and
-   * reported as one line with their own exit status (README): input the
-   * user can fix (InputError, 1), a solve that does not converge
-   * (SolverFailure, 4), a file that cannot be written (OutputError, 5).
-   * Everything else (deal.II's Assert/AssertThrow, std::bad_alloc, ...) is a
-   * bug and ends as an "internal error" (3). Solvers catch only
-   * SolverFailure from the problems they call; no exception crosses a
-   * SUNDIALS callback (each one records it and returns an error code).
+   * The program's exception scheme. Every failure the program finds itself
+   * is an Error, reported by main() as one line with the exit status of its
+   * class (README): input the user can fix (InputError, 1), a solve that
+   * does not converge (SolverFailure, 4), a file that cannot be written
+   * (OutputError, 5), a result that fails its file's requirement
+   * (RequirementFailure, 6), a state the code does not handle
+   * (InternalError, 3). Anything else (deal.II's Assert/AssertThrow,
+   * std::bad_alloc, ...) is a bug too and also ends as an "internal error"
+   * (3). Solvers catch only SolverFailure from the problems they call; no
+   * exception crosses a SUNDIALS callback (Solver::CallbackGuard,
+   * solver/sundials_support.h).
    */
+
+  /// The base of the program's exceptions: a one-line message and the exit
+  /// status main() ends with.
+  class Error : public std::runtime_error
+  {
+  public:
+    using std::runtime_error::runtime_error;
+
+    /// The program's exit status for this kind of failure.
+    virtual int
+    exit_status() const = 0;
+
+    /// How main() introduces the message: "error", or "internal error"
+    /// for a bug.
+    virtual const char *
+    kind() const
+    {
+      return "error";
+    }
+  };
 
   /**
    * An error the user caused and can fix: a bad parameter, a malformed input
    * line, a missing file. The program prints its message as one line and
-   * exits with a non-zero status; the message names the entry or the line.
+   * exits with status 1; the message names the entry or the line.
    */
-  class InputError : public std::runtime_error
+  class InputError : public Error
   {
   public:
-    using std::runtime_error::runtime_error;
+    using Error::Error;
+    int
+    exit_status() const override
+    {
+      return 1;
+    }
   };
 
   /**
@@ -40,28 +68,62 @@ namespace InvertibleElasticity
    * allowed step halvings. Recoverable inside a solver (a shorter step may
    * work); at the top it ends the run with exit status 4.
    */
-  class SolverFailure : public std::runtime_error
+  class SolverFailure : public Error
   {
   public:
-    using std::runtime_error::runtime_error;
+    using Error::Error;
+    int
+    exit_status() const override
+    {
+      return 4;
+    }
   };
 
   /// A file or folder of the results that cannot be written, created or
   /// renamed; the message names it (exit status 5).
-  class OutputError : public std::runtime_error
+  class OutputError : public Error
   {
   public:
-    using std::runtime_error::runtime_error;
+    using Error::Error;
+    int
+    exit_status() const override
+    {
+      return 5;
+    }
   };
 
   /// A run that finished but whose result fails a requirement its
   /// parameter file states (Output/Require no inverted elements): the
   /// results are not published (they stay in FOLDER.partial, an earlier
   /// FOLDER is left as it was), the exit status is 6.
-  class RequirementFailure : public std::runtime_error
+  class RequirementFailure : public Error
   {
   public:
-    using std::runtime_error::runtime_error;
+    using Error::Error;
+    int
+    exit_status() const override
+    {
+      return 6;
+    }
+  };
+
+  /// A bug the program finds itself (a case its code does not handle, an
+  /// energy registered twice): reported as an internal error, exit status
+  /// 3, like any exception that is not an Error.
+  class InternalError : public Error
+  {
+  public:
+    using Error::Error;
+    int
+    exit_status() const override
+    {
+      return 3;
+    }
+    const char *
+    kind() const override
+    {
+      return "internal error";
+    }
   };
 
   /// The value of @p choices named @p text (the value of a selection
