@@ -5,6 +5,8 @@
 
 #include <deal.II/base/mpi.h>
 
+#include <limits>
+
 namespace InvertibleElasticity
 {
   namespace Assembly
@@ -108,14 +110,24 @@ namespace InvertibleElasticity
           contribution.energy   = 0.;
           contribution.residual = 0.;
           contribution.tangent  = 0.;
+          bool cell_defined     = true;
           for (const auto &term : terms)
             if (!term->add_cell(data, request, contribution))
               {
-                defined = false;
+                cell_defined = false;
                 break;
               }
-          if (!defined)
-            break;
+          if (output.cell_energy != nullptr)
+            (*output.cell_energy)[cell->active_cell_index()] =
+              cell_defined ? contribution.energy :
+                             std::numeric_limits<double>::quiet_NaN();
+          if (!cell_defined)
+            {
+              defined = false;
+              if (output.cell_energy == nullptr)
+                break;
+              continue;
+            }
           local_energy += contribution.energy;
 
           if (!request.apply_constraints)

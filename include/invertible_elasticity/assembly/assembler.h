@@ -65,6 +65,11 @@ namespace InvertibleElasticity
       double                          energy   = 0.;
       VectorType                     *residual = nullptr;
       TrilinosWrappers::SparseMatrix *tangent  = nullptr;
+      /// If given (sized to the active cells), the cell terms' energy of
+      /// each locally owned cell by active cell index, NaN where a term is
+      /// undefined; the loop then goes on past such a cell (the
+      /// post-processing's energy density).
+      Vector<double> *cell_energy = nullptr;
     };
 
     /// What a cell term sees of one locally owned cell.
