@@ -581,12 +581,12 @@ namespace InvertibleElasticity
                  << checkpoint.scheme << "\nranks " << n_ranks << "\ndofs "
                  << u.size() << "\nstep " << checkpoint.step << "\ntime "
                  << checkpoint.time << "\nnext_step " << checkpoint.next_step
-                 << "\nwork " << checkpoint.work << "\ndissipation "
-                 << checkpoint.dissipation << "\ninitial_total "
-                 << checkpoint.initial_total << "\ninitial_momentum "
-                 << checkpoint.initial_momentum[0] << ' '
-                 << checkpoint.initial_momentum[1] << ' '
-                 << checkpoint.initial_momentum[2] << "\nfields "
+                 << "\nwork " << checkpoint.energy.work << "\ndissipation "
+                 << checkpoint.energy.dissipation << "\ninitial_total "
+                 << checkpoint.energy.initial_total << "\ninitial_momentum "
+                 << checkpoint.energy.initial_momentum[0] << ' '
+                 << checkpoint.energy.initial_momentum[1] << ' '
+                 << checkpoint.energy.initial_momentum[2] << "\nfields "
                  << checkpoint.last_field_step << ' '
                  << checkpoint.last_field_time << "\nstatistics_row "
                  << hex(checkpoint.statistics_row) << "\nanchor "
@@ -705,16 +705,16 @@ namespace InvertibleElasticity
           checkpoint.next_step = header.number("next_step");
           if (checkpoint.time < 0 || !(checkpoint.next_step > 0))
             header.fail("its time or next step is out of range");
-          checkpoint.work          = header.number("work");
-          checkpoint.dissipation   = header.number("dissipation");
-          checkpoint.initial_total = header.number("initial_total");
+          checkpoint.energy.work          = header.number("work");
+          checkpoint.energy.dissipation   = header.number("dissipation");
+          checkpoint.energy.initial_total = header.number("initial_total");
           {
             std::istringstream in(header.get("initial_momentum"));
             std::string        word;
             unsigned int       c = 0;
             while (in >> word)
               if (c == 3 ||
-                  !parse_number(word, checkpoint.initial_momentum[c++]))
+                  !parse_number(word, checkpoint.energy.initial_momentum[c++]))
                 header.fail("entry 'initial_momentum' is damaged");
             if (c != 3)
               header.fail("entry 'initial_momentum' is damaged");

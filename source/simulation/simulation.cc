@@ -4,6 +4,7 @@
 #include <invertible_elasticity/base/resources.h>
 #include <invertible_elasticity/output/checkpoint.h>
 #include <invertible_elasticity/output/results_writer.h>
+#include <invertible_elasticity/postprocessing/postprocessor.h>
 #include <invertible_elasticity/simulation/simulation.h>
 #include <invertible_elasticity/solid/elastic_solid.h>
 #include <invertible_elasticity/time_integration/backward_euler_stepper.h>
@@ -145,10 +146,15 @@ namespace InvertibleElasticity
 
         // The loads see the mass: with a lumped one the weight is M_L g.
         // The work of the loads (load_assembler) uses the same vector.
+        // The stored energy the output reports (energy_assembler) is the
+        // elastic term's.
         Assembly::Assembler<dim> assembler(*solid);
         Assembly::Assembler<dim> load_assembler(*solid);
-        assembler.add_term(
-          std::make_shared<Assembly::ElasticTerm<dim>>(*solid));
+        Assembly::Assembler<dim> energy_assembler(*solid);
+        const auto               elastic =
+          std::make_shared<Assembly::ElasticTerm<dim>>(*solid);
+        assembler.add_term(elastic);
+        energy_assembler.add_term(elastic);
         const auto loads =
           std::make_shared<Assembly::ExternalLoadTerm<dim>>(*solid, mass.get());
         assembler.add_term(loads);
@@ -183,7 +189,13 @@ namespace InvertibleElasticity
             assembler.add_term(rigid);
           }
 
-        Solver::TangentSolver      tangent_solver(parameters.linear);
+        Solver::TangentSolver              tangent_solver(parameters.linear);
+        Postprocessing::Postprocessor<dim> postprocessor(
+          *solid,
+          assembler,
+          energy_assembler,
+          parameters.output.probe_points,
+          timer);
         Output::ResultsWriter<dim> writer(*solid,
                                           parameters.output,
                                           time_axis.dynamic(),
@@ -225,6 +237,7 @@ namespace InvertibleElasticity
                                          load_assembler,
                                          tangent_solver,
                                          writer,
+                                         postprocessor,
                                          timer,
                                          pcout,
                                          mass.get(),
@@ -245,12 +258,13 @@ namespace InvertibleElasticity
         // A run that fails the file's requirement keeps its results in
         // FOLDER.partial like any other failed run: only exit status 0
         // publishes (and replaces an earlier FOLDER).
-        const Output::StateSummary &final = writer.final_summary();
+        const Postprocessing::StateSummary &final =
+          postprocessor.latest_summary();
         if (parameters.output.require_no_inverted &&
             (final.inverted_cells > 0 || final.inverted_at_vertices > 0))
           throw RequirementFailure(
             "Output/Require no inverted elements: " +
-            Output::inverted_verdict(final) +
+            Postprocessing::inverted_verdict(final) +
             " at the end of the run (its results are in '" +
             writer.partial_folder() + "').");
         writer.publish();

@@ -3,6 +3,7 @@
 #include <invertible_elasticity/base/errors.h>
 #include <invertible_elasticity/solver/ida_solver.h>
 #include <invertible_elasticity/time_integration/ida_stepper.h>
+#include <invertible_elasticity/time_integration/step_reporter.h>
 
 #include <deal.II/base/mpi.h>
 
@@ -26,17 +27,21 @@ namespace InvertibleElasticity
        * free DoFs \f$\dot u - v\f$ and \f$M\dot v + C v + f_{int}(u) -
        * f_{ext}(t)\f$ (M and C in full, so that prescribed velocities and
        * accelerations act on the free rows), on the Dirichlet DoFs the
-       * algebraic \f$u - g(t)\f$ and \f$v - \dot g(t)\f$. Reports each
-       * output time to the results writer with the energy bookkeeping.
+       * algebraic \f$u - g(t)\f$ and \f$v - \dot g(t)\f$. Adds the work and
+       * the dissipation between output times to the reporter's account and
+       * reports each output time.
        */
       template <int dim>
       class SolidDae : public Solver::DaeProblem
       {
       public:
-        SolidDae(const SimulationParts<dim> &parts, TangentSystem<dim> &tangent)
+        SolidDae(const SimulationParts<dim> &parts,
+                 TangentSystem<dim>         &tangent,
+                 StepReporter<dim>          &reporter)
           : parts(parts)
           , solid(parts.solid)
           , tangent(tangent)
+          , reporter(reporter)
           , n_dofs(solid.dof_handler.n_dofs())
         {
           for (const auto dof : solid.locally_owned_dofs)
@@ -193,7 +198,7 @@ namespace InvertibleElasticity
           return iterations;
         }
 
-        // Energy bookkeeping at the output times: the power and the
+        // The energy account at the output times: the power and the
         // dissipation rate v.Cv integrated by the trapezoidal rule between
         // outputs (so its error is O(output period^2), not IDA's).
         void
@@ -203,11 +208,9 @@ namespace InvertibleElasticity
                const unsigned int           ida_output,
                const Solver::IdaStatistics &statistics) override
         {
-          const unsigned int step   = first_step + ida_output;
-          auto              &writer = parts.writer;
-          auto              &pcout  = parts.pcout;
-          const VectorType  &u      = y.block(0);
-          const VectorType  &v      = y.block(1);
+          const unsigned int step = first_step + ida_output;
+          const VectorType  &u    = y.block(0);
+          const VectorType  &v    = y.block(1);
           const double       rate =
             parts.damping->is_zero() ? 0. : parts.damping->norm_squared(v);
           if (ida_output > 0)
@@ -218,13 +221,14 @@ namespace InvertibleElasticity
               // interval, and their trapezoid gave gravity negative work.
               VectorType increment = u;
               increment -= last_y.block(0);
-              work +=
+              reporter.account.add_work(
                 0.5 *
                 (external_work_rate(parts, state_of(t, y, y_dot), increment) +
                  external_work_rate(parts,
                                     state_of(last_time, last_y, last_y_dot),
-                                    increment));
-              dissipation += 0.5 * (rate + last_rate) * (t - last_time);
+                                    increment)));
+              reporter.account.add_dissipation(0.5 * (rate + last_rate) *
+                                               (t - last_time));
             }
           last_rate = rate;
           if (ida_output == 0 && first_step > 0)
@@ -238,90 +242,52 @@ namespace InvertibleElasticity
               return;
             }
 
-          const double end   = solid.parameters.time_integration.end_time;
-          const bool   final = !(t < end * (1. - 1e-9)) || step == 0;
-          const bool   write = final || writer.fields_due(step, t);
-          summary            = writer.summarize(u, write);
-          record.step        = step;
-          record.time        = t;
-          record.dt          = statistics.last_step;
-          record.order       = statistics.last_order;
+          const double       end   = solid.parameters.time_integration.end_time;
+          const bool         final = !(t < end * (1. - 1e-9)) || step == 0;
+          Output::StepRecord record;
+          record.step  = step;
+          record.time  = t;
+          record.dt    = statistics.last_step;
+          record.order = statistics.last_order;
           record.newton_iterations =
             statistics.nonlinear_iterations - last.nonlinear_iterations;
           record.linear_iterations = linear_iterations - last_linear;
-          record.kinetic_energy    = 0.5 * parts.mass->norm_squared(v);
+          std::ostringstream progress;
           if (step == 0)
-            initial_total = summary.elastic_energy + record.kinetic_energy;
-          record.external_work        = work;
-          record.damping_dissipation  = dissipation;
-          record.energy_balance_error = summary.elastic_energy +
-                                        record.kinetic_energy + dissipation -
-                                        work - initial_total;
-          record.wall_seconds = wall.wall_time();
-          wall.restart();
-          writer.write_statistics(record, summary);
-          writer.write_probes(step, t, u, &v);
-          if (write)
-            writer.write_fields(step, t, u, &v);
-          pcout << "step " << std::setw(4) << step << "  t = " << scientific(t);
-          if (step == 0)
-            pcout << "  initial state";
+            progress << "  initial state";
           else
-            pcout << "  IDA steps " << std::setw(3)
-                  << statistics.steps - last.steps << "  last dt "
-                  << scientific(statistics.last_step) << "  order "
-                  << statistics.last_order << "  nonlinear " << std::setw(3)
-                  << record.newton_iterations << "  linear " << std::setw(4)
-                  << record.linear_iterations;
-          pcout << "  energy " << scientific(summary.elastic_energy, 10)
-                << "  kinetic " << scientific(record.kinetic_energy, 6)
-                << "  inverted cells " << summary.inverted_cells << "  min J "
-                << scientific(summary.min_J) << std::endl;
+            progress << "  IDA steps " << std::setw(3)
+                     << statistics.steps - last.steps << "  last dt "
+                     << scientific(statistics.last_step) << "  order "
+                     << statistics.last_order << "  nonlinear " << std::setw(3)
+                     << record.newton_iterations << "  linear " << std::setw(4)
+                     << record.linear_iterations;
+          reporter.report(record, u, v, final, step == 0, wall, progress.str());
+          wall.restart();
           last        = statistics;
           last_linear = linear_iterations;
           last_time   = t;
           last_y      = y;
           last_y_dot  = y_dot;
-
-          const unsigned int interval =
-            solid.parameters.output.checkpoint_interval;
-          if (interval > 0 && step > 0 && step % interval == 0)
-            {
-              const Output::Checkpoint checkpoint =
-                make_checkpoint(parts,
-                                step,
-                                t,
-                                statistics.last_step,
-                                work,
-                                dissipation,
-                                initial_total,
-                                initial_momentum);
-              Output::write_checkpoint(writer.partial_folder(),
-                                       checkpoint,
-                                       u,
-                                       v);
-            }
+          reporter.checkpoint_if_due(u, v, statistics.last_step, t, 0);
         }
 
         /// The step number of IDA's first output (the restart step).
-        unsigned int   first_step = 0;
-        Tensor<1, dim> initial_momentum;
+        unsigned int first_step = 0;
 
         const SimulationParts<dim>          &parts;
         const Solid::ElasticSolid<dim>      &solid;
         TangentSystem<dim>                  &tangent;
+        StepReporter<dim>                   &reporter;
         const types::global_dof_index        n_dofs;
         std::vector<types::global_dof_index> constrained;
         VectorType                           g, g_dot, scratch, force;
         double                               alpha             = 0.;
         unsigned int                         linear_iterations = 0;
 
-        Output::StepRecord    record;
-        Output::StateSummary  summary;
         Solver::IdaStatistics last;
         unsigned int          last_linear = 0;
         double                last_time = 0., last_rate = 0.;
-        double                work = 0., dissipation = 0., initial_total = 0.;
         BlockVectorType       last_y, last_y_dot;
         Timer                 wall;
       };
@@ -343,31 +309,24 @@ namespace InvertibleElasticity
                          VectorType               &v,
                          const Output::Checkpoint *restart)
     {
-      const auto     &time_axis = parts.solid.parameters.time_integration;
-      SolidDae<dim>   dae(parts, tangent);
-      double          t0 = 0.;
-      BlockVectorType y, y_dot;
+      const auto       &time_axis = parts.solid.parameters.time_integration;
+      StepReporter<dim> reporter(parts, true);
+      SolidDae<dim>     dae(parts, tangent, reporter);
+      double            t0 = 0.;
+      BlockVectorType   y, y_dot;
       dae.reinit_vector(y);
       dae.reinit_vector(y_dot);
-      y.block(0)                      = u;
-      y.block(1)                      = v;
-      y_dot.block(0)                  = v;
-      Tensor<1, dim> initial_momentum = parts.mass->momentum(v);
+      y.block(0)     = u;
+      y.block(1)     = v;
+      y_dot.block(0) = v;
       if (restart != nullptr)
         {
-          t0                = restart->time;
-          dae.first_step    = restart->step;
-          dae.record.step   = restart->step;
-          dae.record.time   = t0;
-          dae.work          = restart->work;
-          dae.dissipation   = restart->dissipation;
-          dae.initial_total = restart->initial_total;
-          for (unsigned int c = 0; c < dim; ++c)
-            initial_momentum[c] = restart->initial_momentum[c];
-          parts.pcout << "restart at step " << restart->step
-                      << ", t = " << scientific(t0) << std::endl;
+          t0             = restart->time;
+          dae.first_step = restart->step;
+          reporter.restart(*restart, u, v);
         }
-      dae.initial_momentum = initial_momentum;
+      else
+        reporter.start(v);
       // A restart always starts from a consistent acceleration: IDA's
       // history (order, step sizes) is not in the checkpoint.
       if (time_axis.ida_initial_condition == InitialCondition::computed ||
@@ -404,13 +363,6 @@ namespace InvertibleElasticity
         {
           // A finished run restarted with the same End time: nothing is
           // left to integrate; the report is the checkpoint's state.
-          dae.summary                    = parts.writer.summarize(u, false);
-          dae.record.kinetic_energy      = 0.5 * parts.mass->norm_squared(v);
-          dae.record.external_work       = dae.work;
-          dae.record.damping_dissipation = dae.dissipation;
-          dae.record.energy_balance_error =
-            dae.summary.elastic_energy + dae.record.kinetic_energy +
-            dae.dissipation - dae.work - dae.initial_total;
           dae.last_y     = y;
           dae.last_y_dot = y_dot;
           dae.last_time  = t0;
@@ -423,15 +375,9 @@ namespace InvertibleElasticity
           }
         catch (const SolverFailure &e)
           {
-            if (dae.last_y.size() > 0 &&
-                parts.writer.last_written_step() != dae.record.step)
-              {
-                parts.writer.summarize(dae.last_y.block(0), true);
-                parts.writer.write_fields(dae.record.step,
-                                          dae.last_time,
-                                          dae.last_y.block(0),
-                                          &dae.last_y.block(1));
-              }
+            if (dae.last_y.size() > 0)
+              reporter.save_last_state(dae.last_y.block(0),
+                                       dae.last_y.block(1));
             throw SolverFailure(std::string(e.what()) +
                                 ". The last reported state is in " +
                                 parts.writer.partial_folder() + "/.");
@@ -439,28 +385,13 @@ namespace InvertibleElasticity
       u = y.block(0);
       v = y.block(1);
 
-      std::vector<std::string> lines;
-      lines.push_back(
-        energy_balance_line(dae.record, dae.work, dae.dissipation));
-      lines.push_back(momentum_line(initial_momentum, parts.mass->momentum(v)));
-      lines.push_back("IDA: " + std::to_string(statistics.steps) + " steps, " +
-                      std::to_string(statistics.nonlinear_iterations) +
-                      " Newton iterations, " +
-                      std::to_string(dae.linear_iterations) +
-                      " linear iterations");
-      if (parts.solid.parameters.linear.type !=
-          Solver::LinearSolverType::direct)
-        lines.push_back(
-          "AMG hierarchies built: " +
-          std::to_string(parts.tangent_solver.n_preconditioner_builds()));
-      Output::report_final_state(parts.solid,
-                                 parts.assembler,
-                                 dae.state_of(dae.last_time,
-                                              dae.last_y,
-                                              dae.last_y_dot),
-                                 dae.summary,
-                                 lines,
-                                 std::cout);
+      reporter.finish(dae.state_of(dae.last_time, dae.last_y, dae.last_y_dot),
+                      v,
+                      {"IDA: " + std::to_string(statistics.steps) + " steps, " +
+                       std::to_string(statistics.nonlinear_iterations) +
+                       " Newton iterations, " +
+                       std::to_string(dae.linear_iterations) +
+                       " linear iterations"});
     }
 
 

@@ -1,7 +1,8 @@
 // What the steppers share: the tangent system, one step of the static or
 // backward Euler scheme as a NonlinearProblem, and the step loop with step
-// halving and energy bookkeeping of those two schemes.
+// halving of those two schemes (what is reported: StepReporter).
 #include <invertible_elasticity/base/errors.h>
+#include <invertible_elasticity/time_integration/step_reporter.h>
 #include <invertible_elasticity/time_integration/stepper.h>
 
 #include <deal.II/base/mpi.h>
@@ -48,21 +49,6 @@ namespace InvertibleElasticity
 
 
     template <int dim>
-    std::string
-    momentum_line(const Tensor<1, dim> &initial, const Tensor<1, dim> &final)
-    {
-      std::ostringstream line;
-      line << std::scientific << std::setprecision(10) << "linear momentum:";
-      for (unsigned int c = 0; c < dim; ++c)
-        line << ' ' << "xyz"[c] << ' ' << final[c];
-      line << std::setprecision(2)
-           << " (change since t = 0: " << (final - initial).norm() << ")";
-      return line.str();
-    }
-
-
-
-    template <int dim>
     double
     external_work_rate(const SimulationParts<dim>    &parts,
                        const Assembly::AssemblyState &state,
@@ -84,13 +70,7 @@ namespace InvertibleElasticity
       if (!solid.parameters.boundary.dirichlet.empty())
         {
           VectorType forces;
-          solid.reinit_vector(forces);
-          Assembly::AssemblyRequest request;
-          request.residual          = true;
-          request.apply_constraints = false;
-          Assembly::AssemblyOutput output;
-          output.residual = &forces;
-          parts.assembler.assemble(request, state, output);
+          parts.postprocessor.boundary_forces(state, forces);
           double local = 0.;
           for (const auto dof : solid.locally_owned_dofs)
             if (solid.zero_constraints.is_constrained(dof))
@@ -98,55 +78,6 @@ namespace InvertibleElasticity
           rate += Utilities::MPI::sum(local, solid.communicator);
         }
       return rate;
-    }
-
-
-
-    template <int dim>
-    Output::Checkpoint
-    make_checkpoint(const SimulationParts<dim> &parts,
-                    const unsigned int          step,
-                    const double                time,
-                    const double                next_step,
-                    const double                work,
-                    const double                dissipation,
-                    const double                initial_total,
-                    const Tensor<1, dim>       &initial_momentum)
-    {
-      const auto        &solid = parts.solid;
-      Output::Checkpoint checkpoint;
-      checkpoint.scheme = scheme_name(solid.parameters.time_integration.scheme);
-      checkpoint.n_ranks = Utilities::MPI::n_mpi_processes(solid.communicator);
-      checkpoint.n_dofs  = solid.dof_handler.n_dofs();
-      checkpoint.step    = step;
-      checkpoint.time    = time;
-      checkpoint.next_step     = next_step;
-      checkpoint.work          = work;
-      checkpoint.dissipation   = dissipation;
-      checkpoint.initial_total = initial_total;
-      for (unsigned int c = 0; c < dim; ++c)
-        checkpoint.initial_momentum[c] = initial_momentum[c];
-      checkpoint.pvd_records     = parts.writer.written_fields();
-      checkpoint.last_field_step = parts.writer.last_written_step();
-      checkpoint.last_field_time = parts.writer.last_written_time();
-      checkpoint.physics         = solid.parameters.physics;
-      checkpoint.statistics_row  = parts.writer.last_statistics_row();
-      checkpoint.time_anchor     = time;
-      checkpoint.uniform_steps   = 0;
-      return checkpoint;
-    }
-
-
-
-    std::string
-    energy_balance_line(const Output::StepRecord &record,
-                        const double              work,
-                        const double              dissipation)
-    {
-      return "energy balance: kinetic " + scientific(record.kinetic_energy, 6) +
-             ", work of loads and boundaries " + scientific(work, 6) +
-             ", dissipated by damping " + scientific(dissipation, 6) +
-             ", balance error " + scientific(record.energy_balance_error, 6);
     }
 
 
@@ -419,68 +350,26 @@ namespace InvertibleElasticity
       nonlinear.force_floor =
         1e-12 * solid.max_youngs_modulus *
         std::pow(solid.volume, (dim - 1.) / static_cast<double>(dim));
-      auto      &writer  = parts.writer;
-      auto      &pcout   = parts.pcout;
-      const bool inertia = dynamic();
+      const bool        inertia = dynamic();
+      StepReporter<dim> reporter(parts, inertia);
 
       double       time = 0.;
       unsigned int step = 0;
-      // Energy bookkeeping: the work of the loads and of the Dirichlet
-      // boundaries (their reactions) and the dissipation by damping.
-      double work = 0., dissipation = 0.;
-      auto   kinetic_energy = [&](const VectorType &velocity) {
-        return inertia ? 0.5 * parts.mass->norm_squared(velocity) : 0.;
-      };
-
-      Output::StepRecord   record;
-      Output::StateSummary summary = writer.summarize(u, restart == nullptr);
-      record.kinetic_energy        = kinetic_energy(v);
-      double initial_total = summary.elastic_energy + record.kinetic_energy;
-      Tensor<1, dim> initial_momentum =
-        inertia ? parts.mass->momentum(v) : Tensor<1, dim>();
-      double dt = time_axis.time_step;
-      // The energy columns of a row: the work and dissipation so far and
-      // the balance against the initial total (dynamic schemes).
-      const auto account = [&](Output::StepRecord         &row,
-                               const Output::StateSummary &state) {
-        row.external_work        = work;
-        row.damping_dissipation  = dissipation;
-        row.energy_balance_error = inertia ?
-                                     state.elastic_energy + row.kinetic_energy +
-                                       dissipation - work - initial_total :
-                                     0.;
-      };
+      double       dt   = time_axis.time_step;
       if (restart != nullptr)
         {
-          step          = restart->step;
-          time          = restart->time;
-          dt            = restart->next_step;
-          work          = restart->work;
-          dissipation   = restart->dissipation;
-          initial_total = restart->initial_total;
-          for (unsigned int c = 0; c < dim; ++c)
-            initial_momentum[c] = restart->initial_momentum[c];
-          pcout << "restart at step " << step << ", t = " << scientific(time)
-                << std::endl;
+          step = restart->step;
+          time = restart->time;
+          dt   = restart->next_step;
+          reporter.restart(*restart, u, v);
           // The checkpoint's state, as the final report sees it if no step
           // is left (a finished run restarted with the same End time).
           problem.set_step(time, 0., nullptr, nullptr);
-          record.step = step;
-          record.time = time;
-          account(record, summary);
         }
       else
         {
-          writer.write_statistics(record, summary);
-          writer.write_fields(0, 0., u, inertia ? &v : nullptr);
-          writer.write_probes(0, 0., u, inertia ? &v : nullptr);
-          pcout << "step " << std::setw(4) << 0 << "  t = " << scientific(0.)
-                << "  initial state  energy "
-                << scientific(summary.elastic_energy, 10);
-          if (inertia)
-            pcout << "  kinetic " << scientific(record.kinetic_energy, 6);
-          pcout << "  inverted cells " << summary.inverted_cells << "  min J "
-                << scientific(summary.min_J) << std::endl;
+          reporter.start(v);
+          reporter.report_initial_state(u, v);
         }
 
       unsigned int halvings = 0;
@@ -519,9 +408,9 @@ namespace InvertibleElasticity
             {
               u = u_n;
               v = v_n;
-              pcout << "step " << std::setw(4) << step + 1
-                    << "  t = " << scientific(t_new)
-                    << "  not converged: " << result.failure << std::endl;
+              parts.pcout << "step " << std::setw(4) << step + 1
+                          << "  t = " << scientific(t_new)
+                          << "  not converged: " << result.failure << std::endl;
               // The step may not shrink below Time step / 2^(Maximum step
               // halvings) in total (halvings in a row reset after every
               // accepted step, so alone they let the steps creep towards a
@@ -534,14 +423,7 @@ namespace InvertibleElasticity
                   dt_try / 2 < smallest_step * (1. - 1e-12) ||
                   !(time + dt_try / 2 > time))
                 {
-                  if (writer.last_written_step() != step)
-                    {
-                      writer.summarize(u, true);
-                      writer.write_fields(step,
-                                          time,
-                                          u,
-                                          inertia ? &v : nullptr);
-                    }
+                  reporter.save_last_state(u, v);
                   throw SolverFailure(
                     std::string(inertia ? "time step " : "load step ") +
                     std::to_string(step + 1) + " (t = " + scientific(t_new) +
@@ -551,7 +433,7 @@ namespace InvertibleElasticity
                     std::to_string(nonlinear.max_step_halvings) +
                     "): " + result.failure +
                     ". The last converged state (t = " + scientific(time) +
-                    ") is in " + writer.partial_folder() + "/.");
+                    ") is in " + parts.writer.partial_folder() + "/.");
                 }
               ++halvings;
               dt = dt_try / 2;
@@ -570,110 +452,53 @@ namespace InvertibleElasticity
           // After a halving, grow back towards the requested step.
           dt = std::min(2 * dt_try, time_axis.time_step);
 
+          // The step's work of the loads and the boundaries (f . du) and
+          // its dissipation (dt v.Cv with the step's velocity).
           increment = u;
           increment -= u_n;
           solid.reinit_vector(a);
           solid.reinit_vector(w);
-          work +=
-            external_work_rate(parts, problem.state_at(u, a, w), increment);
+          reporter.account.add_work(
+            external_work_rate(parts, problem.state_at(u, a, w), increment));
           if (inertia)
             {
               v = increment;
               v /= dt_try;
               if (parts.damping != nullptr && !parts.damping->is_zero())
-                dissipation += dt_try * parts.damping->norm_squared(v);
+                reporter.account.add_dissipation(
+                  dt_try * parts.damping->norm_squared(v));
             }
 
+          Output::StepRecord record;
           record.step              = step;
           record.time              = time;
           record.dt                = dt_try;
           record.newton_iterations = result.iterations;
           record.linear_iterations = result.linear_iterations;
-          const bool last          = time_axis.at_end(time);
-          const bool write         = last || writer.fields_due(step, time);
-          summary                  = writer.summarize(u, write);
-          record.kinetic_energy    = kinetic_energy(v);
-          account(record, summary);
-          record.wall_seconds = wall.wall_time();
-          writer.write_statistics(record, summary);
-          writer.write_probes(step, time, u, inertia ? &v : nullptr);
-          if (write)
-            writer.write_fields(step, time, u, inertia ? &v : nullptr);
-          pcout << "step " << std::setw(4) << step
-                << "  t = " << scientific(time)
-                << "  dt = " << scientific(dt_try) << "  nonlinear "
-                << std::setw(3) << result.iterations << "  linear "
-                << std::setw(4) << result.linear_iterations << "  energy "
-                << scientific(summary.elastic_energy, 10);
-          if (inertia)
-            pcout << "  kinetic " << scientific(record.kinetic_energy, 6);
-          pcout << "  inverted cells " << summary.inverted_cells << "  min J "
-                << scientific(summary.min_J) << std::endl;
-
-          const unsigned int interval =
-            solid.parameters.output.checkpoint_interval;
-          if (interval > 0 && step % interval == 0)
-            {
-              TimerOutput::Scope checkpoint_scope(parts.timer, "checkpoint");
-              Output::Checkpoint checkpoint = make_checkpoint(parts,
-                                                              step,
-                                                              time,
-                                                              dt,
-                                                              work,
-                                                              dissipation,
-                                                              initial_total,
-                                                              initial_momentum);
-              checkpoint.time_anchor        = anchor;
-              checkpoint.uniform_steps      = n_uniform;
-              Output::write_checkpoint(writer.partial_folder(),
-                                       checkpoint,
-                                       u,
-                                       v);
-            }
+          std::ostringstream progress;
+          progress << "  dt = " << scientific(dt_try) << "  nonlinear "
+                   << std::setw(3) << result.iterations << "  linear "
+                   << std::setw(4) << result.linear_iterations;
+          reporter.report(
+            record, u, v, time_axis.at_end(time), false, wall, progress.str());
+          reporter.checkpoint_if_due(u, v, dt, anchor, n_uniform);
         }
 
       std::vector<std::string> lines;
-      if (inertia)
-        {
-          lines.push_back(energy_balance_line(record, work, dissipation));
-          lines.push_back(
-            momentum_line(initial_momentum, parts.mass->momentum(v)));
-        }
       if (solid.adaptive_projection)
         lines.push_back("Newton iterations with the projected tangent: " +
                         std::to_string(problem.n_projected_tangents));
-      if (solid.parameters.linear.type != Solver::LinearSolverType::direct)
-        lines.push_back(
-          "AMG hierarchies built: " +
-          std::to_string(parts.tangent_solver.n_preconditioner_builds()));
       solid.reinit_vector(a);
       solid.reinit_vector(w);
-      Output::report_final_state(solid,
-                                 parts.assembler,
-                                 problem.state_at(u, a, w),
-                                 summary,
-                                 lines,
-                                 std::cout);
+      reporter.finish(problem.state_at(u, a, w), v, lines);
     }
 
 
 
-    template std::string
-    momentum_line(const Tensor<1, 2> &, const Tensor<1, 2> &);
-    template std::string
-    momentum_line(const Tensor<1, 3> &, const Tensor<1, 3> &);
-#define INSTANTIATE(dim)                                                          \
-  template double             external_work_rate(const SimulationParts<dim> &,    \
-                                                 const Assembly::AssemblyState &, \
-                                                 const VectorType &);             \
-  template Output::Checkpoint make_checkpoint(const SimulationParts<dim> &,       \
-                                              const unsigned int,                 \
-                                              const double,                       \
-                                              const double,                       \
-                                              const double,                       \
-                                              const double,                       \
-                                              const double,                       \
-                                              const Tensor<1, dim> &);
+#define INSTANTIATE(dim)                                              \
+  template double external_work_rate(const SimulationParts<dim> &,    \
+                                     const Assembly::AssemblyState &, \
+                                     const VectorType &);
     INSTANTIATE(2)
     INSTANTIATE(3)
 #undef INSTANTIATE

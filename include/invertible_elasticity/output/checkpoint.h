@@ -1,6 +1,8 @@
 #ifndef invertible_elasticity_output_checkpoint_h
 #define invertible_elasticity_output_checkpoint_h
 
+#include <invertible_elasticity/postprocessing/energy_account.h>
+
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/tensor.h>
 #include <deal.II/lac/trilinos_vector.h>
@@ -21,7 +23,7 @@ namespace InvertibleElasticity
      * What a run needs to continue from a step as if it had not stopped:
      * the displacement and velocity (in the checkpoint's files), the step,
      * the time and the next step size (after halvings), the energy
-     * bookkeeping, and the output series so far. The mesh is not stored:
+     * account, and the output series so far. The mesh is not stored:
      * it is rebuilt from the same parameter file, and the vectors are
      * stored per rank in the order of the locally owned DoFs, so a restart
      * needs the same parameter file and the same number of ranks (both
@@ -43,8 +45,9 @@ namespace InvertibleElasticity
       unsigned int step      = 0;
       double       time      = 0.;
       double       next_step = 0.;
-      double       work = 0., dissipation = 0., initial_total = 0.;
-      Tensor<1, 3> initial_momentum;
+      /// The energy account (keys work, dissipation, initial_total and
+      /// initial_momentum of the header).
+      Postprocessing::EnergyAccount energy;
       /// The step and time of the last fields written (the output schedule
       /// goes on from there).
       unsigned int last_field_step = 0;

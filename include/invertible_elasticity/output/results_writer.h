@@ -1,9 +1,9 @@
 #ifndef invertible_elasticity_output_results_writer_h
 #define invertible_elasticity_output_results_writer_h
 
-#include <invertible_elasticity/assembly/assembler.h>
 #include <invertible_elasticity/output/checkpoint.h>
 #include <invertible_elasticity/output/folder_lock.h>
+#include <invertible_elasticity/postprocessing/state_summary.h>
 #include <invertible_elasticity/solid/elastic_solid.h>
 
 #include <deal.II/base/timer.h>
@@ -19,20 +19,6 @@ namespace InvertibleElasticity
   {
     using namespace dealii;
     using Solid::VectorType;
-
-    /// Reduced quantities of a state, for the progress line, the
-    /// statistics and the output.
-    struct StateSummary
-    {
-      double elastic_energy = 0.;
-      /// Cells with J <= 0 at a quadrature point.
-      unsigned int inverted_cells = 0;
-      /// Cells with J <= 0 at a vertex (a hexahedron can be inverted at a
-      /// corner with J > 0 at all its Gauss points).
-      unsigned int inverted_at_vertices = 0;
-      unsigned int n_cells              = 0;
-      double       min_J                = 0.;
-    };
 
     /// One row of statistics.csv (besides the StateSummary).
     struct StepRecord
@@ -57,9 +43,9 @@ namespace InvertibleElasticity
 
     /**
      * The results folder and what goes into it: VTU/PVTU per output step
-     * with a PVD series (displacement, velocity, and per cell J, signed
-     * singular values, inverted flag, energy density, material id, rank),
-     * statistics.csv, probes.csv. Everything is written into
+     * with a PVD series (displacement, velocity, and the cell fields of
+     * Postprocessing::CellFields), statistics.csv, probes.csv; what is
+     * written is computed by the Postprocessor. Everything is written into
      * FOLDER.partial and renamed to FOLDER by publish(); an existing
      * folder is replaced only if it holds a statistics.csv (an earlier
      * run's results). File-system work is done on rank 0, which tells the
@@ -100,25 +86,13 @@ namespace InvertibleElasticity
         return statistics_row_crc;
       }
 
-      /// The summary of the state summarize() saw last (the final state
-      /// once a stepper has finished).
-      const StateSummary &
-      final_summary() const
-      {
-        return latest_summary;
-      }
-
       /// The fields written so far (time, .pvtu file).
       const std::vector<std::pair<double, std::string>> &
       written_fields() const;
 
-      /// The summary of @p u; with @p fill_cell_data also the cell fields
-      /// of the next write_fields().
-      StateSummary
-      summarize(const VectorType &u, const bool fill_cell_data);
-
       void
-      write_statistics(const StepRecord &record, const StateSummary &summary);
+      write_statistics(const StepRecord                   &record,
+                       const Postprocessing::StateSummary &summary);
 
       /// Whether the fields are due at @p step, time @p t (every Output
       /// interval steps, or every Output time interval of time).
@@ -126,19 +100,20 @@ namespace InvertibleElasticity
       fields_due(const unsigned int step, const double t) const;
 
       /// The fields of @p u (and @p v, if given) at @p step and time @p t,
-      /// with the cell data of the last summarize(u, true).
+      /// with the cell fields @p cells.
       void
-      write_fields(const unsigned int step,
-                   const double       t,
-                   const VectorType  &u,
-                   const VectorType  *v);
+      write_fields(const unsigned int                step,
+                   const double                      t,
+                   const VectorType                 &u,
+                   const VectorType                 *v,
+                   const Postprocessing::CellFields &cells);
 
-      /// Displacement and velocity at the probe points, one row per call.
+      /// The rows of probes.csv at @p step, time @p t: one per probe, with
+      /// its 3 dim + 1 @p values (Postprocessor::probe_values()).
       void
-      write_probes(const unsigned int step,
-                   const double       t,
-                   const VectorType  &u,
-                   const VectorType  *v);
+      write_probes(const unsigned int         step,
+                   const double               t,
+                   const std::vector<double> &values);
 
       /// The step and time of the last write_fields()
       /// (invalid_unsigned_int: none).
@@ -164,40 +139,10 @@ namespace InvertibleElasticity
       unsigned int  last_step = numbers::invalid_unsigned_int;
       double        last_time = 0.;
       VectorType    ghosted;
-      Vector<float> cell_J, cell_inverted, cell_energy_density, cell_material,
-        cell_rank;
-      std::vector<Vector<float>> cell_singular_values;
-      /// The locally owned cell and its reference point of each probe
-      /// found on this rank.
-      std::vector<
-        std::pair<typename DoFHandler<dim>::active_cell_iterator, Point<dim>>>
-                                probe_cells;
-      std::vector<unsigned int> probe_index;
-      StateSummary              latest_summary;
-      std::uint64_t             statistics_row_crc = 0;
+      std::uint64_t statistics_row_crc = 0;
       /// Rank 0's lock of the Output folder, from lock_folder() on.
       FolderLock folder_lock;
     };
-
-    /**
-     * Print the final state: time, energy, inverted cells, min J, the
-     * reaction force on each Dirichlet subsection (the raw residual of
-     * @p assembler summed over its DoFs, per prescribed component), and,
-     * if Output/Reference displacement is set, the largest nodal error.
-     */
-    /// "3 of 64 cells are inverted at their quadrature points and 5 at a
-    /// vertex".
-    std::string
-    inverted_verdict(const StateSummary &summary);
-
-    template <int dim>
-    void
-    report_final_state(const Solid::ElasticSolid<dim> &solid,
-                       const Assembly::Assembler<dim> &assembler,
-                       const Assembly::AssemblyState  &state,
-                       const StateSummary             &summary,
-                       const std::vector<std::string> &extra_lines,
-                       std::ostream                   &out);
   } // namespace Output
 } // namespace InvertibleElasticity
 

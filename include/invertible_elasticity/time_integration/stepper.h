@@ -4,6 +4,7 @@
 #include <invertible_elasticity/assembly/assembler.h>
 #include <invertible_elasticity/assembly/terms.h>
 #include <invertible_elasticity/output/results_writer.h>
+#include <invertible_elasticity/postprocessing/postprocessor.h>
 #include <invertible_elasticity/solid/elastic_solid.h>
 #include <invertible_elasticity/solver/nonlinear_solvers.h>
 #include <invertible_elasticity/solver/tangent_solver.h>
@@ -37,6 +38,7 @@ namespace InvertibleElasticity
       const Assembly::Assembler<dim>            &load_assembler;
       Solver::TangentSolver                     &tangent_solver;
       Output::ResultsWriter<dim>                &writer;
+      Postprocessing::Postprocessor<dim>        &postprocessor;
       TimerOutput                               &timer;
       ConditionalOStream                        &pcout;
       const Assembly::MassMatrix<dim>           *mass;
@@ -148,7 +150,9 @@ namespace InvertibleElasticity
      * KINSOL from the scheme's first guess; a step that fails is retried
      * with half the step, up to `Maximum step halvings` times in a row
      * (then SolverFailure: exit status 4, the last converged state in
-     * FOLDER.partial); after a success the step grows back by 2.
+     * FOLDER.partial); after a success the step grows back by 2. Each
+     * accepted step adds its work and dissipation to the StepReporter's
+     * energy account, which reports it.
      */
     template <int dim>
     class IncrementalStepper
@@ -158,8 +162,8 @@ namespace InvertibleElasticity
       virtual ~IncrementalStepper() = default;
 
       /// Run from @p u (and @p v, dynamic schemes) to the end time; from
-      /// the step, time and bookkeeping of @p restart if given (then u and
-      /// v are its state).
+      /// the step, time and energy account of @p restart if given (then u
+      /// and v are its state).
       void
       run(VectorType &u, VectorType &v, const Output::Checkpoint *restart);
 
@@ -182,12 +186,6 @@ namespace InvertibleElasticity
       VectorType u_n, v_n;
     };
 
-    /// "linear momentum: x .. y .. (change since t = 0: ..)" for the final
-    /// report.
-    template <int dim>
-    std::string
-    momentum_line(const Tensor<1, dim> &initial, const Tensor<1, dim> &final);
-
     /**
      * The rate of work on @p w of the loads and of the Dirichlet boundaries
      * at @p state: \f$f_{ext}(t)\cdot w + r_c\cdot w_c\f$ with the raw
@@ -199,24 +197,6 @@ namespace InvertibleElasticity
     external_work_rate(const SimulationParts<dim>    &parts,
                        const Assembly::AssemblyState &state,
                        const VectorType              &w);
-
-    /// The checkpoint of a step (the output series from the writer).
-    template <int dim>
-    Output::Checkpoint
-    make_checkpoint(const SimulationParts<dim> &parts,
-                    const unsigned int          step,
-                    const double                time,
-                    const double                next_step,
-                    const double                work,
-                    const double                dissipation,
-                    const double                initial_total,
-                    const Tensor<1, dim>       &initial_momentum);
-
-    /// "energy balance: kinetic .., work .., dissipated .., balance error .."
-    std::string
-    energy_balance_line(const Output::StepRecord &record,
-                        const double              work,
-                        const double              dissipation);
 
     /// The name of @p scheme in checkpoints.
     std::string
