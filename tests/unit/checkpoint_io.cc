@@ -63,29 +63,29 @@ namespace
   sample_checkpoint()
   {
     Checkpoint c;
-    c.scheme              = "backward euler";
-    c.n_ranks             = Utilities::MPI::n_mpi_processes(communicator);
-    c.n_dofs              = n_dofs;
-    c.step                = 17;
-    c.time                = 0.1 + 0.2; // 17 digits to round-trip
-    c.next_step           = 1. / 3.;
-    c.work                = -0.;
-    c.dissipation         = 1e300;
-    c.initial_total       = -2.5e-7;
-    c.initial_momentum[0] = 1. / 7.;
-    c.initial_momentum[1] = -1e-300;
-    c.initial_momentum[2] = 0.;
-    c.last_field_step     = 16;
-    c.last_field_time     = 0.25;
-    c.pvd_records         = {{0., "solution_000.pvtu"},
-                             {0.125, "solution_008.pvtu"},
-                             {0.25, "a name with spaces.pvtu"}};
-    c.physics             = {"Dimension = 3",
-                             "Material/Model = neo_hookean",
-                             "Loading/Body force = 0; 0; -9.81*t"};
-    c.statistics_row      = Output::crc64("17,0.3,...\n");
-    c.time_anchor         = 0.125;
-    c.uniform_steps       = 9;
+    c.scheme               = "backward euler";
+    c.n_ranks              = Utilities::MPI::n_mpi_processes(communicator);
+    c.n_dofs               = n_dofs;
+    c.step                 = 17;
+    c.time                 = 0.1 + 0.2; // 17 digits to round-trip
+    c.next_step            = 1. / 3.;
+    c.energy.work          = -0.;
+    c.energy.dissipation   = 1e300;
+    c.energy.initial_total = -2.5e-7;
+    c.energy.initial_momentum[0] = 1. / 7.;
+    c.energy.initial_momentum[1] = -1e-300;
+    c.energy.initial_momentum[2] = 0.;
+    c.last_field_step            = 16;
+    c.last_field_time            = 0.25;
+    c.pvd_records                = {{0., "solution_000.pvtu"},
+                                    {0.125, "solution_008.pvtu"},
+                                    {0.25, "a name with spaces.pvtu"}};
+    c.physics                    = {"Dimension = 3",
+                                    "Material/Model = neo_hookean",
+                                    "Loading/Body force = 0; 0; -9.81*t"};
+    c.statistics_row             = Output::crc64("17,0.3,...\n");
+    c.time_anchor                = 0.125;
+    c.uniform_steps              = 9;
     return c;
   }
 
@@ -111,13 +111,14 @@ namespace
     check(a.step == b.step, "step");
     check(same_bits(a.time, b.time), "time");
     check(same_bits(a.next_step, b.next_step), "next_step");
-    check(same_bits(a.work, b.work), "work");
-    check(same_bits(a.dissipation, b.dissipation), "dissipation");
-    check(same_bits(a.initial_total, b.initial_total), "initial_total");
+    check(same_bits(a.energy.work, b.energy.work), "work");
+    check(same_bits(a.energy.dissipation, b.energy.dissipation), "dissipation");
+    check(same_bits(a.energy.initial_total, b.energy.initial_total),
+          "initial_total");
     bool momentum = true;
     for (unsigned int i = 0; i < 3; ++i)
-      momentum =
-        momentum && same_bits(a.initial_momentum[i], b.initial_momentum[i]);
+      momentum = momentum && same_bits(a.energy.initial_momentum[i],
+                                       b.energy.initial_momentum[i]);
     check(momentum, "initial_momentum");
     check(a.last_field_step == b.last_field_step, "last_field_step");
     check(same_bits(a.last_field_time, b.last_field_time), "last_field_time");
