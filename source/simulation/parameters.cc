@@ -16,19 +16,22 @@ namespace InvertibleElasticity
       // The printed order of the sections (ParameterHandler prints in the
       // order of first declaration): create them empty, in this order,
       // before the parts fill them.
-      for (const std::string section : {"Geometry",
-                                        "Material",
-                                        "Finite element",
-                                        "Material 1",
-                                        "Material 2",
-                                        "Material 3",
-                                        "Boundary conditions",
-                                        "Loading",
-                                        "Initial state",
-                                        "Time integration",
-                                        "Nonlinear solver",
-                                        "Linear solver",
-                                        "Output"})
+      std::vector<std::string> sections = {"Geometry",
+                                           "Material",
+                                           "Finite element"};
+      for (unsigned int k = 1;
+           k <= Material::MaterialAssignment::max_extra_materials;
+           ++k)
+        sections.push_back("Material " + std::to_string(k));
+      for (const char *section : {"Boundary conditions",
+                                  "Loading",
+                                  "Initial state",
+                                  "Time integration",
+                                  "Nonlinear solver",
+                                  "Linear solver",
+                                  "Output"})
+        sections.push_back(section);
+      for (const auto &section : sections)
         {
           prm.enter_subsection(section);
           prm.leave_subsection();
