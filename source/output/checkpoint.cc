@@ -496,7 +496,8 @@ namespace InvertibleElasticity
     write_checkpoint(const std::string &folder,
                      const Checkpoint  &checkpoint,
                      const VectorType  &u,
-                     const VectorType  &v)
+                     const VectorType  &v,
+                     const VectorType  *a)
     {
       const MPI_Comm     communicator = u.get_mpi_communicator();
       const unsigned int rank = Utilities::MPI::this_mpi_process(communicator);
@@ -532,8 +533,8 @@ namespace InvertibleElasticity
         }
       agree(communicator, failure);
 
-      // The owned entries of u and v, in the order of the owned DoFs, after
-      // a fixed head, with the CRC of both at the end.
+      // The owned entries of u and v (and a), in the order of the owned
+      // DoFs, after a fixed head, with the CRC of all at the end.
       std::uint64_t vector_crc = 0;
       {
         const IndexSet owned = u.locally_owned_elements();
@@ -547,8 +548,12 @@ namespace InvertibleElasticity
         head.step     = checkpoint.step;
         head.n_owned  = owned.n_elements();
         std::string bytes(reinterpret_cast<const char *>(&head), sizeof(head));
-        bytes.reserve(sizeof(head) + 16 * owned.n_elements() + 8);
-        for (const VectorType *x : {&u, &v})
+        std::vector<const VectorType *> vectors{&u, &v};
+        if (a != nullptr)
+          vectors.push_back(a);
+        bytes.reserve(sizeof(head) + 8 * vectors.size() * owned.n_elements() +
+                      8);
+        for (const VectorType *x : vectors)
           for (const auto dof : owned)
             {
               const double value = (*x)[dof];
@@ -629,9 +634,11 @@ namespace InvertibleElasticity
 
     void
     read_checkpoint(const std::string &folder,
+                    const std::string &scheme,
                     Checkpoint        &checkpoint,
                     VectorType        &u,
-                    VectorType        &v)
+                    VectorType        &v,
+                    VectorType        *a)
     {
       const MPI_Comm     communicator = u.get_mpi_communicator();
       const unsigned int rank = Utilities::MPI::this_mpi_process(communicator);
@@ -805,13 +812,20 @@ namespace InvertibleElasticity
                          " degrees of freedom, this parameter file makes " +
                          std::to_string(u.size()) +
                          ": restart with the parameter file of the run.");
+      if (checkpoint.scheme != scheme)
+        throw InputError(where + "the checkpoint was written by Scheme " +
+                         checkpoint.scheme + ", the parameter file asks for " +
+                         scheme + ".");
 
       // Each rank its vector file: the exact size, the head, the CRC, and
       // the CRC the header lists.
-      const auto        file  = vector_file(directory, rank);
-      const IndexSet    owned = u.locally_owned_elements();
+      const auto                file  = vector_file(directory, rank);
+      const IndexSet            owned = u.locally_owned_elements();
+      std::vector<VectorType *> vectors{&u, &v};
+      if (a != nullptr)
+        vectors.push_back(a);
       const std::size_t expected =
-        sizeof(VectorFileHead) + 16 * owned.n_elements() + 8;
+        sizeof(VectorFileHead) + 8 * vectors.size() * owned.n_elements() + 8;
       std::string bytes;
       failure = read_regular_file(file, bytes, expected);
       if (failure.empty() && bytes.size() != expected)
@@ -842,7 +856,7 @@ namespace InvertibleElasticity
           else
             {
               std::size_t k = sizeof(head);
-              for (VectorType *x : {&u, &v})
+              for (VectorType *x : vectors)
                 for (const auto dof : owned)
                   {
                     double value;
@@ -859,8 +873,8 @@ namespace InvertibleElasticity
         if (!f.empty())
           throw InputError(where + "damaged checkpoint: " + f +
                            "; restart from another folder or run again.");
-      u.compress(VectorOperation::insert);
-      v.compress(VectorOperation::insert);
+      for (VectorType *x : vectors)
+        x->compress(VectorOperation::insert);
     }
 
 

@@ -135,8 +135,8 @@ namespace InvertibleElasticity
 
       if (!solid.initial_state.velocity.empty() && !dynamic)
         throw InputError("Initial state/Velocity: needs a dynamic "
-                         "Time integration/Scheme (backward euler or "
-                         "ida); static has no velocity.");
+                         "Time integration/Scheme (backward euler, newmark, "
+                         "generalized alpha or ida); static has no velocity.");
 
       nonlinear.parse_parameters(prm);
       const bool any_ife = solid.materials.any_ife();
@@ -222,8 +222,9 @@ namespace InvertibleElasticity
       // backward Euler divides them by the step.
       const double max_modulus = solid.materials.max_youngs_modulus();
       const auto  &ti          = time_integration;
-      const bool   backward_euler =
-        (ti.scheme == TimeIntegration::Scheme::backward_euler);
+      // The minimizing dynamic schemes divide by the step (and Newmark's
+      // by beta dt^2).
+      const bool   backward_euler = ti.incremental_dynamic();
       const double smallest_step =
         std::ldexp(ti.time_step,
                    -static_cast<int>(nonlinear.max_step_halvings));
@@ -251,7 +252,8 @@ namespace InvertibleElasticity
           "other units.");
       if (backward_euler)
         {
-          const double inertia = max_density / (smallest_step * smallest_step);
+          const double inertia =
+            max_density * ti.inertia_factor() / (smallest_step * smallest_step);
           if (!(inertia <= limit))
             throw InputError(
               "Time integration/Time step: Density / (Time step / 2^" +

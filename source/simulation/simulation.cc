@@ -9,6 +9,7 @@
 #include <invertible_elasticity/solid/elastic_solid.h>
 #include <invertible_elasticity/time_integration/backward_euler_stepper.h>
 #include <invertible_elasticity/time_integration/ida_stepper.h>
+#include <invertible_elasticity/time_integration/newmark_stepper.h>
 #include <invertible_elasticity/time_integration/quasi_static_stepper.h>
 
 #include <deal.II/base/conditional_ostream.h>
@@ -177,9 +178,16 @@ namespace InvertibleElasticity
               std::make_shared<Assembly::DampingTerm<dim>>(*damping));
           }
 
-        Solid::VectorType u, v;
+        Solid::VectorType u, v, acceleration;
         solid->reinit_vector(u);
         solid->reinit_vector(v);
+        // Newmark and generalized alpha carry an acceleration from step to
+        // step (and in their checkpoints).
+        const bool second_order =
+          (time_axis.scheme == Scheme::newmark ||
+           time_axis.scheme == Scheme::generalized_alpha);
+        if (second_order)
+          solid->reinit_vector(acceleration);
         solid->initial_displacement(u);
         if (time_axis.dynamic())
           solid->initial_velocity(v);
@@ -211,14 +219,12 @@ namespace InvertibleElasticity
         if (!restart_folder.empty())
           {
             restart = std::make_unique<Output::Checkpoint>();
-            Output::read_checkpoint(restart_folder, *restart, u, v);
-            if (restart->scheme != scheme_name(time_axis.scheme))
-              throw InputError("--restart " + restart_folder +
-                               ": the checkpoint was written by Scheme " +
-                               restart->scheme +
-                               ", the parameter file asks "
-                               "for " +
-                               scheme_name(time_axis.scheme) + ".");
+            Output::read_checkpoint(restart_folder,
+                                    scheme_name(time_axis.scheme),
+                                    *restart,
+                                    u,
+                                    v,
+                                    second_order ? &acceleration : nullptr);
             Output::check_same_problem(*restart,
                                        parameters.physics,
                                        restart_folder);
@@ -262,6 +268,14 @@ namespace InvertibleElasticity
             case Scheme::ida:
               IdaStepper<dim>(parts).run(u, v, restart.get());
               break;
+            case Scheme::newmark:
+              case Scheme::generalized_alpha: {
+                NewmarkStepper<dim> stepper(parts);
+                if (restart)
+                  stepper.set_acceleration(acceleration);
+                stepper.run(u, v, restart.get());
+                break;
+              }
           }
         // A run that fails the file's requirement keeps its results in
         // FOLDER.partial like any other failed run: only exit status 0

@@ -152,7 +152,8 @@ namespace InvertibleElasticity
                                          const VectorType  &v,
                                          const double       next_step,
                                          const double       time_anchor,
-                                         const unsigned int uniform_steps)
+                                         const unsigned int uniform_steps,
+                                         const VectorType  *acceleration)
     {
       const auto        &solid    = parts.solid;
       const unsigned int interval = parts.output.checkpoint_interval;
@@ -175,7 +176,8 @@ namespace InvertibleElasticity
       checkpoint.statistics_row  = writer.last_statistics_row();
       checkpoint.time_anchor     = time_anchor;
       checkpoint.uniform_steps   = uniform_steps;
-      Output::write_checkpoint(writer.partial_folder(), checkpoint, u, v);
+      Output::write_checkpoint(
+        writer.partial_folder(), checkpoint, u, v, acceleration);
     }
 
 

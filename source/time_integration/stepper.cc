@@ -42,6 +42,10 @@ namespace InvertibleElasticity
             return "backward_euler";
           case Scheme::ida:
             return "ida";
+          case Scheme::newmark:
+            return "newmark";
+          case Scheme::generalized_alpha:
+            return "generalized_alpha";
         }
       return "";
     }
@@ -187,10 +191,26 @@ namespace InvertibleElasticity
                                       const VectorType *previous,
                                       const VectorType *inertial_guess)
     {
-      time    = t;
-      dt      = step;
-      u_n     = previous;
-      u_tilde = inertial_guess;
+      set_step(t, step * step, step, inertial_guess, previous, nullptr);
+    }
+
+
+
+    template <int dim>
+    void
+    IncrementalProblem<dim>::set_step(const double      t,
+                                      const double      mass_divisor_,
+                                      const double      damping_divisor_,
+                                      const VectorType *inertial_guess,
+                                      const VectorType *velocity_origin,
+                                      const VectorType *velocity_base)
+    {
+      time            = t;
+      mass_divisor    = mass_divisor_;
+      damping_divisor = damping_divisor_;
+      x_a             = inertial_guess;
+      x_v             = velocity_origin;
+      v_b             = velocity_base;
     }
 
 
@@ -204,14 +224,16 @@ namespace InvertibleElasticity
       Assembly::AssemblyState state;
       state.displacement = &u;
       state.time         = time;
-      if (dt > 0)
+      if (mass_divisor > 0)
         {
           acceleration = u;
-          acceleration -= *u_tilde;
-          acceleration /= dt * dt;
+          acceleration -= *x_a;
+          acceleration /= mass_divisor;
           velocity = u;
-          velocity -= *u_n;
-          velocity /= dt;
+          velocity -= *x_v;
+          velocity /= damping_divisor;
+          if (v_b != nullptr)
+            velocity += *v_b;
           state.acceleration = &acceleration;
           state.velocity     = &velocity;
         }
@@ -244,9 +266,10 @@ namespace InvertibleElasticity
     {
       TimerOutput::Scope        scope(parts.timer, "assembly: energy");
       Assembly::AssemblyRequest request;
-      request.energy              = true;
-      request.mass_coefficient    = dt > 0 ? 1. / (dt * dt) : 0.;
-      request.damping_coefficient = dt > 0 ? 1. / dt : 0.;
+      request.energy           = true;
+      request.mass_coefficient = mass_divisor > 0 ? 1. / mass_divisor : 0.;
+      request.damping_coefficient =
+        mass_divisor > 0 ? 1. / damping_divisor : 0.;
       Assembly::AssemblyOutput output;
       const bool               defined =
         parts.assembler.assemble(request, state_at(u, a, w), output);
@@ -298,8 +321,8 @@ namespace InvertibleElasticity
     {
       last_u = u;
       tangent.setup(state_at(u, a, w),
-                    dt > 0 ? 1. / (dt * dt) : 0.,
-                    dt > 0 ? 1. / dt : 0.,
+                    mass_divisor > 0 ? 1. / mass_divisor : 0.,
+                    mass_divisor > 0 ? 1. / damping_divisor : 0.,
                     projected);
     }
 
@@ -377,6 +400,7 @@ namespace InvertibleElasticity
         }
       else
         {
+          start(u, v);
           reporter.start(v);
           reporter.report_initial_state(u, v);
         }
@@ -462,20 +486,20 @@ namespace InvertibleElasticity
           dt = std::min(2 * dt_try, time_axis.time_step);
 
           // The step's work of the loads and the boundaries (f . du) and
-          // its dissipation (dt v.Cv with the step's velocity).
+          // its dissipation (dt v.Cv with the step's mean velocity du/dt:
+          // exact for the average acceleration rule on linear problems).
+          end_step(time, dt_try, u, v);
           increment = u;
           increment -= u_n;
           solid.reinit_vector(a);
           solid.reinit_vector(w);
           reporter.account.add_work(
-            external_work_rate(parts, problem.state_at(u, a, w), increment));
-          if (inertia)
+            external_work_rate(parts, end_state(time, u, v, a, w), increment));
+          if (inertia && parts.damping != nullptr && !parts.damping->is_zero())
             {
-              v = increment;
-              v /= dt_try;
-              if (parts.damping != nullptr && !parts.damping->is_zero())
-                reporter.account.add_dissipation(
-                  dt_try * parts.damping->norm_squared(v));
+              increment /= dt_try;
+              reporter.account.add_dissipation(
+                dt_try * parts.damping->norm_squared(increment));
             }
 
           Output::StepRecord record;
@@ -490,7 +514,8 @@ namespace InvertibleElasticity
                    << std::setw(4) << result.linear_iterations;
           reporter.report(
             record, u, v, time_axis.at_end(time), false, wall, progress.str());
-          reporter.checkpoint_if_due(u, v, dt, anchor, n_uniform);
+          reporter.checkpoint_if_due(
+            u, v, dt, anchor, n_uniform, checkpoint_vector());
         }
 
       std::vector<std::string> lines;
@@ -499,7 +524,54 @@ namespace InvertibleElasticity
                         std::to_string(problem.n_projected_tangents));
       solid.reinit_vector(a);
       solid.reinit_vector(w);
-      reporter.finish(problem.state_at(u, a, w), v, lines);
+      reporter.finish(end_state(time, u, v, a, w), v, lines);
+    }
+
+
+
+    template <int dim>
+    void
+    IncrementalStepper<dim>::start(const VectorType &, const VectorType &)
+    {}
+
+
+
+    template <int dim>
+    void
+    IncrementalStepper<dim>::end_step(const double,
+                                      const double dt,
+                                      VectorType  &u,
+                                      VectorType  &v)
+    {
+      if (!dynamic())
+        return;
+      v = u;
+      v -= u_n;
+      v /= dt;
+    }
+
+
+
+    template <int dim>
+    Assembly::AssemblyState
+    IncrementalStepper<dim>::end_state(const double,
+                                       const VectorType &u,
+                                       const VectorType &,
+                                       VectorType &a,
+                                       VectorType &w) const
+    {
+      // The problem still has the last step (or, after a restart with no
+      // step left, no step: a static state).
+      return problem.state_at(u, a, w);
+    }
+
+
+
+    template <int dim>
+    const VectorType *
+    IncrementalStepper<dim>::checkpoint_vector() const
+    {
+      return nullptr;
     }
 
 

@@ -16,7 +16,8 @@ namespace InvertibleElasticity
       prm.declare_entry(
         "Scheme",
         "static",
-        Patterns::Selection("static|backward euler|ida"),
+        Patterns::Selection(
+          "static|backward euler|ida|newmark|generalized alpha"),
         "static: quasi-static load stepping (no inertia; t is a pseudo-time "
         "and the expressions are evaluated at the end of each load step). "
         "backward euler: implicit Euler as the minimization of the "
@@ -24,7 +25,13 @@ namespace InvertibleElasticity
         "damping), with the energy Newton, line search and step halving of "
         "the static scheme (the robust choice for inverted starts). ida: "
         "SUNDIALS IDA, variable-order variable-step BDF on u' = v, M v' + C "
-        "v + f_int(u) = f_ext(t).");
+        "v + f_int(u) = f_ext(t). newmark: Newmark's scheme (subsection "
+        "Newmark; average acceleration by default: second order, no "
+        "numerical dissipation) and generalized alpha: Chung and Hulbert's "
+        "(subsection Generalized alpha: second order, high frequencies "
+        "damped to the spectral radius at infinity), both as the "
+        "minimization of an incremental potential with the energy Newton, "
+        "line search and step halving of backward euler.");
       prm.declare_entry("End time",
                         "",
                         Patterns::Anything(),
@@ -64,6 +71,36 @@ namespace InvertibleElasticity
                         "0",
                         Patterns::Double(0),
                         "b in C = a M + b K0, in s.");
+      prm.enter_subsection("Newmark");
+      prm.declare_entry("Beta",
+                        "0.25",
+                        Patterns::Double(0, 1),
+                        "beta in u_n+1 = u_n + dt v_n + dt^2 ((1/2 - beta) "
+                        "a_n + beta a_n+1); > 0. 1/4 with Gamma 1/2: the "
+                        "average acceleration (trapezoidal) rule, "
+                        "unconditionally stable and without numerical "
+                        "dissipation. Unconditionally stable for 2 beta >= "
+                        "Gamma >= 1/2; beta < Gamma/2 is stable only below "
+                        "a step limit (1/6: linear acceleration).");
+      prm.declare_entry("Gamma",
+                        "0.5",
+                        Patterns::Double(0.5, 1),
+                        "gamma in v_n+1 = v_n + dt ((1 - gamma) a_n + gamma "
+                        "a_n+1); 1/2: second order; > 1/2 damps (first "
+                        "order).");
+      prm.leave_subsection();
+      prm.enter_subsection("Generalized alpha");
+      prm.declare_entry("Spectral radius at infinity",
+                        "0.8",
+                        Patterns::Double(0, 1),
+                        "rho_inf in [0, 1]: how much of a mode whose period "
+                        "is far shorter than the step survives a step (1: "
+                        "none is damped, the midpoint rule; 0: "
+                        "annihilated in one step). Chung and Hulbert's "
+                        "alpha_m = (2 rho_inf - 1)/(rho_inf + 1), alpha_f = "
+                        "rho_inf/(rho_inf + 1), gamma = 1/2 - alpha_m + "
+                        "alpha_f, beta = (1 - alpha_m + alpha_f)^2/4.");
+      prm.leave_subsection();
       prm.enter_subsection("IDA");
       prm.declare_entry("Relative tolerance",
                         "1e-6",
@@ -189,7 +226,10 @@ namespace InvertibleElasticity
         parse_selection<Scheme>(prm.get("Scheme"),
                                 {{"static", Scheme::static_loading},
                                  {"backward euler", Scheme::backward_euler},
-                                 {"ida", Scheme::ida}},
+                                 {"ida", Scheme::ida},
+                                 {"newmark", Scheme::newmark},
+                                 {"generalized alpha",
+                                  Scheme::generalized_alpha}},
                                 "Time integration/Scheme");
       mass_matrix = parse_selection<Assembly::MassMatrixType>(
         prm.get("Mass matrix"),
@@ -206,8 +246,21 @@ namespace InvertibleElasticity
                          "must be a finite number >= 0.");
       if (!dynamic() && (mass_damping > 0 || stiffness_damping > 0))
         throw InputError("Time integration/Rayleigh mass coefficient: "
-                         "damping needs a dynamic Scheme (backward euler or "
-                         "ida); static has no velocity.");
+                         "damping needs a dynamic Scheme (backward euler, "
+                         "newmark, generalized alpha or ida); static has no "
+                         "velocity.");
+
+      prm.enter_subsection("Newmark");
+      newmark_beta  = prm.get_double("Beta");
+      newmark_gamma = prm.get_double("Gamma");
+      prm.leave_subsection();
+      if (scheme == Scheme::newmark && !(newmark_beta > 0))
+        throw InputError("Time integration/Newmark/Beta: must be positive "
+                         "(beta = 0, the explicit central difference, has no "
+                         "incremental potential to minimize).");
+      prm.enter_subsection("Generalized alpha");
+      spectral_radius = prm.get_double("Spectral radius at infinity");
+      prm.leave_subsection();
 
       prm.enter_subsection("IDA");
       ida_relative_tolerance = prm.get_double("Relative tolerance");

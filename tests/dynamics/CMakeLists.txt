@@ -4,7 +4,7 @@
 add_command_tests()
 
 find_program(PYTHON3_EXECUTABLE NAMES python3 HINTS /usr/bin)
-foreach(_check free_fall free_fall_2d free_fall_3d time_axis bar_period energy parallel restart rest_shape)
+foreach(_check free_fall free_fall_2d free_fall_3d time_axis bar_period energy parallel restart rest_shape second_order)
   set(_dir ${CMAKE_CURRENT_BINARY_DIR}/check_${_check})
   file(MAKE_DIRECTORY ${_dir})
   add_test(NAME dynamics/check_${_check}
@@ -12,7 +12,8 @@ foreach(_check free_fall free_fall_2d free_fall_3d time_axis bar_period energy p
       $<TARGET_FILE:invertible-elasticity> ${CMAKE_CURRENT_SOURCE_DIR} ${_check}
     WORKING_DIRECTORY ${_dir})
   set_tests_properties(dynamics/check_${_check} PROPERTIES TIMEOUT 600)
-  if(_check STREQUAL "parallel" OR _check STREQUAL "restart")
+  if(_check STREQUAL "parallel" OR _check STREQUAL "restart" OR
+     _check STREQUAL "second_order")
     set_tests_properties(dynamics/check_${_check} PROPERTIES PROCESSORS 2)
   endif()
 endforeach()

@@ -47,11 +47,35 @@ is violated:
                   published folder ends as it did; the IDA bar restarted
                   from step 200 agrees with an uninterrupted run to 1e-5 of
                   the amplitude (IDA starts afresh)
+  second_order    Newmark (average acceleration) and generalized alpha:
+                  (1) the cantilever of beam_bending.prm started in its
+                  first bending mode at 20, 40, 80 and 160 steps per period:
+                  the semi-discrete period (Richardson from the two finest)
+                  within 1 % of Euler-Bernoulli's 1.9576 s (shear and rotary
+                  inertia make the solid's 0.6 % longer); every Newmark
+                  period within 2e-4 of the trapezoidal rule's closed form
+                  T (W dt/2) / atan(W dt/2); the differences between
+                  successive refinements fall by 3.5-4.5x (second order),
+                  also for generalized alpha (rho_inf = 0.8); (2) the axial
+                  bar (bar_vibration.prm) over 10 periods at 40 steps per
+                  period: Newmark's total energy within 1e-6 of the initial
+                  one (balance error too), generalized alpha's below it;
+                  (3) the bar at dt = 100 periods (omega dt -> infinity):
+                  the geometric mean of the roots of the recurrence fitted
+                  to the tip velocity is rho_inf (0.5, 0.8, 1;
+                  Newmark: 1) to 1e-3; (4) restart: a run restarted from
+                  its checkpoint at step 20 ends at step 40 with the
+                  statistics and probes of an uninterrupted run, digit for
+                  digit, both schemes; (5) the
+                  bar on tetrahedra, 1 against 2 ranks (probes to 1e-10);
+                  (6) the spinning free body of momentum_free_body_tet_3d:
+                  its linear momentum changes by less than 1e-8
   rest_shape      the scattered cube (hex and tet) relaxes with damping
                   under backward Euler and IDA: no inverted cell, elastic
                   energy < 1e-6 of the initial, and the distances between
                   the corner probes are those of the reference cube to 1e-4
 """
+import csv
 import math
 import os
 import subprocess
@@ -421,10 +445,183 @@ def rest_shape():
                   "%.2e" % (label, error))
 
 
+def recurrence_radius(sequence):
+    """The spectral radius of the linear recurrence of lowest order (2 or
+    3) that SEQUENCE satisfies to 1e-8 (least squares): y[n+k] = c1
+    y[n+k-1] + ... + ck y[n]. Returned as |ck|^(1/k), the geometric mean of
+    the roots' moduli: insensitive to the splitting of a multiple root
+    (generalized alpha's roots all tend to -rho_inf), and equal to the
+    radius where all roots have the same modulus."""
+    scale = max(abs(y) for y in sequence)
+    y = [x / scale for x in sequence]
+    for k in (2, 3):
+        rows = [y[n:n + k][::-1] + [y[n + k]] for n in range(len(y) - k)]
+        # The normal equations by Gaussian elimination with pivoting.
+        a = [[sum(r[i] * r[j] for r in rows) for j in range(k + 1)]
+             for i in range(k)]
+        for i in range(k):
+            p = max(range(i, k), key=lambda m: abs(a[m][i]))
+            a[i], a[p] = a[p], a[i]
+            for m in range(i + 1, k):
+                f = a[m][i] / a[i][i]
+                a[m] = [x - f * z for x, z in zip(a[m], a[i])]
+        c = [0.] * k
+        for i in reversed(range(k)):
+            c[i] = (a[i][k] - sum(a[i][j] * c[j] for j in range(i + 1, k))) \
+                / a[i][i]
+        residual = math.sqrt(sum((sum(ci * r[i] for i, ci in enumerate(c)) -
+                                  r[k]) ** 2 for r in rows))
+        size = math.sqrt(sum(r[k] ** 2 for r in rows))
+        if residual <= 1e-8 * size or k == 3:
+            return abs(c[-1]) ** (1. / k), k
+
+
+def second_order():
+    beam_theory = 2 * math.pi / (1.8751 ** 2 * math.sqrt(1e6 * 0.01 / 12e3))
+    alpha = "subsection Time integration\n  subsection Generalized alpha\n" \
+        "    set Spectral radius at infinity = %s\n  end\nend\n"
+
+    # (1) The first bending period under step refinement.
+    periods = {}
+    for scheme in ("newmark", "generalized alpha"):
+        for n in (20, 40, 80, 160):
+            folder = "beam_%s_%d" % (scheme.split()[0], n)
+            path = prm("beam_bending.prm", folder, Scheme=scheme,
+                       Time_step=repr(beam_theory / n))
+            if scheme != "newmark":
+                open(path, "a").write(alpha % "0.8")
+            run(path)
+            rows = table(folder, "probes.csv")
+            crossings = [t for t in crossing_times(rows[1:], "u_y")
+                         if t > 1e-6]
+            periods[scheme, n] = crossings[1]
+    p = periods
+    semi = p["newmark", 160] - (p["newmark", 80] - p["newmark", 160]) / 3
+    check(abs(semi - beam_theory) < 0.01 * beam_theory,
+          "Newmark: the semi-discrete first bending period %.5f s against "
+          "Euler-Bernoulli's %.5f s (%+.2f %%)"
+          % (semi, beam_theory, 100 * (semi - beam_theory) / beam_theory))
+    for n in (20, 40, 80, 160):
+        x = math.pi * (beam_theory / n) / semi
+        closed = semi * x / math.atan(x)
+        check(abs(p["newmark", n] - closed) < 2e-4 * closed,
+              "Newmark, %3d steps per period: period %.6f s, the "
+              "trapezoidal rule's %.6f s (%+.1e)"
+              % (n, p["newmark", n], closed,
+                 (p["newmark", n] - closed) / closed))
+    for scheme in ("newmark", "generalized alpha"):
+        ratios = [(p[scheme, n] - p[scheme, 2 * n]) /
+                  (p[scheme, 2 * n] - p[scheme, 4 * n]) for n in (20, 40)]
+        check(all(3.5 < r < 4.5 for r in ratios),
+              "%s: the period's error falls by %.2f and %.2f per halving "
+              "of the step (second order: 4)" % (scheme, ratios[0],
+                                                 ratios[1]))
+
+    # (2) Energy over 10 periods of the axial bar (T = 0.04 s).
+    for scheme in ("newmark", "generalized alpha"):
+        folder = "bar_" + scheme.split()[0]
+        run(prm("bar_vibration.prm", folder, Scheme=scheme, End_time="0.4",
+                Time_step="1e-3"))
+        rows = table(folder, "statistics.csv")
+        total = [r["kinetic_energy"] + r["elastic_energy"] for r in rows]
+        drift = max(abs(e - total[0]) for e in total) / total[0]
+        balance = max(abs(r["energy_balance_error"]) for r in rows) / total[0]
+        if scheme == "newmark":
+            check(drift < 1e-6 and balance < 1e-6,
+                  "Newmark, 10 periods of the bar at 40 steps per period: "
+                  "max |E - E0| / E0 = %.1e, max |balance error| / E0 = "
+                  "%.1e (< 1e-6)" % (drift, balance))
+        else:
+            check(total[-1] < total[0] * (1 - 1e-5),
+                  "generalized alpha (rho_inf 0.8): E(end) / E0 = %.6f "
+                  "(numerical dissipation)" % (total[-1] / total[0]))
+
+    # (3) The amplification as omega dt -> infinity.
+    tight = "subsection Nonlinear solver\n  set Absolute tolerance = " \
+        "1e-13\n  set Relative tolerance = 1e-12\nend\n"
+    for scheme, rho in (("generalized alpha", "0.5"),
+                        ("generalized alpha", "0.8"),
+                        ("generalized alpha", "1"), ("newmark", "1")):
+        folder = "infinity_%s_%s" % (scheme.split()[0], rho)
+        path = prm("bar_vibration.prm", folder, Scheme=scheme,
+                   End_time="40", Time_step="4")
+        if scheme != "newmark":
+            open(path, "a").write(alpha % rho)
+        open(path, "a").write(tight)
+        run(path)
+        rows = table(folder, "probes.csv")
+        measured, order = recurrence_radius([r["v_x"] for r in rows[1:]])
+        check(abs(measured - float(rho)) < 1e-3,
+              "%s, rho_inf %s, dt = 100 periods: measured spectral radius "
+              "%.5f (a recurrence of order %d)" % (scheme, rho, measured,
+                                                   order))
+
+    # (4) Restart identity: a run to step 30 with a checkpoint at step 20,
+    # restarted there and continued to step 40, ends as an uninterrupted
+    # run, bit for bit (the printed digits).
+    for scheme in ("newmark", "generalized alpha"):
+        name = scheme.split()[0]
+        full, short = "full_" + name, "short_" + name
+        run(prm("bar_vibration.prm", full, Scheme=scheme, End_time="0.04",
+                Time_step="1e-3", Checkpoint_interval="20"))
+        run(prm("bar_vibration.prm", short, Scheme=scheme, End_time="0.03",
+                Time_step="1e-3", Checkpoint_interval="20"))
+        path = prm("bar_vibration.prm", short, Scheme=scheme,
+                   End_time="0.04", Time_step="1e-3",
+                   Checkpoint_interval="20")
+        result = subprocess.run([EXE, "--restart", short, path],
+                                capture_output=True, text=True)
+        check(result.returncode == 0, "%s: --restart at step 20 exits 0%s"
+              % (scheme, "" if result.returncode == 0 else
+                 ": " + result.stderr[-300:]))
+        for name_csv in ("statistics.csv", "probes.csv"):
+            a, b = [list(csv.DictReader(open(os.path.join(f, name_csv))))
+                    for f in (full, short)]
+            differing = sorted({k for x, y in zip(a, b) for k in x
+                                if k != "wall_seconds" and x[k] != y[k]})
+            check(len(a) == len(b) == 41 and not differing,
+                  "%s: restarted and uninterrupted %s agree digit for "
+                  "digit (%d and %d rows%s)"
+                  % (scheme, name_csv, len(a), len(b),
+                     "; differing: " + ", ".join(differing)
+                     if differing else ""))
+
+    # (5) Tetrahedra, 1 against 2 ranks.
+    for scheme in ("newmark", "generalized alpha"):
+        rows = []
+        for ranks in (1, 2):
+            folder = "tet_%s_%d" % (scheme.split()[0], ranks)
+            path = prm("bar_vibration.prm", folder, Scheme=scheme,
+                       End_time="0.02", Time_step="1e-3")
+            text = open(path).read().replace(
+                "subsection Geometry\n",
+                "subsection Geometry\n  set Cell type = simplex\n", 1)
+            open(path, "w").write(text)
+            run(path, ranks)
+            rows.append(table(folder, "probes.csv"))
+        scale = max(abs(r["u_x"]) for r in rows[0])
+        difference = max(abs(a["u_x"] - b["u_x"])
+                         for a, b in zip(*rows)) / scale
+        check(len(rows[0]) == len(rows[1]) == 21 and difference < 1e-10,
+              "%s on tetrahedra: 1 against 2 ranks, tip displacement "
+              "difference / amplitude %.1e" % (scheme, difference))
+
+    # (6) A spinning free body keeps its linear momentum.
+    for scheme in ("newmark", "generalized alpha"):
+        folder = "momentum_" + scheme.split()[0]
+        out = run(prm("momentum_free_body_tet_3d.prm", folder, Scheme=scheme))
+        line = [l for l in out.splitlines() if l.startswith("linear momentum")]
+        change = float(line[0].split("change since t = 0:")[1].strip(" )")) \
+            if line else float("inf")
+        check(change < 1e-10 * 100, "%s: a free tetrahedral body's linear "
+              "momentum (|p| ~ 130) changes by %.1e" % (scheme, change))
+
+
 {"free_fall": free_fall, "free_fall_2d": lambda: free_fall_elements(2),
  "free_fall_3d": lambda: free_fall_elements(3),
  "time_axis": time_axis, "bar_period": bar_period, "energy": energy,
- "parallel": parallel, "restart": restart, "rest_shape": rest_shape}[sys.argv[3]]()
+ "parallel": parallel, "restart": restart, "rest_shape": rest_shape,
+ "second_order": second_order}[sys.argv[3]]()
 if failures:
     sys.exit("%d check(s) failed" % len(failures))
 print("all checks passed")

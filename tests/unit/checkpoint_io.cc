@@ -298,7 +298,7 @@ namespace
     std::string kind = "no exception", message;
     try
       {
-        Output::read_checkpoint(from, checkpoint, u, v);
+        Output::read_checkpoint(from, "backward euler", checkpoint, u, v);
       }
     catch (const InputError &e)
       {
@@ -367,7 +367,7 @@ main(int argc, char **argv)
   {
     Checkpoint read;
     VectorType u_read = make_vector(), v_read = make_vector();
-    Output::read_checkpoint(folder, read, u_read, v_read);
+    Output::read_checkpoint(folder, "backward euler", read, u_read, v_read);
     const auto d = differing_fields(written, read);
     out() << "every field read back bit for bit: "
           << Testing::yes_no(d.empty());
@@ -391,7 +391,7 @@ main(int argc, char **argv)
     Output::write_checkpoint(folder, next, v, u);
     Checkpoint read;
     VectorType u_read = make_vector(), v_read = make_vector();
-    Output::read_checkpoint(folder, read, u_read, v_read);
+    Output::read_checkpoint(folder, "backward euler", read, u_read, v_read);
     bool tidy = true;
     if (rank == 0)
       tidy = !fs::exists(directory + ".new") && !fs::exists(directory + ".old");
@@ -400,6 +400,29 @@ main(int argc, char **argv)
                              same_vector(v, u_read) && same_vector(u, v_read))
           << ", no checkpoint.new or checkpoint.old left: "
           << Testing::yes_no(tidy) << std::endl;
+    // A scheme with an acceleration: three vectors, read back bit for bit;
+    // a reader of another scheme refuses it by name before the vectors.
+    Checkpoint second_order = written;
+    second_order.scheme     = "newmark";
+    VectorType a            = make_vector();
+    fill(a, 3);
+    Output::write_checkpoint(folder, second_order, u, v, &a);
+    VectorType a_read = make_vector();
+    Output::read_checkpoint(folder, "newmark", read, u_read, v_read, &a_read);
+    out() << "with an acceleration: u, v and a read back bit for bit: "
+          << Testing::yes_no(differing_fields(second_order, read).empty() &&
+                             same_vector(u, u_read) && same_vector(v, v_read) &&
+                             same_vector(a, a_read))
+          << std::endl;
+    try
+      {
+        Output::read_checkpoint(folder, "backward euler", read, u_read, v_read);
+        out() << "read by another scheme: no exception" << std::endl;
+      }
+    catch (const InputError &e)
+      {
+        out() << "read by another scheme: " << e.what() << std::endl;
+      }
     // Back to the first one, kept as "good" for the damage below; the same
     // state once more in "other" (another checkpoint: another id).
     Output::write_checkpoint(folder, written, u, v);
@@ -416,7 +439,7 @@ main(int argc, char **argv)
     MPI_Barrier(communicator);
     Checkpoint read;
     VectorType u_read = make_vector(), v_read = make_vector();
-    Output::read_checkpoint(folder, read, u_read, v_read);
+    Output::read_checkpoint(folder, "backward euler", read, u_read, v_read);
     out() << "only checkpoint.old: read from there: "
           << Testing::yes_no(differing_fields(written, read).empty() &&
                              same_vector(u, u_read))
@@ -615,7 +638,8 @@ main(int argc, char **argv)
           Checkpoint read;
           try
             {
-              Output::read_checkpoint(folder, read, u_self, v_self);
+              Output::read_checkpoint(
+                folder, "backward euler", read, u_self, v_self);
               out() << "read by one rank: no exception" << std::endl;
             }
           catch (const InputError &e)

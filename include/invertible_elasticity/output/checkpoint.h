@@ -117,7 +117,8 @@ namespace InvertibleElasticity
                        const std::string              &restart_folder);
 
     /**
-     * Write @p checkpoint with @p u and @p v into FOLDER/checkpoint,
+     * Write @p checkpoint with @p u and @p v (and @p a, the acceleration of
+     * a second-order scheme, if given) into FOLDER/checkpoint,
      * atomically: into FOLDER/checkpoint.new, every file written with its
      * CRC and synced to the disk, the header last, then renamed over the
      * previous checkpoint (and the folder synced). Collective; throws
@@ -127,12 +128,16 @@ namespace InvertibleElasticity
     write_checkpoint(const std::string &folder,
                      const Checkpoint  &checkpoint,
                      const VectorType  &u,
-                     const VectorType  &v);
+                     const VectorType  &v,
+                     const VectorType  *a = nullptr);
 
     /**
      * Read and verify the checkpoint of @p folder (FOLDER/checkpoint, or,
      * if a writer was stopped between its renames, FOLDER/checkpoint.old)
-     * into @p checkpoint, @p u and @p v (laid out already). Collective.
+     * into @p checkpoint, @p u and @p v (laid out already), and @p a if
+     * given (a scheme that has an acceleration). A checkpoint of another
+     * @p scheme (scheme_name()) is refused before its vectors are read.
+     * Collective.
      * Throws InputError naming the file and what is wrong when there is
      * no checkpoint, any of its files is damaged, not a regular file, or
      * belongs to another checkpoint, or it was written by another number of
@@ -141,9 +146,11 @@ namespace InvertibleElasticity
      */
     void
     read_checkpoint(const std::string &folder,
+                    const std::string &scheme,
                     Checkpoint        &checkpoint,
                     VectorType        &u,
-                    VectorType        &v);
+                    VectorType        &v,
+                    VectorType        *a = nullptr);
   } // namespace Output
 } // namespace InvertibleElasticity
 

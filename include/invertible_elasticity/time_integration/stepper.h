@@ -116,6 +116,25 @@ namespace InvertibleElasticity
                const VectorType *u_n,
                const VectorType *u_tilde);
 
+      /**
+       * The step of a scheme whose acceleration and velocity are affine in
+       * the unknown x: \f$a = (x - x_a)/d_M\f$, \f$v = (x - x_v)/d_C +
+       * v_b\f$ (@p velocity_base may be null: zero), the loads evaluated
+       * at @p t. The incremental potential is then \f$\frac{1}{2 d_M}
+       * \|x - x_a\|_M^2 + \frac{d_C}{2}\|v\|_C^2 + E(x; t)\f$, whose
+       * gradient is \f$M a + C v + f_{int}(x) - f_{ext}(t)\f$. Backward
+       * Euler: \f$d_M = \Delta t^2\f$, \f$x_a = u_n + \Delta t v_n\f$,
+       * \f$d_C = \Delta t\f$, \f$x_v = u_n\f$ (the other set_step()).
+       * The vectors are kept by reference.
+       */
+      void
+      set_step(const double      t,
+               const double      mass_divisor,
+               const double      damping_divisor,
+               const VectorType *inertial_guess,
+               const VectorType *velocity_origin,
+               const VectorType *velocity_base);
+
       /// The state at @p u (acceleration and velocity in @p a, @p w).
       Assembly::AssemblyState
       state_at(const VectorType &u, VectorType &a, VectorType &w) const;
@@ -149,12 +168,15 @@ namespace InvertibleElasticity
     private:
       const SimulationParts<dim> &parts;
       TangentSystem<dim>         &tangent;
-      double                      time    = 0.;
-      double                      dt      = 0.;
-      const VectorType           *u_n     = nullptr;
-      const VectorType           *u_tilde = nullptr;
-      VectorType                  a, w, last_u;
-      bool                        projected = false;
+      double                      time = 0.;
+      /// d_M and d_C of set_step(); zero: a static step.
+      double            mass_divisor    = 0.;
+      double            damping_divisor = 0.;
+      const VectorType *x_a             = nullptr;
+      const VectorType *x_v             = nullptr;
+      const VectorType *v_b             = nullptr;
+      VectorType        a, w, last_u;
+      bool              projected = false;
     };
 
     /**
@@ -191,6 +213,30 @@ namespace InvertibleElasticity
       /// Whether the scheme has a velocity (backward Euler).
       virtual bool
       dynamic() const = 0;
+      /// A fresh run from (@p u, @p v) is about to start (a scheme with an
+      /// acceleration computes the initial one).
+      virtual void
+      start(const VectorType &u, const VectorType &v);
+      /// The step to @p t_new of length @p dt has converged to the
+      /// problem's unknown in @p u: make (@p u, @p v) the state at t_new.
+      /// Backward Euler: v = (u - u_n)/dt; static: nothing.
+      virtual void
+      end_step(const double t_new,
+               const double dt,
+               VectorType  &u,
+               VectorType  &v);
+      /// The state (@p u, @p v) at @p t as the assembler sees it (the
+      /// reactions and the work of the boundaries), with scratch @p a, @p w.
+      virtual Assembly::AssemblyState
+      end_state(const double      t,
+                const VectorType &u,
+                const VectorType &v,
+                VectorType       &a,
+                VectorType       &w) const;
+      /// The vector a checkpoint stores besides u and v (the acceleration
+      /// of a second-order scheme), or null.
+      virtual const VectorType *
+      checkpoint_vector() const;
 
       const SimulationParts<dim> &parts;
       TangentSystem<dim>          tangent;

@@ -24,7 +24,50 @@ namespace InvertibleElasticity
       /// Implicit backward Euler as incremental-potential minimization.
       backward_euler,
       /// SUNDIALS IDA: variable-order, variable-step BDF.
-      ida
+      ida,
+      /// Newmark's scheme (beta, gamma) as incremental-potential
+      /// minimization; average acceleration by default.
+      newmark,
+      /// The generalized-alpha scheme of Chung and Hulbert (1993) with the
+      /// spectral radius at infinity, as incremental-potential minimization.
+      generalized_alpha
+    };
+
+    /**
+     * The four coefficients of the generalized-alpha family (Chung and
+     * Hulbert, J. Appl. Mech. 60 (1993) 371-375): the equation of motion
+     * \f$M a_{n+1-\alpha_m} + C v_{n+1-\alpha_f} + f_{int}(u_{n+1-\alpha_f})
+     * = f_{ext}(t_{n+1-\alpha_f})\f$ with \f$x_{n+1-\alpha} = (1-\alpha)
+     * x_{n+1} + \alpha x_n\f$ and Newmark's updates
+     * \f$u_{n+1} = u_n + \Delta t v_n + \Delta t^2((\frac12-\beta)a_n +
+     * \beta a_{n+1})\f$, \f$v_{n+1} = v_n + \Delta t((1-\gamma)a_n + \gamma
+     * a_{n+1})\f$. Newmark's scheme is \f$\alpha_m = \alpha_f = 0\f$.
+     */
+    struct AlphaCoefficients
+    {
+      double alpha_m = 0.;
+      double alpha_f = 0.;
+      double beta    = 0.25;
+      double gamma   = 0.5;
+
+      /// Chung and Hulbert's choice for the spectral radius @p rho_infinity
+      /// in [0, 1] of the amplification matrix as \f$\omega\Delta t \to
+      /// \infty\f$: \f$\alpha_m = (2\rho_\infty - 1)/(\rho_\infty + 1)\f$,
+      /// \f$\alpha_f = \rho_\infty/(\rho_\infty + 1)\f$, \f$\gamma =
+      /// \frac12 - \alpha_m + \alpha_f\f$, \f$\beta = \frac14(1 - \alpha_m +
+      /// \alpha_f)^2\f$ (second order, unconditionally stable, the
+      /// high-frequency dissipation maximal for the low-frequency one).
+      static AlphaCoefficients
+      chung_hulbert(const double rho_infinity)
+      {
+        AlphaCoefficients c;
+        c.alpha_m = (2. * rho_infinity - 1.) / (rho_infinity + 1.);
+        c.alpha_f = rho_infinity / (rho_infinity + 1.);
+        c.gamma   = 0.5 - c.alpha_m + c.alpha_f;
+        c.beta =
+          0.25 * (1. - c.alpha_m + c.alpha_f) * (1. - c.alpha_m + c.alpha_f);
+        return c;
+      }
     };
 
     /// `IDA/Initial condition`: how \f$\dot y(0)\f$ is made consistent.
@@ -71,6 +114,47 @@ namespace InvertibleElasticity
       double           ida_minimum_step                 = 1e-12;
       unsigned int     ida_maximum_nonlinear_iterations = 10;
       InitialCondition ida_initial_condition = InitialCondition::computed;
+
+      /// `Newmark/Beta`, `Newmark/Gamma` and `Generalized alpha/Spectral
+      /// radius at infinity`.
+      double newmark_beta    = 0.25;
+      double newmark_gamma   = 0.5;
+      double spectral_radius = 0.8;
+
+      /// The coefficients of the scheme (Newmark: alpha_m = alpha_f = 0).
+      AlphaCoefficients
+      alpha_coefficients() const
+      {
+        if (scheme == Scheme::generalized_alpha)
+          return AlphaCoefficients::chung_hulbert(spectral_radius);
+        AlphaCoefficients c;
+        c.beta  = newmark_beta;
+        c.gamma = newmark_gamma;
+        return c;
+      }
+
+      /// Whether the scheme is one of the minimizing schemes with inertia
+      /// (backward euler, newmark, generalized alpha).
+      bool
+      incremental_dynamic() const
+      {
+        return scheme == Scheme::backward_euler || scheme == Scheme::newmark ||
+               scheme == Scheme::generalized_alpha;
+      }
+
+      /// The step's mass coefficient (the tangent's factor of M) is
+      /// this / dt^2: 1 for backward euler, 1/beta for Newmark,
+      /// (1 - alpha_m)/(beta (1 - alpha_f)) for generalized alpha.
+      double
+      inertia_factor() const
+      {
+        if (scheme == Scheme::newmark || scheme == Scheme::generalized_alpha)
+          {
+            const auto c = alpha_coefficients();
+            return (1. - c.alpha_m) / (c.beta * (1. - c.alpha_f));
+          }
+        return 1.;
+      }
 
       /**
        * The end rule of the time axis: a remainder shorter than this

@@ -1,0 +1,1 @@
+@SOURCE_DIR@/bad_newmark_beta_zero.prm
