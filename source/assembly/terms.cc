@@ -56,9 +56,11 @@ namespace InvertibleElasticity
       const unsigned int               n_q = fe_values.n_quadrature_points;
       const bool                       symmetric = solid.energy_defined;
       const Material::HyperelasticMaterial<dim> &law =
-        (request.projected_tangent && request.tangent ?
+        (request.tangent && request.projected_tangent ?
            solid.projected_materials :
-           solid.materials)[solid.material_index(data.cell->material_id())];
+           (request.tangent && request.exact_tangent ?
+              solid.exact_materials :
+              solid.materials))[solid.material_index(data.cell->material_id())];
 
       shape_gradient.resize(n_dofs);
       for (unsigned int q = 0; q < n_q; ++q)

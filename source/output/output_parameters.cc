@@ -74,6 +74,19 @@ namespace InvertibleElasticity
                         "FOLDER is left as it was (for scripts that test "
                         "recovery). false: such a run prints a warning, "
                         "exits with 0 and publishes FOLDER.");
+      prm.declare_entry("Stability check",
+                        "false",
+                        Patterns::Bool(),
+                        "true: the final report adds the smallest and "
+                        "largest eigenvalue of the exact (unprojected) "
+                        "stiffness of the potential energy at the final "
+                        "state on the free DoFs (the rigid motions of a "
+                        "free body removed), its residual, and whether the "
+                        "state is a strict local minimum of the discrete "
+                        "energy, a saddle or degenerate (tells a folded "
+                        "equilibrium, a limit of the method, from a solver "
+                        "failure). Dense: one rank and at most 4000 free "
+                        "DoFs.");
       prm.declare_entry("Timer summary",
                         "true",
                         Patterns::Bool(),
@@ -115,6 +128,7 @@ namespace InvertibleElasticity
       reference_displacement = prm.get("Reference displacement");
       timer_summary          = prm.get_bool("Timer summary");
       require_no_inverted    = prm.get_bool("Require no inverted elements");
+      stability_check        = prm.get_bool("Stability check");
       // "./results/../results/" is "results": the folder, FOLDER.partial
       // and FOLDER.lock must be siblings whatever the spelling.
       {

@@ -9,8 +9,12 @@
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/fe/mapping.h>
 #include <deal.II/grid/grid_tools.h>
+#include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/lapack_full_matrix.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <iomanip>
 #include <limits>
 #include <set>
@@ -331,6 +335,146 @@ namespace InvertibleElasticity
               }
         }
       return result;
+    }
+
+
+
+    template <int dim>
+    std::string
+    Postprocessor<dim>::stability_line(
+      const VectorType                          &u,
+      const double                               time,
+      const Assembly::RigidBodyPenaltyTerm<dim> *penalty) const
+    {
+      const std::string head = "stability of the final state: ";
+      if (!solid.energy_defined)
+        return head + "not computed (Extension = ife has no energy)";
+      if (Utilities::MPI::n_mpi_processes(solid.communicator) > 1)
+        return head + "not computed (Output/Stability check runs on one "
+                      "rank)";
+      const unsigned int max_free = 4000;
+      std::vector<int>   index(solid.dof_handler.n_dofs(), -1);
+      std::vector<types::global_dof_index> free;
+      for (types::global_dof_index i = 0; i < solid.dof_handler.n_dofs(); ++i)
+        if (!solid.zero_constraints.is_constrained(i))
+          {
+            index[i] = static_cast<int>(free.size());
+            free.push_back(i);
+          }
+      const unsigned int n = free.size();
+      if (n > max_free)
+        return head + "not computed (" + std::to_string(n) +
+               " free DoFs, more than " + std::to_string(max_free) +
+               " for the dense eigenvalue solver)";
+      if (n == 0)
+        return head + "not computed (no free DoF)";
+
+      // The exact stiffness and the residual of the potential energy (the
+      // state has no velocity or acceleration: no inertia or damping).
+      TrilinosWrappers::SparseMatrix stiffness(solid.sparsity);
+      VectorType                     residual;
+      solid.reinit_vector(residual);
+      Assembly::AssemblyRequest request;
+      request.tangent       = true;
+      request.residual      = true;
+      request.exact_tangent = true;
+      Assembly::AssemblyState state;
+      state.displacement = &u;
+      state.time         = time;
+      Assembly::AssemblyOutput output;
+      output.tangent  = &stiffness;
+      output.residual = &residual;
+      if (!assembler.assemble(request, state, output))
+        return head + "not computed (the stiffness is not defined at the "
+                      "final state)";
+      FullMatrix<double> a(n, n);
+      for (unsigned int i = 0; i < n; ++i)
+        for (auto entry = stiffness.begin(free[i]);
+             entry != stiffness.end(free[i]);
+             ++entry)
+          if (index[entry->column()] >= 0)
+            a(i, index[entry->column()]) = entry->value();
+      for (unsigned int i = 0; i < n; ++i)
+        for (unsigned int j = 0; j < i; ++j)
+          a(i, j) = a(j, i) = 0.5 * (a(i, j) + a(j, i));
+      // A bound of the spectrum (Gershgorin), the shift that moves the
+      // rigid motions out of the way.
+      double bound = 0.;
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          double row = 0.;
+          for (unsigned int j = 0; j < n; ++j)
+            row += std::abs(a(i, j));
+          bound = std::max(bound, row);
+        }
+      if (!(bound > 0) || !std::isfinite(bound))
+        return head + "not computed (the stiffness is zero or not finite)";
+
+      // The rigid motions of the current configuration on the free DoFs,
+      // orthonormalized; those the stiffness maps to (nearly) zero are
+      // null directions of the energy (all six for a free body at rest)
+      // and are shifted to 2 x bound.
+      std::vector<Vector<double>> modes;
+      if (penalty != nullptr)
+        for (const auto &mode : penalty->modes())
+          for (unsigned int i = 0; i < n; ++i)
+            for (unsigned int j = 0; j < n; ++j)
+              a(i, j) += penalty->coefficient() * mode[free[i]] * mode[free[j]];
+      for (const auto &mode : solid.rigid_body_modes(&u))
+        {
+          Vector<double> z(n);
+          for (unsigned int i = 0; i < n; ++i)
+            z[i] = mode[free[i]];
+          for (const auto &q : modes)
+            z.add(-(z * q), q);
+          const double norm = z.l2_norm();
+          if (penalty == nullptr &&
+              norm > 1e-8 * std::sqrt(static_cast<double>(n)))
+            {
+              z /= norm;
+              Vector<double> az(n);
+              a.vmult(az, z);
+              if (az.l2_norm() <= 1e-6 * bound)
+                modes.push_back(z);
+            }
+        }
+      for (const auto &z : modes)
+        for (unsigned int i = 0; i < n; ++i)
+          for (unsigned int j = 0; j < n; ++j)
+            a(i, j) += 2. * bound * z[i] * z[j];
+
+      LAPACKFullMatrix<double> dense(n, n);
+      dense = a;
+      Vector<double>     eigenvalues;
+      FullMatrix<double> eigenvectors;
+      dense.compute_eigenvalues_symmetric(
+        -4. * bound, 4. * bound, 0., eigenvalues, eigenvectors);
+      std::vector<double> sorted(eigenvalues.begin(), eigenvalues.end());
+      std::sort(sorted.begin(), sorted.end());
+      // The shifted rigid motions are the largest ones.
+      if (sorted.size() <= modes.size())
+        return head + "not computed (no eigenvalue found)";
+      sorted.resize(sorted.size() - modes.size());
+      const double smallest = sorted.front(), largest = sorted.back();
+      const double ratio = smallest / std::max(std::abs(largest), 1e-300);
+      const char  *verdict =
+        ratio > 1e-8 ?
+           "a strict local minimum of the discrete energy" :
+           (ratio >= -1e-8 ? "degenerate (a flat direction)" :
+                             "a saddle, not a minimum (negative curvature)");
+      char text[256];
+      std::snprintf(text,
+                    sizeof(text),
+                    "eigenvalues of the exact stiffness on %u free DoFs "
+                    "(%zu rigid motions removed) from %.4e to %.4e (ratio "
+                    "%.2e), residual %.2e N: ",
+                    n,
+                    modes.size(),
+                    smallest,
+                    largest,
+                    ratio,
+                    residual.l2_norm());
+      return head + text + verdict;
     }
 
 

@@ -330,6 +330,15 @@ namespace InvertibleElasticity
           projected.tangent_projection = Material::TangentProjection::blocks;
         projected_materials.push_back(
           Material::HyperelasticMaterial<dim>::create(projected, prm));
+        // The twin with the exact tangent, for the Newton's finish with
+        // Tangent projection = blocks.
+        Material::MaterialParameters exact = m;
+        exact.tangent_projection           = Material::TangentProjection::none;
+        exact_materials.push_back(
+          Material::HyperelasticMaterial<dim>::create(exact, prm));
+        blocks_projection =
+          blocks_projection ||
+          m.tangent_projection == Material::TangentProjection::blocks;
         prm.leave_subsection();
         adaptive_projection = adaptive_projection || m.adaptive_projection;
         energy_defined =

@@ -9,10 +9,12 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/sundials/kinsol.h>
 
+#include <algorithm>
 #include <cmath>
 #include <kinsol/kinsol.h>
 #include <limits>
 #include <sstream>
+#include <vector>
 
 namespace InvertibleElasticity
 {
@@ -113,6 +115,40 @@ namespace InvertibleElasticity
       // The Armijo constant, and an allowance for round-off in the energy
       // difference near convergence, where r.d is as small as that error.
       const double armijo = 1e-4;
+
+      // With `Tangent projection = blocks` the projected tangent differs
+      // from the Hessian wherever an element's Hessian is indefinite, also
+      // at a minimum whose global Hessian is positive definite (a body
+      // recovering from a collapse passes through such states): Newton
+      // then converges only linearly (a residual ratio of 0.93 per
+      // iteration from the 3D hexahedral collapse, 361 iterations). Once
+      // full steps reduce the residual by a steady ratio above
+      // slow_ratio and the Newton decrement -r.d is below near_minimum of
+      // the energy (close to a minimum, where the exact tangent does not
+      // lead into another basin), the exact tangent is used; where its
+      // direction fails (not a descent direction, a failed solve, a
+      // shortened step) the projected one is back for a few iterations.
+      const double       slow_ratio   = 0.25;
+      const double       near_minimum = 1e-4;
+      const unsigned int slow_window  = 3;
+      unsigned int       slow_steps   = 0;
+      unsigned int       cooldown     = 0;
+      bool               exact        = false;
+      problem.set_exact_tangent(false);
+      double previous_decrement = std::numeric_limits<double>::infinity();
+      // The residual norm after each iteration (the initial one first),
+      // for the test whether the iterations still converge.
+      std::vector<double> history{result.residual_norm};
+      const unsigned int  window = std::max(5u, parameters.max_iterations / 4);
+      const auto          still_converging = [&]() {
+        const std::size_t k     = history.size() - 1;
+        const std::size_t start = (k > window ? k - window : 0);
+        const double      before =
+          *std::min_element(history.begin(), history.begin() + start + 1);
+        const double recent =
+          *std::min_element(history.begin() + start + 1, history.end());
+        return recent <= 0.5 * before;
+      };
       while (true)
         {
           if (!std::isfinite(result.residual_norm))
@@ -125,20 +161,46 @@ namespace InvertibleElasticity
               result.converged = true;
               return result;
             }
-          if (result.iterations == parameters.max_iterations)
+          if (result.iterations >= parameters.max_iterations &&
+              (!parameters.continue_while_converging ||
+               result.iterations >= 10 * parameters.max_iterations ||
+               !still_converging()))
             {
-              result.failure = "no convergence in " +
-                               std::to_string(parameters.max_iterations) +
-                               " iterations (residual " +
-                               format(result.residual_norm) + ", tolerance " +
-                               format(tolerance) + ")";
+              result.failure =
+                "no convergence in " + std::to_string(result.iterations) +
+                " iterations (residual " + format(result.residual_norm) +
+                ", tolerance " + format(tolerance) +
+                (result.iterations > parameters.max_iterations ?
+                   std::string("; went on past Maximum iterations = ") +
+                     std::to_string(parameters.max_iterations) +
+                     " while the residual fell" :
+                   std::string()) +
+                ")";
               return result;
             }
           ++result.iterations;
 
+          if (!exact && cooldown == 0 && slow_steps >= slow_window &&
+              previous_decrement <=
+                near_minimum * (std::abs(energy) + energy_scale))
+            exact = problem.set_exact_tangent(true);
+          if (cooldown > 0)
+            --cooldown;
           try
             {
-              problem.setup_jacobian(u);
+              try
+                {
+                  problem.setup_jacobian(u);
+                }
+              catch (const SolverFailure &)
+                {
+                  if (!exact)
+                    throw;
+                  exact = false;
+                  problem.set_exact_tangent(false);
+                  cooldown = 5;
+                  problem.setup_jacobian(u);
+                }
             }
           catch (const SolverFailure &e)
             {
@@ -158,7 +220,16 @@ namespace InvertibleElasticity
               d = 0.;
               try
                 {
-                  if (attempt == 1 && !problem.project_tangent())
+                  if (attempt == 1 && exact)
+                    {
+                      // The exact direction failed: the projected one.
+                      exact = false;
+                      problem.set_exact_tangent(false);
+                      cooldown   = 5;
+                      slow_steps = 0;
+                      problem.setup_jacobian(u);
+                    }
+                  else if (attempt == 1 && !problem.project_tangent())
                     {
                       why = first_failure;
                       break;
@@ -229,6 +300,16 @@ namespace InvertibleElasticity
                   return result;
                 }
             }
+          // The convergence so far: full steps with a steady ratio.
+          const double previous_norm = result.residual_norm;
+          previous_decrement         = -slope;
+          if (exact && alpha < 1.)
+            {
+              // A shortened exact step: back to the projected tangent.
+              exact = false;
+              problem.set_exact_tangent(false);
+              cooldown = 5;
+            }
           u.swap(trial);
           energy = trial_energy;
           if (residual_known)
@@ -239,6 +320,13 @@ namespace InvertibleElasticity
               return result;
             }
           result.residual_norm = r.l2_norm();
+          history.push_back(result.residual_norm);
+          if (alpha == 1. &&
+              result.residual_norm > slow_ratio * previous_norm &&
+              result.residual_norm < previous_norm)
+            ++slow_steps;
+          else
+            slow_steps = 0;
         }
     }
 

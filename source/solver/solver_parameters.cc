@@ -26,6 +26,17 @@ namespace InvertibleElasticity
                         "50",
                         Patterns::Integer(1),
                         "Nonlinear iterations per load step.");
+      prm.declare_entry("Continue while converging",
+                        "true",
+                        Patterns::Bool(),
+                        "newton: past Maximum iterations, go on while the "
+                        "iterations still converge (the smallest residual "
+                        "of the last max(5, Maximum iterations / 4) "
+                        "iterations at most half the smallest before "
+                        "them), up to 10 times Maximum iterations, so that "
+                        "a step that is slowly converging is not cut off "
+                        "and halved; false: Maximum iterations is a hard "
+                        "limit.");
       prm.declare_entry("Absolute tolerance",
                         "1e-10",
                         Patterns::Double(0),
@@ -80,12 +91,13 @@ namespace InvertibleElasticity
                                             KinsolStrategy::linesearch}},
                                           "Nonlinear solver/KINSOL strategy");
       }
-      max_iterations      = prm.get_integer("Maximum iterations");
-      absolute_tolerance  = prm.get_double("Absolute tolerance");
-      relative_tolerance  = prm.get_double("Relative tolerance");
-      jacobian_interval   = prm.get_integer("Jacobian rebuild interval");
-      minimum_step_length = prm.get_double("Minimum step length");
-      max_step_halvings   = prm.get_integer("Maximum step halvings");
+      max_iterations            = prm.get_integer("Maximum iterations");
+      absolute_tolerance        = prm.get_double("Absolute tolerance");
+      relative_tolerance        = prm.get_double("Relative tolerance");
+      jacobian_interval         = prm.get_integer("Jacobian rebuild interval");
+      minimum_step_length       = prm.get_double("Minimum step length");
+      max_step_halvings         = prm.get_integer("Maximum step halvings");
+      continue_while_converging = prm.get_bool("Continue while converging");
       if (!(minimum_step_length > 0))
         throw InputError("Nonlinear solver/Minimum step length: must be "
                          "positive.");

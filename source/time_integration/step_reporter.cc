@@ -209,6 +209,9 @@ namespace InvertibleElasticity
           lines.push_back(account.momentum_line(parts.mass->momentum(v)));
         }
       lines.insert(lines.end(), scheme_lines.begin(), scheme_lines.end());
+      if (parts.output.stability_check)
+        lines.push_back(parts.postprocessor.stability_line(
+          *state.displacement, state.time, parts.rigid_body_penalty));
       if (parts.linear.type != Solver::LinearSolverType::direct)
         lines.push_back(
           "AMG hierarchies built: " +

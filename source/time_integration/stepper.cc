@@ -102,13 +102,15 @@ namespace InvertibleElasticity
     TangentSystem<dim>::setup(const Assembly::AssemblyState &state,
                               const double                   mass_coefficient,
                               const double damping_coefficient,
-                              const bool   projected)
+                              const bool   projected,
+                              const bool   exact)
     {
       {
         TimerOutput::Scope        scope(parts.timer, "assembly: tangent");
         Assembly::AssemblyRequest request;
         request.tangent             = true;
         request.projected_tangent   = projected;
+        request.exact_tangent       = exact;
         request.mass_coefficient    = mass_coefficient;
         request.damping_coefficient = damping_coefficient;
         Assembly::AssemblyState tangent_state;
@@ -323,7 +325,10 @@ namespace InvertibleElasticity
       tangent.setup(state_at(u, a, w),
                     mass_divisor > 0 ? 1. / mass_divisor : 0.,
                     mass_divisor > 0 ? 1. / damping_divisor : 0.,
-                    projected);
+                    projected,
+                    exact && !projected);
+      if (exact && !projected)
+        ++n_exact_tangents;
     }
 
 
@@ -347,6 +352,16 @@ namespace InvertibleElasticity
       projected = false;
       ++n_projected_tangents;
       return true;
+    }
+
+
+
+    template <int dim>
+    bool
+    IncrementalProblem<dim>::set_exact_tangent(const bool exact_)
+    {
+      exact = exact_ && parts.solid.blocks_projection;
+      return parts.solid.blocks_projection;
     }
 
 
@@ -522,6 +537,10 @@ namespace InvertibleElasticity
       if (solid.adaptive_projection)
         lines.push_back("Newton iterations with the projected tangent: " +
                         std::to_string(problem.n_projected_tangents));
+      if (problem.n_exact_tangents > 0)
+        lines.push_back("Newton iterations with the exact tangent (after "
+                        "the blocks projection converged linearly): " +
+                        std::to_string(problem.n_exact_tangents));
       solid.reinit_vector(a);
       solid.reinit_vector(w);
       reporter.finish(end_state(time, u, v, a, w), v, lines);

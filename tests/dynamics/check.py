@@ -78,6 +78,7 @@ is violated:
 import csv
 import math
 import os
+import re
 import subprocess
 import sys
 
@@ -358,6 +359,15 @@ def restart():
         if was_killed:
             os.killpg(process.pid, signal.SIGKILL)
         process.wait()
+        # Open MPI's ranks run in process groups of their own: killing
+        # mpirun's group leaves them running to the end (which published
+        # the folder the restart was to continue, or held its lock). Kill
+        # every process of this run and wait until none is left.
+        pattern = "%s %s$" % (re.escape(EXE), re.escape(path))
+        subprocess.run(["pkill", "-KILL", "-f", pattern])
+        while subprocess.run(["pgrep", "-f", pattern],
+                             stdout=subprocess.DEVNULL).returncode == 0:
+            time.sleep(0.01)
         check(was_killed, "%d rank(s): the run was killed after its first "
               "checkpoint" % ranks)
         folder = killed + ".partial" if was_killed else killed

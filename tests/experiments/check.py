@@ -43,7 +43,14 @@ Usage: check.py EXECUTABLE EXPERIMENTS_DIR CHECK
          Neo-Hookean with backward Euler recovers from both starts on both
          meshes; Stable Neo-Hookean's collapsed start is reported as not
          recovered although the run exits with 0 (F = 0 is a stationary
-         point of that energy: P(0) = 0), which the verdict must catch
+         point of that energy: P(0) = 0), which the verdict must catch;
+         every case that does not recover has a stability verdict, and
+         --report-only rebuilds the same study.md from study.csv
+  collapse_3d  the 3D collapse (every node at the centre) of the study's
+         cube, hexahedra and tetrahedra, nu = 0.3 and 0.45: C2 Neo-Hookean
+         with backward Euler recovers (the hexahedral one at nu = 0.3
+         failed in its first step before the exact finish of the blocks
+         projection)
 """
 import csv
 import os
@@ -223,9 +230,51 @@ def study():
                                       for r in collapsed),
           "Stable Neo-Hookean from the collapse: exit 0, every cell still "
           "inverted, not recovered")
+    known = {"recovered", "local minimum", "saddle", "degenerate", "moving",
+             "solver failure", "timeout", "not computed"}
+    verdicts = [(r["variant"], r["mesh"], r["scheme"], r["start"],
+                 r["verdict"]) for r in rows]
+    check(all(v[-1] in known for v in verdicts) and
+          all((r["verdict"] == "recovered") == (r["recovered"] == "1")
+              for r in rows),
+          "every case has a verdict (%s)" % ", ".join(
+              "%s %s %s %s: %s" % v for v in verdicts
+              if v[-1] != "recovered"))
+    # The report rebuilt from study.csv alone is the same.
+    result = subprocess.run(
+        ["/usr/bin/python3", script, "report", "--report-only", "--from",
+         os.path.join("study", "study.csv")], capture_output=True, text=True)
+    same = (result.returncode == 0 and
+            open(os.path.join("report", "study.md")).read() ==
+            open(os.path.join("study", "study.md")).read())
+    check(same, "--report-only rebuilds the same study.md from study.csv%s"
+          % ("" if result.returncode == 0 else ": " + result.stderr[-300:]))
 
 
-CHECKS = {"fig1": fig1, "fig2": fig2, "fig3": fig3, "fig6": fig6, "fig7": fig7, "study": study}
+def collapse_3d():
+    script = os.path.join(SOURCE, "..", "..", "scripts", "robustness_study")
+    result = subprocess.run(
+        ["/usr/bin/python3", script, "collapse", "--exe", EXE, "--variants",
+         "neo_hookean+c2", "--dims", "3", "--meshes", "hex,tet",
+         "--schemes", "be", "--nu", "0.3,0.45", "--starts", "collapsed"],
+        capture_output=True, text=True)
+    print(result.stdout.strip())
+    check(result.returncode == 0, "robustness_study exits with 0 (%d)"
+          % result.returncode)
+    with open(os.path.join("collapse", "study.csv")) as f:
+        rows = list(csv.DictReader(f))
+    for r in rows:
+        check(r["recovered"] == "1",
+              "3D %s collapse, nu = %s, backward Euler: %s (exit %s, "
+              "inverted %s cells, %s at vertices, shape error %s)"
+              % (r["mesh"], r["nu"], "recovered" if r["recovered"] == "1"
+                 else r["verdict"], r["status"], r["inverted_cells"],
+                 r["inverted_at_vertices"], r["shape_error"]))
+    check(len(rows) == 4, "%d cases (4)" % len(rows))
+
+
+CHECKS = {"fig1": fig1, "fig2": fig2, "fig3": fig3, "fig6": fig6, "fig7": fig7, "study": study,
+          "collapse_3d": collapse_3d}
 if len(sys.argv) != 4 or sys.argv[3] not in CHECKS:
     sys.exit(__doc__)
 CHECKS[sys.argv[3]]()

@@ -588,6 +588,7 @@ case("pc_output_folder_under_file", args=PC, prm=pc(s("Output folder", "afile/co
 GOOD = P()
 NONCONVERGING = P(rest=fixed_left(DIRICHLET_2 % "-3*t; 0")
                   + sec("Nonlinear solver", s("Maximum iterations", "2")
+                        + s("Continue while converging", "false")
                         + s("Maximum step halvings", "1")))
 EARLIER = {"results/marker": "earlier run\n"}
 USERS_OLD = {"results/marker": "earlier run\n", "results.old/marker": "the user's\n"}
@@ -852,6 +853,7 @@ mpi("mpi_simplex_global_refinement", prm=P(3, geometry=s("Cell type", "simplex")
 case("rs_failed_restart_keeps_results", args=["--restart", "results", "other.prm"], prm=CHECKPOINTED,
      files={"other.prm": CHECKPOINTED.replace("set End time = 0.2", "set End time = 0.4")
             .replace("subsection Linear solver", "subsection Nonlinear solver\n  set Maximum iterations = 1\n"
+                     "  set Continue while converging = false\n"
                      "  set Maximum step halvings = 0\nend\nsubsection Linear solver")},
      pre_runs=[(["case.prm"], 0)], status=4, error=r"did not converge",
      present=["results/statistics.csv", "results/checkpoint/header.txt"],

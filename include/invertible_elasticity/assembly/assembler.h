@@ -41,7 +41,11 @@ namespace InvertibleElasticity
       /// that their inhomogeneities enter the residual (the predictor).
       const AffineConstraints<double> *inhomogeneous_constraints = nullptr;
       /// Use the blocks-projected tangent (`Tangent projection = adaptive`).
-      bool   projected_tangent   = false;
+      bool projected_tangent = false;
+      /// Use the exact tangent where `Tangent projection = blocks` (the
+      /// energy Newton's finish once the projected one converges only
+      /// linearly).
+      bool   exact_tangent       = false;
       double mass_coefficient    = 0.;
       double damping_coefficient = 0.;
     };

@@ -34,6 +34,9 @@ namespace InvertibleElasticity
       /// inverted at a quadrature point or a vertex exits with status 6 and
       /// leaves its results in FOLDER.partial (not published).
       bool require_no_inverted = false;
+      /// Output/Stability check: the final report says whether the final
+      /// state is a strict local minimum of the discrete elastic energy.
+      bool stability_check = false;
 
       /// Declare the entries of `subsection Output`.
       static void

@@ -2,6 +2,7 @@
 #define invertible_elasticity_postprocessing_postprocessor_h
 
 #include <invertible_elasticity/assembly/assembler.h>
+#include <invertible_elasticity/assembly/terms.h>
 #include <invertible_elasticity/postprocessing/state_summary.h>
 #include <invertible_elasticity/solid/elastic_solid.h>
 
@@ -83,6 +84,24 @@ namespace InvertibleElasticity
        * that the body did not recover (inverted cells at the end; the
        * parameter file does not require none). Rank 0 prints.
        */
+      /**
+       * "stability of the final state: ..." for the final report: the
+       * extreme eigenvalues of the exact stiffness of the potential energy
+       * (elastic, loads and, for a static free body, the rigid body
+       * constraint's @p penalty with its low-rank term) at @p u on the
+       * free DoFs, the rigid motions of the current configuration that the
+       * stiffness maps to zero removed (a free body without the penalty),
+       * the norm of its residual, and the verdict: a strict local minimum
+       * (smallest eigenvalue above 1e-8 of the largest), degenerate (within),
+       * or a saddle (below). Dense (LAPACK); on one rank and for at most 4000
+       * free DoFs, else the line says why it was not computed. Collective.
+       */
+      std::string
+      stability_line(
+        const VectorType                          &u,
+        const double                               time,
+        const Assembly::RigidBodyPenaltyTerm<dim> *penalty = nullptr) const;
+
       void
       report_final_state(const Assembly::AssemblyState  &state,
                          const StateSummary             &summary,

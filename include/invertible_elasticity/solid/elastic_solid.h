@@ -202,9 +202,14 @@ namespace InvertibleElasticity
       /// The same materials with the blocks projection where `Tangent
       /// projection = adaptive` (equal to materials elsewhere).
       std::vector<Material::HyperelasticMaterial<dim>> projected_materials;
+      /// The same materials with the exact tangent where `Tangent
+      /// projection = blocks` (equal to materials elsewhere).
+      std::vector<Material::HyperelasticMaterial<dim>> exact_materials;
       /// kg/m^3, per entry of materials.
       std::vector<double> densities;
       bool                adaptive_projection = false;
+      /// Whether any material has `Tangent projection = blocks`.
+      bool blocks_projection = false;
       /// Whether every material has an energy (not the stress-only IFE).
       bool   energy_defined     = true;
       double max_youngs_modulus = 0.;

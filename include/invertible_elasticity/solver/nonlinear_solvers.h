@@ -80,6 +80,21 @@ namespace InvertibleElasticity
         return false;
       }
 
+      /**
+       * Make the following setup_jacobian() calls assemble the exact
+       * tangent (@p exact) or the configured one, where the configured
+       * one is projected (`Tangent projection = blocks`); false where
+       * there is no such choice. The energy Newton switches to the exact
+       * tangent once the projected one converges only linearly near a
+       * minimum, and back where the exact direction fails.
+       */
+      virtual bool
+      set_exact_tangent(const bool exact)
+      {
+        (void)exact;
+        return false;
+      }
+
       /// Solve tangent * @p x = @p rhs; returns the iteration count and
       /// throws SolverFailure when the linear solver fails.
       virtual unsigned int

@@ -39,6 +39,9 @@ namespace InvertibleElasticity
       unsigned int    jacobian_interval   = 1;
       double          minimum_step_length = 1e-6;
       unsigned int    max_step_halvings   = 6;
+      /// `Continue while converging`: the energy Newton goes on past
+      /// max_iterations (up to 10 times) while the residual keeps falling.
+      bool continue_while_converging = true;
       /// Declare the entries of `subsection Nonlinear solver`.
       static void
       declare_parameters(ParameterHandler &prm);

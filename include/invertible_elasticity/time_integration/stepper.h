@@ -73,7 +73,8 @@ namespace InvertibleElasticity
       setup(const Assembly::AssemblyState &state,
             const double                   mass_coefficient,
             const double                   damping_coefficient,
-            const bool                     projected);
+            const bool                     projected,
+            const bool                     exact = false);
 
       /// Solve with the last set-up tangent; zero on constrained DoFs.
       /// Throws SolverFailure when the linear solver fails.
@@ -159,11 +160,16 @@ namespace InvertibleElasticity
       setup_jacobian(const VectorType &u) override;
       bool
       project_tangent() override;
+      bool
+      set_exact_tangent(const bool exact) override;
       unsigned int
       solve_jacobian(const VectorType &rhs, VectorType &x) override;
 
       /// Newton iterations that used the projected tangent.
       unsigned int n_projected_tangents = 0;
+      /// Newton iterations that used the exact tangent in place of the
+      /// blocks projection.
+      unsigned int n_exact_tangents = 0;
 
     private:
       const SimulationParts<dim> &parts;
@@ -177,6 +183,7 @@ namespace InvertibleElasticity
       const VectorType *v_b             = nullptr;
       VectorType        a, w, last_u;
       bool              projected = false;
+      bool              exact     = false;
     };
 
     /**

@@ -1,0 +1,1 @@
+@SOURCE_DIR@/stability_column_below.prm
