@@ -93,24 +93,8 @@ namespace InvertibleElasticity
                                 const BlockVectorType &y,
                                 BlockVectorType       &y_dot)
         {
-          // The prescribed accelerations on the Dirichlet DoFs act on the
-          // free rows through M_fc.
-          y_dot.block(1) = 0.;
-          solid.apply_boundary_accelerations(t, y_dot.block(1));
-          Assembly::AssemblyRequest request;
-          request.residual = true;
-          Assembly::AssemblyOutput output;
-          output.residual = &force;
-          if (!parts.assembler.assemble(request, state_of(t, y, y_dot), output))
-            throw SolverFailure("the residual is not defined at the initial "
-                                "state (an inverted element without "
-                                "extension?)");
-          force *= -1.;
-          parts.mass->solve_free(scratch, force);
-          for (const auto dof : solid.locally_owned_dofs)
-            if (!solid.zero_constraints.is_constrained(dof))
-              y_dot.block(1)[dof] = scratch[dof];
-          y_dot.block(1).compress(VectorOperation::insert);
+          TimeIntegration::consistent_acceleration(
+            parts, t, y.block(0), y.block(1), y_dot.block(1), force, scratch);
         }
 
         bool

@@ -31,32 +31,8 @@ namespace InvertibleElasticity
     void
     NewmarkStepper<dim>::start(const VectorType &u, const VectorType &v)
     {
-      // M a0 = f_ext(0) - f_int(u0) - C v0 on the free rows, the prescribed
-      // accelerations on the Dirichlet DoFs (they act on the free rows
-      // through M_fc).
-      const auto &parts = this->parts;
-      const auto &solid = parts.solid;
-      acceleration      = 0.;
-      solid.apply_boundary_accelerations(0., acceleration);
-      Assembly::AssemblyRequest request;
-      request.residual = true;
-      Assembly::AssemblyState state;
-      state.displacement = &u;
-      state.velocity     = &v;
-      state.acceleration = &acceleration;
-      state.time         = 0.;
-      Assembly::AssemblyOutput output;
-      output.residual = &scratch;
-      if (!parts.assembler.assemble(request, state, output))
-        throw SolverFailure("the residual is not defined at the initial "
-                            "state (an inverted element without "
-                            "extension?): no initial acceleration");
-      scratch *= -1.;
-      parts.mass->solve_free(u_tilde, scratch);
-      for (const auto dof : solid.locally_owned_dofs)
-        if (!solid.zero_constraints.is_constrained(dof))
-          acceleration[dof] = u_tilde[dof];
-      acceleration.compress(VectorOperation::insert);
+      consistent_acceleration(
+        this->parts, 0., u, v, acceleration, scratch, u_tilde);
     }
 
 

@@ -86,6 +86,42 @@ namespace InvertibleElasticity
 
 
 
+    template <int dim>
+    void
+    consistent_acceleration(const SimulationParts<dim> &parts,
+                            const double                t,
+                            const VectorType           &u,
+                            const VectorType           &v,
+                            VectorType                 &a,
+                            VectorType                 &force,
+                            VectorType                 &scratch)
+    {
+      const auto &solid = parts.solid;
+      a                 = 0.;
+      solid.apply_boundary_accelerations(t, a);
+      Assembly::AssemblyRequest request;
+      request.residual = true;
+      Assembly::AssemblyState state;
+      state.displacement = &u;
+      state.velocity     = &v;
+      state.acceleration = &a;
+      state.time         = t;
+      Assembly::AssemblyOutput output;
+      output.residual = &force;
+      if (!parts.assembler.assemble(request, state, output))
+        throw SolverFailure("the residual is not defined at the initial "
+                            "state (an inverted element without "
+                            "extension?)");
+      force *= -1.;
+      parts.mass->solve_free(scratch, force);
+      for (const auto dof : solid.locally_owned_dofs)
+        if (!solid.zero_constraints.is_constrained(dof))
+          a[dof] = scratch[dof];
+      a.compress(VectorOperation::insert);
+    }
+
+
+
     // ------------------------------ tangent --------------------------------
 
     template <int dim>
@@ -595,10 +631,17 @@ namespace InvertibleElasticity
 
 
 
-#define INSTANTIATE(dim)                                              \
-  template double external_work_rate(const SimulationParts<dim> &,    \
-                                     const Assembly::AssemblyState &, \
-                                     const VectorType &);
+#define INSTANTIATE(dim)                                                \
+  template double external_work_rate(const SimulationParts<dim> &,      \
+                                     const Assembly::AssemblyState &,   \
+                                     const VectorType &);               \
+  template void   consistent_acceleration(const SimulationParts<dim> &, \
+                                          const double,                 \
+                                          const VectorType &,           \
+                                          const VectorType &,           \
+                                          VectorType &,                 \
+                                          VectorType &,                 \
+                                          VectorType &);
     INSTANTIATE(2)
     INSTANTIATE(3)
 #undef INSTANTIATE

@@ -264,6 +264,24 @@ namespace InvertibleElasticity
                        const Assembly::AssemblyState &state,
                        const VectorType              &w);
 
+    /**
+     * The consistent acceleration of the state (@p u, @p v) at @p t into
+     * @p a: the prescribed accelerations on the Dirichlet DoFs (they act on
+     * the free rows through \f$M_{fc}\f$) and \f$M a = f_{ext} - f_{int}(u)
+     * - C v\f$ on the free ones (one mass solve); @p force and @p scratch
+     * are work vectors. Throws SolverFailure where the residual is not
+     * defined. Used by IDA's initial condition and by Newmark's.
+     */
+    template <int dim>
+    void
+    consistent_acceleration(const SimulationParts<dim> &parts,
+                            const double                t,
+                            const VectorType           &u,
+                            const VectorType           &v,
+                            VectorType                 &a,
+                            VectorType                 &force,
+                            VectorType                 &scratch);
+
     /// The name of @p scheme in checkpoints.
     std::string
     scheme_name(const Scheme scheme);
