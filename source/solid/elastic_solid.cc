@@ -377,6 +377,15 @@ namespace InvertibleElasticity
           " under-integrate(s) degree-" + std::to_string(degree) +
           " elements (hourglass modes, a singular tangent); use at least " +
           std::to_string(needed) + ", or 0 for the default.");
+      if (simplex && parameters.finite_element.gauss_lobatto)
+        throw InputError("Finite element/Quadrature rule: gauss lobatto is "
+                         "for tensor-product cells (quadrilaterals, "
+                         "hexahedra); this mesh has simplices.");
+      if (parameters.finite_element.gauss_lobatto && n_points < 2)
+        throw InputError("Finite element/Quadrature points: the Gauss-"
+                         "Lobatto rule needs at least 2 points per "
+                         "direction, got " +
+                         std::to_string(n_points) + ".");
       if (simplex && n_points > 4)
         throw InputError("Finite element/Quadrature points: simplex meshes "
                          "take at most 4 (QGaussSimplex), got " +
@@ -393,10 +402,18 @@ namespace InvertibleElasticity
         }
       else
         {
-          fe         = std::make_unique<FESystem<dim>>(FE_Q<dim>(degree), dim);
-          mapping    = std::make_unique<MappingQ<dim>>(1);
-          quadrature = QGauss<dim>(n_points);
-          face_quadrature   = QGauss<dim - 1>(n_points);
+          fe      = std::make_unique<FESystem<dim>>(FE_Q<dim>(degree), dim);
+          mapping = std::make_unique<MappingQ<dim>>(1);
+          if (parameters.finite_element.gauss_lobatto)
+            {
+              quadrature      = QGaussLobatto<dim>(n_points);
+              face_quadrature = QGaussLobatto<dim - 1>(n_points);
+            }
+          else
+            {
+              quadrature      = QGauss<dim>(n_points);
+              face_quadrature = QGauss<dim - 1>(n_points);
+            }
           center_quadrature = QGauss<dim>(1);
           vertex_quadrature =
             Quadrature<dim>(FE_Q<dim>(1).get_unit_support_points());

@@ -27,6 +27,16 @@ namespace InvertibleElasticity
                         "Gauss points per direction (tensor-product "
                         "cells) or the QGaussSimplex order; 0 chooses "
                         "degree + 1.");
+      prm.declare_entry(
+        "Quadrature rule",
+        "gauss",
+        Patterns::Selection("gauss|gauss lobatto"),
+        "gauss: QGauss (tensor-product cells) or QGaussSimplex; gauss "
+        "lobatto: QGaussLobatto, tensor-product cells only, whose points "
+        "include the vertices, so that the energy sees an element folded "
+        "at a corner (a negative Jacobian at a vertex, which Gauss points "
+        "inside the cell may miss); with degree + 1 points per direction "
+        "(the default) it is the nodal rule, 2 points for degree 1.");
       prm.leave_subsection();
     }
 
@@ -38,6 +48,7 @@ namespace InvertibleElasticity
       prm.enter_subsection("Finite element");
       degree            = prm.get_integer("Polynomial degree");
       quadrature_points = prm.get_integer("Quadrature points");
+      gauss_lobatto     = (prm.get("Quadrature rule") == "gauss lobatto");
       prm.leave_subsection();
     }
 

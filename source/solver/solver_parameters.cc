@@ -68,6 +68,14 @@ namespace InvertibleElasticity
                         Patterns::Integer(0, 30),
                         "A load step that fails is retried with half the "
                         "time step, at most this many times in a row.");
+      prm.declare_entry("Step growth iterations",
+                        "0",
+                        Patterns::Integer(0),
+                        "After a halving the step doubles (up to the "
+                        "requested Time step) after each accepted step "
+                        "that needed at most this many nonlinear "
+                        "iterations, and stays as it is after a harder "
+                        "one; 0: it doubles after every accepted step.");
       prm.leave_subsection();
     }
 
@@ -97,6 +105,7 @@ namespace InvertibleElasticity
       jacobian_interval         = prm.get_integer("Jacobian rebuild interval");
       minimum_step_length       = prm.get_double("Minimum step length");
       max_step_halvings         = prm.get_integer("Maximum step halvings");
+      step_growth_iterations    = prm.get_integer("Step growth iterations");
       continue_while_converging = prm.get_bool("Continue while converging");
       if (!(minimum_step_length > 0))
         throw InputError("Nonlinear solver/Minimum step length: must be "

@@ -533,8 +533,13 @@ namespace InvertibleElasticity
               anchor    = time;
               n_uniform = 0;
             }
-          // After a halving, grow back towards the requested step.
-          dt = std::min(2 * dt_try, time_axis.time_step);
+          // After a halving, grow back towards the requested step: after
+          // every accepted step, or (Step growth iterations) only after one
+          // that converged easily, so that a step that barely converged is
+          // not doubled into another failure.
+          if (nonlinear.step_growth_iterations == 0 ||
+              result.iterations <= nonlinear.step_growth_iterations)
+            dt = std::min(2 * dt_try, time_axis.time_step);
 
           // The step's work of the loads and the boundaries (f . du) and
           // its dissipation (dt v.Cv with the step's mean velocity du/dt:

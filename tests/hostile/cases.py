@@ -513,6 +513,16 @@ case("fe_degree2_one_quadrature_point",
                                    + s("Quadrature points", "1"))),
      error=r"Finite element/Quadrature points",
      doc="Q2 with 1 Gauss point: a singular stiffness (was accepted)")
+case("fe_gauss_lobatto_simplex",
+     prm=P(geometry=s("Cell type", "simplex"),
+           rest=fixed_left() + sec("Finite element", s("Quadrature rule", "gauss lobatto"))),
+     error=r"Finite element/Quadrature rule.*simplices",
+     doc="the Gauss-Lobatto rule on triangles: it exists for tensor-product cells only")
+case("fe_gauss_lobatto_one_point",
+     prm=P(rest=fixed_left() + sec("Finite element", s("Quadrature rule", "gauss lobatto")
+                                   + s("Quadrature points", "1"))),
+     error=r"Finite element/Quadrature points",
+     doc="a Gauss-Lobatto rule of one point does not exist")
 case("fe_degree_9", prm=P(rest=sec("Finite element", s("Polynomial degree", "9"))),
      error=r"Finite element/Polynomial degree", doc="a degree that does not exist")
 case("fe_cell_type_unknown", prm=P(geometry=s("Cell type", "hexagon")),

@@ -23,6 +23,9 @@ namespace InvertibleElasticity
       unsigned int degree = 1;
       /// Points per direction of the Gauss rule; 0 means degree + 1.
       unsigned int quadrature_points = 0;
+      /// `Quadrature rule`: Gauss, or Gauss-Lobatto (tensor-product cells
+      /// only), whose points include the vertices.
+      bool gauss_lobatto = false;
 
       /// Declare the entries of `subsection Finite element`.
       static void

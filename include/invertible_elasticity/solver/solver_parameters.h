@@ -39,6 +39,10 @@ namespace InvertibleElasticity
       unsigned int    jacobian_interval   = 1;
       double          minimum_step_length = 1e-6;
       unsigned int    max_step_halvings   = 6;
+      /// `Step growth iterations`: after a halving, the step doubles only
+      /// after an accepted step of at most this many nonlinear iterations
+      /// (0: after every accepted step).
+      unsigned int step_growth_iterations = 0;
       /// `Continue while converging`: the energy Newton goes on past
       /// max_iterations (up to 10 times) while the residual keeps falling.
       bool continue_while_converging = true;

@@ -1,0 +1,1 @@
+@SOURCE_DIR@/step_growth_iterations.prm
