@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Backward Euler against SUNDIALS IDA on the same dynamic problems (results
-# and discussion: doc/benchmarks.md, "Dynamics: backward Euler and IDA").
+# Backward Euler, Newmark, generalized-alpha and SUNDIALS IDA on the same
+# dynamic problems (results and discussion: doc/benchmarks.md, "Dynamics:
+# backward Euler and IDA" and "Every scheme to rest").
 #
 #   benchmarks/dynamics_benchmark.sh [all|cube|bar]      # default all
 #
@@ -9,12 +10,16 @@
 #   End time 1.5 s, Linear solver cg) with backward Euler (Time step 0.02)
 #   and with IDA (reporting interval 0.02, relative tolerance 1e-4, absolute
 #   1e-6); IDA once more with End time = $CUBE_IDA_LONG_END (default 4 s)
-#   because it is not at rest by 1.5 s.
+#   because it is not at rest by 1.5 s; and Newmark (average acceleration),
+#   generalized-alpha with rho_inf = 0.8 and 0 (Time step 0.02) and
+#   backward Euler, all with End time = $CUBE_IDA_LONG_END, for the time to
+#   rest of every scheme.
 # bar: a box 4 x 0.5 x 0.5 m of 128 x 16 x 16 Q1 hexahedra (111843 DoFs),
 #   Neo-Hookean E = 1e6 Pa, nu = 0.3, density 1000, clamped at x = 0,
 #   released under gravity, End time $BAR_END_TIME (default 0.02 s), Time
-#   step 0.002 (IDA: reporting interval), CG + ML AMG; both schemes on each
-#   number of ranks in $BAR_RANKS (default "1 2").
+#   step 0.002 (IDA: reporting interval), CG + ML AMG; backward Euler, IDA,
+#   Newmark and generalized-alpha (rho_inf = 0.8) on each number of ranks
+#   in $BAR_RANKS (default "1 2").
 #
 # Every run: /usr/bin/time -v around the program, Output/Write fields =
 # false. Prints the raw figures as Markdown tables: wall time and peak RSS
@@ -46,14 +51,22 @@ echo "executable: $exe"
 echo "work folder: $work"
 echo
 
-# cube_prm SCHEME [END_TIME]: the shipped file, with overrides appended (a
-# subsection may be entered again; the later entry wins).
+# cube_prm SCHEME [END_TIME] [RHO]: the shipped file without its Scheme,
+# End time and Output folder, which come in the subsections appended
+# (entered again; an entry may not be set twice in one file).
+# RHO: generalized-alpha's spectral radius at infinity.
 cube_prm() {
-  local scheme=$1 end=${2:-}
-  cat "$top/parameter_files/scattered_recovery.prm"
+  local scheme=$1 end=${2:-} rho=${3:-}
+  grep -v -E '^ *set (Scheme|End time|Output folder) ' \
+    "$top/parameter_files/scattered_recovery.prm"
   echo "subsection Time integration"
   echo "  set Scheme = $scheme"
-  [ -z "$end" ] || echo "  set End time = $end"
+  echo "  set End time = ${end:-1.5}"
+  if [ -n "$rho" ]; then
+    echo "  subsection Generalized alpha"
+    echo "    set Spectral radius at infinity = $rho"
+    echo "  end"
+  fi
   echo "  subsection IDA"
   echo "    set Relative tolerance = 1e-4"
   echo "    set Absolute tolerance = 1e-6"
@@ -127,8 +140,12 @@ run() {
       done |
       awk -v s="$start" '{ t = $1; sub(/^[^ ]* /, ""); printf "%.3f %s\n", t - s, $0 }' \
         > stamped.txt
-  )
+  ) || echo "  $name exited with a non-zero status (see $dir/log.txt)" >&2
   cut -d' ' -f2- "$dir/stamped.txt" > "$dir/log.txt"
+  # A run that fails leaves its converged steps in results.partial/.
+  if [ ! -d "$dir/results" ] && [ -d "$dir/results.partial" ]; then
+    ln -s results.partial "$dir/results"
+  fi
 }
 
 # wall DIR: seconds from /usr/bin/time's "Elapsed (wall clock)" line.
@@ -205,11 +222,17 @@ if [ "$mode" = all ] || [ "$mode" = cube ]; then
   cube_prm "backward euler" | run cube_be 1
   cube_prm ida | run cube_ida 1
   cube_prm ida "$cube_long_end" | run cube_ida_long 1
+  cube_prm "backward euler" "$cube_long_end" | run cube_be_long 1
+  cube_prm newmark "$cube_long_end" | run cube_newmark_long 1
+  cube_prm "generalized alpha" "$cube_long_end" 0.8 | run cube_galpha08_long 1
+  cube_prm "generalized alpha" "$cube_long_end" 0 | run cube_galpha0_long 1
 fi
 if [ "$mode" = all ] || [ "$mode" = bar ]; then
   for ranks in $bar_ranks; do
     bar_prm "backward euler" | run "bar_be_np$ranks" "$ranks"
     bar_prm ida | run "bar_ida_np$ranks" "$ranks"
+    bar_prm newmark | run "bar_newmark_np$ranks" "$ranks"
+    bar_prm "generalized alpha" | run "bar_galpha_np$ranks" "$ranks"
   done
 fi
 
@@ -218,11 +241,17 @@ if [ "$mode" = all ] || [ "$mode" = cube ]; then
   row "cube" "backward euler" 1 cube_be "$cube_cfl"
   row "cube" ida 1 cube_ida "$cube_cfl"
   row "cube, End time $cube_long_end" ida 1 cube_ida_long "$cube_cfl"
+  row "cube, End time $cube_long_end" "backward euler" 1 cube_be_long "$cube_cfl"
+  row "cube, End time $cube_long_end" newmark 1 cube_newmark_long "$cube_cfl"
+  row "cube, End time $cube_long_end" "generalized alpha 0.8" 1 cube_galpha08_long "$cube_cfl"
+  row "cube, End time $cube_long_end" "generalized alpha 0" 1 cube_galpha0_long "$cube_cfl"
 fi
 if [ "$mode" = all ] || [ "$mode" = bar ]; then
   for ranks in $bar_ranks; do
     row "bar" "backward euler" "$ranks" "bar_be_np$ranks" "$bar_cfl"
     row "bar" ida "$ranks" "bar_ida_np$ranks" "$bar_cfl"
+    row "bar" newmark "$ranks" "bar_newmark_np$ranks" "$bar_cfl"
+    row "bar" "generalized alpha 0.8" "$ranks" "bar_galpha_np$ranks" "$bar_cfl"
   done
 fi
 
@@ -233,6 +262,10 @@ if [ "$mode" = all ] || [ "$mode" = cube ]; then
   rest cube_be
   rest cube_ida
   rest cube_ida_long
+  rest cube_be_long
+  rest cube_newmark_long
+  rest cube_galpha08_long
+  rest cube_galpha0_long
 fi
 
 echo

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <kinsol/kinsol.h>
 #include <limits>
 #include <sstream>
@@ -87,7 +88,8 @@ namespace InvertibleElasticity
     solve_energy_newton(NonlinearProblem                &problem,
                         const NonlinearSolverParameters &parameters,
                         VectorType                      &u,
-                        const double                     reference_norm)
+                        const double                     reference_norm,
+                        const ConditionalOStream        *log)
     {
       NonlinearSolveResult result;
       VectorType           r, d, trial, trial_residual;
@@ -301,8 +303,9 @@ namespace InvertibleElasticity
                 }
             }
           // The convergence so far: full steps with a steady ratio.
-          const double previous_norm = result.residual_norm;
-          previous_decrement         = -slope;
+          const double previous_norm   = result.residual_norm;
+          const bool   exact_direction = exact;
+          previous_decrement           = -slope;
           if (exact && alpha < 1.)
             {
               // A shortened exact step: back to the projected tangent.
@@ -321,6 +324,18 @@ namespace InvertibleElasticity
             }
           result.residual_norm = r.l2_norm();
           history.push_back(result.residual_norm);
+          if (log != nullptr)
+            {
+              // |alpha d|_inf: the IPC-style step-size measure (divided by
+              // the time step, a velocity), next to the force residual.
+              const double increment = alpha * d.linfty_norm();
+              *log << "    newton " << std::setw(4) << result.iterations
+                   << "  residual " << format(result.residual_norm)
+                   << "  potential " << format(energy) << "  decrement "
+                   << format(-slope) << "  step " << format(alpha)
+                   << "  max |du| " << format(increment)
+                   << (exact_direction ? "  (exact finish)" : "") << std::endl;
+            }
           if (alpha == 1. &&
               result.residual_norm > slow_ratio * previous_norm &&
               result.residual_norm < previous_norm)

@@ -76,6 +76,14 @@ namespace InvertibleElasticity
                         "that needed at most this many nonlinear "
                         "iterations, and stays as it is after a harder "
                         "one; 0: it doubles after every accepted step.");
+      prm.declare_entry("Iteration log",
+                        "false",
+                        Patterns::Bool(),
+                        "newton: print one line per iteration (residual "
+                        "norm, the step's potential, Newton decrement -r.d, "
+                        "step length, largest nodal increment, and whether "
+                        "the exact finish gave the direction), before the "
+                        "step's own line.");
       prm.leave_subsection();
     }
 
@@ -106,6 +114,7 @@ namespace InvertibleElasticity
       minimum_step_length       = prm.get_double("Minimum step length");
       max_step_halvings         = prm.get_integer("Maximum step halvings");
       step_growth_iterations    = prm.get_integer("Step growth iterations");
+      iteration_log             = prm.get_bool("Iteration log");
       continue_while_converging = prm.get_bool("Continue while converging");
       if (!(minimum_step_length > 0))
         throw InputError("Nonlinear solver/Minimum step length: must be "

@@ -484,8 +484,13 @@ namespace InvertibleElasticity
             TimerOutput::Scope scope(parts.timer, "nonlinear solve");
             result =
               (nonlinear.method == Solver::NonlinearMethod::newton ?
-                 Solver::solve_energy_newton(
-                   problem, nonlinear, u, step_force) :
+                 Solver::solve_energy_newton(problem,
+                                             nonlinear,
+                                             u,
+                                             step_force,
+                                             nonlinear.iteration_log ?
+                                               &parts.pcout :
+                                               nullptr) :
                  Solver::solve_kinsol(problem, nonlinear, u, step_force));
           }
           if (!result.converged)

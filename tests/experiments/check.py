@@ -50,7 +50,8 @@ Usage: check.py EXECUTABLE EXPERIMENTS_DIR CHECK
          cube, hexahedra and tetrahedra, nu = 0.3 and 0.45: C2 Neo-Hookean
          with backward Euler recovers (the hexahedral one at nu = 0.3
          failed in its first step before the exact finish of the blocks
-         projection)
+         projection); and hexahedra at nu = 0 and 0.49, which end folded
+         with 2 Gauss points per direction, recover with 3 (hexq3)
 """
 import csv
 import os
@@ -251,26 +252,46 @@ def study():
           % ("" if result.returncode == 0 else ": " + result.stderr[-300:]))
 
 
-def collapse_3d():
+def collapse_study(folder, meshes, nu):
+    """The 3D C2 backward Euler collapse of robustness_study on these
+    meshes and Poisson's ratios; its rows."""
     script = os.path.join(SOURCE, "..", "..", "scripts", "robustness_study")
     result = subprocess.run(
-        ["/usr/bin/python3", script, "collapse", "--exe", EXE, "--variants",
-         "neo_hookean+c2", "--dims", "3", "--meshes", "hex,tet",
-         "--schemes", "be", "--nu", "0.3,0.45", "--starts", "collapsed"],
+        ["/usr/bin/python3", script, folder, "--exe", EXE, "--variants",
+         "neo_hookean+c2", "--dims", "3", "--meshes", meshes,
+         "--schemes", "be", "--nu", nu, "--starts", "collapsed"],
         capture_output=True, text=True)
     print(result.stdout.strip())
     check(result.returncode == 0, "robustness_study exits with 0 (%d)"
           % result.returncode)
-    with open(os.path.join("collapse", "study.csv")) as f:
+    with open(os.path.join(folder, "study.csv")) as f:
         rows = list(csv.DictReader(f))
-    for r in rows:
+    check(len(rows) == 4, "%d cases (4)" % len(rows))
+    return rows
+
+
+def collapse_3d():
+    for r in collapse_study("collapse", "hex,tet", "0.3,0.45"):
         check(r["recovered"] == "1",
               "3D %s collapse, nu = %s, backward Euler: %s (exit %s, "
               "inverted %s cells, %s at vertices, shape error %s)"
               % (r["mesh"], r["nu"], "recovered" if r["recovered"] == "1"
                  else r["verdict"], r["status"], r["inverted_cells"],
                  r["inverted_at_vertices"], r["shape_error"]))
-    check(len(rows) == 4, "%d cases (4)" % len(rows))
+    # The two hexahedral collapses that end folded with 2 Gauss points per
+    # direction (a corner folded through its cell, unseen by the 8 points:
+    # a strict local minimum of that discrete energy) recover with 3; with
+    # 2 the end may be that folded minimum (today) or the rest shape, never
+    # a solver failure.
+    for r in collapse_study("folded", "hex,hexq3", "0,0.49"):
+        expected = ("recovered" if r["mesh"] == "hexq3"
+                    else "recovered or local minimum")
+        check(r["verdict"] in expected.split(" or "),
+              "3D %s collapse, nu = %s: %s (%s expected; inverted %s cells, "
+              "%s at vertices, shape error %s)"
+              % (r["mesh"], r["nu"], r["verdict"], expected,
+                 r["inverted_cells"], r["inverted_at_vertices"],
+                 r["shape_error"]))
 
 
 CHECKS = {"fig1": fig1, "fig2": fig2, "fig3": fig3, "fig6": fig6, "fig7": fig7, "study": study,

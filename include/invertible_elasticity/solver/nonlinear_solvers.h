@@ -3,6 +3,7 @@
 
 #include <invertible_elasticity/solver/solver_parameters.h>
 
+#include <deal.II/base/conditional_ostream.h>
 #include <deal.II/lac/trilinos_vector.h>
 
 #include <string>
@@ -125,12 +126,21 @@ namespace InvertibleElasticity
      * the larger of the initial residual norm and @p reference_norm (the
      * force scale of the load step, when the initial guess is already
      * close).
+     *
+     * With @p log (`Nonlinear solver/Iteration log`; every rank passes
+     * it, the stream prints on rank 0), one line per iteration: the
+     * residual norm after it, the step's potential (elastic energy minus
+     * the work of the loads, plus the inertia terms of a dynamic step),
+     * the Newton decrement -r.d, the step length, the largest nodal
+     * increment |alpha d|_inf and whether the exact finish gave the
+     * direction.
      */
     NonlinearSolveResult
     solve_energy_newton(NonlinearProblem                &problem,
                         const NonlinearSolverParameters &parameters,
                         VectorType                      &u,
-                        const double                     reference_norm = 0.);
+                        const double                     reference_norm = 0.,
+                        const ConditionalOStream        *log = nullptr);
 
     /**
      * SUNDIALS KINSOL (Newton or its line search on the residual norm)

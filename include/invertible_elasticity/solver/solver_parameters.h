@@ -43,6 +43,8 @@ namespace InvertibleElasticity
       /// after an accepted step of at most this many nonlinear iterations
       /// (0: after every accepted step).
       unsigned int step_growth_iterations = 0;
+      /// `Iteration log`: the energy Newton prints a line per iteration.
+      bool iteration_log = false;
       /// `Continue while converging`: the energy Newton goes on past
       /// max_iterations (up to 10 times) while the residual keeps falling.
       bool continue_while_converging = true;

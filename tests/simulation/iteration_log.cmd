@@ -1,0 +1,1 @@
+@SOURCE_DIR@/iteration_log.prm
