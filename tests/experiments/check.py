@@ -44,8 +44,9 @@ Usage: check.py EXECUTABLE EXPERIMENTS_DIR CHECK
          meshes; Stable Neo-Hookean's collapsed start is reported as not
          recovered although the run exits with 0 (F = 0 is a stationary
          point of that energy: P(0) = 0), which the verdict must catch;
-         every case that does not recover has a stability verdict, and
-         --report-only rebuilds the same study.md from study.csv
+         every case that does not recover has a stability verdict,
+         --report-only rebuilds the same study.md from study.csv, and
+         C1 at nu = 0.495, whose energy falls below rest, gets that verdict
   collapse_3d  the 3D collapse (every node at the centre) of the study's
          cube, hexahedra and tetrahedra, nu = 0.3 and 0.45: C2 Neo-Hookean
          with backward Euler recovers (the hexahedral one at nu = 0.3
@@ -232,7 +233,7 @@ def study():
           "Stable Neo-Hookean from the collapse: exit 0, every cell still "
           "inverted, not recovered")
     known = {"recovered", "local minimum", "saddle", "degenerate", "moving",
-             "solver failure", "timeout", "not computed"}
+             "energy below rest", "solver failure", "timeout", "not computed"}
     verdicts = [(r["variant"], r["mesh"], r["scheme"], r["start"],
                  r["verdict"]) for r in rows]
     check(all(v[-1] in known for v in verdicts) and
@@ -250,6 +251,22 @@ def study():
             open(os.path.join("study", "study.md")).read())
     check(same, "--report-only rebuilds the same study.md from study.csv%s"
           % ("" if result.returncode == 0 else ": " + result.stderr[-300:]))
+    # C1 on Neo-Hookean at nu = 0.495 from a scatter: the energy falls
+    # below the rest state's (the C1 extension's inverted states at large
+    # nu, doc/results.md) and the run stops with exit 4; the study must
+    # call it that, not a solver failure.
+    result = subprocess.run(
+        ["/usr/bin/python3", script, "below", "--exe", EXE, "--variants",
+         "neo_hookean+c1", "--dims", "3", "--meshes", "hex", "--schemes",
+         "be", "--nu", "0.495", "--starts", "scatter1"],
+        capture_output=True, text=True)
+    with open(os.path.join("below", "study.csv")) as f:
+        below = list(csv.DictReader(f))
+    check(result.returncode == 0 and len(below) == 1 and
+          below[0]["status"] == "4" and
+          below[0]["verdict"] == "energy below rest",
+          "C1 at nu = 0.495 from scatter 1: %s"
+          % (below[0]["verdict"] if below else "no row"))
 
 
 def collapse_study(folder, meshes, nu):
