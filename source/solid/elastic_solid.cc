@@ -381,11 +381,6 @@ namespace InvertibleElasticity
         throw InputError("Finite element/Quadrature rule: gauss lobatto is "
                          "for tensor-product cells (quadrilaterals, "
                          "hexahedra); this mesh has simplices.");
-      if (parameters.finite_element.gauss_lobatto && n_points < 2)
-        throw InputError("Finite element/Quadrature points: the Gauss-"
-                         "Lobatto rule needs at least 2 points per "
-                         "direction, got " +
-                         std::to_string(n_points) + ".");
       if (simplex && n_points > 4)
         throw InputError("Finite element/Quadrature points: simplex meshes "
                          "take at most 4 (QGaussSimplex), got " +

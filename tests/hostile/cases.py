@@ -522,7 +522,8 @@ case("fe_gauss_lobatto_one_point",
      prm=P(rest=fixed_left() + sec("Finite element", s("Quadrature rule", "gauss lobatto")
                                    + s("Quadrature points", "1"))),
      error=r"Finite element/Quadrature points",
-     doc="a Gauss-Lobatto rule of one point does not exist")
+     doc="a Gauss-Lobatto rule of one point (refused as under-integration: "
+         "tensor-product cells need degree + 1 >= 2 points)")
 case("fe_degree_9", prm=P(rest=sec("Finite element", s("Polynomial degree", "9"))),
      error=r"Finite element/Polynomial degree", doc="a degree that does not exist")
 case("fe_cell_type_unknown", prm=P(geometry=s("Cell type", "hexagon")),
