@@ -52,7 +52,8 @@ Usage: check.py EXECUTABLE EXPERIMENTS_DIR CHECK
          with backward Euler recovers (the hexahedral one at nu = 0.3
          failed in its first step before the exact finish of the blocks
          projection); and hexahedra at nu = 0 and 0.49, which end folded
-         with 2 Gauss points per direction, recover with 3 (hexq3)
+         with 2 Gauss points per direction, recover with 3 (hexq3) and
+         with the Gauss-Lobatto vertex rule (hexgl)
 """
 import csv
 import os
@@ -269,7 +270,7 @@ def study():
           % (below[0]["verdict"] if below else "no row"))
 
 
-def collapse_study(folder, meshes, nu):
+def collapse_study(folder, meshes, nu, cases=4):
     """The 3D C2 backward Euler collapse of robustness_study on these
     meshes and Poisson's ratios; its rows."""
     script = os.path.join(SOURCE, "..", "..", "scripts", "robustness_study")
@@ -283,7 +284,7 @@ def collapse_study(folder, meshes, nu):
           % result.returncode)
     with open(os.path.join(folder, "study.csv")) as f:
         rows = list(csv.DictReader(f))
-    check(len(rows) == 4, "%d cases (4)" % len(rows))
+    check(len(rows) == cases, "%d cases (%d)" % (len(rows), cases))
     return rows
 
 
@@ -297,11 +298,12 @@ def collapse_3d():
                  r["inverted_at_vertices"], r["shape_error"]))
     # The two hexahedral collapses that end folded with 2 Gauss points per
     # direction (a corner folded through its cell, unseen by the 8 points:
-    # a strict local minimum of that discrete energy) recover with 3; with
+    # a strict local minimum of that discrete energy) recover with 3 and
+    # with the Gauss-Lobatto vertex rule, whose points see the fold; with
     # 2 the end may be that folded minimum (today) or the rest shape, never
     # a solver failure.
-    for r in collapse_study("folded", "hex,hexq3", "0,0.49"):
-        expected = ("recovered" if r["mesh"] == "hexq3"
+    for r in collapse_study("folded", "hex,hexq3,hexgl", "0,0.49", 6):
+        expected = ("recovered" if r["mesh"] in ("hexq3", "hexgl")
                     else "recovered or local minimum")
         check(r["verdict"] in expected.split(" or "),
               "3D %s collapse, nu = %s: %s (%s expected; inverted %s cells, "
