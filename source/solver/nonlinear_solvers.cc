@@ -113,6 +113,7 @@ namespace InvertibleElasticity
       // The size of the energy at the start of the step, the scale of the
       // round-off of later energy differences.
       const double energy_scale = std::abs(energy);
+      const double start_energy = energy;
 
       // The Armijo constant, and an allowance for round-off in the energy
       // difference near convergence, where r.d is as small as that error.
@@ -315,6 +316,26 @@ namespace InvertibleElasticity
             }
           u.swap(trial);
           energy = trial_energy;
+          // An energy that falls by more than 1e6 times the body's energy
+          // scale E|Omega| within one step is unbounded below along the
+          // path: an extension whose inverted states lie far below the rest
+          // state (measured: isochoric Neo-Hookean + C1 from a scatter
+          // falls to -1e205 J, then the residual overflows). No step
+          // length or iteration count helps; say so instead of going on.
+          if (problem.energy_scale() > 0. &&
+              energy < start_energy - 1e6 * (std::abs(start_energy) +
+                                             problem.energy_scale()))
+            {
+              result.failure =
+                "the energy is unbounded below: the step's potential fell "
+                "from " +
+                format(start_energy) + " J to " + format(energy) +
+                " J, more than 1e6 times the body's energy scale E|Omega| = " +
+                format(problem.energy_scale()) +
+                " J (the extension has inverted states far below the rest "
+                "state: a limit of the energy, not of the solver)";
+              return result;
+            }
           if (residual_known)
             r.swap(trial_residual);
           else if (!problem.residual(u, r))

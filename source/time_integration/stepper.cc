@@ -329,6 +329,15 @@ namespace InvertibleElasticity
 
     template <int dim>
     double
+    IncrementalProblem<dim>::energy_scale() const
+    {
+      return parts.solid.max_youngs_modulus * parts.solid.volume;
+    }
+
+
+
+    template <int dim>
+    double
     IncrementalProblem<dim>::residual_round_off() const
     {
       // The nodal forces are stresses of the size of E times areas.

@@ -46,7 +46,10 @@ Usage: check.py EXECUTABLE EXPERIMENTS_DIR CHECK
          point of that energy: P(0) = 0), which the verdict must catch;
          every case that does not recover has a stability verdict,
          --report-only rebuilds the same study.md from study.csv, and
-         C1 at nu = 0.495, whose energy falls below rest, gets that verdict
+         C1 at nu = 0.495, whose energy falls below rest, gets that
+         verdict, as does isochoric Neo-Hookean + C1 on tetrahedra from a
+         scatter, whose energy Newton finds the energy unbounded below
+         (exit 4 with that message; every converged step has E > 0)
   collapse_3d  the 3D collapse (every node at the centre) of the study's
          cube, hexahedra and tetrahedra, nu = 0.3 and 0.45: C2 Neo-Hookean
          with backward Euler recovers (the hexahedral one at nu = 0.3
@@ -56,7 +59,9 @@ Usage: check.py EXECUTABLE EXPERIMENTS_DIR CHECK
          with the Gauss-Lobatto vertex rule (hexgl)
 """
 import csv
+import glob
 import os
+import shutil
 import subprocess
 import sys
 
@@ -268,6 +273,32 @@ def study():
           below[0]["verdict"] == "energy below rest",
           "C1 at nu = 0.495 from scatter 1: %s"
           % (below[0]["verdict"] if below else "no row"))
+    # Isochoric Neo-Hookean + C1 on tetrahedra from a scatter: the energy
+    # Newton falls without bound (to -1e205 J before the check) from the
+    # first step on; the program says so (exit 4) and the study calls it
+    # energy below rest although no converged step has a negative energy.
+    shutil.rmtree("unbounded", ignore_errors=True)
+    result = subprocess.run(
+        ["/usr/bin/python3", script, "unbounded", "--exe", EXE, "--variants",
+         "neo_hookean_isochoric+c1", "--dims", "3", "--meshes", "tet",
+         "--schemes", "be", "--nu", "0", "--starts", "scatter1", "--keep"],
+        capture_output=True, text=True)
+    with open(os.path.join("unbounded", "study.csv")) as f:
+        unbounded = list(csv.DictReader(f))
+    check(result.returncode == 0 and len(unbounded) == 1 and
+          unbounded[0]["status"] == "4" and
+          unbounded[0]["verdict"] == "energy below rest",
+          "isochoric C1 on tetrahedra from scatter 1: %s"
+          % (unbounded[0]["verdict"] if unbounded else "no row"))
+    # Its converged steps keep a positive energy: the verdict came from the
+    # program's message, not from statistics.csv.
+    kept = glob.glob(os.path.join("unbounded", "work_*", "case_*",
+                                  "results.partial", "statistics.csv"))
+    with open(kept[0]) as f:
+        energies = [float(r["elastic_energy"]) for r in csv.DictReader(f)]
+    check(len(kept) == 1 and min(energies) > 0,
+          "its converged steps have positive energies (smallest %.3e J)"
+          % min(energies))
 
 
 def collapse_study(folder, meshes, nu, cases=4):

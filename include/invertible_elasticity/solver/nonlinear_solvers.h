@@ -49,6 +49,16 @@ namespace InvertibleElasticity
         return 0.;
       }
 
+      /// The energy scale of the body (the largest Young's modulus times
+      /// the volume): an energy far below minus this scale is no state of a
+      /// solid but an energy unbounded below (the energy Newton stops
+      /// there). Default: none known (no such test).
+      virtual double
+      energy_scale() const
+      {
+        return 0.;
+      }
+
       /// The round-off level of residual() in its units: where positive,
       /// the absolute tolerance is at most 1e-6 of the step's force scale
       /// (but not below this floor), since a fixed tolerance in newtons

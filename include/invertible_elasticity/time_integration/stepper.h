@@ -150,6 +150,9 @@ namespace InvertibleElasticity
       /// of the size of the moduli that cancel near rest.
       double
       energy_round_off() const override;
+      /// \f$E_{max}|\Omega|\f$.
+      double
+      energy_scale() const override;
       /// \f$10^{-12}E_{max}|\Omega|^{(d-1)/d}\f$: the nodal forces are of
       /// the size of the moduli times areas.
       double
