@@ -1,0 +1,212 @@
+#ifndef invertible_elasticity_contact_obstacle_h
+#define invertible_elasticity_contact_obstacle_h
+
+#include <deal.II/base/point.h>
+#include <deal.II/base/symmetric_tensor.h>
+#include <deal.II/base/tensor.h>
+
+#include <functional>
+#include <string>
+
+namespace InvertibleElasticity
+{
+  using namespace dealii;
+
+  /**
+   * Contact with rigid obstacles (issue 19): the obstacles' geometry, the
+   * barrier of Incremental Potential Contact (Li et al., "Incremental
+   * Potential Contact", ACM TOG 39(4), 2020) and the feasible step of its
+   * line search. Nothing here knows the mesh: a contact point is a point
+   * of space.
+   */
+  namespace Contact
+  {
+    /**
+     * The analytic shapes. Every shape is given in its own frame, where the
+     * last coordinate z is its axis and rho = |(y_0, ..., y_{d-2})| the
+     * distance from that axis; in 2D the frame's (x, y) plane is the
+     * section of the 3D shape through its axis (a sphere is a disc, a
+     * cylinder a rectangle, a pipe two walls, a torus two discs).
+     */
+    enum class Shape
+    {
+      /// The half-space z < 0 (the solid side); the free side is z > 0.
+      half_space,
+      /// |y| <= radius.
+      sphere,
+      /// |y_i| <= half_sizes[i].
+      box,
+      /// rho <= radius, |z| <= half_length.
+      cylinder,
+      /// The wall of a pipe: inner_radius <= rho <= radius, |z| <=
+      /// half_length (a body inside it is outside of the wall).
+      pipe,
+      /// The points within radius of the segment |z| <= half_length of
+      /// the axis.
+      capsule,
+      /// The points within radius (the tube's) of the circle rho =
+      /// major_radius in z = 0.
+      torus
+    };
+
+    /// The name of a shape in parameter files ("half-space", "sphere", ...)
+    /// and back; the latter throws InputError naming @p entry.
+    std::string
+    shape_name(const Shape shape);
+    Shape
+    parse_shape(const std::string &name, const std::string &entry);
+
+    /// The sizes of a shape (those it does not use are ignored).
+    template <int dim>
+    struct ShapeSizes
+    {
+      double         radius       = 1.;
+      double         inner_radius = 0.;
+      double         major_radius = 1.;
+      double         half_length  = 1.;
+      Tensor<1, dim> half_sizes;
+    };
+
+    /// A signed distance and its first and second derivatives.
+    template <int dim>
+    struct DistanceValue
+    {
+      double                  value = 0.;
+      Tensor<1, dim>          gradient;
+      SymmetricTensor<2, dim> hessian;
+    };
+
+    /**
+     * The signed distance phi of a shape in its own frame: negative inside
+     * the solid, positive outside, |grad phi| = 1 wherever it is
+     * differentiable, and 1-Lipschitz everywhere (the feasible step's
+     * conservative advancement relies on it). The derivatives are those of
+     * the closed form, by forward automatic differentiation (Sacado), so
+     * they are exact wherever phi is twice differentiable. On the shape's
+     * singular sets (the centre of a sphere, the axis of a pipe, the
+     * medial surfaces inside a box) the derivatives of one side are
+     * returned; those sets lie at a distance of the shape's size from its
+     * surface, where no barrier is active.
+     */
+    template <int dim>
+    class ShapeDistance
+    {
+    public:
+      ShapeDistance(const Shape shape, const ShapeSizes<dim> &sizes);
+
+      /// Throws InputError (naming @p entry) for sizes that make no shape:
+      /// a radius that is not positive and finite, an inner radius not in
+      /// [0, radius), a torus whose tube radius exceeds its major radius.
+      void
+      check(const std::string &entry) const;
+
+      double
+      value(const Point<dim> &y) const;
+
+      DistanceValue<dim>
+      evaluate(const Point<dim> &y) const;
+
+      Shape
+      shape() const
+      {
+        return shape_;
+      }
+
+    private:
+      template <typename Number>
+      Number
+      distance(const Number (&y)[dim]) const;
+
+      Shape           shape_;
+      ShapeSizes<dim> sizes;
+    };
+
+    /// Where an obstacle is at a time: its frame's origin and its rotation
+    /// (frame to world), y = R^T (x - c).
+    template <int dim>
+    struct Placement
+    {
+      Point<dim>     centre;
+      Tensor<2, dim> rotation = Tensor<2, dim>(unit_symmetric_tensor<dim>());
+    };
+
+    /**
+     * A rigid obstacle: a shape, the side of it the body lives on, and a
+     * rigid motion. The gap of a point x at time t is
+     * g = s phi(R(t)^T (x - c(t))), with s = +1 for a body outside of the
+     * shape and -1 for a body inside it; grad g = s R grad phi and
+     * grad^2 g = s R grad^2 phi R^T.
+     */
+    template <int dim>
+    class Obstacle
+    {
+    public:
+      /// @p placement gives the frame at a time; the default keeps the
+      /// shape's frame at the origin for all t.
+      Obstacle(const ShapeDistance<dim>                    &shape,
+               const bool                                   body_inside,
+               std::function<Placement<dim>(const double)> placement = {});
+
+      Placement<dim>
+      placement(const double t) const;
+
+      /// The gap and its derivatives at @p x at time @p t.
+      DistanceValue<dim>
+      gap(const Point<dim> &x, const double t) const;
+
+      double
+      gap_value(const Point<dim> &x, const double t) const;
+
+      /// The velocity of the obstacle's material point at @p x:
+      /// dc/dt + dR/dt R^T (x - c), by central differences of the motion
+      /// (one-sided at t = 0) with steps of 1e-6 max(1, |t|).
+      Tensor<1, dim>
+      velocity(const Point<dim> &x, const double t) const;
+
+      /**
+       * The feasible step of the line search: the largest alpha in [0, 1]
+       * such that the point x + a d keeps a gap of at least
+       * (1 - @p fraction) g(x) for every a in [0, alpha], the obstacle held
+       * at time @p t. Exact for a half-space (g is linear along the
+       * segment) and a sphere (a quadratic); for the other shapes
+       * conservative advancement (Mirtich 1996): g is 1-Lipschitz, so the
+       * point may advance by (g(a) - (1 - fraction) g(x)) / |d| without
+       * reaching the level, until it reaches alpha = 1 or stops advancing
+       * (a step below 1e-12, or 1000 advances: the alpha reached is
+       * returned, which is feasible). Requires g(x) > 0 and fraction in
+       * (0, 1).
+       */
+      double
+      feasible_step(const Point<dim>     &x,
+                    const Tensor<1, dim> &d,
+                    const double          t,
+                    const double          fraction) const;
+
+    private:
+      ShapeDistance<dim>                          shape;
+      double                                      side;
+      std::function<Placement<dim>(const double)> motion;
+    };
+
+    /**
+     * The barrier of Incremental Potential Contact in its dimensionless
+     * form, b(s) = -(s - 1)^2 ln s for 0 < s < 1 and 0 for s >= 1, with
+     * s = g / d_hat; +infinity for s <= 0. It is C2 at s = 1 (b, b' and
+     * b'' vanish there) and b' < 0, b'' > 0 on (0, 1). The contact energy
+     * of a point of surface weight w is w kappa d_hat b(g / d_hat), kappa
+     * a stiffness in pascals.
+     */
+    double
+    barrier(const double s);
+
+    /// b'(s) = (1 - s) (2 ln s - 1/s + 1) on (0, 1), 0 for s >= 1.
+    double
+    barrier_derivative(const double s);
+
+    /// b''(s) = 1/s^2 + 2/s - 2 ln s - 3 on (0, 1), 0 for s >= 1.
+    double
+    barrier_second_derivative(const double s);
+  } // namespace Contact
+} // namespace InvertibleElasticity
+
+#endif

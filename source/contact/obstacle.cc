@@ -1,0 +1,436 @@
+// The obstacles' signed distances, the barrier of Incremental Potential
+// Contact and the feasible step of its line search (issue 19). The
+// distances are the closed forms of the shapes (see e.g. Quilez's catalogue
+// of exact distance functions, or any text on implicit surfaces); their
+// derivatives come from forward automatic differentiation (Sacado), whose
+// templates stay in this file.
+
+#include <invertible_elasticity/base/errors.h>
+#include <invertible_elasticity/contact/obstacle.h>
+
+#include <Sacado.hpp>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace InvertibleElasticity
+{
+  namespace Contact
+  {
+    namespace
+    {
+      template <typename Number>
+      double
+      scalar(const Number &x)
+      {
+        return Sacado::ScalarValue<Number>::eval(x);
+      }
+
+      /// |v| of n numbers; at v = 0 exactly the value 0 with zero
+      /// derivatives (the square root's derivative is infinite there).
+      template <typename Number>
+      Number
+      norm(const Number *v, const unsigned int n)
+      {
+        using std::sqrt;
+        Number s = 0.;
+        for (unsigned int i = 0; i < n; ++i)
+          s += v[i] * v[i];
+        if (scalar(s) == 0.)
+          return s;
+        return sqrt(s);
+      }
+
+      /// The signed distance of the box |q_i + h_i| <= h_i, written with
+      /// q_i = |y_i| - h_i: outside, the norm of the positive q_i; inside,
+      /// the largest q_i (minus the distance to the nearest face).
+      template <typename Number>
+      Number
+      box_distance(const Number *q, const unsigned int n)
+      {
+        Number       outside[3];
+        unsigned int n_outside = 0;
+        unsigned int largest   = 0;
+        for (unsigned int i = 0; i < n; ++i)
+          {
+            if (scalar(q[i]) > 0.)
+              outside[n_outside++] = q[i];
+            if (scalar(q[i]) > scalar(q[largest]))
+              largest = i;
+          }
+        if (n_outside > 0)
+          return norm(outside, n_outside);
+        return q[largest];
+      }
+    } // namespace
+
+
+
+    std::string
+    shape_name(const Shape shape)
+    {
+      switch (shape)
+        {
+          case Shape::half_space:
+            return "half-space";
+          case Shape::sphere:
+            return "sphere";
+          case Shape::box:
+            return "box";
+          case Shape::cylinder:
+            return "cylinder";
+          case Shape::pipe:
+            return "pipe";
+          case Shape::capsule:
+            return "capsule";
+          case Shape::torus:
+            return "torus";
+        }
+      return "";
+    }
+
+
+
+    Shape
+    parse_shape(const std::string &name, const std::string &entry)
+    {
+      for (const Shape shape : {Shape::half_space,
+                                Shape::sphere,
+                                Shape::box,
+                                Shape::cylinder,
+                                Shape::pipe,
+                                Shape::capsule,
+                                Shape::torus})
+        if (name == shape_name(shape))
+          return shape;
+      throw InputError(entry + ": unknown shape '" + name +
+                       "' (half-space, sphere, box, cylinder, pipe, "
+                       "capsule or torus).");
+    }
+
+
+
+    template <int dim>
+    ShapeDistance<dim>::ShapeDistance(const Shape            shape,
+                                      const ShapeSizes<dim> &sizes)
+      : shape_(shape)
+      , sizes(sizes)
+    {}
+
+
+
+    template <int dim>
+    void
+    ShapeDistance<dim>::check(const std::string &entry) const
+    {
+      const auto positive = [&](const double x, const std::string &name) {
+        if (!(x > 0.) || !std::isfinite(x))
+          throw InputError(entry + ": the " + name + " of a " +
+                           shape_name(shape_) +
+                           " must be positive and finite.");
+      };
+      switch (shape_)
+        {
+          case Shape::half_space:
+            break;
+          case Shape::sphere:
+            positive(sizes.radius, "radius");
+            break;
+          case Shape::box:
+            for (unsigned int i = 0; i < dim; ++i)
+              positive(sizes.half_sizes[i], "half size");
+            break;
+          case Shape::cylinder:
+          case Shape::capsule:
+            positive(sizes.radius, "radius");
+            positive(sizes.half_length, "half length");
+            break;
+          case Shape::pipe:
+            positive(sizes.radius, "radius");
+            positive(sizes.half_length, "half length");
+            if (!(sizes.inner_radius >= 0.) ||
+                !(sizes.inner_radius < sizes.radius))
+              throw InputError(entry +
+                               ": the inner radius of a pipe must lie in "
+                               "[0, radius).");
+            break;
+          case Shape::torus:
+            positive(sizes.radius, "radius");
+            positive(sizes.major_radius, "major radius");
+            if (!(sizes.radius < sizes.major_radius))
+              throw InputError(entry +
+                               ": the tube radius of a torus must be below "
+                               "its major radius.");
+            break;
+        }
+    }
+
+
+
+    template <int dim>
+    template <typename Number>
+    Number
+    ShapeDistance<dim>::distance(const Number (&y)[dim]) const
+    {
+      using std::abs;
+      const Number &z = y[dim - 1];
+      // The distance from the axis, rho = |(y_0, ..., y_{d-2})|.
+      const auto rho = [&]() { return norm(y, dim - 1); };
+      switch (shape_)
+        {
+          case Shape::half_space:
+            return z;
+          case Shape::sphere:
+            return norm(y, dim) - sizes.radius;
+          case Shape::box:
+            {
+              Number q[dim];
+              for (unsigned int i = 0; i < dim; ++i)
+                q[i] = abs(y[i]) - sizes.half_sizes[i];
+              return box_distance(q, dim);
+            }
+          case Shape::cylinder:
+            {
+              const Number q[2] = {rho() - sizes.radius,
+                                   abs(z) - sizes.half_length};
+              return box_distance(q, 2);
+            }
+          case Shape::pipe:
+            {
+              // A box in (rho, z) around the middle of the wall.
+              const double middle = 0.5 * (sizes.radius + sizes.inner_radius);
+              const double half   = 0.5 * (sizes.radius - sizes.inner_radius);
+              const Number q[2]   = {abs(rho() - middle) - half,
+                                     abs(z) - sizes.half_length};
+              return box_distance(q, 2);
+            }
+          case Shape::capsule:
+            {
+              Number p[dim];
+              for (unsigned int i = 0; i + 1 < dim; ++i)
+                p[i] = y[i];
+              // z minus its nearest point on the segment.
+              if (scalar(z) > sizes.half_length)
+                p[dim - 1] = z - sizes.half_length;
+              else if (scalar(z) < -sizes.half_length)
+                p[dim - 1] = z + sizes.half_length;
+              else
+                p[dim - 1] = 0. * z;
+              return norm(p, dim) - sizes.radius;
+            }
+          case Shape::torus:
+            {
+              const Number p[2] = {rho() - sizes.major_radius, z};
+              return norm(p, 2) - sizes.radius;
+            }
+        }
+      return z;
+    }
+
+
+
+    template <int dim>
+    double
+    ShapeDistance<dim>::value(const Point<dim> &y) const
+    {
+      double p[dim];
+      for (unsigned int i = 0; i < dim; ++i)
+        p[i] = y[i];
+      return distance(p);
+    }
+
+
+
+    template <int dim>
+    DistanceValue<dim>
+    ShapeDistance<dim>::evaluate(const Point<dim> &y) const
+    {
+      using AD1 = Sacado::Fad::SFad<double, dim>;
+      using AD2 = Sacado::Fad::SFad<AD1, dim>;
+      AD2 p[dim];
+      for (unsigned int i = 0; i < dim; ++i)
+        p[i] = AD2(dim, i, AD1(dim, i, y[i]));
+      const AD2          phi = distance(p);
+      DistanceValue<dim> result;
+      result.value = phi.val().val();
+      for (unsigned int i = 0; i < dim; ++i)
+        {
+          result.gradient[i] = phi.dx(i).val();
+          for (unsigned int j = 0; j <= i; ++j)
+            result.hessian[i][j] = phi.dx(i).dx(j);
+        }
+      return result;
+    }
+
+
+
+    template <int dim>
+    Obstacle<dim>::Obstacle(
+      const ShapeDistance<dim>                    &shape,
+      const bool                                   body_inside,
+      std::function<Placement<dim>(const double)> placement)
+      : shape(shape)
+      , side(body_inside ? -1. : 1.)
+      , motion(std::move(placement))
+    {}
+
+
+
+    template <int dim>
+    Placement<dim>
+    Obstacle<dim>::placement(const double t) const
+    {
+      return motion ? motion(t) : Placement<dim>();
+    }
+
+
+
+    template <int dim>
+    DistanceValue<dim>
+    Obstacle<dim>::gap(const Point<dim> &x, const double t) const
+    {
+      const Placement<dim>     frame = placement(t);
+      const Tensor<2, dim>    &R     = frame.rotation;
+      const Point<dim>         y(transpose(R) * (x - frame.centre));
+      const DistanceValue<dim> local = shape.evaluate(y);
+      DistanceValue<dim>       result;
+      result.value    = side * local.value;
+      result.gradient = side * (R * local.gradient);
+      const Tensor<2, dim> H =
+        side * (R * Tensor<2, dim>(local.hessian) * transpose(R));
+      // R H R^T is symmetric; symmetrize the round-off away.
+      result.hessian = symmetrize(H);
+      return result;
+    }
+
+
+
+    template <int dim>
+    double
+    Obstacle<dim>::gap_value(const Point<dim> &x, const double t) const
+    {
+      const Placement<dim> frame = placement(t);
+      return side * shape.value(
+                      Point<dim>(transpose(frame.rotation) * (x - frame.centre)));
+    }
+
+
+
+    template <int dim>
+    Tensor<1, dim>
+    Obstacle<dim>::velocity(const Point<dim> &x, const double t) const
+    {
+      if (!motion)
+        return Tensor<1, dim>();
+      const double h = 1e-6 * std::max(1., std::abs(t));
+      // One-sided at t = 0 (the motion need not be defined before it).
+      const double         t0 = (t - h < 0. ? t : t - h), t1 = t + h;
+      const Placement<dim> a = motion(t0), b = motion(t1), c = motion(t);
+      const Tensor<1, dim> dc = (b.centre - a.centre) / (t1 - t0);
+      const Tensor<2, dim> dR = (b.rotation - a.rotation) / (t1 - t0);
+      return dc + dR * (transpose(c.rotation) * (x - c.centre));
+    }
+
+
+
+    template <int dim>
+    double
+    Obstacle<dim>::feasible_step(const Point<dim>     &x,
+                                 const Tensor<1, dim> &d,
+                                 const double          t,
+                                 const double          fraction) const
+    {
+      const double g0 = gap_value(x, t);
+      Assert(g0 > 0., ExcMessage("feasible_step needs a positive gap"));
+      Assert(fraction > 0. && fraction < 1., ExcMessage("fraction"));
+      const double length = d.norm();
+      if (length == 0.)
+        return 1.;
+      // The level the gap may fall to.
+      const double         level = (1. - fraction) * g0;
+      const Placement<dim> frame = placement(t);
+      if (shape.shape() == Shape::half_space)
+        {
+          // g(a) = g0 + a s n.d with n the frame's z axis in the world.
+          Tensor<1, dim> n;
+          for (unsigned int i = 0; i < dim; ++i)
+            n[i] = frame.rotation[i][dim - 1];
+          const double slope = side * (n * d);
+          if (slope >= 0.)
+            return 1.;
+          return std::min(1., (level - g0) / slope);
+        }
+      if (shape.shape() == Shape::sphere)
+        {
+          // |p + a d| = r + s level, p = x - c: the first root of
+          // |d|^2 a^2 + 2 (p.d) a + |p|^2 - rho^2 = 0 on the body's side.
+          const Tensor<1, dim> p  = x - frame.centre;
+          const double         r  = p.norm() - side * g0;
+          const double         rt = r + side * level;
+          const double         A = d * d, B = p * d, C = p * p - rt * rt;
+          const double         discriminant = B * B - A * C;
+          if (side > 0.)
+            {
+              // Outside: |p| > rt; the distance falls only while B < 0.
+              if (B >= 0. || discriminant <= 0.)
+                return 1.;
+              return std::min(1., (-B - std::sqrt(discriminant)) / A);
+            }
+          // Inside: |p| < rt; the segment leaves the ball at the larger root.
+          return std::min(1., (-B + std::sqrt(std::max(discriminant, 0.))) /
+                                A);
+        }
+      double alpha = 0.;
+      for (unsigned int advance = 0; advance < 1000; ++advance)
+        {
+          const double g    = gap_value(x + alpha * d, t);
+          const double step = (g - level) / length;
+          if (!(step > 1e-12))
+            break;
+          alpha += step;
+          if (alpha >= 1.)
+            return 1.;
+        }
+      return alpha;
+    }
+
+
+
+    double
+    barrier(const double s)
+    {
+      if (!(s > 0.))
+        return std::numeric_limits<double>::infinity();
+      if (s >= 1.)
+        return 0.;
+      return -(s - 1.) * (s - 1.) * std::log(s);
+    }
+
+
+
+    double
+    barrier_derivative(const double s)
+    {
+      if (s >= 1.)
+        return 0.;
+      return (1. - s) * (2. * std::log(s) - 1. / s + 1.);
+    }
+
+
+
+    double
+    barrier_second_derivative(const double s)
+    {
+      if (s >= 1.)
+        return 0.;
+      return 1. / (s * s) + 2. / s - 2. * std::log(s) - 3.;
+    }
+
+
+
+    template class ShapeDistance<2>;
+    template class ShapeDistance<3>;
+    template class Obstacle<2>;
+    template class Obstacle<3>;
+  } // namespace Contact
+} // namespace InvertibleElasticity

@@ -1,0 +1,506 @@
+// The contact geometry of issue 19 (source/contact/obstacle.cc): the
+// obstacles' signed distances, the IPC barrier and the feasible step.
+//
+// 1. Every shape in 2D and 3D at random points away from its singular sets:
+//    the gradient and Hessian against central differences of the value and
+//    of the gradient; |grad phi| = 1; the point y - phi grad phi lies on the
+//    surface (phi = 0 there: phi is the distance, not just a level set);
+//    inside points have phi < 0; |phi(a) - phi(b)| <= |a - b| (1-Lipschitz).
+//    A wrong sign, a factor or a wrong branch of a closed form fails one of
+//    these.
+// 2. A moving, rotated obstacle: the gap's derivatives in world
+//    coordinates against differences, the side (a body inside a sphere),
+//    and the velocity of a material point against the closed form
+//    dc/dt + omega x (x - c).
+// 3. The barrier: b, b', b'' against differences, b = b' = b'' = 0 at
+//    s = 1 (C2), b' < 0 < b'' on (0, 1), b = +inf for s <= 0.
+// 4. The feasible step: the closed forms of the half-space and the sphere
+//    (from outside and from inside) land on the level (1 - c) g0; the
+//    conservative advancement of the other shapes is feasible on the whole
+//    segment and tight; a capsule of zero length agrees with the sphere's
+//    closed form; a long step through a thin box stops before it although
+//    both ends of the segment are outside.
+// 5. Shape names both ways; an unknown shape and sizes that make no shape
+//    are refused naming the entry.
+
+#include <invertible_elasticity/base/errors.h>
+#include <invertible_elasticity/contact/obstacle.h>
+
+#include <cmath>
+#include <functional>
+#include <iostream>
+#include <vector>
+
+#include "../tests.h"
+
+using namespace dealii;
+using namespace InvertibleElasticity;
+using namespace InvertibleElasticity::Contact;
+
+namespace
+{
+  Testing::Random random_numbers(20261221);
+
+  double
+  uniform(const double a, const double b)
+  {
+    return a + (b - a) * random_numbers.uniform();
+  }
+
+  template <int dim>
+  ShapeSizes<dim>
+  sizes()
+  {
+    ShapeSizes<dim> s;
+    s.radius       = 0.7;
+    s.inner_radius = 0.4;
+    s.major_radius = 1.1;
+    s.half_length  = 0.9;
+    for (unsigned int i = 0; i < dim; ++i)
+      s.half_sizes[i] = 0.5 + 0.2 * i;
+    return s;
+  }
+
+  const std::vector<Shape> shapes{Shape::half_space,
+                                  Shape::sphere,
+                                  Shape::box,
+                                  Shape::cylinder,
+                                  Shape::pipe,
+                                  Shape::capsule,
+                                  Shape::torus};
+
+  /// Whether a point is near a set where the distance is not twice
+  /// differentiable (medial surfaces, axis, edges' normal cones are fine):
+  /// such points are skipped by the derivative checks.
+  template <int dim>
+  bool
+  near_singular(const ShapeDistance<dim> &phi, const Point<dim> &y)
+  {
+    // Differences of the gradient over a small ball: a jump means a kink
+    // (a medial surface) within it.
+    const double             h = 1e-3;
+    const DistanceValue<dim> c = phi.evaluate(y);
+    for (unsigned int i = 0; i < dim; ++i)
+      for (const double sign : {-1., 1.})
+        {
+          Point<dim> z = y;
+          z[i] += sign * h;
+          if ((phi.evaluate(z).gradient - c.gradient).norm() > 0.1)
+            return true;
+        }
+    return false;
+  }
+
+  template <int dim>
+  void
+  check_shapes()
+  {
+    auto &out = Testing::output();
+    out << "1. Shapes in " << dim << "D" << std::endl;
+    for (const Shape shape : shapes)
+      {
+        const ShapeDistance<dim> phi(shape, sizes<dim>());
+        phi.check("test");
+        double       gradient_error = 0., hessian_error = 0.,
+               unit_error = 0., projection_error = 0., lipschitz = 0.;
+        unsigned int inside = 0, checked = 0;
+        bool         inside_negative = true;
+        for (unsigned int n = 0; n < 400; ++n)
+          {
+            Point<dim> y;
+            for (unsigned int i = 0; i < dim; ++i)
+              y[i] = uniform(-2., 2.);
+            const DistanceValue<dim> v = phi.evaluate(y);
+            if (std::abs(v.value - phi.value(y)) > 1e-15)
+              inside_negative = false;
+            // Lipschitz against another random point.
+            Point<dim> w;
+            for (unsigned int i = 0; i < dim; ++i)
+              w[i] = uniform(-2., 2.);
+            lipschitz = std::max(lipschitz,
+                                 std::abs(phi.value(y) - phi.value(w)) /
+                                   (y - w).norm());
+            if (near_singular(phi, y))
+              continue;
+            ++checked;
+            if (v.value < 0.)
+              ++inside;
+            const double h = 1e-6;
+            for (unsigned int i = 0; i < dim; ++i)
+              {
+                Point<dim> a = y, b = y;
+                a[i] += h;
+                b[i] -= h;
+                gradient_error =
+                  std::max(gradient_error,
+                           std::abs((phi.value(a) - phi.value(b)) / (2. * h) -
+                                    v.gradient[i]));
+                const Tensor<1, dim> dg =
+                  (phi.evaluate(a).gradient - phi.evaluate(b).gradient) /
+                  (2. * h);
+                for (unsigned int j = 0; j < dim; ++j)
+                  hessian_error =
+                    std::max(hessian_error, std::abs(dg[j] - v.hessian[i][j]));
+              }
+            unit_error = std::max(unit_error, std::abs(v.gradient.norm() - 1.));
+            const Point<dim> foot = y - v.value * v.gradient;
+            projection_error =
+              std::max(projection_error, std::abs(phi.value(foot)));
+          }
+        // Points known to be inside: the frame's origin for the solids
+        // (not the pipe and the torus, whose solid is off the axis).
+        Point<dim> centre;
+        if (shape == Shape::pipe || shape == Shape::torus)
+          centre[0] = (shape == Shape::pipe ? 0.55 : 1.1);
+        if (shape == Shape::half_space)
+          centre[dim - 1] = -0.5;
+        inside_negative = inside_negative && phi.value(centre) < 0.;
+        out << "  " << shape_name(shape) << ": " << checked
+            << " points checked (" << inside << " inside)"
+            << ", gradient error < 1e-7: "
+            << (gradient_error < 1e-7 ? "yes" : "no")
+            << ", Hessian error < 1e-5: "
+            << (hessian_error < 1e-5 ? "yes" : "no")
+            << ", |grad| = 1 (1e-12): " << (unit_error < 1e-12 ? "yes" : "no")
+            << ", foot on the surface (1e-12): "
+            << (projection_error < 1e-12 ? "yes" : "no")
+            << ", 1-Lipschitz: " << (lipschitz <= 1. + 1e-12 ? "yes" : "no")
+            << ", inside negative: " << (inside_negative ? "yes" : "no")
+            << std::endl;
+        if (gradient_error >= 1e-7 || hessian_error >= 1e-5 ||
+            unit_error >= 1e-12 || projection_error >= 1e-12)
+          std::cout << shape_name(shape) << " " << dim << "D: errors "
+                    << gradient_error << " " << hessian_error << " "
+                    << unit_error << " " << projection_error << std::endl;
+      }
+  }
+
+  /// A rotation by @p angle about @p axis (unit; in 2D about z).
+  template <int dim>
+  Tensor<2, dim>
+  rotation(const double angle, const Tensor<1, 3> &axis)
+  {
+    Tensor<2, dim> R;
+    const double   c = std::cos(angle), s = std::sin(angle);
+    if (dim == 2)
+      {
+        R[0][0] = c;
+        R[0][1] = -s;
+        R[1][0] = s;
+        R[1][1] = c;
+        return R;
+      }
+    Tensor<2, 3> K, R3;
+    K[0][1] = -axis[2];
+    K[0][2] = axis[1];
+    K[1][0] = axis[2];
+    K[1][2] = -axis[0];
+    K[2][0] = -axis[1];
+    K[2][1] = axis[0];
+    R3      = unit_symmetric_tensor<3>();
+    R3 += s * K + (1. - c) * K * K;
+    for (unsigned int i = 0; i < dim; ++i)
+      for (unsigned int j = 0; j < dim; ++j)
+        R[i][j] = R3[i][j];
+    return R;
+  }
+
+  template <int dim>
+  void
+  check_motion()
+  {
+    auto &out = Testing::output();
+    out << "2. A moving obstacle in " << dim << "D" << std::endl;
+    Tensor<1, 3> axis;
+    axis[0] = 1.;
+    axis[1] = 2.;
+    axis[2] = 2.;
+    axis /= axis.norm();
+    // c(t) = (t, 2 t^2, -t), angle 0.5 t + 0.3.
+    const auto motion = [axis](const double t) {
+      Placement<dim> p;
+      p.centre[0] = t;
+      p.centre[1] = 2. * t * t;
+      if (dim == 3)
+        p.centre[dim - 1] = -t;
+      p.rotation = rotation<dim>(0.5 * t + 0.3, axis);
+      return p;
+    };
+    double gradient_error = 0., hessian_error = 0., velocity_error = 0.;
+    for (const Shape shape : {Shape::box, Shape::capsule, Shape::torus})
+      {
+        const Obstacle<dim> obstacle(ShapeDistance<dim>(shape, sizes<dim>()),
+                                     false,
+                                     motion);
+        for (unsigned int n = 0; n < 100; ++n)
+          {
+            const double t = uniform(0., 2.);
+            Point<dim>   x;
+            for (unsigned int i = 0; i < dim; ++i)
+              x[i] = uniform(-2., 2.) + motion(t).centre[i];
+            const DistanceValue<dim> g = obstacle.gap(x, t);
+            const double             h = 1e-6;
+            // Skip points near a medial surface of the box (kinks).
+            bool smooth = true;
+            for (unsigned int i = 0; i < dim; ++i)
+              {
+                Point<dim> a = x, b = x;
+                a[i] += 1e-3;
+                b[i] -= 1e-3;
+                smooth = smooth &&
+                         (obstacle.gap(a, t).gradient - g.gradient).norm() <
+                           0.1 &&
+                         (obstacle.gap(b, t).gradient - g.gradient).norm() <
+                           0.1;
+              }
+            if (!smooth)
+              continue;
+            for (unsigned int i = 0; i < dim; ++i)
+              {
+                Point<dim> a = x, b = x;
+                a[i] += h;
+                b[i] -= h;
+                gradient_error = std::max(
+                  gradient_error,
+                  std::abs((obstacle.gap_value(a, t) -
+                            obstacle.gap_value(b, t)) /
+                             (2. * h) -
+                           g.gradient[i]));
+                const Tensor<1, dim> dg =
+                  (obstacle.gap(a, t).gradient - obstacle.gap(b, t).gradient) /
+                  (2. * h);
+                for (unsigned int j = 0; j < dim; ++j)
+                  hessian_error =
+                    std::max(hessian_error, std::abs(dg[j] - g.hessian[i][j]));
+              }
+            // The closed-form velocity: dc/dt + omega x (x - c), omega =
+            // 0.5 axis (in 2D about z).
+            Tensor<1, dim> dc;
+            dc[0] = 1.;
+            dc[1] = 4. * t;
+            if (dim == 3)
+              dc[dim - 1] = -1.;
+            const Tensor<1, dim> r = x - motion(t).centre;
+            Tensor<1, dim>       v = dc;
+            if (dim == 2)
+              {
+                v[0] += -0.5 * r[1];
+                v[1] += 0.5 * r[0];
+              }
+            else
+              {
+                Tensor<1, 3> w = 0.5 * axis, r3;
+                for (unsigned int i = 0; i < dim; ++i)
+                  r3[i] = r[i];
+                const Tensor<1, 3> wr = cross_product_3d(w, r3);
+                for (unsigned int i = 0; i < dim; ++i)
+                  v[i] += wr[i];
+              }
+            velocity_error = std::max(velocity_error,
+                                      (obstacle.velocity(x, t) - v).norm());
+          }
+      }
+    out << "  gap gradient error < 1e-7: "
+        << (gradient_error < 1e-7 ? "yes" : "no")
+        << ", Hessian error < 1e-5: " << (hessian_error < 1e-5 ? "yes" : "no")
+        << ", velocity error < 1e-6: "
+        << (velocity_error < 1e-6 ? "yes" : "no") << std::endl;
+    // The side: a body inside a unit sphere centred at c has the gap
+    // 1 - |x - c|.
+    ShapeSizes<dim> unit;
+    unit.radius = 1.;
+    const Obstacle<dim> shell(ShapeDistance<dim>(Shape::sphere, unit), true);
+    Point<dim>          x;
+    x[0] = 0.25;
+    out << "  inside a unit sphere at |x| = 0.25: gap " << shell.gap_value(x, 0.)
+        << ", gradient . x/|x| " << shell.gap(x, 0.).gradient[0] << std::endl;
+  }
+
+  void
+  check_barrier()
+  {
+    auto &out = Testing::output();
+    out << "3. Barrier" << std::endl;
+    double first = 0., second = 0.;
+    bool   signs = true;
+    for (unsigned int n = 1; n < 1000; ++n)
+      {
+        const double s = n / 1000.;
+        const double h = 1e-6 * s;
+        first          = std::max(first,
+                         std::abs((barrier(s + h) - barrier(s - h)) / (2. * h) -
+                                  barrier_derivative(s)) /
+                           (1. + std::abs(barrier_derivative(s))));
+        second         = std::max(second,
+                          std::abs((barrier_derivative(s + h) -
+                                    barrier_derivative(s - h)) /
+                                     (2. * h) -
+                                   barrier_second_derivative(s)) /
+                            (1. + std::abs(barrier_second_derivative(s))));
+        signs = signs && barrier(s) > 0. && barrier_derivative(s) < 0. &&
+                barrier_second_derivative(s) > 0.;
+      }
+    out << "  b' error < 1e-7: " << (first < 1e-7 ? "yes" : "no")
+        << ", b'' error < 1e-7: " << (second < 1e-7 ? "yes" : "no")
+        << ", b > 0, b' < 0 < b'' on (0, 1): " << (signs ? "yes" : "no")
+        << std::endl;
+    const double s = 1. - 1e-4;
+    out << "  at s = 1 - 1e-4: b " << barrier(s) << ", b' "
+        << barrier_derivative(s) << ", b'' " << barrier_second_derivative(s)
+        << "; at 1: " << barrier(1.) << " " << barrier_derivative(1.) << " "
+        << barrier_second_derivative(1.) << "; b(0) " << barrier(0.)
+        << ", b(-1) " << barrier(-1.) << ", b(1e-8) " << barrier(1e-8)
+        << std::endl;
+  }
+
+  template <int dim>
+  void
+  check_feasible_step()
+  {
+    auto &out = Testing::output();
+    out << "4. Feasible step in " << dim << "D" << std::endl;
+    const double fraction = 0.9;
+    double       closed_error = 0., advancement_gap = 0., tightness = 0.;
+    unsigned int clipped = 0, total = 0;
+    for (const Shape shape : shapes)
+      for (const bool inside : {false, true})
+        {
+          if (inside && shape != Shape::sphere)
+            continue;
+          const Obstacle<dim> obstacle(ShapeDistance<dim>(shape, sizes<dim>()),
+                                       inside);
+          for (unsigned int n = 0; n < 200; ++n)
+            {
+              Point<dim>     x;
+              Tensor<1, dim> d;
+              for (unsigned int i = 0; i < dim; ++i)
+                {
+                  x[i] = uniform(inside ? -0.4 : -2.5, inside ? 0.4 : 2.5);
+                  d[i] = uniform(-3., 3.);
+                }
+              const double g0 = obstacle.gap_value(x, 0.);
+              if (!(g0 > 1e-3))
+                continue;
+              ++total;
+              const double alpha = obstacle.feasible_step(x, d, 0., fraction);
+              const double level = (1. - fraction) * g0;
+              // Feasible along the whole segment [0, alpha].
+              for (unsigned int k = 0; k <= 200; ++k)
+                advancement_gap = std::min(
+                  advancement_gap,
+                  (obstacle.gap_value(x + (alpha * k / 200.) * d, 0.) -
+                   level) /
+                    g0);
+              if (alpha < 1.)
+                {
+                  ++clipped;
+                  const double at = obstacle.gap_value(x + alpha * d, 0.);
+                  if (shape == Shape::half_space || shape == Shape::sphere)
+                    closed_error =
+                      std::max(closed_error, std::abs(at - level) / g0);
+                  else
+                    tightness = std::max(tightness, (at - level) / g0);
+                }
+            }
+        }
+    out << "  " << total << " segments, " << (clipped > total / 4 ? "many" : "few")
+        << " clipped; feasible on the whole segment: "
+        << (advancement_gap > -1e-12 ? "yes" : "no")
+        << "; closed forms on the level (1e-12): "
+        << (closed_error < 1e-12 ? "yes" : "no")
+        << "; conservative advancement within 1e-6 g0 of it: "
+        << (tightness < 1e-6 ? "yes" : "no") << std::endl;
+
+    // A zero-length capsule is a sphere: its advancement against the
+    // sphere's closed form.
+    ShapeSizes<dim> s = sizes<dim>();
+    s.half_length     = 1e-300;
+    const Obstacle<dim> capsule(ShapeDistance<dim>(Shape::capsule, s), false);
+    const Obstacle<dim> sphere(ShapeDistance<dim>(Shape::sphere, s), false);
+    double              difference = 0.;
+    for (unsigned int n = 0; n < 200; ++n)
+      {
+        Point<dim>     x;
+        Tensor<1, dim> d;
+        for (unsigned int i = 0; i < dim; ++i)
+          {
+            x[i] = uniform(-2.5, 2.5);
+            d[i] = uniform(-3., 3.);
+          }
+        if (!(sphere.gap_value(x, 0.) > 1e-3))
+          continue;
+        difference =
+          std::max(difference,
+                   std::abs(capsule.feasible_step(x, d, 0., fraction) -
+                            sphere.feasible_step(x, d, 0., fraction)));
+      }
+    out << "  zero-length capsule against the sphere's closed form: "
+        << (difference < 1e-6 ? "agree (1e-6)" : "differ") << std::endl;
+
+    // Through a thin plate: a box 0.02 thick, a point 1 above it moved by
+    // 2 down (the end point is below the plate, outside again).
+    ShapeSizes<dim> plate;
+    for (unsigned int i = 0; i < dim; ++i)
+      plate.half_sizes[i] = 1.;
+    plate.half_sizes[dim - 1] = 0.01;
+    const Obstacle<dim> thin(ShapeDistance<dim>(Shape::box, plate), false);
+    Point<dim>          x;
+    x[dim - 1] = 1.;
+    Tensor<1, dim> d;
+    d[dim - 1]         = -2.;
+    const double alpha = thin.feasible_step(x, d, 0., fraction);
+    out << "  through a thin plate: step " << alpha << " (closed form "
+        << (0.99 - 0.1 * 0.99) / 2. << "), end point outside: "
+        << (thin.gap_value(x + d, 0.) > 0. ? "yes" : "no") << std::endl;
+  }
+  void
+  check_input()
+  {
+    auto &out = Testing::output();
+    out << "5. Input" << std::endl;
+    for (const Shape shape : shapes)
+      out << "  " << shape_name(shape) << " -> "
+          << shape_name(parse_shape(shape_name(shape), "Shape")) << std::endl;
+    const auto refused = [&](const std::function<void()> &f) {
+      try
+        {
+          f();
+        }
+      catch (const InputError &e)
+        {
+          out << "  refused: " << e.what() << std::endl;
+          return;
+        }
+      out << "  NOT refused" << std::endl;
+    };
+    refused([]() { parse_shape("gear", "Contact/Obstacle 1/Shape"); });
+    ShapeSizes<3> s = sizes<3>();
+    s.inner_radius  = s.radius;
+    refused([&]() {
+      ShapeDistance<3>(Shape::pipe, s).check("Contact/Obstacle 2");
+    });
+    s              = sizes<3>();
+    s.major_radius = 0.5;
+    refused([&]() {
+      ShapeDistance<3>(Shape::torus, s).check("Contact/Obstacle 3");
+    });
+    s.radius = std::nan("");
+    refused([&]() {
+      ShapeDistance<3>(Shape::sphere, s).check("Contact/Obstacle 4");
+    });
+  }
+} // namespace
+
+int
+main()
+{
+  check_shapes<2>();
+  check_shapes<3>();
+  check_motion<2>();
+  check_motion<3>();
+  check_barrier();
+  check_feasible_step<2>();
+  check_feasible_step<3>();
+  check_input();
+  return 0;
+}
