@@ -551,6 +551,21 @@ namespace InvertibleElasticity
                         "(Output/Require no inverted elements = true makes "
                         "this an error)."
                      << std::endl;
+          // Cells folded at a vertex with J > 0 at every quadrature point:
+          // the energy does not see those folds, and a folded body can be a
+          // strict minimum of the discrete energy (measured: the 3D
+          // hexahedral collapse of the robustness study with 2 Gauss points
+          // per direction, doc/results.md).
+          if (summary.inverted_at_vertices > summary.inverted_cells &&
+              warn_inverted)
+            warnings << "invertible-elasticity: note: "
+                     << summary.inverted_at_vertices - summary.inverted_cells
+                     << " or more cells are folded at a vertex while J > 0 at "
+                        "all their quadrature points: the quadrature does "
+                        "not see these folds; more points per direction "
+                        "(Finite element/Quadrature points) sample nearer "
+                        "the vertices."
+                     << std::endl;
         }
     }
 
