@@ -14,6 +14,7 @@ LAYERS = [
     ["material", "mesh", "solver"],
     ["solid"],
     ["assembly"],
+    ["contact"],
     ["postprocessing"],
     ["output"],
     ["time_integration"],

@@ -166,8 +166,14 @@ namespace InvertibleElasticity
       if (!defined)
         return false;
 
+      // Every term on every rank (they may be collective), then one answer.
+      bool global_defined = true;
       for (const auto &term : terms)
-        term->add_global(request, state, local_energy, output);
+        global_defined =
+          term->add_global(request, state, local_energy, output) &&
+          global_defined;
+      if (Utilities::MPI::min(global_defined ? 1 : 0, solid.communicator) == 0)
+        return false;
       if (request.residual && request.apply_constraints &&
           request.inhomogeneous_constraints == nullptr)
         zero.set_zero(*output.residual);

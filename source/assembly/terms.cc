@@ -207,14 +207,14 @@ namespace InvertibleElasticity
 
 
     template <int dim>
-    void
+    bool
     ExternalLoadTerm<dim>::add_global(const AssemblyRequest &request,
                                       const AssemblyState   &state,
                                       double                &local_energy,
                                       AssemblyOutput        &output) const
     {
       if (!lumped_weight)
-        return;
+        return true;
       if (request.residual)
         output.residual->add(-1., weight);
       if (request.energy)
@@ -223,6 +223,7 @@ namespace InvertibleElasticity
           if (is_root(solid.communicator))
             local_energy -= work;
         }
+      return true;
     }
 
 
@@ -543,14 +544,14 @@ namespace InvertibleElasticity
 
 
     template <int dim>
-    void
+    bool
     InertiaTerm<dim>::add_global(const AssemblyRequest &request,
                                  const AssemblyState   &state,
                                  double                &local_energy,
                                  AssemblyOutput        &output) const
     {
       if (state.acceleration == nullptr)
-        return;
+        return true;
       if (request.energy || request.residual)
         {
           VectorType force(*state.acceleration);
@@ -568,6 +569,7 @@ namespace InvertibleElasticity
         }
       if (request.tangent)
         mass.add_to_tangent(*output.tangent, request.mass_coefficient);
+      return true;
     }
 
 
@@ -589,14 +591,14 @@ namespace InvertibleElasticity
 
 
     template <int dim>
-    void
+    bool
     DampingTerm<dim>::add_global(const AssemblyRequest &request,
                                  const AssemblyState   &state,
                                  double                &local_energy,
                                  AssemblyOutput        &output) const
     {
       if (state.velocity == nullptr || damping.is_zero())
-        return;
+        return true;
       if (request.energy || request.residual)
         {
           VectorType force(*state.velocity);
@@ -614,6 +616,7 @@ namespace InvertibleElasticity
         }
       if (request.tangent)
         damping.add_to_tangent(*output.tangent, request.damping_coefficient);
+      return true;
     }
 
 
@@ -665,7 +668,7 @@ namespace InvertibleElasticity
 
 
     template <int dim>
-    void
+    bool
     RigidBodyPenaltyTerm<dim>::add_global(const AssemblyRequest &request,
                                           const AssemblyState   &state,
                                           double                &local_energy,
@@ -696,6 +699,7 @@ namespace InvertibleElasticity
             output.tangent->add(dof, dof, shift);
           output.tangent->compress(VectorOperation::add);
         }
+      return true;
     }
 
 

@@ -114,7 +114,7 @@ namespace InvertibleElasticity
     ShapeDistance<dim>::ShapeDistance(const Shape            shape,
                                       const ShapeSizes<dim> &sizes)
       : shape_(shape)
-      , sizes(sizes)
+      , sizes_(sizes)
     {}
 
 
@@ -134,30 +134,30 @@ namespace InvertibleElasticity
           case Shape::half_space:
             break;
           case Shape::sphere:
-            positive(sizes.radius, "radius");
+            positive(sizes_.radius, "radius");
             break;
           case Shape::box:
             for (unsigned int i = 0; i < dim; ++i)
-              positive(sizes.half_sizes[i], "half size");
+              positive(sizes_.half_sizes[i], "half size");
             break;
           case Shape::cylinder:
           case Shape::capsule:
-            positive(sizes.radius, "radius");
-            positive(sizes.half_length, "half length");
+            positive(sizes_.radius, "radius");
+            positive(sizes_.half_length, "half length");
             break;
           case Shape::pipe:
-            positive(sizes.radius, "radius");
-            positive(sizes.half_length, "half length");
-            if (!(sizes.inner_radius >= 0.) ||
-                !(sizes.inner_radius < sizes.radius))
+            positive(sizes_.radius, "radius");
+            positive(sizes_.half_length, "half length");
+            if (!(sizes_.inner_radius >= 0.) ||
+                !(sizes_.inner_radius < sizes_.radius))
               throw InputError(entry +
                                ": the inner radius of a pipe must lie in "
                                "[0, radius).");
             break;
           case Shape::torus:
-            positive(sizes.radius, "radius");
-            positive(sizes.major_radius, "major radius");
-            if (!(sizes.radius < sizes.major_radius))
+            positive(sizes_.radius, "radius");
+            positive(sizes_.major_radius, "major radius");
+            if (!(sizes_.radius < sizes_.major_radius))
               throw InputError(entry +
                                ": the tube radius of a torus must be below "
                                "its major radius.");
@@ -181,47 +181,42 @@ namespace InvertibleElasticity
           case Shape::half_space:
             return z;
           case Shape::sphere:
-            return norm(y, dim) - sizes.radius;
-          case Shape::box:
-            {
+            return norm(y, dim) - sizes_.radius;
+            case Shape::box: {
               Number q[dim];
               for (unsigned int i = 0; i < dim; ++i)
-                q[i] = abs(y[i]) - sizes.half_sizes[i];
+                q[i] = abs(y[i]) - sizes_.half_sizes[i];
               return box_distance(q, dim);
             }
-          case Shape::cylinder:
-            {
-              const Number q[2] = {rho() - sizes.radius,
-                                   abs(z) - sizes.half_length};
+            case Shape::cylinder: {
+              const Number q[2] = {rho() - sizes_.radius,
+                                   abs(z) - sizes_.half_length};
               return box_distance(q, 2);
             }
-          case Shape::pipe:
-            {
+            case Shape::pipe: {
               // A box in (rho, z) around the middle of the wall.
-              const double middle = 0.5 * (sizes.radius + sizes.inner_radius);
-              const double half   = 0.5 * (sizes.radius - sizes.inner_radius);
+              const double middle = 0.5 * (sizes_.radius + sizes_.inner_radius);
+              const double half   = 0.5 * (sizes_.radius - sizes_.inner_radius);
               const Number q[2]   = {abs(rho() - middle) - half,
-                                     abs(z) - sizes.half_length};
+                                     abs(z) - sizes_.half_length};
               return box_distance(q, 2);
             }
-          case Shape::capsule:
-            {
+            case Shape::capsule: {
               Number p[dim];
               for (unsigned int i = 0; i + 1 < dim; ++i)
                 p[i] = y[i];
               // z minus its nearest point on the segment.
-              if (scalar(z) > sizes.half_length)
-                p[dim - 1] = z - sizes.half_length;
-              else if (scalar(z) < -sizes.half_length)
-                p[dim - 1] = z + sizes.half_length;
+              if (scalar(z) > sizes_.half_length)
+                p[dim - 1] = z - sizes_.half_length;
+              else if (scalar(z) < -sizes_.half_length)
+                p[dim - 1] = z + sizes_.half_length;
               else
                 p[dim - 1] = 0. * z;
-              return norm(p, dim) - sizes.radius;
+              return norm(p, dim) - sizes_.radius;
             }
-          case Shape::torus:
-            {
-              const Number p[2] = {rho() - sizes.major_radius, z};
-              return norm(p, 2) - sizes.radius;
+            case Shape::torus: {
+              const Number p[2] = {rho() - sizes_.major_radius, z};
+              return norm(p, 2) - sizes_.radius;
             }
         }
       return z;
@@ -266,8 +261,8 @@ namespace InvertibleElasticity
 
     template <int dim>
     Obstacle<dim>::Obstacle(
-      const ShapeDistance<dim>                    &shape,
-      const bool                                   body_inside,
+      const ShapeDistance<dim>                   &shape,
+      const bool                                  body_inside,
       std::function<Placement<dim>(const double)> placement)
       : shape(shape)
       , side(body_inside ? -1. : 1.)
@@ -310,8 +305,8 @@ namespace InvertibleElasticity
     Obstacle<dim>::gap_value(const Point<dim> &x, const double t) const
     {
       const Placement<dim> frame = placement(t);
-      return side * shape.value(
-                      Point<dim>(transpose(frame.rotation) * (x - frame.centre)));
+      return side * shape.value(Point<dim>(transpose(frame.rotation) *
+                                           (x - frame.centre)));
     }
 
 
@@ -377,8 +372,7 @@ namespace InvertibleElasticity
               return std::min(1., (-B - std::sqrt(discriminant)) / A);
             }
           // Inside: |p| < rt; the segment leaves the ball at the larger root.
-          return std::min(1., (-B + std::sqrt(std::max(discriminant, 0.))) /
-                                A);
+          return std::min(1., (-B + std::sqrt(std::max(discriminant, 0.))) / A);
         }
       double alpha = 0.;
       for (unsigned int advance = 0; advance < 1000; ++advance)
@@ -392,6 +386,199 @@ namespace InvertibleElasticity
             return 1.;
         }
       return alpha;
+    }
+
+
+
+    namespace
+    {
+      /// The profile of a shape of revolution in (rho, z), as polylines.
+      template <int dim>
+      std::vector<std::vector<std::array<double, 2>>>
+      profile(const Shape shape, const ShapeSizes<dim> &s)
+      {
+        const unsigned int                 n = 24;
+        std::vector<std::array<double, 2>> line;
+        const auto                         arc = [&](const double rho0,
+                             const double z0,
+                             const double r,
+                             const double from,
+                             const double to) {
+          for (unsigned int k = 0; k <= n; ++k)
+            {
+              const double a = from + (to - from) * k / n;
+              line.push_back({{rho0 + r * std::cos(a), z0 + r * std::sin(a)}});
+            }
+        };
+        switch (shape)
+          {
+            case Shape::sphere:
+              arc(0., 0., s.radius, -0.5 * M_PI, 0.5 * M_PI);
+              break;
+            case Shape::cylinder:
+              line = {{{0., -s.half_length}},
+                      {{s.radius, -s.half_length}},
+                      {{s.radius, s.half_length}},
+                      {{0., s.half_length}}};
+              break;
+            case Shape::pipe:
+              line = {{{s.inner_radius, -s.half_length}},
+                      {{s.radius, -s.half_length}},
+                      {{s.radius, s.half_length}},
+                      {{s.inner_radius, s.half_length}},
+                      {{s.inner_radius, -s.half_length}}};
+              break;
+            case Shape::capsule:
+              arc(0., -s.half_length, s.radius, -0.5 * M_PI, 0.);
+              arc(0., s.half_length, s.radius, 0., 0.5 * M_PI);
+              break;
+            case Shape::torus:
+              arc(s.major_radius, 0., s.radius, 0., 2. * M_PI);
+              break;
+            default:
+              break;
+          }
+        return {line};
+      }
+    } // namespace
+
+
+
+    template <int dim>
+    SurfaceMesh<dim>
+    Obstacle<dim>::surface(const double      t,
+                           const Point<dim> &focus,
+                           const double      extent) const
+    {
+      SurfaceMesh<dim>       mesh;
+      const Placement<dim>   frame = placement(t);
+      const ShapeSizes<dim> &s     = shape.sizes();
+      // Points in the frame, mapped to the world at the end.
+      std::vector<Point<dim>> local;
+      const auto              add = [&](const Point<dim> &p) {
+        local.push_back(p);
+        return static_cast<unsigned int>(local.size() - 1);
+      };
+      if (shape.shape() == Shape::half_space)
+        {
+          // The foot of the focus on the plane z = 0, in the frame.
+          Point<dim> c(transpose(frame.rotation) * (focus - frame.centre));
+          c[dim - 1] = 0.;
+          if (dim == 2)
+            {
+              Point<dim> a = c, b = c;
+              a[0] -= extent;
+              b[0] += extent;
+              mesh.cells.push_back({{add(a), add(b)}});
+            }
+          else
+            {
+              unsigned int corner[4];
+              for (unsigned int k = 0; k < 4; ++k)
+                {
+                  Point<dim> p = c;
+                  p[0] += (k == 1 || k == 2 ? extent : -extent);
+                  p[1] += (k >= 2 ? extent : -extent);
+                  corner[k] = add(p);
+                }
+              std::array<unsigned int, dim> t0, t1;
+              t0[0] = corner[0], t0[1] = corner[1], t0[dim - 1] = corner[2];
+              t1[0] = corner[0], t1[1] = corner[2], t1[dim - 1] = corner[3];
+              mesh.cells.push_back(t0);
+              mesh.cells.push_back(t1);
+            }
+        }
+      else if (shape.shape() == Shape::box)
+        {
+          // The 2^dim corners; the faces as segments or two triangles.
+          std::vector<unsigned int> corner(1u << dim);
+          for (unsigned int k = 0; k < corner.size(); ++k)
+            {
+              Point<dim> p;
+              for (unsigned int i = 0; i < dim; ++i)
+                p[i] = ((k >> i) & 1u ? 1. : -1.) * s.half_sizes[i];
+              corner[k] = add(p);
+            }
+          if (dim == 2)
+            for (const auto &e : {std::array<unsigned int, 2>{{0, 1}},
+                                  std::array<unsigned int, 2>{{1, 3}},
+                                  std::array<unsigned int, 2>{{3, 2}},
+                                  std::array<unsigned int, 2>{{2, 0}}})
+              {
+                std::array<unsigned int, dim> c;
+                c[0]       = corner[e[0]];
+                c[dim - 1] = corner[e[1]];
+                mesh.cells.push_back(c);
+              }
+          else
+            // Each face of the cube by its four corners in order.
+            for (const auto &f : {std::array<unsigned int, 4>{{0, 1, 3, 2}},
+                                  std::array<unsigned int, 4>{{4, 5, 7, 6}},
+                                  std::array<unsigned int, 4>{{0, 1, 5, 4}},
+                                  std::array<unsigned int, 4>{{2, 3, 7, 6}},
+                                  std::array<unsigned int, 4>{{0, 2, 6, 4}},
+                                  std::array<unsigned int, 4>{{1, 3, 7, 5}}})
+              for (const auto &tri :
+                   {std::array<unsigned int, 3>{{f[0], f[1], f[2]}},
+                    std::array<unsigned int, 3>{{f[0], f[2], f[3]}}})
+                {
+                  std::array<unsigned int, dim> c;
+                  for (unsigned int i = 0; i < dim; ++i)
+                    c[i] = corner[tri[i]];
+                  mesh.cells.push_back(c);
+                }
+        }
+      else
+        for (const auto &line : profile<dim>(shape.shape(), s))
+          {
+            if (dim == 2)
+              // The section: the profile and its mirror image.
+              for (const double sign : {1., -1.})
+                for (unsigned int k = 0; k + 1 < line.size(); ++k)
+                  {
+                    Point<dim> a, b;
+                    a[0]       = sign * line[k][0];
+                    a[dim - 1] = line[k][1];
+                    b[0]       = sign * line[k + 1][0];
+                    b[dim - 1] = line[k + 1][1];
+                    std::array<unsigned int, dim> c;
+                    c[0]       = add(a);
+                    c[dim - 1] = add(b);
+                    mesh.cells.push_back(c);
+                  }
+            else
+              {
+                // Turned about the axis: a grid of profile points by sector.
+                const unsigned int sectors = 48;
+                const unsigned int first   = local.size();
+                for (unsigned int j = 0; j < sectors; ++j)
+                  for (const auto &q : line)
+                    {
+                      const double a = 2. * M_PI * j / sectors;
+                      Point<dim>   p;
+                      p[0]       = q[0] * std::cos(a);
+                      p[1 % dim] = q[0] * std::sin(a);
+                      p[dim - 1] = q[1];
+                      add(p);
+                    }
+                const unsigned int m = line.size();
+                for (unsigned int j = 0; j < sectors; ++j)
+                  for (unsigned int k = 0; k + 1 < m; ++k)
+                    {
+                      const unsigned int jn = (j + 1) % sectors;
+                      const unsigned int a  = first + j * m + k,
+                                         b  = first + jn * m + k;
+                      std::array<unsigned int, dim> t0, t1;
+                      t0[0] = a, t0[1 % dim] = b, t0[dim - 1] = b + 1;
+                      t1[0] = a, t1[1 % dim] = b + 1, t1[dim - 1] = a + 1;
+                      mesh.cells.push_back(t0);
+                      mesh.cells.push_back(t1);
+                    }
+              }
+          }
+      for (const auto &p : local)
+        mesh.points.push_back(frame.centre + frame.rotation * p);
+      return mesh;
     }
 
 

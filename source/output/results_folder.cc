@@ -330,7 +330,8 @@ namespace InvertibleElasticity
                   "energy,kinetic_energy,external_work,damping_dissipation,"
                   "energy_balance_error,ida_order,inverted_cells,inverted_at_"
                   "vertices,min_J,wall_"
-                  "seconds\n");
+                  "seconds" +
+                    contact_header + "\n");
               if (failure.empty() && !parameters.probe_points.empty())
                 {
                   std::string header = "step,time,probe";

@@ -93,11 +93,35 @@ namespace InvertibleElasticity
               << record.energy_balance_error << ',' << record.order << ','
               << summary.inverted_cells << ',' << summary.inverted_at_vertices
               << ',' << summary.min_J << ',' << std::setprecision(4)
-              << record.wall_seconds << '\n';
+              << record.wall_seconds;
+          if (!contact_header.empty())
+            {
+              row << std::setprecision(12) << ',' << summary.contact_energy
+                  << ',' << summary.min_gap << ',' << summary.active_contacts;
+              for (const auto &force : summary.contact_force)
+                for (unsigned int i = 0; i < dim; ++i)
+                  row << ',' << force[i];
+            }
+          row << '\n';
           statistics_row_crc = crc64(row.str());
           failure            = append(partial + "/statistics.csv", row.str());
         }
       check_on_all_ranks(solid.communicator, failure);
+    }
+
+
+
+    template <int dim>
+    void
+    ResultsWriter<dim>::set_contact(const Contact::ContactTerm<dim> &term)
+    {
+      contact                        = &term;
+      const unsigned int n_obstacles = term.n_obstacles();
+      contact_header = ",contact_energy,min_gap,active_contacts";
+      for (unsigned int k = 1; k <= n_obstacles; ++k)
+        for (unsigned int i = 0; i < dim; ++i)
+          contact_header +=
+            ",contact_force_" + std::to_string(k) + "_" + "xyz"[i];
     }
 
 
@@ -219,8 +243,79 @@ namespace InvertibleElasticity
           failure =
             write_atomically(partial + "/" + parameters.base_name + ".pvd",
                              pvd.str());
+          if (failure.empty() && contact != nullptr)
+            failure = write_obstacles(stem, t);
         }
       check_on_all_ranks(solid.communicator, failure);
+    }
+
+
+
+    template <int dim>
+    std::string
+    ResultsWriter<dim>::write_obstacles(const std::string &stem,
+                                        const double       t) const
+    {
+      // ASCII VTU of triangles (3D) or segments (2D), one file for all
+      // obstacles.
+      const auto         surfaces = contact->surfaces(t);
+      std::ostringstream points, connectivity, offsets, types, ids;
+      points << std::setprecision(12);
+      unsigned int n_points = 0, n_cells = 0;
+      for (unsigned int k = 0; k < surfaces.size(); ++k)
+        {
+          for (const auto &p : surfaces[k].points)
+            {
+              for (unsigned int i = 0; i < 3; ++i)
+                points << (i < dim ? p[i] : 0.) << ' ';
+              points << '\n';
+            }
+          for (const auto &cell : surfaces[k].cells)
+            {
+              for (const unsigned int v : cell)
+                connectivity << n_points + v << ' ';
+              ++n_cells;
+              offsets << dim * n_cells << ' ';
+              types << (dim == 3 ? 5 : 3) << ' ';
+              ids << k + 1 << ' ';
+            }
+          n_points += surfaces[k].points.size();
+        }
+      std::ostringstream vtu;
+      vtu << "<?xml version=\"1.0\"?>\n"
+          << "<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" "
+             "byte_order=\"LittleEndian\">\n<UnstructuredGrid>\n"
+          << "<Piece NumberOfPoints=\"" << n_points << "\" NumberOfCells=\""
+          << n_cells << "\">\n"
+          << "<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" "
+             "format=\"ascii\">\n"
+          << points.str() << "</DataArray></Points>\n<Cells>\n"
+          << "<DataArray type=\"Int64\" Name=\"connectivity\" "
+             "format=\"ascii\">\n"
+          << connectivity.str() << "\n</DataArray>\n"
+          << "<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n"
+          << offsets.str() << "\n</DataArray>\n"
+          << "<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n"
+          << types.str() << "\n</DataArray>\n</Cells>\n"
+          << "<CellData Scalars=\"obstacle\"><DataArray type=\"Int32\" "
+             "Name=\"obstacle\" format=\"ascii\">\n"
+          << ids.str() << "\n</DataArray></CellData>\n"
+          << "</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+      const std::string file = stem + "_obstacles.vtu";
+      std::string failure = write_atomically(partial + "/" + file, vtu.str());
+      if (!failure.empty())
+        return failure;
+      // The series: one obstacles file per field output.
+      std::vector<std::pair<double, std::string>> records;
+      for (const auto &[time, pvtu] : pvd_records)
+        records.emplace_back(time,
+                             pvtu.substr(0, pvtu.size() - 5) +
+                               "_obstacles.vtu");
+      std::ostringstream pvd;
+      DataOutBase::write_pvd_record(pvd, records);
+      return write_atomically(partial + "/" + parameters.base_name +
+                                "_obstacles.pvd",
+                              pvd.str());
     }
 
 

@@ -1,6 +1,7 @@
 // What a state is: its summary, cell fields, probe values, reactions and
 // final report, computed through the assembler and its terms.
 #include <invertible_elasticity/base/errors.h>
+#include <invertible_elasticity/contact/contact_term.h>
 #include <invertible_elasticity/kinematics/signed_svd.h>
 #include <invertible_elasticity/postprocessing/postprocessor.h>
 
@@ -95,7 +96,9 @@ namespace InvertibleElasticity
 
     template <int dim>
     StateSummary
-    Postprocessor<dim>::summarize(const VectorType &u, CellFields *fields)
+    Postprocessor<dim>::summarize(const VectorType &u,
+                                  const double      t,
+                                  CellFields       *fields)
     {
       TimerOutput::Scope scope(timer, "postprocessing");
       const unsigned int n_cells = solid.triangulation->n_active_cells();
@@ -208,7 +211,22 @@ namespace InvertibleElasticity
         Utilities::MPI::sum(inverted_at_vertices, solid.communicator);
       summary.n_cells = solid.triangulation->n_global_active_cells();
       summary.min_J   = Utilities::MPI::min(min_J, solid.communicator);
-      latest          = summary;
+      if (contact != nullptr)
+        {
+          const auto c            = contact->summary(u, t);
+          summary.has_contact     = true;
+          summary.contact_energy  = c.energy;
+          summary.min_gap         = c.min_gap;
+          summary.active_contacts = c.active;
+          for (const auto &f : c.force)
+            {
+              std::array<double, 3> force{{0., 0., 0.}};
+              for (unsigned int i = 0; i < dim; ++i)
+                force[i] = f[i];
+              summary.contact_force.push_back(force);
+            }
+        }
+      latest = summary;
       return summary;
     }
 
@@ -517,6 +535,22 @@ namespace InvertibleElasticity
               out << '\n';
             }
         }
+      if (contact != nullptr)
+        {
+          const auto c = contact->summary(*state.displacement, state.time);
+          out << "contact: " << c.active << " of " << contact->n_points()
+              << " boundary points within the activation distance, smallest "
+                 "gap "
+              << std::setprecision(10) << c.min_gap << " m, barrier energy "
+              << c.energy << " J\n";
+          for (unsigned int k = 0; k < c.force.size(); ++k)
+            {
+              out << "contact force of Obstacle " << k + 1 << " on the body:";
+              for (unsigned int i = 0; i < dim; ++i)
+                out << ' ' << "xyz"[i] << ' ' << c.force[k][i];
+              out << '\n';
+            }
+        }
       for (const auto &line : extra_lines)
         out << line << '\n';
 
@@ -558,7 +592,7 @@ namespace InvertibleElasticity
           // per direction, doc/results.md).
           if (summary.inverted_at_vertices > summary.inverted_cells &&
               warn_inverted)
-            warnings << "invertible-elasticity: note: "
+            warnings << "invertible-elasticity: warning: "
                      << summary.inverted_at_vertices - summary.inverted_cells
                      << " or more cells are folded at a vertex while J > 0 at "
                         "all their quadrature points: the quadrature does "

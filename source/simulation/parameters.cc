@@ -26,6 +26,7 @@ namespace InvertibleElasticity
       for (const char *section : {"Boundary conditions",
                                   "Loading",
                                   "Initial state",
+                                  "Contact",
                                   "Time integration",
                                   "Nonlinear solver",
                                   "Linear solver",
@@ -43,6 +44,7 @@ namespace InvertibleElasticity
       Solver::NonlinearSolverParameters::declare_parameters(prm);
       Solver::LinearSolverParameters::declare_parameters(prm);
       Output::OutputParameters::declare_parameters(prm);
+      Contact::ContactParameters::declare_parameters(prm);
     }
 
 
@@ -139,6 +141,7 @@ namespace InvertibleElasticity
                          "generalized alpha or ida); static has no velocity.");
 
       nonlinear.parse_parameters(prm);
+      contact.parse_parameters(prm, dim);
       const bool any_ife = solid.materials.any_ife();
       if (any_ife && nonlinear.method == Solver::NonlinearMethod::newton &&
           time_integration.scheme != TimeIntegration::Scheme::ida)
@@ -158,10 +161,32 @@ namespace InvertibleElasticity
         throw InputError("Boundary conditions/Rigid body constraint: on holds "
                          "the rigid motions of a free body and cannot be "
                          "combined with a Dirichlet boundary; use auto.");
-      if (rigid == RigidBodyConstraint::off && no_dirichlet && !dynamic)
+      if (rigid == RigidBodyConstraint::off && no_dirichlet && !dynamic &&
+          !contact.enabled())
         throw InputError("Boundary conditions/Rigid body constraint: off "
                          "without any Dirichlet boundary leaves the rigid "
                          "motions free (a singular tangent); use auto.");
+      if (contact.enabled())
+        {
+          // The barrier lives in the energy: only the energy Newton sees it
+          // and only its line search keeps the points clear.
+          const std::string entry = "Contact/Number of obstacles: ";
+          if (time_integration.scheme == TimeIntegration::Scheme::ida)
+            throw InputError(entry +
+                             "contact needs a Scheme whose steps minimize an "
+                             "energy (static, backward euler, newmark, "
+                             "generalized alpha); IDA solves the residual "
+                             "and its steps could cross an obstacle.");
+          if (any_ife)
+            throw InputError(entry +
+                             "contact needs an energy, and Extension = ife "
+                             "has none (use c1 or c2).");
+          if (nonlinear.method != Solver::NonlinearMethod::newton)
+            throw InputError(entry +
+                             "contact needs Nonlinear solver/Method = newton "
+                             "(its line search keeps every point clear of "
+                             "the obstacles; KINSOL's does not).");
+        }
       if (any_ife && linear.type == Solver::LinearSolverType::cg)
         throw InputError("Linear solver/Type: cg is refused with Extension = "
                          "ife: its tangent (the base energy's Hessian at the "
@@ -183,7 +208,8 @@ namespace InvertibleElasticity
       const RigidBodyConstraint rigid = solid.boundary.rigid_body_constraint;
       return rigid == RigidBodyConstraint::on ||
              (rigid == RigidBodyConstraint::automatic &&
-              solid.boundary.dirichlet.empty() && !time_integration.dynamic());
+              solid.boundary.dirichlet.empty() && !time_integration.dynamic() &&
+              !contact.enabled());
     }
 
 
@@ -191,7 +217,8 @@ namespace InvertibleElasticity
     bool
     Parameters::free_body() const
     {
-      return time_integration.dynamic() || rigid_body_constraint();
+      return time_integration.dynamic() || rigid_body_constraint() ||
+             contact.enabled();
     }
 
 

@@ -2,6 +2,7 @@
 #include <invertible_elasticity/assembly/terms.h>
 #include <invertible_elasticity/base/errors.h>
 #include <invertible_elasticity/base/resources.h>
+#include <invertible_elasticity/contact/contact_term.h>
 #include <invertible_elasticity/output/checkpoint.h>
 #include <invertible_elasticity/output/results_writer.h>
 #include <invertible_elasticity/postprocessing/postprocessor.h>
@@ -207,10 +208,30 @@ namespace InvertibleElasticity
           energy_assembler,
           parameters.output.probe_points,
           timer);
-        Output::ResultsWriter<dim> writer(*solid,
+        Output::ResultsWriter<dim>                 writer(*solid,
                                           parameters.output,
                                           time_axis.dynamic(),
                                           timer);
+        std::shared_ptr<Contact::ContactTerm<dim>> contact;
+        if (parameters.contact.enabled())
+          {
+            TimerOutput::Scope scope(timer, "setup");
+            contact =
+              std::make_shared<Contact::ContactTerm<dim>>(*solid,
+                                                          parameters.contact);
+            assembler.add_term(contact);
+            // A restart's state was feasible when it was written.
+            if (restart_folder.empty())
+              contact->check_feasible(u, 0.);
+            postprocessor.set_contact(contact.get());
+            writer.set_contact(*contact);
+            pcout << "contact: " << contact->n_points() << " boundary points, "
+                  << parameters.contact.n_obstacles
+                  << " obstacle(s), barrier stiffness " << contact->stiffness()
+                  << " Pa, activation distance "
+                  << contact->activation_distance() << " m" << std::endl;
+          }
+
         // A restart takes the folder's lock, then reads and verifies its
         // checkpoint, and only then prepares the folder (which holds the
         // checkpoint): nothing is changed before all of it is checked.
@@ -252,6 +273,7 @@ namespace InvertibleElasticity
                                          mass.get(),
                                          damping.get(),
                                          rigid.get(),
+                                         contact.get(),
                                          parameters.time_integration,
                                          parameters.nonlinear,
                                          parameters.linear,

@@ -261,7 +261,9 @@ namespace InvertibleElasticity
 
           const double round_off =
             64. * std::numeric_limits<double>::epsilon() * std::abs(energy);
-          double alpha        = 1.;
+          // The feasible step first (contact: no point reaches an
+          // obstacle along the step), then Armijo backtracking from it.
+          double alpha        = std::min(1., problem.maximum_step(u, d));
           double trial_energy = 0.;
           // Whether trial_residual already holds the residual at the step
           // taken (the round-off branch computed it).

@@ -56,18 +56,17 @@ namespace InvertibleElasticity
                                const VectorType         &u,
                                const VectorType         &v)
     {
-      account                    = restart.energy;
-      summary                    = parts.postprocessor.summarize(u);
-      record                     = Output::StepRecord();
-      record.step                = restart.step;
-      record.time                = restart.time;
-      record.kinetic_energy      = kinetic_energy(v);
-      record.external_work       = account.work;
+      account               = restart.energy;
+      summary               = parts.postprocessor.summarize(u, restart.time);
+      record                = Output::StepRecord();
+      record.step           = restart.step;
+      record.time           = restart.time;
+      record.kinetic_energy = kinetic_energy(v);
+      record.external_work  = account.work;
       record.damping_dissipation = account.dissipation;
       record.energy_balance_error =
-        dynamic ?
-          account.balance_error(summary.elastic_energy, record.kinetic_energy) :
-          0.;
+        dynamic ? account.balance_error(potential(), record.kinetic_energy) :
+                  0.;
       parts.pcout << "restart at step " << record.step
                   << ", t = " << scientific(record.time) << std::endl;
     }
@@ -80,10 +79,10 @@ namespace InvertibleElasticity
                                             const VectorType &v)
     {
       auto &writer          = parts.writer;
-      summary               = parts.postprocessor.summarize(u, &cells);
+      summary               = parts.postprocessor.summarize(u, 0., &cells);
       record                = Output::StepRecord();
       record.kinetic_energy = kinetic_energy(v);
-      account.start(summary.elastic_energy, record.kinetic_energy);
+      account.start(potential(), record.kinetic_energy);
       writer.write_statistics(record, summary);
       writer.write_fields(0, 0., u, velocity(v), cells);
       writer.write_probes(0,
@@ -107,16 +106,16 @@ namespace InvertibleElasticity
       auto &writer     = parts.writer;
       record           = step_record;
       const bool write = final || writer.fields_due(record.step, record.time);
-      summary = parts.postprocessor.summarize(u, write ? &cells : nullptr);
+      summary =
+        parts.postprocessor.summarize(u, record.time, write ? &cells : nullptr);
       record.kinetic_energy = kinetic_energy(v);
       if (initial)
-        account.start(summary.elastic_energy, record.kinetic_energy);
+        account.start(potential(), record.kinetic_energy);
       record.external_work       = account.work;
       record.damping_dissipation = account.dissipation;
       record.energy_balance_error =
-        dynamic ?
-          account.balance_error(summary.elastic_energy, record.kinetic_energy) :
-          0.;
+        dynamic ? account.balance_error(potential(), record.kinetic_energy) :
+                  0.;
       record.wall_seconds = wall.wall_time();
       writer.write_statistics(record, summary);
       writer.write_probes(record.step,
@@ -189,7 +188,7 @@ namespace InvertibleElasticity
       auto &writer = parts.writer;
       if (writer.last_written_step() == record.step)
         return;
-      parts.postprocessor.summarize(u, &cells);
+      parts.postprocessor.summarize(u, record.time, &cells);
       writer.write_fields(record.step, record.time, u, velocity(v), cells);
     }
 

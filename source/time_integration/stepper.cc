@@ -329,6 +329,19 @@ namespace InvertibleElasticity
 
     template <int dim>
     double
+    IncrementalProblem<dim>::maximum_step(const VectorType &u,
+                                          const VectorType &d)
+    {
+      if (parts.contact == nullptr)
+        return 1.;
+      TimerOutput::Scope scope(parts.timer, "contact: feasible step");
+      return parts.contact->feasible_step(u, d, time);
+    }
+
+
+
+    template <int dim>
+    double
     IncrementalProblem<dim>::energy_scale() const
     {
       return parts.solid.max_youngs_modulus * parts.solid.volume;
@@ -487,6 +500,24 @@ namespace InvertibleElasticity
           u_n                     = u;
           v_n                     = v;
           const double step_force = begin_step(t_new, dt_try, u);
+          if (parts.contact != nullptr)
+            {
+              // The scheme's guess (the inertial or linearized predictor)
+              // may jump a point through a thin obstacle: start instead at
+              // the feasible part of the way from the converged state to it
+              // (the obstacles at t_new), with the Dirichlet values of t_new.
+              TimerOutput::Scope scope(parts.timer, "contact: feasible guess");
+              increment = u;
+              increment -= u_n;
+              const double alpha =
+                parts.contact->feasible_step(u_n, increment, t_new);
+              if (alpha < 1.)
+                {
+                  u = u_n;
+                  u.add(alpha, increment);
+                  parts.solid.apply_boundary_values(t_new, u);
+                }
+            }
 
           Solver::NonlinearSolveResult result;
           {

@@ -22,6 +22,8 @@
 //    both ends of the segment are outside.
 // 5. Shape names both ways; an unknown shape and sizes that make no shape
 //    are refused naming the entry.
+// 6. The surfaces drawn for the output, of a moved and turned obstacle:
+//    every point on the surface (gap 0), every index valid.
 
 #include <invertible_elasticity/base/errors.h>
 #include <invertible_elasticity/contact/obstacle.h>
@@ -101,8 +103,8 @@ namespace
       {
         const ShapeDistance<dim> phi(shape, sizes<dim>());
         phi.check("test");
-        double       gradient_error = 0., hessian_error = 0.,
-               unit_error = 0., projection_error = 0., lipschitz = 0.;
+        double gradient_error = 0., hessian_error = 0., unit_error = 0.,
+               projection_error = 0., lipschitz = 0.;
         unsigned int inside = 0, checked = 0;
         bool         inside_negative = true;
         for (unsigned int n = 0; n < 400; ++n)
@@ -117,9 +119,9 @@ namespace
             Point<dim> w;
             for (unsigned int i = 0; i < dim; ++i)
               w[i] = uniform(-2., 2.);
-            lipschitz = std::max(lipschitz,
-                                 std::abs(phi.value(y) - phi.value(w)) /
-                                   (y - w).norm());
+            lipschitz =
+              std::max(lipschitz,
+                       std::abs(phi.value(y) - phi.value(w)) / (y - w).norm());
             if (near_singular(phi, y))
               continue;
             ++checked;
@@ -247,11 +249,10 @@ namespace
                 Point<dim> a = x, b = x;
                 a[i] += 1e-3;
                 b[i] -= 1e-3;
-                smooth = smooth &&
-                         (obstacle.gap(a, t).gradient - g.gradient).norm() <
-                           0.1 &&
-                         (obstacle.gap(b, t).gradient - g.gradient).norm() <
-                           0.1;
+                smooth =
+                  smooth &&
+                  (obstacle.gap(a, t).gradient - g.gradient).norm() < 0.1 &&
+                  (obstacle.gap(b, t).gradient - g.gradient).norm() < 0.1;
               }
             if (!smooth)
               continue;
@@ -260,12 +261,11 @@ namespace
                 Point<dim> a = x, b = x;
                 a[i] += h;
                 b[i] -= h;
-                gradient_error = std::max(
-                  gradient_error,
-                  std::abs((obstacle.gap_value(a, t) -
-                            obstacle.gap_value(b, t)) /
-                             (2. * h) -
-                           g.gradient[i]));
+                gradient_error = std::max(gradient_error,
+                                          std::abs((obstacle.gap_value(a, t) -
+                                                    obstacle.gap_value(b, t)) /
+                                                     (2. * h) -
+                                                   g.gradient[i]));
                 const Tensor<1, dim> dg =
                   (obstacle.gap(a, t).gradient - obstacle.gap(b, t).gradient) /
                   (2. * h);
@@ -296,15 +296,15 @@ namespace
                 for (unsigned int i = 0; i < dim; ++i)
                   v[i] += wr[i];
               }
-            velocity_error = std::max(velocity_error,
-                                      (obstacle.velocity(x, t) - v).norm());
+            velocity_error =
+              std::max(velocity_error, (obstacle.velocity(x, t) - v).norm());
           }
       }
     out << "  gap gradient error < 1e-7: "
         << (gradient_error < 1e-7 ? "yes" : "no")
         << ", Hessian error < 1e-5: " << (hessian_error < 1e-5 ? "yes" : "no")
-        << ", velocity error < 1e-6: "
-        << (velocity_error < 1e-6 ? "yes" : "no") << std::endl;
+        << ", velocity error < 1e-6: " << (velocity_error < 1e-6 ? "yes" : "no")
+        << std::endl;
     // The side: a body inside a unit sphere centred at c has the gap
     // 1 - |x - c|.
     ShapeSizes<dim> unit;
@@ -312,8 +312,9 @@ namespace
     const Obstacle<dim> shell(ShapeDistance<dim>(Shape::sphere, unit), true);
     Point<dim>          x;
     x[0] = 0.25;
-    out << "  inside a unit sphere at |x| = 0.25: gap " << shell.gap_value(x, 0.)
-        << ", gradient . x/|x| " << shell.gap(x, 0.).gradient[0] << std::endl;
+    out << "  inside a unit sphere at |x| = 0.25: gap "
+        << shell.gap_value(x, 0.) << ", gradient . x/|x| "
+        << shell.gap(x, 0.).gradient[0] << std::endl;
   }
 
   void
@@ -359,7 +360,7 @@ namespace
   {
     auto &out = Testing::output();
     out << "4. Feasible step in " << dim << "D" << std::endl;
-    const double fraction = 0.9;
+    const double fraction     = 0.9;
     double       closed_error = 0., advancement_gap = 0., tightness = 0.;
     unsigned int clipped = 0, total = 0;
     for (const Shape shape : shapes)
@@ -386,11 +387,11 @@ namespace
               const double level = (1. - fraction) * g0;
               // Feasible along the whole segment [0, alpha].
               for (unsigned int k = 0; k <= 200; ++k)
-                advancement_gap = std::min(
-                  advancement_gap,
-                  (obstacle.gap_value(x + (alpha * k / 200.) * d, 0.) -
-                   level) /
-                    g0);
+                advancement_gap =
+                  std::min(advancement_gap,
+                           (obstacle.gap_value(x + (alpha * k / 200.) * d, 0.) -
+                            level) /
+                             g0);
               if (alpha < 1.)
                 {
                   ++clipped;
@@ -403,7 +404,8 @@ namespace
                 }
             }
         }
-    out << "  " << total << " segments, " << (clipped > total / 4 ? "many" : "few")
+    out << "  " << total << " segments, "
+        << (clipped > total / 4 ? "many" : "few")
         << " clipped; feasible on the whole segment: "
         << (advancement_gap > -1e-12 ? "yes" : "no")
         << "; closed forms on the level (1e-12): "
@@ -453,6 +455,42 @@ namespace
         << (0.99 - 0.1 * 0.99) / 2. << "), end point outside: "
         << (thin.gap_value(x + d, 0.) > 0. ? "yes" : "no") << std::endl;
   }
+  template <int dim>
+  void
+  check_surface()
+  {
+    auto &out = Testing::output();
+    out << "6. Surfaces for the output in " << dim << "D" << std::endl;
+    Tensor<1, 3> axis;
+    axis[2]           = 1.;
+    const auto motion = [axis](const double t) {
+      Placement<dim> p;
+      p.centre[0] = 1. + t;
+      p.rotation  = rotation<dim>(0.7 * t, axis);
+      return p;
+    };
+    for (const Shape shape : shapes)
+      {
+        const Obstacle<dim> obstacle(ShapeDistance<dim>(shape, sizes<dim>()),
+                                     false,
+                                     motion);
+        Point<dim>          focus;
+        focus[0]                      = 3.;
+        const SurfaceMesh<dim> mesh   = obstacle.surface(0.5, focus, 2.);
+        double                 off    = 0.;
+        bool                   inside = true;
+        for (const auto &p : mesh.points)
+          off = std::max(off, std::abs(obstacle.gap_value(p, 0.5)));
+        for (const auto &cell : mesh.cells)
+          for (const unsigned int v : cell)
+            inside = inside && v < mesh.points.size();
+        out << "  " << shape_name(shape) << ": " << mesh.cells.size()
+            << " cells, points on the surface (1e-12): "
+            << (off < 1e-12 ? "yes" : "no")
+            << ", indices valid: " << (inside ? "yes" : "no") << std::endl;
+      }
+  }
+
   void
   check_input()
   {
@@ -476,14 +514,12 @@ namespace
     refused([]() { parse_shape("gear", "Contact/Obstacle 1/Shape"); });
     ShapeSizes<3> s = sizes<3>();
     s.inner_radius  = s.radius;
-    refused([&]() {
-      ShapeDistance<3>(Shape::pipe, s).check("Contact/Obstacle 2");
-    });
+    refused(
+      [&]() { ShapeDistance<3>(Shape::pipe, s).check("Contact/Obstacle 2"); });
     s              = sizes<3>();
     s.major_radius = 0.5;
-    refused([&]() {
-      ShapeDistance<3>(Shape::torus, s).check("Contact/Obstacle 3");
-    });
+    refused(
+      [&]() { ShapeDistance<3>(Shape::torus, s).check("Contact/Obstacle 3"); });
     s.radius = std::nan("");
     refused([&]() {
       ShapeDistance<3>(Shape::sphere, s).check("Contact/Obstacle 4");
@@ -502,5 +538,7 @@ main()
   check_feasible_step<2>();
   check_feasible_step<3>();
   check_input();
+  check_surface<2>();
+  check_surface<3>();
   return 0;
 }

@@ -133,14 +133,18 @@ namespace InvertibleElasticity
       /// Add this term's whole-vector share (after the cell loop, with the
       /// residual and tangent compressed; constrained rows are zeroed after
       /// every global term has been added). @p local_energy is this rank's
-      /// share of the energy.
-      virtual void
+      /// share of the energy. Returns false where the term is not defined
+      /// on this rank (a contact point on or past an obstacle); every rank
+      /// calls every term (they may be collective), and the assembler
+      /// reduces the answers.
+      virtual bool
       add_global(const AssemblyRequest &,
                  const AssemblyState &,
                  double &local_energy,
                  AssemblyOutput &) const
       {
         (void)local_energy;
+        return true;
       }
     };
 

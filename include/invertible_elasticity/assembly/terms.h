@@ -77,7 +77,7 @@ namespace InvertibleElasticity
                const AssemblyRequest &,
                CellContribution &) const override;
       /// The lumped weight \f$M_L g\f$ (nothing without it).
-      void
+      bool
       add_global(const AssemblyRequest &,
                  const AssemblyState &,
                  double &,
@@ -186,7 +186,7 @@ namespace InvertibleElasticity
       explicit InertiaTerm(const MassMatrix<dim> &mass);
       std::string
       name() const override;
-      void
+      bool
       add_global(const AssemblyRequest &,
                  const AssemblyState &,
                  double &,
@@ -205,7 +205,7 @@ namespace InvertibleElasticity
       explicit DampingTerm(const DampingMatrix<dim> &damping);
       std::string
       name() const override;
-      void
+      bool
       add_global(const AssemblyRequest &,
                  const AssemblyState &,
                  double &,
@@ -232,7 +232,7 @@ namespace InvertibleElasticity
                            const VectorType &initial_displacement);
       std::string
       name() const override;
-      void
+      bool
       add_global(const AssemblyRequest &,
                  const AssemblyState &,
                  double &,

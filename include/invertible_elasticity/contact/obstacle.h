@@ -5,8 +5,10 @@
 #include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/base/tensor.h>
 
+#include <array>
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace InvertibleElasticity
 {
@@ -112,13 +114,28 @@ namespace InvertibleElasticity
         return shape_;
       }
 
+      const ShapeSizes<dim> &
+      sizes() const
+      {
+        return sizes_;
+      }
+
     private:
       template <typename Number>
       Number
       distance(const Number (&y)[dim]) const;
 
       Shape           shape_;
-      ShapeSizes<dim> sizes;
+      ShapeSizes<dim> sizes_;
+    };
+
+    /// A drawing of an obstacle's surface: triangles in 3D, segments in
+    /// 2D (dim point indices per cell).
+    template <int dim>
+    struct SurfaceMesh
+    {
+      std::vector<Point<dim>>                    points;
+      std::vector<std::array<unsigned int, dim>> cells;
     };
 
     /// Where an obstacle is at a time: its frame's origin and its rotation
@@ -143,8 +160,8 @@ namespace InvertibleElasticity
     public:
       /// @p placement gives the frame at a time; the default keeps the
       /// shape's frame at the origin for all t.
-      Obstacle(const ShapeDistance<dim>                    &shape,
-               const bool                                   body_inside,
+      Obstacle(const ShapeDistance<dim>                   &shape,
+               const bool                                  body_inside,
                std::function<Placement<dim>(const double)> placement = {});
 
       Placement<dim>
@@ -176,6 +193,24 @@ namespace InvertibleElasticity
        * returned, which is feasible). Requires g(x) > 0 and fraction in
        * (0, 1).
        */
+      /**
+       * The surface at time @p t for the output (ParaView): the shapes of
+       * revolution from their profile in (rho, z), turned about the axis
+       * in 48 sectors (3D) or mirrored (2D); a box from its faces; a
+       * half-space as a square (a segment in 2D) of half-width @p extent
+       * about the point of its plane nearest @p focus (the body).
+       */
+      SurfaceMesh<dim>
+      surface(const double      t,
+              const Point<dim> &focus,
+              const double      extent) const;
+
+      const ShapeDistance<dim> &
+      distance() const
+      {
+        return shape;
+      }
+
       double
       feasible_step(const Point<dim>     &x,
                     const Tensor<1, dim> &d,

@@ -1,6 +1,7 @@
 #ifndef invertible_elasticity_output_results_writer_h
 #define invertible_elasticity_output_results_writer_h
 
+#include <invertible_elasticity/contact/contact_term.h>
 #include <invertible_elasticity/output/checkpoint.h>
 #include <invertible_elasticity/output/folder_lock.h>
 #include <invertible_elasticity/output/output_parameters.h>
@@ -130,7 +131,23 @@ namespace InvertibleElasticity
       const std::string &
       partial_folder() const;
 
+      /// With contact (before prepare_folder()): the contact columns of
+      /// statistics.csv (contact_energy, min_gap, active_contacts and the
+      /// force components of each obstacle), and with every field output
+      /// the obstacles' surfaces at its time, BASE_NNNN_obstacles.vtu
+      /// (cell data `obstacle`, the obstacle's number), in the series
+      /// BASE_obstacles.pvd.
+      void
+      set_contact(const Contact::ContactTerm<dim> &term);
+
     private:
+      const Contact::ContactTerm<dim> *contact = nullptr;
+      /// Writes the obstacles' file of the field output @p stem at @p t
+      /// and their series (rank 0); returns a failure or "".
+      std::string
+      write_obstacles(const std::string &stem, const double t) const;
+      /// The contact columns' header ("" without contact).
+      std::string                                 contact_header;
       const Solid::ElasticSolid<dim>             &solid;
       const OutputParameters                     &parameters;
       const bool                                  dynamic;

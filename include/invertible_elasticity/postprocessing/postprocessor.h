@@ -16,6 +16,12 @@
 
 namespace InvertibleElasticity
 {
+  namespace Contact
+  {
+    template <int dim>
+    class ContactTerm;
+  }
+
   namespace Postprocessing
   {
     using namespace dealii;
@@ -43,9 +49,12 @@ namespace InvertibleElasticity
                     const std::vector<std::vector<double>> &probe_points,
                     TimerOutput                            &timer);
 
-      /// The summary of @p u, with the cell fields into @p fields if given.
+      /// The summary of @p u at time @p t (the obstacles' positions), with
+      /// the cell fields into @p fields if given.
       StateSummary
-      summarize(const VectorType &u, CellFields *fields = nullptr);
+      summarize(const VectorType &u,
+                const double      t,
+                CellFields       *fields = nullptr);
 
       /// The summary summarize() computed last (the final state once a
       /// stepper has finished).
@@ -111,13 +120,21 @@ namespace InvertibleElasticity
                          std::ostream                   &out,
                          std::ostream                   &warnings) const;
 
+      /// Report the obstacles' contact in the final state (null: none).
+      void
+      set_contact(const Contact::ContactTerm<dim> *term)
+      {
+        contact = term;
+      }
+
     private:
-      const Solid::ElasticSolid<dim> &solid;
-      const Assembly::Assembler<dim> &assembler;
-      const Assembly::Assembler<dim> &energy_assembler;
-      TimerOutput                    &timer;
-      const unsigned int              n_probes;
-      mutable VectorType              ghosted, ghosted_velocity;
+      const Contact::ContactTerm<dim> *contact = nullptr;
+      const Solid::ElasticSolid<dim>  &solid;
+      const Assembly::Assembler<dim>  &assembler;
+      const Assembly::Assembler<dim>  &energy_assembler;
+      TimerOutput                     &timer;
+      const unsigned int               n_probes;
+      mutable VectorType               ghosted, ghosted_velocity;
       /// The locally owned cell and its reference point of each probe
       /// found on this rank, and the probe's number.
       std::vector<

@@ -3,6 +3,8 @@
 
 #include <deal.II/lac/vector.h>
 
+#include <array>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -27,6 +29,15 @@ namespace InvertibleElasticity
       unsigned int inverted_at_vertices = 0;
       unsigned int n_cells              = 0;
       double       min_J                = 0.;
+      /// With contact: the barrier energy (part of the potential energy
+      /// of the balance), the smallest gap of a boundary node to an
+      /// obstacle, the nodes within the activation distance and each
+      /// obstacle's total force on the body (x, y, z; z = 0 in 2D).
+      bool                               has_contact     = false;
+      double                             contact_energy  = 0.;
+      double                             min_gap         = 0.;
+      unsigned int                       active_contacts = 0;
+      std::vector<std::array<double, 3>> contact_force;
     };
 
     /// "3 of 64 cells are inverted at their quadrature points and 5 at a

@@ -1,6 +1,7 @@
 #ifndef invertible_elasticity_simulation_parameters_h
 #define invertible_elasticity_simulation_parameters_h
 
+#include <invertible_elasticity/contact/contact_parameters.h>
 #include <invertible_elasticity/output/output_parameters.h>
 #include <invertible_elasticity/solid/solid_parameters.h>
 #include <invertible_elasticity/solver/solver_parameters.h>
@@ -20,11 +21,11 @@ namespace InvertibleElasticity
     /**
      * Every entry of a simulation, gathered from the parts that declare and
      * read them: the solid (Dimension, Geometry, Material*, Finite element,
-     * Boundary conditions, Loading, Initial state), the time axis (Time
-     * integration), the solvers (Nonlinear solver, Linear solver) and the
-     * output (Output). This aggregate owns only what concerns several
-     * parts: the checks between them, the resolved rigid-body constraint,
-     * and which entries define the problem.
+     * Boundary conditions, Loading, Initial state), the obstacles
+     * (Contact), the time axis (Time integration), the solvers (Nonlinear
+     * solver, Linear solver) and the output (Output). This aggregate owns only
+     * what concerns several parts: the checks between them, the resolved
+     * rigid-body constraint, and which entries define the problem.
      */
     struct Parameters
     {
@@ -33,6 +34,7 @@ namespace InvertibleElasticity
       Solver::NonlinearSolverParameters          nonlinear;
       Solver::LinearSolverParameters             linear;
       Output::OutputParameters                   output;
+      Contact::ContactParameters                 contact;
 
       /// The entries that define the problem ("Material/Young's modulus =
       /// 1e6", one per entry, in the printed order): a restart must find
@@ -58,13 +60,14 @@ namespace InvertibleElasticity
 
       /// Whether the mean translation and rotation of the displacement are
       /// held by a penalty: `Rigid body constraint = on`, or `auto` for a
-      /// static problem without a Dirichlet boundary.
+      /// static problem without a Dirichlet boundary and without contact
+      /// (obstacles hold the body, or the problem is the user's to fix).
       bool
       rigid_body_constraint() const;
 
       /// Whether the body may move rigidly without any constraint holding
-      /// it (the dynamic schemes, or the penalty): the solid then does not
-      /// check that its Dirichlet boundaries fix the rigid motions.
+      /// it (the dynamic schemes, the penalty, or obstacles): the solid then
+      /// does not check that its Dirichlet boundaries fix the rigid motions.
       bool
       free_body() const;
 

@@ -74,6 +74,17 @@ namespace InvertibleElasticity
       virtual bool
       residual(const VectorType &u, VectorType &r) = 0;
 
+      /// The largest step length in (0, 1] along @p d from @p u that the
+      /// problem allows (contact: no point may reach an obstacle); the
+      /// line search starts there. Default: 1.
+      virtual double
+      maximum_step(const VectorType &u, const VectorType &d)
+      {
+        (void)u;
+        (void)d;
+        return 1.;
+      }
+
       /// Assemble the tangent at @p u and set up its preconditioner; throws
       /// SolverFailure where the tangent is not defined.
       virtual void

@@ -98,6 +98,13 @@ namespace InvertibleElasticity
       Postprocessing::EnergyAccount account;
 
     private:
+      /// The potential energy of the balance: the stored energy plus the
+      /// barrier energy of contact.
+      double
+      potential() const
+      {
+        return summary.elastic_energy + summary.contact_energy;
+      }
       double
       kinetic_energy(const VectorType &v) const;
       /// @p v if the scheme has a velocity, else null.

@@ -3,6 +3,7 @@
 
 #include <invertible_elasticity/assembly/assembler.h>
 #include <invertible_elasticity/assembly/terms.h>
+#include <invertible_elasticity/contact/contact_term.h>
 #include <invertible_elasticity/output/results_writer.h>
 #include <invertible_elasticity/postprocessing/postprocessor.h>
 #include <invertible_elasticity/solid/elastic_solid.h>
@@ -48,11 +49,13 @@ namespace InvertibleElasticity
       const Assembly::MassMatrix<dim>           *mass;
       const Assembly::DampingMatrix<dim>        *damping;
       const Assembly::RigidBodyPenaltyTerm<dim> *rigid_body_penalty;
-      const TimeIntegrationParameters           &time_integration;
-      const Solver::NonlinearSolverParameters   &nonlinear;
-      const Solver::LinearSolverParameters      &linear;
-      const Output::OutputParameters            &output;
-      const std::vector<std::string>            &physics;
+      /// The obstacles' term, or null without contact.
+      const Contact::ContactTerm<dim>         *contact;
+      const TimeIntegrationParameters         &time_integration;
+      const Solver::NonlinearSolverParameters &nonlinear;
+      const Solver::LinearSolverParameters    &linear;
+      const Output::OutputParameters          &output;
+      const std::vector<std::string>          &physics;
     };
 
     /**
@@ -159,6 +162,9 @@ namespace InvertibleElasticity
       residual_round_off() const override;
       bool
       residual(const VectorType &u, VectorType &r) override;
+      /// With contact, ContactTerm::feasible_step() at the step's time.
+      double
+      maximum_step(const VectorType &u, const VectorType &d) override;
       void
       setup_jacobian(const VectorType &u) override;
       bool

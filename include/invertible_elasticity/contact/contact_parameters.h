@@ -1,0 +1,78 @@
+#ifndef invertible_elasticity_contact_contact_parameters_h
+#define invertible_elasticity_contact_contact_parameters_h
+
+#include <invertible_elasticity/contact/obstacle.h>
+
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/types.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace InvertibleElasticity
+{
+  namespace Contact
+  {
+    using namespace dealii;
+
+    /// `subsection Contact/Obstacle k`, as read (dimension-free).
+    struct ObstacleParameters
+    {
+      Shape  shape       = Shape::half_space;
+      bool   body_inside = false;
+      double radius = 1., inner_radius = 0., major_radius = 2.,
+             half_length = 1.;
+      std::vector<double> half_sizes{1., 1., 1.};
+      /// Vector expression of t (components separated by ';').
+      std::string centre = "0; 0; 0";
+      /// The rotation axis (3D; in 2D the rotation is about z).
+      std::vector<double> axis{0., 0., 1.};
+      /// Expression of t: the angle in radians about the axis.
+      std::string angle = "0";
+    };
+
+    /**
+     * `subsection Contact`: rigid obstacles the body's boundary must not
+     * reach, through the barrier energy of Incremental Potential Contact
+     * (Li et al. 2020): `Number of obstacles` (0: no contact), the barrier
+     * stiffness kappa (Pa) and activation distance d_hat (m), the boundary
+     * that touches, and `Obstacle 1` ... `Obstacle 8`.
+     */
+    struct ContactParameters
+    {
+      static constexpr unsigned int max_obstacles = 8;
+
+      unsigned int n_obstacles = 0;
+      /// kappa in Pa; 0: the largest Young's modulus of the body.
+      double barrier_stiffness = 0.;
+      /// d_hat in m; 0: 1e-2 of the mean cell size.
+      double activation_distance = 0.;
+      /// The share of a contact point's gap a Newton step may close.
+      double step_fraction = 0.9;
+      /// Empty: every boundary face.
+      std::vector<types::boundary_id> boundary_ids;
+      std::vector<ObstacleParameters> obstacles;
+
+      static void
+      declare_parameters(ParameterHandler &prm);
+      /// Read and check; throws InputError naming the entry.
+      void
+      parse_parameters(ParameterHandler &prm, const unsigned int dim);
+
+      bool
+      enabled() const
+      {
+        return n_obstacles > 0;
+      }
+
+      /// The obstacles for the simulation: shapes checked, motions compiled
+      /// (throws InputError naming the entry).
+      template <int dim>
+      std::vector<Obstacle<dim>>
+      make_obstacles() const;
+    };
+  } // namespace Contact
+} // namespace InvertibleElasticity
+
+#endif

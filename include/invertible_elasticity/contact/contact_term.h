@@ -1,0 +1,148 @@
+#ifndef invertible_elasticity_contact_contact_term_h
+#define invertible_elasticity_contact_contact_term_h
+
+#include <invertible_elasticity/assembly/assembler.h>
+#include <invertible_elasticity/contact/contact_parameters.h>
+#include <invertible_elasticity/contact/obstacle.h>
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace InvertibleElasticity
+{
+  namespace Solid
+  {
+    template <int dim>
+    class ElasticSolid;
+  }
+
+  namespace Contact
+  {
+    using VectorType = TrilinosWrappers::MPI::Vector;
+
+    /**
+     * Contact with rigid obstacles as a term of the one assembler: the
+     * barrier energy of Incremental Potential Contact (Li et al. 2020),
+     * \f$B(u) = \sum_i \sum_k w_i \kappa \hat d\, b(g_k(x_i)/\hat d)\f$,
+     * over the contact points x_i = X_i + u_i (the support points of the
+     * boundary's nodes, `Contact/Boundary ids`) and the obstacles k, with
+     * the gaps g_k of Obstacle::gap() at the state's time. The weights w_i
+     * are the nodes' shares of the boundary area: each boundary face's area
+     * split in proportion to the diagonal of its face mass matrix (the
+     * lumping of Hinton, Rock and Zienkiewicz 1976), positive for every
+     * Lagrange element here (Q1, Q2, P1, P2: the diagonal entries of a mass
+     * matrix are integrals of squares), so every node of a touching face
+     * feels the barrier, P2's vertices included (whose row sums vanish).
+     *
+     * The residual at node i is \f$w_i \kappa b'(s) \nabla g\f$, s =
+     * g/d_hat; its tangent block \f$w_i \kappa (b''(s)/\hat d\, \nabla g
+     * \nabla g^T + b'(s) \nabla^2 g)\f$ is projected to positive
+     * semidefinite (its negative eigenvalues clamped: b' < 0, so a convex
+     * obstacle's curvature makes the second part negative), so that the
+     * tangent stays SPD for CG and AMG. Nothing is added at constrained
+     * DoFs. The term is undefined (the assembler reports it) where a point
+     * is on or past an obstacle; the line search never goes there
+     * (feasible_step()).
+     */
+    template <int dim>
+    class ContactTerm : public Assembly::AssemblyTerm<dim>
+    {
+    public:
+      ContactTerm(const Solid::ElasticSolid<dim> &solid,
+                  const ContactParameters        &parameters);
+
+      std::string
+      name() const override;
+
+      bool
+      add_global(const Assembly::AssemblyRequest &,
+                 const Assembly::AssemblyState &,
+                 double &,
+                 Assembly::AssemblyOutput &) const override;
+
+      /**
+       * The largest alpha in (0, 1] such that no contact point closes
+       * more than `Step fraction` of its gap to any obstacle along u +
+       * a d, a in [0, alpha], the obstacles held at time @p t
+       * (Obstacle::feasible_step()); the minimum over the ranks.
+       * Collective.
+       */
+      double
+      feasible_step(const VectorType &u,
+                    const VectorType &d,
+                    const double      t) const;
+
+      /// Throws InputError, on every rank, naming the obstacle and the
+      /// point, where a contact point of @p u at time @p t is on or past
+      /// an obstacle (initial penetration). Collective.
+      void
+      check_feasible(const VectorType &u, const double t) const;
+
+      /// What the output reports of a state.
+      struct Summary
+      {
+        double       energy  = 0.;
+        double       min_gap = std::numeric_limits<double>::infinity();
+        unsigned int active  = 0;
+        /// The total force of each obstacle on the body (N).
+        std::vector<Tensor<1, dim>> force;
+      };
+
+      /// Collective.
+      Summary
+      summary(const VectorType &u, const double t) const;
+
+      double
+      stiffness() const
+      {
+        return kappa;
+      }
+      double
+      activation_distance() const
+      {
+        return d_hat;
+      }
+      /// The number of contact points (all ranks).
+      unsigned int
+      n_points() const;
+
+      unsigned int
+      n_obstacles() const
+      {
+        return obstacles.size();
+      }
+
+      /// The obstacles' surfaces at time @p t for the output (a half-space
+      /// drawn about the body, twice its size).
+      std::vector<SurfaceMesh<dim>>
+      surfaces(const double t) const;
+
+    private:
+      struct Node
+      {
+        std::array<types::global_dof_index, dim> dofs;
+        Point<dim>                               X;
+        double                                   weight = 0.;
+      };
+
+      /// The node's position at @p u.
+      Point<dim>
+      position(const Node &node, const VectorType &u) const;
+
+      const Solid::ElasticSolid<dim> &solid;
+      std::vector<Obstacle<dim>>      obstacles;
+      double                          kappa    = 0.;
+      double                          d_hat    = 0.;
+      double                          fraction = 0.9;
+      /// The locally owned contact points.
+      std::vector<Node> nodes;
+      /// The centre and the diagonal of the contact points' bounding box
+      /// (the drawing of a half-space).
+      Point<dim> focus;
+      double     extent = 1.;
+    };
+  } // namespace Contact
+} // namespace InvertibleElasticity
+
+#endif

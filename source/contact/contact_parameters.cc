@@ -1,0 +1,283 @@
+#include <invertible_elasticity/base/errors.h>
+#include <invertible_elasticity/base/expressions.h>
+#include <invertible_elasticity/contact/contact_parameters.h>
+
+#include <deal.II/base/function_parser.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace InvertibleElasticity
+{
+  namespace Contact
+  {
+    void
+    ContactParameters::declare_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Contact");
+      prm.declare_entry(
+        "Number of obstacles",
+        "0",
+        Patterns::Integer(0, max_obstacles),
+        "Rigid obstacles (subsections Obstacle 1 .. Obstacle n) that the "
+        "body's boundary may touch but not cross: the barrier energy of "
+        "Incremental Potential Contact (Li et al. 2020) on the boundary "
+        "nodes, with a line search that never lets a node reach an "
+        "obstacle. 0: no contact. Needs an energy: Nonlinear solver/Method "
+        "= newton, a Scheme other than ida, an Extension other than ife.");
+      prm.declare_entry(
+        "Barrier stiffness",
+        "0",
+        Patterns::Double(0),
+        "kappa (Pa): the barrier energy of a boundary node of area w at gap "
+        "g < d_hat is w kappa d_hat b(g / d_hat), b(s) = -(s - 1)^2 ln s, "
+        "so its pressure is about kappa d_hat / g near contact. 0: the "
+        "largest Young's modulus of the body.");
+      prm.declare_entry("Activation distance",
+                        "0",
+                        Patterns::Double(0),
+                        "d_hat (m): the gap below which the barrier acts "
+                        "(the gap of a node at rest on an obstacle lies in "
+                        "(0, d_hat)). 0: 1e-2 of the mean cell size.");
+      prm.declare_entry("Step fraction",
+                        "0.9",
+                        Patterns::Double(0, 1),
+                        "The share of its gap a boundary node may close in "
+                        "one Newton step (the line search starts at the "
+                        "largest such step), in (0, 1).");
+      declare_id_list(prm,
+                      "Boundary ids",
+                      "The boundary ids whose nodes touch the obstacles; "
+                      "empty: the whole boundary.");
+      for (unsigned int k = 1; k <= max_obstacles; ++k)
+        {
+          prm.enter_subsection("Obstacle " + std::to_string(k));
+          prm.declare_entry(
+            "Shape",
+            "half-space",
+            Patterns::Selection(
+              "half-space|sphere|box|cylinder|pipe|capsule|torus"),
+            "In the obstacle's frame, whose z axis (y in 2D) is the "
+            "shape's axis: half-space z < 0; sphere |p| < Radius; box "
+            "|p_i| < Half sizes_i; cylinder rho < Radius, |z| < Half "
+            "length; pipe (a wall) Inner radius < rho < Radius, |z| < Half "
+            "length; capsule: within Radius of the axis segment |z| < Half "
+            "length; torus: within Radius of the circle rho = Major radius "
+            "in z = 0. In 2D the section through the axis (a disc, a "
+            "rectangle, two walls, two discs).");
+          prm.declare_entry("Side",
+                            "outside",
+                            Patterns::Selection("outside|inside"),
+                            "Where the body is: outside of the shape, or "
+                            "inside it (a body in a spherical shell).");
+          prm.declare_entry("Radius", "1", Patterns::Double(0), "(m)");
+          prm.declare_entry("Inner radius",
+                            "0",
+                            Patterns::Double(0),
+                            "pipe (m)");
+          prm.declare_entry("Major radius",
+                            "2",
+                            Patterns::Double(0),
+                            "torus (m)");
+          prm.declare_entry("Half length",
+                            "1",
+                            Patterns::Double(0),
+                            "cylinder, pipe, capsule (m)");
+          prm.declare_entry("Half sizes",
+                            "1, 1, 1",
+                            Patterns::List(Patterns::Double(0), 2, 3),
+                            "box (m; dim values; the default stands for "
+                            "1, 1 in 2D)");
+          prm.declare_entry("Centre",
+                            "0; 0; 0",
+                            Patterns::Anything(),
+                            "The frame's origin as expressions of t, "
+                            "separated by ';' (m; the default stands for "
+                            "0; 0 in 2D).");
+          prm.declare_entry("Rotation axis",
+                            "0, 0, 1",
+                            Patterns::List(Patterns::Double(), 3, 3),
+                            "3D: the axis the frame turns about (in 2D "
+                            "always z).");
+          prm.declare_entry("Rotation angle",
+                            "0",
+                            Patterns::Anything(),
+                            "The frame's angle about the axis as an "
+                            "expression of t (radians).");
+          prm.leave_subsection();
+        }
+      prm.leave_subsection();
+    }
+
+
+
+    namespace
+    {
+      std::vector<double>
+      parse_list(const std::string &text)
+      {
+        std::vector<double> values;
+        for (const auto &item : Utilities::split_string_list(text, ','))
+          values.push_back(Utilities::string_to_double(item));
+        return values;
+      }
+
+      /// Compile @p expression (n components separated by ';') as functions
+      /// of t; throws InputError naming @p entry.
+      std::unique_ptr<FunctionParser<1>>
+      compile(const std::string &expression,
+              const unsigned int n,
+              const std::string &entry)
+      {
+        const auto parts = split_vector_expression(expression, n, entry);
+        auto       f     = std::make_unique<FunctionParser<1>>(n);
+        try
+          {
+            f->initialize("t", parts, expression_constants());
+            // A first evaluation finds unknown names muParser reports late.
+            for (unsigned int c = 0; c < n; ++c)
+              (void)f->value(Point<1>(0.), c);
+          }
+        catch (const std::exception &)
+          {
+            throw InputError(entry + ": '" + expression +
+                             "' is not an expression of t (with the "
+                             "constant pi).");
+          }
+        return f;
+      }
+    } // namespace
+
+
+
+    void
+    ContactParameters::parse_parameters(ParameterHandler  &prm,
+                                        const unsigned int dim)
+    {
+      prm.enter_subsection("Contact");
+      n_obstacles         = prm.get_integer("Number of obstacles");
+      barrier_stiffness   = prm.get_double("Barrier stiffness");
+      activation_distance = prm.get_double("Activation distance");
+      step_fraction       = prm.get_double("Step fraction");
+      if (!(step_fraction > 0. && step_fraction < 1.))
+        throw InputError("Contact/Step fraction: must lie in (0, 1).");
+      if (!std::isfinite(barrier_stiffness))
+        throw InputError("Contact/Barrier stiffness: must be finite.");
+      if (!std::isfinite(activation_distance))
+        throw InputError("Contact/Activation distance: must be finite.");
+      boundary_ids =
+        parse_id_list(prm.get("Boundary ids"), "Contact/Boundary ids");
+      obstacles.clear();
+      for (unsigned int k = 1; k <= n_obstacles; ++k)
+        {
+          const std::string name = "Contact/Obstacle " + std::to_string(k);
+          prm.enter_subsection("Obstacle " + std::to_string(k));
+          ObstacleParameters o;
+          o.shape        = parse_shape(prm.get("Shape"), name + "/Shape");
+          o.body_inside  = (prm.get("Side") == "inside");
+          o.radius       = prm.get_double("Radius");
+          o.inner_radius = prm.get_double("Inner radius");
+          o.major_radius = prm.get_double("Major radius");
+          o.half_length  = prm.get_double("Half length");
+          o.half_sizes   = parse_list(prm.get("Half sizes"));
+          // The declared default names three values; in 2D it stands for
+          // two.
+          if (dim == 2 && o.half_sizes.size() == 3 &&
+              prm.get("Half sizes") == "1, 1, 1")
+            o.half_sizes.resize(2);
+          if (o.half_sizes.size() != dim)
+            throw InputError(name + "/Half sizes: needs " +
+                             std::to_string(dim) + " values.");
+          o.centre = prm.get("Centre");
+          if (dim == 2 && o.centre == "0; 0; 0")
+            o.centre = "0; 0";
+          o.axis  = parse_list(prm.get("Rotation axis"));
+          o.angle = prm.get("Rotation angle");
+          if (dim == 3 && !(std::hypot(o.axis[0], o.axis[1], o.axis[2]) > 0.))
+            throw InputError(name + "/Rotation axis: must not be zero.");
+          prm.leave_subsection();
+          obstacles.push_back(o);
+        }
+      prm.leave_subsection();
+      // Check the shapes and compile the motions now, so that an error
+      // names its entry before the mesh is built.
+      if (dim == 2)
+        (void)make_obstacles<2>();
+      else
+        (void)make_obstacles<3>();
+    }
+
+
+
+    template <int dim>
+    std::vector<Obstacle<dim>>
+    ContactParameters::make_obstacles() const
+    {
+      std::vector<Obstacle<dim>> result;
+      for (unsigned int k = 0; k < obstacles.size(); ++k)
+        {
+          const ObstacleParameters &o = obstacles[k];
+          const std::string name = "Contact/Obstacle " + std::to_string(k + 1);
+          ShapeSizes<dim>   sizes;
+          sizes.radius       = o.radius;
+          sizes.inner_radius = o.inner_radius;
+          sizes.major_radius = o.major_radius;
+          sizes.half_length  = o.half_length;
+          for (unsigned int i = 0; i < dim; ++i)
+            sizes.half_sizes[i] = o.half_sizes[i];
+          ShapeDistance<dim> shape(o.shape, sizes);
+          shape.check(name);
+          std::shared_ptr<FunctionParser<1>> centre =
+            compile(o.centre, dim, name + "/Centre");
+          std::shared_ptr<FunctionParser<1>> angle =
+            compile(o.angle, 1, name + "/Rotation angle");
+          Tensor<1, 3> axis;
+          if (dim == 3)
+            for (unsigned int i = 0; i < 3; ++i)
+              axis[i] = o.axis[i] / std::hypot(o.axis[0], o.axis[1], o.axis[2]);
+          else
+            axis[2] = 1.;
+          const auto motion = [centre, angle, axis, name](const double t) {
+            Placement<dim> p;
+            for (unsigned int i = 0; i < dim; ++i)
+              p.centre[i] = centre->value(Point<1>(t), i);
+            const double theta  = angle->value(Point<1>(t), 0);
+            bool         finite = std::isfinite(theta);
+            for (unsigned int i = 0; i < dim; ++i)
+              finite = finite && std::isfinite(p.centre[i]);
+            if (!finite)
+              {
+                std::ostringstream text;
+                text << name << ": the motion is not finite at t = " << t
+                     << ".";
+                throw InputError(text.str());
+              }
+            // Rodrigues' formula R = I + sin K + (1 - cos) K^2.
+            const double c = std::cos(theta), s = std::sin(theta);
+            Tensor<2, 3> K;
+            K[0][1]        = -axis[2];
+            K[0][2]        = axis[1];
+            K[1][0]        = axis[2];
+            K[1][2]        = -axis[0];
+            K[2][0]        = -axis[1];
+            K[2][1]        = axis[0];
+            Tensor<2, 3> R = unit_symmetric_tensor<3>();
+            R += s * K + (1. - c) * (K * K);
+            for (unsigned int i = 0; i < dim; ++i)
+              for (unsigned int j = 0; j < dim; ++j)
+                p.rotation[i][j] = R[i][j];
+            return p;
+          };
+          result.emplace_back(shape, o.body_inside, motion);
+        }
+      return result;
+    }
+
+
+
+    template std::vector<Obstacle<2>>
+    ContactParameters::make_obstacles<2>() const;
+    template std::vector<Obstacle<3>>
+    ContactParameters::make_obstacles<3>() const;
+  } // namespace Contact
+} // namespace InvertibleElasticity

@@ -1,0 +1,372 @@
+// Contact with rigid obstacles as a term of the assembler (issue 19): the
+// barrier energy of Incremental Potential Contact on the boundary nodes,
+// its feasible step, and the check of the initial state.
+
+#include <invertible_elasticity/base/errors.h>
+#include <invertible_elasticity/contact/contact_term.h>
+#include <invertible_elasticity/solid/elastic_solid.h>
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace InvertibleElasticity
+{
+  namespace Contact
+  {
+    template <int dim>
+    ContactTerm<dim>::ContactTerm(const Solid::ElasticSolid<dim> &solid,
+                                  const ContactParameters        &parameters)
+      : solid(solid)
+      , obstacles(parameters.make_obstacles<dim>())
+      , kappa(parameters.barrier_stiffness > 0. ? parameters.barrier_stiffness :
+                                                  solid.max_youngs_modulus)
+      , d_hat(parameters.activation_distance > 0. ?
+                parameters.activation_distance :
+                1e-2 * solid.mean_cell_size)
+      , fraction(parameters.step_fraction)
+    {
+      const FiniteElement<dim>          &fe = *solid.fe;
+      const std::set<types::boundary_id> ids(parameters.boundary_ids.begin(),
+                                             parameters.boundary_ids.end());
+      // The nodes' area weights: HRZ lumping of each touching face's scalar
+      // mass matrix (component 0), summed over the locally owned cells and
+      // sent to the owners of the DoFs.
+      VectorType weights;
+      solid.reinit_vector(weights);
+      FEFaceValues<dim>                    face_values(*solid.mapping,
+                                    fe,
+                                    solid.face_quadrature,
+                                    update_values | update_JxW_values);
+      std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
+      // The owned nodes, by the DoF of their component 0.
+      std::map<types::global_dof_index, Node> found;
+      std::vector<types::global_dof_index>    weight_rows;
+      std::vector<double>                     weight_values;
+      const std::vector<Point<dim>> &unit = fe.get_unit_support_points();
+      for (const auto &cell : solid.dof_handler.active_cell_iterators())
+        {
+          if (!cell->is_locally_owned() && !cell->is_ghost())
+            continue;
+          for (const unsigned int f : cell->face_indices())
+            {
+              if (!cell->face(f)->at_boundary() ||
+                  (!ids.empty() &&
+                   ids.count(cell->face(f)->boundary_id()) == 0))
+                continue;
+              cell->get_dof_indices(dofs);
+              // The shape functions of component 0 with support on the face.
+              std::vector<unsigned int> face_nodes;
+              for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+                if (fe.system_to_component_index(i).first == 0 &&
+                    fe.has_support_on_face(i, f))
+                  face_nodes.push_back(i);
+              if (cell->is_locally_owned())
+                {
+                  face_values.reinit(cell, f);
+                  double              area = 0., sum = 0.;
+                  std::vector<double> diagonal(face_nodes.size(), 0.);
+                  for (unsigned int q = 0; q < face_values.n_quadrature_points;
+                       ++q)
+                    {
+                      area += face_values.JxW(q);
+                      for (unsigned int k = 0; k < face_nodes.size(); ++k)
+                        {
+                          const double phi =
+                            face_values.shape_value(face_nodes[k], q);
+                          diagonal[k] += phi * phi * face_values.JxW(q);
+                        }
+                    }
+                  for (const double m : diagonal)
+                    sum += m;
+                  for (unsigned int k = 0; k < face_nodes.size(); ++k)
+                    {
+                      weight_rows.push_back(dofs[face_nodes[k]]);
+                      weight_values.push_back(area * diagonal[k] / sum);
+                    }
+                }
+              for (const unsigned int i : face_nodes)
+                {
+                  if (!solid.locally_owned_dofs.is_element(dofs[i]) ||
+                      found.count(dofs[i]) > 0)
+                    continue;
+                  Node node;
+                  node.X =
+                    solid.mapping->transform_unit_to_real_cell(cell, unit[i]);
+                  const unsigned int base =
+                    fe.system_to_component_index(i).second;
+                  for (unsigned int j = 0; j < fe.n_dofs_per_cell(); ++j)
+                    if (fe.system_to_component_index(j).second == base)
+                      node.dofs[fe.system_to_component_index(j).first] =
+                        dofs[j];
+                  found.emplace(dofs[i], node);
+                }
+            }
+        }
+      weights.add(weight_rows, weight_values);
+      weights.compress(VectorOperation::add);
+      for (auto &[dof, node] : found)
+        {
+          node.weight = weights[dof];
+          if (node.weight > 0.)
+            nodes.push_back(node);
+        }
+      Point<dim> lower, upper;
+      for (unsigned int i = 0; i < dim; ++i)
+        {
+          lower[i] = std::numeric_limits<double>::max();
+          upper[i] = -std::numeric_limits<double>::max();
+          for (const Node &node : nodes)
+            {
+              lower[i] = std::min(lower[i], node.X[i]);
+              upper[i] = std::max(upper[i], node.X[i]);
+            }
+          lower[i] = Utilities::MPI::min(lower[i], solid.communicator);
+          upper[i] = Utilities::MPI::max(upper[i], solid.communicator);
+        }
+      focus  = lower + 0.5 * (upper - lower);
+      extent = std::max((upper - lower).norm(), 1e-300);
+    }
+
+
+
+    template <int dim>
+    std::vector<SurfaceMesh<dim>>
+    ContactTerm<dim>::surfaces(const double t) const
+    {
+      std::vector<SurfaceMesh<dim>> result;
+      for (const Obstacle<dim> &obstacle : obstacles)
+        result.push_back(obstacle.surface(t, focus, extent));
+      return result;
+    }
+
+
+
+    template <int dim>
+    std::string
+    ContactTerm<dim>::name() const
+    {
+      return "contact";
+    }
+
+
+
+    template <int dim>
+    unsigned int
+    ContactTerm<dim>::n_points() const
+    {
+      return Utilities::MPI::sum(static_cast<unsigned int>(nodes.size()),
+                                 solid.communicator);
+    }
+
+
+
+    template <int dim>
+    Point<dim>
+    ContactTerm<dim>::position(const Node &node, const VectorType &u) const
+    {
+      Point<dim> x = node.X;
+      for (unsigned int c = 0; c < dim; ++c)
+        x[c] += u[node.dofs[c]];
+      return x;
+    }
+
+
+
+    template <int dim>
+    bool
+    ContactTerm<dim>::add_global(const Assembly::AssemblyRequest &request,
+                                 const Assembly::AssemblyState   &state,
+                                 double                          &local_energy,
+                                 Assembly::AssemblyOutput        &output) const
+    {
+      const VectorType                    &u       = *state.displacement;
+      bool                                 defined = true;
+      std::vector<types::global_dof_index> rows;
+      std::vector<double>                  values;
+      for (const Node &node : nodes)
+        {
+          const Point<dim> x = position(node, u);
+          for (const Obstacle<dim> &obstacle : obstacles)
+            {
+              const double g = obstacle.gap_value(x, state.time);
+              if (!(g > 0.))
+                {
+                  defined = false;
+                  continue;
+                }
+              if (g >= d_hat)
+                continue;
+              const double s = g / d_hat;
+              if (request.energy)
+                local_energy += node.weight * kappa * d_hat * barrier(s);
+              if (!request.residual && !request.tangent)
+                continue;
+              const DistanceValue<dim> gap = obstacle.gap(x, state.time);
+              const double             b1  = barrier_derivative(s);
+              if (request.residual)
+                for (unsigned int c = 0; c < dim; ++c)
+                  if (!request.apply_constraints ||
+                      !solid.zero_constraints.is_constrained(node.dofs[c]))
+                    {
+                      rows.push_back(node.dofs[c]);
+                      values.push_back(node.weight * kappa * b1 *
+                                       gap.gradient[c]);
+                    }
+              if (request.tangent)
+                {
+                  SymmetricTensor<2, dim> H =
+                    (node.weight * kappa * barrier_second_derivative(s) /
+                     d_hat) *
+                      symmetrize(outer_product(gap.gradient, gap.gradient)) +
+                    (node.weight * kappa * b1) * gap.hessian;
+                  // The positive semidefinite part (IPC projects each
+                  // pair's Hessian the same way).
+                  const auto              eigen = eigenvectors(H);
+                  SymmetricTensor<2, dim> projected;
+                  for (const auto &[lambda, v] : eigen)
+                    if (lambda > 0.)
+                      projected += lambda * symmetrize(outer_product(v, v));
+                  for (unsigned int a = 0; a < dim; ++a)
+                    for (unsigned int b = 0; b < dim; ++b)
+                      if (!solid.zero_constraints.is_constrained(
+                            node.dofs[a]) &&
+                          !solid.zero_constraints.is_constrained(node.dofs[b]))
+                        output.tangent->add(node.dofs[a],
+                                            node.dofs[b],
+                                            projected[a][b]);
+                }
+            }
+        }
+      // Collective on every rank, also where nothing was added.
+      if (request.residual)
+        {
+          output.residual->add(rows, values);
+          output.residual->compress(VectorOperation::add);
+        }
+      if (request.tangent)
+        output.tangent->compress(VectorOperation::add);
+      return defined;
+    }
+
+
+
+    template <int dim>
+    double
+    ContactTerm<dim>::feasible_step(const VectorType &u,
+                                    const VectorType &d,
+                                    const double      t) const
+    {
+      double alpha = 1.;
+      for (const Node &node : nodes)
+        {
+          Tensor<1, dim> step;
+          for (unsigned int c = 0; c < dim; ++c)
+            step[c] = d[node.dofs[c]];
+          if (step.norm() == 0.)
+            continue;
+          const Point<dim> x = position(node, u);
+          for (const Obstacle<dim> &obstacle : obstacles)
+            {
+              if (!(obstacle.gap_value(x, t) > 0.))
+                {
+                  alpha = 0.;
+                  continue;
+                }
+              alpha =
+                std::min(alpha, obstacle.feasible_step(x, step, t, fraction));
+            }
+        }
+      return Utilities::MPI::min(alpha, solid.communicator);
+    }
+
+
+
+    template <int dim>
+    void
+    ContactTerm<dim>::check_feasible(const VectorType &u, const double t) const
+    {
+      // The deepest point, on every rank: (gap, obstacle, coordinates).
+      std::vector<double> worst(2 + dim, std::numeric_limits<double>::max());
+      for (const Node &node : nodes)
+        {
+          const Point<dim> x = position(node, u);
+          for (unsigned int k = 0; k < obstacles.size(); ++k)
+            {
+              const double g = obstacles[k].gap_value(x, t);
+              if (g < worst[0])
+                {
+                  worst[0] = g;
+                  worst[1] = k;
+                  for (unsigned int c = 0; c < dim; ++c)
+                    worst[2 + c] = x[c];
+                }
+            }
+        }
+      const auto all = Utilities::MPI::all_gather(solid.communicator, worst);
+      const auto deepest = std::min_element(all.begin(),
+                                            all.end(),
+                                            [](const auto &a, const auto &b) {
+                                              return a[0] < b[0];
+                                            });
+      if (deepest == all.end() || (*deepest)[0] > 0.)
+        return;
+      std::ostringstream text;
+      text << "Contact/Obstacle "
+           << static_cast<unsigned int>((*deepest)[1]) + 1
+           << ": the boundary point (";
+      for (unsigned int c = 0; c < dim; ++c)
+        text << (c > 0 ? ", " : "") << (*deepest)[2 + c];
+      text << ") is " << ((*deepest)[0] == 0. ? "on" : "inside")
+           << " the obstacle at t = " << t << " (gap " << (*deepest)[0]
+           << " m): the body must start clear of every obstacle.";
+      throw InputError(text.str());
+    }
+
+
+
+    template <int dim>
+    typename ContactTerm<dim>::Summary
+    ContactTerm<dim>::summary(const VectorType &u, const double t) const
+    {
+      Summary result;
+      result.force.resize(obstacles.size());
+      unsigned int active = 0;
+      for (const Node &node : nodes)
+        {
+          const Point<dim> x = position(node, u);
+          for (unsigned int k = 0; k < obstacles.size(); ++k)
+            {
+              const double g = obstacles[k].gap_value(x, t);
+              result.min_gap = std::min(result.min_gap, g);
+              if (!(g > 0.) || g >= d_hat)
+                continue;
+              ++active;
+              const double s = g / d_hat;
+              result.energy += node.weight * kappa * d_hat * barrier(s);
+              result.force[k] -= node.weight * kappa * barrier_derivative(s) *
+                                 obstacles[k].gap(x, t).gradient;
+            }
+        }
+      const MPI_Comm comm = solid.communicator;
+      result.energy       = Utilities::MPI::sum(result.energy, comm);
+      result.min_gap      = Utilities::MPI::min(result.min_gap, comm);
+      result.active       = Utilities::MPI::sum(active, comm);
+      for (auto &f : result.force)
+        for (unsigned int c = 0; c < dim; ++c)
+          f[c] = Utilities::MPI::sum(f[c], comm);
+      return result;
+    }
+
+
+
+    template class ContactTerm<2>;
+    template class ContactTerm<3>;
+  } // namespace Contact
+} // namespace InvertibleElasticity

@@ -1,0 +1,1 @@
+@SOURCE_DIR@/bad_pipe_inner_radius.prm

@@ -1,0 +1,212 @@
+#!/usr/bin/python3
+"""Checks of contact with rigid obstacles (issue 19) against answers known in
+advance.
+
+Usage: check.py EXECUTABLE SOURCE_DIR CHECK
+
+  resting     resting_block.prm: a block on a frictionless floor under
+              gravity, static, on hexahedra (Q1), linear and quadratic
+              tetrahedra (P1, P2: the barrier on P2 faces, whose vertices'
+              lumped weights are positive only by HRZ lumping), P1 also on
+              2 MPI ranks: the floor's total force on the block equals its
+              weight rho g V (relative 1e-8, the solver's tolerance); it
+              is vertical; the smallest gap lies in (0, d_hat) and within
+              1 % of the closed form, the gap g = s d_hat at which the
+              barrier's pressure -kappa b'(s) carries the bottom's pressure
+              rho g H; the rollers carry no force; 2 ranks give the serial
+              answer; a block that starts in the floor is refused on 2
+              ranks with one message and exit status 1.
+  thin_plate  thin_plate.prm: a block at 10 m/s against a plate 2 mm thick
+              with steps of 10 cm of free flight (backward Euler): no
+              bottom node ever reaches the plate's top although the free
+              flight would carry the block through it in one step (the
+              scheme's guess is clipped to the feasible step and the line
+              search starts at it), the block stops within 2 d_hat of the
+              plate, and the kinetic energy never exceeds its initial
+              value (backward Euler dissipates in the collision).
+  bounce      the same block against the floor at an angle (v = (3, -5)
+              m/s): frictionless, the x momentum is kept to 1e-10; no
+              step gains energy (kinetic + stored + barrier, the contact
+              columns of statistics.csv); it touches, never crosses and
+              comes off.
+  restart     the bounce with a checkpoint every step, stopped at t = 0.05
+              and continued with --restart to 0.1: the probes and the
+              contact columns are the uninterrupted run's.
+"""
+import math
+import subprocess
+import os
+import re
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+import check_tools  # noqa: E402
+from check_tools import check, failures  # noqa: E402
+
+EXE, SOURCE = sys.argv[1], sys.argv[2]
+
+
+def prm(name, folder, **entries):
+    return check_tools.make_prm(os.path.join(SOURCE, name), folder, **entries)
+
+
+def barrier_derivative(s):
+    return (1. - s) * (2. * math.log(s) - 1. / s + 1.)
+
+
+def barrier_gap(pressure, kappa, d_hat):
+    """The gap at which -kappa b'(g / d_hat) = pressure (bisection: -b' falls
+    from +inf at 0 to 0 at 1)."""
+    lo, hi = 1e-12, 1. - 1e-15
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        if -kappa * barrier_derivative(mid) > pressure:
+            lo = mid
+        else:
+            hi = mid
+    return 0.5 * (lo + hi) * d_hat
+
+
+def contact_lines(out):
+    m = re.search(r"contact: (\d+) of (\d+) boundary points within the "
+                  r"activation distance, smallest gap (\S+) m, barrier "
+                  r"energy (\S+) J", out)
+    f = re.search(r"contact force of Obstacle 1 on the body: x (\S+) y (\S+)"
+                  r"(?: z (\S+))?", out)
+    force = [float(x) for x in f.groups() if x is not None]
+    reactions = [float(x) for x in
+                 re.findall(r"reaction force on Dirichlet \d: \w (\S+)", out)]
+    return int(m.group(1)), int(m.group(2)), float(m.group(3)), force, reactions
+
+
+def resting():
+    rho, g, H, V, kappa, d_hat = 1000., 9.81, 1., 1., 1e6, 1e-3
+    weight = rho * g * V
+    closed = barrier_gap(rho * g * H, kappa, d_hat)
+    results = {}
+    for name, cell, degree, ranks in (("hex", "tensor product", 1, 1),
+                                      ("tet", "simplex", 1, 1),
+                                      ("tet", "simplex", 1, 2),
+                                      ("tetp2", "simplex", 2, 1)):
+        folder = "%s_%d" % (name, ranks)
+        path = prm("resting_block.prm", folder, Cell_type=cell,
+                   Polynomial_degree=degree)
+        out = check_tools.run(EXE, path, ranks)[1]
+        active, points, gap, force, reactions = contact_lines(out)
+        results[folder] = (gap, force)
+        check(abs(force[-1] - weight) < 1e-8 * weight and
+              max(abs(x) for x in force[:-1]) < 1e-8 * weight,
+              "%s on %d rank(s): the floor's force (%s) N against the weight "
+              "%.1f N" % (name if degree == 1 else "P2 tetrahedra", ranks,
+                          ", ".join("%.10g" % x for x in force), weight))
+        check(0. < gap < d_hat and abs(gap - closed) < 1e-2 * closed,
+              "%s on %d rank(s): smallest gap %.6e m in (0, d_hat) and "
+              "within 1 %% of the closed form %.6e m (%d of %d points active)"
+              % (name, ranks, gap, closed, active, points))
+        check(all(abs(r) < 1e-6 * weight for r in reactions),
+              "%s on %d rank(s): the rollers carry %s N"
+              % (name, ranks, ", ".join("%.1e" % r for r in reactions)))
+    # A block that starts in the floor, on 2 ranks: one message naming the
+    # obstacle and the point, exit status 1 (no hang: the check is
+    # collective).
+    status, out, err = check_tools.run(
+        EXE, os.path.join(SOURCE, "bad_initial_penetration.prm"), 2,
+        allowed=(1,))
+    lines = [l for l in err.splitlines() if "error:" in l]
+    check(status == 1 and len(lines) == 1 and
+          "Contact/Obstacle 1: the boundary point" in lines[0],
+          "initial penetration on 2 ranks: exit %d, %s" % (status, lines))
+    (g1, f1), (g2, f2) = results["tet_1"], results["tet_2"]
+    check(abs(g1 - g2) < 1e-12 and abs(f1[-1] - f2[-1]) < 1e-8 * weight,
+          "tetrahedra: 1 and 2 ranks agree (gaps %.12e, %.12e m)" % (g1, g2))
+
+
+def thin_plate():
+    plate_top, d_hat, v0, dt = 0.001, 1e-3, 10., 0.01
+    out = check_tools.run(EXE, prm("thin_plate.prm", "plate"))[1]
+    probes = check_tools.table("plate", "probes.csv")
+    stats = check_tools.table("plate", "statistics.csv")
+    bottom = [0.05 + r["u_y"] for r in probes]
+    check(v0 * dt > 0.05 + plate_top,
+          "free flight would carry the block %.2f m per step, through the "
+          "plate" % (v0 * dt))
+    check(min(bottom) > plate_top,
+          "no bottom probe reaches the plate's top (lowest %.6f m above %.3f)"
+          % (min(bottom), plate_top))
+    check(min(bottom) < plate_top + 2. * d_hat,
+          "the block stops at the plate (lowest bottom %.2e m above it)"
+          % (min(bottom) - plate_top))
+    kinetic = [r["kinetic_energy"] for r in stats]
+    check(max(kinetic[1:]) < kinetic[0],
+          "the kinetic energy never exceeds its initial %.1f J (largest "
+          "after the start %.1f J)" % (kinetic[0], max(kinetic[1:])))
+    active, points, gap, force, reactions = contact_lines(out)
+    check(gap > 0., "every contact point clear at the end (smallest gap "
+          "%.3e m)" % gap)
+
+
+def bounce():
+    """thin_plate.prm against the floor y < 0 at an angle: frictionless, so
+    no force along x (the x momentum is kept to round-off), and backward
+    Euler never gains energy (kinetic + stored + barrier at most the
+    initial kinetic energy at every step)."""
+    out = check_tools.run(EXE, prm("thin_plate.prm", "bounce",
+                                   Shape="half-space", Velocity="3; -5",
+                                   End_time="0.1"))[1]
+    stats = check_tools.table("bounce", "statistics.csv")
+    probes = check_tools.table("bounce", "probes.csv")
+    m = re.search(r"linear momentum: x (\S+) y (\S+)", out)
+    px = float(m.group(1))
+    mass = 1000. * 0.2 * 0.2
+    check(abs(px - 3. * mass) < 1e-10 * 3. * mass,
+          "the x momentum is kept: %.12e against %.12e" % (px, 3. * mass))
+    total = [r["kinetic_energy"] + r["elastic_energy"] + r["contact_energy"]
+             for r in stats]
+    check(all(e <= total[0] * (1. + 1e-12) for e in total),
+          "no step gains energy (largest total %.6e J, initial %.6e J)"
+          % (max(total), total[0]))
+    bottom = min(0.05 + r["u_y"] for r in probes)
+    vy = stats[-1]
+    check(bottom > 0. and max(r["active_contacts"] for r in stats) > 0,
+          "the block touched the floor (lowest bottom %.2e m, at most %d "
+          "points active) and never crossed it"
+          % (bottom, max(r["active_contacts"] for r in stats)))
+    # It bounced: the bottom probe moves up at the end.
+    check(probes[-1]["v_y"] > 0., "it comes off the floor (v_y = %.3f m/s "
+          "at the end)" % probes[-1]["v_y"])
+
+
+def restart():
+    """The bounce stopped at t = 0.05 (a checkpoint every step) and
+    continued with --restart to 0.1 gives the uninterrupted run's probes."""
+    check_tools.run(EXE, prm("thin_plate.prm", "whole", Shape="half-space",
+                             Velocity="3; -5", End_time="0.1"))
+    path = prm("thin_plate.prm", "half", Shape="half-space",
+               Velocity="3; -5", End_time="0.05")
+    text = open(path).read().replace(
+        "subsection Output\n", "subsection Output\n  set Checkpoint interval = 1\n", 1)
+    open(path, "w").write(text)
+    check_tools.run(EXE, path)
+    open(path, "w").write(text.replace("set End time  = 0.05",
+                                       "set End time  = 0.1"))
+    result = subprocess.run([EXE, "--restart", "half", path],
+                            capture_output=True, text=True)
+    check(result.returncode == 0, "--restart half exits 0%s"
+          % ("" if result.returncode == 0 else ": " + result.stderr[-400:]))
+    a = check_tools.table("whole", "probes.csv")
+    b = check_tools.table("half", "probes.csv")
+    difference = max(abs(x[k] - y[k]) for x, y in zip(a, b) for k in x)
+    check(len(a) == len(b) and difference < 1e-12,
+          "restarted and uninterrupted probes agree (%d and %d rows, largest "
+          "difference %.1e)" % (len(a), len(b), difference))
+    sa = check_tools.table("whole", "statistics.csv")
+    sb = check_tools.table("half", "statistics.csv")
+    gaps = max(abs(x["min_gap"] - y["min_gap"]) for x, y in zip(sa, sb))
+    check(len(sa) == len(sb) and gaps < 1e-15,
+          "and their contact columns (largest min_gap difference %.1e)" % gaps)
+
+
+{"resting": resting, "thin_plate": thin_plate, "bounce": bounce,
+ "restart": restart}[sys.argv[3]]()
+if failures:
+    sys.exit(1)
