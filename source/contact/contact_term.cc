@@ -289,6 +289,58 @@ namespace InvertibleElasticity
 
 
     template <int dim>
+    unsigned int
+    ContactTerm<dim>::carry(const VectorType &u,
+                            const double      t0,
+                            const double      t1,
+                            VectorType       &increment) const
+    {
+      increment                           = 0.;
+      unsigned int                carried = 0;
+      std::vector<Placement<dim>> before, after;
+      for (const Obstacle<dim> &obstacle : obstacles)
+        {
+          before.push_back(obstacle.placement(t0));
+          after.push_back(obstacle.placement(t1));
+        }
+      for (const Node &node : nodes)
+        {
+          const Point<dim> x    = position(node, u);
+          unsigned int     pick = numbers::invalid_unsigned_int;
+          double           best = std::numeric_limits<double>::infinity();
+          for (unsigned int k = 0; k < obstacles.size(); ++k)
+            {
+              const double g1 = obstacles[k].gap_value(x, t1);
+              if ((obstacles[k].gap_value(x, t0) < d_hat || !(g1 > 0.)) &&
+                  g1 < best)
+                {
+                  best = g1;
+                  pick = k;
+                }
+            }
+          if (pick == numbers::invalid_unsigned_int)
+            continue;
+          const Point<dim> moved =
+            after[pick].centre +
+            after[pick].rotation *
+              (transpose(before[pick].rotation) * (x - before[pick].centre));
+          bool any = false;
+          for (unsigned int c = 0; c < dim; ++c)
+            if (!solid.zero_constraints.is_constrained(node.dofs[c]) &&
+                moved[c] != x[c])
+              {
+                increment[node.dofs[c]] = moved[c] - x[c];
+                any                     = true;
+              }
+          carried += any ? 1 : 0;
+        }
+      increment.compress(VectorOperation::insert);
+      return Utilities::MPI::sum(carried, solid.communicator);
+    }
+
+
+
+    template <int dim>
     void
     ContactTerm<dim>::check_feasible(const VectorType &u, const double t) const
     {

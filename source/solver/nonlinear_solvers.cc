@@ -102,7 +102,8 @@ namespace InvertibleElasticity
       if (!problem.energy(u, energy) || !std::isfinite(energy))
         {
           result.failure = "the energy is not defined at the initial guess "
-                           "(an inverted element without extension, or an "
+                           "(an inverted element without extension, a "
+                           "contact point on or past an obstacle, or an "
                            "energy that overflows a double?)";
           return result;
         }

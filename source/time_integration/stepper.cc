@@ -502,18 +502,31 @@ namespace InvertibleElasticity
           const double step_force = begin_step(t_new, dt_try, u);
           if (parts.contact != nullptr)
             {
-              // The scheme's guess (the inertial or linearized predictor)
-              // may jump a point through a thin obstacle: start instead at
-              // the feasible part of the way from the converged state to it
-              // (the obstacles at t_new), with the Dirichlet values of t_new.
+              // Moving obstacles carry the points they touch (or reach)
+              // with their rigid motion over the step, in the converged
+              // state and in the scheme's guess alike. The guess (the
+              // inertial or linearized predictor) may still jump a point
+              // through a thin obstacle: start instead at the feasible part
+              // of the way from the carried state to it (the obstacles at
+              // t_new), with the Dirichlet values of t_new.
               TimerOutput::Scope scope(parts.timer, "contact: feasible guess");
+              VectorType         carried;
+              parts.solid.reinit_vector(carried);
+              const unsigned int n_carried =
+                parts.contact->carry(u_n, time, t_new, carried);
+              VectorType start(u_n);
+              if (n_carried > 0)
+                {
+                  start += carried;
+                  u += carried;
+                }
               increment = u;
-              increment -= u_n;
+              increment -= start;
               const double alpha =
-                parts.contact->feasible_step(u_n, increment, t_new);
+                parts.contact->feasible_step(start, increment, t_new);
               if (alpha < 1.)
                 {
-                  u = u_n;
+                  u = start;
                   u.add(alpha, increment);
                   parts.solid.apply_boundary_values(t_new, u);
                 }

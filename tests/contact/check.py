@@ -29,6 +29,13 @@ Usage: check.py EXECUTABLE SOURCE_DIR CHECK
               step gains energy (kinetic + stored + barrier, the contact
               columns of statistics.csv); it touches, never crosses and
               comes off.
+  indent      indent.prm: a rigid disc pressed 0.1 m into a block fixed at
+              its bottom in 10 static steps of 1 cm (10 d_hat): no step is
+              halved (the moving obstacle carries the nodes it touches into
+              the step); the disc's force balances the support's reaction
+              (1e-8); the smallest gap lies in (0, d_hat); the disc's work
+              (trapezoid) matches the stored elastic and barrier energy
+              within 1 %.
   restart     the bounce with a checkpoint every step, stopped at t = 0.05
               and continued with --restart to 0.1: the probes and the
               contact columns are the uninterrupted run's.
@@ -74,8 +81,11 @@ def contact_lines(out):
     f = re.search(r"contact force of Obstacle 1 on the body: x (\S+) y (\S+)"
                   r"(?: z (\S+))?", out)
     force = [float(x) for x in f.groups() if x is not None]
-    reactions = [float(x) for x in
-                 re.findall(r"reaction force on Dirichlet \d: \w (\S+)", out)]
+    # Every component of every Dirichlet subsection's reaction, in order.
+    reactions = [float(x)
+                 for line in re.findall(r"reaction force on Dirichlet \d+:(.*)",
+                                        out)
+                 for x in re.findall(r"[xyz] (\S+)", line)]
     return int(m.group(1)), int(m.group(2)), float(m.group(3)), force, reactions
 
 
@@ -206,7 +216,36 @@ def restart():
           "and their contact columns (largest min_gap difference %.1e)" % gaps)
 
 
+def indent():
+    """indent.prm: a disc moved 1 cm per static step into a block fixed at
+    its bottom."""
+    out = check_tools.run(EXE, prm("indent.prm", "indent"))[1]
+    stats = check_tools.table("indent", "statistics.csv")
+    steps = [r["dt"] for r in stats[1:]]
+    check(len(steps) == 10 and all(abs(dt - 0.1) < 1e-12 for dt in steps),
+          "10 steps of 0.1, none halved (the predictor carries the touching "
+          "nodes with the disc; without it the steps were 1/16 of that)")
+    active, points, gap, force, reactions = contact_lines(out)
+    check(abs(force[1] + reactions[1]) < 1e-8 * abs(force[1]) and
+          abs(force[0]) < 1e-8 * abs(force[1]),
+          "equilibrium: the disc's force %.10e N against the support's "
+          "reaction %.10e N" % (force[1], reactions[1]))
+    check(0. < gap < 1e-3 and active >= 3,
+          "smallest gap %.3e m in (0, d_hat), %d points active" % (gap, active))
+    # The work of the disc (trapezoid over the steps; the force of the
+    # unsolved initial state is left out: it starts at 0) against the
+    # energy stored at the end, elastic and barrier: the contact forces are
+    # the gradient of that energy.
+    work = 0.5 * 0.01 * (0. - stats[1]["contact_force_1_y"])
+    for a, b in zip(stats[1:], stats[2:]):
+        work += 0.5 * 0.01 * -(a["contact_force_1_y"] + b["contact_force_1_y"])
+    stored = stats[-1]["elastic_energy"] + stats[-1]["contact_energy"]
+    check(abs(work - stored) < 1e-2 * stored,
+          "the disc's work %.2f J against the stored energy %.2f J"
+          % (work, stored))
+
+
 {"resting": resting, "thin_plate": thin_plate, "bounce": bounce,
- "restart": restart}[sys.argv[3]]()
+ "restart": restart, "indent": indent}[sys.argv[3]]()
 if failures:
     sys.exit(1)

@@ -73,6 +73,22 @@ namespace InvertibleElasticity
                     const VectorType &d,
                     const double      t) const;
 
+      /**
+       * The obstacles' predictor of a step from @p t0 to @p t1: every
+       * contact point of @p u that is within the activation distance of
+       * an obstacle at @p t0, or that the obstacle reaches by @p t1, moves
+       * with that obstacle's rigid motion, x -> c(t1) + R(t1) R(t0)^T (x -
+       * c(t0)) (the nearest obstacle at t1 where there are several), which
+       * keeps its gap; @p increment (zero elsewhere, and at constrained
+       * DoFs) receives the displacement. Returns the number of points
+       * carried (all ranks). Collective.
+       */
+      unsigned int
+      carry(const VectorType &u,
+            const double      t0,
+            const double      t1,
+            VectorType       &increment) const;
+
       /// Throws InputError, on every rank, naming the obstacle and the
       /// point, where a contact point of @p u at time @p t is on or past
       /// an obstacle (initial penetration). Collective.
