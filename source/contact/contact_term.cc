@@ -180,12 +180,23 @@ namespace InvertibleElasticity
 
 
     template <int dim>
+    void
+    ContactTerm<dim>::check_motions(const double t) const
+    {
+      for (const Obstacle<dim> &obstacle : obstacles)
+        (void)obstacle.placement(t);
+    }
+
+
+
+    template <int dim>
     bool
     ContactTerm<dim>::add_global(const Assembly::AssemblyRequest &request,
                                  const Assembly::AssemblyState   &state,
                                  double                          &local_energy,
                                  Assembly::AssemblyOutput        &output) const
     {
+      check_motions(state.time);
       const VectorType                    &u       = *state.displacement;
       bool                                 defined = true;
       std::vector<types::global_dof_index> rows;
@@ -263,6 +274,7 @@ namespace InvertibleElasticity
                                     const VectorType &d,
                                     const double      t) const
     {
+      check_motions(t);
       double alpha = 1.;
       for (const Node &node : nodes)
         {
@@ -295,6 +307,8 @@ namespace InvertibleElasticity
                             const double      t1,
                             VectorType       &increment) const
     {
+      check_motions(t0);
+      check_motions(t1);
       increment                           = 0.;
       unsigned int                carried = 0;
       std::vector<Placement<dim>> before, after;
@@ -344,6 +358,7 @@ namespace InvertibleElasticity
     void
     ContactTerm<dim>::check_feasible(const VectorType &u, const double t) const
     {
+      check_motions(t);
       // The deepest point, on every rank: (gap, obstacle, coordinates).
       std::vector<double> worst(2 + dim, std::numeric_limits<double>::max());
       for (const Node &node : nodes)
@@ -387,6 +402,7 @@ namespace InvertibleElasticity
     typename ContactTerm<dim>::Summary
     ContactTerm<dim>::summary(const VectorType &u, const double t) const
     {
+      check_motions(t);
       Summary result;
       result.force.resize(obstacles.size());
       unsigned int active = 0;

@@ -11,7 +11,7 @@ foreach(_check resting thin_plate bounce restart indent)
       $<TARGET_FILE:invertible-elasticity> ${CMAKE_CURRENT_SOURCE_DIR} ${_check}
     WORKING_DIRECTORY ${_dir})
   set_tests_properties(contact/check_${_check} PROPERTIES TIMEOUT 600)
-  if(_check STREQUAL "resting")
+  if(_check STREQUAL "resting" OR _check STREQUAL "indent")
     set_tests_properties(contact/check_${_check} PROPERTIES PROCESSORS 2)
   endif()
 endforeach()

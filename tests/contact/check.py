@@ -243,6 +243,16 @@ def indent():
     check(abs(work - stored) < 1e-2 * stored,
           "the disc's work %.2f J against the stored energy %.2f J"
           % (work, stored))
+    # A motion that is not finite from t = 0.25 on, on 2 ranks (one of
+    # which may hold no contact point): one message, exit status 1.
+    status, out, err = check_tools.run(
+        EXE, os.path.join(SOURCE, "bad_motion_not_finite.prm"), 2,
+        allowed=(1,))
+    lines = [l for l in err.splitlines() if "error:" in l]
+    check(status == 1 and len(lines) == 1 and
+          "Contact/Obstacle 1: the motion is not finite at t = 0.3" in lines[0],
+          "a motion not finite from t = 0.25 on 2 ranks: exit %d, %s"
+          % (status, lines))
 
 
 {"resting": resting, "thin_plate": thin_plate, "bounce": bounce,

@@ -146,6 +146,13 @@ namespace InvertibleElasticity
       Point<dim>
       position(const Node &node, const VectorType &u) const;
 
+      /// Evaluate every obstacle's motion at @p t on every rank, so that a
+      /// motion that is not finite there throws its InputError on all
+      /// ranks, also those without contact points (no rank is left
+      /// waiting in a collective call).
+      void
+      check_motions(const double t) const;
+
       const Solid::ElasticSolid<dim> &solid;
       std::vector<Obstacle<dim>>      obstacles;
       double                          kappa    = 0.;

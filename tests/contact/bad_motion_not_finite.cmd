@@ -1,0 +1,1 @@
+@SOURCE_DIR@/bad_motion_not_finite.prm
