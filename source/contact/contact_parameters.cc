@@ -45,6 +45,14 @@ namespace InvertibleElasticity
                         "The share of its gap a boundary node may close in "
                         "one Newton step (the line search starts at the "
                         "largest such step), in (0, 1).");
+      prm.declare_entry(
+        "Friction smoothing velocity",
+        "1e-3",
+        Patterns::Double(0),
+        "eps_v (m/s): friction is Coulomb's above this slip velocity and "
+        "smoothed to zero below it (IPC's mollifier f0 on the slip of a "
+        "step, eps_v times the step; in static load steps the step's "
+        "length in t). Must be positive.");
       declare_id_list(prm,
                       "Boundary ids",
                       "The boundary ids whose nodes touch the obstacles; "
@@ -99,6 +107,13 @@ namespace InvertibleElasticity
                             Patterns::List(Patterns::Double(), 3, 3),
                             "3D: the axis the frame turns about (in 2D "
                             "always z).");
+          prm.declare_entry("Friction coefficient",
+                            "0",
+                            Patterns::Double(0),
+                            "Coulomb's mu between the body and this "
+                            "obstacle (0: frictionless): lagged, smoothed "
+                            "friction, the normal force and direction of "
+                            "each node taken at the start of the step.");
           prm.declare_entry("Rotation angle",
                             "0",
                             Patterns::Anything(),
@@ -159,6 +174,10 @@ namespace InvertibleElasticity
       barrier_stiffness   = prm.get_double("Barrier stiffness");
       activation_distance = prm.get_double("Activation distance");
       step_fraction       = prm.get_double("Step fraction");
+      friction_velocity   = prm.get_double("Friction smoothing velocity");
+      if (!(friction_velocity > 0.) || !std::isfinite(friction_velocity))
+        throw InputError("Contact/Friction smoothing velocity: must be "
+                         "positive and finite.");
       if (!(step_fraction > 0. && step_fraction < 1.))
         throw InputError("Contact/Step fraction: must lie in (0, 1).");
       if (!std::isfinite(barrier_stiffness))
@@ -191,8 +210,11 @@ namespace InvertibleElasticity
           o.centre = prm.get("Centre");
           if (dim == 2 && o.centre == "0; 0; 0")
             o.centre = "0; 0";
-          o.axis  = parse_list(prm.get("Rotation axis"));
-          o.angle = prm.get("Rotation angle");
+          o.axis     = parse_list(prm.get("Rotation axis"));
+          o.angle    = prm.get("Rotation angle");
+          o.friction = prm.get_double("Friction coefficient");
+          if (!std::isfinite(o.friction))
+            throw InputError(name + "/Friction coefficient: must be finite.");
           if (dim == 3 && !(std::hypot(o.axis[0], o.axis[1], o.axis[2]) > 0.))
             throw InputError(name + "/Rotation axis: must not be zero.");
           prm.leave_subsection();

@@ -31,7 +31,11 @@ namespace InvertibleElasticity
                 parameters.activation_distance :
                 1e-2 * solid.mean_cell_size)
       , fraction(parameters.step_fraction)
+      , any_friction(parameters.friction())
+      , eps_v(parameters.friction_velocity)
     {
+      for (const auto &o : parameters.obstacles)
+        mu.push_back(o.friction);
       const FiniteElement<dim>          &fe = *solid.fe;
       const std::set<types::boundary_id> ids(parameters.boundary_ids.begin(),
                                              parameters.boundary_ids.end());
@@ -132,6 +136,112 @@ namespace InvertibleElasticity
         }
       focus  = lower + 0.5 * (upper - lower);
       extent = std::max((upper - lower).norm(), 1e-300);
+      lags.resize(nodes.size() * obstacles.size());
+    }
+
+
+
+    template <int dim>
+    void
+    ContactTerm<dim>::begin_step(const VectorType &u,
+                                 const double      t0,
+                                 const double      t1)
+    {
+      check_motions(t0);
+      check_motions(t1);
+      eps = eps_v * (t1 - t0);
+      for (unsigned int k = 0; k < obstacles.size(); ++k)
+        {
+          const Placement<dim> p0 = obstacles[k].placement(t0);
+          const Placement<dim> p1 = obstacles[k].placement(t1);
+          // The obstacle's rotation over the step.
+          const Tensor<2, dim> turn = p1.rotation * transpose(p0.rotation);
+          for (unsigned int i = 0; i < nodes.size(); ++i)
+            {
+              Lag &lag = lags[i * obstacles.size() + k];
+              lag      = Lag();
+              if (!(mu[k] > 0.))
+                continue;
+              const Point<dim>         x = position(nodes[i], u);
+              const DistanceValue<dim> g = obstacles[k].gap(x, t0);
+              if (!(g.value > 0.) || g.value >= d_hat)
+                continue;
+              lag.lambda =
+                -nodes[i].weight * kappa * barrier_derivative(g.value / d_hat);
+              lag.normal             = turn * g.gradient;
+              lag.start              = x;
+              lag.obstacle_increment = p1.centre + turn * (x - p0.centre) - x;
+            }
+        }
+    }
+
+
+
+    template <int dim>
+    void
+    ContactTerm<dim>::friction(const Lag               &lag,
+                               const double             coefficient,
+                               const Point<dim>        &x,
+                               double                  &energy,
+                               Tensor<1, dim>          &force,
+                               SymmetricTensor<2, dim> &tangent) const
+    {
+      // The tangential slip relative to the obstacle, u = P (x - x_0 -
+      // d_obs), and IPC's mollifier f0 (C1 at y = eps):
+      // f0 = -y^3/(3 eps^2) + y^2/eps + eps/3 below eps, y above;
+      // f1(y)/y = 2/eps - y/eps^2 below, 1/y above.
+      const Tensor<1, dim> n    = lag.normal;
+      Tensor<1, dim>       slip = x - lag.start - lag.obstacle_increment;
+      slip -= (slip * n) * n;
+      const double            y     = slip.norm();
+      const double            scale = coefficient * lag.lambda;
+      SymmetricTensor<2, dim> P     = unit_symmetric_tensor<dim>();
+      P -= symmetrize(outer_product(n, n));
+      SymmetricTensor<2, dim> H;
+      if (y < eps)
+        {
+          energy =
+            scale * (-y * y * y / (3. * eps * eps) + y * y / eps + eps / 3.);
+          const double f1_over_y = 2. / eps - y / (eps * eps);
+          force                  = scale * f1_over_y * slip;
+          H                      = scale * f1_over_y * P;
+          if (y > 0.)
+            H -=
+              (scale / (eps * eps * y)) * symmetrize(outer_product(slip, slip));
+        }
+      else
+        {
+          energy = scale * y;
+          force  = (scale / y) * slip;
+          H      = (scale / y) * P -
+              (scale / (y * y * y)) * symmetrize(outer_product(slip, slip));
+        }
+      tangent = SymmetricTensor<2, dim>();
+      for (const auto &[value, v] : eigenvectors(H))
+        if (value > 0.)
+          tangent += value * symmetrize(outer_product(v, v));
+    }
+
+
+
+    template <int dim>
+    double
+    ContactTerm<dim>::friction_work(const VectorType &u) const
+    {
+      double work = 0.;
+      if (any_friction)
+        for (unsigned int i = 0; i < nodes.size(); ++i)
+          for (unsigned int k = 0; k < obstacles.size(); ++k)
+            {
+              const Lag &lag = lags[i * obstacles.size() + k];
+              if (!(lag.lambda > 0.))
+                continue;
+              Tensor<1, dim> slip =
+                position(nodes[i], u) - lag.start - lag.obstacle_increment;
+              slip -= (slip * lag.normal) * lag.normal;
+              work += mu[k] * lag.lambda * slip.norm();
+            }
+      return Utilities::MPI::sum(work, solid.communicator);
     }
 
 
@@ -255,6 +365,38 @@ namespace InvertibleElasticity
                 }
             }
         }
+      // Lagged friction (begin_step()).
+      if (any_friction)
+        for (unsigned int i = 0; i < nodes.size(); ++i)
+          for (unsigned int k = 0; k < obstacles.size(); ++k)
+            {
+              const Lag &lag = lags[i * obstacles.size() + k];
+              if (!(lag.lambda > 0.))
+                continue;
+              const Node             &node   = nodes[i];
+              double                  energy = 0.;
+              Tensor<1, dim>          force;
+              SymmetricTensor<2, dim> block;
+              friction(lag, mu[k], position(node, u), energy, force, block);
+              if (request.energy)
+                local_energy += energy;
+              if (request.residual)
+                for (unsigned int c = 0; c < dim; ++c)
+                  if (!request.apply_constraints ||
+                      !solid.zero_constraints.is_constrained(node.dofs[c]))
+                    {
+                      rows.push_back(node.dofs[c]);
+                      values.push_back(force[c]);
+                    }
+              if (request.tangent)
+                for (unsigned int a = 0; a < dim; ++a)
+                  for (unsigned int b = 0; b < dim; ++b)
+                    if (!solid.zero_constraints.is_constrained(node.dofs[a]) &&
+                        !solid.zero_constraints.is_constrained(node.dofs[b]))
+                      output.tangent->add(node.dofs[a],
+                                          node.dofs[b],
+                                          block[a][b]);
+            }
       // Collective on every rank, also where nothing was added.
       if (request.residual)
         {

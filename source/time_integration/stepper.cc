@@ -510,7 +510,10 @@ namespace InvertibleElasticity
               // of the way from the carried state to it (the obstacles at
               // t_new), with the Dirichlet values of t_new.
               TimerOutput::Scope scope(parts.timer, "contact: feasible guess");
-              VectorType         carried;
+              // The friction of the step, lagged at its start.
+              if (parts.contact->has_friction())
+                parts.contact->begin_step(u_n, time, t_new);
+              VectorType carried;
               parts.solid.reinit_vector(carried);
               const unsigned int n_carried =
                 parts.contact->carry(u_n, time, t_new, carried);
@@ -615,6 +618,9 @@ namespace InvertibleElasticity
               reporter.account.add_dissipation(
                 dt_try * parts.damping->norm_squared(increment));
             }
+          // Friction's work over the step, dissipated.
+          if (parts.contact != nullptr && parts.contact->has_friction())
+            reporter.account.add_dissipation(parts.contact->friction_work(u));
 
           Output::StepRecord record;
           record.step              = step;

@@ -36,9 +36,18 @@ Usage: check.py EXECUTABLE SOURCE_DIR CHECK
               (1e-8); the smallest gap lies in (0, d_hat); the disc's work
               (trapezoid) matches the stored elastic and barrier energy
               within 1 %.
-  restart     the bounce with a checkpoint every step, stopped at t = 0.05
-              and continued with --restart to 0.1: the probes and the
-              contact columns are the uninterrupted run's.
+  incline     incline.prm: a block on a floor under gravity tilted by 20
+              degrees with lagged smoothed Coulomb friction: mu = 0 and
+              0.2 < tan 20 slide with the steady acceleration g (sin 20 -
+              mu cos 20) (0.2 %); mu = 0.5 sticks (u_x < 1 mm after 0.3 s,
+              the creep below eps_v); the normal force is m g cos 20
+              (1e-6); friction's work is dissipated and, sliding, the
+              balance holds to backward Euler's own dissipation (5 % of
+              the work).
+  restart     the bounce with friction (mu = 0.3) and a checkpoint every
+              step, stopped at t = 0.05 and continued with --restart to
+              0.1: the probes and the contact columns are the
+              uninterrupted run's.
 """
 import math
 import subprocess
@@ -187,12 +196,15 @@ def bounce():
 
 
 def restart():
-    """The bounce stopped at t = 0.05 (a checkpoint every step) and
-    continued with --restart to 0.1 gives the uninterrupted run's probes."""
+    """The bounce with friction (mu = 0.3) stopped at t = 0.05 (a
+    checkpoint every step) and continued with --restart to 0.1 gives the
+    uninterrupted run's probes: the lagged friction state is a function of
+    the step's start, which the checkpoint holds."""
     check_tools.run(EXE, prm("thin_plate.prm", "whole", Shape="half-space",
-                             Velocity="3; -5", End_time="0.1"))
+                             Velocity="3; -5", End_time="0.1",
+                             Friction_coefficient="0.3"))
     path = prm("thin_plate.prm", "half", Shape="half-space",
-               Velocity="3; -5", End_time="0.05")
+               Velocity="3; -5", End_time="0.05", Friction_coefficient="0.3")
     text = open(path).read().replace(
         "subsection Output\n", "subsection Output\n  set Checkpoint interval = 1\n", 1)
     open(path, "w").write(text)
@@ -255,7 +267,51 @@ def indent():
           % (status, lines))
 
 
+def incline():
+    """incline.prm: a block on a floor with friction under gravity tilted
+    by 20 degrees, backward Euler."""
+    theta, g, dt, mass = math.radians(20.), 9.81, 0.01, 1000. * 0.2 * 0.2
+    for mu in (0., 0.2, 0.5):
+        folder = "mu_%g" % mu
+        out = check_tools.run(EXE, prm("incline.prm", folder,
+                                       Friction_coefficient=mu))[1]
+        probes = check_tools.table(folder, "probes.csv")
+        active, points, gap, force, reactions = contact_lines(out)
+        weight = mass * g * math.cos(theta)
+        check(abs(force[1] - weight) < 1e-6 * weight and
+              abs(force[0]) < 1e-6 * weight,
+              "mu = %g: the floor's normal force %.8f N against m g cos 20 = "
+              "%.8f N, no tangential barrier force" % (mu, force[1], weight))
+        if mu < math.tan(theta):
+            # The steady acceleration over the last 10 steps (the first
+            # ones carry the block's elastic transient).
+            a = (probes[-1]["v_x"] - probes[-11]["v_x"]) / (10 * dt)
+            closed = g * (math.sin(theta) - mu * math.cos(theta))
+            check(abs(a - closed) < 2e-3 * closed,
+                  "mu = %g < tan 20: slides with a = %.5f m/s^2 against g "
+                  "(sin 20 - mu cos 20) = %.5f" % (mu, a, closed))
+        else:
+            ux, vx = probes[-1]["u_x"], probes[-1]["v_x"]
+            check(abs(ux) < 1e-3 and abs(vx) < 1e-3,
+                  "mu = %g > tan 20: sticks (u_x = %.2e m after 0.3 s, v_x "
+                  "= %.2e m/s below eps_v = 1e-3: the smoothed creep)"
+                  % (mu, ux, vx))
+        m = re.search(r"work of loads and boundaries (\S+), dissipated by "
+                      r"damping (\S+), balance error (\S+)", out)
+        work, dissipated, error = (float(x) for x in m.groups())
+        # Backward Euler's own dissipation of a uniformly accelerated
+        # body, m a^2 dt^2 n / 2 (0.68 J frictionless), is the balance
+        # error left.
+        sliding = mu < math.tan(theta)
+        check((dissipated > 0.) == (mu > 0.) and
+              (not sliding or abs(error) < 0.05 * work),
+              "mu = %g: friction's work %.4f J is dissipated, balance error "
+              "%.4f J of %.4f J%s" % (mu, dissipated, error, work,
+                                      "" if sliding else " (sticking: the "
+                                      "elastic transient's)"))
+
+
 {"resting": resting, "thin_plate": thin_plate, "bounce": bounce,
- "restart": restart, "indent": indent}[sys.argv[3]]()
+ "restart": restart, "indent": indent, "incline": incline}[sys.argv[3]]()
 if failures:
     sys.exit(1)

@@ -30,6 +30,8 @@ namespace InvertibleElasticity
       std::vector<double> axis{0., 0., 1.};
       /// Expression of t: the angle in radians about the axis.
       std::string angle = "0";
+      /// Coulomb's coefficient mu between the body and this obstacle.
+      double friction = 0.;
     };
 
     /**
@@ -50,6 +52,8 @@ namespace InvertibleElasticity
       double activation_distance = 0.;
       /// The share of a contact point's gap a Newton step may close.
       double step_fraction = 0.9;
+      /// eps_v (m/s): below this slip velocity friction is smoothed.
+      double friction_velocity = 1e-3;
       /// Empty: every boundary face.
       std::vector<types::boundary_id> boundary_ids;
       std::vector<ObstacleParameters> obstacles;
@@ -64,6 +68,16 @@ namespace InvertibleElasticity
       enabled() const
       {
         return n_obstacles > 0;
+      }
+
+      /// Whether an obstacle has a friction coefficient above 0.
+      bool
+      friction() const
+      {
+        for (const auto &o : obstacles)
+          if (o.friction > 0.)
+            return true;
+        return false;
       }
 
       /// The obstacles for the simulation: shapes checked, motions compiled

@@ -89,6 +89,32 @@ namespace InvertibleElasticity
             const double      t1,
             VectorType       &increment) const;
 
+      /**
+       * Lagged smoothed Coulomb friction (IPC, Li et al. 2020, Sec. 5):
+       * for the step from @p t0 to @p t1 from the state @p u (collective),
+       * each node within d_hat of an obstacle with a friction coefficient
+       * mu keeps its normal force lambda = -w kappa b'(s) and its normal n
+       * (turned with the obstacle to t1), its position x_0 and the
+       * obstacle's displacement d_obs of that point over the step. The
+       * step's energy then has the friction potential
+       * \f$\sum \mu\lambda f_0(|P(x - x_0 - d_{obs})|)\f$, P = I - n n^T,
+       * f_0 IPC's mollified |y| with eps = eps_v (t1 - t0).
+       */
+      void
+      begin_step(const VectorType &u, const double t0, const double t1);
+
+      /// The friction work of the step to @p u (the sum of mu lambda |slip|
+      /// over the lagged pairs: the energy friction dissipates, J).
+      /// Collective.
+      double
+      friction_work(const VectorType &u) const;
+
+      bool
+      has_friction() const
+      {
+        return any_friction;
+      }
+
       /// Throws InputError, on every rank, naming the obstacle and the
       /// point, where a contact point of @p u at time @p t is on or past
       /// an obstacle (initial penetration). Collective.
@@ -153,11 +179,37 @@ namespace InvertibleElasticity
       void
       check_motions(const double t) const;
 
+      /// A node's lagged friction against one obstacle.
+      struct Lag
+      {
+        double         lambda = 0.;
+        Tensor<1, dim> normal;
+        Point<dim>     start;
+        Tensor<1, dim> obstacle_increment;
+      };
+
+      /// The slip of @p x against @p lag (tangential), its energy, force
+      /// and projected tangent block, scaled by mu lambda.
+      void
+      friction(const Lag               &lag,
+               const double             mu,
+               const Point<dim>        &x,
+               double                  &energy,
+               Tensor<1, dim>          &force,
+               SymmetricTensor<2, dim> &tangent) const;
+
       const Solid::ElasticSolid<dim> &solid;
       std::vector<Obstacle<dim>>      obstacles;
-      double                          kappa    = 0.;
-      double                          d_hat    = 0.;
-      double                          fraction = 0.9;
+      std::vector<double>             mu;
+      bool                            any_friction = false;
+      double                          eps_v        = 1e-3;
+      /// eps_v times the step (m).
+      double eps = 0.;
+      /// By node, then obstacle.
+      std::vector<Lag> lags;
+      double           kappa    = 0.;
+      double           d_hat    = 0.;
+      double           fraction = 0.9;
       /// The locally owned contact points.
       std::vector<Node> nodes;
       /// The centre and the diagonal of the contact points' bounding box

@@ -49,8 +49,9 @@ namespace InvertibleElasticity
       const Assembly::MassMatrix<dim>           *mass;
       const Assembly::DampingMatrix<dim>        *damping;
       const Assembly::RigidBodyPenaltyTerm<dim> *rigid_body_penalty;
-      /// The obstacles' term, or null without contact.
-      const Contact::ContactTerm<dim>         *contact;
+      /// The obstacles' term, or null without contact (the steppers set
+      /// its lagged friction at the start of each step).
+      Contact::ContactTerm<dim>               *contact;
       const TimeIntegrationParameters         &time_integration;
       const Solver::NonlinearSolverParameters &nonlinear;
       const Solver::LinearSolverParameters    &linear;
