@@ -30,6 +30,10 @@
 //   for a stretch about the centroid.
 // - All terms together as the backward Euler and the static free-body
 //   functionals.
+// - ContactTerm against a floor and a spherical shell (the body inside),
+//   with and without lagged friction: residual and tangent against
+//   differences (both blocks exact there), the energy descends along
+//   -residual, friction's f0(0) = eps/3 at the step's start with zero work.
 // Everywhere with an energy: the energy decreases along -residual (a wrong
 // sign shows there even if energy and residual had the same wrong sign).
 // Errors are printed as pass/fail against a tolerance; the numbers go to
@@ -37,6 +41,7 @@
 #include <invertible_elasticity/app/program_parameters.h>
 #include <invertible_elasticity/assembly/assembler.h>
 #include <invertible_elasticity/assembly/terms.h>
+#include <invertible_elasticity/contact/contact_term.h>
 #include <invertible_elasticity/simulation/parameters.h>
 #include <invertible_elasticity/solid/elastic_solid.h>
 
@@ -1102,6 +1107,82 @@ namespace
 
 
   // ------------------------------------------------------------------------
+  // ContactTerm: the barrier and the lagged friction.
+
+  template <int dim>
+  void
+  check_contact(const std::string &title, const std::string &mesh_text)
+  {
+    // A floor 0.05 below the body and a spherical shell around it (the body
+    // inside), both within the activation distance 0.2 of some nodes, both
+    // with friction. Their tangent blocks are exact (a plane has no
+    // curvature; the shell's curvature term w kappa b' grad^2 g is
+    // positive semidefinite for a body inside it; the friction blocks are
+    // positive semidefinite on both sides of eps), so the differences
+    // check them without the projection getting in the way.
+    const std::string floor_centre = (dim == 2 ? "0; -0.05" : "0; 0; -0.05");
+    const std::string centre       = (dim == 2 ? "0.5; 0.5" : "0.5; 0.5; 0.5");
+    const std::string text         = mesh_text + material("neo_hookean") +
+                             "subsection Contact\n"
+                             "  set Number of obstacles = 2\n"
+                             "  set Activation distance = 0.2\n"
+                             "  set Friction smoothing velocity = 0.5\n"
+                             "  subsection Obstacle 1\n"
+                             "    set Centre = " +
+                             floor_centre +
+                             "\n    set Friction coefficient = 0.4\n"
+                             "  end\n"
+                             "  subsection Obstacle 2\n"
+                             "    set Shape = sphere\n"
+                             "    set Side = inside\n"
+                             "    set Radius = " +
+                             std::string(dim == 2 ? "0.85" : "1") +
+                             "\n    set Centre = " + centre +
+                             "\n    set Friction coefficient = 0.3\n"
+                             "  end\n"
+                             "end\n";
+    const auto      problem = make_problem<dim>(text);
+    const auto     &solid   = *problem->solid;
+    const auto      all     = dof_mask(solid, false);
+    Testing::Random random(dim * 5000 + solid.dof_handler.n_dofs());
+    const auto      term =
+      std::make_shared<Contact::ContactTerm<dim>>(solid,
+                                                  problem->parameters.contact);
+    report.section(title + ": contact (barrier and friction)");
+    Assembly::Assembler<dim> assembler(solid);
+    assembler.add_term(term);
+    Functional<dim> f(solid, assembler);
+    f.time       = 0.1;
+    VectorType u = random_vector(solid, random, all);
+    u *= 0.02;
+    report.check("frictionless: residual and tangent against differences",
+                 std::max(gradient_error(f, u, all),
+                          tangent_error(f, u, all, random, nullptr)),
+                 fd_tolerance);
+    // The friction lagged at a start 0.03 away: slips on both sides of
+    // eps = 0.5 * 0.1.
+    VectorType start = random_vector(solid, random, all);
+    start *= 0.02;
+    const double frictionless = f.energy(start);
+    term->begin_step(start, 0., 0.1);
+    report.check("with friction: residual and tangent against differences",
+                 std::max(gradient_error(f, u, all),
+                          tangent_error(f, u, all, random, nullptr)),
+                 fd_tolerance);
+    report.check("with friction: energy decreases along -residual",
+                 descends(f, u));
+    report.check("friction adds mu lambda eps / 3 per lagged pair at the "
+                 "start (no slip), and no work there (round-off)",
+                 f.energy(start) > frictionless &&
+                   term->friction_work(start) < 1e-10);
+    const auto summary = term->summary(u, 0.1);
+    report.check("some points within the activation distance",
+                 summary.active > 0);
+  }
+
+
+
+  // ------------------------------------------------------------------------
   // RigidBodyPenaltyTerm.
 
   template <int dim>
@@ -1271,4 +1352,8 @@ main(int argc, char **argv)
   // The rigid-body penalty and the static free-body functional.
   check_penalty<2>("2D Q1", q1_2d);
   check_penalty<3>("3D P1", p1_3d);
+
+  // Contact with obstacles: the barrier and the lagged friction.
+  check_contact<2>("2D Q1", q1_2d);
+  check_contact<3>("3D P1", p1_3d);
 }
