@@ -44,6 +44,12 @@ Usage: check.py EXECUTABLE SOURCE_DIR CHECK
               (1e-6); friction's work is dissipated and, sliding, the
               balance holds to backward Euler's own dissipation (5 % of
               the work).
+  squeeze     squeeze.prm: a soft disc of diameter 0.2 m falls through a
+              slit 0.16 m wide (a 2D pipe), backward Euler with damping:
+              no node ever reaches the walls, it squeezes through (cells
+              folded at vertices on the way), comes out below and recovers
+              its rest shape (stored energy below 1e-3 of its peak, no
+              inverted cell).
   restart     the bounce with friction (mu = 0.3) and a checkpoint every
               step, stopped at t = 0.05 and continued with --restart to
               0.1: the probes and the contact columns are the
@@ -311,7 +317,34 @@ def incline():
                                       "elastic transient's)"))
 
 
+def squeeze():
+    """squeeze.prm: a disc through a slit narrower than itself."""
+    out = check_tools.run(EXE, prm("squeeze.prm", "squeeze"))[1]
+    stats = check_tools.table("squeeze", "statistics.csv")
+    probes = check_tools.table("squeeze", "probes.csv")
+    peak = max(r["elastic_energy"] for r in stats)
+    folded = max(r["inverted_at_vertices"] for r in stats)
+    check(min(r["min_gap"] for r in stats) > 0.,
+          "no node ever reaches the walls (smallest gap over the run %.2e m)"
+          % min(r["min_gap"] for r in stats))
+    check(peak > 10. and max(r["active_contacts"] for r in stats) > 0,
+          "it squeezes through the slit 0.16 m wide (diameter 0.2 m): peak "
+          "stored energy %.1f J, up to %d cells folded at a vertex"
+          % (peak, folded))
+    top = [r for r in probes if r["probe"] == 2][-1]
+    check(0.1 + top["u_y"] < -0.25,
+          "it comes out below the slit (its top at y = %.3f m, the slit's "
+          "bottom at -0.25 m)" % (0.1 + top["u_y"]))
+    last = stats[-1]
+    check(last["elastic_energy"] < 1e-3 * peak and
+          last["inverted_cells"] == 0 and last["inverted_at_vertices"] == 0,
+          "and recovers its rest shape: stored energy %.2e J (peak %.1f J), "
+          "no cell inverted at a quadrature point or vertex"
+          % (last["elastic_energy"], peak))
+
+
 {"resting": resting, "thin_plate": thin_plate, "bounce": bounce,
- "restart": restart, "indent": indent, "incline": incline}[sys.argv[3]]()
+ "restart": restart, "indent": indent, "incline": incline,
+ "squeeze": squeeze}[sys.argv[3]]()
 if failures:
     sys.exit(1)
