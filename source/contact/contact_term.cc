@@ -226,6 +226,46 @@ namespace InvertibleElasticity
 
     template <int dim>
     double
+    ContactTerm<dim>::obstacle_work(const VectorType &u0,
+                                    const double      t0,
+                                    const VectorType &u1,
+                                    const double      t1) const
+    {
+      check_motions(t0);
+      check_motions(t1);
+      double work = 0.;
+      for (unsigned int k = 0; k < obstacles.size(); ++k)
+        {
+          const Placement<dim> p0   = obstacles[k].placement(t0);
+          const Placement<dim> p1   = obstacles[k].placement(t1);
+          const Tensor<2, dim> turn = p1.rotation * transpose(p0.rotation);
+          const auto force          = [&](const Point<dim> &x, const double t) {
+            const DistanceValue<dim> g = obstacles[k].gap(x, t);
+            if (!(g.value > 0.) || g.value >= d_hat)
+              return Tensor<1, dim>();
+            return Tensor<1, dim>(-kappa * barrier_derivative(g.value / d_hat) *
+                                  g.gradient);
+          };
+          for (const Node &node : nodes)
+            {
+              const Point<dim> x0 = position(node, u0), x1 = position(node, u1);
+              // The obstacle's displacement over the step of its material
+              // point at x0, and of the one that arrives at x1.
+              const Tensor<1, dim> d0 =
+                p1.centre + turn * (x0 - p0.centre) - x0;
+              const Tensor<1, dim> d1 =
+                x1 - (p0.centre + transpose(turn) * (x1 - p1.centre));
+              work +=
+                node.weight * 0.5 * (force(x0, t0) * d0 + force(x1, t1) * d1);
+            }
+        }
+      return Utilities::MPI::sum(work, solid.communicator);
+    }
+
+
+
+    template <int dim>
+    double
     ContactTerm<dim>::friction_work(const VectorType &u) const
     {
       double work = 0.;

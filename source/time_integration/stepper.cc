@@ -618,6 +618,10 @@ namespace InvertibleElasticity
               reporter.account.add_dissipation(
                 dt_try * parts.damping->norm_squared(increment));
             }
+          // The moving obstacles' work on the body over the step.
+          if (parts.contact != nullptr)
+            reporter.account.add_work(
+              parts.contact->obstacle_work(u_n, time - dt_try, u, time));
           // Friction's work over the step, dissipated.
           if (parts.contact != nullptr && parts.contact->has_friction())
             reporter.account.add_dissipation(parts.contact->friction_work(u));

@@ -35,7 +35,8 @@ Usage: check.py EXECUTABLE SOURCE_DIR CHECK
               the step); the disc's force balances the support's reaction
               (1e-8); the smallest gap lies in (0, d_hat); the disc's work
               (trapezoid) matches the stored elastic and barrier energy
-              within 1 %.
+              within 1 %; with backward Euler the energy balance, which
+              counts the moving obstacle's work, closes to 1 % of it.
   incline     incline.prm: a block on a floor under gravity tilted by 20
               degrees with lagged smoothed Coulomb friction: mu = 0 and
               0.2 < tan 20 slide with the steady acceleration g (sin 20 -
@@ -261,6 +262,19 @@ def indent():
     check(abs(work - stored) < 1e-2 * stored,
           "the disc's work %.2f J against the stored energy %.2f J"
           % (work, stored))
+    # The same with inertia (backward Euler), the disc starting 1.5 d_hat
+    # away: the energy balance counts the disc's work on the body (its
+    # force times the displacement of its material point at each node,
+    # trapezoidal rule) against the stored, barrier and kinetic energy.
+    out = check_tools.run(EXE, prm("indent.prm", "indent_be",
+                                   Scheme="backward euler",
+                                   Centre="0.5; 1.5015 - 0.1*t"))[1]
+    m = re.search(r"work of loads and boundaries (\S+), dissipated by "
+                  r"damping (\S+), balance error (\S+)", out)
+    work, error = float(m.group(1)), float(m.group(3))
+    check(work > 1000. and abs(error) < 1e-2 * work,
+          "backward Euler: the disc's work %.2f J, balance error %.3f J"
+          % (work, error))
     # A motion that is not finite from t = 0.25 on, on 2 ranks (one of
     # which may hold no contact point): one message, exit status 1.
     status, out, err = check_tools.run(

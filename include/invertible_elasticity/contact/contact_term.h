@@ -109,6 +109,19 @@ namespace InvertibleElasticity
       double
       friction_work(const VectorType &u) const;
 
+      /// The work the moving obstacles did on the body over the step from
+      /// (@p u0, @p t0) to (@p u1, @p t1): the barrier's force on each
+      /// node times the displacement of the obstacle's material point
+      /// there, by the trapezoidal rule over the step's two ends (zero for
+      /// fixed obstacles, whose barrier energy is a potential of x alone;
+      /// a force that jumps within a step, an impact, is integrated only to
+      /// first order). Collective.
+      double
+      obstacle_work(const VectorType &u0,
+                    const double      t0,
+                    const VectorType &u1,
+                    const double      t1) const;
+
       bool
       has_friction() const
       {
@@ -200,6 +213,9 @@ namespace InvertibleElasticity
 
       const Solid::ElasticSolid<dim> &solid;
       std::vector<Obstacle<dim>>      obstacles;
+      double                          kappa    = 0.;
+      double                          d_hat    = 0.;
+      double                          fraction = 0.9;
       std::vector<double>             mu;
       bool                            any_friction = false;
       double                          eps_v        = 1e-3;
@@ -207,9 +223,6 @@ namespace InvertibleElasticity
       double eps = 0.;
       /// By node, then obstacle.
       std::vector<Lag> lags;
-      double           kappa    = 0.;
-      double           d_hat    = 0.;
-      double           fraction = 0.9;
       /// The locally owned contact points.
       std::vector<Node> nodes;
       /// The centre and the diagonal of the contact points' bounding box
