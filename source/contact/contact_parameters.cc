@@ -213,8 +213,10 @@ namespace InvertibleElasticity
           o.axis     = parse_list(prm.get("Rotation axis"));
           o.angle    = prm.get("Rotation angle");
           o.friction = prm.get_double("Friction coefficient");
-          if (!std::isfinite(o.friction))
-            throw InputError(name + "/Friction coefficient: must be finite.");
+          if (!(o.friction <= 1e3))
+            throw InputError(name + "/Friction coefficient: at most 1e3 "
+                                    "(Coulomb's coefficients are of order "
+                                    "1).");
           if (dim == 3 && !(std::hypot(o.axis[0], o.axis[1], o.axis[2]) > 0.))
             throw InputError(name + "/Rotation axis: must not be zero.");
           prm.leave_subsection();

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <map>
 #include <set>
 #include <sstream>
@@ -294,6 +295,30 @@ namespace InvertibleElasticity
       for (const Obstacle<dim> &obstacle : obstacles)
         result.push_back(obstacle.surface(t, focus, extent));
       return result;
+    }
+
+
+
+    template <int dim>
+    void
+    ContactTerm<dim>::check_scales() const
+    {
+      if (kappa > 1e12 * solid.max_youngs_modulus)
+        throw InputError("Contact/Barrier stiffness: more than 1e12 times "
+                         "the largest Young's modulus makes the tangent "
+                         "singular to double precision.");
+      const double area = std::pow(extent, dim - 1.);
+      if (!(kappa * d_hat * area * 1e3 < 1e300))
+        {
+          std::ostringstream text;
+          text << std::scientific << std::setprecision(3)
+               << "Contact/Activation distance: kappa d_hat times the "
+                  "boundary's area (about "
+               << kappa * d_hat * area
+               << " J) is out of the range of a double; choose a d_hat of "
+                  "the size of the cells, or a smaller Barrier stiffness.";
+          throw InputError(text.str());
+        }
     }
 
 

@@ -220,6 +220,7 @@ namespace InvertibleElasticity
               std::make_shared<Contact::ContactTerm<dim>>(*solid,
                                                           parameters.contact);
             assembler.add_term(contact);
+            contact->check_scales();
             if (contact->n_points() == 0)
               throw InputError(
                 "Contact/Boundary ids: no boundary node has these ids, so "

@@ -158,6 +158,14 @@ namespace InvertibleElasticity
       {
         return d_hat;
       }
+      /// Refuse, naming the entry, a barrier whose energy would overflow a
+      /// double (kappa d_hat times the boundary's area above 1e297: every
+      /// energy evaluation would be infinite) or whose stiffness exceeds
+      /// 1e12 times the largest Young's modulus (a tangent singular to
+      /// double precision). Collective.
+      void
+      check_scales() const;
+
       /// The number of contact points (all ranks).
       unsigned int
       n_points() const;

@@ -1,0 +1,1 @@
+@SOURCE_DIR@/bad_activation_distance_overflow.prm

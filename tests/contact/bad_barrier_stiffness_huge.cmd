@@ -1,0 +1,1 @@
+@SOURCE_DIR@/bad_barrier_stiffness_huge.prm
