@@ -135,8 +135,11 @@ namespace InvertibleElasticity
           lower[i] = Utilities::MPI::min(lower[i], solid.communicator);
           upper[i] = Utilities::MPI::max(upper[i], solid.communicator);
         }
-      focus  = lower + 0.5 * (upper - lower);
-      extent = std::max((upper - lower).norm(), 1e-300);
+      if (n_points() > 0)
+        {
+          focus  = lower + 0.5 * (upper - lower);
+          extent = std::max((upper - lower).norm(), 1e-300);
+        }
       lags.resize(nodes.size() * obstacles.size());
     }
 

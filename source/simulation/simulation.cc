@@ -220,11 +220,11 @@ namespace InvertibleElasticity
               std::make_shared<Contact::ContactTerm<dim>>(*solid,
                                                           parameters.contact);
             assembler.add_term(contact);
-            contact->check_scales();
             if (contact->n_points() == 0)
               throw InputError(
                 "Contact/Boundary ids: no boundary node has these ids, so "
                 "no point of the body would touch an obstacle.");
+            contact->check_scales();
             // A restart's state was feasible when it was written.
             if (restart_folder.empty())
               contact->check_feasible(u, 0.);
