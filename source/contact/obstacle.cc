@@ -275,7 +275,15 @@ namespace InvertibleElasticity
     Placement<dim>
     Obstacle<dim>::placement(const double t) const
     {
-      return motion ? motion(t) : Placement<dim>();
+      if (!motion)
+        return Placement<dim>();
+      // NaN never equals: the first call evaluates.
+      if (t != cached_time)
+        {
+          cached_placement = motion(t);
+          cached_time      = t;
+        }
+      return cached_placement;
     }
 
 

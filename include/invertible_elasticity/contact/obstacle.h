@@ -7,6 +7,7 @@
 
 #include <array>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -221,6 +222,12 @@ namespace InvertibleElasticity
       ShapeDistance<dim>                          shape;
       double                                      side;
       std::function<Placement<dim>(const double)> motion;
+      /// The last placement computed and its time: the contact term asks
+      /// for the same t at every node of an assembly, and each evaluation
+      /// of the motion runs muParser (the contact term runs after the cell
+      /// loop, on one thread, so the cache is not shared between threads).
+      mutable double cached_time = std::numeric_limits<double>::quiet_NaN();
+      mutable Placement<dim> cached_placement;
     };
 
     /**
