@@ -64,15 +64,17 @@ namespace InvertibleElasticity
             "Shape",
             "half-space",
             Patterns::Selection(
-              "half-space|sphere|box|cylinder|pipe|capsule|torus"),
+              "half-space|sphere|box|cylinder|pipe|capsule|torus|gear"),
             "In the obstacle's frame, whose z axis (y in 2D) is the "
             "shape's axis: half-space z < 0; sphere |p| < Radius; box "
             "|p_i| < Half sizes_i; cylinder rho < Radius, |z| < Half "
             "length; pipe (a wall) Inner radius < rho < Radius, |z| < Half "
             "length; capsule: within Radius of the axis segment |z| < Half "
             "length; torus: within Radius of the circle rho = Major radius "
-            "in z = 0. In 2D the section through the axis (a disc, a "
-            "rectangle, two walls, two discs).");
+            "in z = 0; gear: the disc rho < Radius + Tooth height cos(Teeth "
+            "a), a the polar angle, extruded to |z| < Half length. In 2D the "
+            "section through the axis (a disc, a rectangle, two walls, two "
+            "discs), except the gear: its profile in the plane.");
           prm.declare_entry("Side",
                             "outside",
                             Patterns::Selection("outside|inside"),
@@ -90,7 +92,24 @@ namespace InvertibleElasticity
           prm.declare_entry("Half length",
                             "1",
                             Patterns::Double(0),
-                            "cylinder, pipe, capsule (m)");
+                            "cylinder, pipe, capsule, gear in 3D (m)");
+          prm.declare_entry("Teeth",
+                            "12",
+                            Patterns::Integer(1, 1000),
+                            "gear: the number of teeth");
+          prm.declare_entry("Tooth height",
+                            "0.1",
+                            Patterns::Double(0),
+                            "gear: the amplitude of the radius (m), below "
+                            "Radius");
+          prm.declare_entry("Axis",
+                            "0, 0, 1",
+                            Patterns::List(Patterns::Double(), 2, 3),
+                            "The direction of the shape's axis (its frame's "
+                            "z, y in 2D) in the world at rotation angle 0 "
+                            "(dim values; the default stands for 0, 1 in "
+                            "2D): 1, 0, 0 lays a cylinder along x. The "
+                            "motion turns the frame from there.");
           prm.declare_entry("Half sizes",
                             "1, 1, 1",
                             Patterns::List(Patterns::Double(0), 2, 3),
@@ -207,6 +226,21 @@ namespace InvertibleElasticity
           if (o.half_sizes.size() != dim)
             throw InputError(name + "/Half sizes: needs " +
                              std::to_string(dim) + " values.");
+          o.teeth        = prm.get_integer("Teeth");
+          o.tooth_height = prm.get_double("Tooth height");
+          o.shape_axis   = parse_list(prm.get("Axis"));
+          if (dim == 2 && prm.get("Axis") == "0, 0, 1")
+            o.shape_axis = {0., 1.};
+          if (o.shape_axis.size() != dim)
+            throw InputError(name + "/Axis: needs " + std::to_string(dim) +
+                             " values.");
+          {
+            double length = 0.;
+            for (const double a : o.shape_axis)
+              length += a * a;
+            if (!(length > 0.) || !std::isfinite(length))
+              throw InputError(name + "/Axis: must be finite and not zero.");
+          }
           o.centre = prm.get("Centre");
           if (dim == 2 && o.centre == "0; 0; 0")
             o.centre = "0; 0";
@@ -247,6 +281,8 @@ namespace InvertibleElasticity
           sizes.inner_radius = o.inner_radius;
           sizes.major_radius = o.major_radius;
           sizes.half_length  = o.half_length;
+          sizes.teeth        = o.teeth;
+          sizes.tooth_height = o.tooth_height;
           for (unsigned int i = 0; i < dim; ++i)
             sizes.half_sizes[i] = o.half_sizes[i];
           ShapeDistance<dim> shape(o.shape, sizes);
@@ -261,7 +297,34 @@ namespace InvertibleElasticity
               axis[i] = o.axis[i] / std::hypot(o.axis[0], o.axis[1], o.axis[2]);
           else
             axis[2] = 1.;
-          const auto motion = [centre, angle, axis, name](const double t) {
+          // Q turns the frame's last axis e onto the shape's axis a: the
+          // rotation about e x a by the angle between them (by pi about
+          // the first axis when a = -e).
+          Tensor<2, 3> Q = unit_symmetric_tensor<3>();
+          {
+            Tensor<1, 3> a, e;
+            for (unsigned int i = 0; i < dim; ++i)
+              a[i] = o.shape_axis[i];
+            a /= a.norm();
+            e[dim - 1]            = 1.;
+            const Tensor<1, 3> w  = cross_product_3d(e, a);
+            const double       s  = w.norm(), c = e * a;
+            Tensor<1, 3>       u;
+            if (s > 1e-14)
+              u = w / s;
+            else
+              u[dim == 3 ? 0 : 2] = 1.;
+            const double angle_ea = std::atan2(s, c);
+            Tensor<2, 3> K;
+            K[0][1] = -u[2];
+            K[0][2] = u[1];
+            K[1][0] = u[2];
+            K[1][2] = -u[0];
+            K[2][0] = -u[1];
+            K[2][1] = u[0];
+            Q += std::sin(angle_ea) * K + (1. - std::cos(angle_ea)) * (K * K);
+          }
+          const auto motion = [centre, angle, axis, Q, name](const double t) {
             Placement<dim> p;
             for (unsigned int i = 0; i < dim; ++i)
               p.centre[i] = centre->value(Point<1>(t), i);
@@ -287,6 +350,7 @@ namespace InvertibleElasticity
             K[2][1]        = axis[0];
             Tensor<2, 3> R = unit_symmetric_tensor<3>();
             R += s * K + (1. - c) * (K * K);
+            R = R * Q;
             for (unsigned int i = 0; i < dim; ++i)
               for (unsigned int j = 0; j < dim; ++j)
                 p.rotation[i][j] = R[i][j];

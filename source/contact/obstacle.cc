@@ -62,6 +62,117 @@ namespace InvertibleElasticity
           return norm(outside, n_outside);
         return q[largest];
       }
+
+
+
+      /// The gear's profile r(a) = R + A cos(n a) and its derivatives in a.
+      template <typename Number>
+      void
+      gear_radius(const double  R,
+                  const double  A,
+                  const double  n,
+                  const Number &a,
+                  Number       &r,
+                  Number       &dr,
+                  Number       &ddr)
+      {
+        using std::cos;
+        using std::sin;
+        r   = R + A * cos(n * a);
+        dr  = -A * n * sin(n * a);
+        ddr = -A * n * n * cos(n * a);
+      }
+
+
+
+      /**
+       * The signed distance of the point p of the plane to the gear's
+       * profile C(a) = r(a) (cos a, sin a): the nearest angle in doubles
+       * (samples, then Newton safeguarded by the bracket of the best
+       * sample, on f(a) = |p - C(a)|^2 / 2), then one Newton step in
+       * Number (see ShapeDistance). Negative inside (|p| < r(polar angle of
+       * p): the profile is star-shaped about the centre).
+       */
+      template <typename Number>
+      Number
+      gear_distance(const Number *p, const double R, const double A, const unsigned int teeth)
+      {
+        using std::cos;
+        using std::sin;
+        const double n  = teeth;
+        const double px = scalar(p[0]), py = scalar(p[1]);
+        // f_a and f_aa at the angle a, in doubles.
+        const auto derivatives = [&](const double a, double &f, double &fa, double &faa) {
+          double r, dr, ddr;
+          gear_radius(R, A, n, a, r, dr, ddr);
+          const double c = std::cos(a), s = std::sin(a);
+          const double ex = px - r * c, ey = py - r * s;
+          const double tx = dr * c - r * s, ty = dr * s + r * c;
+          const double kx = ddr * c - 2. * dr * s - r * c,
+                       ky = ddr * s + 2. * dr * c - r * s;
+          f   = 0.5 * (ex * ex + ey * ey);
+          fa  = -(ex * tx + ey * ty);
+          faa = tx * tx + ty * ty - (ex * kx + ey * ky);
+        };
+        const unsigned int samples = std::max(64u, 16u * teeth);
+        const double       h       = 2. * M_PI / samples;
+        double             best = 0., best_f = std::numeric_limits<double>::infinity();
+        for (unsigned int j = 0; j < samples; ++j)
+          {
+            double f, fa, faa;
+            derivatives(j * h, f, fa, faa);
+            if (f < best_f)
+              {
+                best_f = f;
+                best   = j * h;
+              }
+          }
+        // f(best) <= f(best -+ h): a local minimum lies in the bracket.
+        double lo = best - h, hi = best + h, a = best;
+        for (unsigned int iteration = 0; iteration < 100; ++iteration)
+          {
+            double f, fa, faa;
+            derivatives(a, f, fa, faa);
+            if (fa > 0.)
+              hi = a;
+            else if (fa < 0.)
+              lo = a;
+            else
+              break;
+            double next = (faa > 0. ? a - fa / faa : 0.5 * (lo + hi));
+            if (!(next > lo && next < hi))
+              next = 0.5 * (lo + hi);
+            const bool done = std::abs(next - a) <= 1e-15 * (1. + std::abs(a));
+            a = next;
+            if (done || hi - lo <= 1e-15 * (1. + std::abs(a)))
+              break;
+          }
+        // The step in Number, where f_aa > 0 (off the profile's centres of
+        // curvature, where the nearest point is not unique).
+        double f, fa, faa;
+        derivatives(a, f, fa, faa);
+        Number angle = 0. * p[0] + a;
+        if (faa > 0.)
+          {
+            Number r, dr, ddr;
+            gear_radius(R, A, n, angle, r, dr, ddr);
+            const double c = std::cos(a), s = std::sin(a);
+            const Number ex = p[0] - r * c, ey = p[1] - r * s;
+            const Number tx = dr * c - r * s, ty = dr * s + r * c;
+            const Number kx = ddr * c - 2. * dr * s - r * c,
+                         ky = ddr * s + 2. * dr * c - r * s;
+            const Number Fa  = -(ex * tx + ey * ty);
+            const Number Faa = tx * tx + ty * ty - (ex * kx + ey * ky);
+            angle = angle - Fa / Faa;
+          }
+        Number r, dr, ddr;
+        gear_radius(R, A, n, angle, r, dr, ddr);
+        const Number e[2] = {p[0] - r * cos(angle), p[1] - r * sin(angle)};
+        const Number d    = norm(e, 2);
+        const double polar = std::atan2(py, px);
+        const bool inside = std::hypot(px, py) < R + A * std::cos(n * polar);
+        return inside ? -d : d;
+      }
     } // namespace
 
 
@@ -85,6 +196,8 @@ namespace InvertibleElasticity
             return "capsule";
           case Shape::torus:
             return "torus";
+          case Shape::gear:
+            return "gear";
         }
       return "";
     }
@@ -100,12 +213,13 @@ namespace InvertibleElasticity
                                 Shape::cylinder,
                                 Shape::pipe,
                                 Shape::capsule,
-                                Shape::torus})
+                                Shape::torus,
+                                Shape::gear})
         if (name == shape_name(shape))
           return shape;
       throw InputError(entry + ": unknown shape '" + name +
                        "' (half-space, sphere, box, cylinder, pipe, "
-                       "capsule or torus).");
+                       "capsule, torus or gear).");
     }
 
 
@@ -162,6 +276,18 @@ namespace InvertibleElasticity
                                ": the tube radius of a torus must be below "
                                "its major radius.");
             break;
+          case Shape::gear:
+            positive(sizes_.radius, "radius");
+            if (dim == 3)
+              positive(sizes_.half_length, "half length");
+            if (sizes_.teeth < 1)
+              throw InputError(entry + ": a gear needs at least one tooth.");
+            if (!(sizes_.tooth_height >= 0.) ||
+                !(sizes_.tooth_height < sizes_.radius))
+              throw InputError(entry +
+                               ": the tooth height of a gear must lie in "
+                               "[0, radius).");
+            break;
         }
     }
 
@@ -217,6 +343,17 @@ namespace InvertibleElasticity
             case Shape::torus: {
               const Number p[2] = {rho() - sizes_.major_radius, z};
               return norm(p, 2) - sizes_.radius;
+            }
+            case Shape::gear: {
+              const Number d = gear_distance(y,
+                                             sizes_.radius,
+                                             sizes_.tooth_height,
+                                             sizes_.teeth);
+              if (dim == 2)
+                return d;
+              // The extrusion of the profile: a box in (d, z).
+              const Number q[2] = {d, abs(z) - sizes_.half_length};
+              return box_distance(q, 2);
             }
         }
       return z;
@@ -535,6 +672,59 @@ namespace InvertibleElasticity
                     c[i] = corner[tri[i]];
                   mesh.cells.push_back(c);
                 }
+        }
+      else if (shape.shape() == Shape::gear)
+        {
+          // The profile at 24 points per tooth (at least 96); in 3D its
+          // extrusion and the two caps as fans about the axis (the profile
+          // is star-shaped about it).
+          const unsigned int m = std::max(96u, 24u * s.teeth);
+          std::vector<Point<dim>> outline(m);
+          for (unsigned int k = 0; k < m; ++k)
+            {
+              const double a = 2. * M_PI * k / m;
+              const double r =
+                s.radius + s.tooth_height * std::cos(s.teeth * a);
+              outline[k][0] = r * std::cos(a);
+              outline[k][1] = r * std::sin(a);
+            }
+          if (dim == 2)
+            for (unsigned int k = 0; k < m; ++k)
+              {
+                std::array<unsigned int, dim> c;
+                c[0]       = add(outline[k]);
+                c[dim - 1] = add(outline[(k + 1) % m]);
+                mesh.cells.push_back(c);
+              }
+          else
+            {
+              const unsigned int first = local.size();
+              for (const double z : {-s.half_length, s.half_length})
+                for (Point<dim> q : outline)
+                  {
+                    q[dim - 1] = z;
+                    add(q);
+                  }
+              unsigned int centre[2];
+              for (unsigned int side = 0; side < 2; ++side)
+                {
+                  Point<dim> c;
+                  c[dim - 1] = (side == 0 ? -1. : 1.) * s.half_length;
+                  centre[side] = add(c);
+                }
+              for (unsigned int k = 0; k < m; ++k)
+                {
+                  const unsigned int kn = (k + 1) % m;
+                  const unsigned int a = first + k, b = first + kn;
+                  std::array<unsigned int, dim> t0, t1, c0, c1;
+                  t0[0] = a, t0[1 % dim] = b, t0[dim - 1] = b + m;
+                  t1[0] = a, t1[1 % dim] = b + m, t1[dim - 1] = a + m;
+                  c0[0] = centre[0], c0[1 % dim] = b, c0[dim - 1] = a;
+                  c1[0] = centre[1], c1[1 % dim] = a + m, c1[dim - 1] = b + m;
+                  for (const auto &c : {t0, t1, c0, c1})
+                    mesh.cells.push_back(c);
+                }
+            }
         }
       else
         for (const auto &line : profile<dim>(shape.shape(), s))

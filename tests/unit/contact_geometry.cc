@@ -7,7 +7,8 @@
 //    surface (phi = 0 there: phi is the distance, not just a level set);
 //    inside points have phi < 0; |phi(a) - phi(b)| <= |a - b| (1-Lipschitz).
 //    A wrong sign, a factor or a wrong branch of a closed form fails one of
-//    these.
+//    these. The gear (no closed form: a nearest-point search) is held to
+//    the same checks.
 // 2. A moving, rotated obstacle: the gap's derivatives in world
 //    coordinates against differences, the side (a body inside a sphere),
 //    and the velocity of a material point against the closed form
@@ -60,6 +61,8 @@ namespace
     s.half_length  = 0.9;
     for (unsigned int i = 0; i < dim; ++i)
       s.half_sizes[i] = 0.5 + 0.2 * i;
+    s.teeth        = 8;
+    s.tooth_height = 0.1;
     return s;
   }
 
@@ -69,7 +72,8 @@ namespace
                                   Shape::cylinder,
                                   Shape::pipe,
                                   Shape::capsule,
-                                  Shape::torus};
+                                  Shape::torus,
+                                  Shape::gear};
 
   /// Whether a point is near a set where the distance is not twice
   /// differentiable (medial surfaces, axis, edges' normal cones are fine):
@@ -229,7 +233,8 @@ namespace
       return p;
     };
     double gradient_error = 0., hessian_error = 0., velocity_error = 0.;
-    for (const Shape shape : {Shape::box, Shape::capsule, Shape::torus})
+    for (const Shape shape :
+         {Shape::box, Shape::capsule, Shape::torus, Shape::gear})
       {
         const Obstacle<dim> obstacle(ShapeDistance<dim>(shape, sizes<dim>()),
                                      false,
@@ -511,7 +516,7 @@ namespace
         }
       out << "  NOT refused" << std::endl;
     };
-    refused([]() { parse_shape("gear", "Contact/Obstacle 1/Shape"); });
+    refused([]() { parse_shape("cone", "Contact/Obstacle 1/Shape"); });
     ShapeSizes<3> s = sizes<3>();
     s.inner_radius  = s.radius;
     refused(
@@ -520,6 +525,10 @@ namespace
     s.major_radius = 0.5;
     refused(
       [&]() { ShapeDistance<3>(Shape::torus, s).check("Contact/Obstacle 3"); });
+    s              = sizes<3>();
+    s.tooth_height = s.radius;
+    refused(
+      [&]() { ShapeDistance<3>(Shape::gear, s).check("Contact/Obstacle 5"); });
     s.radius = std::nan("");
     refused([&]() {
       ShapeDistance<3>(Shape::sphere, s).check("Contact/Obstacle 4");

@@ -24,6 +24,11 @@ namespace InvertibleElasticity
       double radius = 1., inner_radius = 0., major_radius = 2.,
              half_length = 1.;
       std::vector<double> half_sizes{1., 1., 1.};
+      unsigned int        teeth        = 12;
+      double              tooth_height = 0.1;
+      /// The direction of the shape's own axis (the frame's last axis) in
+      /// the world before the motion turns it (dim values).
+      std::vector<double> shape_axis{0., 0., 1.};
       /// Vector expression of t (components separated by ';').
       std::string centre = "0; 0; 0";
       /// The rotation axis (3D; in 2D the rotation is about z).

@@ -49,7 +49,13 @@ namespace InvertibleElasticity
       capsule,
       /// The points within radius (the tube's) of the circle rho =
       /// major_radius in z = 0.
-      torus
+      torus,
+      /// A smooth gear: the disc whose radius varies with the polar angle
+      /// a of the (y_0, y_1) plane as r(a) = radius + tooth_height
+      /// cos(teeth a), extruded to |z| <= half_length in 3D. In 2D the
+      /// gear is its profile in the plane (its axis is normal to it), not
+      /// a section through the axis.
+      gear
     };
 
     /// The name of a shape in parameter files ("half-space", "sphere", ...)
@@ -68,6 +74,8 @@ namespace InvertibleElasticity
       double         major_radius = 1.;
       double         half_length  = 1.;
       Tensor<1, dim> half_sizes;
+      unsigned int   teeth        = 12;
+      double         tooth_height = 0.1;
     };
 
     /// A signed distance and its first and second derivatives.
@@ -90,6 +98,15 @@ namespace InvertibleElasticity
      * medial surfaces inside a box) the derivatives of one side are
      * returned; those sets lie at a distance of the shape's size from its
      * surface, where no barrier is active.
+     *
+     * The gear has no closed form: its profile's nearest point is found
+     * by sampling the polar angle (16 samples per tooth, at least 64) and
+     * a safeguarded Newton iteration on the squared distance, to round-off.
+     * The derivatives then come from one more Newton step taken in the
+     * automatic-differentiation numbers: at a converged angle a*, the step
+     * a* - f_a / f_aa has the derivative -f_ax / f_aa of the nearest angle
+     * (the implicit function theorem), so the distance's gradient and
+     * Hessian are exact (the Hessian includes the profile's curvature).
      */
     template <int dim>
     class ShapeDistance
@@ -99,7 +116,8 @@ namespace InvertibleElasticity
 
       /// Throws InputError (naming @p entry) for sizes that make no shape:
       /// a radius that is not positive and finite, an inner radius not in
-      /// [0, radius), a torus whose tube radius exceeds its major radius.
+      /// [0, radius), a torus whose tube radius exceeds its major radius,
+      /// a gear without teeth or with a tooth height not in [0, radius).
       void
       check(const std::string &entry) const;
 
