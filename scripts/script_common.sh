@@ -1,4 +1,4 @@
-# Sourced by scripts/figure1, figure3, figure6, figure7 and
+# Sourced by scripts/figure1, figure3, figure6, figure7, figure9-11 and
 # make_doc_figures (not a command): the --help text, the command line, the
 # program.
 
@@ -63,4 +63,120 @@ parse_output_folder() {
     echo "$name: cannot create the output folder '$out_shown'" >&2
     exit 1
   }
+}
+
+# run_scene NAME PRM GEO CAMERA: a contact scene of the paper (scripts/
+# figure9, figure10, figure11) in $out: the parameter file PRM (of
+# parameter_files/experiments) with its Gmsh script GEO copied next to it,
+# run on tetrahedra and on hexahedra (Geometry/Script cell type), serial
+# and on 2 MPI ranks (SCENE_RANKS="1" runs serial only); a table of the
+# runs (NAME_runs.md); with ParaView's pvbatch (and xvfb-run where there
+# is no display) the frames of the serial runs (scripts/render_scene.py,
+# CAMERA as there), a picture of 4 of them per mesh (NAME.png) and an
+# animation of the tetrahedral run (NAME.gif).
+run_scene() {
+  local name="$1" prm="$2" geo="$3" camera="$4"
+  cd "$out"
+  cp "$top/parameter_files/experiments/$geo" "$geo"
+  if [ "$(id -u)" -eq 0 ]; then
+    export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+  fi
+  local ranks cells variant status
+  : > runs.txt
+  for cells in simplex "tensor product"; do
+    for ranks in ${SCENE_RANKS:-1 2}; do
+      variant="${name}_$([ "$cells" = simplex ] && echo tet || echo hex)_np$ranks"
+      sed -e "s|^\( *set Mesh file *=\).*|\1 $geo|" \
+          -e "s|^\( *set Script cell type *=\).*|\1 $cells|" \
+          -e "s|^\( *set Output folder *=\).*|\1 $variant|" \
+          "$top/parameter_files/experiments/$prm" > "$variant.prm"
+      rm -rf "$variant" "$variant.partial"
+      status=0
+      if [ "$ranks" = 1 ]; then
+        /usr/bin/time -f "%e" -o "$variant.time" "$exe" "$variant.prm" > "$variant.log" 2>&1 || status=$?
+      else
+        /usr/bin/time -f "%e" -o "$variant.time" \
+          mpirun -np "$ranks" "$exe" "$variant.prm" > "$variant.log" 2>&1 || status=$?
+      fi
+      echo "$variant $status $(tail -1 "$variant.time")" >> runs.txt
+      echo "$variant: exit $status, $(tail -1 "$variant.time") s"
+    done
+  done
+  /usr/bin/python3 - "$name" <<'PY'
+import csv, os, sys
+name = sys.argv[1]
+lines = ["| run | exit | steps | Newton iterations | wall (s) | cells | inverted (max) | min J | active contacts (max) | min gap (m) | clipped line searches |",
+         "|---|---|---|---|---|---|---|---|---|---|---|"]
+for entry in open("runs.txt"):
+    variant, status, wall = entry.split()
+    folder = variant if os.path.isdir(variant) else variant + ".partial"
+    try:
+        rows = list(csv.DictReader(open(os.path.join(folder, "statistics.csv"))))
+    except OSError:
+        rows = []
+    if not rows:
+        lines.append("| %s | %s | | | %s | | | | | | |" % (variant, status, wall))
+        continue
+    cells = "?"
+    for line in open(variant + ".log"):
+        if line.startswith("mesh:"):
+            cells = line.split()[1]
+            break
+    lines.append("| %s | %s | %d | %d | %s | %s | %d | %.3g | %d | %.3g | %d |" % (
+        variant, status, int(rows[-1]["step"]),
+        sum(int(r["newton_iterations"]) for r in rows), wall, cells,
+        max(int(r["inverted_cells"]) for r in rows),
+        min(float(r["min_J"]) for r in rows),
+        max(int(r["active_contacts"]) for r in rows),
+        min(float(r["min_gap"]) for r in rows),
+        sum(int(r["clipped_line_searches"]) for r in rows)))
+open(name + "_runs.md", "w").write("\n".join(lines) + "\n")
+print("\n".join(lines))
+PY
+  if ! command -v pvbatch > /dev/null; then
+    echo "$name: no pvbatch (apt-get install paraview): no pictures"
+    return 0
+  fi
+  local render=(pvbatch)
+  if [ -z "${DISPLAY:-}" ] && command -v xvfb-run > /dev/null; then
+    render=(xvfb-run -a -s "-screen 0 1024x768x24" pvbatch)
+  fi
+  for cells in tet hex; do
+    variant="${name}_${cells}_np1"
+    local folder="$variant"
+    [ -d "$folder" ] || folder="$variant.partial"
+    "${render[@]}" "$top/scripts/render_scene.py" "$folder" "frames_$cells" "$camera" > "render_$cells.log" 2>&1 ||
+      echo "$name: rendering $variant failed (render_$cells.log)"
+  done
+  /usr/bin/python3 - "$name" <<'PY'
+import os, sys
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+from PIL import Image
+name = sys.argv[1]
+rows = []
+for cells in ["tet", "hex"]:
+    listing = os.path.join("frames_" + cells, "times.txt")
+    if os.path.exists(listing):
+        rows.append((cells, [line.split() for line in open(listing)]))
+if not rows:
+    sys.exit(0)
+fig, ax = plt.subplots(len(rows), 4, figsize=(16, 3.2 * len(rows)), squeeze=False)
+for r, (cells, frames) in enumerate(rows):
+    picks = [frames[round(k * (len(frames) - 1) / 3)] for k in range(4)]
+    for c, (file, t) in enumerate(picks):
+        image = Image.open(os.path.join("frames_" + cells, file)).convert("RGB")
+        w, h = image.size
+        ax[r][c].imshow(image.crop((w // 10, 0, w - w // 10, h)))
+        ax[r][c].set_axis_off()
+        ax[r][c].set_title("%s, t = %.3g s" % ("tetrahedra" if cells == "tet" else "hexahedra", float(t)), fontsize=10)
+fig.tight_layout()
+fig.savefig(name + ".png", dpi=60)
+cells, frames = rows[0]
+images = [Image.open(os.path.join("frames_" + cells, f)).convert("RGB").resize((400, 300)) for f, t in frames]
+images = [im.quantize(colors=64) for im in images]
+images[0].save(name + ".gif", save_all=True, append_images=images[1:], duration=100, loop=0)
+print(name + ".png", name + ".gif")
+PY
 }

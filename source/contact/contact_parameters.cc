@@ -53,6 +53,21 @@ namespace InvertibleElasticity
         "smoothed to zero below it (IPC's mollifier f0 on the slip of a "
         "step, eps_v times the step; in static load steps the step's "
         "length in t). Must be positive.");
+      prm.declare_entry(
+        "Friction iterations",
+        "1",
+        Patterns::Integer(1, 100),
+        "The lagging loop of friction: after a step converged, its normal "
+        "forces and normals are taken again at its solution (nodes that "
+        "touched during the step gain friction) and the step is solved "
+        "again, at most this many solves in all, until the normal forces "
+        "change by less than Friction tolerance. 1: the forces of the "
+        "step's start only.");
+      prm.declare_entry("Friction tolerance",
+                        "1e-2",
+                        Patterns::Double(0),
+                        "The lagging loop stops when no normal force "
+                        "changes by more than this share of the largest.");
       declare_id_list(prm,
                       "Boundary ids",
                       "The boundary ids whose nodes touch the obstacles; "
@@ -194,6 +209,10 @@ namespace InvertibleElasticity
       activation_distance = prm.get_double("Activation distance");
       step_fraction       = prm.get_double("Step fraction");
       friction_velocity   = prm.get_double("Friction smoothing velocity");
+      friction_iterations = prm.get_integer("Friction iterations");
+      friction_tolerance  = prm.get_double("Friction tolerance");
+      if (!std::isfinite(friction_tolerance))
+        throw InputError("Contact/Friction tolerance: must be finite.");
       if (!(friction_velocity > 0.) || !std::isfinite(friction_velocity))
         throw InputError("Contact/Friction smoothing velocity: must be "
                          "positive and finite.");

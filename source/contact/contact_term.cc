@@ -34,6 +34,8 @@ namespace InvertibleElasticity
       , fraction(parameters.step_fraction)
       , any_friction(parameters.friction())
       , eps_v(parameters.friction_velocity)
+      , max_lag_iterations(parameters.friction_iterations)
+      , lag_tolerance(parameters.friction_tolerance)
     {
       for (const auto &o : parameters.obstacles)
         mu.push_back(o.friction);
@@ -182,6 +184,51 @@ namespace InvertibleElasticity
 
 
     template <int dim>
+    double
+    ContactTerm<dim>::update_lag(const VectorType &u0,
+                                 const double      t0,
+                                 const VectorType &u1,
+                                 const double      t1)
+    {
+      check_motions(t0);
+      check_motions(t1);
+      double change = 0., largest = 0.;
+      for (unsigned int k = 0; k < obstacles.size(); ++k)
+        {
+          if (!(mu[k] > 0.))
+            continue;
+          const Placement<dim> p0   = obstacles[k].placement(t0);
+          const Placement<dim> p1   = obstacles[k].placement(t1);
+          const Tensor<2, dim> turn = p1.rotation * transpose(p0.rotation);
+          for (unsigned int i = 0; i < nodes.size(); ++i)
+            {
+              Lag         &lag = lags[i * obstacles.size() + k];
+              const double old = lag.lambda;
+              lag              = Lag();
+              const Point<dim>         x1 = position(nodes[i], u1);
+              const DistanceValue<dim> g  = obstacles[k].gap(x1, t1);
+              if (g.value > 0. && g.value < d_hat)
+                {
+                  const Point<dim> x0 = position(nodes[i], u0);
+                  lag.lambda = -nodes[i].weight * kappa *
+                               barrier_derivative(g.value / d_hat);
+                  lag.normal = g.gradient;
+                  lag.start  = x0;
+                  lag.obstacle_increment =
+                    p1.centre + turn * (x0 - p0.centre) - x0;
+                }
+              change  = std::max(change, std::abs(lag.lambda - old));
+              largest = std::max(largest, std::max(lag.lambda, old));
+            }
+        }
+      change  = Utilities::MPI::max(change, solid.communicator);
+      largest = Utilities::MPI::max(largest, solid.communicator);
+      return largest > 0. ? change / largest : 0.;
+    }
+
+
+
+    template <int dim>
     void
     ContactTerm<dim>::friction(const Lag               &lag,
                                const double             coefficient,
@@ -285,7 +332,8 @@ namespace InvertibleElasticity
               slip -= (slip * lag.normal) * lag.normal;
               work += mu[k] * lag.lambda * slip.norm();
             }
-      return Utilities::MPI::sum(work, solid.communicator);
+      step_friction = Utilities::MPI::sum(work, solid.communicator);
+      return step_friction;
     }
 
 
@@ -636,6 +684,10 @@ namespace InvertibleElasticity
       result.energy       = Utilities::MPI::sum(result.energy, comm);
       result.min_gap      = Utilities::MPI::min(result.min_gap, comm);
       result.active       = Utilities::MPI::sum(active, comm);
+      result.kappa               = kappa;
+      result.clipped             = clipped_searches;
+      result.friction_work       = step_friction;
+      result.friction_iterations = lag_updates;
       for (auto &f : result.force)
         for (unsigned int c = 0; c < dim; ++c)
           f[c] = Utilities::MPI::sum(f[c], comm);

@@ -720,6 +720,7 @@ namespace InvertibleElasticity
         const std::string                                      &msh,
         const unsigned int                                      dim,
         const double                                            size_factor,
+        const bool                                              tensor_product,
         const ScriptCopies                                     &copies,
         const std::function<void(double, const std::string &)> &check_size)
       {
@@ -729,7 +730,12 @@ namespace InvertibleElasticity
                             "': " + copies.rename(session.last_error()));
         };
         const int   d    = static_cast<int>(dim);
-        const char *kind = dim == 2 ? "triangles" : "tetrahedra";
+        const char *kind =
+          tensor_product ? (dim == 2 ? "quadrilaterals" : "hexahedra") :
+                           (dim == 2 ? "triangles" : "tetrahedra");
+        // Gmsh's subdivision splits each triangle into 3 quadrilaterals
+        // and each tetrahedron into 4 hexahedra.
+        const double per_simplex = tensor_product ? (dim == 2 ? 3. : 4.) : 1.;
         try
           {
             gmsh::option::setNumber("Mesh.MeshSizeFactor", size_factor);
@@ -743,6 +749,14 @@ namespace InvertibleElasticity
             // A script may set these; the program reads first-order MSH
             // 2.2 with the elements of the physical groups.
             gmsh::option::setNumber("Mesh.ElementOrder", 1);
+            gmsh::option::setNumber("Mesh.SubdivisionAlgorithm",
+                                    tensor_product ? (dim == 2 ? 1 : 2) : 0);
+            gmsh::option::setNumber("Mesh.RecombineAll", 0);
+            // The subdivision's new nodes on the straight edges and flat
+            // faces: placed on a curved surface, they fold thin cells at
+            // the boundary (Jacobians < 0 at a vertex).
+            gmsh::option::setNumber("Mesh.SecondOrderLinear",
+                                    tensor_product ? 1 : 0);
             gmsh::option::setNumber("Mesh.MshFileVersion", 2.2);
             gmsh::option::setNumber("Mesh.Binary", 0);
             gmsh::option::setNumber("Mesh.SaveAll", 0);
@@ -806,7 +820,7 @@ namespace InvertibleElasticity
               return n;
             };
             const auto check_estimate = [&](const char *from) {
-              const double n = estimate();
+              const double n = per_simplex * estimate();
               check_size(n,
                          entry + "the Gmsh script '" + shown +
                            "' would make about " + Resources::format_count(n) +
@@ -884,11 +898,13 @@ namespace InvertibleElasticity
       const std::string                                      &file,
       const unsigned int                                      dim,
       const double                                            size_factor,
+      const bool                                              tensor_product,
       const std::function<void(double, const std::string &)> &check_size)
     {
 #ifndef DEAL_II_GMSH_WITH_API
       (void)dim;
       (void)size_factor;
+      (void)tensor_product;
       (void)check_size;
       throw InputError(entry + "'" + file +
                        "' is a Gmsh geometry script, but deal.II was built "
@@ -940,7 +956,7 @@ namespace InvertibleElasticity
               limit(RLIMIT_CORE, 0);
               confine_to(folder.path);
               mesh_in_child(
-                script, file, msh, dim, size_factor, copies, check_size);
+                script, file, msh, dim, size_factor, tensor_product, copies, check_size);
               reply = "O";
             }
           catch (const InputError &e)

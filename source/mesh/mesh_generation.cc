@@ -86,6 +86,15 @@ namespace InvertibleElasticity
                         "For a Gmsh geometry script: the factor on its "
                         "element sizes (Gmsh's Mesh.MeshSizeFactor; 0.5 "
                         "halves them).");
+      prm.declare_entry("Script cell type",
+                        "simplex",
+                        Patterns::Selection("simplex|tensor product"),
+                        "For a Gmsh geometry script: simplex: triangles or "
+                        "tetrahedra; tensor product: Gmsh subdivides each "
+                        "triangle into 3 quadrilaterals and each "
+                        "tetrahedron into 4 hexahedra (its "
+                        "Mesh.SubdivisionAlgorithm), so the same script "
+                        "gives a hexahedral mesh.");
       prm.declare_entry("Global refinement",
                         "0",
                         Patterns::Integer(0, 12),
@@ -122,6 +131,7 @@ namespace InvertibleElasticity
       global_refinement = prm.get_integer("Global refinement");
       scale             = prm.get_double("Scale");
       mesh_size_factor  = prm.get_double("Mesh size factor");
+      script_cell_type  = prm.get("Script cell type");
       if (!(mesh_size_factor >= 1e-3 && mesh_size_factor <= 1e3))
         throw InputError("Geometry/Mesh size factor: must lie in [1e-3, 1e3].");
 
@@ -323,6 +333,7 @@ namespace InvertibleElasticity
                        parameters.file,
                        dim,
                        parameters.mesh_size_factor,
+                       parameters.script_cell_type == "tensor product",
                        [&](const double cells, const std::string &source) {
                          check_mesh_size(cells, dim, parameters, source);
                        }) :

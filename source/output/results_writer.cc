@@ -101,6 +101,10 @@ namespace InvertibleElasticity
               for (const auto &force : summary.contact_force)
                 for (unsigned int i = 0; i < dim; ++i)
                   row << ',' << force[i];
+              row << ',' << summary.barrier_stiffness << ','
+                  << summary.clipped_line_searches << ','
+                  << summary.step_friction_work << ','
+                  << summary.friction_iterations;
             }
           row << '\n';
           statistics_row_crc = crc64(row.str());
@@ -122,6 +126,9 @@ namespace InvertibleElasticity
         for (unsigned int i = 0; i < dim; ++i)
           contact_header +=
             ",contact_force_" + std::to_string(k) + "_" + "xyz"[i];
+      contact_header +=
+        ",barrier_stiffness,clipped_line_searches,friction_work,"
+        "friction_iterations";
     }
 
 

@@ -218,6 +218,10 @@ namespace InvertibleElasticity
           summary.contact_energy  = c.energy;
           summary.min_gap         = c.min_gap;
           summary.active_contacts = c.active;
+          summary.barrier_stiffness     = c.kappa;
+          summary.clipped_line_searches = c.clipped;
+          summary.step_friction_work    = c.friction_work;
+          summary.friction_iterations   = c.friction_iterations;
           for (const auto &f : c.force)
             {
               std::array<double, 3> force{{0., 0., 0.}};

@@ -335,7 +335,10 @@ namespace InvertibleElasticity
       if (parts.contact == nullptr)
         return 1.;
       TimerOutput::Scope scope(parts.timer, "contact: feasible step");
-      return parts.contact->feasible_step(u, d, time);
+      const double alpha = parts.contact->feasible_step(u, d, time);
+      if (alpha < 1.)
+        parts.contact->note_clipped();
+      return alpha;
     }
 
 
@@ -510,6 +513,7 @@ namespace InvertibleElasticity
               // of the way from the carried state to it (the obstacles at
               // t_new), with the Dirichlet values of t_new.
               TimerOutput::Scope scope(parts.timer, "contact: feasible guess");
+              parts.contact->start_step_statistics();
               // The friction of the step, lagged at its start.
               if (parts.contact->has_friction())
                 parts.contact->begin_step(u_n, time, t_new);
@@ -548,6 +552,30 @@ namespace InvertibleElasticity
                                                &parts.pcout :
                                                nullptr) :
                  Solver::solve_kinsol(problem, nonlinear, u, step_force));
+            // The friction lagging loop: the normal forces again at the
+            // solution, and the step again, until they settle.
+            if (parts.contact != nullptr && parts.contact->has_friction())
+              for (unsigned int lag = 1;
+                   result.converged && lag < parts.contact->friction_iterations();
+                   ++lag)
+                {
+                  const double change =
+                    parts.contact->update_lag(u_n, time, u, t_new);
+                  parts.contact->note_lag_update();
+                  if (change <= parts.contact->friction_tolerance())
+                    break;
+                  Solver::NonlinearSolveResult again =
+                    Solver::solve_energy_newton(problem,
+                                                nonlinear,
+                                                u,
+                                                step_force,
+                                                nonlinear.iteration_log ?
+                                                  &parts.pcout :
+                                                  nullptr);
+                  again.iterations += result.iterations;
+                  again.linear_iterations += result.linear_iterations;
+                  result = again;
+                }
           }
           if (!result.converged)
             {

@@ -44,13 +44,30 @@ Usage: check.py EXECUTABLE SOURCE_DIR CHECK
               the creep below eps_v); the normal force is m g cos 20
               (1e-6); friction's work is dissipated and, sliding, the
               balance holds to backward Euler's own dissipation (5 % of
-              the work).
+              the work); with Friction iterations = 4 (the lagging loop)
+              mu = 0.2 slides with the same acceleration and the loop
+              runs (friction_iterations > 0 in statistics.csv).
   squeeze     squeeze.prm: a soft disc of diameter 0.2 m falls through a
               slit 0.16 m wide (a 2D pipe), backward Euler with damping:
               no node ever reaches the walls, it squeezes through (cells
               folded at vertices on the way), comes out below and recovers
               its rest shape (stored energy below 1e-3 of its peak, no
               inverted cell).
+  gear        resting_block.prm on a gear instead of the floor (12 teeth,
+              its axis laid along x by the Axis entry, a tooth's tip line
+              under the block's middle; 4 x 4 x 4 hexahedra so that nodes
+              lie on it): the gear's vertical force is the weight
+              (1e-8), its sideways force balances the y roller's (1e-6,
+              the printed reaction's digits), the smallest gap lies in (0, d_hat), only nodes
+              over the tip line touch (y = 0.5); with the axis left along
+              z the gear would cut the block, which is refused.
+  scenes      the paper's contact scenes (parameter_files/experiments/
+              fig9_*, fig10_*, fig11_*) over their first steps, on
+              tetrahedra and on hexahedra (4 hexahedra per tetrahedron of
+              the same Gmsh script), serial and on 2 ranks: every run
+              ends at its End time; the ball scene touches the ground
+              (with friction) within 0.1 s and 2 ranks give the serial
+              contact energy, smallest gap and forces (1e-6).
   restart     the bounce with friction (mu = 0.3) and a checkpoint every
               step, stopped at t = 0.05 and continued with --restart to
               0.1: the probes and the contact columns are the
@@ -60,6 +77,7 @@ import math
 import subprocess
 import os
 import re
+import shutil
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
@@ -291,10 +309,17 @@ def incline():
     """incline.prm: a block on a floor with friction under gravity tilted
     by 20 degrees, backward Euler."""
     theta, g, dt, mass = math.radians(20.), 9.81, 0.01, 1000. * 0.2 * 0.2
-    for mu in (0., 0.2, 0.5):
-        folder = "mu_%g" % mu
+    for mu, lagging in ((0., 1), (0.2, 1), (0.5, 1), (0.2, 4)):
+        folder = "mu_%g_%d" % (mu, lagging)
         out = check_tools.run(EXE, prm("incline.prm", folder,
-                                       Friction_coefficient=mu))[1]
+                                       Friction_coefficient=mu,
+                                       Friction_iterations=lagging))[1]
+        if lagging > 1:
+            stats = check_tools.table(folder, "statistics.csv")
+            loops = sum(r["friction_iterations"] for r in stats)
+            check(loops >= len(stats) - 1,
+                  "mu = %g with the lagging loop: %d lag updates in %d steps"
+                  % (mu, loops, len(stats) - 1))
         probes = check_tools.table(folder, "probes.csv")
         active, points, gap, force, reactions = contact_lines(out)
         weight = mass * g * math.cos(theta)
@@ -357,7 +382,101 @@ def squeeze():
           % (last["elastic_energy"], peak))
 
 
-{"resting": resting, "thin_plate": thin_plate, "bounce": bounce,
+def gear():
+    rho, g, V, d_hat = 1000., 9.81, 1., 1e-3
+    weight = rho * g * V
+    base = open(os.path.join(SOURCE, "resting_block.prm")).read()
+    gear_text = """subsection Contact
+  set Number of obstacles = 1
+  set Activation distance = 1e-3
+  subsection Obstacle 1
+    set Shape        = gear
+    set Radius       = 0.5
+    set Tooth height = 0.05
+    set Teeth        = 12
+    set Half length  = 2
+    set Axis         = %s
+    # The frame's first axis points down: the tip at a = pi is on top.
+    set Centre       = 0.5; 0.5; -0.55
+  end
+end
+"""
+    results = []
+    for axis, allowed in (("1, 0, 0", (0,)), ("0, 0, 1", (1,))):
+        text = base.replace("""subsection Contact
+  set Number of obstacles = 1
+  set Activation distance = 1e-3
+end
+""", gear_text % axis).replace("Subdivisions = 3, 3, 3",
+                                "Subdivisions = 4, 4, 4")
+        folder = "gear_" + axis.replace(", ", "")
+        text = text.replace("subsection Output\n", "subsection Output\n"
+                            "  set Output folder = %s\n" % folder)
+        open(folder + ".prm", "w").write(text)
+        results.append(check_tools.run(EXE, folder + ".prm", 1,
+                                       allowed=allowed))
+    out = results[0][1]
+    active, points, gap, force, reactions = contact_lines(out)
+    # The curved tooth tip (radius 3.9 cm) under nodes that Poisson's
+    # expansion moved off its crest pushes sideways too: the y roller
+    # balances that part.
+    check(abs(force[2] - weight) < 1e-8 * weight and
+          abs(force[0]) < 1e-8 * weight and
+          abs(force[1] + reactions[1]) < 1e-6 * weight,
+          "on the gear: its force (%s) N against the weight %.1f N, its y "
+          "part balanced by the y roller's %.6g N"
+          % (", ".join("%.10g" % x for x in force), weight, reactions[1]))
+    check(0. < gap < d_hat and 0 < active <= 5 * 5,
+          "on the gear: smallest gap %.6e m in (0, d_hat), %d points touch"
+          % (gap, active))
+    status, out, err = results[1]
+    check(status == 1 and "Contact/Obstacle 1: the boundary point" in err,
+          "the gear with its axis along z cuts the block: refused, exit %d"
+          % status)
+
+
+def scenes():
+    experiments = os.path.join(SOURCE, "..", "..", "parameter_files",
+                               "experiments")
+    for geo in ("fig7_character.geo", "fig10_character.geo", "fig11_fish.geo"):
+        shutil.copy(os.path.join(experiments, geo), geo)
+    summaries = {}
+    for name, geo, end in (
+            ("fig9_ball_character_neo_hookean_c1", "fig7_character.geo", 0.1),
+            ("fig10_gears_character_neo_hookean_c2", "fig10_character.geo",
+             0.01),
+            ("fig11_fish_tube_neo_hookean_c1", "fig11_fish.geo", 0.006)):
+        for cells, ranks in (("simplex", 1), ("simplex", 2),
+                             ("tensor product", 1)):
+            folder = "%s_%s_%d" % (name[:5], cells[0], ranks)
+            path = check_tools.make_prm(
+                os.path.join(experiments, name + ".prm"), folder,
+                Mesh_file=geo, Script_cell_type=cells, End_time=end,
+                Output_interval=1000)
+            status, out, err = check_tools.run(EXE, path, ranks)
+            stats = check_tools.table(folder, "statistics.csv")
+            cells_line = re.search(r"mesh: (\d+) ", out)
+            check(abs(stats[-1]["time"] - end) < 1e-12,
+                  "%s on %s, %d rank(s): %s cells, %d steps to t = %g s"
+                  % (name.split("_")[0], "tetrahedra" if cells == "simplex" else
+                     "hexahedra", ranks, cells_line.group(1),
+                     stats[-1]["step"], stats[-1]["time"]))
+            summaries[(name, cells, ranks)] = stats[-1]
+    ball = "fig9_ball_character_neo_hookean_c1"
+    one, two = summaries[(ball, "simplex", 1)], summaries[(ball, "simplex", 2)]
+    check(one["active_contacts"] > 0 and one["friction_work"] > 0.,
+          "the ball scene stands on the ground by t = 0.1 s: %d points "
+          "active, friction works %.3e J in the last step"
+          % (one["active_contacts"], one["friction_work"]))
+    keys = ["contact_energy", "min_gap", "contact_force_1_z",
+            "kinetic_energy", "elastic_energy"]
+    worst = max(abs(one[k] - two[k]) / max(abs(one[k]), 1e-300) for k in keys)
+    check(worst < 1e-6,
+          "the ball scene on 2 ranks gives the serial contact energy, gap, "
+          "force and energies (largest relative difference %.1e)" % worst)
+
+
+{"resting": resting, "gear": gear, "scenes": scenes, "thin_plate": thin_plate, "bounce": bounce,
  "restart": restart, "indent": indent, "incline": incline,
  "squeeze": squeeze}[sys.argv[3]]()
 if failures:

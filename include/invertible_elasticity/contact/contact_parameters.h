@@ -59,6 +59,11 @@ namespace InvertibleElasticity
       double step_fraction = 0.9;
       /// eps_v (m/s): below this slip velocity friction is smoothed.
       double friction_velocity = 1e-3;
+      /// The friction lagging loop: at most this many solves per step (1:
+      /// the normal forces of the step's start only), until the normal
+      /// forces change by less than the tolerance (relative).
+      unsigned int friction_iterations = 1;
+      double       friction_tolerance  = 1e-2;
       /// Empty: every boundary face.
       std::vector<types::boundary_id> boundary_ids;
       std::vector<ObstacleParameters> obstacles;

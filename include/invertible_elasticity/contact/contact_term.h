@@ -103,6 +103,56 @@ namespace InvertibleElasticity
       void
       begin_step(const VectorType &u, const double t0, const double t1);
 
+      /**
+       * The lagging loop of friction (IPC, Sec. 5; PolyFEM's friction
+       * iterations): the normal force and normal of every pair taken
+       * again at the step's solution @p u1 at @p t1 (pairs that came into
+       * contact during the step gain friction), the slip still measured
+       * from the step's start @p u0 at @p t0. Returns the largest change
+       * of a normal force relative to the largest normal force (0 without
+       * any; all ranks). Collective.
+       */
+      double
+      update_lag(const VectorType &u0,
+                 const double      t0,
+                 const VectorType &u1,
+                 const double      t1);
+
+      /// Friction iterations per step and their tolerance (Contact/
+      /// Friction iterations, Friction tolerance).
+      unsigned int
+      friction_iterations() const
+      {
+        return max_lag_iterations;
+      }
+      double
+      friction_tolerance() const
+      {
+        return lag_tolerance;
+      }
+
+      /// The per-step statistics: line searches whose feasible step was
+      /// below 1 (note_clipped(), called by the nonlinear problem), the
+      /// friction work of the step (friction_work()) and the friction
+      /// iterations taken; reset by start_step_statistics().
+      void
+      start_step_statistics() const
+      {
+        clipped_searches = 0;
+        step_friction    = 0.;
+        lag_updates      = 0;
+      }
+      void
+      note_clipped() const
+      {
+        ++clipped_searches;
+      }
+      void
+      note_lag_update() const
+      {
+        ++lag_updates;
+      }
+
       /// The friction work of the step to @p u (the sum of mu lambda |slip|
       /// over the lagged pairs: the energy friction dissipates, J).
       /// Collective.
@@ -142,6 +192,12 @@ namespace InvertibleElasticity
         unsigned int active  = 0;
         /// The total force of each obstacle on the body (N).
         std::vector<Tensor<1, dim>> force;
+        /// kappa (Pa), the line searches clipped by the feasible step in
+        /// the last step, its friction work (J) and friction iterations.
+        double       kappa              = 0.;
+        unsigned int clipped            = 0;
+        double       friction_work      = 0.;
+        unsigned int friction_iterations = 0;
       };
 
       /// Collective.
@@ -227,10 +283,15 @@ namespace InvertibleElasticity
       std::vector<double>             mu;
       bool                            any_friction = false;
       double                          eps_v        = 1e-3;
+      unsigned int                    max_lag_iterations = 1;
+      double                          lag_tolerance      = 1e-2;
       /// eps_v times the step (m).
       double eps = 0.;
       /// By node, then obstacle.
       std::vector<Lag> lags;
+      mutable unsigned int clipped_searches = 0;
+      mutable double       step_friction    = 0.;
+      mutable unsigned int lag_updates      = 0;
       /// The locally owned contact points.
       std::vector<Node> nodes;
       /// The centre and the diagonal of the contact points' bounding box

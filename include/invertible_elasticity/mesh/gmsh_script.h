@@ -13,8 +13,10 @@ namespace InvertibleElasticity
      * curves, surfaces and volumes, or OpenCASCADE solids, with physical
      * groups for the ids) with the Gmsh library: first-order triangles
      * (@p dim = 2) or tetrahedra (@p dim = 3), element sizes scaled by
-     * @p size_factor (Gmsh's Mesh.MeshSizeFactor). Returns the mesh as MSH
-     * 2.2 ASCII text.
+     * @p size_factor (Gmsh's Mesh.MeshSizeFactor); with @p tensor_product
+     * Gmsh subdivides every triangle into 3 quadrilaterals and every
+     * tetrahedron into 4 hexahedra (Mesh.SubdivisionAlgorithm). Returns
+     * the mesh as MSH 2.2 ASCII text.
      *
      * A script is a mesh description, not a program (doc/simulation.md,
      * "the trust model of a .geo script"):
@@ -43,6 +45,7 @@ namespace InvertibleElasticity
       const std::string                                      &file,
       const unsigned int                                      dim,
       const double                                            size_factor,
+      const bool                                              tensor_product,
       const std::function<void(double, const std::string &)> &check_size);
   } // namespace Mesh
 } // namespace InvertibleElasticity

@@ -33,6 +33,8 @@ namespace InvertibleElasticity
       double                    scale             = 1.;
       /// Gmsh's Mesh.MeshSizeFactor for a geometry script (.geo).
       double mesh_size_factor = 1.;
+      /// For a Gmsh script: "simplex" or "tensor product" (subdivided).
+      std::string script_cell_type = "simplex";
 
       /// Declare the entries of `subsection Geometry`.
       static void
