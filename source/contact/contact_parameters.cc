@@ -325,9 +325,9 @@ namespace InvertibleElasticity
             for (unsigned int i = 0; i < dim; ++i)
               a[i] = o.shape_axis[i];
             a /= a.norm();
-            e[dim - 1]            = 1.;
-            const Tensor<1, 3> w  = cross_product_3d(e, a);
-            const double       s  = w.norm(), c = e * a;
+            e[dim - 1]           = 1.;
+            const Tensor<1, 3> w = cross_product_3d(e, a);
+            const double       s = w.norm(), c = e * a;
             Tensor<1, 3>       u;
             if (s > 1e-14)
               u = w / s;

@@ -202,15 +202,15 @@ namespace InvertibleElasticity
           const Tensor<2, dim> turn = p1.rotation * transpose(p0.rotation);
           for (unsigned int i = 0; i < nodes.size(); ++i)
             {
-              Lag         &lag = lags[i * obstacles.size() + k];
-              const double old = lag.lambda;
-              lag              = Lag();
+              Lag         &lag            = lags[i * obstacles.size() + k];
+              const double old            = lag.lambda;
+              lag                         = Lag();
               const Point<dim>         x1 = position(nodes[i], u1);
               const DistanceValue<dim> g  = obstacles[k].gap(x1, t1);
               if (g.value > 0. && g.value < d_hat)
                 {
                   const Point<dim> x0 = position(nodes[i], u0);
-                  lag.lambda = -nodes[i].weight * kappa *
+                  lag.lambda          = -nodes[i].weight * kappa *
                                barrier_derivative(g.value / d_hat);
                   lag.normal = g.gradient;
                   lag.start  = x0;
@@ -680,10 +680,10 @@ namespace InvertibleElasticity
                                  obstacles[k].gap(x, t).gradient;
             }
         }
-      const MPI_Comm comm = solid.communicator;
-      result.energy       = Utilities::MPI::sum(result.energy, comm);
-      result.min_gap      = Utilities::MPI::min(result.min_gap, comm);
-      result.active       = Utilities::MPI::sum(active, comm);
+      const MPI_Comm comm        = solid.communicator;
+      result.energy              = Utilities::MPI::sum(result.energy, comm);
+      result.min_gap             = Utilities::MPI::min(result.min_gap, comm);
+      result.active              = Utilities::MPI::sum(active, comm);
       result.kappa               = kappa;
       result.clipped             = clipped_searches;
       result.friction_work       = step_friction;

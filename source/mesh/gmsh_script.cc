@@ -730,9 +730,9 @@ namespace InvertibleElasticity
                             "': " + copies.rename(session.last_error()));
         };
         const int   d    = static_cast<int>(dim);
-        const char *kind =
-          tensor_product ? (dim == 2 ? "quadrilaterals" : "hexahedra") :
-                           (dim == 2 ? "triangles" : "tetrahedra");
+        const char *kind = tensor_product ?
+                             (dim == 2 ? "quadrilaterals" : "hexahedra") :
+                             (dim == 2 ? "triangles" : "tetrahedra");
         // Gmsh's subdivision splits each triangle into 3 quadrilaterals
         // and each tetrahedron into 4 hexahedra.
         const double per_simplex = tensor_product ? (dim == 2 ? 3. : 4.) : 1.;
@@ -955,8 +955,14 @@ namespace InvertibleElasticity
               limit(RLIMIT_FSIZE, std::max(1e8, 200. * memory / 1024.));
               limit(RLIMIT_CORE, 0);
               confine_to(folder.path);
-              mesh_in_child(
-                script, file, msh, dim, size_factor, tensor_product, copies, check_size);
+              mesh_in_child(script,
+                            file,
+                            msh,
+                            dim,
+                            size_factor,
+                            tensor_product,
+                            copies,
+                            check_size);
               reply = "O";
             }
           catch (const InputError &e)

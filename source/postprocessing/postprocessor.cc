@@ -213,11 +213,11 @@ namespace InvertibleElasticity
       summary.min_J   = Utilities::MPI::min(min_J, solid.communicator);
       if (contact != nullptr)
         {
-          const auto c            = contact->summary(u, t);
-          summary.has_contact     = true;
-          summary.contact_energy  = c.energy;
-          summary.min_gap         = c.min_gap;
-          summary.active_contacts = c.active;
+          const auto c                  = contact->summary(u, t);
+          summary.has_contact           = true;
+          summary.contact_energy        = c.energy;
+          summary.min_gap               = c.min_gap;
+          summary.active_contacts       = c.active;
           summary.barrier_stiffness     = c.kappa;
           summary.clipped_line_searches = c.clipped;
           summary.step_friction_work    = c.friction_work;

@@ -335,7 +335,7 @@ namespace InvertibleElasticity
       if (parts.contact == nullptr)
         return 1.;
       TimerOutput::Scope scope(parts.timer, "contact: feasible step");
-      const double alpha = parts.contact->feasible_step(u, d, time);
+      const double       alpha = parts.contact->feasible_step(u, d, time);
       if (alpha < 1.)
         parts.contact->note_clipped();
       return alpha;
@@ -556,7 +556,8 @@ namespace InvertibleElasticity
             // solution, and the step again, until they settle.
             if (parts.contact != nullptr && parts.contact->has_friction())
               for (unsigned int lag = 1;
-                   result.converged && lag < parts.contact->friction_iterations();
+                   result.converged &&
+                   lag < parts.contact->friction_iterations();
                    ++lag)
                 {
                   const double change =

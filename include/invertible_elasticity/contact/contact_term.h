@@ -194,9 +194,9 @@ namespace InvertibleElasticity
         std::vector<Tensor<1, dim>> force;
         /// kappa (Pa), the line searches clipped by the feasible step in
         /// the last step, its friction work (J) and friction iterations.
-        double       kappa              = 0.;
-        unsigned int clipped            = 0;
-        double       friction_work      = 0.;
+        double       kappa               = 0.;
+        unsigned int clipped             = 0;
+        double       friction_work       = 0.;
         unsigned int friction_iterations = 0;
       };
 
@@ -281,14 +281,14 @@ namespace InvertibleElasticity
       double                          d_hat    = 0.;
       double                          fraction = 0.9;
       std::vector<double>             mu;
-      bool                            any_friction = false;
-      double                          eps_v        = 1e-3;
+      bool                            any_friction       = false;
+      double                          eps_v              = 1e-3;
       unsigned int                    max_lag_iterations = 1;
       double                          lag_tolerance      = 1e-2;
       /// eps_v times the step (m).
       double eps = 0.;
       /// By node, then obstacle.
-      std::vector<Lag> lags;
+      std::vector<Lag>     lags;
       mutable unsigned int clipped_searches = 0;
       mutable double       step_friction    = 0.;
       mutable unsigned int lag_updates      = 0;

@@ -41,10 +41,10 @@ namespace InvertibleElasticity
       /// The barrier stiffness (Pa), the line searches of the last step
       /// that the feasible step clipped, its friction work (J) and its
       /// friction iterations (lag updates).
-      double       barrier_stiffness      = 0.;
-      unsigned int clipped_line_searches  = 0;
-      double       step_friction_work     = 0.;
-      unsigned int friction_iterations    = 0;
+      double       barrier_stiffness     = 0.;
+      unsigned int clipped_line_searches = 0;
+      double       step_friction_work    = 0.;
+      unsigned int friction_iterations   = 0;
     };
 
     /// "3 of 64 cells are inverted at their quadrature points and 5 at a
