@@ -59,7 +59,8 @@ HELP = {
     "run": ["ARGUMENTS", "--help", "BUILD_DIR", "BUILD_TYPE", "MPI_RANKS"],
     "test": ["ctest", "--help", "BUILD_DIR", "BUILD_TYPE"],
     "figure1": FIGURE, "figure3": FIGURE, "figure6": FIGURE,
-    "figure7": FIGURE,
+    "figure7": FIGURE, "figure9": FIGURE, "figure10": FIGURE,
+    "figure11": FIGURE,
     "make_doc_figures": ["--help", "BUILD_DIR"],
     "robustness_study": ["OUTPUT_FOLDER", "--variants", "--nu", "--starts",
                          "--meshes", "--dims", "--schemes", "--jobs",
@@ -93,7 +94,8 @@ def help_check():
 
 
 def options_check():
-    for name in ("figure1", "figure3", "figure6", "figure7"):
+    for name in ("figure1", "figure3", "figure6", "figure7", "figure9",
+                 "figure10", "figure11"):
         for args in (["--frobnicate"], ["a", "b"]):
             with tempfile.TemporaryDirectory() as cwd:
                 result = run([script(name)] + args, cwd)
