@@ -162,6 +162,26 @@ namespace InvertibleElasticity
 
     namespace
     {
+      /// The rotation by @p angle about the unit @p axis, by Rodrigues'
+      /// formula R = I + sin K + (1 - cos) K^2, K the cross product with
+      /// the axis.
+      Tensor<2, 3>
+      rodrigues(const Tensor<1, 3> &axis, const double angle)
+      {
+        Tensor<2, 3> K;
+        K[0][1]        = -axis[2];
+        K[0][2]        = axis[1];
+        K[1][0]        = axis[2];
+        K[1][2]        = -axis[0];
+        K[2][0]        = -axis[1];
+        K[2][1]        = axis[0];
+        Tensor<2, 3> R = unit_symmetric_tensor<3>();
+        R += std::sin(angle) * K + (1. - std::cos(angle)) * (K * K);
+        return R;
+      }
+
+
+
       std::vector<double>
       parse_list(const std::string &text)
       {
@@ -333,15 +353,7 @@ namespace InvertibleElasticity
               u = w / s;
             else
               u[dim == 3 ? 0 : 2] = 1.;
-            const double angle_ea = std::atan2(s, c);
-            Tensor<2, 3> K;
-            K[0][1] = -u[2];
-            K[0][2] = u[1];
-            K[1][0] = u[2];
-            K[1][2] = -u[0];
-            K[2][0] = -u[1];
-            K[2][1] = u[0];
-            Q += std::sin(angle_ea) * K + (1. - std::cos(angle_ea)) * (K * K);
+            Q = rodrigues(u, std::atan2(s, c));
           }
           const auto motion = [centre, angle, axis, Q, name](const double t) {
             Placement<dim> p;
@@ -358,18 +370,7 @@ namespace InvertibleElasticity
                      << ".";
                 throw InputError(text.str());
               }
-            // Rodrigues' formula R = I + sin K + (1 - cos) K^2.
-            const double c = std::cos(theta), s = std::sin(theta);
-            Tensor<2, 3> K;
-            K[0][1]        = -axis[2];
-            K[0][2]        = axis[1];
-            K[1][0]        = axis[2];
-            K[1][2]        = -axis[0];
-            K[2][0]        = -axis[1];
-            K[2][1]        = axis[0];
-            Tensor<2, 3> R = unit_symmetric_tensor<3>();
-            R += s * K + (1. - c) * (K * K);
-            R = R * Q;
+            const Tensor<2, 3> R = rodrigues(axis, theta) * Q;
             for (unsigned int i = 0; i < dim; ++i)
               for (unsigned int j = 0; j < dim; ++j)
                 p.rotation[i][j] = R[i][j];
