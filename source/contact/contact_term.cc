@@ -160,25 +160,46 @@ namespace InvertibleElasticity
         {
           const Placement<dim> p0 = obstacles[k].placement(t0);
           const Placement<dim> p1 = obstacles[k].placement(t1);
-          // The obstacle's rotation over the step.
+          // The normals at t0, turned with the obstacle to t1.
           const Tensor<2, dim> turn = p1.rotation * transpose(p0.rotation);
           for (unsigned int i = 0; i < nodes.size(); ++i)
             {
-              Lag &lag = lags[i * obstacles.size() + k];
-              lag      = Lag();
-              if (!(mu[k] > 0.))
-                continue;
-              const Point<dim>         x = position(nodes[i], u);
-              const DistanceValue<dim> g = obstacles[k].gap(x, t0);
-              if (!(g.value > 0.) || g.value >= d_hat)
-                continue;
-              lag.lambda =
-                -nodes[i].weight * kappa * barrier_derivative(g.value / d_hat);
-              lag.normal             = turn * g.gradient;
-              lag.start              = x;
-              lag.obstacle_increment = p1.centre + turn * (x - p0.centre) - x;
+              const Point<dim> x = position(nodes[i], u);
+              lags[i * obstacles.size() + k] =
+                lag_at(i, k, x, t0, &turn, x, p0, p1);
             }
         }
+    }
+
+
+
+    template <int dim>
+    typename ContactTerm<dim>::Lag
+    ContactTerm<dim>::lag_at(const unsigned int    i,
+                             const unsigned int    k,
+                             const Point<dim>     &x,
+                             const double          t,
+                             const Tensor<2, dim> *normal_turn,
+                             const Point<dim>     &x0,
+                             const Placement<dim> &p0,
+                             const Placement<dim> &p1) const
+    {
+      Lag lag;
+      if (!(mu[k] > 0.))
+        return lag;
+      const DistanceValue<dim> g = obstacles[k].gap(x, t);
+      if (!(g.value > 0.) || g.value >= d_hat)
+        return lag;
+      lag.lambda =
+        -nodes[i].weight * kappa * barrier_derivative(g.value / d_hat);
+      lag.normal = normal_turn ? *normal_turn * g.gradient : g.gradient;
+      lag.start  = x0;
+      // The obstacle's displacement of its material point at x0 over the
+      // step.
+      lag.obstacle_increment =
+        p1.centre + p1.rotation * transpose(p0.rotation) * (x0 - p0.centre) -
+        x0;
+      return lag;
     }
 
 
@@ -195,35 +216,38 @@ namespace InvertibleElasticity
       double change = 0., largest = 0.;
       for (unsigned int k = 0; k < obstacles.size(); ++k)
         {
-          if (!(mu[k] > 0.))
-            continue;
-          const Placement<dim> p0   = obstacles[k].placement(t0);
-          const Placement<dim> p1   = obstacles[k].placement(t1);
-          const Tensor<2, dim> turn = p1.rotation * transpose(p0.rotation);
+          const Placement<dim> p0 = obstacles[k].placement(t0);
+          const Placement<dim> p1 = obstacles[k].placement(t1);
           for (unsigned int i = 0; i < nodes.size(); ++i)
             {
-              Lag         &lag            = lags[i * obstacles.size() + k];
-              const double old            = lag.lambda;
-              lag                         = Lag();
-              const Point<dim>         x1 = position(nodes[i], u1);
-              const DistanceValue<dim> g  = obstacles[k].gap(x1, t1);
-              if (g.value > 0. && g.value < d_hat)
-                {
-                  const Point<dim> x0 = position(nodes[i], u0);
-                  lag.lambda          = -nodes[i].weight * kappa *
-                               barrier_derivative(g.value / d_hat);
-                  lag.normal = g.gradient;
-                  lag.start  = x0;
-                  lag.obstacle_increment =
-                    p1.centre + turn * (x0 - p0.centre) - x0;
-                }
-              change  = std::max(change, std::abs(lag.lambda - old));
-              largest = std::max(largest, std::max(lag.lambda, old));
+              Lag         &lag = lags[i * obstacles.size() + k];
+              const double old = lag.lambda;
+              lag              = lag_at(i,
+                           k,
+                           position(nodes[i], u1),
+                           t1,
+                           nullptr,
+                           position(nodes[i], u0),
+                           p0,
+                           p1);
+              change           = std::max(change, std::abs(lag.lambda - old));
+              largest          = std::max(largest, std::max(lag.lambda, old));
             }
         }
       change  = Utilities::MPI::max(change, solid.communicator);
       largest = Utilities::MPI::max(largest, solid.communicator);
       return largest > 0. ? change / largest : 0.;
+    }
+
+
+
+    template <int dim>
+    Tensor<1, dim>
+    ContactTerm<dim>::tangential_slip(const Lag &lag, const Point<dim> &x)
+    {
+      Tensor<1, dim> slip = x - lag.start - lag.obstacle_increment;
+      slip -= (slip * lag.normal) * lag.normal;
+      return slip;
     }
 
 
@@ -241,9 +265,8 @@ namespace InvertibleElasticity
       // d_obs), and IPC's mollifier f0 (C1 at y = eps):
       // f0 = -y^3/(3 eps^2) + y^2/eps + eps/3 below eps, y above;
       // f1(y)/y = 2/eps - y/eps^2 below, 1/y above.
-      const Tensor<1, dim> n    = lag.normal;
-      Tensor<1, dim>       slip = x - lag.start - lag.obstacle_increment;
-      slip -= (slip * n) * n;
+      const Tensor<1, dim>    n     = lag.normal;
+      const Tensor<1, dim>    slip  = tangential_slip(lag, x);
       const double            y     = slip.norm();
       const double            scale = coefficient * lag.lambda;
       SymmetricTensor<2, dim> P     = unit_symmetric_tensor<dim>();
@@ -327,10 +350,8 @@ namespace InvertibleElasticity
               const Lag &lag = lags[i * obstacles.size() + k];
               if (!(lag.lambda > 0.))
                 continue;
-              Tensor<1, dim> slip =
-                position(nodes[i], u) - lag.start - lag.obstacle_increment;
-              slip -= (slip * lag.normal) * lag.normal;
-              work += mu[k] * lag.lambda * slip.norm();
+              work += mu[k] * lag.lambda *
+                      tangential_slip(lag, position(nodes[i], u)).norm();
             }
       step_friction = Utilities::MPI::sum(work, solid.communicator);
       return step_friction;

@@ -265,6 +265,27 @@ namespace InvertibleElasticity
         Tensor<1, dim> obstacle_increment;
       };
 
+      /**
+       * The lag of node @p i against obstacle @p k (zero without friction
+       * or farther than d_hat): the normal force and normal at @p x at
+       * time @p t (the normal times @p normal_turn where given), the slip
+       * measured from @p x0, and the obstacle's displacement of its
+       * material point at @p x0 from placement @p p0 to @p p1.
+       */
+      Lag
+      lag_at(const unsigned int    i,
+             const unsigned int    k,
+             const Point<dim>     &x,
+             const double          t,
+             const Tensor<2, dim> *normal_turn,
+             const Point<dim>     &x0,
+             const Placement<dim> &p0,
+             const Placement<dim> &p1) const;
+
+      /// P (x - x_0 - d_obs): the slip of @p x against @p lag, tangential.
+      static Tensor<1, dim>
+      tangential_slip(const Lag &lag, const Point<dim> &x);
+
       /// The slip of @p x against @p lag (tangential), its energy, force
       /// and projected tangent block, scaled by mu lambda.
       void
