@@ -274,11 +274,15 @@ namespace InvertibleElasticity
             throw InputError(name + "/Axis: needs " + std::to_string(dim) +
                              " values.");
           {
-            double length = 0.;
-            for (const double a : o.shape_axis)
-              length += a * a;
+            // hypot: 1e200, 1e200, 1e200 is a direction too.
+            const double length =
+              dim == 2 ?
+                std::hypot(o.shape_axis[0], o.shape_axis[1]) :
+                std::hypot(o.shape_axis[0], o.shape_axis[1], o.shape_axis[2]);
             if (!(length > 0.) || !std::isfinite(length))
               throw InputError(name + "/Axis: must be finite and not zero.");
+            for (double &a : o.shape_axis)
+              a /= length;
           }
           o.centre = prm.get("Centre");
           if (dim == 2 && o.centre == "0; 0; 0")

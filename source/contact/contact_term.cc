@@ -391,6 +391,30 @@ namespace InvertibleElasticity
                   "the size of the cells, or a smaller Barrier stiffness.";
           throw InputError(text.str());
         }
+      // A gap is computed in the obstacle's frame: its round-off is that
+      // of the frame's coordinates and the shape's sizes, and must stay
+      // well below d_hat for the barrier to see anything but noise.
+      for (unsigned int k = 0; k < obstacles.size(); ++k)
+        {
+          // |c|_1 bounds |c| and does not overflow where |c|^2 would.
+          const Point<dim> centre = obstacles[k].placement(0.).centre;
+          double           scale  = obstacles[k].distance().size();
+          for (unsigned int i = 0; i < dim; ++i)
+            scale += std::abs(centre[i]);
+          if (!(1e3 * std::numeric_limits<double>::epsilon() * scale < d_hat))
+            {
+              std::ostringstream text;
+              text << std::scientific << std::setprecision(3)
+                   << "Contact/Obstacle " << k + 1
+                   << ": its sizes and centre (up to " << scale
+                   << " m) are too large for gaps of the Activation "
+                      "distance "
+                   << d_hat
+                   << " m to be resolved in double precision (the gap's "
+                      "round-off must stay below 1e-3 d_hat).";
+              throw InputError(text.str());
+            }
+        }
     }
 
 

@@ -95,28 +95,32 @@ namespace InvertibleElasticity
        */
       template <typename Number>
       Number
-      gear_distance(const Number *p, const double R, const double A, const unsigned int teeth)
+      gear_distance(const Number      *p,
+                    const double       R,
+                    const double       A,
+                    const unsigned int teeth)
       {
         using std::cos;
         using std::sin;
         const double n  = teeth;
         const double px = scalar(p[0]), py = scalar(p[1]);
         // f_a and f_aa at the angle a, in doubles.
-        const auto derivatives = [&](const double a, double &f, double &fa, double &faa) {
-          double r, dr, ddr;
-          gear_radius(R, A, n, a, r, dr, ddr);
-          const double c = std::cos(a), s = std::sin(a);
-          const double ex = px - r * c, ey = py - r * s;
-          const double tx = dr * c - r * s, ty = dr * s + r * c;
-          const double kx = ddr * c - 2. * dr * s - r * c,
-                       ky = ddr * s + 2. * dr * c - r * s;
-          f   = 0.5 * (ex * ex + ey * ey);
-          fa  = -(ex * tx + ey * ty);
-          faa = tx * tx + ty * ty - (ex * kx + ey * ky);
-        };
+        const auto derivatives =
+          [&](const double a, double &f, double &fa, double &faa) {
+            double r, dr, ddr;
+            gear_radius(R, A, n, a, r, dr, ddr);
+            const double c = std::cos(a), s = std::sin(a);
+            const double ex = px - r * c, ey = py - r * s;
+            const double tx = dr * c - r * s, ty = dr * s + r * c;
+            const double kx = ddr * c - 2. * dr * s - r * c,
+                         ky = ddr * s + 2. * dr * c - r * s;
+            f               = 0.5 * (ex * ex + ey * ey);
+            fa              = -(ex * tx + ey * ty);
+            faa             = tx * tx + ty * ty - (ex * kx + ey * ky);
+          };
         const unsigned int samples = std::max(64u, 16u * teeth);
         const double       h       = 2. * M_PI / samples;
-        double             best = 0., best_f = std::numeric_limits<double>::infinity();
+        double best = 0., best_f = std::numeric_limits<double>::infinity();
         for (unsigned int j = 0; j < samples; ++j)
           {
             double f, fa, faa;
@@ -143,7 +147,7 @@ namespace InvertibleElasticity
             if (!(next > lo && next < hi))
               next = 0.5 * (lo + hi);
             const bool done = std::abs(next - a) <= 1e-15 * (1. + std::abs(a));
-            a = next;
+            a               = next;
             if (done || hi - lo <= 1e-15 * (1. + std::abs(a)))
               break;
           }
@@ -159,18 +163,18 @@ namespace InvertibleElasticity
             const double c = std::cos(a), s = std::sin(a);
             const Number ex = p[0] - r * c, ey = p[1] - r * s;
             const Number tx = dr * c - r * s, ty = dr * s + r * c;
-            const Number kx = ddr * c - 2. * dr * s - r * c,
-                         ky = ddr * s + 2. * dr * c - r * s;
+            const Number kx  = ddr * c - 2. * dr * s - r * c,
+                         ky  = ddr * s + 2. * dr * c - r * s;
             const Number Fa  = -(ex * tx + ey * ty);
             const Number Faa = tx * tx + ty * ty - (ex * kx + ey * ky);
-            angle = angle - Fa / Faa;
+            angle            = angle - Fa / Faa;
           }
         Number r, dr, ddr;
         gear_radius(R, A, n, angle, r, dr, ddr);
-        const Number e[2] = {p[0] - r * cos(angle), p[1] - r * sin(angle)};
-        const Number d    = norm(e, 2);
-        const double polar = std::atan2(py, px);
-        const bool inside = std::hypot(px, py) < R + A * std::cos(n * polar);
+        const Number e[2]   = {p[0] - r * cos(angle), p[1] - r * sin(angle)};
+        const Number d      = norm(e, 2);
+        const double polar  = std::atan2(py, px);
+        const bool   inside = std::hypot(px, py) < R + A * std::cos(n * polar);
         return inside ? -d : d;
       }
     } // namespace
@@ -369,6 +373,34 @@ namespace InvertibleElasticity
       for (unsigned int i = 0; i < dim; ++i)
         p[i] = y[i];
       return distance(p);
+    }
+
+
+
+    template <int dim>
+    double
+    ShapeDistance<dim>::size() const
+    {
+      switch (shape_)
+        {
+          case Shape::half_space:
+            return 0.;
+          case Shape::sphere:
+            return sizes_.radius;
+            case Shape::box: {
+              double largest = 0.;
+              for (unsigned int i = 0; i < dim; ++i)
+                largest = std::max(largest, sizes_.half_sizes[i]);
+              return largest;
+            }
+          case Shape::torus:
+            return sizes_.major_radius + sizes_.radius;
+          case Shape::gear:
+            return std::max(sizes_.radius + sizes_.tooth_height,
+                            dim == 3 ? sizes_.half_length : 0.);
+          default:
+            return std::max(sizes_.radius, sizes_.half_length);
+        }
     }
 
 
@@ -678,7 +710,7 @@ namespace InvertibleElasticity
           // The profile at 24 points per tooth (at least 96); in 3D its
           // extrusion and the two caps as fans about the axis (the profile
           // is star-shaped about it).
-          const unsigned int m = std::max(96u, 24u * s.teeth);
+          const unsigned int      m = std::max(96u, 24u * s.teeth);
           std::vector<Point<dim>> outline(m);
           for (unsigned int k = 0; k < m; ++k)
             {
@@ -709,13 +741,13 @@ namespace InvertibleElasticity
               for (unsigned int side = 0; side < 2; ++side)
                 {
                   Point<dim> c;
-                  c[dim - 1] = (side == 0 ? -1. : 1.) * s.half_length;
+                  c[dim - 1]   = (side == 0 ? -1. : 1.) * s.half_length;
                   centre[side] = add(c);
                 }
               for (unsigned int k = 0; k < m; ++k)
                 {
-                  const unsigned int kn = (k + 1) % m;
-                  const unsigned int a = first + k, b = first + kn;
+                  const unsigned int            kn = (k + 1) % m;
+                  const unsigned int            a = first + k, b = first + kn;
                   std::array<unsigned int, dim> t0, t1, c0, c1;
                   t0[0] = a, t0[1 % dim] = b, t0[dim - 1] = b + m;
                   t1[0] = a, t1[1 % dim] = b + m, t1[dim - 1] = a + m;

@@ -124,6 +124,12 @@ namespace InvertibleElasticity
       double
       value(const Point<dim> &y) const;
 
+      /// The largest of the sizes the shape uses (0 for a half-space): with
+      /// the frame's distance from the origin, the scale of the gap's
+      /// round-off.
+      double
+      size() const;
+
       DistanceValue<dim>
       evaluate(const Point<dim> &y) const;
 

@@ -1,0 +1,1 @@
+@SOURCE_DIR@/bad_axis_zero.prm

@@ -1,0 +1,1 @@
+@SOURCE_DIR@/bad_gear_tooth_height.prm

@@ -1,0 +1,1 @@
+@SOURCE_DIR@/bad_obstacle_scale.prm
