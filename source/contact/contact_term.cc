@@ -118,10 +118,18 @@ namespace InvertibleElasticity
         }
       weights.add(weight_rows, weight_values);
       weights.compress(VectorOperation::add);
+      // A node whose faces have no area to round-off (a degenerate
+      // boundary triangle of a mesh generator: measured 5e-37 m^2 on a
+      // Gmsh mesh, next to weights of 1e-3 m^2) carries no barrier worth
+      // the name, yet would stop every line search it walks into (the
+      // feasible step lets it close 90 % of its gap per Newton iteration
+      // while its barrier force stays zero): it is no contact point.
+      const double smallest =
+        1e-12 * Utilities::MPI::max(weights.linfty_norm(), solid.communicator);
       for (auto &[dof, node] : found)
         {
           node.weight = weights[dof];
-          if (node.weight > 0.)
+          if (node.weight > smallest)
             nodes.push_back(node);
         }
       Point<dim> lower, upper;

@@ -542,16 +542,18 @@ namespace InvertibleElasticity
           Solver::NonlinearSolveResult result;
           {
             TimerOutput::Scope scope(parts.timer, "nonlinear solve");
-            result =
-              (nonlinear.method == Solver::NonlinearMethod::newton ?
-                 Solver::solve_energy_newton(problem,
-                                             nonlinear,
-                                             u,
-                                             step_force,
-                                             nonlinear.iteration_log ?
-                                               &parts.pcout :
-                                               nullptr) :
-                 Solver::solve_kinsol(problem, nonlinear, u, step_force));
+            const auto         solve = [&]() {
+              return nonlinear.method == Solver::NonlinearMethod::newton ?
+                               Solver::solve_energy_newton(problem,
+                                                   nonlinear,
+                                                   u,
+                                                   step_force,
+                                                   nonlinear.iteration_log ?
+                                                             &parts.pcout :
+                                                             nullptr) :
+                               Solver::solve_kinsol(problem, nonlinear, u, step_force);
+            };
+            result = solve();
             // The friction lagging loop: the normal forces again at the
             // solution, and the step again, until they settle.
             if (parts.contact != nullptr && parts.contact->has_friction())
@@ -565,14 +567,7 @@ namespace InvertibleElasticity
                   parts.contact->note_lag_update();
                   if (change <= parts.contact->friction_tolerance())
                     break;
-                  Solver::NonlinearSolveResult again =
-                    Solver::solve_energy_newton(problem,
-                                                nonlinear,
-                                                u,
-                                                step_force,
-                                                nonlinear.iteration_log ?
-                                                  &parts.pcout :
-                                                  nullptr);
+                  Solver::NonlinearSolveResult again = solve();
                   again.iterations += result.iterations;
                   again.linear_iterations += result.linear_iterations;
                   result = again;
