@@ -1,8 +1,7 @@
 // Paper Fig. 11: a fish 1.3 m long along z (body 0.28 m thick in x, 0.4 m
 // high in y; a tail of two lobes, a dorsal fin), built from OpenCASCADE
-// ellipsoids, with a thin rod at its snout whose end disc (boundary id 1)
-// pulls it through the tube; the rest of the boundary has id 0. Meshed by
-// Gmsh when the program starts (tetrahedra, or hexahedra with
+// ellipsoids, its snout at z = 0.5; the whole boundary has id 0. Meshed
+// by Gmsh when the program starts (tetrahedra, or hexahedra with
 // Geometry/Script cell type).
 SetFactory("OpenCASCADE");
 // Body.
@@ -21,14 +20,7 @@ Translate {0, -0.1, -0.55} { Volume{3}; }
 Sphere(4) = {0, 0, 0, 1};
 Dilate {{0, 0, 0}, {0.04, 0.1, 0.2}} { Volume{4}; }
 Translate {0, 0.2, -0.05} { Volume{4}; }
-// The rod at the snout: radius 0.04 up to z = 0.6.
-Cylinder(5) = {0, 0, 0.4, 0, 0, 0.2, 0.04};
-BooleanUnion(10) = { Volume{1}; Delete; }{ Volume{2:5}; Delete; };
-all[] = Boundary{ Volume{10}; };
-top[] = Surface In BoundingBox{-0.05, -0.05, 0.59, 0.05, 0.05, 0.61};
-rest[] = all[];
-rest[] -= top[];
+BooleanUnion(10) = { Volume{1}; Delete; }{ Volume{2:4}; Delete; };
 Physical Volume(0) = {10};
-Physical Surface(0) = {rest[]};
-Physical Surface(1) = {top[]};
+Physical Surface(0) = Boundary{ Volume{10}; };
 Mesh.MeshSizeMax = 0.07;
