@@ -68,15 +68,31 @@ namespace InvertibleElasticity
                    ids.count(cell->face(f)->boundary_id()) == 0))
                 continue;
               cell->get_dof_indices(dofs);
-              // The shape functions of component 0 with support on the face.
+              face_values.reinit(cell, f);
+              // The shape functions of component 0 that do not vanish on
+              // the face. has_support_on_face() may not tell: for simplex
+              // elements it answers true for every shape function, and a
+              // tetrahedron's fourth vertex, whose function vanishes on
+              // the face up to round-off, became a contact point of weight
+              // 5e-37 m^2 (measured) that stalled the line search (the
+              // feasible step held it, no barrier pushed it).
               std::vector<unsigned int> face_nodes;
               for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
                 if (fe.system_to_component_index(i).first == 0 &&
                     fe.has_support_on_face(i, f))
-                  face_nodes.push_back(i);
+                  {
+                    double largest = 0.;
+                    for (unsigned int q = 0;
+                         q < face_values.n_quadrature_points;
+                         ++q)
+                      largest =
+                        std::max(largest,
+                                 std::abs(face_values.shape_value(i, q)));
+                    if (largest > 1e-8)
+                      face_nodes.push_back(i);
+                  }
               if (cell->is_locally_owned())
                 {
-                  face_values.reinit(cell, f);
                   double              area = 0., sum = 0.;
                   std::vector<double> diagonal(face_nodes.size(), 0.);
                   for (unsigned int q = 0; q < face_values.n_quadrature_points;
@@ -118,18 +134,10 @@ namespace InvertibleElasticity
         }
       weights.add(weight_rows, weight_values);
       weights.compress(VectorOperation::add);
-      // A node whose faces have no area to round-off (a degenerate
-      // boundary triangle of a mesh generator: measured 5e-37 m^2 on a
-      // Gmsh mesh, next to weights of 1e-3 m^2) carries no barrier worth
-      // the name, yet would stop every line search it walks into (the
-      // feasible step lets it close 90 % of its gap per Newton iteration
-      // while its barrier force stays zero): it is no contact point.
-      const double smallest =
-        1e-12 * Utilities::MPI::max(weights.linfty_norm(), solid.communicator);
       for (auto &[dof, node] : found)
         {
           node.weight = weights[dof];
-          if (node.weight > smallest)
+          if (node.weight > 0.)
             nodes.push_back(node);
         }
       Point<dim> lower, upper;

@@ -65,7 +65,9 @@ Usage: check.py EXECUTABLE SOURCE_DIR CHECK
               fig9_*, fig10_*, fig11_*) over their first steps, on
               tetrahedra and on hexahedra (4 hexahedra per tetrahedron of
               the same Gmsh script), serial and on 2 ranks: every run
-              ends at its End time; the ball scene touches the ground
+              ends at its End time; the contact points are exactly the
+              boundary's vertices (Euler's formula for the closed
+              surfaces of Figs. 9 and 11); the ball scene touches the ground
               (with friction) within 0.1 s and 2 ranks give the serial
               contact energy, smallest gap and forces (1e-6).
   restart     the bounce with friction (mu = 0.3) and a checkpoint every
@@ -456,6 +458,29 @@ def scenes():
             status, out, err = check_tools.run(EXE, path, ranks)
             stats = check_tools.table(folder, "statistics.csv")
             cells_line = re.search(r"mesh: (\d+) ", out)
+            # Every boundary vertex is a contact point, and only those: the
+            # closed surfaces have genus 0, so V = F/2 + 2 for triangles
+            # and V = F + 2 for quadrilaterals (Euler). Counting a
+            # tetrahedron's vertex opposite a boundary face too (whose
+            # shape function vanishes on it) gave 317 of 305 points on the
+            # character.
+            info = subprocess.run([EXE, "--mesh-info", path],
+                                  capture_output=True, text=True).stdout
+            faces = sum(int(n) for n in re.findall(
+                r"\d+: (\d+)", re.search(r"boundary faces per boundary id:(.*)",
+                                          info).group(1)))
+            points = int(re.search(r"contact: (\d+) boundary points,",
+                                   out).group(1))
+            expected = faces // 2 + 2 if cells == "simplex" else faces + 2
+            # Fig. 10's handle top (id 1) is no contact surface: the
+            # vertices inside it are left out.
+            handle = name.startswith("fig10")
+            check(points < expected if handle else points == expected,
+                  "%s on %s, %d rank(s): %d contact points, %s the %d "
+                  "vertices of its %d boundary faces"
+                  % (name.split("_")[0], cells, ranks, points,
+                     "fewer than (the handle's top excluded)" if handle
+                     else "all", expected, faces))
             check(abs(stats[-1]["time"] - end) < 1e-12,
                   "%s on %s, %d rank(s): %s cells, %d steps to t = %g s"
                   % (name.split("_")[0], "tetrahedra" if cells == "simplex" else
