@@ -442,7 +442,7 @@ def scenes():
                                "experiments")
     for geo in ("fig7_character.geo", "fig10_character.geo", "fig11_fish.geo"):
         shutil.copy(os.path.join(experiments, geo), geo)
-    summaries = {}
+    summaries, counts = {}, {}
     for name, geo, end in (
             ("fig9_ball_character_neo_hookean_c1", "fig7_character.geo", 0.1),
             ("fig10_gears_character_neo_hookean_c2", "fig10_character.geo",
@@ -487,6 +487,11 @@ def scenes():
                      "hexahedra", ranks, cells_line.group(1),
                      stats[-1]["step"], stats[-1]["time"]))
             summaries[(name, cells, ranks)] = stats[-1]
+            counts[(name, cells)] = int(cells_line.group(1))
+        check(counts[(name, "tensor product")] == 4 * counts[(name, "simplex")],
+              "%s: the hexahedral mesh has 4 cells per tetrahedron (%d, %d)"
+              % (name.split("_")[0], counts[(name, "tensor product")],
+                 counts[(name, "simplex")]))
     ball = "fig9_ball_character_neo_hookean_c1"
     one, two = summaries[(ball, "simplex", 1)], summaries[(ball, "simplex", 2)]
     check(one["active_contacts"] > 0 and one["friction_work"] > 0.,
