@@ -62,3 +62,59 @@ def run(exe, path, ranks=1, allowed=(0,)):
 def table(folder, name):
     with open(os.path.join(folder, name)) as f:
         return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(f)]
+
+
+def read_vtu(path):
+    """The points and point data of a VTU file written by deal.II (binary
+    DataArrays, zlib-compressed, base64; or ascii), and of each piece of a
+    .pvtu. Returns (points, fields): points a list of coordinate triples,
+    fields a dict name -> list of per-point tuples."""
+    import base64
+    import struct
+    import zlib
+    folder = os.path.dirname(path)
+    text = open(path).read()
+    if path.endswith(".pvtu"):
+        points, fields = [], {}
+        for piece in re.findall(r'<Piece Source="([^"]+)"', text):
+            p, f = read_vtu(os.path.join(folder, piece))
+            points += p
+            for name, values in f.items():
+                fields.setdefault(name, []).extend(values)
+        return points, fields
+    kinds = {"Float32": "f", "Float64": "d", "Int32": "i", "Int64": "q",
+             "UInt8": "B"}
+
+    def decode(attributes, body):
+        kind = kinds[re.search(r'type="(\w+)"', attributes).group(1)]
+        n = int((re.search(r'NumberOfComponents="(\d+)"', attributes) or
+                 re.match(r"()", "")).group(1) or 1)
+        if 'format="ascii"' in attributes:
+            values = [float(x) for x in body.split()]
+        else:
+            body = "".join(body.split())
+            blocks = struct.unpack("<I", base64.b64decode(body[:8])[:4])[0]
+            header = 4 * (3 + blocks)
+            length = (header + 2) // 3 * 4
+            sizes = struct.unpack("<%dI" % (3 + blocks),
+                                  base64.b64decode(body[:length])[:header])
+            data = base64.b64decode(body[length:])
+            raw, start = b"", 0
+            for size in sizes[3:]:
+                raw += zlib.decompress(data[start:start + size])
+                start += size
+            count = len(raw) // struct.calcsize(kind)
+            values = struct.unpack("<%d%s" % (count, kind), raw)
+        return [tuple(values[i:i + n]) for i in range(0, len(values), n)]
+
+    arrays = re.findall(r"<DataArray([^>]*)>(.*?)</DataArray>", text, re.S)
+    points = decode(*arrays[0])
+    point_data = text.split("<PointData", 1)
+    fields = {}
+    if len(point_data) == 2:
+        block = point_data[1].split("</PointData>", 1)[0]
+        for attributes, body in re.findall(
+                r"<DataArray([^>]*)>(.*?)</DataArray>", block, re.S):
+            name = re.search(r'Name="([^"]+)"', attributes).group(1)
+            fields[name] = decode(attributes, body)
+    return points, fields

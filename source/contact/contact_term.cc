@@ -757,6 +757,80 @@ namespace InvertibleElasticity
 
 
 
+    template <int dim>
+    void
+    ContactTerm<dim>::output_fields(const VectorType &u,
+                                    const double      t,
+                                    VectorType       &scalars,
+                                    VectorType       &friction_field) const
+    {
+      check_motions(t);
+      solid.reinit_vector(scalars);
+      solid.reinit_vector(friction_field);
+      // The gap at every owned node (component 0's DoF), from the
+      // locally owned cells, which hold every owned DoF.
+      const FiniteElement<dim>            &fe   = *solid.fe;
+      const std::vector<Point<dim>>       &unit = fe.get_unit_support_points();
+      std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
+      std::vector<bool> done(solid.locally_owned_dofs.n_elements(), false);
+      for (const auto &cell : solid.dof_handler.active_cell_iterators())
+        {
+          if (!cell->is_locally_owned())
+            continue;
+          cell->get_dof_indices(dofs);
+          for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+            {
+              if (fe.system_to_component_index(i).first != 0 ||
+                  !solid.locally_owned_dofs.is_element(dofs[i]))
+                continue;
+              const auto local =
+                solid.locally_owned_dofs.index_within_set(dofs[i]);
+              if (done[local])
+                continue;
+              done[local] = true;
+              Point<dim> x =
+                solid.mapping->transform_unit_to_real_cell(cell, unit[i]);
+              const unsigned int base = fe.system_to_component_index(i).second;
+              for (unsigned int j = 0; j < fe.n_dofs_per_cell(); ++j)
+                if (fe.system_to_component_index(j).second == base)
+                  x[fe.system_to_component_index(j).first] += u[dofs[j]];
+              double gap = std::numeric_limits<double>::max();
+              for (const Obstacle<dim> &obstacle : obstacles)
+                gap = std::min(gap, obstacle.gap_value(x, t));
+              scalars[dofs[i]] = gap;
+            }
+        }
+      for (unsigned int i = 0; i < nodes.size(); ++i)
+        {
+          const Node      &node     = nodes[i];
+          const Point<dim> x        = position(node, u);
+          double           pressure = 0.;
+          Tensor<1, dim>   traction;
+          for (unsigned int k = 0; k < obstacles.size(); ++k)
+            {
+              const double g = obstacles[k].gap_value(x, t);
+              if (g > 0. && g < d_hat)
+                pressure -= kappa * barrier_derivative(g / d_hat);
+              const Lag &lag = lags[i * obstacles.size() + k];
+              if (!any_friction || !(lag.lambda > 0.))
+                continue;
+              double                  energy = 0.;
+              Tensor<1, dim>          force;
+              SymmetricTensor<2, dim> block;
+              friction(lag, mu[k], x, energy, force, block);
+              // `force` is the friction potential's gradient.
+              traction -= force / node.weight;
+            }
+          scalars[node.dofs[1]] = pressure;
+          for (unsigned int c = 0; c < dim; ++c)
+            friction_field[node.dofs[c]] = traction[c];
+        }
+      scalars.compress(VectorOperation::insert);
+      friction_field.compress(VectorOperation::insert);
+    }
+
+
+
     template class ContactTerm<2>;
     template class ContactTerm<3>;
   } // namespace Contact

@@ -8,6 +8,7 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/utilities.h>
 #include <deal.II/numerics/data_out.h>
+#include <deal.II/numerics/data_postprocessor.h>
 
 #include <fstream>
 #include <iomanip>
@@ -20,6 +21,51 @@ namespace InvertibleElasticity
   namespace Output
   {
     using namespace internal;
+
+    namespace
+    {
+      /// The contact fields from a vector holding the gap in component 0
+      /// and the pressure in component 1 (ContactTerm::output_fields()):
+      /// contact_gap, contact_pressure, and contact_active (1 where the
+      /// pressure is positive, at a node within d_hat of an obstacle).
+      template <int dim>
+      class ContactFields : public DataPostprocessor<dim>
+      {
+      public:
+        void
+        evaluate_vector_field(
+          const DataPostprocessorInputs::Vector<dim> &inputs,
+          std::vector<Vector<double>>                &computed) const override
+        {
+          for (unsigned int q = 0; q < computed.size(); ++q)
+            {
+              computed[q](0) = inputs.solution_values[q](0);
+              computed[q](1) = inputs.solution_values[q](1);
+              computed[q](2) = inputs.solution_values[q](1) > 0. ? 1. : 0.;
+            }
+        }
+
+        std::vector<std::string>
+        get_names() const override
+        {
+          return {"contact_gap", "contact_pressure", "contact_active"};
+        }
+
+        std::vector<DataComponentInterpretation::DataComponentInterpretation>
+        get_data_component_interpretation() const override
+        {
+          return std::vector<
+            DataComponentInterpretation::DataComponentInterpretation>(
+            3, DataComponentInterpretation::component_is_scalar);
+        }
+
+        UpdateFlags
+        get_needed_update_flags() const override
+        {
+          return update_values;
+        }
+      };
+    } // namespace
 
 
 
@@ -180,6 +226,27 @@ namespace InvertibleElasticity
                                    std::vector<std::string>(dim, "velocity"),
                                    DataOut<dim>::type_dof_data,
                                    interpretation);
+        }
+      // The contact fields (ContactTerm::output_fields()): the gap and
+      // the pressure are components 0 and 1 of a vector of the solid's
+      // layout, the active flag the pressure's sign.
+      VectorType contact_scalars, friction_traction;
+      std::unique_ptr<DataPostprocessor<dim>> contact_fields;
+      if (contact != nullptr)
+        {
+          VectorType scalars, friction;
+          contact->output_fields(u, t, scalars, friction);
+          solid.reinit_ghosted(contact_scalars);
+          solid.reinit_ghosted(friction_traction);
+          contact_scalars   = scalars;
+          friction_traction = friction;
+          contact_fields    = std::make_unique<ContactFields<dim>>();
+          data_out.add_data_vector(contact_scalars, *contact_fields);
+          data_out.add_data_vector(
+            friction_traction,
+            std::vector<std::string>(dim, "friction_traction"),
+            DataOut<dim>::type_dof_data,
+            interpretation);
         }
       data_out.add_data_vector(cells.J, "J");
       for (unsigned int i = 0; i < dim; ++i)

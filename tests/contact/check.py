@@ -15,7 +15,12 @@ Usage: check.py EXECUTABLE SOURCE_DIR CHECK
               barrier's pressure -kappa b'(s) carries the bottom's pressure
               rho g H; the rollers carry no force; 2 ranks give the serial
               answer; a block that starts in the floor is refused on 2
-              ranks with one message and exit status 1.
+              ranks with one message and exit status 1. The boundary
+              fields of the output (contact_fields()): the gap at every
+              node, the pressure of the barrier at each node's own gap,
+              the active flag where it is positive, no friction traction;
+              on hexahedra the pressures over the nodes' boundary areas add
+              up to the weight; 2 ranks write the serial fields.
   thin_plate  thin_plate.prm: a block at 10 m/s against a plate 2 mm thick
               with steps of 10 cm of free flight (backward Euler): no
               bottom node ever reaches the plate's top although the free
@@ -46,7 +51,10 @@ Usage: check.py EXECUTABLE SOURCE_DIR CHECK
               balance holds to backward Euler's own dissipation (5 % of
               the work); with Friction iterations = 4 (the lagging loop)
               mu = 0.2 slides with the same acceleration and the loop
-              runs (friction_iterations > 0 in statistics.csv).
+              runs (friction_iterations > 0 in statistics.csv). The
+              output's friction_traction at the nodes in contact is mu
+              times contact_pressure against the slide (sliding), at most
+              that (sticking), tangential, and zero elsewhere.
   squeeze     squeeze.prm: a soft disc of diameter 0.2 m falls through a
               slit 0.16 m wide (a 2D pipe), backward Euler with damping:
               no node ever reaches the walls, it squeezes through (cells
@@ -129,17 +137,21 @@ def resting():
     rho, g, H, V, kappa, d_hat = 1000., 9.81, 1., 1., 1e6, 1e-3
     weight = rho * g * V
     closed = barrier_gap(rho * g * H, kappa, d_hat)
-    results = {}
+    results, fields = {}, {}
     for name, cell, degree, ranks in (("hex", "tensor product", 1, 1),
                                       ("tet", "simplex", 1, 1),
                                       ("tet", "simplex", 1, 2),
                                       ("tetp2", "simplex", 2, 1)):
         folder = "%s_%d" % (name, ranks)
         path = prm("resting_block.prm", folder, Cell_type=cell,
-                   Polynomial_degree=degree)
+                   Polynomial_degree=degree,
+                   Write_fields="true" if degree == 1 else "false")
         out = check_tools.run(EXE, path, ranks)[1]
         active, points, gap, force, reactions = contact_lines(out)
         results[folder] = (gap, force)
+        if degree == 1:
+            fields[folder] = contact_fields(folder, name, ranks, kappa,
+                                            d_hat, gap, active, weight)
         check(abs(force[-1] - weight) < 1e-8 * weight and
               max(abs(x) for x in force[:-1]) < 1e-8 * weight,
               "%s on %d rank(s): the floor's force (%s) N against the weight "
@@ -165,6 +177,64 @@ def resting():
     (g1, f1), (g2, f2) = results["tet_1"], results["tet_2"]
     check(abs(g1 - g2) < 1e-12 and abs(f1[-1] - f2[-1]) < 1e-8 * weight,
           "tetrahedra: 1 and 2 ranks agree (gaps %.12e, %.12e m)" % (g1, g2))
+    one, two = fields["tet_1"], fields["tet_2"]
+    check(one.keys() == two.keys() and
+          all(abs(a - b) <= 1e-5 * max(1., abs(a))
+              for x in one for a, b in zip(one[x], two[x])),
+          "tetrahedra: the contact fields of 2 ranks are the serial ones at "
+          "all %d nodes" % len(one))
+
+
+def contact_fields(folder, name, ranks, kappa, d_hat, gap, active, weight):
+    """The contact fields of the last output of a resting block on the
+    floor z < 0 (ContactTerm::output_fields()): contact_gap is z + u_z at
+    every node, its smallest value the printed smallest gap; the pressure
+    is kappa (-b'(g / d_hat)) of the node's own gap where g < d_hat,
+    exactly there contact_active is 1 (as many nodes as printed active),
+    elsewhere both are 0; no friction. On the hexahedra (3 x 3 x 3 cells of
+    a unit cube) the pressures weighted by the nodes' shares of the
+    boundary area (a quarter of every boundary face at the node) add up to
+    the weight. Returns the fields by node (float32 in the file)."""
+    stem = sorted(f for f in os.listdir(folder) if f.endswith(".pvtu"))[-1]
+    points, f = check_tools.read_vtu(os.path.join(folder, stem))
+    nodes = {}
+    for i, x in enumerate(points):
+        nodes[tuple(round(c, 5) for c in x)] = (
+            f["contact_gap"][i][0], f["contact_pressure"][i][0],
+            f["contact_active"][i][0]) + f["friction_traction"][i] + \
+            f["displacement"][i] + (x[2],)
+    bad = []
+    for x, (g, p, a, fx, fy, fz, ux, uy, uz, z) in nodes.items():
+        closed = -kappa * barrier_derivative(g / d_hat) if g < d_hat else 0.
+        if not (abs(g - (z + uz)) < 2e-7 and abs(p - closed) < 1e-5 *
+                max(closed, 1.) and a == (1. if g < d_hat else 0.) and
+                fx == fy == fz == 0.):
+            bad.append((x, g, p, a))
+    n_active = sum(1 for v in nodes.values() if v[2] == 1.)
+    smallest = min(v[0] for v in nodes.values())
+    check(not bad and n_active == active and
+          abs(smallest - gap) < 1e-6 * gap,
+          "%s on %d rank(s): contact_gap = z + u_z, contact_pressure = "
+          "kappa (-b'(g/d_hat)), contact_active at %d nodes (printed %d), "
+          "smallest gap %.7e m (printed %.7e), no friction traction; "
+          "%d nodes wrong%s" % (name, ranks, n_active, active, smallest, gap,
+                                len(bad), ": %s" % bad[:3] if bad else ""))
+    if name == "hex":
+        def share(x):
+            # Boundary faces at a node of the unit cube's 3 x 3 grid (z
+            # shifted by 0.5 mm): per direction, 1 face across a side
+            # plane the node lies on, 2 along one.
+            on = [abs(c - lo) < 1e-5 or abs(c - lo - 1.) < 1e-5
+                  for c, lo in zip(x, (0., 0., 5e-4))]
+            faces = sum((1 if on[(d + 1) % 3] else 2) *
+                        (1 if on[(d + 2) % 3] else 2)
+                        for d in range(3) if on[d])
+            return faces / 9. / 4.
+        total = sum(share(x) * v[1] for x, v in nodes.items())
+        check(abs(total - weight) < 1e-5 * weight,
+              "hex: the pressure times each node's share of the boundary "
+              "area adds up to %.6f N, the weight %.1f N" % (total, weight))
+    return nodes
 
 
 def thin_plate():
@@ -315,7 +385,9 @@ def incline():
         folder = "mu_%g_%d" % (mu, lagging)
         out = check_tools.run(EXE, prm("incline.prm", folder,
                                        Friction_coefficient=mu,
-                                       Friction_iterations=lagging))[1]
+                                       Friction_iterations=lagging,
+                                       Write_fields="true"))[1]
+        friction_field(folder, mu, math.tan(theta))
         if lagging > 1:
             stats = check_tools.table(folder, "statistics.csv")
             loops = sum(r["friction_iterations"] for r in stats)
@@ -356,6 +428,36 @@ def incline():
               "%.4f J of %.4f J%s" % (mu, dissipated, error, work,
                                       "" if sliding else " (sticking: the "
                                       "elastic transient's)"))
+
+
+def friction_field(folder, mu, tan_theta):
+    """The friction traction at the last output of the incline (the floor
+    y < 0, sliding down along +x): at every node in contact, sliding, it
+    is mu times the contact pressure against the slide (1 %: the pressure
+    lagged from the step's start), sticking at most that; tangential
+    (y component 0); zero off contact and without friction."""
+    stem = sorted(f for f in os.listdir(folder) if f.endswith(".pvtu"))[-1]
+    points, f = check_tools.read_vtu(os.path.join(folder, stem))
+    bad, n = [], 0
+    for i in range(len(points)):
+        p, (fx, fy, _) = f["contact_pressure"][i][0], f["friction_traction"][i]
+        if p == 0.:
+            if fx != 0. or fy != 0.:
+                bad.append((points[i], p, fx, fy))
+            continue
+        n += 1
+        ok = fy == 0. and fx <= 0. and (
+            abs(-fx - mu * p) < 1e-2 * mu * p if mu < tan_theta else
+            -fx <= mu * p * (1. + 1e-2))
+        if not ok and mu > 0.:
+            bad.append((points[i], p, fx, fy))
+        elif mu == 0. and fx != 0.:
+            bad.append((points[i], p, fx, fy))
+    check(n > 0 and not bad,
+          "mu = %g: the friction traction at %d patch nodes in contact is "
+          "%s mu times the pressure, against the slide, tangential; "
+          "%d wrong%s" % (mu, n, "exactly" if mu < tan_theta else "at most",
+                          len(bad), ": %s" % bad[:3] if bad else ""))
 
 
 def squeeze():

@@ -204,6 +204,25 @@ namespace InvertibleElasticity
       Summary
       summary(const VectorType &u, const double t) const;
 
+      /**
+       * The contact fields of the output at @p u and time @p t, in two
+       * vectors of the solid's layout (locally owned entries, compressed;
+       * zero elsewhere). @p scalars holds, at every node of the mesh, in
+       * component 0 the smallest gap to any obstacle (m; negative past
+       * one), and at the contact points, in component 1, the contact
+       * pressure: the barrier's normal force per boundary area, the sum
+       * of kappa (-b'(g/d_hat)) over the obstacles within d_hat (Pa;
+       * positive exactly where the point is active). @p friction holds at
+       * the contact points the lagged friction's force on the body per
+       * boundary area (Pa; the step's lag, begin_step(), evaluated at @p
+       * u). Collective.
+       */
+      void
+      output_fields(const VectorType &u,
+                    const double      t,
+                    VectorType       &scalars,
+                    VectorType       &friction) const;
+
       double
       stiffness() const
       {
