@@ -77,7 +77,9 @@ namespace InvertibleElasticity
         const double floor    = problem.residual_round_off();
         if (floor > 0.)
           absolute = std::min(absolute, std::max(1e-6 * scale, floor));
-        tolerance = std::max(absolute, parameters.relative_tolerance * scale);
+        tolerance = std::max({absolute,
+                              parameters.relative_tolerance * scale,
+                              problem.residual_noise(u)});
         return true;
       }
     } // namespace

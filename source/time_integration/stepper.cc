@@ -365,6 +365,29 @@ namespace InvertibleElasticity
 
 
     template <int dim>
+    double
+    IncrementalProblem<dim>::residual_noise(const VectorType &u) const
+    {
+      const double eps   = std::numeric_limits<double>::epsilon();
+      double       noise = parts.solid.max_youngs_modulus *
+                     parts.solid.mean_cell_size * u.l2_norm();
+      if (mass_divisor > 0 && parts.mass != nullptr && x_a != nullptr)
+        {
+          VectorType size, force;
+          parts.solid.reinit_vector(size);
+          parts.solid.reinit_vector(force);
+          for (const auto i : parts.solid.locally_owned_dofs)
+            size[i] = std::max(std::abs(u[i]), std::abs((*x_a)[i]));
+          size.compress(VectorOperation::insert);
+          parts.mass->vmult(force, size);
+          noise += force.l2_norm() / mass_divisor;
+        }
+      return 10. * eps * noise;
+    }
+
+
+
+    template <int dim>
     bool
     IncrementalProblem<dim>::residual(const VectorType &u, VectorType &r)
     {

@@ -70,6 +70,20 @@ namespace InvertibleElasticity
         return 0.;
       }
 
+      /// The round-off that residual() carries at @p u whatever the
+      /// iterate: no Newton iteration can get the residual below it, so
+      /// the tolerance of a solve from @p u is never smaller (a body far
+      /// from its reference position, whose inertial force M (u - x)/h^2
+      /// is the difference of two large numbers, stalled at a residual
+      /// just above a relative tolerance and halved its steps until it
+      /// failed: each halving quadrupled that round-off). Default: none.
+      virtual double
+      residual_noise(const VectorType &u) const
+      {
+        (void)u;
+        return 0.;
+      }
+
       /// The residual (energy gradient) at @p u; false where undefined.
       virtual bool
       residual(const VectorType &u, VectorType &r) = 0;

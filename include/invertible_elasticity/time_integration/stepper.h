@@ -161,6 +161,13 @@ namespace InvertibleElasticity
       /// the size of the moduli times areas.
       double
       residual_round_off() const override;
+      /// \f$10\epsilon\,(\|M\,|x|\|/d_M + E_{max} h \|u\|)\f$, |x| the
+      /// larger of |u| and the inertial guess per DoF, h the mean cell
+      /// size: the inertial force is a difference of positions, the
+      /// strain one of nodal displacements, each rounded to epsilon
+      /// times their size.
+      double
+      residual_noise(const VectorType &u) const override;
       bool
       residual(const VectorType &u, VectorType &r) override;
       /// With contact, ContactTerm::feasible_step() at the step's time.

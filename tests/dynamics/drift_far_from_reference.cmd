@@ -1,0 +1,1 @@
+@SOURCE_DIR@/drift_far_from_reference.prm
