@@ -120,8 +120,38 @@ namespace InvertibleElasticity
           };
         const unsigned int samples = std::max(64u, 16u * teeth);
         const double       h       = 2. * M_PI / samples;
+        // The profile's point on p's own ray, at the polar angle phi, is
+        // |rho - r(phi)| =: d0 away, and a point C(a) is at least rho
+        // sin|a - phi| away (|a - phi| < pi/2; rho beyond): the nearest
+        // point lies within asin(d0/rho) of phi. Only the samples of that
+        // window are taken (a few for a point near the teeth instead of
+        // 16 per tooth), with phi itself among them.
+        const double rho = std::hypot(px, py), phi = std::atan2(py, px);
         double best = 0., best_f = std::numeric_limits<double>::infinity();
-        for (unsigned int j = 0; j < samples; ++j)
+        double lo = 0., hi = 0.;
+        long   first = 0, last = static_cast<long>(samples) - 1;
+        double d0 = 0.;
+        if (rho > 0.)
+          {
+            double r, dr, ddr;
+            gear_radius(R, A, n, phi, r, dr, ddr);
+            d0 = std::abs(rho - r);
+          }
+        const bool window = rho > 0. && d0 < rho;
+        if (window)
+          {
+            const double w = std::asin(d0 / rho);
+            first          = static_cast<long>(std::floor((phi - w) / h)) - 1;
+            last           = static_cast<long>(std::ceil((phi + w) / h)) + 1;
+            best           = phi;
+            best_f         = 0.5 * d0 * d0;
+          }
+        if (!window || last - first + 1 >= static_cast<long>(samples))
+          {
+            first = 0;
+            last  = static_cast<long>(samples) - 1;
+          }
+        for (long j = first; j <= last; ++j)
           {
             double f, fa, faa;
             derivatives(j * h, f, fa, faa);
@@ -131,8 +161,21 @@ namespace InvertibleElasticity
                 best   = j * h;
               }
           }
-        // f(best) <= f(best -+ h): a local minimum lies in the bracket.
-        double lo = best - h, hi = best + h, a = best;
+        if (best == phi && window)
+          {
+            // f(phi) <= f at the samples on either side of it: a local
+            // minimum lies between them.
+            lo = std::floor(phi / h) * h;
+            hi = lo + h;
+          }
+        else
+          {
+            // f(best) <= f(best -+ h): a local minimum lies in the
+            // bracket.
+            lo = best - h;
+            hi = best + h;
+          }
+        double a = best;
         for (unsigned int iteration = 0; iteration < 100; ++iteration)
           {
             double f, fa, faa;

@@ -8,7 +8,8 @@
 //    inside points have phi < 0; |phi(a) - phi(b)| <= |a - b| (1-Lipschitz).
 //    A wrong sign, a factor or a wrong branch of a closed form fails one of
 //    these. The gear (no closed form: a nearest-point search) is held to
-//    the same checks.
+//    the same checks, and its distance to a brute-force search over 2^16
+//    points of its profile, near it, far, near its centre and on it.
 // 2. A moving, rotated obstacle: the gap's derivatives in world
 //    coordinates against differences, the side (a body inside a sphere),
 //    and the velocity of a material point against the closed form
@@ -179,6 +180,67 @@ namespace
                     << gradient_error << " " << hessian_error << " "
                     << unit_error << " " << projection_error << std::endl;
       }
+  }
+
+  /// The gear's distance is the global one: |phi| against the smallest
+  /// distance to 2^16 points of its profile (refined by golden section
+  /// about the best), at points near the teeth (the search's window of a
+  /// few samples about the point's polar angle), far outside, near the
+  /// centre (the whole circle) and on the profile; a search that keeps a
+  /// local nearest point, or a window that misses the nearest one, fails.
+  void
+  check_gear_nearest()
+  {
+    auto                  &out = Testing::output();
+    const ShapeSizes<2>    s   = sizes<2>();
+    const ShapeDistance<2> phi(Shape::gear, s);
+    const double           R = s.radius, A = s.tooth_height;
+    const double           n        = s.teeth;
+    const auto             distance = [&](const Point<2> &y, const double a) {
+      const double r = R + A * std::cos(n * a);
+      return std::hypot(y[0] - r * std::cos(a), y[1] - r * std::sin(a));
+    };
+    double             error = 0.;
+    const unsigned int N     = 1u << 16;
+    for (unsigned int k = 0; k < 120; ++k)
+      {
+        const double polar = uniform(-M_PI, M_PI);
+        // Radii from the centre to far outside, a quarter of them within
+        // two tooth heights of the profile.
+        const double   rho = (k % 4 == 0) ? uniform(0., 0.3 * R) :
+                             (k % 4 == 1) ? uniform(R - 2. * A, R + 2. * A) :
+                             (k % 4 == 2) ? uniform(0.3 * R, 4. * R) :
+                                            R + A * std::cos(n * polar);
+        const Point<2> y(rho * std::cos(polar), rho * std::sin(polar));
+        unsigned int   best   = 0;
+        double         best_d = std::numeric_limits<double>::infinity();
+        for (unsigned int j = 0; j < N; ++j)
+          {
+            const double d = distance(y, 2. * M_PI * j / N);
+            if (d < best_d)
+              {
+                best_d = d;
+                best   = j;
+              }
+          }
+        double lo = 2. * M_PI * (best - 1.) / N,
+               hi = 2. * M_PI * (best + 1.) / N;
+        for (unsigned int i = 0; i < 100; ++i)
+          {
+            const double a = lo + 0.382 * (hi - lo), b = hi - 0.382 * (hi - lo);
+            if (distance(y, a) < distance(y, b))
+              hi = b;
+            else
+              lo = a;
+          }
+        best_d = std::min(best_d, distance(y, 0.5 * (lo + hi)));
+        error  = std::max(error, std::abs(std::abs(phi.value(y)) - best_d));
+      }
+    out << "  gear: |phi| is the smallest distance to the profile at 120 "
+           "points (1e-10): "
+        << (error < 1e-10 ? "yes" : "no") << std::endl;
+    if (!(error < 1e-10))
+      std::cout << "gear nearest point: error " << error << std::endl;
   }
 
   /// A rotation by @p angle about @p axis (unit; in 2D about z).
@@ -541,6 +603,7 @@ main()
 {
   check_shapes<2>();
   check_shapes<3>();
+  check_gear_nearest();
   check_motion<2>();
   check_motion<3>();
   check_barrier();
