@@ -2,7 +2,8 @@
 # tests. Results and the commands that produced them: doc/benchmarks.md.
 add_executable(constitutive-benchmarks
   ${CMAKE_CURRENT_SOURCE_DIR}/svd.cc
-  ${CMAKE_CURRENT_SOURCE_DIR}/material_point.cc)
+  ${CMAKE_CURRENT_SOURCE_DIR}/material_point.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/obstacle.cc)
 target_link_libraries(constitutive-benchmarks benchmark::benchmark_main)
 
 # Fixed call counts for callgrind (instruction_counts.sh).

@@ -151,15 +151,26 @@ namespace InvertibleElasticity
             first = 0;
             last  = static_cast<long>(samples) - 1;
           }
+        // The samples' cos and sin of a and of n a by rotations (a sample
+        // only picks the bracket; Newton then works at exact angles).
+        double       c = std::cos(first * h), s = std::sin(first * h);
+        double       cn = std::cos(n * first * h), sn = std::sin(n * first * h);
+        const double ch = std::cos(h), sh = std::sin(h);
+        const double cnh = std::cos(n * h), snh = std::sin(n * h);
         for (long j = first; j <= last; ++j)
           {
-            double f, fa, faa;
-            derivatives(j * h, f, fa, faa);
+            const double r = R + A * cn, ex = px - r * c, ey = py - r * s;
+            const double f = 0.5 * (ex * ex + ey * ey);
             if (f < best_f)
               {
                 best_f = f;
                 best   = j * h;
               }
+            const double c1 = c * ch - s * sh, cn1 = cn * cnh - sn * snh;
+            s  = s * ch + c * sh;
+            c  = c1;
+            sn = sn * cnh + cn * snh;
+            cn = cn1;
           }
         if (best == phi && window)
           {
