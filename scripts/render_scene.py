@@ -27,11 +27,6 @@ try:
 except AttributeError:
     pass
 view.OrientationAxesVisibility = 0
-view.CameraPosition = [float(x) for x in position.split(",")]
-view.CameraFocalPoint = [float(x) for x in focal.split(",")]
-view.CameraViewUp = [float(x) for x in up.split(",")]
-view.CameraParallelProjection = 1
-view.CameraParallelScale = float(scale)
 
 body = PVDReader(FileName=os.path.join(results, "solution.pvd"))
 warped = WarpByVector(Input=body)
@@ -57,6 +52,19 @@ if os.path.exists(obstacles_file):
     drawn.DiffuseColor = [0.35, 0.5, 0.85]
     drawn.AmbientColor = [0.35, 0.5, 0.85]
     drawn.Opacity = 0.45
+
+# The camera last (the first Show() in a view resets it to fit the data),
+# and no reset at the first Render() either.
+try:
+    from paraview.simple import _DisableFirstRenderCameraReset
+    _DisableFirstRenderCameraReset()
+except ImportError:
+    pass
+view.CameraPosition = [float(x) for x in position.split(",")]
+view.CameraFocalPoint = [float(x) for x in focal.split(",")]
+view.CameraViewUp = [float(x) for x in up.split(",")]
+view.CameraParallelProjection = 1
+view.CameraParallelScale = float(scale)
 
 times = list(body.TimestepValues) if body.TimestepValues else [0.0]
 scene = GetAnimationScene()

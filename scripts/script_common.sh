@@ -65,11 +65,32 @@ parse_output_folder() {
   }
 }
 
+# check_scene_environment NAME: SCENE_MESHES (tet, hex) and SCENE_RANKS
+# (positive integers) of run_scene, refused with one line and exit status 2
+# before anything is created.
+check_scene_environment() {
+  local name="$1" word
+  for word in ${SCENE_MESHES:-tet hex}; do
+    case "$word" in
+      tet | hex) ;;
+      *) echo "$name: SCENE_MESHES: '$word' is neither tet nor hex" >&2
+         exit 2 ;;
+    esac
+  done
+  for word in ${SCENE_RANKS:-1 2}; do
+    case "$word" in
+      '' | *[!0-9]* | 0*) echo "$name: SCENE_RANKS: '$word' is not a positive number of MPI ranks" >&2
+         exit 2 ;;
+    esac
+  done
+}
+
 # run_scene NAME PRM GEO CAMERA: a contact scene of the paper (scripts/
 # figure9, figure10, figure11) in $out: the parameter file PRM (of
 # parameter_files/experiments) with its Gmsh script GEO copied next to it,
 # run on tetrahedra and on hexahedra (Geometry/Script cell type), serial
-# and on 2 MPI ranks (SCENE_RANKS="1" runs serial only); a table of the
+# and on 2 MPI ranks (SCENE_RANKS="1" runs serial only, SCENE_MESHES="tet"
+# tetrahedra only, "hex" hexahedra only); a table of the
 # runs (NAME_runs.md); with ParaView's pvbatch (and xvfb-run where there
 # is no display) the frames of the serial runs (scripts/render_scene.py,
 # CAMERA as there), a picture of 4 of them per mesh (NAME.png) and an
@@ -83,7 +104,14 @@ run_scene() {
   fi
   local ranks cells variant status
   : > runs.txt
-  for cells in simplex "tensor product"; do
+  local meshes=() mesh
+  for mesh in ${SCENE_MESHES:-tet hex}; do
+    case "$mesh" in
+      tet) meshes+=(simplex) ;;
+      hex) meshes+=("tensor product") ;;
+    esac
+  done
+  for cells in "${meshes[@]}"; do
     for ranks in ${SCENE_RANKS:-1 2}; do
       variant="${name}_$([ "$cells" = simplex ] && echo tet || echo hex)_np$ranks"
       sed -e "s|^\( *set Mesh file *=\).*|\1 $geo|" \
@@ -145,8 +173,17 @@ PY
     variant="${name}_${cells}_np1"
     local folder="$variant"
     [ -d "$folder" ] || folder="$variant.partial"
-    "${render[@]}" "$top/scripts/render_scene.py" "$folder" "frames_$cells" "$camera" > "render_$cells.log" 2>&1 ||
-      echo "$name: rendering $variant failed (render_$cells.log)"
+    [ -d "$folder" ] || continue
+    # Three tries: an X server that xvfb-run starts may refuse the first
+    # connection ("bad X server connection").
+    local try
+    for try in 1 2 3; do
+      if "${render[@]}" "$top/scripts/render_scene.py" "$folder" "frames_$cells" "$camera" > "render_$cells.log" 2>&1; then
+        break
+      fi
+      [ "$try" = 3 ] && echo "$name: rendering $variant failed (render_$cells.log)"
+      sleep 2
+    done
   done
   /usr/bin/python3 - "$name" <<'PY'
 import os, sys

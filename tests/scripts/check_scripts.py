@@ -9,7 +9,9 @@ Usage: check_scripts.py BUILD_DIR CHECK
           names each of its options and environment variables, and builds,
           installs and creates nothing (it runs in an empty folder)
   options the figure scripts refuse an unknown option and a second folder
-          with exit 2 and one line, creating no folder
+          with exit 2 and one line, creating no folder; the scene scripts
+          (figure9-11) refuse a SCENE_MESHES word other than tet and hex
+          and a SCENE_RANKS word that is no positive integer the same way
   study   scripts/robustness_study with BUILD_DIR relative to its working
           folder (no --exe) and OUTPUT_FOLDER 'out #1/with space': its one
           case finds its results (status 0 and a shape error: with the
@@ -54,13 +56,14 @@ def relative_build(cwd):
 
 # Each script and what its --help must name.
 FIGURE = ["OUTPUT_FOLDER", "--help", "BUILD_DIR"]
+SCENE = FIGURE + ["SCENE_RANKS", "SCENE_MESHES"]
 HELP = {
     "setup": ["--help", "BUILD_DIR", "BUILD_TYPE"],
     "run": ["ARGUMENTS", "--help", "BUILD_DIR", "BUILD_TYPE", "MPI_RANKS"],
     "test": ["ctest", "--help", "BUILD_DIR", "BUILD_TYPE"],
     "figure1": FIGURE, "figure3": FIGURE, "figure6": FIGURE,
-    "figure7": FIGURE, "figure9": FIGURE, "figure10": FIGURE,
-    "figure11": FIGURE,
+    "figure7": FIGURE, "figure9": SCENE, "figure10": SCENE,
+    "figure11": SCENE,
     "make_doc_figures": ["--help", "BUILD_DIR"],
     "robustness_study": ["OUTPUT_FOLDER", "--variants", "--nu", "--starts",
                          "--meshes", "--dims", "--schemes", "--jobs",
@@ -104,6 +107,25 @@ def options_check():
                       and name in lines[0] and os.listdir(cwd) == [],
                       "%s %s: exit %d, %d line(s) %r, created %s"
                       % (name, " ".join(args), result.returncode, len(lines),
+                         lines[:1], os.listdir(cwd)))
+    scene_environment_check()
+
+
+def scene_environment_check():
+    # The scenes' SCENE_MESHES and SCENE_RANKS: a wrong word is refused
+    # with one line naming it, exit status 2, before anything is created.
+    for name in ("figure9", "figure10", "figure11"):
+        for variable, value in (("SCENE_MESHES", "tet cube"),
+                                ("SCENE_RANKS", "1 0"),
+                                ("SCENE_RANKS", "two")):
+            with tempfile.TemporaryDirectory() as cwd:
+                result = run([script(name), "out"], cwd,
+                             env={variable: value})
+                lines = result.stderr.strip().splitlines()
+                check(result.returncode == 2 and len(lines) == 1
+                      and variable in lines[0] and os.listdir(cwd) == [],
+                      "%s with %s=%r: exit %d, %r, created %s"
+                      % (name, variable, value, result.returncode,
                          lines[:1], os.listdir(cwd)))
 
 
