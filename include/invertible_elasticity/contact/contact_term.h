@@ -190,7 +190,8 @@ namespace InvertibleElasticity
         double       energy  = 0.;
         double       min_gap = std::numeric_limits<double>::infinity();
         unsigned int active  = 0;
-        /// The total force of each obstacle on the body (N).
+        /// The barrier's force of each obstacle on the body (N; normal
+        /// to the obstacle, friction not included).
         std::vector<Tensor<1, dim>> force;
         /// kappa (Pa), the line searches clipped by the feasible step in
         /// the last step, its friction work (J) and friction iterations.
