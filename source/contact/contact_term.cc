@@ -16,11 +16,39 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <tuple>
+#include <utility>
 
 namespace InvertibleElasticity
 {
   namespace Contact
   {
+    namespace
+    {
+      /// The node of the cell's shape function @p i (of component 0): its
+      /// support point and the DoFs of every component there (@p dofs, the
+      /// cell's DoF indices).
+      template <int dim, typename CellIterator>
+      std::pair<Point<dim>, std::array<types::global_dof_index, dim>>
+      node_of(const Mapping<dim>                         &mapping,
+              const FiniteElement<dim>                   &fe,
+              const CellIterator                         &cell,
+              const unsigned int                          i,
+              const std::vector<types::global_dof_index> &dofs)
+      {
+        std::array<types::global_dof_index, dim> node_dofs;
+        const unsigned int base = fe.system_to_component_index(i).second;
+        for (unsigned int j = 0; j < fe.n_dofs_per_cell(); ++j)
+          if (fe.system_to_component_index(j).second == base)
+            node_dofs[fe.system_to_component_index(j).first] = dofs[j];
+        return {mapping.transform_unit_to_real_cell(
+                  cell, fe.get_unit_support_points()[i]),
+                node_dofs};
+      }
+    } // namespace
+
+
+
     template <int dim>
     ContactTerm<dim>::ContactTerm(const Solid::ElasticSolid<dim> &solid,
                                   const ContactParameters        &parameters)
@@ -56,7 +84,6 @@ namespace InvertibleElasticity
       std::map<types::global_dof_index, Node> found;
       std::vector<types::global_dof_index>    weight_rows;
       std::vector<double>                     weight_values;
-      const std::vector<Point<dim>> &unit = fe.get_unit_support_points();
       for (const auto &cell : solid.dof_handler.active_cell_iterators())
         {
           if (!cell->is_locally_owned() && !cell->is_ghost())
@@ -120,14 +147,8 @@ namespace InvertibleElasticity
                       found.count(dofs[i]) > 0)
                     continue;
                   Node node;
-                  node.X =
-                    solid.mapping->transform_unit_to_real_cell(cell, unit[i]);
-                  const unsigned int base =
-                    fe.system_to_component_index(i).second;
-                  for (unsigned int j = 0; j < fe.n_dofs_per_cell(); ++j)
-                    if (fe.system_to_component_index(j).second == base)
-                      node.dofs[fe.system_to_component_index(j).first] =
-                        dofs[j];
+                  std::tie(node.X, node.dofs) =
+                    node_of(*solid.mapping, fe, cell, i, dofs);
                   found.emplace(dofs[i], node);
                 }
             }
@@ -769,8 +790,7 @@ namespace InvertibleElasticity
       solid.reinit_vector(friction_field);
       // The gap at every owned node (component 0's DoF), from the
       // locally owned cells, which hold every owned DoF.
-      const FiniteElement<dim>            &fe   = *solid.fe;
-      const std::vector<Point<dim>>       &unit = fe.get_unit_support_points();
+      const FiniteElement<dim>            &fe = *solid.fe;
       std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
       std::vector<bool> done(solid.locally_owned_dofs.n_elements(), false);
       for (const auto &cell : solid.dof_handler.active_cell_iterators())
@@ -787,13 +807,10 @@ namespace InvertibleElasticity
                 solid.locally_owned_dofs.index_within_set(dofs[i]);
               if (done[local])
                 continue;
-              done[local] = true;
-              Point<dim> x =
-                solid.mapping->transform_unit_to_real_cell(cell, unit[i]);
-              const unsigned int base = fe.system_to_component_index(i).second;
-              for (unsigned int j = 0; j < fe.n_dofs_per_cell(); ++j)
-                if (fe.system_to_component_index(j).second == base)
-                  x[fe.system_to_component_index(j).first] += u[dofs[j]];
+              done[local]         = true;
+              auto [x, node_dofs] = node_of(*solid.mapping, fe, cell, i, dofs);
+              for (unsigned int c = 0; c < dim; ++c)
+                x[c] += u[node_dofs[c]];
               double gap = std::numeric_limits<double>::max();
               for (const Obstacle<dim> &obstacle : obstacles)
                 gap = std::min(gap, obstacle.gap_value(x, t));
