@@ -190,6 +190,11 @@ namespace InvertibleElasticity
         if (second_order)
           solid->reinit_vector(acceleration);
         solid->initial_displacement(u);
+        if (const std::string why = solid->unresolved_displacement(u);
+            !why.empty())
+          throw InputError("Initial state (or a Dirichlet displacement at "
+                           "t = 0): " +
+                           why + "; put the mesh where the body starts.");
         if (time_axis.dynamic())
           solid->initial_velocity(v);
 

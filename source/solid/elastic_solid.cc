@@ -24,6 +24,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <iomanip>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -286,6 +287,14 @@ namespace InvertibleElasticity
         volume += cell->measure();
       mean_cell_size =
         std::pow(volume / serial.n_active_cells(), 1. / dim) /
+        std::pow(2., static_cast<double>(parameters.mesh.global_refinement));
+      // The closest two nodes of a cell: its shortest vertex distance over
+      // the polynomial degree, halved by every global refinement.
+      double shortest = std::numeric_limits<double>::max();
+      for (const auto &cell : serial.active_cell_iterators())
+        shortest = std::min(shortest, cell->minimum_vertex_distance());
+      smallest_node_spacing =
+        shortest / std::max(1u, parameters.finite_element.degree) /
         std::pow(2., static_cast<double>(parameters.mesh.global_refinement));
 
       if (!simplex)
@@ -920,6 +929,36 @@ namespace InvertibleElasticity
       apply_boundary_values(0., solution);
       check_finite(solution,
                    "Initial state (or a Dirichlet displacement at t = 0)");
+    }
+
+
+
+    template <int dim>
+    std::string
+    ElasticSolid<dim>::unresolved_displacement(const VectorType &u) const
+    {
+      // The gradients of u (the strains) and the differences of nodal
+      // displacements (inertia, contact gaps) lose eps |u| of every value:
+      // relative to the node spacing, that is the strain a double cannot
+      // resolve.
+      const double largest = Utilities::MPI::max(u.linfty_norm(), communicator);
+      const double resolution =
+        std::numeric_limits<double>::epsilon() * largest;
+      if (!(resolution <= 1e-6 * smallest_node_spacing))
+        {
+          char text[320];
+          std::snprintf(text,
+                        sizeof(text),
+                        "the displacement reaches %.3g m, where doubles "
+                        "resolve it only to %.3g m, more than 1e-6 of the "
+                        "smallest node spacing (%.3g m): its strains would "
+                        "be round-off",
+                        largest,
+                        resolution,
+                        smallest_node_spacing);
+          return text;
+        }
+      return "";
     }
 
 

@@ -226,6 +226,9 @@ namespace InvertibleElasticity
               return;
             }
 
+          if (const std::string why = parts.solid.unresolved_displacement(u);
+              !why.empty())
+            throw SolverFailure("at t = " + scientific(t) + ": " + why);
           const double       end   = parts.time_integration.end_time;
           const bool         final = !(t < end * (1. - 1e-9)) || step == 0;
           Output::StepRecord record;

@@ -631,6 +631,18 @@ namespace InvertibleElasticity
               dt = dt_try / 2;
               continue;
             }
+          if (const std::string why = solid.unresolved_displacement(u);
+              !why.empty())
+            {
+              u = u_n;
+              v = v_n;
+              reporter.save_last_state(u, v);
+              throw SolverFailure(
+                std::string(inertia ? "time step " : "load step ") +
+                std::to_string(step + 1) + " (t = " + scientific(t_new) +
+                "): " + why + ". The last state (t = " + scientific(time) +
+                ") is in " + parts.writer.partial_folder() + "/.");
+            }
           halvings = 0;
           time     = t_new;
           ++step;

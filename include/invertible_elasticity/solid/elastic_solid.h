@@ -18,6 +18,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace InvertibleElasticity
@@ -158,6 +159,13 @@ namespace InvertibleElasticity
       void
       initial_displacement(VectorType &u) const;
 
+      /// Empty where the doubles of @p u resolve strains to 1e-6 of the
+      /// smallest node spacing; else why not (a body drifted, or set, so far
+      /// from its reference configuration that eps |u| is a noticeable part
+      /// of a cell: every solve would converge to round-off).
+      std::string
+      unresolved_displacement(const VectorType &u) const;
+
       /// The initial velocity (`Initial state/Velocity`), with the velocity
       /// of the Dirichlet values at t = 0.
       void
@@ -197,6 +205,9 @@ namespace InvertibleElasticity
       double mean_cell_size = 1.;
       /// The volume of the reference configuration (m^dim).
       double volume = 0.;
+      /// The spacing of the closest nodes of the refined mesh: the shortest
+      /// vertex distance of a cell over the polynomial degree (m).
+      double smallest_node_spacing = 1.;
 
       std::vector<Material::HyperelasticMaterial<dim>> materials;
       /// The same materials with the blocks projection where `Tangent

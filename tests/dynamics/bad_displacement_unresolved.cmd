@@ -1,0 +1,1 @@
+@SOURCE_DIR@/bad_displacement_unresolved.prm

@@ -1,0 +1,1 @@
+@SOURCE_DIR@/drift_unresolved_ida.prm

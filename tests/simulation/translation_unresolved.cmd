@@ -1,0 +1,1 @@
+@SOURCE_DIR@/translation_unresolved.prm
