@@ -542,9 +542,11 @@ namespace InvertibleElasticity
       if (contact != nullptr)
         {
           const auto c = contact->summary(*state.displacement, state.time);
-          out << "contact: " << c.active << " of " << contact->n_points()
-              << " boundary points within the activation distance, smallest "
-                 "gap "
+          // A point near two obstacles makes two pairs.
+          out << "contact: " << c.active
+              << " (boundary point, obstacle) pairs within the activation "
+                 "distance, of "
+              << contact->n_points() << " boundary points; smallest gap "
               << std::setprecision(10) << c.min_gap << " m, barrier energy "
               << c.energy << " J\n";
           for (unsigned int k = 0; k < c.force.size(); ++k)

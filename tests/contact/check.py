@@ -119,9 +119,10 @@ def barrier_gap(pressure, kappa, d_hat):
 
 
 def contact_lines(out):
-    m = re.search(r"contact: (\d+) of (\d+) boundary points within the "
-                  r"activation distance, smallest gap (\S+) m, barrier "
-                  r"energy (\S+) J", out)
+    m = re.search(r"contact: (\d+) \(boundary point, obstacle\) pairs "
+                  r"within the activation distance, of (\d+) boundary "
+                  r"points; smallest gap (\S+) m, barrier energy (\S+) J",
+                  out)
     f = re.search(r"contact force of Obstacle 1 on the body: x (\S+) y (\S+)"
                   r"(?: z (\S+))?", out)
     force = [float(x) for x in f.groups() if x is not None]
