@@ -33,6 +33,28 @@ namespace InvertibleElasticity
         "g < d_hat is w kappa d_hat b(g / d_hat), b(s) = -(s - 1)^2 ln s, "
         "so its pressure is about kappa d_hat / g near contact. 0: the "
         "largest Young's modulus of the body.");
+      prm.declare_entry(
+        "Adaptive barrier stiffness",
+        "false",
+        Patterns::Bool(),
+        "true: kappa doubles after a step whose smallest gap is below "
+        "Adaptive gap fraction times d_hat and smaller than after the step "
+        "before (the update of Incremental Potential Contact, Li et al. "
+        "2020, Sec. 4.3, once per step), up to Maximum barrier stiffness: "
+        "points pressed ever closer to an obstacle are pushed back before "
+        "their gaps reach round-off. The barrier energy the doubling adds "
+        "at the step's state counts as work in the energy balance.");
+      prm.declare_entry("Adaptive gap fraction",
+                        "0.01",
+                        Patterns::Double(0, 1),
+                        "The share of d_hat below which a shrinking "
+                        "smallest gap doubles kappa, in (0, 1).");
+      prm.declare_entry("Maximum barrier stiffness",
+                        "0",
+                        Patterns::Double(0),
+                        "The largest kappa (Pa) of Adaptive barrier "
+                        "stiffness; 0: 1e4 times the initial kappa. At "
+                        "least the initial kappa.");
       prm.declare_entry("Activation distance",
                         "0",
                         Patterns::Double(0),
@@ -224,9 +246,17 @@ namespace InvertibleElasticity
                                         const unsigned int dim)
     {
       prm.enter_subsection("Contact");
-      n_obstacles         = prm.get_integer("Number of obstacles");
-      barrier_stiffness   = prm.get_double("Barrier stiffness");
-      activation_distance = prm.get_double("Activation distance");
+      n_obstacles               = prm.get_integer("Number of obstacles");
+      barrier_stiffness         = prm.get_double("Barrier stiffness");
+      activation_distance       = prm.get_double("Activation distance");
+      adaptive_stiffness        = prm.get_bool("Adaptive barrier stiffness");
+      adaptive_gap_fraction     = prm.get_double("Adaptive gap fraction");
+      maximum_barrier_stiffness = prm.get_double("Maximum barrier stiffness");
+      if (!(adaptive_gap_fraction > 0. && adaptive_gap_fraction < 1.))
+        throw InputError("Contact/Adaptive gap fraction: must lie in (0, 1).");
+      if (!std::isfinite(maximum_barrier_stiffness))
+        throw InputError("Contact/Maximum barrier stiffness: must be "
+                         "finite.");
       step_fraction       = prm.get_double("Step fraction");
       friction_velocity   = prm.get_double("Friction smoothing velocity");
       friction_iterations = prm.get_integer("Friction iterations");

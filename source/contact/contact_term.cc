@@ -59,6 +59,13 @@ namespace InvertibleElasticity
       , d_hat(parameters.activation_distance > 0. ?
                 parameters.activation_distance :
                 1e-2 * solid.mean_cell_size)
+      , adaptive(parameters.adaptive_stiffness)
+      , gap_fraction(parameters.adaptive_gap_fraction)
+      , initial_kappa(kappa)
+      , start_kappa(kappa)
+      , maximum_kappa(parameters.maximum_barrier_stiffness > 0. ?
+                        parameters.maximum_barrier_stiffness :
+                        1e4 * kappa)
       , fraction(parameters.step_fraction)
       , any_friction(parameters.friction())
       , eps_v(parameters.friction_velocity)
@@ -350,13 +357,14 @@ namespace InvertibleElasticity
           const Placement<dim> p0   = obstacles[k].placement(t0);
           const Placement<dim> p1   = obstacles[k].placement(t1);
           const Tensor<2, dim> turn = p1.rotation * transpose(p0.rotation);
-          const auto force          = [&](const Point<dim> &x, const double t) {
-            const DistanceValue<dim> g = obstacles[k].gap(x, t);
-            if (!(g.value > 0.) || g.value >= d_hat)
-              return Tensor<1, dim>();
-            return Tensor<1, dim>(-kappa * barrier_derivative(g.value / d_hat) *
-                                  g.gradient);
-          };
+          const auto           force =
+            [&](const Point<dim> &x, const double t, const double stiffness) {
+              const DistanceValue<dim> g = obstacles[k].gap(x, t);
+              if (!(g.value > 0.) || g.value >= d_hat)
+                return Tensor<1, dim>();
+              return Tensor<1, dim>(
+                -stiffness * barrier_derivative(g.value / d_hat) * g.gradient);
+            };
           for (const Node &node : nodes)
             {
               const Point<dim> x0 = position(node, u0), x1 = position(node, u1);
@@ -366,8 +374,14 @@ namespace InvertibleElasticity
                 p1.centre + turn * (x0 - p0.centre) - x0;
               const Tensor<1, dim> d1 =
                 x1 - (p0.centre + transpose(turn) * (x1 - p1.centre));
+              // At the step's start the force of the kappa the state was
+              // solved with: a kappa doubled at the start (Adaptive barrier
+              // stiffness, its energy jump booked apart) pushes the body
+              // off within the step, so that its force at the start is no
+              // trapezoid's end (the balance was off by 3 % of the work).
               work +=
-                node.weight * 0.5 * (force(x0, t0) * d0 + force(x1, t1) * d1);
+                node.weight * 0.5 *
+                (force(x0, t0, start_kappa) * d0 + force(x1, t1, kappa) * d1);
             }
         }
       return Utilities::MPI::sum(work, solid.communicator);
@@ -416,14 +430,31 @@ namespace InvertibleElasticity
         throw InputError("Contact/Barrier stiffness: more than 1e12 times "
                          "the largest Young's modulus makes the tangent "
                          "singular to double precision.");
+      if (adaptive)
+        {
+          std::ostringstream text;
+          text << std::scientific << std::setprecision(3);
+          if (maximum_kappa < kappa)
+            text << "Contact/Maximum barrier stiffness: " << maximum_kappa
+                 << " Pa is below the barrier stiffness, " << kappa << " Pa.";
+          else if (maximum_kappa > 1e12 * solid.max_youngs_modulus)
+            text << "Contact/Maximum barrier stiffness: " << maximum_kappa
+                 << " Pa (0 stands for 1e4 times the barrier stiffness) is "
+                    "more than 1e12 times the largest Young's modulus, which "
+                    "makes the tangent singular to double precision.";
+          if (!text.str().empty())
+            throw InputError(text.str());
+        }
+      // The largest kappa the run may reach.
+      const double top  = adaptive ? maximum_kappa : kappa;
       const double area = std::pow(extent, dim - 1.);
-      if (!(kappa * d_hat * area * 1e3 < 1e300))
+      if (!(top * d_hat * area * 1e3 < 1e300))
         {
           std::ostringstream text;
           text << std::scientific << std::setprecision(3)
                << "Contact/Activation distance: kappa d_hat times the "
                   "boundary's area (about "
-               << kappa * d_hat * area
+               << top * d_hat * area
                << " J) is out of the range of a double; choose a d_hat of "
                   "the size of the cells, or a smaller Barrier stiffness.";
           throw InputError(text.str());
@@ -774,6 +805,63 @@ namespace InvertibleElasticity
         for (unsigned int c = 0; c < dim; ++c)
           f[c] = Utilities::MPI::sum(f[c], comm);
       return result;
+    }
+
+
+
+    template <int dim>
+    double
+    ContactTerm<dim>::adapt_stiffness(const VectorType &u, const double t)
+    {
+      start_kappa = kappa;
+      if (!adaptive)
+        return 0.;
+      const Summary now   = summary(u, t);
+      double        added = 0.;
+      if (now.min_gap < gap_fraction * d_hat && now.min_gap < last_min_gap &&
+          kappa < maximum_kappa)
+        {
+          const double doubled = std::min(2 * kappa, maximum_kappa);
+          // The barrier energy is linear in kappa.
+          added = (doubled / kappa - 1.) * now.energy;
+          kappa = doubled;
+        }
+      last_min_gap = now.min_gap;
+      return added;
+    }
+
+
+
+    template <int dim>
+    void
+    ContactTerm<dim>::restore_stiffness(const double stiffness,
+                                        const double min_gap)
+    {
+      // kappa = initial 2^n, or the maximum, with the option.
+      bool reachable = (stiffness == initial_kappa);
+      if (adaptive)
+        {
+          reachable = reachable || (stiffness == maximum_kappa);
+          for (double k = initial_kappa; !reachable && k < maximum_kappa;
+               k        = std::min(2 * k, maximum_kappa))
+            reachable = (stiffness == k);
+        }
+      if (!reachable || !(min_gap == -1. || min_gap >= 0.))
+        {
+          std::ostringstream text;
+          text << std::setprecision(17)
+               << "the checkpoint's barrier stiffness (" << stiffness
+               << " Pa) or smallest gap (" << min_gap
+               << " m) is not one this Contact section can reach (barrier "
+                  "stiffness "
+               << initial_kappa << " Pa"
+               << (adaptive ? ", doubled up to the maximum" : "") << ")";
+          throw InputError(text.str());
+        }
+      kappa       = stiffness;
+      start_kappa = stiffness;
+      last_min_gap =
+        (min_gap == -1. ? std::numeric_limits<double>::infinity() : min_gap);
     }
 
 

@@ -31,7 +31,7 @@ namespace InvertibleElasticity
       namespace fs = std::filesystem;
 
       /// The first line of every header this program writes.
-      const std::string header_format = "invertible-elasticity checkpoint 2";
+      const std::string header_format = "invertible-elasticity checkpoint 3";
       /// The keys every header has (once each, but `vectors` once per
       /// rank); besides them only `output` lines (the field series).
       const std::vector<std::string> header_keys = {"id",
@@ -49,6 +49,7 @@ namespace InvertibleElasticity
                                                     "fields",
                                                     "statistics_row",
                                                     "anchor",
+                                                    "barrier",
                                                     "parameters",
                                                     "vectors"};
       /// The first bytes of every vector file.
@@ -596,7 +597,9 @@ namespace InvertibleElasticity
                  << checkpoint.last_field_time << "\nstatistics_row "
                  << hex(checkpoint.statistics_row) << "\nanchor "
                  << checkpoint.time_anchor << ' ' << checkpoint.uniform_steps
-                 << "\nparameters " << hex(crc64(parameters)) << '\n';
+                 << "\nbarrier " << checkpoint.barrier_stiffness << ' '
+                 << checkpoint.previous_min_gap << "\nparameters "
+                 << hex(crc64(parameters)) << '\n';
           for (unsigned int r = 0; r < n_ranks; ++r)
             header << "vectors " << r << ' ' << hex(vector_crcs[r]) << '\n';
           // The file name is the rest of the line (it may hold spaces).
@@ -750,6 +753,19 @@ namespace InvertibleElasticity
                 checkpoint.time_anchor > checkpoint.time)
               header.fail("entry 'anchor' is damaged");
             checkpoint.uniform_steps = static_cast<unsigned int>(n);
+          }
+          {
+            const std::string &barrier = header.get("barrier");
+            const auto         space   = barrier.find(' ');
+            if (space == std::string::npos ||
+                !parse_number(barrier.substr(0, space),
+                              checkpoint.barrier_stiffness) ||
+                !parse_number(barrier.substr(space + 1),
+                              checkpoint.previous_min_gap) ||
+                !(checkpoint.barrier_stiffness >= 0.) ||
+                !(checkpoint.previous_min_gap == -1. ||
+                  checkpoint.previous_min_gap >= 0.))
+              header.fail("entry 'barrier' is damaged");
           }
           if (header.count("parameters", 16) != crc64(parameters))
             header.fail("parameters.txt does not match its checksum in the "

@@ -259,6 +259,19 @@ namespace InvertibleElasticity
             Output::check_same_problem(*restart,
                                        parameters.physics,
                                        restart_folder);
+            // The barrier stiffness the run had reached (Adaptive barrier
+            // stiffness changes it from step to step).
+            if (contact != nullptr)
+              try
+                {
+                  contact->restore_stiffness(restart->barrier_stiffness,
+                                             restart->previous_min_gap);
+                }
+              catch (const InputError &e)
+                {
+                  throw InputError("--restart " + restart_folder + ": " +
+                                   e.what() + ".");
+                }
             if (time_axis.end_time < restart->time - 1e-9 * time_axis.time_step)
               {
                 std::ostringstream text;

@@ -175,6 +175,11 @@ namespace InvertibleElasticity
       checkpoint.statistics_row  = writer.last_statistics_row();
       checkpoint.time_anchor     = time_anchor;
       checkpoint.uniform_steps   = uniform_steps;
+      if (parts.contact != nullptr)
+        {
+          checkpoint.barrier_stiffness = parts.contact->stiffness();
+          checkpoint.previous_min_gap  = parts.contact->previous_min_gap();
+        }
       Output::write_checkpoint(
         writer.partial_folder(), checkpoint, u, v, acceleration);
     }

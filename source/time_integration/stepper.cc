@@ -536,6 +536,12 @@ namespace InvertibleElasticity
               // of the way from the carried state to it (the obstacles at
               // t_new), with the Dirichlet values of t_new.
               TimerOutput::Scope scope(parts.timer, "contact: feasible guess");
+              // Adaptive barrier stiffness: the step's kappa from the last
+              // accepted states (once per state: a retried step finds its
+              // gap no smaller); the jump of the barrier energy at u_n is
+              // work done on the body.
+              reporter.account.add_work(
+                parts.contact->adapt_stiffness(u_n, time));
               parts.contact->start_step_statistics();
               // The friction of the step, lagged at its start.
               if (parts.contact->has_friction())

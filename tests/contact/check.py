@@ -78,6 +78,19 @@ Usage: check.py EXECUTABLE SOURCE_DIR CHECK
               surfaces of Figs. 9 and 11); the ball scene touches the ground
               (with friction) within 0.1 s and 2 ranks give the serial
               contact energy, smallest gap and forces (1e-6).
+  adaptive    indent.prm with a soft barrier (kappa = 1e3 Pa, E / 1000):
+              its smallest gap falls below 1e-2 d_hat; with Adaptive
+              barrier stiffness kappa follows the rule step by step (doubled
+              for a step whose previous state's smallest gap was below 1e-2
+              d_hat and below the one before; clamped at the maximum), the
+              gap ends larger, the disc's force still balances the
+              support's reaction (1e-8); a restart from the checkpoint of a
+              step after a doubling continues the uninterrupted run (the
+              checkpoint carries kappa); with backward Euler the energy
+              balance closes to 1 % of the disc's work. A block clamped
+              5e-6 m over a floor: kappa doubles once, and the barrier
+              energy that adds at the unchanged state is booked as the
+              step's work (1e-10, the digits of statistics.csv).
   restart     the bounce with friction (mu = 0.3) and a checkpoint every
               step, stopped at t = 0.05 and continued with --restart to
               0.1: the probes and the contact columns are the
@@ -378,6 +391,143 @@ def indent():
           % (status, lines))
 
 
+def adaptive_prm(folder, adaptive, maximum="0", scheme="static",
+                 centre="0.5; 1.5005 - 0.1*t", end="1", checkpoint=False):
+    """indent.prm with kappa = 1e3 Pa and the entries of Adaptive barrier
+    stiffness."""
+    path = prm("indent.prm", folder, Scheme=scheme, Centre=centre,
+               End_time=end)
+    text = open(path).read().replace(
+        "  set Activation distance = 1e-3\n",
+        "  set Activation distance = 1e-3\n  set Barrier stiffness = 1e3\n"
+        "  set Adaptive barrier stiffness = %s\n"
+        "  set Maximum barrier stiffness = %s\n" % (adaptive, maximum), 1)
+    if checkpoint:
+        text = text.replace("subsection Output\n",
+                            "subsection Output\n  set Checkpoint interval = 1\n", 1)
+    open(path, "w").write(text)
+    return path
+
+
+def frozen_prm(folder):
+    """A 2D block clamped on all sides 5e-6 m over a floor (d_hat = 1e-3,
+    kappa 1e3 Pa, adaptive), three static steps."""
+    text = ("set Dimension = 2\n"
+            "subsection Geometry\n  set Generator = box\n"
+            "  set Lower corner = 0, 0\n  set Upper corner = 1, 1\n"
+            "  set Subdivisions = 2, 2\nend\n"
+            "subsection Material\n  set Young's modulus = 1e6\nend\n"
+            "subsection Boundary conditions\n  subsection Dirichlet 1\n"
+            "    set Boundary ids = 0, 1, 2, 3\n  end\nend\n"
+            "subsection Contact\n  set Number of obstacles = 1\n"
+            "  set Activation distance = 1e-3\n  set Barrier stiffness = 1e3\n"
+            "  set Adaptive barrier stiffness = true\n"
+            "  subsection Obstacle 1\n    set Centre = 0; -5e-6\n  end\nend\n"
+            "subsection Time integration\n  set Scheme = static\n"
+            "  set End time = 0.3\n  set Time step = 0.1\nend\n"
+            "subsection Output\n  set Output folder = %s\n"
+            "  set Write fields = false\n  set Timer summary = false\nend\n"
+            % folder)
+    open(folder + ".prm", "w").write(text)
+    return folder + ".prm"
+
+
+def adaptive():
+    """Adaptive barrier stiffness on the indentation with a soft barrier."""
+    d_hat, fraction = 1e-3, 1e-2
+    check_tools.run(EXE, adaptive_prm("fixed", "false"))
+    fixed = check_tools.table("fixed", "statistics.csv")
+    check(fixed[-1]["min_gap"] < fraction * d_hat and
+          all(r["barrier_stiffness"] == 1e3 for r in fixed),
+          "kappa fixed at 1e3 Pa: the smallest gap ends at %.3e m, below "
+          "1e-2 d_hat" % fixed[-1]["min_gap"])
+
+    def follows_rule(stats, maximum):
+        """kappa of row i from the gaps of rows i - 1 and i - 2."""
+        kappa, before, ok = 1e3, float("inf"), True
+        for previous, row in zip(stats, stats[1:]):
+            gap = previous["min_gap"]
+            if gap < fraction * d_hat and gap < before:
+                kappa = min(2 * kappa, maximum)
+            before = gap
+            ok = ok and row["barrier_stiffness"] == kappa
+        return ok, kappa
+
+    out = check_tools.run(EXE, adaptive_prm("adaptive", "true"))[1]
+    stats = check_tools.table("adaptive", "statistics.csv")
+    ok, kappa = follows_rule(stats, 1e7)
+    check(ok and kappa > 1e3,
+          "adaptive: kappa follows the rule step by step, %s Pa at the end"
+          % [r["barrier_stiffness"] for r in stats[1:]][-1])
+    check(stats[-1]["min_gap"] > fixed[-1]["min_gap"],
+          "adaptive: the smallest gap ends at %.3e m, above the fixed "
+          "kappa's %.3e m" % (stats[-1]["min_gap"], fixed[-1]["min_gap"]))
+    active, points, gap, force, reactions = contact_lines(out)
+    check(abs(force[1] + reactions[1]) < 1e-8 * abs(force[1]),
+          "adaptive: the disc's force %.10e N against the support's "
+          "reaction %.10e N (the final report at the last step's kappa)"
+          % (force[1], reactions[1]))
+    check_tools.run(EXE, adaptive_prm("clamped", "true", maximum="1500"))
+    clamped = check_tools.table("clamped", "statistics.csv")
+    ok, kappa = follows_rule(clamped, 1500.)
+    check(ok and kappa == 1500.,
+          "Maximum barrier stiffness = 1500: kappa clamped there (%s)"
+          % sorted(set(r["barrier_stiffness"] for r in clamped)))
+
+    # The checkpoint of step 6 (after the doubling before step 5) and a
+    # restart to the end.
+    path = adaptive_prm("half", "true", end="0.6", checkpoint=True)
+    check_tools.run(EXE, path)
+    text = open(path).read().replace("set End time  = 0.6",
+                                     "set End time  = 1", 1)
+    open(path, "w").write(text)
+    result = subprocess.run([EXE, "--restart", "half", path],
+                            capture_output=True, text=True)
+    check(result.returncode == 0, "--restart half exits 0%s"
+          % ("" if result.returncode == 0 else ": " + result.stderr[-400:]))
+    half = check_tools.table("half", "statistics.csv")
+    worst = max(abs(x[k] - y[k]) / max(abs(x[k]), 1e-300)
+                for x, y in zip(stats, half)
+                for k in ("min_gap", "barrier_stiffness", "contact_energy",
+                          "external_work", "contact_force_1_y"))
+    same_kappa = all(x["barrier_stiffness"] == y["barrier_stiffness"]
+                     for x, y in zip(stats, half))
+    # (The restart builds its AMG hierarchy afresh: its solves differ
+    # within the solver's tolerance.)
+    check(len(half) == len(stats) and same_kappa and worst < 1e-9,
+          "the restart from step 6 continues the uninterrupted run: the same "
+          "kappa in every row, %d and %d rows, largest relative difference "
+          "%.1e" % (len(half), len(stats), worst))
+
+    # A clamped block 5 micrometres over a floor (s = 5e-3): kappa doubles
+    # once, before step 1 (the gap never shrinks after), and the barrier
+    # energy it adds at the unchanged state is the work of the step.
+    check_tools.run(EXE, frozen_prm("frozen"))
+    frozen = check_tools.table("frozen", "statistics.csv")
+    b0 = frozen[0]["contact_energy"]
+    check([r["barrier_stiffness"] for r in frozen] == [1e3, 2e3, 2e3, 2e3] and
+          abs(frozen[1]["contact_energy"] - 2 * b0) < 1e-10 * b0 and
+          abs(frozen[1]["external_work"] - b0) < 1e-10 * b0 and
+          abs(frozen[-1]["external_work"] - b0) < 1e-10 * b0,
+          "a frozen state: kappa %s, barrier energy %.6e J then %.6e J, the "
+          "work booked %.6e J" % ([r["barrier_stiffness"] for r in frozen], b0,
+                                  frozen[1]["contact_energy"],
+                                  frozen[-1]["external_work"]))
+
+    # Backward Euler, the disc from 1.5 d_hat away.
+    out = check_tools.run(EXE, adaptive_prm(
+        "adaptive_be", "true", scheme="backward euler",
+        centre="0.5; 1.5015 - 0.1*t"))[1]
+    stats = check_tools.table("adaptive_be", "statistics.csv")
+    ok, kappa = follows_rule(stats, 1e7)
+    m = re.search(r"work of loads and boundaries (\S+), dissipated by "
+                  r"damping (\S+), balance error (\S+)", out)
+    work, error = float(m.group(1)), float(m.group(3))
+    check(ok and kappa > 1e3 and abs(error) < 1e-2 * work,
+          "backward Euler, adaptive (kappa %g Pa at the end): the disc's "
+          "work %.2f J, balance error %.3f J" % (kappa, work, error))
+
+
 def incline():
     """incline.prm: a block on a floor with friction under gravity tilted
     by 20 degrees, backward Euler."""
@@ -609,7 +759,7 @@ def scenes():
           "force and energies (largest relative difference %.1e)" % worst)
 
 
-{"resting": resting, "gear": gear, "scenes": scenes, "thin_plate": thin_plate, "bounce": bounce,
+{"resting": resting, "gear": gear, "adaptive": adaptive, "scenes": scenes, "thin_plate": thin_plate, "bounce": bounce,
  "restart": restart, "indent": indent, "incline": incline,
  "squeeze": squeeze}[sys.argv[3]]()
 if failures:

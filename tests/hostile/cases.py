@@ -942,11 +942,29 @@ case("ck_header_cut_short", args=KILLED_ARGS, prm=CHECKPOINTED, pre_runs=[(["cas
 case("ck_header_empty", args=KILLED_ARGS, prm=CHECKPOINTED, pre_runs=[(["case.prm"], 0)],
      ops=KILLED + [("keep_lines", CK + "header.txt", 0)], error=DAMAGED + r"header\.txt.*empty",
      doc="an empty header was 'written by 0 ranks'")
-for key in ("ranks", "dofs", "step", "time", "work", "identity", "statistics_row", "anchor", "vectors"):
+for key in ("ranks", "dofs", "step", "time", "work", "identity", "statistics_row", "anchor", "barrier",
+            "vectors"):
     case("ck_header_without_" + key, args=KILLED_ARGS, prm=CHECKPOINTED, pre_runs=[(["case.prm"], 0)],
          ops=KILLED + [("header_edit", CK + "header.txt", key, None)],
          error=DAMAGED + r"header\.txt.*'%s'.*missing" % key,
          doc="a header without its '%s' line (valid checksum) is refused by name" % key)
+# The checkpointed run with a plane far below it (contact on, never
+# touched): its header's barrier stiffness must be one the run can reach.
+CONTACT_CK = CHECKPOINTED.replace(
+    "subsection Output",
+    sec("Contact", s("Number of obstacles", "1") + s("Barrier stiffness", "1000")
+        + s("Adaptive barrier stiffness", "true") + s("Maximum barrier stiffness", "8000")
+        + sec("Obstacle 1", s("Centre", "0; -10"))) + "subsection Output", 1)
+case("ck_header_barrier_unreachable", args=KILLED_ARGS, prm=CONTACT_CK, pre_runs=[(["case.prm"], 0)],
+     ops=KILLED + [("header_edit", CK + "header.txt", "barrier", "3000 -1")],
+     error=r"--restart results\.partial: the checkpoint's barrier stiffness \(3000 Pa\).*not one "
+           r"this Contact section can reach",
+     doc="a barrier stiffness (valid checksum) that no doubling of 1000 Pa up to 8000 Pa gives")
+case("ck_header_barrier_doubled", args=KILLED_ARGS, prm=CONTACT_CK, status=0,
+     pre_runs=[(["case.prm"], 0)],
+     ops=KILLED + [("header_edit", CK + "header.txt", "barrier", "4000 0.5")],
+     replaced=["results.partial"], present=["results/statistics.csv"],
+     doc="a reachable barrier stiffness (1000 Pa doubled twice, valid checksum) is restarted")
 case("ck_header_other_step", args=KILLED_ARGS, prm=CHECKPOINTED, pre_runs=[(["case.prm"], 0)],
      ops=KILLED + [("header_edit", CK + "header.txt", "step", "2")],
      error=DAMAGED + r"vectors\.0\.bin.*another checkpoint",

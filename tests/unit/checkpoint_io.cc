@@ -86,6 +86,8 @@ namespace
     c.statistics_row             = Output::crc64("17,0.3,...\n");
     c.time_anchor                = 0.125;
     c.uniform_steps              = 9;
+    c.barrier_stiffness          = 3.2e5;
+    c.previous_min_gap           = 1. / 3e4;
     return c;
   }
 
@@ -131,6 +133,10 @@ namespace
     check(a.statistics_row == b.statistics_row, "statistics_row");
     check(same_bits(a.time_anchor, b.time_anchor), "time_anchor");
     check(a.uniform_steps == b.uniform_steps, "uniform_steps");
+    check(same_bits(a.barrier_stiffness, b.barrier_stiffness),
+          "barrier_stiffness");
+    check(same_bits(a.previous_min_gap, b.previous_min_gap),
+          "previous_min_gap");
     return d;
   }
   // ------------------------------------------------------------------------
@@ -540,8 +546,8 @@ main(int argc, char **argv)
     [&] {
       write_file(header,
                  with_checksum(replaced(read_file(header),
-                                        "checkpoint 2\n",
-                                        "checkpoint 3\n")));
+                                        "checkpoint 3\n",
+                                        "checkpoint 4\n")));
     },
     header);
   expect_refused(

@@ -53,6 +53,12 @@ namespace InvertibleElasticity
       unsigned int n_obstacles = 0;
       /// kappa in Pa; 0: the largest Young's modulus of the body.
       double barrier_stiffness = 0.;
+      /// IPC's adaptive kappa (once per step): doubled after a step whose
+      /// smallest gap is below adaptive_gap_fraction d_hat and shrinking,
+      /// up to maximum_barrier_stiffness (Pa; 0: 1e4 times the initial).
+      bool   adaptive_stiffness        = false;
+      double adaptive_gap_fraction     = 1e-2;
+      double maximum_barrier_stiffness = 0.;
       /// d_hat in m; 0: 1e-2 of the mean cell size.
       double activation_distance = 0.;
       /// The share of a contact point's gap a Newton step may close.

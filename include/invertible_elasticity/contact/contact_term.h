@@ -6,6 +6,8 @@
 #include <invertible_elasticity/contact/obstacle.h>
 
 #include <array>
+#include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -229,6 +231,36 @@ namespace InvertibleElasticity
       {
         return kappa;
       }
+
+      /**
+       * `Adaptive barrier stiffness` at the start of a step from the
+       * accepted state (@p u, @p t): kappa doubles (to at most the
+       * maximum) where the smallest gap of @p u is below `Adaptive gap
+       * fraction` times d_hat and below the smallest gap of the state of
+       * the call before (IPC, Li et al. 2020, Sec. 4.3: there between
+       * Newton iterations, here between steps, so that every step
+       * minimizes one energy; a step retried from the same state finds no
+       * smaller gap). Returns the barrier energy the doubling added at
+       * @p u (J; 0 without one), work done on the body for the energy
+       * balance. Nothing without the option. Collective.
+       */
+      double
+      adapt_stiffness(const VectorType &u, const double t);
+
+      /// The smallest gap of the state of the last adapt_stiffness() (-1:
+      /// none yet), for checkpoints.
+      double
+      previous_min_gap() const
+      {
+        return std::isfinite(last_min_gap) ? last_min_gap : -1.;
+      }
+
+      /// A restart's kappa and previous_min_gap(): throws InputError where
+      /// @p stiffness is not one the run could have reached (the initial
+      /// kappa without the option; a doubling of it up to the maximum with
+      /// it).
+      void
+      restore_stiffness(const double stiffness, const double min_gap);
       double
       activation_distance() const
       {
@@ -318,14 +350,25 @@ namespace InvertibleElasticity
 
       const Solid::ElasticSolid<dim> &solid;
       std::vector<Obstacle<dim>>      obstacles;
-      double                          kappa    = 0.;
-      double                          d_hat    = 0.;
-      double                          fraction = 0.9;
-      std::vector<double>             mu;
-      bool                            any_friction       = false;
-      double                          eps_v              = 1e-3;
-      unsigned int                    max_lag_iterations = 1;
-      double                          lag_tolerance      = 1e-2;
+      double                          kappa = 0.;
+      double                          d_hat = 0.;
+      /// Adaptive barrier stiffness: the option, its gap fraction, the
+      /// initial and the largest kappa, and the smallest gap of the state
+      /// of the last adaptation (infinite before the first).
+      bool   adaptive      = false;
+      double gap_fraction  = 1e-2;
+      double initial_kappa = 0.;
+      /// kappa before the adaptation at the start of the step (the
+      /// obstacles' work at the step's start).
+      double start_kappa   = 0.;
+      double maximum_kappa = 0.;
+      double last_min_gap  = std::numeric_limits<double>::infinity();
+      double fraction      = 0.9;
+      std::vector<double> mu;
+      bool                any_friction       = false;
+      double              eps_v              = 1e-3;
+      unsigned int        max_lag_iterations = 1;
+      double              lag_tolerance      = 1e-2;
       /// eps_v times the step (m).
       double eps = 0.;
       /// By node, then obstacle.

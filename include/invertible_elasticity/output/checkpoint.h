@@ -64,6 +64,11 @@ namespace InvertibleElasticity
       /// @p uniform_steps of them have been taken since the anchor.
       double       time_anchor   = 0.;
       unsigned int uniform_steps = 0;
+      /// Contact's barrier stiffness kappa (Pa; 0 without contact) and the
+      /// smallest gap of the state it was last adapted at (m; -1: none),
+      /// which `Adaptive barrier stiffness` changes from step to step.
+      double barrier_stiffness = 0.;
+      double previous_min_gap  = -1.;
     };
 
     /// CRC-64 (the polynomial of ECMA-182, reflected, as in xz) of

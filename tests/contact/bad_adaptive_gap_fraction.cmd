@@ -1,0 +1,1 @@
+@SOURCE_DIR@/bad_adaptive_gap_fraction.prm

@@ -1,0 +1,1 @@
+@SOURCE_DIR@/bad_maximum_barrier_stiffness.prm
