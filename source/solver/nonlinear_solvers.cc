@@ -146,7 +146,36 @@ namespace InvertibleElasticity
       // for the test whether the iterations still converge.
       std::vector<double> history{result.residual_norm};
       const unsigned int  window = std::max(5u, parameters.max_iterations / 4);
-      const auto          still_converging = [&]() {
+      // The inexact Newton of `Linear tolerance = eisenstat walker`: the
+      // relative residual the direction is solved to, Eisenstat and
+      // Walker's choice 2 (S. C. Eisenstat, H. F. Walker, Choosing the
+      // forcing terms in an inexact Newton method, SIAM J. Sci. Comput.
+      // 17 (1996) 16-32): eta_k = gamma (|r_k| / |r_k-1|)^2, kept at
+      // least gamma eta_k-1^2 where that exceeds 0.1 (no sudden
+      // tightening), at most eta_max, and not below half the nonlinear
+      // tolerance over |r_k| (no solving past what the step needs;
+      // C. T. Kelley, Iterative Methods for Linear and Nonlinear
+      // Equations, SIAM 1995, 6.3). Any CG iterate is a descent
+      // direction of an SPD tangent, so the line search is unchanged.
+      const bool inexact = parameters.forcing == ForcingTerm::eisenstat_walker;
+      const double gamma = 0.9;
+      const double eta_max  = 0.1;
+      double       eta      = 0.;
+      const auto   next_eta = [&]() {
+        const std::size_t k = history.size() - 1;
+        double            e = eta_max;
+        if (k > 0)
+          {
+            const double ratio = history[k] / history[k - 1];
+            e                  = gamma * ratio * ratio;
+            const double keep  = gamma * eta * eta;
+            if (keep > 0.1)
+              e = std::max(e, keep);
+          }
+        e = std::max(e, 0.5 * tolerance / result.residual_norm);
+        return std::min(e, eta_max);
+      };
+      const auto still_converging = [&]() {
         const std::size_t k     = history.size() - 1;
         const std::size_t start = (k > window ? k - window : 0);
         const double      before =
@@ -216,6 +245,8 @@ namespace InvertibleElasticity
             }
           VectorType minus_r(r);
           minus_r *= -1.;
+          if (inexact)
+            eta = next_eta();
           // With an exact tangent that is indefinite here, the step may not
           // descend or the solve may fail: retry once with the projection.
           double      slope = 0.;
@@ -241,7 +272,7 @@ namespace InvertibleElasticity
                       break;
                     }
                   result.linear_iterations +=
-                    problem.solve_jacobian(minus_r, d);
+                    problem.solve_jacobian(minus_r, d, eta);
                   slope = r * d;
                   if (slope < 0)
                     break;
@@ -360,6 +391,7 @@ namespace InvertibleElasticity
                    << "  potential " << format(energy) << "  decrement "
                    << format(-slope) << "  step " << format(alpha)
                    << "  max |du| " << format(increment)
+                   << (inexact ? "  eta " + format(eta) : std::string())
                    << (exact_direction ? "  (exact finish)" : "") << std::endl;
             }
           if (alpha == 1. &&
@@ -449,7 +481,7 @@ namespace InvertibleElasticity
         [&](const VectorType &rhs, VectorType &x, const double) -> int {
         return guard.call([&]() {
           x = 0.;
-          result.linear_iterations += problem.solve_jacobian(rhs, x);
+          result.linear_iterations += problem.solve_jacobian(rhs, x, 0.);
           return 0;
         });
       };

@@ -84,6 +84,18 @@ namespace InvertibleElasticity
                         "step length, largest nodal increment, and whether "
                         "the exact finish gave the direction), before the "
                         "step's own line.");
+      prm.declare_entry(
+        "Linear tolerance",
+        "constant",
+        Patterns::Selection("constant|eisenstat walker"),
+        "newton: the relative residual each Newton direction is solved "
+        "to. constant: Linear solver/Relative tolerance; eisenstat "
+        "walker: an inexact Newton, Eisenstat and Walker's choice 2 "
+        "(0.9 times the square of the last residual ratio, safeguarded, "
+        "at most 0.1 and not below what the nonlinear tolerance needs), "
+        "never tighter than Linear solver/Relative tolerance: far fewer "
+        "CG iterations where the residual falls slowly (contact, "
+        "inversion), the same quadratic finish.");
       prm.leave_subsection();
     }
 
@@ -100,6 +112,12 @@ namespace InvertibleElasticity
                                             {"kinsol",
                                              NonlinearMethod::kinsol}},
                                            "Nonlinear solver/Method");
+        forcing =
+          parse_selection<ForcingTerm>(prm.get("Linear tolerance"),
+                                       {{"constant", ForcingTerm::constant},
+                                        {"eisenstat walker",
+                                         ForcingTerm::eisenstat_walker}},
+                                       "Nonlinear solver/Linear tolerance");
         kinsol_strategy =
           parse_selection<KinsolStrategy>(prm.get("KINSOL strategy"),
                                           {{"newton", KinsolStrategy::newton},

@@ -9,6 +9,7 @@
 
 #include <Epetra_MultiVector.h>
 #include <Teuchos_ParameterList.hpp>
+#include <cmath>
 #include <functional>
 #include <stdexcept>
 
@@ -66,14 +67,15 @@ namespace InvertibleElasticity
       unsigned int                                 n_components = 1;
       bool                                         higher_order = false;
       /// The state of the AMG hierarchy: built at all, built for an
-      /// earlier matrix, not yet used since built; CG iterations of the
-      /// first and of the last solve since.
-      bool         amg_built              = false;
-      bool         stale                  = false;
-      bool         just_built             = false;
-      unsigned int iterations_after_build = 0;
-      unsigned int last_iterations        = 0;
-      unsigned int n_builds               = 0;
+      /// earlier matrix, not yet used since built; CG iterations per
+      /// decade of residual reduction of the first and of the last solve
+      /// since.
+      bool         amg_built        = false;
+      bool         stale            = false;
+      bool         just_built       = false;
+      double       rate_after_build = 0.;
+      double       last_rate        = 0.;
+      unsigned int n_builds         = 0;
     };
 
 
@@ -117,11 +119,18 @@ namespace InvertibleElasticity
 
       // Keep the AMG hierarchy of an earlier tangent while CG needs at most
       // a few more iterations than right after it was built: its set-up
-      // costs several solves (doc/benchmarks.md).
-      const bool reuse = parameters.reuse_preconditioner && data->amg_built &&
-                         data->last_iterations <=
-                           std::max(data->iterations_after_build + 5,
-                                    (3 * data->iterations_after_build) / 2);
+      // costs several solves (doc/benchmarks.md). Counted per decade of
+      // residual reduction, since an inexact Newton asks for different
+      // tolerances: 5 more iterations over the decades of the configured
+      // tolerance, or 50 % more (the iteration counts themselves where
+      // every solve is to the configured tolerance).
+      const double decades =
+        std::max(-std::log10(parameters.relative_tolerance), 1.);
+      const bool reuse =
+        parameters.reuse_preconditioner && data->amg_built &&
+        data->last_rate <= std::max(data->rate_after_build + 5. / decades,
+                                    1.5 * data->rate_after_build) +
+                             1e-12 * data->rate_after_build;
       data->stale = reuse;
       if (reuse)
         return false;
@@ -183,7 +192,9 @@ namespace InvertibleElasticity
 
 
     unsigned int
-    TangentSolver::solve(const TrilinosVector &rhs, TrilinosVector &x)
+    TangentSolver::solve(const TrilinosVector &rhs,
+                         TrilinosVector       &x,
+                         const double          relative_tolerance)
     {
       if (parameters.type == LinearSolverType::direct && data->op.z == nullptr)
         {
@@ -191,8 +202,10 @@ namespace InvertibleElasticity
           return 1;
         }
 
+      const double tolerance =
+        std::max(relative_tolerance, parameters.relative_tolerance);
       SolverControl control(parameters.max_iterations,
-                            parameters.relative_tolerance * rhs.l2_norm(),
+                            tolerance * rhs.l2_norm(),
                             false,
                             false);
       // A reused AMG hierarchy that no longer converges is rebuilt once.
@@ -238,10 +251,12 @@ namespace InvertibleElasticity
               ") did not converge in " + std::to_string(e.last_step) +
               " iterations (residual " + std::to_string(e.last_residual) + ")");
           }
+      const double rate =
+        control.last_step() / std::max(-std::log10(tolerance), 1.);
       if (data->just_built)
-        data->iterations_after_build = control.last_step();
-      data->just_built      = false;
-      data->last_iterations = control.last_step();
+        data->rate_after_build = rate;
+      data->just_built = false;
+      data->last_rate  = rate;
       return control.last_step();
     }
 

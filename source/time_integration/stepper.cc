@@ -197,10 +197,13 @@ namespace InvertibleElasticity
 
     template <int dim>
     unsigned int
-    TangentSystem<dim>::solve(const VectorType &rhs, VectorType &x)
+    TangentSystem<dim>::solve(const VectorType &rhs,
+                              VectorType       &x,
+                              const double      relative_tolerance)
     {
       TimerOutput::Scope scope(parts.timer, "linear solve");
-      const unsigned int iterations = parts.tangent_solver.solve(rhs, x);
+      const unsigned int iterations =
+        parts.tangent_solver.solve(rhs, x, relative_tolerance);
       parts.solid.zero_constraints.set_zero(x);
       return iterations;
     }
@@ -453,9 +456,10 @@ namespace InvertibleElasticity
     template <int dim>
     unsigned int
     IncrementalProblem<dim>::solve_jacobian(const VectorType &rhs,
-                                            VectorType       &x)
+                                            VectorType       &x,
+                                            const double relative_tolerance)
     {
-      return tangent.solve(rhs, x);
+      return tangent.solve(rhs, x, relative_tolerance);
     }
 
 

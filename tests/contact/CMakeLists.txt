@@ -3,7 +3,7 @@
 add_command_tests()
 
 find_program(PYTHON3_EXECUTABLE NAMES python3 HINTS /usr/bin)
-foreach(_check resting thin_plate bounce restart indent adaptive incline squeeze gear scenes)
+foreach(_check resting thin_plate bounce restart indent adaptive incline squeeze inexact gear scenes)
   set(_dir ${CMAKE_CURRENT_BINARY_DIR}/check_${_check})
   file(MAKE_DIRECTORY ${_dir})
   add_test(NAME contact/check_${_check}

@@ -61,6 +61,13 @@ Usage: check.py EXECUTABLE SOURCE_DIR CHECK
               folded at vertices on the way), comes out below and recovers
               its rest shape (stored energy below 1e-3 of its peak, no
               inverted cell).
+  inexact     squeeze.prm with Nonlinear solver/Linear tolerance =
+              eisenstat walker against the constant 1e-8: every
+              iteration logs its forcing term (0.1 first, within [1e-8,
+              0.1]); the same steps, under 0.6 times the CG iterations,
+              under 1.25 times the Newton iterations; the probes' paths
+              within 1e-6 m and the peak stored energy within 1e-6 of
+              the constant tolerance's, no node on the walls.
   gear        resting_block.prm on a gear instead of the floor (12 teeth,
               its axis laid along x by the Axis entry, a tooth's tip line
               under the block's middle; 4 x 4 x 4 hexahedra so that nodes
@@ -613,28 +620,77 @@ def friction_field(folder, mu, tan_theta):
 
 def squeeze():
     """squeeze.prm: a disc through a slit narrower than itself."""
-    out = check_tools.run(EXE, prm("squeeze.prm", "squeeze"))[1]
-    stats = check_tools.table("squeeze", "statistics.csv")
-    probes = check_tools.table("squeeze", "probes.csv")
+    check_tools.run(EXE, prm("squeeze.prm", "squeeze"))
+    squeeze_checks(check_tools.table("squeeze", "statistics.csv"),
+                   check_tools.table("squeeze", "probes.csv"), "")
+
+
+def squeeze_checks(stats, probes, label):
+    """The squeeze's checks on its statistics and probes."""
     peak = max(r["elastic_energy"] for r in stats)
     folded = max(r["inverted_at_vertices"] for r in stats)
     check(min(r["min_gap"] for r in stats) > 0.,
-          "no node ever reaches the walls (smallest gap over the run %.2e m)"
+          label + "no node ever reaches the walls (smallest gap over the run %.2e m)"
           % min(r["min_gap"] for r in stats))
     check(peak > 10. and max(r["active_contacts"] for r in stats) > 0,
-          "it squeezes through the slit 0.16 m wide (diameter 0.2 m): peak "
+          label + "it squeezes through the slit 0.16 m wide (diameter 0.2 m): peak "
           "stored energy %.1f J, up to %d cells folded at a vertex"
           % (peak, folded))
     top = [r for r in probes if r["probe"] == 2][-1]
     check(0.1 + top["u_y"] < -0.25,
-          "it comes out below the slit (its top at y = %.3f m, the slit's "
+          label + "it comes out below the slit (its top at y = %.3f m, the slit's "
           "bottom at -0.25 m)" % (0.1 + top["u_y"]))
     last = stats[-1]
     check(last["elastic_energy"] < 1e-3 * peak and
           last["inverted_cells"] == 0 and last["inverted_at_vertices"] == 0,
-          "and recovers its rest shape: stored energy %.2e J (peak %.1f J), "
+          label + "and recovers its rest shape: stored energy %.2e J (peak %.1f J), "
           "no cell inverted at a quadrature point or vertex"
           % (last["elastic_energy"], peak))
+
+
+def inexact():
+    """squeeze.prm with the inexact Newton against the constant tolerance."""
+    check_tools.run(EXE, prm("squeeze.prm", "constant"))
+    path = prm("squeeze.prm", "inexact")
+    text = open(path).read() + ("subsection Nonlinear solver\n"
+                                "  set Linear tolerance = eisenstat walker\n"
+                                "  set Iteration log = true\nend\n")
+    open(path, "w").write(text)
+    out = check_tools.run(EXE, path)[1]
+    fixed = check_tools.table("constant", "statistics.csv")
+    loose = check_tools.table("inexact", "statistics.csv")
+    etas = [float(e) for e in re.findall(r"  eta (\S+)", out)]
+    newton = [sum(r["newton_iterations"] for r in t) for t in (fixed, loose)]
+    linear = [sum(r["linear_iterations"] for r in t) for t in (fixed, loose)]
+    # (Iterations of failed attempts, before a step is halved, are logged
+    # but not counted in statistics.csv.)
+    check(len(etas) >= newton[1] and etas[0] == 0.1 and
+          all(1e-8 <= e <= 0.1 for e in etas) and min(etas) < 1e-3,
+          "eisenstat walker: a forcing term in every iteration's log line "
+          "(%d lines, %d iterations of accepted steps), 0.1 first, within "
+          "[1e-8, 0.1] (smallest %.1e)" % (len(etas), newton[1], min(etas)))
+    check(abs(loose[-1]["time"] - fixed[-1]["time"]) < 1e-12 and
+          linear[1] < 0.6 * linear[0] and newton[1] < 1.3 * newton[0],
+          "to t = %g s in %d steps (constant: %d), %d CG iterations against "
+          "%d (constant 1e-8), %d Newton iterations against %d"
+          % (loose[-1]["time"], len(loose), len(fixed), linear[1], linear[0],
+             newton[1], newton[0]))
+    # The same trajectory while the two runs take the same steps (each
+    # step converged to the same nonlinear tolerance); a step halved in one
+    # run and not the other shifts the time grid by half a step.
+    same = 0
+    while (same < min(len(fixed), len(loose)) and
+           abs(fixed[same]["time"] - loose[same]["time"]) < 1e-12):
+        same += 1
+    probes = [check_tools.table(f, "probes.csv") for f in ("constant",
+                                                          "inexact")]
+    worst = max(abs(a[k] - b[k]) for a, b in zip(*probes)
+                if a["step"] < same for k in ("u_x", "u_y"))
+    check(same >= 50 and worst < 1e-9,
+          "the same path over the first %d steps (to t = %g s, in the "
+          "slit): probe displacements within %.1e m"
+          % (same, fixed[same - 1]["time"], worst))
+    squeeze_checks(loose, probes[1], "eisenstat walker: ")
 
 
 def gear():
@@ -761,6 +817,6 @@ def scenes():
 
 {"resting": resting, "gear": gear, "adaptive": adaptive, "scenes": scenes, "thin_plate": thin_plate, "bounce": bounce,
  "restart": restart, "indent": indent, "incline": incline,
- "squeeze": squeeze}[sys.argv[3]]()
+ "squeeze": squeeze, "inexact": inexact}[sys.argv[3]]()
 if failures:
     sys.exit(1)

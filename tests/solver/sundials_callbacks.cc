@@ -75,7 +75,7 @@ namespace
         thrower();
     }
     unsigned int
-    solve_jacobian(const VectorType &rhs, VectorType &x) override
+    solve_jacobian(const VectorType &rhs, VectorType &x, const double) override
     {
       if (where == Throw::in_solve)
         thrower();

@@ -88,7 +88,7 @@ namespace
     /// The tridiagonal Hessian (diagonal, 1/4 off the diagonal), solved by
     /// the Thomas algorithm.
     unsigned int
-    solve_jacobian(const VectorType &rhs, VectorType &x) override
+    solve_jacobian(const VectorType &rhs, VectorType &x, const double) override
     {
       std::vector<double> c(n), d(n);
       const double        off = 0.25;

@@ -131,10 +131,15 @@ namespace InvertibleElasticity
         return false;
       }
 
-      /// Solve tangent * @p x = @p rhs; returns the iteration count and
-      /// throws SolverFailure when the linear solver fails.
+      /// Solve tangent * @p x = @p rhs to the relative residual
+      /// @p relative_tolerance of an iterative solver (0, or below
+      /// `Linear solver/Relative tolerance`: that one); returns the
+      /// iteration count and throws SolverFailure when the linear solver
+      /// fails.
       virtual unsigned int
-      solve_jacobian(const VectorType &rhs, VectorType &x) = 0;
+      solve_jacobian(const VectorType &rhs,
+                     VectorType       &x,
+                     const double      relative_tolerance) = 0;
     };
 
     /// The outcome of one nonlinear solve (one load step).

@@ -28,6 +28,17 @@ namespace InvertibleElasticity
       linesearch
     };
 
+    /// `Nonlinear solver/Linear tolerance`: how accurately the energy
+    /// Newton asks for each Newton direction.
+    enum class ForcingTerm
+    {
+      /// Always `Linear solver/Relative tolerance`.
+      constant,
+      /// Eisenstat and Walker's choice 2 (SIAM J. Sci. Comput. 17, 1996):
+      /// loose while the residual falls slowly, tight near the solution.
+      eisenstat_walker
+    };
+
     /// `subsection Nonlinear solver`.
     struct NonlinearSolverParameters
     {
@@ -48,6 +59,8 @@ namespace InvertibleElasticity
       /// `Continue while converging`: the energy Newton goes on past
       /// max_iterations (up to 10 times) while the residual keeps falling.
       bool continue_while_converging = true;
+      /// `Linear tolerance` (newton only).
+      ForcingTerm forcing = ForcingTerm::constant;
       /// Declare the entries of `subsection Nonlinear solver`.
       static void
       declare_parameters(ParameterHandler &prm);

@@ -38,7 +38,9 @@ namespace InvertibleElasticity
        * none). With `Reuse preconditioner`, an AMG hierarchy built for an
        * earlier matrix is kept while CG needs at most max(5, 50 %) more
        * iterations than right after it was built (and rebuilt when a solve
-       * with it fails). Returns whether it was (re)built.
+       * with it fails); counted per decade of residual reduction when the
+       * solves' tolerances differ (an inexact Newton).
+       * Returns whether it was (re)built.
        */
       bool
       initialize(
@@ -54,11 +56,15 @@ namespace InvertibleElasticity
       unsigned int
       n_preconditioner_builds() const;
 
-      /// Solve; returns the iterations (1 for a direct solve). Throws
-      /// SolverFailure when the iterative solver does not converge.
+      /// Solve; an iterative solver to the relative residual
+      /// max(@p relative_tolerance, `Relative tolerance`) (an inexact
+      /// Newton asks for less than the configured accuracy). Returns the
+      /// iterations (1 for a direct solve). Throws SolverFailure when the
+      /// iterative solver does not converge.
       unsigned int
       solve(const TrilinosWrappers::MPI::Vector &rhs,
-            TrilinosWrappers::MPI::Vector       &x);
+            TrilinosWrappers::MPI::Vector       &x,
+            const double                         relative_tolerance = 0.);
 
     private:
       void

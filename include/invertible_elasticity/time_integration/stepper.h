@@ -80,10 +80,14 @@ namespace InvertibleElasticity
             const bool                     projected,
             const bool                     exact = false);
 
-      /// Solve with the last set-up tangent; zero on constrained DoFs.
-      /// Throws SolverFailure when the linear solver fails.
+      /// Solve with the last set-up tangent (an iterative solver to the
+      /// relative residual @p relative_tolerance, at least as tight as
+      /// the configured one); zero on constrained DoFs. Throws
+      /// SolverFailure when the linear solver fails.
       unsigned int
-      solve(const VectorType &rhs, VectorType &x);
+      solve(const VectorType &rhs,
+            VectorType       &x,
+            const double      relative_tolerance = 0.);
 
       /// Hand the assembled @p matrix (the predictor's) to the solver at
       /// the state @p u.
@@ -180,7 +184,9 @@ namespace InvertibleElasticity
       bool
       set_exact_tangent(const bool exact) override;
       unsigned int
-      solve_jacobian(const VectorType &rhs, VectorType &x) override;
+      solve_jacobian(const VectorType &rhs,
+                     VectorType       &x,
+                     const double      relative_tolerance) override;
 
       /// Newton iterations that used the projected tangent.
       unsigned int n_projected_tangents = 0;
