@@ -83,6 +83,15 @@ check_scene_environment() {
          exit 2 ;;
     esac
   done
+  case "${SCENE_CHECKPOINT:-0}" in
+    *[!0-9]* | 0?*) echo "$name: SCENE_CHECKPOINT: '$SCENE_CHECKPOINT' is not a number of steps (0: no checkpoints)" >&2
+       exit 2 ;;
+  esac
+  case "${SCENE_RESUME:-0}" in
+    0 | 1) ;;
+    *) echo "$name: SCENE_RESUME: '$SCENE_RESUME' is neither 0 nor 1" >&2
+       exit 2 ;;
+  esac
 }
 
 # run_scene NAME PRM GEO CAMERA: a contact scene of the paper (scripts/
@@ -90,7 +99,10 @@ check_scene_environment() {
 # parameter_files/experiments) with its Gmsh script GEO copied next to it,
 # run on tetrahedra and on hexahedra (Geometry/Script cell type), serial
 # and on 2 MPI ranks (SCENE_RANKS="1" runs serial only, SCENE_MESHES="tet"
-# tetrahedra only, "hex" hexahedra only); a table of the
+# tetrahedra only, "hex" hexahedra only; SCENE_CHECKPOINT=N writes a
+# checkpoint every N steps, SCENE_RESUME=1 continues a run whose
+# VARIANT.partial/checkpoint exists with --restart instead of starting it
+# afresh, its wall time the sum over the attempts); a table of the
 # runs (NAME_runs.md); with ParaView's pvbatch (and xvfb-run where there
 # is no display) the frames of the serial runs (scripts/render_scene.py,
 # CAMERA as there), a picture of 4 of them per mesh (NAME.png) and an
@@ -117,17 +129,26 @@ run_scene() {
       sed -e "s|^\( *set Mesh file *=\).*|\1 $geo|" \
           -e "s|^\( *set Script cell type *=\).*|\1 $cells|" \
           -e "s|^\( *set Output folder *=\).*|\1 $variant|" \
+          -e "s|^\( *set Output interval *=.*\)|\1\n  set Checkpoint interval = ${SCENE_CHECKPOINT:-0}|" \
           "$top/parameter_files/experiments/$prm" > "$variant.prm"
-      rm -rf "$variant" "$variant.partial"
+      local restart=()
+      if [ "${SCENE_RESUME:-0}" = 1 ] && [ -f "$variant.partial/checkpoint/header.txt" ]; then
+        restart=(--restart "$variant.partial")
+        echo "$variant: resuming from $(grep '^step' "$variant.partial/checkpoint/header.txt")"
+      else
+        rm -rf "$variant" "$variant.partial" "$variant.time" "$variant.log"
+      fi
       status=0
       if [ "$ranks" = 1 ]; then
-        /usr/bin/time -f "%e" -o "$variant.time" "$exe" "$variant.prm" > "$variant.log" 2>&1 || status=$?
+        /usr/bin/time -a -f "%e" -o "$variant.time" "$exe" "${restart[@]}" "$variant.prm" >> "$variant.log" 2>&1 || status=$?
       else
-        /usr/bin/time -f "%e" -o "$variant.time" \
-          mpirun -np "$ranks" "$exe" "$variant.prm" > "$variant.log" 2>&1 || status=$?
+        /usr/bin/time -a -f "%e" -o "$variant.time" \
+          mpirun -np "$ranks" "$exe" "${restart[@]}" "$variant.prm" >> "$variant.log" 2>&1 || status=$?
       fi
-      echo "$variant $status $(tail -1 "$variant.time")" >> runs.txt
-      echo "$variant: exit $status, $(tail -1 "$variant.time") s"
+      local wall
+      wall=$(awk '{ s += $1 } END { printf "%.2f", s }' "$variant.time")
+      echo "$variant $status $wall" >> runs.txt
+      echo "$variant: exit $status, $wall s"
     done
   done
   /usr/bin/python3 - "$name" <<'PY'

@@ -11,12 +11,19 @@ Usage: check_scripts.py BUILD_DIR CHECK
   options the figure scripts refuse an unknown option and a second folder
           with exit 2 and one line, creating no folder; the scene scripts
           (figure9-11) refuse a SCENE_MESHES word other than tet and hex
-          and a SCENE_RANKS word that is no positive integer the same way
+          and a SCENE_RANKS word that is no positive integer the same way,
+          and a SCENE_CHECKPOINT that is no number of steps or a
+          SCENE_RESUME other than 0 and 1
   study   scripts/robustness_study with BUILD_DIR relative to its working
           folder (no --exe) and OUTPUT_FOLDER 'out #1/with space': its one
           case finds its results (status 0 and a shape error: with the
           output path written into the case's parameter file, the '#' cut
           it and the results went elsewhere)
+  scene   scripts/figure9 with a stand-in program: SCENE_CHECKPOINT=7
+          puts Checkpoint interval = 7 into the run's parameter file;
+          with SCENE_RESUME=1 a run whose VARIANT.partial/checkpoint exists
+          is continued with --restart VARIANT.partial (both attempts' wall
+          times kept); without it the .partial folder is removed first
   figure1 scripts/figure1 with a relative BUILD_DIR into 'fig #1 out':
           the three pictures (about 10 s)
   figure3 scripts/figure3 and figure7 with a relative BUILD_DIR pointing to
@@ -56,7 +63,8 @@ def relative_build(cwd):
 
 # Each script and what its --help must name.
 FIGURE = ["OUTPUT_FOLDER", "--help", "BUILD_DIR"]
-SCENE = FIGURE + ["SCENE_RANKS", "SCENE_MESHES"]
+SCENE = FIGURE + ["SCENE_RANKS", "SCENE_MESHES", "SCENE_CHECKPOINT",
+                  "SCENE_RESUME"]
 HELP = {
     "setup": ["--help", "BUILD_DIR", "BUILD_TYPE"],
     "run": ["ARGUMENTS", "--help", "BUILD_DIR", "BUILD_TYPE", "MPI_RANKS"],
@@ -117,7 +125,10 @@ def scene_environment_check():
     for name in ("figure9", "figure10", "figure11"):
         for variable, value in (("SCENE_MESHES", "tet cube"),
                                 ("SCENE_RANKS", "1 0"),
-                                ("SCENE_RANKS", "two")):
+                                ("SCENE_RANKS", "two"),
+                                ("SCENE_CHECKPOINT", "ten"),
+                                ("SCENE_CHECKPOINT", "-5"),
+                                ("SCENE_RESUME", "yes")):
             with tempfile.TemporaryDirectory() as cwd:
                 result = run([script(name), "out"], cwd,
                              env={variable: value})
@@ -202,8 +213,70 @@ def figure3_check():
                   % (name, output, runs))
 
 
+SCENE_STAND_IN = r'''#!/usr/bin/python3
+import os, re, sys
+prm = sys.argv[-1]
+text = open(prm).read()
+interval = re.findall(r"(?m)^\s*set Checkpoint interval\s*=(.*)$", text)
+folder = re.findall(r"(?m)^\s*set Output folder\s*=(.*)$", text)[0].strip()
+with open(os.environ["STAND_IN_LOG"], "a") as f:
+    f.write("%s|%s|%s\n" % (" ".join(sys.argv[1:]), ",".join(
+        i.strip() for i in interval), os.path.isdir(folder + ".partial")))
+'''
+
+
+def scene_check():
+    """SCENE_CHECKPOINT and SCENE_RESUME of scripts/figure9 with a stand-in
+    program that records its arguments, the parameter file's Checkpoint
+    interval and whether the run's .partial folder exists."""
+    with tempfile.TemporaryDirectory() as cwd:
+        build = os.path.join(cwd, "build")
+        os.makedirs(build)
+        exe = os.path.join(build, "invertible-elasticity")
+        with open(exe, "w") as f:
+            f.write(SCENE_STAND_IN)
+        os.chmod(exe, 0o755)
+        log = os.path.join(cwd, "runs.log")
+        env = {"BUILD_DIR": "build", "STAND_IN_LOG": log,
+               "SCENE_MESHES": "tet", "SCENE_RANKS": "1",
+               "SCENE_CHECKPOINT": "7"}
+
+        def runs():
+            return [l.split("|") for l in open(log).read().splitlines()]
+
+        variant = os.path.join(cwd, "out", "figure9_tet_np1")
+        run([script("figure9"), "out"], cwd, env=env)
+        first = runs()
+        check(len(first) == 1 and first[0][0] == "figure9_tet_np1.prm" and
+              first[0][1] == "7" and first[0][2] == "False",
+              "SCENE_CHECKPOINT=7: one fresh run with Checkpoint interval = "
+              "7 (%s)" % first)
+        # A run killed after its checkpoint at step 14.
+        os.makedirs(variant + ".partial/checkpoint")
+        with open(variant + ".partial/checkpoint/header.txt", "w") as f:
+            f.write("step 14\n")
+        result = run([script("figure9"), "out"], cwd,
+                     env=dict(env, SCENE_RESUME="1"))
+        second = runs()[1:]
+        times = open(variant + ".time").read().split()
+        check(len(second) == 1 and second[0][0] ==
+              "--restart figure9_tet_np1.partial figure9_tet_np1.prm" and
+              second[0][2] == "True" and "resuming from step 14" in
+              result.stdout and len(times) == 2,
+              "SCENE_RESUME=1: continued with --restart from the .partial "
+              "folder (%s), both attempts' times kept (%s)" % (second, times))
+        run([script("figure9"), "out"], cwd, env=env)
+        third = runs()[2:]
+        check(len(third) == 1 and third[0][0] == "figure9_tet_np1.prm" and
+              third[0][2] == "False" and
+              len(open(variant + ".time").read().split()) == 1,
+              "without SCENE_RESUME: the .partial folder removed, a fresh "
+              "run (%s)" % third)
+
+
 CHECKS = {"help": help_check, "options": options_check, "study": study_check,
-          "figure1": figure1_check, "figure3": figure3_check}
+          "figure1": figure1_check, "figure3": figure3_check,
+          "scene": scene_check}
 if len(sys.argv) != 3 or sys.argv[2] not in CHECKS:
     sys.exit(__doc__)
 CHECKS[sys.argv[2]]()
