@@ -76,6 +76,17 @@ namespace InvertibleElasticity
       double       rate_after_build = 0.;
       double       last_rate        = 0.;
       unsigned int n_builds         = 0;
+
+      /// The largest CG iterations per decade of residual reduction at
+      /// which a kept hierarchy still counts as good (@p decades: those of
+      /// the configured tolerance).
+      double
+      reuse_limit(const double decades) const
+      {
+        return std::max(rate_after_build + 5. / decades,
+                        1.5 * rate_after_build) +
+               1e-12 * rate_after_build;
+      }
     };
 
 
@@ -123,14 +134,15 @@ namespace InvertibleElasticity
       // residual reduction, since an inexact Newton asks for different
       // tolerances: 5 more iterations over the decades of the configured
       // tolerance, or 50 % more (the iteration counts themselves where
-      // every solve is to the configured tolerance).
+      // every solve is to the configured tolerance). solve() cuts a kept
+      // hierarchy's iterations off at that limit and rebuilds it (contact
+      // squeezes, where the tangent changes from one Newton iteration to
+      // the next: a kept hierarchy needed 15 times the iterations of a
+      // fresh one, doc/benchmarks.md).
       const double decades =
         std::max(-std::log10(parameters.relative_tolerance), 1.);
-      const bool reuse =
-        parameters.reuse_preconditioner && data->amg_built &&
-        data->last_rate <= std::max(data->rate_after_build + 5. / decades,
-                                    1.5 * data->rate_after_build) +
-                             1e-12 * data->rate_after_build;
+      const bool reuse = parameters.reuse_preconditioner && data->amg_built &&
+                         data->last_rate <= data->reuse_limit(decades);
       data->stale = reuse;
       if (reuse)
         return false;
@@ -204,16 +216,31 @@ namespace InvertibleElasticity
 
       const double tolerance =
         std::max(relative_tolerance, parameters.relative_tolerance);
+      const double  decades = std::max(-std::log10(tolerance), 1.);
       SolverControl control(parameters.max_iterations,
                             tolerance * rhs.l2_norm(),
                             false,
                             false);
+      // A kept hierarchy gets as many CG iterations as it may take and
+      // still be kept (initialize()); past them it is rebuilt at once.
+      if (data->stale)
+        {
+          const double configured =
+            std::max(-std::log10(parameters.relative_tolerance), 1.);
+          control.set_max_steps(static_cast<unsigned int>(std::min(
+            static_cast<double>(parameters.max_iterations),
+            std::max(1.,
+                     std::floor(data->reuse_limit(configured) * decades)))));
+        }
       // A reused AMG hierarchy that no longer converges is rebuilt once.
       for (unsigned int attempt = 0;; ++attempt)
         try
           {
             if (attempt > 0)
-              x = 0.;
+              {
+                x = 0.;
+                control.set_max_steps(parameters.max_iterations);
+              }
             if (parameters.type == LinearSolverType::direct)
               {
                 // GMRES, not CG: the IFE tangent is not the Jacobian
@@ -251,8 +278,7 @@ namespace InvertibleElasticity
               ") did not converge in " + std::to_string(e.last_step) +
               " iterations (residual " + std::to_string(e.last_residual) + ")");
           }
-      const double rate =
-        control.last_step() / std::max(-std::log10(tolerance), 1.);
+      const double rate = control.last_step() / decades;
       if (data->just_built)
         data->rate_after_build = rate;
       data->just_built = false;

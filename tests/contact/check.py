@@ -64,10 +64,13 @@ Usage: check.py EXECUTABLE SOURCE_DIR CHECK
   inexact     squeeze.prm with Nonlinear solver/Linear tolerance =
               eisenstat walker against the constant 1e-8: every
               iteration logs its forcing term (0.1 first, within [1e-8,
-              0.1]); the same steps, under 0.6 times the CG iterations,
-              under 1.25 times the Newton iterations; the probes' paths
-              within 1e-6 m and the peak stored energy within 1e-6 of
-              the constant tolerance's, no node on the walls.
+              0.1]); under 1.3 times the Newton iterations; the probes'
+              paths within 1e-9 m while both runs take the same steps;
+              it squeezes through, comes out and recovers as in squeeze.
+              Fig. 10 on hexahedra to t = 0.01 s with a fresh AMG
+              hierarchy for every tangent: under 0.6 times the CG
+              iterations of the constant tolerance, at most 4 more Newton
+              iterations, the same energy (1e-8).
   gear        resting_block.prm on a gear instead of the floor (12 teeth,
               its axis laid along x by the Axis entry, a tooth's tip line
               under the block's middle; 4 x 4 x 4 hexahedra so that nodes
@@ -649,19 +652,18 @@ def squeeze_checks(stats, probes, label):
 
 
 def inexact():
-    """squeeze.prm with the inexact Newton against the constant tolerance."""
+    """The inexact Newton against the constant tolerance: squeeze.prm, and
+    the first steps of Fig. 10 on hexahedra."""
     check_tools.run(EXE, prm("squeeze.prm", "constant"))
     path = prm("squeeze.prm", "inexact")
-    text = open(path).read() + ("subsection Nonlinear solver\n"
-                                "  set Linear tolerance = eisenstat walker\n"
-                                "  set Iteration log = true\nend\n")
-    open(path, "w").write(text)
+    open(path, "a").write("subsection Nonlinear solver\n"
+                          "  set Linear tolerance = eisenstat walker\n"
+                          "  set Iteration log = true\nend\n")
     out = check_tools.run(EXE, path)[1]
     fixed = check_tools.table("constant", "statistics.csv")
     loose = check_tools.table("inexact", "statistics.csv")
     etas = [float(e) for e in re.findall(r"  eta (\S+)", out)]
     newton = [sum(r["newton_iterations"] for r in t) for t in (fixed, loose)]
-    linear = [sum(r["linear_iterations"] for r in t) for t in (fixed, loose)]
     # (Iterations of failed attempts, before a step is halved, are logged
     # but not counted in statistics.csv.)
     check(len(etas) >= newton[1] and etas[0] == 0.1 and
@@ -670,11 +672,10 @@ def inexact():
           "(%d lines, %d iterations of accepted steps), 0.1 first, within "
           "[1e-8, 0.1] (smallest %.1e)" % (len(etas), newton[1], min(etas)))
     check(abs(loose[-1]["time"] - fixed[-1]["time"]) < 1e-12 and
-          linear[1] < 0.6 * linear[0] and newton[1] < 1.3 * newton[0],
-          "to t = %g s in %d steps (constant: %d), %d CG iterations against "
-          "%d (constant 1e-8), %d Newton iterations against %d"
-          % (loose[-1]["time"], len(loose), len(fixed), linear[1], linear[0],
-             newton[1], newton[0]))
+          newton[1] < 1.3 * newton[0],
+          "the squeeze to t = %g s in %d steps (constant: %d), %d Newton "
+          "iterations against %d" % (loose[-1]["time"], len(loose),
+                                     len(fixed), newton[1], newton[0]))
     # The same trajectory while the two runs take the same steps (each
     # step converged to the same nonlinear tolerance); a step halved in one
     # run and not the other shifts the time grid by half a step.
@@ -691,6 +692,38 @@ def inexact():
           "slit): probe displacements within %.1e m"
           % (same, fixed[same - 1]["time"], worst))
     squeeze_checks(loose, probes[1], "eisenstat walker: ")
+
+    # CG iterations: the 2D squeeze's AMG solves in one iteration; Fig. 10
+    # on hexahedra (20349 DoFs) over its first 4 steps, a fresh hierarchy
+    # for every tangent so that the counts measure the forcing terms alone.
+    experiments = os.path.join(SOURCE, "..", "..", "parameter_files",
+                               "experiments")
+    shutil.copy(os.path.join(experiments, "fig10_character.geo"),
+                "fig10_character.geo")
+    totals = {}
+    for forcing in ("constant", "eisenstat walker"):
+        folder = "fig10_" + forcing.split()[0]
+        path = check_tools.make_prm(
+            os.path.join(experiments,
+                         "fig10_gears_character_neo_hookean_c2.prm"), folder,
+            Mesh_file="fig10_character.geo",
+            Script_cell_type="tensor product", End_time=0.01,
+            Output_interval=1000, Linear_tolerance=forcing)
+        open(path, "a").write("subsection Linear solver\n"
+                              "  set Reuse preconditioner = false\nend\n")
+        check_tools.run(EXE, path)
+        totals[forcing] = check_tools.table(folder, "statistics.csv")
+    fixed, loose = totals["constant"], totals["eisenstat walker"]
+    linear = [sum(r["linear_iterations"] for r in t) for t in (fixed, loose)]
+    newton = [sum(r["newton_iterations"] for r in t) for t in (fixed, loose)]
+    energy = [t[-1]["elastic_energy"] + t[-1]["kinetic_energy"]
+              for t in (fixed, loose)]
+    check(linear[1] < 0.6 * linear[0] and newton[1] <= newton[0] + 4 and
+          abs(energy[1] - energy[0]) < 1e-8 * abs(energy[0]),
+          "Fig. 10 on hexahedra to t = 0.01 s: %d CG iterations against %d, "
+          "%d Newton iterations against %d, the same energy (%.10e J, "
+          "%.10e J)" % (linear[1], linear[0], newton[1], newton[0],
+                        energy[1], energy[0]))
 
 
 def gear():

@@ -37,9 +37,10 @@ namespace InvertibleElasticity
        * @p low_rank_coefficient describe the term \f$c\,ZZ^T\f$ (empty:
        * none). With `Reuse preconditioner`, an AMG hierarchy built for an
        * earlier matrix is kept while CG needs at most max(5, 50 %) more
-       * iterations than right after it was built (and rebuilt when a solve
-       * with it fails); counted per decade of residual reduction when the
-       * solves' tolerances differ (an inexact Newton).
+       * iterations than right after it was built, counted per decade of
+       * residual reduction when the solves' tolerances differ (an inexact
+       * Newton); a solve with a kept hierarchy stops at that limit, and the
+       * hierarchy is rebuilt and the solve repeated.
        * Returns whether it was (re)built.
        */
       bool
