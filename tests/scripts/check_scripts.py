@@ -190,14 +190,19 @@ sys.exit(0 if ok else 1)
 '''
 
 
+def write_stand_in(cwd, folder, text):
+    """CWD/FOLDER/invertible-elasticity, an executable with TEXT."""
+    build = os.path.join(cwd, folder)
+    os.makedirs(build)
+    exe = os.path.join(build, "invertible-elasticity")
+    with open(exe, "w") as f:
+        f.write(text)
+    os.chmod(exe, 0o755)
+
+
 def figure3_check():
     with tempfile.TemporaryDirectory() as cwd:
-        build = os.path.join(cwd, "stand in build")
-        os.makedirs(build)
-        exe = os.path.join(build, "invertible-elasticity")
-        with open(exe, "w") as f:
-            f.write(STAND_IN)
-        os.chmod(exe, 0o755)
+        write_stand_in(cwd, "stand in build", STAND_IN)
         for name in ("figure3", "figure7"):
             log = os.path.join(cwd, name + ".log")
             output = "fig #3 out"
@@ -230,12 +235,7 @@ def scene_check():
     program that records its arguments, the parameter file's Checkpoint
     interval and whether the run's .partial folder exists."""
     with tempfile.TemporaryDirectory() as cwd:
-        build = os.path.join(cwd, "build")
-        os.makedirs(build)
-        exe = os.path.join(build, "invertible-elasticity")
-        with open(exe, "w") as f:
-            f.write(SCENE_STAND_IN)
-        os.chmod(exe, 0o755)
+        write_stand_in(cwd, "build", SCENE_STAND_IN)
         log = os.path.join(cwd, "runs.log")
         env = {"BUILD_DIR": "build", "STAND_IN_LOG": log,
                "SCENE_MESHES": "tet", "SCENE_RANKS": "1",
