@@ -51,6 +51,14 @@ namespace InvertibleElasticity
           solver->solve(dst, src);
         }
       };
+
+      /// The decades of residual reduction a relative tolerance asks for
+      /// (at least one).
+      double
+      decades_of(const double tolerance)
+      {
+        return std::max(-std::log10(tolerance), 1.);
+      }
     } // namespace
 
 
@@ -68,22 +76,20 @@ namespace InvertibleElasticity
       bool                                         higher_order = false;
       /// The state of the AMG hierarchy: built at all, built for an
       /// earlier matrix, not yet used since built; CG iterations per
-      /// decade of residual reduction of the first and of the last solve
-      /// since.
+      /// decade of residual reduction of the first solve since.
       bool         amg_built        = false;
       bool         stale            = false;
       bool         just_built       = false;
       double       rate_after_build = 0.;
-      double       last_rate        = 0.;
       unsigned int n_builds         = 0;
 
       /// The largest CG iterations per decade of residual reduction at
-      /// which a kept hierarchy still counts as good (@p decades: those of
-      /// the configured tolerance).
+      /// which a kept hierarchy still counts as good (@p configured: the
+      /// decades of the configured tolerance).
       double
-      reuse_limit(const double decades) const
+      reuse_limit(const double configured) const
       {
-        return std::max(rate_after_build + 5. / decades,
+        return std::max(rate_after_build + 5. / configured,
                         1.5 * rate_after_build) +
                1e-12 * rate_after_build;
       }
@@ -138,12 +144,10 @@ namespace InvertibleElasticity
       // hierarchy's iterations off at that limit and rebuilds it (contact
       // squeezes, where the tangent changes from one Newton iteration to
       // the next: a kept hierarchy needed 15 times the iterations of a
-      // fresh one, doc/benchmarks.md).
-      const double decades =
-        std::max(-std::log10(parameters.relative_tolerance), 1.);
-      const bool reuse = parameters.reuse_preconditioner && data->amg_built &&
-                         data->last_rate <= data->reuse_limit(decades);
-      data->stale = reuse;
+      // fresh one, doc/benchmarks.md), so a hierarchy that is still there
+      // has met it in its last solve.
+      const bool reuse = parameters.reuse_preconditioner && data->amg_built;
+      data->stale      = reuse;
       if (reuse)
         return false;
       build_preconditioner();
@@ -216,7 +220,7 @@ namespace InvertibleElasticity
 
       const double tolerance =
         std::max(relative_tolerance, parameters.relative_tolerance);
-      const double  decades = std::max(-std::log10(tolerance), 1.);
+      const double  decades = decades_of(tolerance);
       SolverControl control(parameters.max_iterations,
                             tolerance * rhs.l2_norm(),
                             false,
@@ -225,8 +229,7 @@ namespace InvertibleElasticity
       // still be kept (initialize()); past them it is rebuilt at once.
       if (data->stale)
         {
-          const double configured =
-            std::max(-std::log10(parameters.relative_tolerance), 1.);
+          const double configured = decades_of(parameters.relative_tolerance);
           control.set_max_steps(static_cast<unsigned int>(std::min(
             static_cast<double>(parameters.max_iterations),
             std::max(1.,
@@ -282,7 +285,6 @@ namespace InvertibleElasticity
       if (data->just_built)
         data->rate_after_build = rate;
       data->just_built = false;
-      data->last_rate  = rate;
       return control.last_step();
     }
 
