@@ -82,6 +82,28 @@ function(label_tests)
   endforeach()
 endfunction()
 
+# program_tests(): the C++ tests of the current folder (deal_ii_pickup_tests)
+# must not race. deal.II 9.4 builds a test's executable inside the test
+# (run_test.cmake builds its diff target), and NAME.output and
+# NAME.mpirun=2.output are two tests of one executable: under ctest -j2 both
+# linked it at once ("file is empty"). So every test of a C++ program
+# requires the fixture tests/build_programs, which builds all of them before
+# any runs, and the variants of one program hold a lock of its name, so that
+# they never run (nor check their build) at the same time.
+function(program_tests)
+  get_property(_tests DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR} PROPERTY TESTS)
+  foreach(_test ${_tests})
+    if(_test MATCHES "^([^/]+)/([^.]+)(\\.mpirun=[0-9]+)?\\.([a-z]+)$")
+      set(_program ${CMAKE_MATCH_1}.${CMAKE_MATCH_2}.${CMAKE_MATCH_4})
+      if(TARGET ${_program})
+        set_property(GLOBAL APPEND PROPERTY TEST_PROGRAMS ${_program})
+        set_tests_properties(${_test} PROPERTIES
+          FIXTURES_REQUIRED test_programs RESOURCE_LOCK ${_program})
+      endif()
+    endif()
+  endforeach()
+endfunction()
+
 add_subdirectory(kinematics)
 add_subdirectory(material)
 add_subdirectory(driver)
@@ -95,6 +117,22 @@ add_subdirectory(unit)
 add_subdirectory(hostile)
 add_subdirectory(experiments)
 add_subdirectory(scripts)
+
+# The fixture of program_tests(): one build of every C++ test program, on
+# all cores, before the first of them runs.
+get_property(_programs GLOBAL PROPERTY TEST_PROGRAMS)
+list(REMOVE_DUPLICATES _programs)
+include(ProcessorCount)
+ProcessorCount(_cores)
+if(_cores LESS 1)
+  set(_cores 1)
+endif()
+add_test(NAME tests/build_programs
+  COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} -j ${_cores}
+    --target ${_programs})
+set_tests_properties(tests/build_programs PROPERTIES
+  FIXTURES_SETUP test_programs LABELS build TIMEOUT 1800
+  PROCESSORS ${_cores})
 
 # Formatting: every C++ file must be as clang-format (with .clang-format)
 # leaves it.

@@ -1,3 +1,4 @@
 deal_ii_pickup_tests()
 
+program_tests()
 label_tests()

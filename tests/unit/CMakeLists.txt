@@ -10,4 +10,5 @@ foreach(_test ${_tests})
   endif()
 endforeach()
 
+program_tests()
 label_tests()
