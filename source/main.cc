@@ -137,14 +137,14 @@ main(int argc, char **argv)
     {
       if (root)
         std::cerr << "invertible-elasticity: internal error: "
-                  << single_line_message(e) << std::endl;
+                  << printable(single_line_message(e)) << std::endl;
       return 3;
     }
   catch (const std::exception &e)
     {
       if (root)
-        std::cerr << "invertible-elasticity: internal error: " << e.what()
-                  << std::endl;
+        std::cerr << "invertible-elasticity: internal error: "
+                  << printable(e.what()) << std::endl;
       return 3;
     }
   catch (...)

@@ -34,6 +34,64 @@ namespace InvertibleElasticity
 
 
 
+  std::string
+  printable(const std::string &text)
+  {
+    std::string result;
+    const auto  byte = [&](const std::size_t i) {
+      return static_cast<unsigned char>(text[i]);
+    };
+    const auto quote = [&](const unsigned char c) {
+      static const char digits[] = "0123456789abcdef";
+      result += "\\x";
+      result += digits[c >> 4];
+      result += digits[c & 15];
+    };
+    for (std::size_t i = 0; i < text.size();)
+      {
+        const unsigned char c = byte(i);
+        if (c < 0x20 || c == 0x7f)
+          {
+            quote(c);
+            ++i;
+            continue;
+          }
+        if (c == '\\' && i + 1 < text.size() && text[i + 1] == 'x')
+          {
+            result += "\\\\";
+            ++i;
+            continue;
+          }
+        if (c < 0x80)
+          {
+            result += static_cast<char>(c);
+            ++i;
+            continue;
+          }
+        // A UTF-8 sequence: a lead byte, then 1 to 3 bytes 10xxxxxx
+        // (overlong forms and surrogates are not checked: a terminal
+        // shows them as one replacement character, on the same line).
+        const std::size_t length = (c >= 0xc2 && c <= 0xdf) ? 2 :
+                                   (c >= 0xe0 && c <= 0xef) ? 3 :
+                                   (c >= 0xf0 && c <= 0xf4) ? 4 :
+                                                              0;
+        bool              valid  = length > 0 && i + length <= text.size();
+        for (std::size_t k = 1; valid && k < length; ++k)
+          valid = (byte(i + k) & 0xc0) == 0x80;
+        if (!valid)
+          {
+            quote(c);
+            ++i;
+            continue;
+          }
+        result += text.substr(i, length);
+        i += length;
+      }
+    return result;
+  }
+
+
+
   double
   parse_number(const std::string &text, const std::string &entry)
   {

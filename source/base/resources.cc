@@ -3,29 +3,68 @@
 #include <invertible_elasticity/base/errors.h>
 #include <invertible_elasticity/base/resources.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
+#include <sys/resource.h>
 #include <unistd.h>
 
 namespace InvertibleElasticity
 {
   namespace Resources
   {
+    namespace
+    {
+      double
+      machine_memory()
+      {
+        std::ifstream meminfo("/proc/meminfo");
+        std::string   key;
+        double        kilobytes = 0;
+        std::string   unit;
+        while (meminfo >> key >> kilobytes >> unit)
+          if (key == "MemAvailable:")
+            return kilobytes * 1024.;
+        return static_cast<double>(sysconf(_SC_AVPHYS_PAGES)) *
+               static_cast<double>(sysconf(_SC_PAGESIZE));
+      }
+
+      /// What RLIMIT_AS leaves above the process's mapped pages (infinite
+      /// without a limit).
+      double
+      address_space_left()
+      {
+        rlimit limit{};
+        if (getrlimit(RLIMIT_AS, &limit) != 0 ||
+            limit.rlim_cur == RLIM_INFINITY)
+          return std::numeric_limits<double>::infinity();
+        std::ifstream statm("/proc/self/statm");
+        double        pages = 0;
+        statm >> pages;
+        const double mapped =
+          pages * static_cast<double>(sysconf(_SC_PAGESIZE));
+        return std::max(0., static_cast<double>(limit.rlim_cur) - mapped);
+      }
+    } // namespace
+
+
+
     double
     available_memory()
     {
-      std::ifstream meminfo("/proc/meminfo");
-      std::string   key;
-      double        kilobytes = 0;
-      std::string   unit;
-      while (meminfo >> key >> kilobytes >> unit)
-        if (key == "MemAvailable:")
-          return kilobytes * 1024.;
-      return static_cast<double>(sysconf(_SC_AVPHYS_PAGES)) *
-             static_cast<double>(sysconf(_SC_PAGESIZE));
+      return std::min(machine_memory(), address_space_left());
+    }
+
+
+
+    bool
+    memory_limited_by_address_space()
+    {
+      return address_space_left() < machine_memory();
     }
 
 
@@ -86,9 +125,12 @@ namespace InvertibleElasticity
     {
       const double available = available_memory();
       if (!(bytes <= available))
-        throw InputError(what + " would need about " + format_bytes(bytes) +
-                         " of memory; this machine has " +
-                         format_bytes(available) + " available.");
+        throw InputError(
+          what + " would need about " + format_bytes(bytes) + " of memory; " +
+          (memory_limited_by_address_space() ?
+             "the process's address-space limit (ulimit -v) leaves " +
+               format_bytes(available) + "." :
+             "this machine has " + format_bytes(available) + " available."));
     }
   } // namespace Resources
 } // namespace InvertibleElasticity

@@ -825,7 +825,7 @@ namespace InvertibleElasticity
                          entry + "the Gmsh script '" + shown +
                            "' would make about " + Resources::format_count(n) +
                            " " + kind + " (estimated from its " + from +
-                           " mesh; " + "Mesh size factor = " +
+                           " mesh; Geometry/Mesh size factor = " +
                            Resources::format_count(size_factor) + ")");
             };
             check_estimate("1D");

@@ -347,6 +347,22 @@ namespace InvertibleElasticity
                              extension + "' of '" + parameters.file +
                              "' (use .msh, .vtk, .inp or a Gmsh geometry "
                              "script .geo).");
+          if (!script && extension == ".msh")
+            {
+              // "$MeshFormat" and "version file-type data-size": file type
+              // 1 is Gmsh's binary form, which GridIn reads as text.
+              std::string first, version;
+              int         file_type = 0;
+              std::getline(file_in, first);
+              file_in >> version >> file_type;
+              if (first.rfind("$MeshFormat", 0) == 0 && file_type == 1)
+                throw InputError("Geometry/Mesh file: '" + parameters.file +
+                                 "' is a binary MSH file (file type 1); "
+                                 "deal.II reads MSH as text: save it with "
+                                 "Mesh.Binary = 0 (gmsh -save -bin 0).");
+              file_in.clear();
+              file_in.seekg(0);
+            }
           GridIn<dim> grid_in(mesh);
           // GridIn's Abaqus reader prints a report with a stack trace to
           // std::cerr before it throws; the error is reported on one line.

@@ -26,12 +26,24 @@ namespace InvertibleElasticity
    * solver/sundials_support.h).
    */
 
+  /// @p text as a terminal shows it on one line: every byte that is not
+  /// printable (a control character, DEL, or a byte above 127 that is no
+  /// part of a valid UTF-8 sequence) written as \xHH, and a backslash as
+  /// \\ where it starts such a quote. For error messages that carry a
+  /// file's bytes (a binary mesh, a damaged header).
+  std::string
+  printable(const std::string &text);
+
   /// The base of the program's exceptions: a one-line message and the exit
   /// status main() ends with.
   class Error : public std::runtime_error
   {
   public:
-    using std::runtime_error::runtime_error;
+    /// The message as printable() leaves it: one line, whatever bytes of
+    /// a file it quotes (a binary mesh's NUL would otherwise end what()).
+    explicit Error(const std::string &message)
+      : std::runtime_error(printable(message))
+    {}
 
     /// The program's exit status for this kind of failure.
     virtual int
@@ -160,6 +172,7 @@ namespace InvertibleElasticity
     std::stringstream captured;
     std::streambuf   *original;
   };
+
 
   /// The "additional information" of a deal.II exception (e.g. a parse
   /// error of ParameterHandler or GridIn) on one line, for an InputError.

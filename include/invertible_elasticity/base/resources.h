@@ -13,10 +13,17 @@ namespace InvertibleElasticity
    */
   namespace Resources
   {
-    /// The memory available to a new allocation, in bytes (MemAvailable of
-    /// /proc/meminfo, else the free physical pages).
+    /// The memory available to a new allocation, in bytes: MemAvailable of
+    /// /proc/meminfo (else the free physical pages), at most what the
+    /// process's address-space limit (ulimit -v, RLIMIT_AS) leaves above
+    /// what it maps already.
     double
     available_memory();
+
+    /// Whether the address-space limit, not the machine's memory, sets
+    /// available_memory().
+    bool
+    memory_limited_by_address_space();
 
     /// The bytes free for an unprivileged user on the file system that
     /// holds @p path (or its nearest existing ancestor folder).
