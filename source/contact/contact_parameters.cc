@@ -275,6 +275,7 @@ namespace InvertibleElasticity
       boundary_ids =
         parse_id_list(prm.get("Boundary ids"), "Contact/Boundary ids");
       obstacles.clear();
+      resolved_defaults.clear();
       for (unsigned int k = 1; k <= n_obstacles; ++k)
         {
           const std::string name = "Contact/Obstacle " + std::to_string(k);
@@ -291,7 +292,10 @@ namespace InvertibleElasticity
           // two.
           if (dim == 2 && o.half_sizes.size() == 3 &&
               prm.get("Half sizes") == "1, 1, 1")
-            o.half_sizes.resize(2);
+            {
+              o.half_sizes.resize(2);
+              resolved_defaults[name + "/Half sizes"] = "1, 1";
+            }
           if (o.half_sizes.size() != dim)
             throw InputError(name + "/Half sizes: needs " +
                              std::to_string(dim) + " values.");
@@ -299,7 +303,10 @@ namespace InvertibleElasticity
           o.tooth_height = prm.get_double("Tooth height");
           o.shape_axis   = parse_list(prm.get("Axis"));
           if (dim == 2 && prm.get("Axis") == "0, 0, 1")
-            o.shape_axis = {0., 1.};
+            {
+              o.shape_axis                      = {0., 1.};
+              resolved_defaults[name + "/Axis"] = "0, 1";
+            }
           if (o.shape_axis.size() != dim)
             throw InputError(name + "/Axis: needs " + std::to_string(dim) +
                              " values.");
@@ -316,7 +323,10 @@ namespace InvertibleElasticity
           }
           o.centre = prm.get("Centre");
           if (dim == 2 && o.centre == "0; 0; 0")
-            o.centre = "0; 0";
+            {
+              o.centre                            = "0; 0";
+              resolved_defaults[name + "/Centre"] = "0; 0";
+            }
           o.axis     = parse_list(prm.get("Rotation axis"));
           o.angle    = prm.get("Rotation angle");
           o.friction = prm.get_double("Friction coefficient");

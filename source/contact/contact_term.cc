@@ -45,6 +45,57 @@ namespace InvertibleElasticity
                   cell, fe.get_unit_support_points()[i]),
                 node_dofs};
       }
+
+      /// Whether @p p lies in the cell with the (current) @p vertices, in
+      /// deal.II's numbering: a simplex directly, a quadrilateral as two
+      /// triangles and a hexahedron as the six tetrahedra about its
+      /// diagonal from vertex 0 to 7 (exact for affine cells; a bilinear
+      /// cell is told apart to the bulge of its faces).
+      template <int dim>
+      bool
+      cell_contains(const std::vector<Point<dim>> &vertices,
+                    const Point<dim>              &p)
+      {
+        std::vector<std::array<unsigned int, dim + 1>> simplices;
+        if (vertices.size() == dim + 1)
+          {
+            std::array<unsigned int, dim + 1> all;
+            for (unsigned int i = 0; i <= dim; ++i)
+              all[i] = i;
+            simplices.push_back(all);
+          }
+        else if constexpr (dim == 2)
+          simplices = {{{0, 1, 3}}, {{0, 3, 2}}};
+        else
+          simplices = {{{0, 1, 3, 7}},
+                       {{0, 1, 5, 7}},
+                       {{0, 4, 5, 7}},
+                       {{0, 2, 3, 7}},
+                       {{0, 2, 6, 7}},
+                       {{0, 4, 6, 7}}};
+        for (const auto &s : simplices)
+          {
+            // p = v0 + A l: barycentric l, inside where all are >= 0.
+            Tensor<2, dim> A;
+            for (unsigned int j = 0; j < dim; ++j)
+              for (unsigned int i = 0; i < dim; ++i)
+                A[i][j] = vertices[s[j + 1]][i] - vertices[s[0]][i];
+            const double volume = determinant(A);
+            if (!(std::abs(volume) > 0.))
+              continue;
+            const Tensor<1, dim> l   = invert(A) * (p - vertices[s[0]]);
+            double               sum = 0.;
+            bool                 in  = true;
+            for (unsigned int i = 0; i < dim; ++i)
+              {
+                in = in && l[i] >= 0.;
+                sum += l[i];
+              }
+            if (in && sum <= 1.)
+              return true;
+          }
+        return false;
+      }
     } // namespace
 
 
@@ -77,6 +128,31 @@ namespace InvertibleElasticity
       const FiniteElement<dim>          &fe = *solid.fe;
       const std::set<types::boundary_id> ids(parameters.boundary_ids.begin(),
                                              parameters.boundary_ids.end());
+      // Every id named must be one of the mesh's (as for Dirichlet): the
+      // boundary ids of the locally owned cells, gathered from all ranks.
+      {
+        std::set<types::boundary_id> local;
+        for (const auto &cell : solid.triangulation->active_cell_iterators())
+          if (cell->is_locally_owned())
+            for (const unsigned int f : cell->face_indices())
+              if (cell->face(f)->at_boundary())
+                local.insert(cell->face(f)->boundary_id());
+        std::set<types::boundary_id> present;
+        for (const auto &part : Utilities::MPI::all_gather(
+               solid.communicator,
+               std::vector<types::boundary_id>(local.begin(), local.end())))
+          present.insert(part.begin(), part.end());
+        for (const auto id : parameters.boundary_ids)
+          if (present.count(id) == 0)
+            {
+              std::string list;
+              for (const auto m : present)
+                list += (list.empty() ? "" : ", ") + std::to_string(m);
+              throw InputError("Contact/Boundary ids: the mesh has no "
+                               "boundary id " +
+                               std::to_string(id) + " (it has " + list + ").");
+            }
+      }
       // The nodes' area weights: HRZ lumping of each touching face's scalar
       // mass matrix (component 0), summed over the locally owned cells and
       // sent to the owners of the DoFs.
@@ -194,6 +270,7 @@ namespace InvertibleElasticity
     template <int dim>
     void
     ContactTerm<dim>::begin_step(const VectorType &u,
+                                 const VectorType &start,
                                  const double      t0,
                                  const double      t1)
     {
@@ -201,32 +278,27 @@ namespace InvertibleElasticity
       check_motions(t1);
       eps = eps_v * (t1 - t0);
       for (unsigned int k = 0; k < obstacles.size(); ++k)
-        {
-          const Placement<dim> p0 = obstacles[k].placement(t0);
-          const Placement<dim> p1 = obstacles[k].placement(t1);
-          // The normals at t0, turned with the obstacle to t1.
-          const Tensor<2, dim> turn = p1.rotation * transpose(p0.rotation);
-          for (unsigned int i = 0; i < nodes.size(); ++i)
-            {
-              const Point<dim> x = position(nodes[i], u);
-              lags[i * obstacles.size() + k] =
-                lag_at(i, k, x, t0, &turn, x, p0, p1);
-            }
-        }
+        for (unsigned int i = 0; i < nodes.size(); ++i)
+          {
+            const Point<dim> x = position(nodes[i], u);
+            lags[i * obstacles.size() + k] =
+              lag_at(i, k, x, t0, position(nodes[i], start), t1, x, t0, t1);
+          }
     }
 
 
 
     template <int dim>
     typename ContactTerm<dim>::Lag
-    ContactTerm<dim>::lag_at(const unsigned int    i,
-                             const unsigned int    k,
-                             const Point<dim>     &x,
-                             const double          t,
-                             const Tensor<2, dim> *normal_turn,
-                             const Point<dim>     &x0,
-                             const Placement<dim> &p0,
-                             const Placement<dim> &p1) const
+    ContactTerm<dim>::lag_at(const unsigned int i,
+                             const unsigned int k,
+                             const Point<dim>  &x,
+                             const double       t,
+                             const Point<dim>  &x_normal,
+                             const double       t_normal,
+                             const Point<dim>  &x0,
+                             const double       t0,
+                             const double       t1) const
     {
       Lag lag;
       if (!(mu[k] > 0.))
@@ -236,13 +308,14 @@ namespace InvertibleElasticity
         return lag;
       lag.lambda =
         -nodes[i].weight * kappa * barrier_derivative(g.value / d_hat);
-      lag.normal = normal_turn ? *normal_turn * g.gradient : g.gradient;
+      const DistanceValue<dim> there = obstacles[k].gap(x_normal, t_normal);
+      lag.normal = there.value > 0. ? there.gradient : g.gradient;
       lag.start  = x0;
-      // The obstacle's displacement of its material point at x0 over the
-      // step.
+      // The obstacle's surface under x0 slides by its velocity times the
+      // step (at the step's middle): not the chord of its material point,
+      // which a turn of 2 pi maps onto itself.
       lag.obstacle_increment =
-        p1.centre + p1.rotation * transpose(p0.rotation) * (x0 - p0.centre) -
-        x0;
+        (t1 - t0) * obstacles[k].velocity(x0, 0.5 * (t0 + t1));
       return lag;
     }
 
@@ -259,25 +332,15 @@ namespace InvertibleElasticity
       check_motions(t1);
       double change = 0., largest = 0.;
       for (unsigned int k = 0; k < obstacles.size(); ++k)
-        {
-          const Placement<dim> p0 = obstacles[k].placement(t0);
-          const Placement<dim> p1 = obstacles[k].placement(t1);
-          for (unsigned int i = 0; i < nodes.size(); ++i)
-            {
-              Lag         &lag = lags[i * obstacles.size() + k];
-              const double old = lag.lambda;
-              lag              = lag_at(i,
-                           k,
-                           position(nodes[i], u1),
-                           t1,
-                           nullptr,
-                           position(nodes[i], u0),
-                           p0,
-                           p1);
-              change           = std::max(change, std::abs(lag.lambda - old));
-              largest          = std::max(largest, std::max(lag.lambda, old));
-            }
-        }
+        for (unsigned int i = 0; i < nodes.size(); ++i)
+          {
+            Lag             &lag = lags[i * obstacles.size() + k];
+            const double     old = lag.lambda;
+            const Point<dim> x1  = position(nodes[i], u1);
+            lag = lag_at(i, k, x1, t1, x1, t1, position(nodes[i], u0), t0, t1);
+            change  = std::max(change, std::abs(lag.lambda - old));
+            largest = std::max(largest, std::max(lag.lambda, old));
+          }
       change  = Utilities::MPI::max(change, solid.communicator);
       largest = Utilities::MPI::max(largest, solid.communicator);
       return largest > 0. ? change / largest : 0.;
@@ -354,34 +417,28 @@ namespace InvertibleElasticity
       double work = 0.;
       for (unsigned int k = 0; k < obstacles.size(); ++k)
         {
-          const Placement<dim> p0   = obstacles[k].placement(t0);
-          const Placement<dim> p1   = obstacles[k].placement(t1);
-          const Tensor<2, dim> turn = p1.rotation * transpose(p0.rotation);
-          const auto           force =
+          if (!obstacles[k].moving())
+            continue;
+          // The barrier's power at (x, t): its force on the body times the
+          // velocity of the obstacle's material point at x.
+          const auto power =
             [&](const Point<dim> &x, const double t, const double stiffness) {
               const DistanceValue<dim> g = obstacles[k].gap(x, t);
               if (!(g.value > 0.) || g.value >= d_hat)
-                return Tensor<1, dim>();
-              return Tensor<1, dim>(
-                -stiffness * barrier_derivative(g.value / d_hat) * g.gradient);
+                return 0.;
+              return -stiffness * barrier_derivative(g.value / d_hat) *
+                     (g.gradient * obstacles[k].velocity(x, t));
             };
           for (const Node &node : nodes)
             {
               const Point<dim> x0 = position(node, u0), x1 = position(node, u1);
-              // The obstacle's displacement over the step of its material
-              // point at x0, and of the one that arrives at x1.
-              const Tensor<1, dim> d0 =
-                p1.centre + turn * (x0 - p0.centre) - x0;
-              const Tensor<1, dim> d1 =
-                x1 - (p0.centre + transpose(turn) * (x1 - p1.centre));
               // At the step's start the force of the kappa the state was
               // solved with: a kappa doubled at the start (Adaptive barrier
               // stiffness, its energy jump booked apart) pushes the body
               // off within the step, so that its force at the start is no
               // trapezoid's end (the balance was off by 3 % of the work).
-              work +=
-                node.weight * 0.5 *
-                (force(x0, t0, start_kappa) * d0 + force(x1, t1, kappa) * d1);
+              work += node.weight * 0.5 * (t1 - t0) *
+                      (power(x0, t0, start_kappa) + power(x1, t1, kappa));
             }
         }
       return Utilities::MPI::sum(work, solid.communicator);
@@ -463,26 +520,33 @@ namespace InvertibleElasticity
       // of the frame's coordinates and the shape's sizes, and must stay
       // well below d_hat for the barrier to see anything but noise.
       for (unsigned int k = 0; k < obstacles.size(); ++k)
-        {
-          // |c|_1 bounds |c| and does not overflow where |c|^2 would.
-          const Point<dim> centre = obstacles[k].placement(0.).centre;
-          double           scale  = obstacles[k].distance().size();
-          for (unsigned int i = 0; i < dim; ++i)
-            scale += std::abs(centre[i]);
-          if (!(1e3 * std::numeric_limits<double>::epsilon() * scale < d_hat))
-            {
-              std::ostringstream text;
-              text << std::scientific << std::setprecision(3)
-                   << "Contact/Obstacle " << k + 1
-                   << ": its sizes and centre (up to " << scale
-                   << " m) are too large for gaps of the Activation "
-                      "distance "
-                   << d_hat
-                   << " m to be resolved in double precision (the gap's "
-                      "round-off must stay below 1e-3 d_hat).";
-              throw InputError(text.str());
-            }
-        }
+        check_placement(k, obstacles[k].placement(0.), 0.);
+    }
+
+
+
+    template <int dim>
+    void
+    ContactTerm<dim>::check_placement(const unsigned int    k,
+                                      const Placement<dim> &p,
+                                      const double          t) const
+    {
+      // |c|_1 bounds |c| and does not overflow where |c|^2 would.
+      double scale = obstacles[k].distance().size();
+      for (unsigned int i = 0; i < dim; ++i)
+        scale += std::abs(p.centre[i]);
+      if (1e3 * std::numeric_limits<double>::epsilon() * scale < d_hat)
+        return;
+      std::ostringstream text;
+      text << std::scientific << std::setprecision(3) << "Contact/Obstacle "
+           << k + 1 << (t == 0. ? "" : "/Centre")
+           << ": its sizes and centre (up to " << scale << " m";
+      if (t != 0.)
+        text << " at t = " << t;
+      text << ") are too large for gaps of the Activation distance " << d_hat
+           << " m to be resolved in double precision (the gap's round-off "
+              "must stay below 1e-3 d_hat).";
+      throw InputError(text.str());
     }
 
 
@@ -672,55 +736,301 @@ namespace InvertibleElasticity
 
 
     template <int dim>
-    unsigned int
-    ContactTerm<dim>::carry(const VectorType &u,
+    typename ContactTerm<dim>::Carry
+    ContactTerm<dim>::carry(const VectorType &u0,
+                            const VectorType &boundary,
                             const double      t0,
                             const double      t1,
                             VectorType       &increment) const
     {
       check_motions(t0);
       check_motions(t1);
-      increment                           = 0.;
-      unsigned int                carried = 0;
-      std::vector<Placement<dim>> before, after;
-      for (const Obstacle<dim> &obstacle : obstacles)
+      increment = 0.;
+      // The box of the contact points (all ranks), for the radius about
+      // each obstacle's frame that its sweep's refinement weighs turns by.
+      Point<dim> lower, upper;
+      for (unsigned int c = 0; c < dim; ++c)
         {
-          before.push_back(obstacle.placement(t0));
-          after.push_back(obstacle.placement(t1));
+          lower[c] = std::numeric_limits<double>::max();
+          upper[c] = -std::numeric_limits<double>::max();
         }
       for (const Node &node : nodes)
         {
-          const Point<dim> x    = position(node, u);
-          unsigned int     pick = numbers::invalid_unsigned_int;
-          double           best = std::numeric_limits<double>::infinity();
-          for (unsigned int k = 0; k < obstacles.size(); ++k)
+          const Point<dim> x = position(node, u0);
+          for (unsigned int c = 0; c < dim; ++c)
             {
-              const double g1 = obstacles[k].gap_value(x, t1);
-              if ((obstacles[k].gap_value(x, t0) < d_hat || !(g1 > 0.)) &&
-                  g1 < best)
-                {
-                  best = g1;
-                  pick = k;
-                }
+              lower[c] = std::min(lower[c], x[c]);
+              upper[c] = std::max(upper[c], x[c]);
             }
-          if (pick == numbers::invalid_unsigned_int)
-            continue;
-          const Point<dim> moved =
-            after[pick].centre +
-            after[pick].rotation *
-              (transpose(before[pick].rotation) * (x - before[pick].centre));
+        }
+      for (unsigned int c = 0; c < dim; ++c)
+        {
+          lower[c] = Utilities::MPI::min(lower[c], solid.communicator);
+          upper[c] = Utilities::MPI::max(upper[c], solid.communicator);
+        }
+      std::vector<ObstacleSweep<dim>> sweeps;
+      for (unsigned int k = 0; k < obstacles.size(); ++k)
+        {
+          const Point<dim> c      = obstacles[k].placement(t0).centre;
+          double           radius = 0.;
+          for (unsigned int c_ = 0; c_ < dim; ++c_)
+            radius +=
+              Utilities::fixed_power<2>(std::max(std::abs(lower[c_] - c[c_]),
+                                                 std::abs(upper[c_] - c[c_])));
+          sweeps.push_back(
+            obstacles[k].sweep(t0, t1, std::sqrt(radius), 1e-3 * d_hat));
+          // Every placement of the step resolves gaps of d_hat (an
+          // obstacle that runs away is named, not followed).
+          for (unsigned int j = 0; j < sweeps[k].times.size(); ++j)
+            check_placement(k, sweeps[k].placements[j], sweeps[k].times[j]);
+        }
+      unsigned int moved = 0;
+      std::string  why;
+      for (const Node &node : nodes)
+        {
+          const Point<dim>      x0 = position(node, u0);
+          std::array<bool, dim> free;
+          Tensor<1, dim>        own;
+          for (unsigned int c = 0; c < dim; ++c)
+            {
+              free[c] = !solid.zero_constraints.is_constrained(node.dofs[c]);
+              own[c] = free[c] ? 0. : boundary[node.dofs[c]] - u0[node.dofs[c]];
+            }
+          Point<dim>  x;
+          std::string failure;
+          if (!sweep_point(x0, own, free, sweeps, t0, t1, x, failure))
+            {
+              if (why.empty())
+                why = failure;
+              continue;
+            }
           bool any = false;
           for (unsigned int c = 0; c < dim; ++c)
-            if (!solid.zero_constraints.is_constrained(node.dofs[c]) &&
-                moved[c] != x[c])
+            if (free[c] && x[c] != x0[c])
               {
-                increment[node.dofs[c]] = moved[c] - x[c];
+                increment[node.dofs[c]] = x[c] - x0[c];
                 any                     = true;
               }
-          carried += any ? 1 : 0;
+          moved += any ? 1 : 0;
         }
       increment.compress(VectorOperation::insert);
-      return Utilities::MPI::sum(carried, solid.communicator);
+      Carry result;
+      result.moved = Utilities::MPI::sum(moved, solid.communicator);
+      for (const std::string &w :
+           Utilities::MPI::all_gather(solid.communicator, why))
+        if (!w.empty())
+          {
+            result.infeasible = w;
+            break;
+          }
+      return result;
+    }
+
+
+
+    template <int dim>
+    bool
+    ContactTerm<dim>::sweep_point(const Point<dim>                      &x0,
+                                  const Tensor<1, dim>                  &own,
+                                  const std::array<bool, dim>           &free,
+                                  const std::vector<ObstacleSweep<dim>> &sweeps,
+                                  const double                           t0,
+                                  const double                           t1,
+                                  Point<dim>                            &x,
+                                  std::string &why) const
+    {
+      const unsigned int n          = obstacles.size();
+      const double       span       = t1 - t0;
+      const double       own_length = own.norm();
+      x                             = x0 + own;
+      const auto describe           = [&](const Point<dim> &p, const double t) {
+        std::ostringstream text;
+        text << std::setprecision(6) << "(";
+        for (unsigned int c = 0; c < dim; ++c)
+          text << (c > 0 ? ", " : "") << p[c];
+        text << ") at t = " << t;
+        return text.str();
+      };
+      // The level each obstacle keeps the point at, whether the point
+      // follows it both ways, and whether any can reach it in the step.
+      std::vector<double> level(n);
+      std::vector<bool>   follow(n);
+      bool                near = false;
+      for (unsigned int k = 0; k < n; ++k)
+        {
+          const double g0 = obstacles[k].gap_value(x0, t0);
+          if (!(g0 > 0.))
+            {
+              why = "contact: the boundary point " + describe(x0, t0) +
+                    " is on or past Contact/Obstacle " + std::to_string(k + 1) +
+                    " at the step's start";
+              return false;
+            }
+          level[k]  = std::min(g0, d_hat);
+          follow[k] = (g0 < d_hat && sweeps[k].moves());
+          const double reach =
+            sweeps[k].motion_bound(x0, t0, t1) + own_length + d_hat;
+          near =
+            near || (g0 <= reach && (sweeps[k].moves() || own_length > 0.));
+        }
+      if (!near)
+        return true;
+      bool pushable = false;
+      for (unsigned int c = 0; c < dim; ++c)
+        pushable = pushable || free[c];
+      const double own_speed = own_length / span;
+      // Moves the point's free components by s m; false where they cannot
+      // move along m (a normal in the constrained directions).
+      const auto along = [&](const Tensor<1, dim> &gradient,
+                             const double          change,
+                             Point<dim>           &p) {
+        Tensor<1, dim> m;
+        for (unsigned int c = 0; c < dim; ++c)
+          m[c] = free[c] ? gradient[c] : 0.;
+        const double mm = m * m;
+        if (!(mm > 1e-12))
+          return false;
+        p += (change / mm) * m;
+        return true;
+      };
+      double       t        = t0;
+      unsigned int substeps = 0;
+      x                     = x0;
+      while (t < t1)
+        {
+          if (++substeps > 100000)
+            {
+              why = "contact: the obstacles move too fast for 100000 "
+                    "sub-steps of the sweep at the boundary point " +
+                    describe(x, t);
+              return false;
+            }
+          // The sub-step: within it the point moves (by its own motion and
+          // the pushes of the obstacles, which are at most their surfaces'
+          // motion) and every obstacle's surface near it moves by less in
+          // all than the smallest budget of the obstacles: the point's gap
+          // above its level plus half of the level and the obstacle's
+          // thickness (a point it then pushes in is less than half its
+          // thickness deep, nearest to the side it came from; a point
+          // pushed by one obstacle cannot jump over another). A point that
+          // cannot be pushed may close half its gap per sub-step
+          // (conservative advancement). The budget is split evenly among
+          // the moving obstacles.
+          double       budget = std::numeric_limits<double>::infinity();
+          unsigned int moving = 0;
+          for (unsigned int k = 0; k < n; ++k)
+            {
+              // A point that neither moves nor is pushed keeps its gap to
+              // an obstacle that does not move either.
+              if (!pushable && own_length == 0. && !sweeps[k].moves())
+                continue;
+              const double g = obstacles[k].gap_value(x, t);
+              if (!pushable && g < 1e-6 * d_hat)
+                {
+                  why = "contact: the boundary point " + describe(x, t) +
+                        ", held by a Dirichlet boundary, meets "
+                        "Contact/Obstacle " +
+                        std::to_string(k + 1);
+                  return false;
+                }
+              budget =
+                std::min(budget,
+                         pushable ?
+                           std::max(g - level[k], 0.) +
+                             0.5 * (level[k] + obstacles[k].thickness()) :
+                           0.5 * g);
+              moving += sweeps[k].moves() ? 1 : 0;
+            }
+          double next = t1;
+          for (unsigned int k = 0; k < n; ++k)
+            if (sweeps[k].moves() || (own_length > 0. && k == 0))
+              next = std::min(next,
+                              sweeps[k].advance(x,
+                                                t,
+                                                budget / std::max(moving, 1u),
+                                                own_speed));
+          if (!(next > t))
+            next = std::min(t1, t + 1e-9 * span);
+          for (unsigned int c = 0; c < dim; ++c)
+            if (!free[c])
+              x[c] = x0[c] + own[c] * ((next - t0) / span);
+          // Followed obstacles (within d_hat at t0) pull the point back to
+          // its level where they recede, unless that takes it below the
+          // level of another; then every obstacle pushes it out to its
+          // level, in rounds (two obstacles may push it back and forth).
+          for (unsigned int k = 0; k < n; ++k)
+            {
+              if (!follow[k])
+                continue;
+              const DistanceValue<dim> g = obstacles[k].gap(x, next);
+              if (!(g.value > level[k]))
+                continue;
+              Point<dim> pulled = x;
+              if (!along(g.gradient, level[k] - g.value, pulled))
+                continue;
+              bool clear = true;
+              for (unsigned int j = 0; j < n && clear; ++j)
+                clear = (j == k ||
+                         obstacles[j].gap_value(pulled, next) >=
+                           std::min(level[j], obstacles[j].gap_value(x, next)));
+              if (clear)
+                x = pulled;
+            }
+          for (unsigned int round = 0; round < 8; ++round)
+            {
+              bool changed = false;
+              for (unsigned int k = 0; k < n; ++k)
+                {
+                  const DistanceValue<dim> g = obstacles[k].gap(x, next);
+                  if (g.value >= level[k] * (1. - 1e-12))
+                    continue;
+                  changed = along(g.gradient, level[k] - g.value, x) || changed;
+                }
+              if (!changed)
+                break;
+            }
+          for (unsigned int k = 0; k < n; ++k)
+            if (!(obstacles[k].gap_value(x, next) > 0.))
+              {
+                why = "contact: the boundary point " + describe(x, next) +
+                      " cannot be kept clear of Contact/Obstacle " +
+                      std::to_string(k + 1) +
+                      (pushable ? " (squeezed between obstacles, or held by "
+                                  "a Dirichlet boundary in its way)" :
+                                  " (held by a Dirichlet boundary)");
+                return false;
+              }
+          t = next;
+        }
+      return true;
+    }
+
+
+
+    template <int dim>
+    double
+    ContactTerm<dim>::residual_noise(const VectorType &u, const double t) const
+    {
+      check_motions(t);
+      double sum = 0.;
+      for (const Node &node : nodes)
+        {
+          const Point<dim> x = position(node, u);
+          for (const Obstacle<dim> &obstacle : obstacles)
+            {
+              const double g = obstacle.gap_value(x, t);
+              if (!(g > 0.) || g >= d_hat)
+                continue;
+              const double stiffness = node.weight * kappa *
+                                       barrier_second_derivative(g / d_hat) /
+                                       d_hat;
+              const double round_off =
+                4. * std::numeric_limits<double>::epsilon() *
+                (x - obstacle.placement(t).centre).norm();
+              sum += Utilities::fixed_power<2>(stiffness * round_off);
+            }
+        }
+      return std::sqrt(Utilities::MPI::sum(sum, solid.communicator));
     }
 
 
@@ -730,22 +1040,58 @@ namespace InvertibleElasticity
     ContactTerm<dim>::check_feasible(const VectorType &u, const double t) const
     {
       check_motions(t);
-      // The deepest point, on every rank: (gap, obstacle, coordinates).
+      // Every node of the mesh (not only the contact points: an obstacle
+      // may enclose interior nodes), and a point of each obstacle's solid
+      // against the body's cells (an obstacle that encloses no node).
+      // The deepest node, on every rank: (gap, obstacle, coordinates).
       std::vector<double> worst(2 + dim, std::numeric_limits<double>::max());
-      for (const Node &node : nodes)
+      VectorType          ghosted;
+      solid.reinit_ghosted(ghosted);
+      ghosted                                 = u;
+      const FiniteElement<dim>            &fe = *solid.fe;
+      std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
+      std::vector<Point<dim>>              inside(obstacles.size());
+      std::vector<bool>                    has_inside(obstacles.size(), false);
+      for (unsigned int k = 0; k < obstacles.size(); ++k)
+        has_inside[k] = obstacles[k].interior_point(t, inside[k]);
+      // (obstacle + 1, coordinates) of an obstacle's point found in a cell.
+      std::vector<double> enclosed(1 + dim, 0.);
+      for (const auto &cell : solid.dof_handler.active_cell_iterators())
         {
-          const Point<dim> x = position(node, u);
-          for (unsigned int k = 0; k < obstacles.size(); ++k)
+          if (!cell->is_locally_owned())
+            continue;
+          cell->get_dof_indices(dofs);
+          std::vector<Point<dim>> vertices(cell->n_vertices());
+          for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
             {
-              const double g = obstacles[k].gap_value(x, t);
-              if (g < worst[0])
+              if (fe.system_to_component_index(i).first != 0)
+                continue;
+              auto [x, node_dofs] = node_of(*solid.mapping, fe, cell, i, dofs);
+              for (unsigned int c = 0; c < dim; ++c)
+                x[c] += ghosted[node_dofs[c]];
+              const unsigned int base = fe.system_to_component_index(i).second;
+              if (base < cell->n_vertices())
+                vertices[base] = x;
+              for (unsigned int k = 0; k < obstacles.size(); ++k)
                 {
-                  worst[0] = g;
-                  worst[1] = k;
-                  for (unsigned int c = 0; c < dim; ++c)
-                    worst[2 + c] = x[c];
+                  const double g = obstacles[k].gap_value(x, t);
+                  if (g < worst[0])
+                    {
+                      worst[0] = g;
+                      worst[1] = k;
+                      for (unsigned int c = 0; c < dim; ++c)
+                        worst[2 + c] = x[c];
+                    }
                 }
             }
+          for (unsigned int k = 0; k < obstacles.size() && enclosed[0] == 0.;
+               ++k)
+            if (has_inside[k] && cell_contains(vertices, inside[k]))
+              {
+                enclosed[0] = k + 1;
+                for (unsigned int c = 0; c < dim; ++c)
+                  enclosed[1 + c] = inside[k][c];
+              }
         }
       const auto all = Utilities::MPI::all_gather(solid.communicator, worst);
       const auto deepest = std::min_element(all.begin(),
@@ -753,18 +1099,32 @@ namespace InvertibleElasticity
                                             [](const auto &a, const auto &b) {
                                               return a[0] < b[0];
                                             });
-      if (deepest == all.end() || (*deepest)[0] > 0.)
-        return;
-      std::ostringstream text;
-      text << "Contact/Obstacle "
-           << static_cast<unsigned int>((*deepest)[1]) + 1
-           << ": the boundary point (";
-      for (unsigned int c = 0; c < dim; ++c)
-        text << (c > 0 ? ", " : "") << (*deepest)[2 + c];
-      text << ") is " << ((*deepest)[0] == 0. ? "on" : "inside")
-           << " the obstacle at t = " << t << " (gap " << (*deepest)[0]
-           << " m): the body must start clear of every obstacle.";
-      throw InputError(text.str());
+      if (deepest != all.end() && (*deepest)[0] <= 0.)
+        {
+          std::ostringstream text;
+          text << "Contact/Obstacle "
+               << static_cast<unsigned int>((*deepest)[1]) + 1
+               << ": the node (";
+          for (unsigned int c = 0; c < dim; ++c)
+            text << (c > 0 ? ", " : "") << (*deepest)[2 + c];
+          text << ") is " << ((*deepest)[0] == 0. ? "on" : "inside")
+               << " the obstacle at t = " << t << " (gap " << (*deepest)[0]
+               << " m): the body must start clear of every obstacle.";
+          throw InputError(text.str());
+        }
+      for (const auto &found :
+           Utilities::MPI::all_gather(solid.communicator, enclosed))
+        if (found[0] > 0.)
+          {
+            std::ostringstream text;
+            text << "Contact/Obstacle " << static_cast<unsigned int>(found[0])
+                 << ": lies inside the body at t = " << t << " (its point (";
+            for (unsigned int c = 0; c < dim; ++c)
+              text << (c > 0 ? ", " : "") << found[1 + c];
+            text << ") is inside a cell, between the nodes): the body must "
+                    "start clear of every obstacle.";
+            throw InputError(text.str());
+          }
     }
 
 

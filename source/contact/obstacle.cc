@@ -8,9 +8,12 @@
 #include <invertible_elasticity/base/errors.h>
 #include <invertible_elasticity/contact/obstacle.h>
 
+#include <deal.II/base/utilities.h>
+
 #include <Sacado.hpp>
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 
 namespace InvertibleElasticity
@@ -621,6 +624,253 @@ namespace InvertibleElasticity
 
 
 
+    template <int dim>
+    bool
+    ObstacleSweep<dim>::moves() const
+    {
+      for (unsigned int j = 0; j < translation.size(); ++j)
+        if (translation[j] > 0. || angle[j] > 0.)
+          return true;
+      return false;
+    }
+
+
+
+    namespace
+    {
+      /// The margin of ObstacleSweep's bounds over the chords of its
+      /// sub-intervals (which Obstacle::sweep() refines to 1 %).
+      constexpr double sweep_margin = 1.1;
+    } // namespace
+
+
+
+    template <int dim>
+    double
+    ObstacleSweep<dim>::motion_bound(const Point<dim> &x,
+                                     const double      ta,
+                                     const double      tb) const
+    {
+      double bound = 0.;
+      for (unsigned int j = 0; j + 1 < times.size(); ++j)
+        {
+          const double a = std::max(ta, times[j]),
+                       b = std::min(tb, times[j + 1]);
+          if (!(b > a))
+            continue;
+          const double path =
+            translation[j] +
+            angle[j] * ((x - placements[j].centre).norm() + translation[j]);
+          bound += path * (b - a) / (times[j + 1] - times[j]);
+        }
+      return sweep_margin * bound;
+    }
+
+
+
+    template <int dim>
+    double
+    ObstacleSweep<dim>::advance(const Point<dim> &x,
+                                const double      ta,
+                                const double      allowed,
+                                const double      own_speed) const
+    {
+      double       t         = ta;
+      double       remaining = allowed;
+      unsigned int j =
+        std::upper_bound(times.begin(), times.end(), ta) - times.begin();
+      j = (j == 0 ? 0 : j - 1);
+      for (; j + 1 < times.size(); ++j)
+        {
+          const double end = times[j + 1];
+          if (!(end > t))
+            continue;
+          const double path =
+            translation[j] +
+            angle[j] * ((x - placements[j].centre).norm() + translation[j]);
+          const double speed =
+            sweep_margin * path / (times[j + 1] - times[j]) + own_speed;
+          if (speed * (end - t) <= remaining)
+            {
+              remaining -= speed * (end - t);
+              t = end;
+              continue;
+            }
+          return t + remaining / speed;
+        }
+      return times.back();
+    }
+
+
+
+    template <int dim>
+    double
+    Obstacle<dim>::turn_angle(const Placement<dim> &a,
+                              const Placement<dim> &b) const
+    {
+      const Shape kind = shape.shape();
+      if (kind == Shape::sphere)
+        return 0.;
+      if (dim == 3 && kind != Shape::box && kind != Shape::gear)
+        {
+          // The axis z of the frame in the world, at a and at b.
+          Tensor<1, dim> za, zb;
+          for (unsigned int i = 0; i < dim; ++i)
+            {
+              za[i] = a.rotation[i][dim - 1];
+              zb[i] = b.rotation[i][dim - 1];
+            }
+          double cross = 0.;
+          if constexpr (dim == 3)
+            cross = cross_product_3d(za, zb).norm();
+          return std::atan2(cross, za * zb);
+        }
+      // The angle of Q = R_b R_a^T: in 2D atan2(Q_10, Q_00); in 3D from
+      // tr Q = 1 + 2 cos(angle) and |axial(Q - Q^T)| = 2 sin(angle).
+      const Tensor<2, dim> Q = b.rotation * transpose(a.rotation);
+      if (dim == 2)
+        return std::abs(std::atan2(Q[1][0], Q[0][0]));
+      const double s = std::sqrt(Utilities::fixed_power<2>(Q[2][1] - Q[1][2]) +
+                                 Utilities::fixed_power<2>(Q[0][2] - Q[2][0]) +
+                                 Utilities::fixed_power<2>(Q[1][0] - Q[0][1]));
+      return std::atan2(s, trace(Q) - 1.);
+    }
+
+
+
+    template <int dim>
+    ObstacleSweep<dim>
+    Obstacle<dim>::sweep(const double t0,
+                         const double t1,
+                         const double radius,
+                         const double tolerance) const
+    {
+      ObstacleSweep<dim> result;
+      const auto         at = [&](const double t) {
+        return motion ? motion(t) : Placement<dim>();
+      };
+      result.times.push_back(t0);
+      result.placements.push_back(at(t0));
+      if (!motion)
+        {
+          result.times.push_back(t1);
+          result.placements.push_back(Placement<dim>());
+          result.translation.push_back(0.);
+          result.angle.push_back(0.);
+          return result;
+        }
+      const auto path = [&](const Placement<dim> &a, const Placement<dim> &b) {
+        return (b.centre - a.centre).norm() + turn_angle(a, b) * radius;
+      };
+      // Depth-first, left to right: the leaves come in the order of time.
+      const std::function<void(double,
+                               const Placement<dim> &,
+                               double,
+                               const Placement<dim> &,
+                               unsigned int)>
+        refine = [&](const double          a,
+                     const Placement<dim> &pa,
+                     const double          b,
+                     const Placement<dim> &pb,
+                     const unsigned int    depth) {
+          if (depth < 12)
+            {
+              const double         m  = 0.5 * (a + b);
+              const Placement<dim> pm = at(m);
+              if (depth < 2 || turn_angle(pa, pb) > 0.25 * M_PI ||
+                  path(pa, pm) + path(pm, pb) > 1.01 * path(pa, pb) + tolerance)
+                {
+                  refine(a, pa, m, pm, depth + 1);
+                  refine(m, pm, b, pb, depth + 1);
+                  return;
+                }
+            }
+          result.times.push_back(b);
+          result.placements.push_back(pb);
+          result.translation.push_back((pb.centre - pa.centre).norm());
+          result.angle.push_back(turn_angle(pa, pb));
+        };
+      // A copy: the vector the reference would point into grows.
+      const Placement<dim> first = result.placements[0];
+      refine(t0, first, t1, at(t1), 0);
+      return result;
+    }
+
+
+
+    template <int dim>
+    bool
+    Obstacle<dim>::interior_point(const double t, Point<dim> &point) const
+    {
+      if (side < 0. || shape.shape() == Shape::half_space)
+        return false;
+      Point<dim> y;
+      if (shape.shape() == Shape::torus)
+        y[0] = shape.sizes().major_radius;
+      else if (shape.shape() == Shape::pipe)
+        y[0] = 0.5 * (shape.sizes().radius + shape.sizes().inner_radius);
+      const Placement<dim> frame = placement(t);
+      point                      = frame.centre + frame.rotation * y;
+      return true;
+    }
+
+
+
+    template <int dim>
+    double
+    Obstacle<dim>::thickness() const
+    {
+      const ShapeSizes<dim> &s        = shape.sizes();
+      const double           infinite = std::numeric_limits<double>::infinity();
+      const double           R = s.radius, A = s.tooth_height;
+      const double           n            = s.teeth;
+      const bool             body_outside = (side > 0.);
+      switch (shape.shape())
+        {
+          case Shape::half_space:
+            return infinite;
+          case Shape::sphere:
+          case Shape::capsule:
+            return body_outside ? R : infinite;
+            case Shape::box: {
+              double smallest = infinite;
+              for (unsigned int i = 0; i < dim; ++i)
+                smallest = std::min(smallest, s.half_sizes[i]);
+              return body_outside ? smallest : infinite;
+            }
+          case Shape::cylinder:
+            return body_outside ? std::min(R, s.half_length) : infinite;
+          case Shape::pipe:
+            // The wall's half thickness; inside, the bore.
+            if (body_outside)
+              return std::min(0.5 * (R - s.inner_radius), s.half_length);
+            return s.inner_radius > 0. ? s.inner_radius : infinite;
+          case Shape::torus:
+            // The tube; inside it, the hole of the ring.
+            return body_outside ? R : s.major_radius - R;
+            case Shape::gear: {
+              // A tooth's tip, its width at the root circle and the
+              // disc within the roots; inside, the gaps between teeth.
+              const double root = R - A, tip = R + A;
+              const double width = M_PI * root / (2. * n);
+              double       curvature_radius =
+                body_outside ?
+                        tip * tip / (tip + A * n * n) :
+                        (A * n * n > root ? root * root / (A * n * n - root) :
+                                            infinite);
+              double smallest = std::min(curvature_radius, width);
+              if (body_outside)
+                smallest = std::min(smallest, root);
+              if (dim == 3 && body_outside)
+                smallest = std::min(smallest, s.half_length);
+              return smallest;
+            }
+        }
+      return 0.;
+    }
+
+
+
     namespace
     {
       /// The profile of a shape of revolution in (rho, z), as polylines.
@@ -903,5 +1153,7 @@ namespace InvertibleElasticity
     template class ShapeDistance<3>;
     template class Obstacle<2>;
     template class Obstacle<3>;
+    template struct ObstacleSweep<2>;
+    template struct ObstacleSweep<3>;
   } // namespace Contact
 } // namespace InvertibleElasticity

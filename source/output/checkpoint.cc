@@ -31,7 +31,7 @@ namespace InvertibleElasticity
       namespace fs = std::filesystem;
 
       /// The first line of every header this program writes.
-      const std::string header_format = "invertible-elasticity checkpoint 3";
+      const std::string header_format = "invertible-elasticity checkpoint 4";
       /// The keys every header has (once each, but `vectors` once per
       /// rank); besides them only `output` lines (the field series).
       const std::vector<std::string> header_keys = {"id",
@@ -42,8 +42,10 @@ namespace InvertibleElasticity
                                                     "step",
                                                     "time",
                                                     "next_step",
+                                                    "time_step",
                                                     "work",
                                                     "dissipation",
+                                                    "friction_dissipation",
                                                     "initial_total",
                                                     "initial_momentum",
                                                     "fields",
@@ -587,8 +589,10 @@ namespace InvertibleElasticity
                  << checkpoint.scheme << "\nranks " << n_ranks << "\ndofs "
                  << u.size() << "\nstep " << checkpoint.step << "\ntime "
                  << checkpoint.time << "\nnext_step " << checkpoint.next_step
-                 << "\nwork " << checkpoint.energy.work << "\ndissipation "
-                 << checkpoint.energy.dissipation << "\ninitial_total "
+                 << "\ntime_step " << checkpoint.time_step << "\nwork "
+                 << checkpoint.energy.work << "\ndissipation "
+                 << checkpoint.energy.dissipation << "\nfriction_dissipation "
+                 << checkpoint.energy.friction_dissipation << "\ninitial_total "
                  << checkpoint.energy.initial_total << "\ninitial_momentum "
                  << checkpoint.energy.initial_momentum[0] << ' '
                  << checkpoint.energy.initial_momentum[1] << ' '
@@ -713,10 +717,15 @@ namespace InvertibleElasticity
           checkpoint.step      = static_cast<unsigned int>(count);
           checkpoint.time      = header.number("time");
           checkpoint.next_step = header.number("next_step");
+          checkpoint.time_step = header.number("time_step");
+          if (!(checkpoint.time_step > 0))
+            header.fail("entry 'time_step' is not positive");
           if (checkpoint.time < 0 || !(checkpoint.next_step > 0))
             header.fail("its time or next step is out of range");
-          checkpoint.energy.work          = header.number("work");
-          checkpoint.energy.dissipation   = header.number("dissipation");
+          checkpoint.energy.work        = header.number("work");
+          checkpoint.energy.dissipation = header.number("dissipation");
+          checkpoint.energy.friction_dissipation =
+            header.number("friction_dissipation");
           checkpoint.energy.initial_total = header.number("initial_total");
           {
             std::istringstream in(header.get("initial_momentum"));
@@ -910,7 +919,7 @@ namespace InvertibleElasticity
       };
       const std::string advice =
         "; a restart continues the same problem (only end times, solvers "
-        "and output other than Probe points and Base name may change).";
+        "and output other than Probe points and Base name may change, and the time step).";
       std::map<std::string, std::string> written;
       for (const auto &entry : restart.physics)
         written[name(entry)] = value(entry);

@@ -150,7 +150,8 @@ namespace InvertibleElasticity
               row << ',' << summary.barrier_stiffness << ','
                   << summary.clipped_line_searches << ','
                   << summary.step_friction_work << ','
-                  << summary.friction_iterations;
+                  << summary.friction_iterations << ','
+                  << record.friction_dissipation;
             }
           row << '\n';
           statistics_row_crc = crc64(row.str());
@@ -174,7 +175,7 @@ namespace InvertibleElasticity
             ",contact_force_" + std::to_string(k) + "_" + "xyz"[i];
       contact_header +=
         ",barrier_stiffness,clipped_line_searches,friction_work,"
-        "friction_iterations";
+        "friction_iterations,friction_dissipation";
     }
 
 

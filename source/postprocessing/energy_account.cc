@@ -28,11 +28,15 @@ namespace InvertibleElasticity
 
     std::string
     EnergyAccount::balance_line(const double kinetic_energy,
-                                const double balance_error) const
+                                const double balance_error,
+                                const bool   with_friction) const
     {
       return "energy balance: kinetic " + number(kinetic_energy) +
              ", work of loads and boundaries " + number(work) +
              ", dissipated by damping " + number(dissipation) +
+             (with_friction ?
+                ", dissipated by friction " + number(friction_dissipation) :
+                std::string()) +
              ", balance error " + number(balance_error);
     }
 

@@ -142,6 +142,16 @@ namespace InvertibleElasticity
 
       nonlinear.parse_parameters(prm);
       contact.parse_parameters(prm, dim);
+      // A default that stands for another value in 2D is compared on a
+      // restart by what it means (a 2D file that spells out Centre = 0; 0
+      // continues a run that left it at its default).
+      for (std::string &entry : physics)
+        {
+          const auto found =
+            contact.resolved_defaults.find(entry.substr(0, entry.find(" = ")));
+          if (found != contact.resolved_defaults.end())
+            entry = found->first + " = " + found->second;
+        }
       const bool any_ife = solid.materials.any_ife();
       if (any_ife && nonlinear.method == Solver::NonlinearMethod::newton &&
           time_integration.scheme != TimeIntegration::Scheme::ida)

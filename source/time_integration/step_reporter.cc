@@ -63,7 +63,8 @@ namespace InvertibleElasticity
       record.time           = restart.time;
       record.kinetic_energy = kinetic_energy(v);
       record.external_work  = account.work;
-      record.damping_dissipation = account.dissipation;
+      record.damping_dissipation  = account.dissipation;
+      record.friction_dissipation = account.friction_dissipation;
       record.energy_balance_error =
         dynamic ? account.balance_error(potential(), record.kinetic_energy) :
                   0.;
@@ -111,8 +112,9 @@ namespace InvertibleElasticity
       record.kinetic_energy = kinetic_energy(v);
       if (initial)
         account.start(potential(), record.kinetic_energy);
-      record.external_work       = account.work;
-      record.damping_dissipation = account.dissipation;
+      record.external_work        = account.work;
+      record.damping_dissipation  = account.dissipation;
+      record.friction_dissipation = account.friction_dissipation;
       record.energy_balance_error =
         dynamic ? account.balance_error(potential(), record.kinetic_energy) :
                   0.;
@@ -167,6 +169,7 @@ namespace InvertibleElasticity
       checkpoint.step    = record.step;
       checkpoint.time    = record.time;
       checkpoint.next_step       = next_step;
+      checkpoint.time_step       = parts.time_integration.time_step;
       checkpoint.energy          = account;
       checkpoint.pvd_records     = writer.written_fields();
       checkpoint.last_field_step = writer.last_written_step();
@@ -208,8 +211,11 @@ namespace InvertibleElasticity
       std::vector<std::string> lines;
       if (dynamic)
         {
-          lines.push_back(account.balance_line(record.kinetic_energy,
-                                               record.energy_balance_error));
+          lines.push_back(
+            account.balance_line(record.kinetic_energy,
+                                 record.energy_balance_error,
+                                 parts.contact != nullptr &&
+                                   parts.contact->has_friction()));
           lines.push_back(account.momentum_line(parts.mass->momentum(v)));
         }
       lines.insert(lines.end(), scheme_lines.begin(), scheme_lines.end());

@@ -385,7 +385,13 @@ namespace InvertibleElasticity
           parts.mass->vmult(force, size);
           noise += force.l2_norm() / mass_divisor;
         }
-      return 10. * eps * noise;
+      // The barrier's forces carry the round-off of the gaps they are
+      // computed from (ContactTerm::residual_noise()): with a stiff barrier
+      // it is above the elastic forces' (measured: a residual stalled at
+      // 2e-9 N against a tolerance of 1.5e-9 N under a pressed disc).
+      const double contact =
+        parts.contact != nullptr ? parts.contact->residual_noise(u, time) : 0.;
+      return 10. * eps * noise + contact;
     }
 
 
@@ -518,6 +524,22 @@ namespace InvertibleElasticity
       // times are those of the uninterrupted run bit for bit.
       double       anchor    = restart ? restart->time_anchor : time;
       unsigned int n_uniform = restart ? restart->uniform_steps : 0;
+      // A restart with another Time step (one that continues a struggling
+      // run with smaller steps): the axis starts anew at the checkpoint's
+      // time, t = time + n Time step, from a step no longer than the new
+      // one.
+      if (restart != nullptr && restart->time_step != time_axis.time_step)
+        {
+          anchor    = time;
+          n_uniform = 0;
+          dt        = std::min(dt, time_axis.time_step);
+          parts.pcout << "restart: Time step "
+                      << scientific(time_axis.time_step)
+                      << " instead of the checkpoint's "
+                      << scientific(restart->time_step)
+                      << ": the time axis starts anew at t = "
+                      << scientific(time) << std::endl;
+        }
       while (!time_axis.at_end(time))
         {
           Timer        wall;
@@ -530,15 +552,19 @@ namespace InvertibleElasticity
           u_n                     = u;
           v_n                     = v;
           const double step_force = begin_step(t_new, dt_try, u);
+          // Why the obstacles' sweep cannot make the step (empty: it can).
+          std::string infeasible;
           if (parts.contact != nullptr)
             {
-              // Moving obstacles carry the points they touch (or reach)
-              // with their rigid motion over the step, in the converged
-              // state and in the scheme's guess alike. The guess (the
+              // The obstacles sweep over the step (continuous collision):
+              // the points they reach are pushed, those they touch follow
+              // their surface's normal motion, from the converged state to
+              // the step's first state, `start` (the Dirichlet values of
+              // t_new); the scheme's guess moves with them. The guess (the
               // inertial or linearized predictor) may still jump a point
               // through a thin obstacle: start instead at the feasible part
-              // of the way from the carried state to it (the obstacles at
-              // t_new), with the Dirichlet values of t_new.
+              // of the way from `start` to it (the obstacles at t_new),
+              // with the Dirichlet values of t_new.
               TimerOutput::Scope scope(parts.timer, "contact: feasible guess");
               // Adaptive barrier stiffness: the step's kappa from the last
               // accepted states (once per state: a retried step finds its
@@ -547,23 +573,26 @@ namespace InvertibleElasticity
               reporter.account.add_work(
                 parts.contact->adapt_stiffness(u_n, time));
               parts.contact->start_step_statistics();
-              // The friction of the step, lagged at its start.
-              if (parts.contact->has_friction())
-                parts.contact->begin_step(u_n, time, t_new);
-              VectorType carried;
+              VectorType start(u_n), carried;
+              parts.solid.apply_boundary_values(t_new, start);
               parts.solid.reinit_vector(carried);
-              const unsigned int n_carried =
-                parts.contact->carry(u_n, time, t_new, carried);
-              VectorType start(u_n);
-              if (n_carried > 0)
+              const auto sweep =
+                parts.contact->carry(u_n, start, time, t_new, carried);
+              infeasible = sweep.infeasible;
+              if (sweep.moved > 0)
                 {
                   start += carried;
                   u += carried;
                 }
+              // The friction of the step, lagged at its start.
+              if (parts.contact->has_friction())
+                parts.contact->begin_step(u_n, start, time, t_new);
               increment = u;
               increment -= start;
               const double alpha =
-                parts.contact->feasible_step(start, increment, t_new);
+                infeasible.empty() ?
+                  parts.contact->feasible_step(start, increment, t_new) :
+                  1.;
               if (alpha < 1.)
                 {
                   u = start;
@@ -586,7 +615,10 @@ namespace InvertibleElasticity
                                                              nullptr) :
                                Solver::solve_kinsol(problem, nonlinear, u, step_force);
             };
-            result = solve();
+            if (infeasible.empty())
+              result = solve();
+            else
+              result.failure = infeasible;
             // The friction lagging loop: the normal forces again at the
             // solution, and the step again, until they settle.
             if (parts.contact != nullptr && parts.contact->has_friction())
@@ -693,7 +725,8 @@ namespace InvertibleElasticity
               parts.contact->obstacle_work(u_n, time - dt_try, u, time));
           // Friction's work over the step, dissipated.
           if (parts.contact != nullptr && parts.contact->has_friction())
-            reporter.account.add_dissipation(parts.contact->friction_work(u));
+            reporter.account.add_friction_dissipation(
+              parts.contact->friction_work(u));
 
           Output::StepRecord record;
           record.step              = step;

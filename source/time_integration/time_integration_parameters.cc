@@ -158,13 +158,15 @@ namespace InvertibleElasticity
     std::vector<std::string>
     TimeIntegrationParameters::free_on_restart()
     {
-      // The step size defines the time axis a restart continues (a changed
-      // Time step is refused); the end, the step limit and IDA's solver
-      // settings do not define the problem.
+      // The end, the step (a restart with another one re-anchors the time
+      // axis at its time), the step limit and IDA's solver settings do not
+      // define the problem.
       return {"Time integration/End time",
+              "Time integration/Time step",
               "Time integration/Maximum number of steps",
               "Time integration/IDA/",
-              "Loading/End time"};
+              "Loading/End time",
+              "Loading/Time step"};
     }
 
 

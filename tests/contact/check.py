@@ -101,6 +101,33 @@ Usage: check.py EXECUTABLE SOURCE_DIR CHECK
               5e-6 m over a floor: kappa doubles once, and the barrier
               energy that adds at the unchanged state is booked as the
               step's work (1e-10, the digits of statistics.csv).
+  sweep       strip.prm: a free strip 2 cm thick and a disc rising under
+              it at 100 m/s, 10 cm per step (the disc's top passes the
+              strip's top within the first step): the obstacles' sweep
+              pushes the strip ahead of the disc, serial and on 2 ranks
+              (the same probes, 1e-9 m), every row's smallest gap
+              positive, its middle's bottom and top above the disc's top
+              at every step; clamped at both ends (shorter, to 1 m of
+              rise) the strip is stretched over the disc, never crossed;
+              held by a Dirichlet bottom in the disc's way, the step is
+              infeasible: exit 4 naming the point and the obstacle,
+              FOLDER.partial left, no FOLDER.
+  spin        indent.prm with the disc spinning at 100, 1e4 and 1e8 rad/s,
+              frictionless: the resting disc's state (elastic energy to
+              1e-10, reactions to 1e-8 of the load) in the same Newton
+              iterations (only the surface's normal motion moves a node).
+              With friction (mu = 0.3, the disc held at 2.5 cm depth and
+              spinning at +-10 rad/s, the lagging loop to 1e-9): every
+              node slides, so Coulomb's force along x equals mu times the
+              barrier's vertical force (1e-6; t = n rotated by 90 degrees
+              at every node), in the direction of the surface's motion.
+  inside      inside.prm: a disc around an interior node of a square (no
+              boundary point inside it) is refused naming the node; a
+              smaller disc between the nodes, inside a cell, is refused
+              as lying inside the body, serial and on 2 ranks (one line,
+              exit 1); an obstacle whose centre runs away (-1e300 t^8) is
+              refused at the step that reaches it, naming its Centre and
+              the time, with the rows so far kept in FOLDER.partial.
   restart     the bounce with friction (mu = 0.3) and a checkpoint every
               step, stopped at t = 0.05 and continued with --restart to
               0.1: the probes and the contact columns are the
@@ -196,7 +223,7 @@ def resting():
         allowed=(1,))
     lines = [l for l in err.splitlines() if "error:" in l]
     check(status == 1 and len(lines) == 1 and
-          "Contact/Obstacle 1: the boundary point" in lines[0],
+          "Contact/Obstacle 1: the node" in lines[0],
           "initial penetration on 2 ranks: exit %d, %s" % (status, lines))
     (g1, f1), (g2, f2) = results["tet_1"], results["tet_2"]
     check(abs(g1 - g2) < 1e-12 and abs(f1[-1] - f2[-1]) < 1e-8 * weight,
@@ -330,6 +357,11 @@ def restart():
         "subsection Output\n", "subsection Output\n  set Checkpoint interval = 1\n", 1)
     open(path, "w").write(text)
     check_tools.run(EXE, path)
+    # The folder at t = 0.05, for the restart with a smaller step below
+    # (the copies of an earlier run of this check removed first).
+    for old in ("half_at_005", "smaller", "smaller.partial"):
+        shutil.rmtree(old, ignore_errors=True)
+    shutil.copytree("half", "half_at_005")
     open(path, "w").write(text.replace("set End time  = 0.05",
                                        "set End time  = 0.1"))
     result = subprocess.run([EXE, "--restart", "half", path],
@@ -347,6 +379,32 @@ def restart():
     gaps = max(abs(x["min_gap"] - y["min_gap"]) for x, y in zip(sa, sb))
     check(len(sa) == len(sb) and gaps < 1e-15,
           "and their contact columns (largest min_gap difference %.1e)" % gaps)
+    # The 2D defaults spelled out (Centre = 0; 0 and Axis = 0, 1 are what
+    # the declared 0; 0; 0 and 0, 0, 1 mean in 2D), and a Time step halved: the same problem, continued on a time
+    # axis that starts anew at the checkpoint's time.
+    spelled = text.replace("set End time  = 0.05", "set End time  = 0.1").replace(
+        "set Time step = 0.01", "set Time step = 0.005").replace(
+        "    set Shape      = half-space\n",
+        "    set Shape      = half-space\n    set Centre = 0; 0\n"
+        "    set Axis = 0, 1\n").replace(
+        "set Output folder = half", "set Output folder = smaller")
+    assert "set Centre = 0; 0" in spelled and "Time step = 0.005" in spelled
+    open("smaller.prm", "w").write(spelled)
+    # Its checkpoint of t = 0.05 (step 5), as the killed run left it.
+    shutil.copytree("half_at_005", "smaller.partial")
+    result = subprocess.run([EXE, "--restart", "smaller.partial",
+                             "smaller.prm"], capture_output=True, text=True)
+    rows = check_tools.table("smaller", "statistics.csv") \
+        if result.returncode == 0 else []
+    times = [r["time"] for r in rows if r["time"] > 0.05 + 1e-12]
+    expected = [0.05 + 0.005 * k for k in range(1, 11)]
+    check(result.returncode == 0 and "the time axis starts anew at t = "
+          "5.000e-02" in result.stdout and len(times) == 10 and
+          max(abs(a - b) for a, b in zip(times, expected)) < 1e-15,
+          "--restart with the 2D defaults spelled out and Time step = 0.005: "
+          "exit %d, %d steps after t = 0.05 at 0.05 + k 0.005 (%s)%s"
+          % (result.returncode, len(times), ", ".join("%.4g" % t for t in times),
+             "" if result.returncode == 0 else ": " + result.stderr[-300:]))
 
 
 def indent():
@@ -577,8 +635,22 @@ def incline():
                   "= %.2e m/s below eps_v = 1e-3: the smoothed creep)"
                   % (mu, ux, vx))
         m = re.search(r"work of loads and boundaries (\S+), dissipated by "
-                      r"damping (\S+), balance error (\S+)", out)
-        work, dissipated, error = (float(x) for x in m.groups())
+                      r"damping (\S+)(?:, dissipated by friction (\S+))?, "
+                      r"balance error (\S+)", out)
+        work, damping, error = (float(m.group(i)) for i in (1, 2, 4))
+        dissipated = float(m.group(3)) if m.group(3) else 0.
+        # Friction's dissipation is its own line and column, the sum of
+        # the steps' friction work; damping's stays zero.
+        stats = check_tools.table(folder, "statistics.csv")
+        column = stats[-1]["friction_dissipation"]
+        summed = sum(r["friction_work"] for r in stats)
+        check(damping == 0. and (m.group(3) is not None) == (mu > 0.) and
+              abs(column - dissipated) <= 1e-6 * abs(dissipated) and
+              abs(summed - column) <= 1e-9 * max(column, 1e-300) + 1e-12,
+              "mu = %g: dissipated by friction %.6e J (the column "
+              "friction_dissipation %.6e J, the steps' friction_work summed "
+              "%.6e J), by damping %g J" % (mu, dissipated, column, summed,
+                                             damping))
         # Backward Euler's own dissipation of a uniformly accelerated
         # body, m a^2 dt^2 n / 2 (0.68 J frictionless), is the balance
         # error left.
@@ -774,7 +846,7 @@ end
           "on the gear: smallest gap %.6e m in (0, d_hat), %d points touch"
           % (gap, active))
     status, out, err = results[1]
-    check(status == 1 and "Contact/Obstacle 1: the boundary point" in err,
+    check(status == 1 and "Contact/Obstacle 1: the node" in err,
           "the gear with its axis along z cuts the block: refused, exit %d"
           % status)
 
@@ -848,7 +920,162 @@ def scenes():
           "force and energies (largest relative difference %.1e)" % worst)
 
 
-{"resting": resting, "gear": gear, "adaptive": adaptive, "scenes": scenes, "thin_plate": thin_plate, "bounce": bounce,
+def sweep():
+    radius, speed, dt = 0.2, 100., 1e-3
+    top0 = -0.25 + radius
+    check(top0 + speed * dt > 0.02,
+          "free flight: the disc's top passes the strip's top (0.02 m) "
+          "within the first step (%.3f m)" % (top0 + speed * dt))
+    probes = {}
+    for ranks in (1, 2):
+        folder = "strip_%d" % ranks
+        check_tools.run(EXE, prm("strip.prm", folder), ranks)
+        stats = check_tools.table(folder, "statistics.csv")
+        rows = check_tools.table(folder, "probes.csv")
+        probes[ranks] = rows
+        check(min(r["min_gap"] for r in stats) > 0.,
+              "the free strip on %d rank(s): every row's smallest gap is "
+              "positive (smallest %.3e m)"
+              % (ranks, min(r["min_gap"] for r in stats)))
+        worst = min((0.02 * (r["probe"] - 1) + r["u_y"]) -
+                    (top0 + speed * r["time"])
+                    for r in rows if r["probe"] <= 2 and r["time"] > 0)
+        check(worst > 0.,
+              "the free strip on %d rank(s): its middle (bottom and top) "
+              "stays above the disc's top at every step (by %.3e m at "
+              "least): pushed ahead, not crossed" % (ranks, worst))
+    difference = max(abs(a["u_y"] - b["u_y"])
+                     for a, b in zip(probes[1], probes[2]))
+    check(len(probes[1]) == len(probes[2]) and difference < 1e-9,
+          "2 ranks give the serial strip (probes within %.1e m)" % difference)
+    # Clamped at both ends: passing is impossible, the strip stretches.
+    clamped = prm("strip.prm", "clamped", Lower_corner="-0.2, 0",
+                  Upper_corner="0.2, 0.02", Subdivisions="20, 1",
+                  Radius="0.1", Centre="0; -0.15 + 100*t",
+                  End_time="0.01",
+                  Probe_points="0, 0; 0, 0.02; -0.2, 0.01; 0.2, 0.01")
+    text = open(clamped).read() + ("subsection Boundary conditions\n"
+                                   "  subsection Dirichlet 1\n"
+                                   "    set Boundary ids = 0, 1\n"
+                                   "  end\nend\n")
+    open(clamped, "w").write(text)
+    check_tools.run(EXE, clamped)
+    stats = check_tools.table("clamped", "statistics.csv")
+    rows = check_tools.table("clamped", "probes.csv")
+    middle = [r for r in rows if r["probe"] == 1][-1]
+    disc_top = -0.05 + 100. * middle["time"]
+    check(min(r["min_gap"] for r in stats) > 0. and middle["u_y"] > disc_top
+          and abs(middle["time"] - 0.01) < 1e-12,
+          "the clamped strip is stretched over the disc (its middle at "
+          "%.4f m above the disc's top at %.4f m after 1 m of rise), never "
+          "crossed" % (middle["u_y"], disc_top))
+    # Held at its bottom in the disc's way: infeasible, exit 4.
+    held = prm("strip.prm", "held", Lower_corner="-0.2, 0",
+               Upper_corner="0.2, 0.02", Subdivisions="20, 1",
+               Radius="0.1", Centre="0; -0.15 + 100*t", End_time="0.01",
+               Probe_points="0, 0")
+    open(held, "a").write("subsection Boundary conditions\n"
+                          "  subsection Dirichlet 1\n"
+                          "    set Boundary ids = 2\n  end\nend\n")
+    status, out, err = check_tools.run(EXE, held, allowed=(4,))
+    lines = [l for l in err.splitlines() if "error:" in l]
+    check(status == 4 and len(lines) == 1 and
+          "held by a Dirichlet boundary, meets Contact/Obstacle 1" in lines[0]
+          and os.path.isdir("held.partial") and not os.path.exists("held"),
+          "held in the disc's way: exit %d, %s, held.partial left"
+          % (status, lines))
+
+
+def with_entries(path, folder, after, lines):
+    """PATH as FOLDER.prm with LINES inserted after the line holding AFTER
+    and Output folder = FOLDER."""
+    out = prm(path, folder)
+    text = open(out).read()
+    i = text.index(after)
+    i = text.index("\n", i) + 1
+    open(out, "w").write(text[:i] + "".join(l + "\n" for l in lines) +
+                         text[i:])
+    return out
+
+
+def spin():
+    results = {}
+    for rate in ("0", "100", "1e4", "1e8"):
+        folder = "spin_" + rate
+        path = with_entries("indent.prm", folder, "set Centre",
+                            ["    set Rotation angle = %s*t" % rate])
+        out = check_tools.run(EXE, path)[1]
+        energy = float(re.search(r"elastic energy = (\S+),", out).group(1))
+        stats = check_tools.table(folder, "statistics.csv")
+        reactions = contact_lines(out)[4]
+        results[rate] = (energy, sum(r["newton_iterations"] for r in stats),
+                         reactions)
+    energy, newton, reactions = results["0"]
+    for rate in ("100", "1e4", "1e8"):
+        e, n, r = results[rate]
+        check(abs(e - energy) < 1e-10 * energy and
+              max(abs(a - b) for a, b in zip(r, reactions)) <
+              1e-8 * abs(reactions[1]) and n <= newton + 2,
+              "a frictionless disc spinning at %s rad/s: elastic energy "
+              "%.10e J against %.10e J at rest, reactions (%s) against (%s), "
+              "%d Newton iterations against %d"
+              % (rate, e, energy, ", ".join("%.6g" % x for x in r),
+                 ", ".join("%.6g" % x for x in reactions), n, newton))
+    # Coulomb under a spinning disc: held at 2.5 cm depth from t = 0.5 s.
+    mu = 0.3
+    for sign in (1., -1.):
+        folder = "coulomb_%+d" % sign
+        path = with_entries("indent.prm", folder, "set Centre",
+                            ["    set Rotation angle = %g*t" % (10. * sign),
+                             "    set Friction coefficient = %g" % mu])
+        text = open(path).read().replace(
+            "1.5005 - 0.1*t", "1.5005 - 0.05*min(t, 0.5)").replace(
+            "  set Number of obstacles = 1",
+            "  set Number of obstacles = 1\n  set Friction iterations = 30\n"
+            "  set Friction tolerance = 1e-9")
+        open(path, "w").write(text)
+        out = check_tools.run(EXE, path)[1]
+        active, points, gap, force, reactions = contact_lines(out)
+        # The body is at rest: support + barrier + friction = 0.
+        friction = [-reactions[c] - force[c] for c in range(2)]
+        expected = sign * mu * abs(force[1])
+        check(abs(friction[0] - expected) < 1e-6 * abs(expected),
+              "a disc spinning at %+g rad/s with mu = %g: friction's force "
+              "along x %.9g N against mu |F_n| = %.9g N (%d nodes in "
+              "contact)" % (10. * sign, mu, friction[0], expected, active))
+
+
+def inside():
+    status, out, err = check_tools.run(EXE, prm("inside.prm", "node"),
+                                       allowed=(1,))
+    check(status == 1 and "Contact/Obstacle 1: the node (0.5, 0.5) is inside "
+          "the obstacle" in err,
+          "a disc around an interior node: refused, exit %d: %s"
+          % (status, err.strip()))
+    for ranks in (1, 2):
+        folder = "between_%d" % ranks
+        status, out, err = check_tools.run(
+            EXE, prm("inside.prm", folder, Radius="0.05",
+                     Centre="0.375; 0.375"), ranks, allowed=(1,))
+        lines = [l for l in err.splitlines() if "error:" in l]
+        check(status == 1 and len(lines) == 1 and
+              "Contact/Obstacle 1: lies inside the body at t = 0 (its point "
+              "(0.375, 0.375) is inside a cell" in lines[0],
+              "a disc between the nodes on %d rank(s): refused, exit %d: %s"
+              % (ranks, status, lines))
+    status, out, err = check_tools.run(
+        EXE, prm("indent.prm", "runaway", Centre="0.5; 1.5005 - 1e300*t^8"),
+        allowed=(1,))
+    rows = check_tools.table("runaway.partial", "statistics.csv")
+    check(status == 1 and "Contact/Obstacle 1/Centre: its sizes and centre "
+          "(up to" in err and " at t = " in err and len(rows) >= 1 and
+          not os.path.exists("runaway"),
+          "an obstacle that runs away: exit %d, %s; %d row(s) kept in "
+          "runaway.partial" % (status, err.strip(), len(rows)))
+
+
+{"resting": resting, "gear": gear, "sweep": sweep, "spin": spin,
+ "inside": inside, "adaptive": adaptive, "scenes": scenes, "thin_plate": thin_plate, "bounce": bounce,
  "restart": restart, "indent": indent, "incline": incline,
  "squeeze": squeeze, "inexact": inexact}[sys.argv[3]]()
 if failures:

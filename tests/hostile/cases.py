@@ -406,6 +406,16 @@ SQUARE_GEO = ("Point(1) = {0, 0, 0};\nPoint(2) = {1, 0, 0};\nPoint(3) = {1, 1, 0
               "Line(3) = {3, 4};\nLine(4) = {4, 1};\nCurve Loop(1) = {1, 2, 3, 4};\n"
               "Plane Surface(1) = {1};\nPhysical Surface(1) = {1};\n"
               "Physical Curve(0) = {4};\nMesh.MeshSizeMax = 0.5;\n")
+BINARY_MSH = (b"$MeshFormat\n2.2 1 8\n\x01\x00\x00\x00\n$EndMeshFormat\n$Nodes\n3\n"
+              + b"\x01\x00\x00\x00" + bytes(24) + b"\n$EndNodes\n")
+case("mesh_msh_binary", prm=mesh_prm("binary.msh"), files={"binary.msh": BINARY_MSH},
+     error=r"Geometry/Mesh file: 'binary\.msh' is a binary MSH file \(file type 1\)",
+     doc="a binary Gmsh 2.2 file: the error line carried its raw bytes (a control character, then a "
+         "broken line)")
+case("mesh_msh_binary_bytes_quoted", prm=mesh_prm("broken.msh"),
+     files={"broken.msh": BINARY_MSH.replace(b"2.2 1 8", b"2.2 0 8")},
+     error=r"Geometry/Mesh file: cannot read 'broken\.msh': .*\\x01\\x00",
+     doc="a text MSH header over binary data: GridIn's message quotes the bytes, as \\xHH on one line")
 case("mesh_geo_syntax_error", prm=mesh_prm("bad.geo"),
      files={"bad.geo": "Point(1) = {0, 0, 0\n"},
      error=r"Geometry/Mesh file: Gmsh cannot mesh 'bad.geo': 'bad.geo', line \d+: syntax error",
@@ -942,8 +952,8 @@ case("ck_header_cut_short", args=KILLED_ARGS, prm=CHECKPOINTED, pre_runs=[(["cas
 case("ck_header_empty", args=KILLED_ARGS, prm=CHECKPOINTED, pre_runs=[(["case.prm"], 0)],
      ops=KILLED + [("keep_lines", CK + "header.txt", 0)], error=DAMAGED + r"header\.txt.*empty",
      doc="an empty header was 'written by 0 ranks'")
-for key in ("ranks", "dofs", "step", "time", "work", "identity", "statistics_row", "anchor", "barrier",
-            "vectors"):
+for key in ("ranks", "dofs", "step", "time", "time_step", "work", "friction_dissipation", "identity", "statistics_row", "anchor",
+            "barrier", "vectors"):
     case("ck_header_without_" + key, args=KILLED_ARGS, prm=CHECKPOINTED, pre_runs=[(["case.prm"], 0)],
          ops=KILLED + [("header_edit", CK + "header.txt", key, None)],
          error=DAMAGED + r"header\.txt.*'%s'.*missing" % key,
@@ -1016,8 +1026,11 @@ case("ck_values_not_text", args=["--restart", "results", "other.prm"], prm=CHECK
      doc="entries are compared as values: 1e3 is 1000 and '2,2' is '2, 2'")
 case("ck_changed_time_step", args=["--restart", "results", "other.prm"], prm=CHECKPOINTED,
      files={"other.prm": LONGER.replace("set Time step = 0.05", "set Time step = 0.025")},
-     pre_runs=[(["case.prm"], 0)], error=r"Time integration/Time step is '0\.025'.*'0\.05'",
-     doc="a restart with another Time step was silently ignored")
+     pre_runs=[(["case.prm"], 0)], status=0, replaced=["results"], present=["results/statistics.csv"],
+     stdout_require=r"restart: Time step 2\.500e-02 instead of the checkpoint's 5\.000e-02: the time axis "
+                    r"starts anew at t = ",
+     doc="a restart with another Time step (once silently ignored, then refused) continues on a time axis "
+         "that starts anew at the checkpoint's time, and says so")
 case("ck_changed_initial_state", args=["--restart", "results", "other.prm"], prm=CHECKPOINTED,
      files={"other.prm": LONGER.replace("set Type = scattered", "set Type = scattered\n  set Random seed = 7")},
      pre_runs=[(["case.prm"], 0)], error=r"Initial state/Random seed",
@@ -1175,12 +1188,22 @@ CUBE_GEO = ("SetFactory(\"OpenCASCADE\");\nBox(1) = {0, 0, 0, 1, 1, 1};\n"
 case("geo_huge_3d", prm=mesh_prm("cube.geo", dim=3),
      files={"cube.geo": CUBE_GEO + "Mesh.MeshSizeMax = 1e-3;\n"}, timeout=10,
      error=r"Geometry/Mesh file: the Gmsh script 'cube\.geo' would make about \S+ tetrahedra "
-           r"\(estimated from its 1D mesh; Mesh size factor = 1\): a mesh of .* would need about .* of memory",
+           r"\(estimated from its 1D mesh; Geometry/Mesh size factor = 1\): a mesh of .* would need about .* "
+           r"of memory",
      doc="a unit cube at mesh size 1e-3 (about 1e10 tetrahedra) ran Gmsh until memory ran out")
 mpi("mpi_geo_huge_3d", prm=mesh_prm("cube.geo", dim=3),
     files={"cube.geo": CUBE_GEO + "Mesh.MeshSizeMax = 1e-3;\n"}, timeout=20,
     error=r"'cube\.geo' would make about \S+ tetrahedra \(estimated from its 1D mesh",
     doc="the same on 2 ranks")
+case("geo_huge_2d_address_limit",
+     prm=P(2, geometry=s("Mesh source", "file") + s("Mesh file", "square.geo") + s("Mesh size factor", "0.004"),
+           subdivisions=""),
+     files={"square.geo": SQUARE_GEO}, timeout=10,
+     error=r"'square\.geo' would make about \S+ triangles \(estimated from its 1D mesh; Geometry/Mesh size "
+           r"factor = 0\.004\): a mesh of .* would need about .* of memory",
+     doc="a unit square at Mesh size factor = 0.004 (about 9e6 triangles, 9 GB: less than the machine has) "
+         "under the harness's 6 GB address-space limit: Gmsh meshed until it crashed (Aborted); refused "
+         "from the 1D mesh in a second")
 case("geo_huge_2d", prm=mesh_prm("square.geo"),
      files={"square.geo": SQUARE_GEO.replace("0.5;", "1e-5;")}, timeout=10,
      error=r"'square\.geo' would make about \S+ triangles \(estimated from its 1D mesh",

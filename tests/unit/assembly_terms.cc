@@ -1164,7 +1164,7 @@ namespace
     VectorType start = random_vector(solid, random, all);
     start *= 0.02;
     const double frictionless = f.energy(start);
-    term->begin_step(start, 0., 0.1);
+    term->begin_step(start, start, 0., 0.1);
     report.check("with friction: residual and tangent against differences",
                  std::max(gradient_error(f, u, all),
                           tangent_error(f, u, all, random, nullptr)),

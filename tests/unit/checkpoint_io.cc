@@ -63,31 +63,33 @@ namespace
   sample_checkpoint()
   {
     Checkpoint c;
-    c.scheme               = "backward euler";
-    c.n_ranks              = Utilities::MPI::n_mpi_processes(communicator);
-    c.n_dofs               = n_dofs;
-    c.step                 = 17;
-    c.time                 = 0.1 + 0.2; // 17 digits to round-trip
-    c.next_step            = 1. / 3.;
-    c.energy.work          = -0.;
-    c.energy.dissipation   = 1e300;
-    c.energy.initial_total = -2.5e-7;
-    c.energy.initial_momentum[0] = 1. / 7.;
-    c.energy.initial_momentum[1] = -1e-300;
-    c.energy.initial_momentum[2] = 0.;
-    c.last_field_step            = 16;
-    c.last_field_time            = 0.25;
-    c.pvd_records                = {{0., "solution_000.pvtu"},
-                                    {0.125, "solution_008.pvtu"},
-                                    {0.25, "a name with spaces.pvtu"}};
-    c.physics                    = {"Dimension = 3",
-                                    "Material/Model = neo_hookean",
-                                    "Loading/Body force = 0; 0; -9.81*t"};
-    c.statistics_row             = Output::crc64("17,0.3,...\n");
-    c.time_anchor                = 0.125;
-    c.uniform_steps              = 9;
-    c.barrier_stiffness          = 3.2e5;
-    c.previous_min_gap           = 1. / 3e4;
+    c.scheme             = "backward euler";
+    c.n_ranks            = Utilities::MPI::n_mpi_processes(communicator);
+    c.n_dofs             = n_dofs;
+    c.step               = 17;
+    c.time               = 0.1 + 0.2; // 17 digits to round-trip
+    c.next_step          = 1. / 3.;
+    c.energy.work        = -0.;
+    c.energy.dissipation = 1e300;
+    c.energy.friction_dissipation = 2.5e-7;
+    c.energy.initial_total        = -2.5e-7;
+    c.energy.initial_momentum[0]  = 1. / 7.;
+    c.energy.initial_momentum[1]  = -1e-300;
+    c.energy.initial_momentum[2]  = 0.;
+    c.last_field_step             = 16;
+    c.last_field_time             = 0.25;
+    c.pvd_records                 = {{0., "solution_000.pvtu"},
+                                     {0.125, "solution_008.pvtu"},
+                                     {0.25, "a name with spaces.pvtu"}};
+    c.physics                     = {"Dimension = 3",
+                                     "Material/Model = neo_hookean",
+                                     "Loading/Body force = 0; 0; -9.81*t"};
+    c.statistics_row              = Output::crc64("17,0.3,...\n");
+    c.time_anchor                 = 0.125;
+    c.time_step                   = 1. / 48.;
+    c.uniform_steps               = 9;
+    c.barrier_stiffness           = 3.2e5;
+    c.previous_min_gap            = 1. / 3e4;
     return c;
   }
 
@@ -115,6 +117,9 @@ namespace
     check(same_bits(a.next_step, b.next_step), "next_step");
     check(same_bits(a.energy.work, b.energy.work), "work");
     check(same_bits(a.energy.dissipation, b.energy.dissipation), "dissipation");
+    check(same_bits(a.energy.friction_dissipation,
+                    b.energy.friction_dissipation),
+          "friction_dissipation");
     check(same_bits(a.energy.initial_total, b.energy.initial_total),
           "initial_total");
     bool momentum = true;
@@ -132,6 +137,7 @@ namespace
     check(a.physics == b.physics, "physics");
     check(a.statistics_row == b.statistics_row, "statistics_row");
     check(same_bits(a.time_anchor, b.time_anchor), "time_anchor");
+    check(same_bits(a.time_step, b.time_step), "time_step");
     check(a.uniform_steps == b.uniform_steps, "uniform_steps");
     check(same_bits(a.barrier_stiffness, b.barrier_stiffness),
           "barrier_stiffness");
@@ -546,8 +552,8 @@ main(int argc, char **argv)
     [&] {
       write_file(header,
                  with_checksum(replaced(read_file(header),
-                                        "checkpoint 3\n",
-                                        "checkpoint 4\n")));
+                                        "checkpoint 4\n",
+                                        "checkpoint 5\n")));
     },
     header);
   expect_refused(

@@ -26,6 +26,17 @@
 //    are refused naming the entry.
 // 6. The surfaces drawn for the output, of a moved and turned obstacle:
 //    every point on the surface (gap 0), every index valid.
+// 7. The sweep of a moving obstacle over a step (continuous collision):
+//    every shape, on both sides, on a screw motion (constant velocity and
+//    angular velocity, 1.5 rad in the step about an oblique axis): the
+//    samples span the step in order, no sub-interval turns by more than
+//    pi/4; at random points and sub-spans the gap changes by no more than
+//    motion_bound() (the gap is 1-Lipschitz in the obstacle's motion: a
+//    shape credited with a symmetry it lacks, or a bound that misses the
+//    turn, fails it); advance() stays within its budget and uses it up
+//    unless it reaches the step's end; a sphere spinning about its centre
+//    and a 3D cylinder spinning about its own axis do not move (bound 0),
+//    a box spinning does; the thickness of each solid is positive.
 
 #include <invertible_elasticity/base/errors.h>
 #include <invertible_elasticity/contact/obstacle.h>
@@ -384,6 +395,102 @@ namespace
         << shell.gap(x, 0.).gradient[0] << std::endl;
   }
 
+  template <int dim>
+  void
+  check_sweep()
+  {
+    auto &out = Testing::output();
+    out << "7. The sweep of a moving obstacle in " << dim << "D" << std::endl;
+    Tensor<1, 3> axis;
+    axis[0] = 0.3;
+    axis[1] = -0.5;
+    axis[2] = 0.8;
+    axis /= axis.norm();
+    const double   T = 0.3, omega = 5.;
+    Tensor<1, dim> v;
+    v[0]             = 2.;
+    v[1]             = -1.;
+    const auto screw = [&](const double t) {
+      Placement<dim> p;
+      for (unsigned int i = 0; i < dim; ++i)
+        p.centre[i] = 0.1 * i + v[i] * t;
+      p.rotation = rotation<dim>(omega * t + 0.2, axis);
+      return p;
+    };
+    bool   ordered = true, bounded = true, advanced = true, thick = true;
+    double worst = 0.;
+    for (const Shape shape : shapes)
+      for (const bool inside : {false, true})
+        {
+          const Obstacle<dim> obstacle(ShapeDistance<dim>(shape, sizes<dim>()),
+                                       inside,
+                                       screw);
+          thick                          = thick && obstacle.thickness() > 0.;
+          const ObstacleSweep<dim> sweep = obstacle.sweep(0., T, 3., 1e-6);
+          ordered = ordered && sweep.times.front() == 0. &&
+                    sweep.times.back() == T && sweep.times.size() >= 5 &&
+                    sweep.placements.size() == sweep.times.size() &&
+                    sweep.angle.size() + 1 == sweep.times.size();
+          for (unsigned int j = 0; j + 1 < sweep.times.size(); ++j)
+            ordered = ordered && sweep.times[j] < sweep.times[j + 1] &&
+                      sweep.angle[j] <= 0.25 * M_PI;
+          for (unsigned int n = 0; n < 200; ++n)
+            {
+              Point<dim> x;
+              for (unsigned int i = 0; i < dim; ++i)
+                x[i] = uniform(-2., 2.);
+              double ta = uniform(0., T), tb = uniform(0., T);
+              if (ta > tb)
+                std::swap(ta, tb);
+              const double change =
+                std::abs(obstacle.gap_value(x, tb) - obstacle.gap_value(x, ta));
+              const double bound = sweep.motion_bound(x, ta, tb);
+              bounded            = bounded && change <= bound + 1e-12;
+              worst = std::max(worst, change / std::max(bound, 1e-300));
+              const double budget = uniform(0., 1.), own = uniform(0., 2.);
+              const double end = sweep.advance(x, ta, budget, own);
+              const double used =
+                sweep.motion_bound(x, ta, end) + own * (end - ta);
+              advanced = advanced && end >= ta && end <= T &&
+                         used <= budget * (1. + 1e-12) + 1e-15 &&
+                         (end == T || used >= budget * (1. - 1e-9));
+            }
+        }
+    out << "  samples span the step in order, each turn at most pi/4: "
+        << (ordered ? "yes" : "no") << std::endl;
+    out << "  gap change within motion_bound at random points and spans: "
+        << (bounded ? "yes" : "no")
+        << " (largest ratio below 1: " << (worst <= 1. + 1e-12 ? "yes" : "no")
+        << ")" << std::endl;
+    out << "  advance within its budget, used up before the step's end: "
+        << (advanced ? "yes" : "no") << std::endl;
+    out << "  every solid has a positive thickness: " << (thick ? "yes" : "no")
+        << std::endl;
+    // Spins that map the shape onto itself move nothing.
+    const auto spin = [](const double t) {
+      Placement<dim> p;
+      Tensor<1, 3>   z;
+      z[2]       = 1.;
+      p.rotation = rotation<dim>(40. * t, z);
+      return p;
+    };
+    Point<dim> x;
+    x[0]                     = 1.3;
+    const auto spun_distance = [&](const Shape shape) {
+      const Obstacle<dim> o(ShapeDistance<dim>(shape, sizes<dim>()),
+                            false,
+                            spin);
+      return o.sweep(0., 1., 2., 1e-6).motion_bound(x, 0., 1.);
+    };
+    out << "  a spinning sphere's surface moves by "
+        << spun_distance(Shape::sphere);
+    if (dim == 3)
+      out << ", a cylinder spinning about its axis by "
+          << spun_distance(Shape::cylinder);
+    out << ", a spinning box's by more than 1 m: "
+        << (spun_distance(Shape::box) > 1. ? "yes" : "no") << std::endl;
+  }
+
   void
   check_barrier()
   {
@@ -612,5 +719,7 @@ main()
   check_input();
   check_surface<2>();
   check_surface<3>();
+  check_sweep<2>();
+  check_sweep<3>();
   return 0;
 }

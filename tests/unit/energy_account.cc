@@ -145,9 +145,18 @@ main()
     out << "  initial total " << account.initial_total << std::endl;
     out << "  balance error at elastic 2.5, kinetic 0.5: "
         << account.balance_error(2.5, 0.5) << std::endl;
-    out << "  " << account.balance_line(0.5, account.balance_error(2.5, 0.5))
+    out << "  "
+        << account.balance_line(0.5, account.balance_error(2.5, 0.5), false)
         << std::endl;
-    out << "  " << account.balance_line(std::nan(""), std::nan(""))
+    out << "  " << account.balance_line(std::nan(""), std::nan(""), false)
+        << std::endl;
+    // Friction's dissipation is booked apart from damping's and closes the
+    // balance as it does.
+    account.add_friction_dissipation(0.125);
+    out << "  with 0.125 dissipated by friction, balance error "
+        << account.balance_error(2.5, 0.5) << std::endl;
+    out << "  "
+        << account.balance_line(0.5, account.balance_error(2.5, 0.5), true)
         << std::endl;
 
     Tensor<1, 2> p2;

@@ -6,6 +6,7 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/types.h>
 
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -73,6 +74,11 @@ namespace InvertibleElasticity
       /// Empty: every boundary face.
       std::vector<types::boundary_id> boundary_ids;
       std::vector<ObstacleParameters> obstacles;
+      /// The entries whose declared (3D) default stands for another value
+      /// in 2D, with that value, by path ("Contact/Obstacle 1/Centre" ->
+      /// "0; 0"): a restart compares what they mean, not how they are
+      /// spelled (Simulation::Parameters::physics).
+      std::map<std::string, std::string> resolved_defaults;
 
       static void
       declare_parameters(ParameterHandler &prm);

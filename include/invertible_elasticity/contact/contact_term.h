@@ -75,18 +75,45 @@ namespace InvertibleElasticity
                     const VectorType &d,
                     const double      t) const;
 
+      /// What carry() found: the number of contact points it moved (all
+      /// ranks), and why the step cannot be made (empty where it can): a
+      /// point the obstacles' sweep cannot keep clear.
+      struct Carry
+      {
+        unsigned int moved = 0;
+        std::string  infeasible;
+      };
+
       /**
-       * The obstacles' predictor of a step from @p t0 to @p t1: every
-       * contact point of @p u that is within the activation distance of
-       * an obstacle at @p t0, or that the obstacle reaches by @p t1, moves
-       * with that obstacle's rigid motion, x -> c(t1) + R(t1) R(t0)^T (x -
-       * c(t0)) (the nearest obstacle at t1 where there are several), which
-       * keeps its gap; @p increment (zero elsewhere, and at constrained
-       * DoFs) receives the displacement. Returns the number of points
-       * carried (all ranks). Collective.
+       * The obstacles' sweep over a step from @p t0 to @p t1 (continuous
+       * collision): every obstacle exists at every time of the step, not
+       * only at its ends. Each contact point starts at its position in
+       * @p u0 (the converged state at t0); its Dirichlet components move
+       * on the straight line to their values in @p boundary (u0 with the
+       * Dirichlet values of t1), its free ones only where an obstacle
+       * pushes them. Over sub-steps within which no obstacle's surface
+       * near the point can move farther than the point's gap above its
+       * level plus half of (the level and the obstacle's thickness()),
+       * bounded by ObstacleSweep, the point is projected along the
+       * obstacle's normal back onto the level set g = level at the
+       * sub-step's end where the gap fell below the level (pushed). The
+       * level is the point's gap at t0, at most d_hat; a point within
+       * d_hat at t0 also follows a receding obstacle's surface (its gap
+       * kept both ways). Only the surface's motion normal to itself moves
+       * a point: a spinning disc moves none, its tangential motion acts
+       * through friction alone. @p increment (zero elsewhere and at
+       * constrained DoFs) receives the free components' displacement.
+       * A point that cannot be kept clear (fixed by a Dirichlet boundary
+       * in the obstacle's way, squeezed between two obstacles, or a
+       * motion too fast for 10^5 sub-steps) makes the step infeasible:
+       * Carry::infeasible says which, the same on every rank. Throws
+       * InputError, naming the entry, where an obstacle's placement within
+       * the step is too large for its gaps to be resolved
+       * (check_placement()). Collective.
        */
-      unsigned int
-      carry(const VectorType &u,
+      Carry
+      carry(const VectorType &u0,
+            const VectorType &boundary,
             const double      t0,
             const double      t1,
             VectorType       &increment) const;
@@ -96,14 +123,22 @@ namespace InvertibleElasticity
        * for the step from @p t0 to @p t1 from the state @p u (collective),
        * each node within d_hat of an obstacle with a friction coefficient
        * mu keeps its normal force lambda = -w kappa b'(s) and its normal n
-       * (turned with the obstacle to t1), its position x_0 and the
-       * obstacle's displacement d_obs of that point over the step. The
+       * (at its position in @p start, the step's first state, at t1: the
+       * normal of the surface the point slides on during the step), its
+       * position x_0 and the obstacle's displacement d_obs of that point
+       * over the step, (t1 - t0) times the velocity of the obstacle's
+       * material point at x_0 at the step's middle (a spinning disc's
+       * surface slides by omega r (t1 - t0) under it, whatever the angle
+       * it turns by). The
        * step's energy then has the friction potential
        * \f$\sum \mu\lambda f_0(|P(x - x_0 - d_{obs})|)\f$, P = I - n n^T,
        * f_0 IPC's mollified |y| with eps = eps_v (t1 - t0).
        */
       void
-      begin_step(const VectorType &u, const double t0, const double t1);
+      begin_step(const VectorType &u,
+                 const VectorType &start,
+                 const double      t0,
+                 const double      t1);
 
       /**
        * The lagging loop of friction (IPC, Sec. 5; PolyFEM's friction
@@ -162,11 +197,13 @@ namespace InvertibleElasticity
       friction_work(const VectorType &u) const;
 
       /// The work the moving obstacles did on the body over the step from
-      /// (@p u0, @p t0) to (@p u1, @p t1): the barrier's force on each
-      /// node times the displacement of the obstacle's material point
-      /// there, by the trapezoidal rule over the step's two ends (zero for
-      /// fixed obstacles, whose barrier energy is a potential of x alone;
-      /// a force that jumps within a step, an impact, is integrated only to
+      /// (@p u0, @p t0) to (@p u1, @p t1): the power of the barrier's
+      /// force on each node, moving with the obstacle's material point
+      /// there (F . v_obs = dB/dt at fixed x: only the surface's normal
+      /// motion does work, a frictionless spinning disc none), by the
+      /// trapezoidal rule over the step's two ends (zero for fixed
+      /// obstacles, whose barrier energy is a potential of x alone; a
+      /// force that jumps within a step, an impact, is integrated only to
       /// first order). Collective.
       double
       obstacle_work(const VectorType &u0,
@@ -180,9 +217,20 @@ namespace InvertibleElasticity
         return any_friction;
       }
 
+      /// The round-off of the barrier's part of the residual at @p u and
+      /// time @p t (N, all ranks): each active point's barrier stiffness
+      /// w kappa b''(s) / d_hat times the round-off of its gap, 4 eps |y|
+      /// (y the point in the obstacle's frame), summed in the l2 sense.
+      /// Collective.
+      double
+      residual_noise(const VectorType &u, const double t) const;
+
       /// Throws InputError, on every rank, naming the obstacle and the
-      /// point, where a contact point of @p u at time @p t is on or past
-      /// an obstacle (initial penetration). Collective.
+      /// point, where a node of the mesh (any node: an obstacle may
+      /// enclose interior ones) at @p u and time @p t is on or past an
+      /// obstacle, or where a point of an obstacle's solid
+      /// (Obstacle::interior_point()) lies in a cell of the body (an
+      /// obstacle inside it between the nodes). Collective.
       void
       check_feasible(const VectorType &u, const double t) const;
 
@@ -319,20 +367,46 @@ namespace InvertibleElasticity
 
       /**
        * The lag of node @p i against obstacle @p k (zero without friction
-       * or farther than d_hat): the normal force and normal at @p x at
-       * time @p t (the normal times @p normal_turn where given), the slip
-       * measured from @p x0, and the obstacle's displacement of its
-       * material point at @p x0 from placement @p p0 to @p p1.
+       * or farther than d_hat): the normal force at @p x at time @p t, the
+       * normal at @p x_normal at @p t_normal (where the gap there is
+       * positive; else at @p x), the slip measured from @p x0, and the
+       * obstacle's displacement of its material point at @p x0 over the
+       * step from @p t0 to @p t1.
        */
       Lag
-      lag_at(const unsigned int    i,
-             const unsigned int    k,
-             const Point<dim>     &x,
-             const double          t,
-             const Tensor<2, dim> *normal_turn,
-             const Point<dim>     &x0,
-             const Placement<dim> &p0,
-             const Placement<dim> &p1) const;
+      lag_at(const unsigned int i,
+             const unsigned int k,
+             const Point<dim>  &x,
+             const double       t,
+             const Point<dim>  &x_normal,
+             const double       t_normal,
+             const Point<dim>  &x0,
+             const double       t0,
+             const double       t1) const;
+
+      /**
+       * One contact point's sweep for carry(): from @p x0 at @p t0, its
+       * constrained components (@p free false) moving by @p own over the
+       * step, through the obstacles' @p sweeps to @p t1; the point's end
+       * in @p x. False, with @p why, where it cannot be kept clear.
+       */
+      bool
+      sweep_point(const Point<dim>                      &x0,
+                  const Tensor<1, dim>                  &own,
+                  const std::array<bool, dim>           &free,
+                  const std::vector<ObstacleSweep<dim>> &sweeps,
+                  const double                           t0,
+                  const double                           t1,
+                  Point<dim>                            &x,
+                  std::string                           &why) const;
+
+      /// Throws InputError naming obstacle @p k's Centre where its
+      /// placement @p p at time @p t (its sizes and centre) is too large
+      /// for gaps of d_hat to be resolved in double precision.
+      void
+      check_placement(const unsigned int    k,
+                      const Placement<dim> &p,
+                      const double          t) const;
 
       /// P (x - x_0 - d_obs): the slip of @p x against @p lag, tangential.
       static Tensor<1, dim>

@@ -173,6 +173,46 @@ namespace InvertibleElasticity
     };
 
     /**
+     * An obstacle's motion over a step [t0, t1], for the continuous
+     * collision of ContactTerm::carry(): the placements at sample times
+     * t0 = times[0] < ... < times[m] = t1 and, for each sub-interval j, the
+     * distance its frame's origin moves (|c_{j+1} - c_j|) and the angle
+     * its shape turns by (Obstacle::turn_angle(): the rotations that map
+     * the shape onto itself left out). Within a sub-interval the motion is
+     * taken as one of constant velocity and angular velocity (a screw):
+     * then no point of the obstacle's surface near x moves farther than
+     * |dc| + angle (|x - c_j| + |dc|) over it, and motion_bound() returns
+     * that (times a margin of 10 %) for a part of it. Obstacle::sweep()
+     * refines the sub-intervals until each is such a motion to 1 %.
+     */
+    template <int dim>
+    struct ObstacleSweep
+    {
+      std::vector<double>         times;
+      std::vector<Placement<dim>> placements;
+      std::vector<double>         translation;
+      std::vector<double>         angle;
+
+      /// Whether the obstacle's surface moves at all over the step.
+      bool
+      moves() const;
+
+      /// A bound of the distance any point of the obstacle's surface near
+      /// @p x moves between the times @p ta <= @p tb of the step.
+      double
+      motion_bound(const Point<dim> &x, const double ta, const double tb) const;
+
+      /// The largest tb in [@p ta, t1] such that motion_bound(x, ta, tb)
+      /// plus @p own_speed (tb - ta), a point's own motion, stays within
+      /// @p allowed (>= 0).
+      double
+      advance(const Point<dim> &x,
+              const double      ta,
+              const double      allowed,
+              const double      own_speed) const;
+    };
+
+    /**
      * A rigid obstacle: a shape, the side of it the body lives on, and a
      * rigid motion. The gap of a point x at time t is
      * g = s phi(R(t)^T (x - c(t))), with s = +1 for a body outside of the
@@ -241,6 +281,58 @@ namespace InvertibleElasticity
                     const Tensor<1, dim> &d,
                     const double          t,
                     const double          fraction) const;
+
+      /// Whether the obstacle has a motion (else it stays at the origin).
+      bool
+      moving() const
+      {
+        return static_cast<bool>(motion);
+      }
+
+      /**
+       * The motion over [@p t0, @p t1] (ObstacleSweep), sampled at 2^k + 1
+       * times, k >= 2, each sub-interval halved while the paths over its
+       * halves, |dc| + angle @p radius (the radius: the largest distance
+       * of a body's point from the frame's origin), add up to more than
+       * 1.01 times its own plus @p tolerance, or it turns by more than
+       * pi/4, down to 1/4096 of the step.
+       */
+      ObstacleSweep<dim>
+      sweep(const double t0,
+            const double t1,
+            const double radius,
+            const double tolerance) const;
+
+      /**
+       * The angle by which the shape turns from placement @p a to @p b,
+       * leaving out the rotations that map it onto itself: 0 for a
+       * sphere; in 3D for the shapes of revolution about their axis z
+       * (half-space, cylinder, pipe, capsule, torus) the angle between
+       * the axis's two directions; else (boxes, gears, and every shape
+       * but the sphere in 2D) the angle of R_b R_a^T, in [0, pi].
+       */
+      double
+      turn_angle(const Placement<dim> &a, const Placement<dim> &b) const;
+
+      /// A point of the obstacle's solid at time @p t in @p point (the
+      /// frame's origin for a sphere, box, cylinder, capsule and gear, a
+      /// point of a torus's core circle or of the middle of a pipe's
+      /// wall); false where the solid is unbounded (a half-space, or a
+      /// body inside the shape).
+      bool
+      interior_point(const double t, Point<dim> &point) const;
+
+      /**
+       * Half the thickness of the obstacle's solid, the side the body does
+       * not live on, where it is thinnest: a point that an obstacle moving
+       * by less than this has pushed inside it still has its nearest
+       * surface point on the side it came from (ContactTerm::carry()
+       * projects it back). Infinite where the solid is unbounded and its
+       * complement convex (a half-space; a body inside a sphere, box,
+       * cylinder or capsule).
+       */
+      double
+      thickness() const;
 
     private:
       ShapeDistance<dim>                          shape;

@@ -45,6 +45,9 @@ namespace InvertibleElasticity
       unsigned int step      = 0;
       double       time      = 0.;
       double       next_step = 0.;
+      /// The Time step of the run that wrote it: a restart with another
+      /// one re-anchors the time axis at the checkpoint's time.
+      double time_step = 0.;
       /// The energy account (keys work, dissipation, initial_total and
       /// initial_momentum of the header).
       Postprocessing::EnergyAccount energy;

@@ -32,10 +32,12 @@ namespace InvertibleElasticity
       unsigned int newton_iterations = 0;
       unsigned int linear_iterations = 0;
       double       kinetic_energy    = 0.;
-      /// Work done on the body by the loads and the Dirichlet boundaries
-      /// since t = 0, and the energy damping took out.
-      double external_work       = 0.;
-      double damping_dissipation = 0.;
+      /// Work done on the body by the loads, the Dirichlet boundaries and
+      /// moving obstacles since t = 0, and the energy damping and friction
+      /// took out.
+      double external_work        = 0.;
+      double damping_dissipation  = 0.;
+      double friction_dissipation = 0.;
       /// (kinetic + elastic + dissipated - work) - (its value at t = 0).
       double energy_balance_error = 0.;
       /// IDA's BDF order of the last step (0 for the other schemes).

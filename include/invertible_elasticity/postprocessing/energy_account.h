@@ -11,8 +11,9 @@ namespace InvertibleElasticity
   {
     /**
      * The energy account of a run: the work done on the body by the loads
-     * and the Dirichlet boundaries (their reactions) since t = 0, the
-     * energy damping took out, and the total (elastic + kinetic) energy
+     * and the Dirichlet boundaries (their reactions) and by moving
+     * obstacles since t = 0, the energy damping took out, the energy
+     * friction took out, and the total (elastic + kinetic) energy
      * and the linear momentum at t = 0. Every stepper keeps one (how it
      * adds a step's work is the scheme's: backward Euler sums f.du per
      * step, IDA integrates between reported times); a checkpoint stores it
@@ -20,9 +21,12 @@ namespace InvertibleElasticity
      */
     struct EnergyAccount
     {
-      double work          = 0.;
-      double dissipation   = 0.;
-      double initial_total = 0.;
+      double work = 0.;
+      /// Rayleigh damping's dissipation.
+      double dissipation = 0.;
+      /// Contact friction's dissipation (the work of mu lambda |slip|).
+      double friction_dissipation = 0.;
+      double initial_total        = 0.;
       /// Three components whatever the dimension (the checkpoint's form).
       dealii::Tensor<1, 3> initial_momentum;
 
@@ -64,21 +68,29 @@ namespace InvertibleElasticity
         dissipation += step_dissipation;
       }
 
+      void
+      add_friction_dissipation(const double step_dissipation)
+      {
+        friction_dissipation += step_dissipation;
+      }
+
       /// (elastic + kinetic + dissipated - work) - the initial total: zero
       /// for an exact integrator without quadrature error of the work.
       double
       balance_error(const double elastic_energy,
                     const double kinetic_energy) const
       {
-        return elastic_energy + kinetic_energy + dissipation - work -
-               initial_total;
+        return elastic_energy + kinetic_energy + dissipation +
+               friction_dissipation - work - initial_total;
       }
 
       /// "energy balance: kinetic .., work of loads and boundaries ..,
-      /// dissipated by damping .., balance error .." for the final report.
+      /// dissipated by damping .., [dissipated by friction .., ]balance
+      /// error .." for the final report (friction's part @p with_friction).
       std::string
       balance_line(const double kinetic_energy,
-                   const double balance_error) const;
+                   const double balance_error,
+                   const bool   with_friction) const;
 
       /// "linear momentum: x .. y .. (change since t = 0: ..)" for the
       /// final report.
