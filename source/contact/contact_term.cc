@@ -245,18 +245,7 @@ namespace InvertibleElasticity
             nodes.push_back(node);
         }
       Point<dim> lower, upper;
-      for (unsigned int i = 0; i < dim; ++i)
-        {
-          lower[i] = std::numeric_limits<double>::max();
-          upper[i] = -std::numeric_limits<double>::max();
-          for (const Node &node : nodes)
-            {
-              lower[i] = std::min(lower[i], node.X[i]);
-              upper[i] = std::max(upper[i], node.X[i]);
-            }
-          lower[i] = Utilities::MPI::min(lower[i], solid.communicator);
-          upper[i] = Utilities::MPI::max(upper[i], solid.communicator);
-        }
+      bounding_box(nullptr, lower, upper);
       if (n_points() > 0)
         {
           focus  = lower + 0.5 * (upper - lower);
@@ -571,6 +560,35 @@ namespace InvertibleElasticity
 
 
     template <int dim>
+    void
+    ContactTerm<dim>::bounding_box(const VectorType *u,
+                                   Point<dim>       &lower,
+                                   Point<dim>       &upper) const
+    {
+      for (unsigned int c = 0; c < dim; ++c)
+        {
+          lower[c] = std::numeric_limits<double>::max();
+          upper[c] = -std::numeric_limits<double>::max();
+        }
+      for (const Node &node : nodes)
+        {
+          const Point<dim> x = u != nullptr ? position(node, *u) : node.X;
+          for (unsigned int c = 0; c < dim; ++c)
+            {
+              lower[c] = std::min(lower[c], x[c]);
+              upper[c] = std::max(upper[c], x[c]);
+            }
+        }
+      for (unsigned int c = 0; c < dim; ++c)
+        {
+          lower[c] = Utilities::MPI::min(lower[c], solid.communicator);
+          upper[c] = Utilities::MPI::max(upper[c], solid.communicator);
+        }
+    }
+
+
+
+    template <int dim>
     Point<dim>
     ContactTerm<dim>::position(const Node &node, const VectorType &u) const
     {
@@ -749,25 +767,7 @@ namespace InvertibleElasticity
       // The box of the contact points (all ranks), for the radius about
       // each obstacle's frame that its sweep's refinement weighs turns by.
       Point<dim> lower, upper;
-      for (unsigned int c = 0; c < dim; ++c)
-        {
-          lower[c] = std::numeric_limits<double>::max();
-          upper[c] = -std::numeric_limits<double>::max();
-        }
-      for (const Node &node : nodes)
-        {
-          const Point<dim> x = position(node, u0);
-          for (unsigned int c = 0; c < dim; ++c)
-            {
-              lower[c] = std::min(lower[c], x[c]);
-              upper[c] = std::max(upper[c], x[c]);
-            }
-        }
-      for (unsigned int c = 0; c < dim; ++c)
-        {
-          lower[c] = Utilities::MPI::min(lower[c], solid.communicator);
-          upper[c] = Utilities::MPI::max(upper[c], solid.communicator);
-        }
+      bounding_box(&u0, lower, upper);
       std::vector<ObstacleSweep<dim>> sweeps;
       for (unsigned int k = 0; k < obstacles.size(); ++k)
         {

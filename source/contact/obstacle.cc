@@ -647,6 +647,16 @@ namespace InvertibleElasticity
 
     template <int dim>
     double
+    ObstacleSweep<dim>::path(const unsigned int j, const Point<dim> &x) const
+    {
+      return translation[j] +
+             angle[j] * ((x - placements[j].centre).norm() + translation[j]);
+    }
+
+
+
+    template <int dim>
+    double
     ObstacleSweep<dim>::motion_bound(const Point<dim> &x,
                                      const double      ta,
                                      const double      tb) const
@@ -658,10 +668,7 @@ namespace InvertibleElasticity
                        b = std::min(tb, times[j + 1]);
           if (!(b > a))
             continue;
-          const double path =
-            translation[j] +
-            angle[j] * ((x - placements[j].centre).norm() + translation[j]);
-          bound += path * (b - a) / (times[j + 1] - times[j]);
+          bound += path(j, x) * (b - a) / (times[j + 1] - times[j]);
         }
       return sweep_margin * bound;
     }
@@ -685,11 +692,8 @@ namespace InvertibleElasticity
           const double end = times[j + 1];
           if (!(end > t))
             continue;
-          const double path =
-            translation[j] +
-            angle[j] * ((x - placements[j].centre).norm() + translation[j]);
           const double speed =
-            sweep_margin * path / (times[j + 1] - times[j]) + own_speed;
+            sweep_margin * path(j, x) / (times[j + 1] - times[j]) + own_speed;
           if (speed * (end - t) <= remaining)
             {
               remaining -= speed * (end - t);

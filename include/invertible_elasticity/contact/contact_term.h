@@ -349,6 +349,13 @@ namespace InvertibleElasticity
       Point<dim>
       position(const Node &node, const VectorType &u) const;
 
+      /// The box of the contact points at @p u (their reference positions
+      /// where it is null), over all ranks. Collective.
+      void
+      bounding_box(const VectorType *u,
+                   Point<dim>       &lower,
+                   Point<dim>       &upper) const;
+
       /// Evaluate every obstacle's motion at @p t on every rank, so that a
       /// motion that is not finite there throws its InputError on all
       /// ranks, also those without contact points (no rank is left

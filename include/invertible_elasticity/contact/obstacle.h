@@ -202,6 +202,11 @@ namespace InvertibleElasticity
       double
       motion_bound(const Point<dim> &x, const double ta, const double tb) const;
 
+      /// The chord bound of sub-interval @p j near @p x, without the
+      /// margin: |dc| + angle (|x - c_j| + |dc|).
+      double
+      path(const unsigned int j, const Point<dim> &x) const;
+
       /// The largest tb in [@p ta, t1] such that motion_bound(x, ta, tb)
       /// plus @p own_speed (tb - ta), a point's own motion, stays within
       /// @p allowed (>= 0).
