@@ -3,9 +3,11 @@
 // its feasible step, and the check of the initial state.
 
 #include <invertible_elasticity/base/errors.h>
+#include <invertible_elasticity/contact/ccd.h>
 #include <invertible_elasticity/contact/contact_term.h>
 #include <invertible_elasticity/solid/elastic_solid.h>
 
+#include <deal.II/base/bounding_box.h>
 #include <deal.II/base/mpi.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
@@ -95,6 +97,110 @@ namespace InvertibleElasticity
               return true;
           }
         return false;
+      }
+
+      /**
+       * The flat facets (segments in 2D, triangles in 3D) of a face through
+       * its nodes, at reference positions @p X, as indices into @p X: each
+       * node's place (i, j) in the face's grid of degree p, from its
+       * coordinates along the face's edges from its vertex 0 (@p vertices
+       * in deal.II's order: a quadrilateral's v1 - v0 and v2 - v0, a
+       * triangle's likewise, a line's v1 - v0); a grid cell makes one
+       * segment, two triangles (a quadrilateral's) or one (a triangle's
+       * upright ones and the inverted ones between). A face whose nodes
+       * make no such grid is split through its vertices alone.
+       */
+      template <int dim>
+      std::vector<std::array<unsigned int, dim>>
+      face_facets(const std::vector<Point<dim>> &X,
+                  const std::vector<Point<dim>> &vertices)
+      {
+        const unsigned int n       = X.size();
+        const bool         simplex = (dim == 3 && vertices.size() == 3);
+        // The degree p of the face's grid.
+        int p = -1;
+        if constexpr (dim == 2)
+          p = static_cast<int>(n) - 1;
+        else
+          for (int q = 1; q <= 8; ++q)
+            if (static_cast<unsigned int>(simplex ? (q + 1) * (q + 2) / 2 :
+                                                    (q + 1) * (q + 1)) == n)
+              p = q;
+        // (i, j) -> node, -1 where none.
+        const auto place = [&](const Point<dim> &x, int &i, int &j) {
+          const Tensor<1, dim> q = x - vertices[0];
+          double               a = 0., b = 0.;
+          if constexpr (dim == 2)
+            {
+              const Tensor<1, dim> e = vertices[1] - vertices[0];
+              a                      = (q * e) / e.norm_square();
+            }
+          else
+            {
+              const Tensor<1, dim> e1  = vertices[1] - vertices[0];
+              const Tensor<1, dim> e2  = vertices[2] - vertices[0];
+              const double         g11 = e1 * e1, g12 = e1 * e2, g22 = e2 * e2;
+              const double         d = g11 * g22 - g12 * g12;
+              a                      = (g22 * (e1 * q) - g12 * (e2 * q)) / d;
+              b                      = (g11 * (e2 * q) - g12 * (e1 * q)) / d;
+            }
+          i = static_cast<int>(std::lround(a * p));
+          j = static_cast<int>(std::lround(b * p));
+        };
+        std::map<std::pair<int, int>, unsigned int> grid;
+        bool                                        complete = (p >= 1);
+        for (unsigned int k = 0; k < n && complete; ++k)
+          {
+            int i = 0, j = 0;
+            place(X[k], i, j);
+            const bool in_range = i >= 0 && j >= 0 && i <= p &&
+                                  j <= (dim == 2 ? 0 : p) &&
+                                  (!simplex || i + j <= p);
+            complete = in_range && grid.emplace(std::make_pair(i, j), k).second;
+          }
+        if (!complete)
+          {
+            // Through the vertices: the nodes nearest to them.
+            grid.clear();
+            p = 1;
+            for (unsigned int v = 0; v < vertices.size(); ++v)
+              {
+                unsigned int nearest = 0;
+                for (unsigned int k = 1; k < n; ++k)
+                  if (X[k].distance(vertices[v]) <
+                      X[nearest].distance(vertices[v]))
+                    nearest = k;
+                grid[{v % 2, v / 2}] = nearest;
+              }
+            if (simplex)
+              grid.erase({1, 1});
+          }
+        const auto node = [&](const int i, const int j) {
+          return grid.at({i, j});
+        };
+        std::vector<std::array<unsigned int, dim>> result;
+        if constexpr (dim == 2)
+          for (int i = 0; i < p; ++i)
+            result.push_back({{node(i, 0), node(i + 1, 0)}});
+        else
+          for (int i = 0; i < p; ++i)
+            for (int j = 0; j < p; ++j)
+              if (!simplex)
+                {
+                  result.push_back(
+                    {{node(i, j), node(i + 1, j), node(i + 1, j + 1)}});
+                  result.push_back(
+                    {{node(i, j), node(i + 1, j + 1), node(i, j + 1)}});
+                }
+              else if (i + j < p)
+                {
+                  result.push_back(
+                    {{node(i, j), node(i + 1, j), node(i, j + 1)}});
+                  if (i + j + 1 < p)
+                    result.push_back(
+                      {{node(i + 1, j), node(i + 1, j + 1), node(i, j + 1)}});
+                }
+        return result;
       }
     } // namespace
 
@@ -203,6 +309,30 @@ namespace InvertibleElasticity
                   }
               if (cell->is_locally_owned())
                 {
+                  // The face's facets for core_crossing().
+                  std::vector<Point<dim>> X;
+                  std::vector<std::array<types::global_dof_index, dim>>
+                    node_dofs;
+                  for (const unsigned int i : face_nodes)
+                    {
+                      const auto [x, d] =
+                        node_of(*solid.mapping, fe, cell, i, dofs);
+                      X.push_back(x);
+                      node_dofs.push_back(d);
+                    }
+                  std::vector<Point<dim>> vertices;
+                  for (const unsigned int v : cell->face(f)->vertex_indices())
+                    vertices.push_back(cell->face(f)->vertex(v));
+                  for (const auto &piece : face_facets(X, vertices))
+                    {
+                      Facet facet;
+                      for (unsigned int v = 0; v < dim; ++v)
+                        {
+                          facet.X[v]    = X[piece[v]];
+                          facet.dofs[v] = node_dofs[piece[v]];
+                        }
+                      facets.push_back(facet);
+                    }
                   double              area = 0., sum = 0.;
                   std::vector<double> diagonal(face_nodes.size(), 0.);
                   for (unsigned int q = 0; q < face_values.n_quadrature_points;
@@ -754,6 +884,173 @@ namespace InvertibleElasticity
 
 
     template <int dim>
+    std::vector<ObstacleSweep<dim>>
+    ContactTerm<dim>::obstacle_sweeps(const VectorType &u0,
+                                      const double      t0,
+                                      const double      t1) const
+    {
+      // The box of the contact points (all ranks), for the radius about
+      // each obstacle's frame that its sweep's refinement weighs turns by.
+      Point<dim> lower, upper;
+      bounding_box(&u0, lower, upper);
+      std::vector<ObstacleSweep<dim>> result;
+      for (unsigned int k = 0; k < obstacles.size(); ++k)
+        {
+          const Point<dim> c      = obstacles[k].placement(t0).centre;
+          double           radius = 0.;
+          for (unsigned int c_ = 0; c_ < dim; ++c_)
+            radius +=
+              Utilities::fixed_power<2>(std::max(std::abs(lower[c_] - c[c_]),
+                                                 std::abs(upper[c_] - c[c_])));
+          result.push_back(
+            obstacles[k].sweep(t0, t1, std::sqrt(radius), 1e-3 * d_hat));
+          // Every placement of the step resolves gaps of d_hat (an
+          // obstacle that runs away is named, not followed).
+          for (unsigned int j = 0; j < result[k].times.size(); ++j)
+            check_placement(k, result[k].placements[j], result[k].times[j]);
+        }
+      return result;
+    }
+
+
+
+    template <int dim>
+    std::string
+    ContactTerm<dim>::core_crossing(const VectorType &u0,
+                                    const double      t0,
+                                    const VectorType &u1,
+                                    const double      t1) const
+    {
+      check_motions(t0);
+      check_motions(t1);
+      const std::vector<ObstacleSweep<dim>> sweeps =
+        obstacle_sweeps(u0, t0, t1);
+      VectorType ghosted0, ghosted1;
+      solid.reinit_ghosted(ghosted0);
+      solid.reinit_ghosted(ghosted1);
+      ghosted0 = u0;
+      ghosted1 = u1;
+      // Each obstacle's core points at its sweep's sample times, and the
+      // box of their paths.
+      struct Core
+      {
+        unsigned int            obstacle;
+        std::vector<Point<dim>> path;
+        BoundingBox<dim>        box;
+      };
+      const auto overlap = [](const BoundingBox<dim> &a,
+                              const BoundingBox<dim> &b) {
+        for (unsigned int c = 0; c < dim; ++c)
+          if (a.get_boundary_points().first[c] >
+                b.get_boundary_points().second[c] ||
+              b.get_boundary_points().first[c] >
+                a.get_boundary_points().second[c])
+            return false;
+        return true;
+      };
+      std::vector<Core> cores;
+      for (unsigned int k = 0; k < obstacles.size(); ++k)
+        {
+          const std::vector<Point<dim>> local =
+            obstacles[k].frame_core_points();
+          for (const Point<dim> &y : local)
+            {
+              Core core;
+              core.obstacle = k;
+              for (const Placement<dim> &p : sweeps[k].placements)
+                core.path.push_back(p.centre + p.rotation * y);
+              core.box = BoundingBox<dim>(core.path);
+              cores.push_back(core);
+            }
+        }
+      // The first meeting on this rank: (time, obstacle, point).
+      std::vector<double> first(2 + dim, std::numeric_limits<double>::max());
+      if (!cores.empty())
+        for (const Facet &facet : facets)
+          {
+            std::array<Point<dim>, dim> x0, x1;
+            std::vector<Point<dim>>     corners;
+            for (unsigned int v = 0; v < dim; ++v)
+              {
+                x0[v] = x1[v] = facet.X[v];
+                for (unsigned int c = 0; c < dim; ++c)
+                  {
+                    x0[v][c] += ghosted0[facet.dofs[v][c]];
+                    x1[v][c] += ghosted1[facet.dofs[v][c]];
+                  }
+                corners.push_back(x0[v]);
+                corners.push_back(x1[v]);
+              }
+            // The facet's vertices move on straight lines: its sweep lies
+            // in the box of their ends.
+            const BoundingBox<dim> box(corners);
+            for (const Core &core : cores)
+              {
+                if (!overlap(box, core.box))
+                  continue;
+                const ObstacleSweep<dim> &sweep = sweeps[core.obstacle];
+                for (unsigned int j = 0; j + 1 < sweep.times.size(); ++j)
+                  {
+                    const double ta = sweep.times[j], tb = sweep.times[j + 1];
+                    if (ta >= first[0])
+                      break;
+                    const BoundingBox<dim> chord(
+                      std::vector<Point<dim>>{core.path[j], core.path[j + 1]});
+                    if (!overlap(box, chord))
+                      continue;
+                    const double                fa = (ta - t0) / (t1 - t0);
+                    const double                fb = (tb - t0) / (t1 - t0);
+                    std::array<Point<dim>, dim> va, vb;
+                    for (unsigned int v = 0; v < dim; ++v)
+                      {
+                        va[v] = x0[v] + fa * (x1[v] - x0[v]);
+                        vb[v] = x0[v] + fb * (x1[v] - x0[v]);
+                      }
+                    double s = 0.;
+                    if (CCD::point_facet<dim>(
+                          core.path[j], core.path[j + 1], va, vb, s))
+                      {
+                        const double t = ta + s * (tb - ta);
+                        if (t < first[0])
+                          {
+                            first[0] = t;
+                            first[1] = core.obstacle;
+                            const Point<dim> p =
+                              core.path[j] +
+                              s * (core.path[j + 1] - core.path[j]);
+                            for (unsigned int c = 0; c < dim; ++c)
+                              first[2 + c] = p[c];
+                          }
+                        break;
+                      }
+                  }
+              }
+          }
+      const auto all = Utilities::MPI::all_gather(solid.communicator, first);
+      const auto earliest = std::min_element(all.begin(),
+                                             all.end(),
+                                             [](const auto &a, const auto &b) {
+                                               return a[0] < b[0];
+                                             });
+      if (earliest == all.end() ||
+          (*earliest)[0] == std::numeric_limits<double>::max())
+        return "";
+      std::ostringstream text;
+      text << "Contact/Obstacle "
+           << static_cast<unsigned int>((*earliest)[1]) + 1
+           << " passes between the contact points: its core point (";
+      for (unsigned int c = 0; c < dim; ++c)
+        text << (c > 0 ? ", " : "") << (*earliest)[2 + c];
+      text << ") meets the contact surface at t = " << (*earliest)[0]
+           << " (the barrier keeps the nodes clear, not the faces between "
+              "them; cells on Contact/Boundary ids smaller than the "
+              "obstacle, or smaller steps, may keep it out)";
+      return text.str();
+    }
+
+
+
+    template <int dim>
     typename ContactTerm<dim>::Carry
     ContactTerm<dim>::carry(const VectorType &u0,
                             const VectorType &boundary,
@@ -764,26 +1061,8 @@ namespace InvertibleElasticity
       check_motions(t0);
       check_motions(t1);
       increment = 0.;
-      // The box of the contact points (all ranks), for the radius about
-      // each obstacle's frame that its sweep's refinement weighs turns by.
-      Point<dim> lower, upper;
-      bounding_box(&u0, lower, upper);
-      std::vector<ObstacleSweep<dim>> sweeps;
-      for (unsigned int k = 0; k < obstacles.size(); ++k)
-        {
-          const Point<dim> c      = obstacles[k].placement(t0).centre;
-          double           radius = 0.;
-          for (unsigned int c_ = 0; c_ < dim; ++c_)
-            radius +=
-              Utilities::fixed_power<2>(std::max(std::abs(lower[c_] - c[c_]),
-                                                 std::abs(upper[c_] - c[c_])));
-          sweeps.push_back(
-            obstacles[k].sweep(t0, t1, std::sqrt(radius), 1e-3 * d_hat));
-          // Every placement of the step resolves gaps of d_hat (an
-          // obstacle that runs away is named, not followed).
-          for (unsigned int j = 0; j < sweeps[k].times.size(); ++j)
-            check_placement(k, sweeps[k].placements[j], sweeps[k].times[j]);
-        }
+      const std::vector<ObstacleSweep<dim>> sweeps =
+        obstacle_sweeps(u0, t0, t1);
       unsigned int moved = 0;
       std::string  why;
       for (const Node &node : nodes)
@@ -1050,10 +1329,9 @@ namespace InvertibleElasticity
       ghosted                                 = u;
       const FiniteElement<dim>            &fe = *solid.fe;
       std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
-      std::vector<Point<dim>>              inside(obstacles.size());
-      std::vector<bool>                    has_inside(obstacles.size(), false);
+      std::vector<std::vector<Point<dim>>> inside(obstacles.size());
       for (unsigned int k = 0; k < obstacles.size(); ++k)
-        has_inside[k] = obstacles[k].interior_point(t, inside[k]);
+        inside[k] = obstacles[k].core_points(t);
       // (obstacle + 1, coordinates) of an obstacle's point found in a cell.
       std::vector<double> enclosed(1 + dim, 0.);
       for (const auto &cell : solid.dof_handler.active_cell_iterators())
@@ -1086,12 +1364,13 @@ namespace InvertibleElasticity
             }
           for (unsigned int k = 0; k < obstacles.size() && enclosed[0] == 0.;
                ++k)
-            if (has_inside[k] && cell_contains(vertices, inside[k]))
-              {
-                enclosed[0] = k + 1;
-                for (unsigned int c = 0; c < dim; ++c)
-                  enclosed[1 + c] = inside[k][c];
-              }
+            for (const Point<dim> &p : inside[k])
+              if (enclosed[0] == 0. && cell_contains(vertices, p))
+                {
+                  enclosed[0] = k + 1;
+                  for (unsigned int c = 0; c < dim; ++c)
+                    enclosed[1 + c] = p[c];
+                }
         }
       const auto all = Utilities::MPI::all_gather(solid.communicator, worst);
       const auto deepest = std::min_element(all.begin(),

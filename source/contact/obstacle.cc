@@ -803,19 +803,110 @@ namespace InvertibleElasticity
 
 
     template <int dim>
-    bool
-    Obstacle<dim>::interior_point(const double t, Point<dim> &point) const
+    std::vector<Point<dim>>
+    Obstacle<dim>::frame_core_points() const
     {
+      std::vector<Point<dim>> points;
       if (side < 0. || shape.shape() == Shape::half_space)
-        return false;
-      Point<dim> y;
-      if (shape.shape() == Shape::torus)
-        y[0] = shape.sizes().major_radius;
-      else if (shape.shape() == Shape::pipe)
-        y[0] = 0.5 * (shape.sizes().radius + shape.sizes().inner_radius);
+        return points;
+      const ShapeSizes<dim> &s = shape.sizes();
+      // A point at distance r from the axis (in the direction of angle a
+      // about it in 3D; y_0 = r in 2D, where a is 0 or pi) at height z.
+      const auto at = [](const double r, const double a, const double z) {
+        Point<dim> y;
+        y[0] = r * std::cos(a);
+        if (dim == 3)
+          y[1] = r * std::sin(a);
+        y[dim - 1] = z;
+        return y;
+      };
+      // A circle of radius r about the axis at height z: eight points in
+      // 3D, the two of the section in 2D.
+      const auto ring = [&](const double r, const double z) {
+        const unsigned int n = (dim == 3 ? 8 : 2);
+        for (unsigned int i = 0; i < n; ++i)
+          points.push_back(at(r, 2. * M_PI * i / n, z));
+      };
+      // The origin and, where positive, the points +-z of the axis.
+      const auto axis = [&](const double z) {
+        points.push_back(Point<dim>());
+        if (z > 0.)
+          {
+            points.push_back(at(0., 0., z));
+            points.push_back(at(0., 0., -z));
+          }
+      };
+      switch (shape.shape())
+        {
+          case Shape::half_space:
+            break;
+          case Shape::sphere:
+            points.push_back(Point<dim>());
+            break;
+            case Shape::box: {
+              double smallest = std::numeric_limits<double>::infinity();
+              for (unsigned int i = 0; i < dim; ++i)
+                smallest = std::min(smallest, s.half_sizes[i]);
+              points.push_back(Point<dim>());
+              for (unsigned int corner = 0; corner < (1u << dim); ++corner)
+                {
+                  Point<dim> y;
+                  for (unsigned int i = 0; i < dim; ++i)
+                    y[i] = ((corner >> i) & 1 ? 1. : -1.) *
+                           (s.half_sizes[i] - smallest);
+                  if (std::find(points.begin(), points.end(), y) ==
+                      points.end())
+                    points.push_back(y);
+                }
+              break;
+            }
+          case Shape::cylinder:
+            // A long one's axis, a flat one's middle disc.
+            axis(s.half_length - std::min(s.radius, s.half_length));
+            if (s.radius > s.half_length)
+              ring(s.radius - s.half_length, 0.);
+            break;
+          case Shape::capsule:
+            axis(s.half_length);
+            break;
+            case Shape::pipe: {
+              const double wall = 0.5 * (s.radius - s.inner_radius);
+              const double z    = s.half_length - std::min(wall, s.half_length);
+              ring(s.inner_radius + wall, 0.);
+              if (z > 0.)
+                {
+                  ring(s.inner_radius + wall, z);
+                  ring(s.inner_radius + wall, -z);
+                }
+              break;
+            }
+          case Shape::torus:
+            ring(s.major_radius, 0.);
+            break;
+          case Shape::gear:
+            if (dim == 2)
+              points.push_back(Point<dim>());
+            else
+              axis(s.half_length -
+                   std::min(s.radius - s.tooth_height, s.half_length));
+            break;
+        }
+      return points;
+    }
+
+
+
+    template <int dim>
+    std::vector<Point<dim>>
+    Obstacle<dim>::core_points(const double t) const
+    {
+      std::vector<Point<dim>> points = frame_core_points();
+      if (points.empty())
+        return points;
       const Placement<dim> frame = placement(t);
-      point                      = frame.centre + frame.rotation * y;
-      return true;
+      for (Point<dim> &y : points)
+        y = frame.centre + frame.rotation * y;
+      return points;
     }
 
 

@@ -638,6 +638,20 @@ namespace InvertibleElasticity
                   result = again;
                 }
           }
+          // The barrier keeps the nodes clear of the obstacles, not the
+          // faces between them: a step in which an obstacle's core passes
+          // through the contact surface (between two nodes) is not one.
+          if (result.converged && parts.contact != nullptr)
+            {
+              TimerOutput::Scope scope(parts.timer, "contact: core crossing");
+              const std::string  crossing =
+                parts.contact->core_crossing(u_n, time, u, t_new);
+              if (!crossing.empty())
+                {
+                  result.converged = false;
+                  result.failure   = crossing;
+                }
+            }
           if (!result.converged)
             {
               u = u_n;

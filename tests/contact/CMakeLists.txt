@@ -3,7 +3,7 @@
 add_command_tests()
 
 find_program(PYTHON3_EXECUTABLE NAMES python3 HINTS /usr/bin)
-foreach(_check resting thin_plate bounce restart indent adaptive incline squeeze inexact gear scenes sweep spin inside)
+foreach(_check resting thin_plate bounce restart indent adaptive incline squeeze inexact gear scenes sweep spin inside between)
   set(_dir ${CMAKE_CURRENT_BINARY_DIR}/check_${_check})
   file(MAKE_DIRECTORY ${_dir})
   add_test(NAME contact/check_${_check}
@@ -13,7 +13,7 @@ foreach(_check resting thin_plate bounce restart indent adaptive incline squeeze
   set_tests_properties(contact/check_${_check} PROPERTIES TIMEOUT 600)
   if(_check STREQUAL "resting" OR _check STREQUAL "indent" OR
      _check STREQUAL "scenes" OR _check STREQUAL "sweep" OR
-     _check STREQUAL "inside")
+     _check STREQUAL "inside" OR _check STREQUAL "between")
     set_tests_properties(contact/check_${_check} PROPERTIES PROCESSORS 2)
   endif()
 endforeach()

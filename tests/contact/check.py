@@ -112,6 +112,19 @@ Usage: check.py EXECUTABLE SOURCE_DIR CHECK
               held by a Dirichlet bottom in the disc's way, the step is
               infeasible: exit 4 naming the point and the obstacle,
               FOLDER.partial left, no FOLDER.
+  between     an obstacle smaller than the cells, between the contact
+              points: strip.prm clamped, its cells 2 cm wide, under a disc
+              of 3 cm radius at 100 m/s (before the check: exit 0, the
+              disc above the strip at the end), serial and on 2 ranks,
+              and plate.prm, a sphere of 3 cm under a clamped plate of
+              10 cm cells that touches no node, on hexahedra and
+              tetrahedra of degree 1 and 2: the obstacle's centre meets
+              the contact surface, the steps halve and the run fails as
+              infeasible (exit 4, one error line naming Contact/Obstacle
+              1 and "passes between the contact points", FOLDER.partial
+              left, no FOLDER), never a silent crossing. On the strip the
+              rows kept end before the disc's centre reaches the strip's
+              top.
   spin        indent.prm with the disc spinning at 100, 1e4 and 1e8 rad/s,
               frictionless: the resting disc's state (elastic energy to
               1e-10, reactions to 1e-8 of the load) in the same Newton
@@ -986,6 +999,40 @@ def sweep():
           % (status, lines))
 
 
+def between():
+    def refused(path, folder, ranks=1):
+        status, out, err = check_tools.run(EXE, path, ranks, allowed=(4,))
+        lines = [l for l in err.splitlines() if "error:" in l]
+        check(status == 4 and len(lines) == 1 and
+              "Contact/Obstacle 1 passes between the contact points" in
+              lines[0] and os.path.isdir(folder + ".partial") and
+              not os.path.exists(folder),
+              "%s on %d rank(s): exit %d, %s, %s.partial left" %
+              (folder, ranks, status, lines, folder))
+
+    for ranks in (1, 2):
+        folder = "slip_%d" % ranks
+        slip = prm("strip.prm", folder, Lower_corner="-0.2, 0",
+                   Upper_corner="0.2, 0.02", Subdivisions="20, 1",
+                   Radius="0.03", Centre="0; -0.035 + 100*t",
+                   End_time="0.01", Probe_points="0, 0; 0, 0.02")
+        open(slip, "a").write("subsection Boundary conditions\n"
+                              "  subsection Dirichlet 1\n"
+                              "    set Boundary ids = 0, 1\n  end\nend\n")
+        refused(slip, folder, ranks)
+        rows = check_tools.table(folder + ".partial", "probes.csv")
+        top = [r for r in rows if r["probe"] == 2][-1]
+        check(-0.035 + 100. * top["time"] < 0.02 + top["u_y"],
+              "%s: the last state kept has the disc's centre (%.4f m) below "
+              "the strip's top (%.4f m)"
+              % (folder, -0.035 + 100. * top["time"], 0.02 + top["u_y"]))
+    for cells in ("tensor product", "simplex"):
+        for degree in ("1", "2"):
+            folder = "plate_%s%s" % (cells[0], degree)
+            refused(prm("plate.prm", folder, Cell_type=cells,
+                        Polynomial_degree=degree), folder)
+
+
 def with_entries(path, folder, after, lines):
     """PATH as FOLDER.prm with LINES inserted after the line holding AFTER
     and Output folder = FOLDER."""
@@ -1075,6 +1122,7 @@ def inside():
 
 
 {"resting": resting, "gear": gear, "sweep": sweep, "spin": spin,
+ "between": between,
  "inside": inside, "adaptive": adaptive, "scenes": scenes, "thin_plate": thin_plate, "bounce": bounce,
  "restart": restart, "indent": indent, "incline": incline,
  "squeeze": squeeze, "inexact": inexact}[sys.argv[3]]()

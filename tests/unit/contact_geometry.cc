@@ -37,8 +37,20 @@
 //    unless it reaches the step's end; a sphere spinning about its centre
 //    and a 3D cylinder spinning about its own axis do not move (bound 0),
 //    a box spinning does; the thickness of each solid is positive.
+// 8. Continuous collision of a point against a moving facet (a segment in
+//    2D, a triangle in 3D; source/contact/ccd.cc) and the obstacles' core
+//    points: a point through a resting facet at the closed-form time, a
+//    facet moving onto a resting point, near misses beside an edge, a
+//    point moving within the facet's line (the degenerate polynomial);
+//    random linear motions against a brute-force search (the determinant
+//    evaluated from the positions at 2^14 times, bisected where it
+//    changes sign): an expansion of the polynomial with a wrong term, or
+//    a missed root, fails it. Every shape's core points lie inside its
+//    solid at a depth of at least its thickness (in the moved frame);
+//    none where the solid is unbounded.
 
 #include <invertible_elasticity/base/errors.h>
+#include <invertible_elasticity/contact/ccd.h>
 #include <invertible_elasticity/contact/obstacle.h>
 
 #include <cmath>
@@ -665,6 +677,214 @@ namespace
       }
   }
 
+
+  /// det[v_1 - v_0, ..., p - v_0] at s, from the positions.
+  template <int dim>
+  double
+  coplanarity_at(const Point<dim>                  &p0,
+                 const Point<dim>                  &p1,
+                 const std::array<Point<dim>, dim> &v0,
+                 const std::array<Point<dim>, dim> &v1,
+                 const double                       s)
+  {
+    Tensor<2, dim>   M;
+    const Point<dim> base = v0[0] + s * (v1[0] - v0[0]);
+    for (unsigned int i = 1; i < dim; ++i)
+      for (unsigned int c = 0; c < dim; ++c)
+        M[c][i - 1] = v0[i][c] + s * (v1[i][c] - v0[i][c]) - base[c];
+    for (unsigned int c = 0; c < dim; ++c)
+      M[c][dim - 1] = p0[c] + s * (p1[c] - p0[c]) - base[c];
+    return determinant(M);
+  }
+
+  /// The barycentric coordinates of p's projection onto the facet v.
+  template <int dim>
+  std::array<double, dim>
+  barycentric(const Point<dim> &p, const std::array<Point<dim>, dim> &v)
+  {
+    std::array<double, dim> l;
+    if constexpr (dim == 2)
+      {
+        const Tensor<1, 2> e = v[1] - v[0];
+        l[1]                 = ((p - v[0]) * e) / (e * e);
+        l[0]                 = 1. - l[1];
+      }
+    else
+      {
+        // Least squares: [e1 e2] (a, b) = p - v0.
+        const Tensor<1, 3> e1 = v[1] - v[0], e2 = v[2] - v[0], q = p - v[0];
+        const double       g11 = e1 * e1, g12 = e1 * e2, g22 = e2 * e2;
+        const double       d = g11 * g22 - g12 * g12;
+        l[1]                 = (g22 * (e1 * q) - g12 * (e2 * q)) / d;
+        l[2]                 = (g11 * (e2 * q) - g12 * (e1 * q)) / d;
+        l[0]                 = 1. - l[1] - l[2];
+      }
+    return l;
+  }
+
+  /// The first s at which the point meets the facet, by brute force
+  /// (-1: never); @p margin the smallest barycentric distance from the
+  /// facet's border at the meetings (and at misses, the largest below 0),
+  /// for leaving out grazing cases.
+  template <int dim>
+  double
+  brute_force(const Point<dim>                  &p0,
+              const Point<dim>                  &p1,
+              const std::array<Point<dim>, dim> &v0,
+              const std::array<Point<dim>, dim> &v1,
+              double                            &margin)
+  {
+    const unsigned int n    = 1u << 14;
+    double             prev = coplanarity_at<dim>(p0, p1, v0, v1, 0.);
+    margin                  = 1.;
+    for (unsigned int k = 1; k <= n; ++k)
+      {
+        const double s = double(k) / n;
+        const double f = coplanarity_at<dim>(p0, p1, v0, v1, s);
+        if ((prev < 0.) != (f < 0.))
+          {
+            double l = double(k - 1) / n, r = s, fl = prev;
+            for (unsigned int i = 0; i < 60; ++i)
+              {
+                const double m  = 0.5 * (l + r);
+                const double fm = coplanarity_at<dim>(p0, p1, v0, v1, m);
+                if ((fm < 0.) == (fl < 0.))
+                  {
+                    l  = m;
+                    fl = fm;
+                  }
+                else
+                  r = m;
+              }
+            const double                m = 0.5 * (l + r);
+            std::array<Point<dim>, dim> v;
+            for (unsigned int i = 0; i < dim; ++i)
+              v[i] = v0[i] + m * (v1[i] - v0[i]);
+            const auto   lambda = barycentric<dim>(p0 + m * (p1 - p0), v);
+            const double smallest =
+              *std::min_element(lambda.begin(), lambda.end());
+            margin = std::min(margin, std::abs(smallest));
+            if (smallest >= 0.)
+              return m;
+          }
+        prev = f;
+      }
+    return -1.;
+  }
+
+  template <int dim>
+  void
+  check_ccd()
+  {
+    auto &out = Testing::output();
+    out << "8. Continuous collision of a point and a facet in " << dim << "D"
+        << std::endl;
+    // A resting facet in z = 0 (a unit segment, a unit right triangle).
+    std::array<Point<dim>, dim> facet;
+    for (unsigned int i = 1; i < dim; ++i)
+      facet[i][i - 1] = 1.;
+    Point<dim> above, below;
+    for (unsigned int i = 0; i + 1 < dim; ++i)
+      above[i] = below[i] = 0.25;
+    above[dim - 1] = 0.3;
+    below[dim - 1] = -0.9;
+    double s       = -1.;
+    bool   hit     = CCD::point_facet<dim>(above, below, facet, facet, s);
+    out << "  through the resting facet: " << (hit ? "met" : "missed")
+        << " at s = " << s << " (closed form 0.25)" << std::endl;
+    // Beside an edge: the same path moved off the facet.
+    Point<dim> shift;
+    shift[0] = 1.1;
+    hit = CCD::point_facet<dim>(above + shift, below + shift, facet, facet, s);
+    out << "  beside its edge: " << (hit ? "met" : "missed") << std::endl;
+    // The facet rising at 2 onto the resting point 0.3 above it: s = 0.15.
+    std::array<Point<dim>, dim> risen = facet;
+    for (auto &v : risen)
+      v[dim - 1] += 2.;
+    hit = CCD::point_facet<dim>(above, above, facet, risen, s);
+    out << "  the facet moving onto a resting point: "
+        << (hit ? "met" : "missed") << " at s = " << s << " (closed form 0.15)"
+        << std::endl;
+    // Within the facet's line or plane: from outside onto it, and along
+    // a parallel line that never meets it.
+    Point<dim> outside, inside;
+    outside[0]    = -1.;
+    inside[0]     = 0.2;
+    hit           = CCD::point_facet<dim>(outside, inside, facet, facet, s);
+    const bool on = CCD::on_facet<dim>(inside, facet);
+    out << "  within its plane onto it: " << (hit ? "met" : "missed")
+        << " at s = " << s
+        << " (first sample in it: 0.84375), on it at the end: "
+        << (on ? "yes" : "no") << std::endl;
+
+    // Random linear motions against the brute force.
+    unsigned int agree = 0, compared = 0, met = 0;
+    double       worst = 0.;
+    for (unsigned int trial = 0; trial < 400; ++trial)
+      {
+        Point<dim>                  p0, p1;
+        std::array<Point<dim>, dim> v0, v1;
+        for (unsigned int c = 0; c < dim; ++c)
+          {
+            p0[c] = uniform(-1., 1.);
+            p1[c] = uniform(-1., 1.);
+            for (unsigned int i = 0; i < dim; ++i)
+              {
+                v0[i][c] = uniform(-1., 1.);
+                v1[i][c] = v0[i][c] + uniform(-1.5, 1.5);
+              }
+          }
+        double       margin = 0.;
+        const double first  = brute_force<dim>(p0, p1, v0, v1, margin);
+        if (margin < 1e-6)
+          continue; // grazing an edge: either answer is right
+        ++compared;
+        const bool found = CCD::point_facet<dim>(p0, p1, v0, v1, s);
+        met += found ? 1 : 0;
+        if (found == (first >= 0.) && (!found || std::abs(s - first) < 1e-9))
+          ++agree;
+        if (found && first >= 0.)
+          worst = std::max(worst, std::abs(s - first));
+      }
+    out << "  random motions: " << agree << " of " << compared
+        << " agree with the brute force (" << (met > 20 ? "many" : "few")
+        << " meetings, first times to 1e-9: " << (worst < 1e-9 ? "yes" : "no")
+        << ")" << std::endl;
+
+    // The core points: inside the solid, at least its thickness deep.
+    Tensor<1, 3> axis;
+    axis[0]           = 0.6;
+    axis[2]           = 0.8;
+    const auto motion = [axis](const double t) {
+      Placement<dim> p;
+      p.centre[0] = 0.5 + t;
+      p.centre[1] = -0.3;
+      p.rotation  = rotation<dim>(0.9 + t, axis);
+      return p;
+    };
+    bool deep = true, unbounded_empty = true;
+    for (const Shape shape : shapes)
+      for (const bool body_inside : {false, true})
+        {
+          const Obstacle<dim> obstacle(ShapeDistance<dim>(shape, sizes<dim>()),
+                                       body_inside,
+                                       motion);
+          const auto          points = obstacle.core_points(0.4);
+          if (body_inside || shape == Shape::half_space)
+            unbounded_empty = unbounded_empty && points.empty();
+          else
+            {
+              deep = deep && !points.empty();
+              for (const Point<dim> &p : points)
+                deep = deep && obstacle.gap_value(p, 0.4) <=
+                                 -obstacle.thickness() * (1. - 1e-12);
+            }
+        }
+    out << "  core points at least the thickness deep: "
+        << (deep ? "yes" : "no") << ", none for the unbounded solids: "
+        << (unbounded_empty ? "yes" : "no") << std::endl;
+  }
+
   void
   check_input()
   {
@@ -721,5 +941,7 @@ main()
   check_surface<3>();
   check_sweep<2>();
   check_sweep<3>();
+  check_ccd<2>();
+  check_ccd<3>();
   return 0;
 }

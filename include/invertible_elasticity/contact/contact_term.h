@@ -225,11 +225,35 @@ namespace InvertibleElasticity
       double
       residual_noise(const VectorType &u, const double t) const;
 
+      /**
+       * The obstacles' cores against the contact surface over the step
+       * from (@p u0, @p t0) to (@p u1, @p t1), continuous collision of the
+       * nodes' gaps' blind spot: the barrier keeps the contact points (the
+       * nodes) clear, not the faces between them, so an obstacle smaller
+       * than the cells can pass between two nodes. No core point of an
+       * obstacle (Obstacle::core_points(), deep in its solid) may meet a
+       * facet of the contact surface: each boundary face of `Contact/
+       * Boundary ids` through its nodes (split into segments in 2D, into
+       * triangles in 3D, along the grid of its nodes: a Q2 face into
+       * four, a P2 face into four), the body moving on the straight line
+       * from u0 to u1 (the trajectory the barrier's CCD assumes too), the
+       * obstacle along its sweep (ObstacleSweep, its core points on the
+       * chords of its sub-intervals). Returns, the same on every rank,
+       * empty where no core point meets one, else which obstacle, where
+       * and when first (the stepper then halves the step and, where that
+       * does not help, fails the run as infeasible). Collective.
+       */
+      std::string
+      core_crossing(const VectorType &u0,
+                    const double      t0,
+                    const VectorType &u1,
+                    const double      t1) const;
+
       /// Throws InputError, on every rank, naming the obstacle and the
       /// point, where a node of the mesh (any node: an obstacle may
       /// enclose interior ones) at @p u and time @p t is on or past an
       /// obstacle, or where a point of an obstacle's solid
-      /// (Obstacle::interior_point()) lies in a cell of the body (an
+      /// (Obstacle::core_points()) lies in a cell of the body (an
       /// obstacle inside it between the nodes). Collective.
       void
       check_feasible(const VectorType &u, const double t) const;
@@ -345,6 +369,23 @@ namespace InvertibleElasticity
         double                                   weight = 0.;
       };
 
+      /// A flat piece of the contact surface (a segment in 2D, a triangle
+      /// in 3D) between dim of its nodes: their DoFs and reference
+      /// positions.
+      struct Facet
+      {
+        std::array<std::array<types::global_dof_index, dim>, dim> dofs;
+        std::array<Point<dim>, dim>                               X;
+      };
+
+      /// Every obstacle's sweep over [@p t0, @p t1] (Obstacle::sweep(),
+      /// its turns weighed over the box of the contact points at @p u0),
+      /// each placement checked (check_placement()). Collective.
+      std::vector<ObstacleSweep<dim>>
+      obstacle_sweeps(const VectorType &u0,
+                      const double      t0,
+                      const double      t1) const;
+
       /// The node's position at @p u.
       Point<dim>
       position(const Node &node, const VectorType &u) const;
@@ -459,6 +500,9 @@ namespace InvertibleElasticity
       mutable unsigned int lag_updates      = 0;
       /// The locally owned contact points.
       std::vector<Node> nodes;
+      /// The facets of the contact boundary's faces of the locally owned
+      /// cells (core_crossing()).
+      std::vector<Facet> facets;
       /// The centre and the diagonal of the contact points' bounding box
       /// (the drawing of a half-space).
       Point<dim> focus;

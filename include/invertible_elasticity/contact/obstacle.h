@@ -319,13 +319,30 @@ namespace InvertibleElasticity
       double
       turn_angle(const Placement<dim> &a, const Placement<dim> &b) const;
 
-      /// A point of the obstacle's solid at time @p t in @p point (the
-      /// frame's origin for a sphere, box, cylinder, capsule and gear, a
-      /// point of a torus's core circle or of the middle of a pipe's
-      /// wall); false where the solid is unbounded (a half-space, or a
-      /// body inside the shape).
-      bool
-      interior_point(const double t, Point<dim> &point) const;
+      /**
+       * The obstacle's core at time @p t: points deep in its solid, the
+       * side the body does not live on, that no boundary of a body can
+       * reach without having passed between its nodes. The frame's origin
+       * for a sphere (and a 2D gear); for a box the origin and the corners
+       * of the box inset by its smallest half size (the ends of a long
+       * box's medial line); for a cylinder, capsule or 3D gear the origin
+       * and the two points of the axis inset by the smallest of the
+       * radius and the half length from its ends (a capsule's segment's
+       * ends); for a torus, eight points of its core circle (the two
+       * discs' centres in 2D), for a pipe eight of the circle in the
+       * middle of its wall (the two walls' middles in 2D). None where the
+       * solid is unbounded (a half-space, or a body inside the shape).
+       * ContactTerm::check_feasible() refuses a state with one of them in
+       * a cell of the body, ContactTerm::core_crossing() a step in which
+       * one passes through the contact surface.
+       */
+      std::vector<Point<dim>>
+      core_points(const double t) const;
+
+      /// The core points in the shape's frame (core_points() at the
+      /// origin).
+      std::vector<Point<dim>>
+      frame_core_points() const;
 
       /**
        * Half the thickness of the obstacle's solid, the side the body does
