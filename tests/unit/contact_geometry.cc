@@ -56,6 +56,7 @@
 #include <cmath>
 #include <functional>
 #include <iostream>
+#include <tuple>
 #include <vector>
 
 #include "../tests.h"
@@ -880,6 +881,25 @@ namespace
                                  -obstacle.thickness() * (1. - 1e-12);
             }
         }
+    // Gears of other proportions: Fig. 10's, many deep teeth, few wide
+    // ones, many shallow ones.
+    for (const auto &[teeth, height, radius] :
+         std::vector<std::tuple<unsigned int, double, double>>{
+           {12, 0.04, 0.6}, {24, 0.2, 1.}, {3, 0.3, 0.5}, {40, 0.01, 0.5}})
+      {
+        ShapeSizes<dim> g = sizes<dim>();
+        g.teeth           = teeth;
+        g.tooth_height    = height;
+        g.radius          = radius;
+        const Obstacle<dim> gear(ShapeDistance<dim>(Shape::gear, g),
+                                 false,
+                                 motion);
+        const auto          points = gear.core_points(0.4);
+        deep = deep && !points.empty();
+        for (const Point<dim> &p : points)
+          deep = deep &&
+                 gear.gap_value(p, 0.4) <= -gear.thickness() * (1. - 1e-12);
+      }
     out << "  core points at least the thickness deep: "
         << (deep ? "yes" : "no") << ", none for the unbounded solids: "
         << (unbounded_empty ? "yes" : "no") << std::endl;
