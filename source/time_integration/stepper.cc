@@ -2,6 +2,7 @@
 // backward Euler scheme as a NonlinearProblem, and the step loop with step
 // halving of those two schemes (what is reported: StepReporter).
 #include <invertible_elasticity/base/errors.h>
+#include <invertible_elasticity/time_integration/contact_step.h>
 #include <invertible_elasticity/time_integration/step_reporter.h>
 #include <invertible_elasticity/time_integration/stepper.h>
 
@@ -478,7 +479,10 @@ namespace InvertibleElasticity
       : parts(parts)
       , tangent(parts)
       , problem(parts, tangent)
-    {}
+    {
+      if (parts.contact != nullptr)
+        hooks.push_back(std::make_unique<ContactStep<dim>>(parts));
+    }
 
 
 
@@ -488,24 +492,19 @@ namespace InvertibleElasticity
                                  VectorType               &v,
                                  const Output::Checkpoint *restart)
     {
-      const auto &solid     = parts.solid;
-      const auto &time_axis = parts.time_integration;
-      const Solver::NonlinearSolverParameters &nonlinear = parts.nonlinear;
-      const bool                               inertia   = dynamic();
-      StepReporter<dim>                        reporter(parts, inertia);
-
-      double       time = 0.;
-      unsigned int step = 0;
-      double       dt   = time_axis.time_step;
+      StepReporter<dim> reporter(parts, dynamic());
+      TimeControl       control(parts.time_integration,
+                          parts.nonlinear.max_step_halvings,
+                          parts.nonlinear.step_growth_iterations);
       if (restart != nullptr)
         {
-          step = restart->step;
-          time = restart->time;
-          dt   = restart->next_step;
           reporter.restart(*restart, u, v);
           // The checkpoint's state, as the final report sees it if no step
           // is left (a finished run restarted with the same End time).
-          problem.set_step(time, 0., nullptr, nullptr);
+          problem.set_step(restart->time, 0., nullptr, nullptr);
+          const std::string line = control.restore(*restart);
+          if (!line.empty())
+            parts.pcout << line << std::endl;
         }
       else
         {
@@ -513,262 +512,210 @@ namespace InvertibleElasticity
           reporter.start(v);
           reporter.report_initial_state(u, v);
         }
-
-      unsigned int halvings = 0;
-      VectorType   increment, a, w;
-      // Steps of the full Time step are counted from the last time another
-      // step ended (t = anchor + n Time step, no drift of summed steps); the
-      // last step ends exactly at End time, a remainder shorter than
-      // end_merge_fraction Time step merged into it.
-      // A restart goes on counting from the checkpoint's anchor, so that its
-      // times are those of the uninterrupted run bit for bit.
-      double       anchor    = restart ? restart->time_anchor : time;
-      unsigned int n_uniform = restart ? restart->uniform_steps : 0;
-      // A restart with another Time step (one that continues a struggling
-      // run with smaller steps): the axis starts anew at the checkpoint's
-      // time, t = time + n Time step, from a step no longer than the new
-      // one.
-      if (restart != nullptr && restart->time_step != time_axis.time_step)
+      while (!control.finished())
         {
-          anchor    = time;
-          n_uniform = 0;
-          dt        = std::min(dt, time_axis.time_step);
-          parts.pcout << "restart: Time step "
-                      << scientific(time_axis.time_step)
-                      << " instead of the checkpoint's "
-                      << scientific(restart->time_step)
-                      << ": the time axis starts anew at t = "
-                      << scientific(time) << std::endl;
-        }
-      while (!time_axis.at_end(time))
-        {
-          Timer        wall;
-          const double t_end = time_axis.step_end(time, dt);
-          const bool   uniform =
-            (t_end != time_axis.end_time && dt == time_axis.time_step);
-          const double t_new =
-            uniform ? anchor + (n_uniform + 1) * time_axis.time_step : t_end;
-          const double dt_try     = t_new - time;
-          u_n                     = u;
-          v_n                     = v;
-          const double step_force = begin_step(t_new, dt_try, u);
-          // Why the obstacles' sweep cannot make the step (empty: it can).
-          std::string infeasible;
-          if (parts.contact != nullptr)
-            {
-              // The obstacles sweep over the step (continuous collision):
-              // the points they reach are pushed, those they touch follow
-              // their surface's normal motion, from the converged state to
-              // the step's first state, `start` (the Dirichlet values of
-              // t_new); the scheme's guess moves with them. The guess (the
-              // inertial or linearized predictor) may still jump a point
-              // through a thin obstacle: start instead at the feasible part
-              // of the way from `start` to it (the obstacles at t_new),
-              // with the Dirichlet values of t_new.
-              TimerOutput::Scope scope(parts.timer, "contact: feasible guess");
-              // Adaptive barrier stiffness: the step's kappa from the last
-              // accepted states (once per state: a retried step finds its
-              // gap no smaller); the jump of the barrier energy at u_n is
-              // work done on the body.
-              reporter.account.add_work(
-                parts.contact->adapt_stiffness(u_n, time));
-              parts.contact->start_step_statistics();
-              VectorType start(u_n), carried;
-              parts.solid.apply_boundary_values(t_new, start);
-              parts.solid.reinit_vector(carried);
-              const auto sweep =
-                parts.contact->carry(u_n, start, time, t_new, carried);
-              infeasible = sweep.infeasible;
-              if (sweep.moved > 0)
-                {
-                  start += carried;
-                  u += carried;
-                }
-              // The friction of the step, lagged at its start.
-              if (parts.contact->has_friction())
-                parts.contact->begin_step(u_n, start, time, t_new);
-              increment = u;
-              increment -= start;
-              const double alpha =
-                infeasible.empty() ?
-                  parts.contact->feasible_step(start, increment, t_new) :
-                  1.;
-              if (alpha < 1.)
-                {
-                  u = start;
-                  u.add(alpha, increment);
-                  parts.solid.apply_boundary_values(t_new, u);
-                }
-            }
-
-          Solver::NonlinearSolveResult result;
-          {
-            TimerOutput::Scope scope(parts.timer, "nonlinear solve");
-            const auto         solve = [&]() {
-              return nonlinear.method == Solver::NonlinearMethod::newton ?
-                               Solver::solve_energy_newton(problem,
-                                                   nonlinear,
-                                                   u,
-                                                   step_force,
-                                                   nonlinear.iteration_log ?
-                                                             &parts.pcout :
-                                                             nullptr) :
-                               Solver::solve_kinsol(problem, nonlinear, u, step_force);
-            };
-            if (infeasible.empty())
-              result = solve();
-            else
-              result.failure = infeasible;
-            // The friction lagging loop: the normal forces again at the
-            // solution, and the step again, until they settle.
-            if (parts.contact != nullptr && parts.contact->has_friction())
-              for (unsigned int lag = 1;
-                   result.converged &&
-                   lag < parts.contact->friction_iterations();
-                   ++lag)
-                {
-                  const double change =
-                    parts.contact->update_lag(u_n, time, u, t_new);
-                  parts.contact->note_lag_update();
-                  if (change <= parts.contact->friction_tolerance())
-                    break;
-                  Solver::NonlinearSolveResult again = solve();
-                  again.iterations += result.iterations;
-                  again.linear_iterations += result.linear_iterations;
-                  result = again;
-                }
-          }
-          // The barrier keeps the nodes clear of the obstacles, not the
-          // faces between them: a step in which an obstacle's core passes
-          // through the contact surface (between two nodes) is not one.
-          if (result.converged && parts.contact != nullptr)
-            {
-              TimerOutput::Scope scope(parts.timer, "contact: core crossing");
-              const std::string  crossing =
-                parts.contact->core_crossing(u_n, time, u, t_new);
-              if (!crossing.empty())
-                {
-                  result.converged = false;
-                  result.failure   = crossing;
-                }
-            }
+          Timer                    wall;
+          const TimeControl::Trial trial = control.trial();
+          u_n                            = u;
+          v_n                            = v;
+          const StepState state{control.time(), trial.t_new, u_n, u};
+          const Solver::NonlinearSolveResult result =
+            solve_step(state, trial.dt, reporter.account);
           if (!result.converged)
             {
-              u = u_n;
-              v = v_n;
-              parts.pcout << "step " << std::setw(4) << step + 1
-                          << "  t = " << scientific(t_new)
-                          << "  not converged: " << result.failure << std::endl;
-              // The step may not shrink below Time step / 2^(Maximum step
-              // halvings) in total (halvings in a row reset after every
-              // accepted step, so alone they let the steps creep towards a
-              // singular time with ever smaller steps), nor below the
-              // resolution of t.
-              const double smallest_step =
-                time_axis.time_step *
-                std::ldexp(1., -static_cast<int>(nonlinear.max_step_halvings));
-              if (halvings == nonlinear.max_step_halvings ||
-                  dt_try / 2 < smallest_step * (1. - 1e-12) ||
-                  !(time + dt_try / 2 > time))
-                {
-                  reporter.save_last_state(u, v);
-                  throw SolverFailure(
-                    std::string(inertia ? "time step " : "load step ") +
-                    std::to_string(step + 1) + " (t = " + scientific(t_new) +
-                    ") did not converge with a step of " + scientific(dt_try) +
-                    " (" + std::to_string(halvings) +
-                    " halvings in a row; steps may shrink to Time step / 2^" +
-                    std::to_string(nonlinear.max_step_halvings) +
-                    "): " + result.failure +
-                    ". The last converged state (t = " + scientific(time) +
-                    ") is in " + parts.writer.partial_folder() + "/.");
-                }
-              ++halvings;
-              dt = dt_try / 2;
+              reject_step(state, trial, control, result.failure, reporter, v);
               continue;
             }
-          if (const std::string why = solid.unresolved_displacement(u);
+          if (const std::string why = parts.solid.unresolved_displacement(u);
               !why.empty())
             {
               u = u_n;
               v = v_n;
               reporter.save_last_state(u, v);
               throw SolverFailure(
-                std::string(inertia ? "time step " : "load step ") +
-                std::to_string(step + 1) + " (t = " + scientific(t_new) +
-                "): " + why + ". The last state (t = " + scientific(time) +
+                step_name(control.step() + 1, trial.t_new) + ": " + why +
+                ". The last state (t = " + scientific(control.time()) +
                 ") is in " + parts.writer.partial_folder() + "/.");
             }
-          halvings = 0;
-          time     = t_new;
-          ++step;
-          if (uniform)
-            ++n_uniform;
-          else
-            {
-              anchor    = time;
-              n_uniform = 0;
-            }
-          // After a halving, grow back towards the requested step: after
-          // every accepted step, or (Step growth iterations) only after one
-          // that converged easily, so that a step that barely converged is
-          // not doubled into another failure.
-          if (nonlinear.step_growth_iterations == 0 ||
-              result.iterations <= nonlinear.step_growth_iterations)
-            dt = std::min(2 * dt_try, time_axis.time_step);
-
-          // The step's work of the loads and the boundaries (f . du) and
-          // its dissipation (dt v.Cv with the step's mean velocity du/dt:
-          // exact for the average acceleration rule on linear problems).
-          end_step(time, dt_try, u, v);
-          increment = u;
-          increment -= u_n;
-          solid.reinit_vector(a);
-          solid.reinit_vector(w);
-          reporter.account.add_work(
-            external_work_rate(parts, end_state(time, u, v, a, w), increment));
-          if (inertia && parts.damping != nullptr && !parts.damping->is_zero())
-            {
-              increment /= dt_try;
-              reporter.account.add_dissipation(
-                dt_try * parts.damping->norm_squared(increment));
-            }
-          // The moving obstacles' work on the body over the step.
-          if (parts.contact != nullptr)
-            reporter.account.add_work(
-              parts.contact->obstacle_work(u_n, time - dt_try, u, time));
-          // Friction's work over the step, dissipated.
-          if (parts.contact != nullptr && parts.contact->has_friction())
-            reporter.account.add_friction_dissipation(
-              parts.contact->friction_work(u));
-
+          control.accept(trial, result.iterations);
+          book_step(state, trial.dt, v, reporter.account);
           Output::StepRecord record;
-          record.step              = step;
-          record.time              = time;
-          record.dt                = dt_try;
+          record.step              = control.step();
+          record.time              = control.time();
+          record.dt                = trial.dt;
           record.newton_iterations = result.iterations;
           record.linear_iterations = result.linear_iterations;
           std::ostringstream progress;
-          progress << "  dt = " << scientific(dt_try) << "  nonlinear "
+          progress << "  dt = " << scientific(trial.dt) << "  nonlinear "
                    << std::setw(3) << result.iterations << "  linear "
                    << std::setw(4) << result.linear_iterations;
           reporter.report(
-            record, u, v, time_axis.at_end(time), false, wall, progress.str());
-          reporter.checkpoint_if_due(
-            u, v, dt, anchor, n_uniform, checkpoint_vector());
+            record, u, v, control.finished(), false, wall, progress.str());
+          reporter.checkpoint_if_due(u,
+                                     v,
+                                     control.next_step(),
+                                     control.anchor(),
+                                     control.uniform_steps(),
+                                     checkpoint_vector());
         }
+      finish(control.time(), u, v, reporter);
+    }
 
+
+
+    template <int dim>
+    std::string
+    IncrementalStepper<dim>::step_name(const unsigned int step,
+                                       const double       t) const
+    {
+      return std::string(dynamic() ? "time step " : "load step ") +
+             std::to_string(step) + " (t = " + scientific(t) + ")";
+    }
+
+
+
+    template <int dim>
+    Solver::NonlinearSolveResult
+    IncrementalStepper<dim>::solve_step(const StepState               &state,
+                                        const double                   dt,
+                                        Postprocessing::EnergyAccount &account)
+    {
+      const double step_force = begin_step(state.t1, dt, state.u);
+      // Why a hook refuses the step before it is solved (empty: none does).
+      std::string refused;
+      for (const auto &hook : hooks)
+        if (refused.empty())
+          refused = hook->begin_step(state, account);
+      Solver::NonlinearSolveResult result;
+      {
+        TimerOutput::Scope scope(parts.timer, "nonlinear solve");
+        const auto         solve = [&]() {
+          return parts.nonlinear.method == Solver::NonlinearMethod::newton ?
+                           Solver::solve_energy_newton(problem,
+                                               parts.nonlinear,
+                                               state.u,
+                                               step_force,
+                                               parts.nonlinear.iteration_log ?
+                                                         &parts.pcout :
+                                                         nullptr) :
+                           Solver::solve_kinsol(problem,
+                                        parts.nonlinear,
+                                        state.u,
+                                        step_force);
+        };
+        if (!refused.empty())
+          {
+            result.failure = refused;
+            return result;
+          }
+        result = solve();
+        // Again while a hook's lagged quantities move (friction's normal
+        // forces).
+        for (unsigned int pass = 1; result.converged; ++pass)
+          {
+            bool again = false;
+            for (const auto &hook : hooks)
+              again = hook->solve_again(state, pass) || again;
+            if (!again)
+              break;
+            Solver::NonlinearSolveResult next = solve();
+            next.iterations += result.iterations;
+            next.linear_iterations += result.linear_iterations;
+            result = next;
+          }
+      }
+      for (const auto &hook : hooks)
+        if (result.converged)
+          if (const std::string why = hook->check_step(state); !why.empty())
+            {
+              result.converged = false;
+              result.failure   = why;
+            }
+      return result;
+    }
+
+
+
+    template <int dim>
+    void
+    IncrementalStepper<dim>::reject_step(const StepState          &state,
+                                         const TimeControl::Trial &trial,
+                                         TimeControl              &control,
+                                         const std::string        &failure,
+                                         StepReporter<dim>        &reporter,
+                                         VectorType               &v)
+    {
+      state.u = u_n;
+      v       = v_n;
+      for (const auto &hook : hooks)
+        hook->rejected_step(state);
+      parts.pcout << "step " << std::setw(4) << control.step() + 1
+                  << "  t = " << scientific(trial.t_new)
+                  << "  not converged: " << failure << std::endl;
+      const unsigned int halvings = control.halvings();
+      if (control.halve(trial))
+        return;
+      reporter.save_last_state(state.u, v);
+      throw SolverFailure(
+        step_name(control.step() + 1, trial.t_new) +
+        " did not converge with a step of " + scientific(trial.dt) + " (" +
+        std::to_string(halvings) +
+        " halvings in a row; steps may shrink to Time step / 2^" +
+        std::to_string(control.max_halvings()) + "): " + failure +
+        ". The last converged state (t = " + scientific(control.time()) +
+        ") is in " + parts.writer.partial_folder() + "/.");
+    }
+
+
+
+    template <int dim>
+    void
+    IncrementalStepper<dim>::book_step(const StepState               &state,
+                                       const double                   dt,
+                                       VectorType                    &v,
+                                       Postprocessing::EnergyAccount &account)
+    {
+      // The step's work of the loads and the boundaries (f . du) and its
+      // dissipation (dt v.Cv with the step's mean velocity du/dt: exact for
+      // the average acceleration rule on linear problems).
+      end_step(state.t1, dt, state.u, v);
+      VectorType increment(state.u), a, w;
+      increment -= state.u0;
+      parts.solid.reinit_vector(a);
+      parts.solid.reinit_vector(w);
+      account.add_work(external_work_rate(parts,
+                                          end_state(state.t1, state.u, v, a, w),
+                                          increment));
+      if (dynamic() && parts.damping != nullptr && !parts.damping->is_zero())
+        {
+          increment /= dt;
+          account.add_dissipation(dt * parts.damping->norm_squared(increment));
+        }
+      for (const auto &hook : hooks)
+        hook->accepted_step(state, account);
+    }
+
+
+
+    template <int dim>
+    void
+    IncrementalStepper<dim>::finish(const double       t,
+                                    const VectorType  &u,
+                                    const VectorType  &v,
+                                    StepReporter<dim> &reporter)
+    {
       std::vector<std::string> lines;
-      if (solid.adaptive_projection)
+      if (parts.solid.adaptive_projection)
         lines.push_back("Newton iterations with the projected tangent: " +
                         std::to_string(problem.n_projected_tangents));
       if (problem.n_exact_tangents > 0)
         lines.push_back("Newton iterations with the exact tangent (after "
                         "the blocks projection converged linearly): " +
                         std::to_string(problem.n_exact_tangents));
-      solid.reinit_vector(a);
-      solid.reinit_vector(w);
-      reporter.finish(end_state(time, u, v, a, w), v, lines);
+      VectorType a, w;
+      parts.solid.reinit_vector(a);
+      parts.solid.reinit_vector(w);
+      reporter.finish(end_state(t, u, v, a, w), v, lines);
     }
 
 

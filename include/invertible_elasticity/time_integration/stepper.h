@@ -10,12 +10,15 @@
 #include <invertible_elasticity/solver/nonlinear_solvers.h>
 #include <invertible_elasticity/solver/solver_parameters.h>
 #include <invertible_elasticity/solver/tangent_solver.h>
+#include <invertible_elasticity/time_integration/step_hooks.h>
+#include <invertible_elasticity/time_integration/time_control.h>
 #include <invertible_elasticity/time_integration/time_integration_parameters.h>
 
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/timer.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -25,6 +28,9 @@ namespace InvertibleElasticity
   {
     using namespace dealii;
     using Solid::VectorType;
+
+    template <int dim>
+    class StepReporter;
 
     /**
      * The parts of a simulation every stepper works with; built by
@@ -273,6 +279,50 @@ namespace InvertibleElasticity
       IncrementalProblem<dim>     problem;
       /// The converged state at the start of the current step.
       VectorType u_n, v_n;
+
+    private:
+      /// "time step N (t = T)" or "load step N (t = T)".
+      std::string
+      step_name(const unsigned int step, const double t) const;
+
+      /// One attempt at the step @p state of length @p dt: the scheme's
+      /// guess, the hooks' begin_step(), the nonlinear solve and again
+      /// while a hook asks for it, the hooks' check_step().
+      Solver::NonlinearSolveResult
+      solve_step(const StepState               &state,
+                 const double                   dt,
+                 Postprocessing::EnergyAccount &account);
+
+      /// The attempt @p trial failed with @p failure: the state back at
+      /// the step's start, the hooks told, the step halved; throws
+      /// SolverFailure, the last converged state saved, where no halving
+      /// is left.
+      void
+      reject_step(const StepState          &state,
+                  const TimeControl::Trial &trial,
+                  TimeControl              &control,
+                  const std::string        &failure,
+                  StepReporter<dim>        &reporter,
+                  VectorType               &v);
+
+      /// The accepted step's end (the scheme's end_step()), its work and
+      /// dissipation, and the hooks' accepted_step().
+      void
+      book_step(const StepState               &state,
+                const double                   dt,
+                VectorType                    &v,
+                Postprocessing::EnergyAccount &account);
+
+      /// The final report at time @p t.
+      void
+      finish(const double       t,
+             const VectorType  &u,
+             const VectorType  &v,
+             StepReporter<dim> &reporter);
+
+      /// The parts that act around each step, in the order they act
+      /// (StepHook): contact's, where there is contact.
+      std::vector<std::unique_ptr<StepHook>> hooks;
     };
 
     /**

@@ -1,0 +1,116 @@
+// Contact's part of each step of the incremental schemes: the sweep, the
+// feasible guess, the friction lag, the core crossing and the obstacles'
+// work (a StepHook of IncrementalStepper::run).
+
+#include <invertible_elasticity/time_integration/contact_step.h>
+
+namespace InvertibleElasticity
+{
+  namespace TimeIntegration
+  {
+    template <int dim>
+    ContactStep<dim>::ContactStep(const SimulationParts<dim> &parts)
+      : parts(parts)
+      , contact(*parts.contact)
+    {}
+
+
+
+    template <int dim>
+    std::string
+    ContactStep<dim>::begin_step(const StepState               &state,
+                                 Postprocessing::EnergyAccount &account)
+    {
+      // The obstacles sweep over the step (continuous collision): the
+      // points they reach are pushed, those they touch follow their
+      // surface's normal motion, from the converged state to the step's
+      // first state, `start` (the Dirichlet values of t1); the scheme's
+      // guess moves with them. The guess (the inertial or linearized
+      // predictor) may still jump a point through a thin obstacle: start
+      // instead at the feasible part of the way from `start` to it (the
+      // obstacles at t1), with the Dirichlet values of t1.
+      TimerOutput::Scope scope(parts.timer, "contact: feasible guess");
+      // Adaptive barrier stiffness: the step's kappa from the last
+      // accepted states (once per state: a retried step finds its gap no
+      // smaller); the jump of the barrier energy at u0 is work done on the
+      // body.
+      account.add_work(contact.adapt_stiffness(state.u0, state.t0));
+      contact.start_step_statistics();
+      VectorType start(state.u0), carried;
+      parts.solid.apply_boundary_values(state.t1, start);
+      parts.solid.reinit_vector(carried);
+      const auto sweep =
+        contact.carry(state.u0, start, state.t0, state.t1, carried);
+      if (sweep.moved > 0)
+        {
+          start += carried;
+          state.u += carried;
+        }
+      // The friction of the step, lagged at its start.
+      if (contact.has_friction())
+        contact.begin_step(state.u0, start, state.t0, state.t1);
+      VectorType increment(state.u);
+      increment -= start;
+      const double alpha = sweep.infeasible.empty() ?
+                             contact.feasible_step(start, increment, state.t1) :
+                             1.;
+      if (alpha < 1.)
+        {
+          state.u = start;
+          state.u.add(alpha, increment);
+          parts.solid.apply_boundary_values(state.t1, state.u);
+        }
+      return sweep.infeasible;
+    }
+
+
+
+    template <int dim>
+    bool
+    ContactStep<dim>::solve_again(const StepState   &state,
+                                  const unsigned int pass)
+    {
+      // The friction lagging loop: the normal forces again at the
+      // solution, and the step again, until they settle.
+      if (!contact.has_friction() || pass >= contact.friction_iterations())
+        return false;
+      const double change =
+        contact.update_lag(state.u0, state.t0, state.u, state.t1);
+      contact.note_lag_update();
+      return change > contact.friction_tolerance();
+    }
+
+
+
+    template <int dim>
+    std::string
+    ContactStep<dim>::check_step(const StepState &state)
+    {
+      // The barrier keeps the nodes clear of the obstacles, not the faces
+      // between them: a step in which an obstacle's core passes through
+      // the contact surface (between two nodes) is not one.
+      TimerOutput::Scope scope(parts.timer, "contact: core crossing");
+      return contact.core_crossing(state.u0, state.t0, state.u, state.t1);
+    }
+
+
+
+    template <int dim>
+    void
+    ContactStep<dim>::accepted_step(const StepState               &state,
+                                    Postprocessing::EnergyAccount &account)
+    {
+      // The moving obstacles' work on the body over the step.
+      account.add_work(
+        contact.obstacle_work(state.u0, state.t0, state.u, state.t1));
+      // Friction's work over the step, dissipated.
+      if (contact.has_friction())
+        account.add_friction_dissipation(contact.friction_work(state.u));
+    }
+
+
+
+    template class ContactStep<2>;
+    template class ContactStep<3>;
+  } // namespace TimeIntegration
+} // namespace InvertibleElasticity
