@@ -1,6 +1,7 @@
 // Dynamics with SUNDIALS IDA: the solid's first-order system as a
 // Solver::DaeProblem.
 #include <invertible_elasticity/base/errors.h>
+#include <invertible_elasticity/output/checkpoint.h>
 #include <invertible_elasticity/solver/ida_solver.h>
 #include <invertible_elasticity/time_integration/ida_stepper.h>
 #include <invertible_elasticity/time_integration/step_reporter.h>
@@ -256,7 +257,16 @@ namespace InvertibleElasticity
           last_time   = t;
           last_y      = y;
           last_y_dot  = y_dot;
-          reporter.checkpoint_if_due(u, v, statistics.last_step, t, 0);
+          // IDA's axis: its last internal step to go on with, anchored at
+          // the report (a restart starts IDA afresh there).
+          Output::Checkpoint axis;
+          axis.step          = step;
+          axis.time          = t;
+          axis.next_step     = statistics.last_step;
+          axis.time_step     = parts.time_integration.time_step;
+          axis.time_anchor   = t;
+          axis.uniform_steps = 0;
+          reporter.checkpoint_if_due(u, v, axis);
         }
 
         /// The step number of IDA's first output (the restart step).

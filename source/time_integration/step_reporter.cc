@@ -149,12 +149,10 @@ namespace InvertibleElasticity
 
     template <int dim>
     void
-    StepReporter<dim>::checkpoint_if_due(const VectorType  &u,
-                                         const VectorType  &v,
-                                         const double       next_step,
-                                         const double       time_anchor,
-                                         const unsigned int uniform_steps,
-                                         const VectorType  *acceleration)
+    StepReporter<dim>::checkpoint_if_due(const VectorType         &u,
+                                         const VectorType         &v,
+                                         const Output::Checkpoint &axis,
+                                         const VectorType         *acceleration)
     {
       const auto        &solid    = parts.solid;
       const unsigned int interval = parts.output.checkpoint_interval;
@@ -166,18 +164,19 @@ namespace InvertibleElasticity
       checkpoint.scheme  = scheme_name(parts.time_integration.scheme);
       checkpoint.n_ranks = Utilities::MPI::n_mpi_processes(solid.communicator);
       checkpoint.n_dofs  = solid.dof_handler.n_dofs();
-      checkpoint.step    = record.step;
-      checkpoint.time    = record.time;
-      checkpoint.next_step       = next_step;
-      checkpoint.time_step       = parts.time_integration.time_step;
+      // The time axis's record.
+      checkpoint.step            = axis.step;
+      checkpoint.time            = axis.time;
+      checkpoint.next_step       = axis.next_step;
+      checkpoint.time_step       = axis.time_step;
+      checkpoint.time_anchor     = axis.time_anchor;
+      checkpoint.uniform_steps   = axis.uniform_steps;
       checkpoint.energy          = account;
       checkpoint.pvd_records     = writer.written_fields();
       checkpoint.last_field_step = writer.last_written_step();
       checkpoint.last_field_time = writer.last_written_time();
       checkpoint.physics         = parts.physics;
       checkpoint.statistics_row  = writer.last_statistics_row();
-      checkpoint.time_anchor     = time_anchor;
-      checkpoint.uniform_steps   = uniform_steps;
       if (parts.contact != nullptr)
         {
           checkpoint.barrier_stiffness = parts.contact->stiffness();

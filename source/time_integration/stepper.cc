@@ -2,6 +2,7 @@
 // backward Euler scheme as a NonlinearProblem, and the step loop with step
 // halving of those two schemes (what is reported: StepReporter).
 #include <invertible_elasticity/base/errors.h>
+#include <invertible_elasticity/output/checkpoint.h>
 #include <invertible_elasticity/time_integration/contact_step.h>
 #include <invertible_elasticity/time_integration/step_reporter.h>
 #include <invertible_elasticity/time_integration/stepper.h>
@@ -551,12 +552,9 @@ namespace InvertibleElasticity
                    << std::setw(4) << result.linear_iterations;
           reporter.report(
             record, u, v, control.finished(), false, wall, progress.str());
-          reporter.checkpoint_if_due(u,
-                                     v,
-                                     control.next_step(),
-                                     control.anchor(),
-                                     control.uniform_steps(),
-                                     checkpoint_vector());
+          Output::Checkpoint axis;
+          control.save(axis);
+          reporter.checkpoint_if_due(u, v, axis, checkpoint_vector());
         }
       finish(control.time(), u, v, reporter);
     }

@@ -63,16 +63,15 @@ namespace InvertibleElasticity
       report_initial_state(const VectorType &u, const VectorType &v);
 
       /// Write the checkpoint of the last reported step if `Checkpoint
-      /// interval` asks for it: with the step size to go on with and the
-      /// time axis's anchor and count of uniform steps since it, and the
+      /// interval` asks for it: with the time axis's record @p axis (the
+      /// step, time, step size to go on with, Time step, anchor and count
+      /// of uniform steps since it: TimeControl::save(), or IDA's), and the
       /// scheme's @p acceleration if it has one.
       void
-      checkpoint_if_due(const VectorType  &u,
-                        const VectorType  &v,
-                        const double       next_step,
-                        const double       time_anchor,
-                        const unsigned int uniform_steps,
-                        const VectorType  *acceleration = nullptr);
+      checkpoint_if_due(const VectorType         &u,
+                        const VectorType         &v,
+                        const Output::Checkpoint &axis,
+                        const VectorType         *acceleration = nullptr);
 
       /// Before a failure is thrown: the fields of the last reported state
       /// (@p u, @p v at its step and time), unless they were written.
