@@ -895,10 +895,10 @@ namespace
                                  false,
                                  motion);
         const auto          points = gear.core_points(0.4);
-        deep = deep && !points.empty();
+        deep                       = deep && !points.empty();
         for (const Point<dim> &p : points)
-          deep = deep &&
-                 gear.gap_value(p, 0.4) <= -gear.thickness() * (1. - 1e-12);
+          deep =
+            deep && gear.gap_value(p, 0.4) <= -gear.thickness() * (1. - 1e-12);
       }
     out << "  core points at least the thickness deep: "
         << (deep ? "yes" : "no") << ", none for the unbounded solids: "
