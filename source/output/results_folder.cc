@@ -324,14 +324,8 @@ namespace InvertibleElasticity
                 failure =
                   "cannot create '" + partial + "': " + error.message() + ".";
               else
-                failure = append(
-                  partial + "/statistics.csv",
-                  "step,time,dt,newton_iterations,linear_iterations,elastic_"
-                  "energy,kinetic_energy,external_work,damping_dissipation,"
-                  "energy_balance_error,ida_order,inverted_cells,inverted_at_"
-                  "vertices,min_J,wall_"
-                  "seconds" +
-                    contact_header + "\n");
+                failure =
+                  append(partial + "/statistics.csv", statistics_header + "\n");
               if (failure.empty() && !parameters.probe_points.empty())
                 {
                   std::string header = "step,time,probe";

@@ -79,6 +79,9 @@ namespace InvertibleElasticity
       , dynamic(dynamic)
       , timer(timer)
       , partial(parameters.folder + ".partial")
+      , statistics_header(
+          statistics_columns<dim>(StepRecord(), Postprocessing::StateSummary())
+            .header())
     {
       solid.reinit_ghosted(ghosted);
     }
@@ -122,6 +125,47 @@ namespace InvertibleElasticity
 
 
     template <int dim>
+    Columns
+    statistics_columns(const StepRecord                   &record,
+                       const Postprocessing::StateSummary &summary)
+    {
+      Columns row;
+      row.add("step", record.step);
+      row.add("time", record.time);
+      row.add("dt", record.dt);
+      row.add("newton_iterations", record.newton_iterations);
+      row.add("linear_iterations", record.linear_iterations);
+      row.add("elastic_energy", summary.elastic_energy);
+      row.add("kinetic_energy", record.kinetic_energy);
+      row.add("external_work", record.external_work);
+      row.add("damping_dissipation", record.damping_dissipation);
+      row.add("energy_balance_error", record.energy_balance_error);
+      row.add("ida_order", record.order);
+      row.add("inverted_cells", summary.inverted_cells);
+      row.add("inverted_at_vertices", summary.inverted_at_vertices);
+      row.add("min_J", summary.min_J);
+      row.add("wall_seconds", record.wall_seconds, 4);
+      if (summary.has_contact)
+        {
+          row.add("contact_energy", summary.contact_energy);
+          row.add("min_gap", summary.min_gap);
+          row.add("active_contacts", summary.active_contacts);
+          for (unsigned int k = 0; k < summary.contact_force.size(); ++k)
+            for (unsigned int i = 0; i < dim; ++i)
+              row.add("contact_force_" + std::to_string(k + 1) + "_" + "xyz"[i],
+                      summary.contact_force[k][i]);
+          row.add("barrier_stiffness", summary.barrier_stiffness);
+          row.add("clipped_line_searches", summary.clipped_line_searches);
+          row.add("friction_work", summary.step_friction_work);
+          row.add("friction_iterations", summary.friction_iterations);
+          row.add("friction_dissipation", record.friction_dissipation);
+        }
+      return row;
+    }
+
+
+
+    template <int dim>
     void
     ResultsWriter<dim>::write_statistics(
       const StepRecord                   &record,
@@ -130,32 +174,19 @@ namespace InvertibleElasticity
       std::string failure;
       if (is_root(solid.communicator))
         {
-          std::ostringstream row;
-          row << std::setprecision(12) << record.step << ',' << record.time
-              << ',' << record.dt << ',' << record.newton_iterations << ','
-              << record.linear_iterations << ',' << summary.elastic_energy
-              << ',' << record.kinetic_energy << ',' << record.external_work
-              << ',' << record.damping_dissipation << ','
-              << record.energy_balance_error << ',' << record.order << ','
-              << summary.inverted_cells << ',' << summary.inverted_at_vertices
-              << ',' << summary.min_J << ',' << std::setprecision(4)
-              << record.wall_seconds;
-          if (!contact_header.empty())
+          const Columns columns = statistics_columns<dim>(record, summary);
+          // The row under the header the folder was made with (a state
+          // summary with other contact columns would shift every value).
+          if (columns.header() != statistics_header)
+            failure = "internal error: the statistics row's columns (" +
+                      columns.header() + ") are not those of statistics.csv (" +
+                      statistics_header + ").";
+          else
             {
-              row << std::setprecision(12) << ',' << summary.contact_energy
-                  << ',' << summary.min_gap << ',' << summary.active_contacts;
-              for (const auto &force : summary.contact_force)
-                for (unsigned int i = 0; i < dim; ++i)
-                  row << ',' << force[i];
-              row << ',' << summary.barrier_stiffness << ','
-                  << summary.clipped_line_searches << ','
-                  << summary.step_friction_work << ','
-                  << summary.friction_iterations << ','
-                  << record.friction_dissipation;
+              const std::string row = columns.row() + '\n';
+              statistics_row_crc    = crc64(row);
+              failure               = append(partial + "/statistics.csv", row);
             }
-          row << '\n';
-          statistics_row_crc = crc64(row.str());
-          failure            = append(partial + "/statistics.csv", row.str());
         }
       check_on_all_ranks(solid.communicator, failure);
     }
@@ -166,16 +197,12 @@ namespace InvertibleElasticity
     void
     ResultsWriter<dim>::set_contact(const Contact::ContactTerm<dim> &term)
     {
-      contact                        = &term;
-      const unsigned int n_obstacles = term.n_obstacles();
-      contact_header = ",contact_energy,min_gap,active_contacts";
-      for (unsigned int k = 1; k <= n_obstacles; ++k)
-        for (unsigned int i = 0; i < dim; ++i)
-          contact_header +=
-            ",contact_force_" + std::to_string(k) + "_" + "xyz"[i];
-      contact_header +=
-        ",barrier_stiffness,clipped_line_searches,friction_work,"
-        "friction_iterations,friction_dissipation";
+      contact = &term;
+      Postprocessing::StateSummary schema;
+      schema.has_contact = true;
+      schema.contact_force.resize(term.n_obstacles());
+      statistics_header =
+        statistics_columns<dim>(StepRecord(), schema).header();
     }
 
 
@@ -425,6 +452,12 @@ namespace InvertibleElasticity
 
 
 
+    template Columns
+    statistics_columns<2>(const StepRecord &,
+                          const Postprocessing::StateSummary &);
+    template Columns
+    statistics_columns<3>(const StepRecord &,
+                          const Postprocessing::StateSummary &);
     template class ResultsWriter<2>;
     template class ResultsWriter<3>;
   } // namespace Output

@@ -1,6 +1,7 @@
 #ifndef invertible_elasticity_output_results_writer_h
 #define invertible_elasticity_output_results_writer_h
 
+#include <invertible_elasticity/base/columns.h>
 #include <invertible_elasticity/contact/contact_term.h>
 #include <invertible_elasticity/output/checkpoint.h>
 #include <invertible_elasticity/output/folder_lock.h>
@@ -44,6 +45,17 @@ namespace InvertibleElasticity
       unsigned int order        = 0;
       double       wall_seconds = 0.;
     };
+
+    /**
+     * The columns of statistics.csv for the step @p record and its state's
+     * @p summary, in their order: the one list the header (from a default
+     * record and a summary with the run's contact columns) and every row
+     * are written from. A new column is one line here.
+     */
+    template <int dim>
+    Columns
+    statistics_columns(const StepRecord                   &record,
+                       const Postprocessing::StateSummary &summary);
 
     /**
      * The results folder and what goes into it: VTU/PVTU per output step
@@ -148,13 +160,13 @@ namespace InvertibleElasticity
       /// and their series (rank 0); returns a failure or "".
       std::string
       write_obstacles(const std::string &stem, const double t) const;
-      /// The contact columns' header ("" without contact).
-      std::string                                 contact_header;
-      const Solid::ElasticSolid<dim>             &solid;
-      const OutputParameters                     &parameters;
-      const bool                                  dynamic;
-      TimerOutput                                &timer;
-      std::string                                 partial;
+      const Solid::ElasticSolid<dim> &solid;
+      const OutputParameters         &parameters;
+      const bool                      dynamic;
+      TimerOutput                    &timer;
+      std::string                     partial;
+      /// The header of statistics.csv: the names of statistics_columns().
+      std::string                                 statistics_header;
       std::vector<std::pair<double, std::string>> pvd_records;
       unsigned int  last_step = numbers::invalid_unsigned_int;
       double        last_time = 0.;
