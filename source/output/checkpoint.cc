@@ -705,8 +705,14 @@ namespace InvertibleElasticity
           std::uint64_t count = 0;
           id                  = header.count("id", 16);
           identity            = header.count("identity", 16);
-          checkpoint.scheme   = header.get("scheme");
-          count               = header.count("ranks");
+          // One spelling, the parameter file's: checkpoints written before
+          // the scheme table had underscores ("backward_euler").
+          checkpoint.scheme = header.get("scheme");
+          std::replace(checkpoint.scheme.begin(),
+                       checkpoint.scheme.end(),
+                       '_',
+                       ' ');
+          count = header.count("ranks");
           if (count == 0 || count > (1u << 24))
             header.fail("entry 'ranks' is " + std::to_string(count));
           checkpoint.n_ranks = static_cast<unsigned int>(count);

@@ -153,8 +153,10 @@ namespace InvertibleElasticity
             entry = found->first + " = " + found->second;
         }
       const bool any_ife = solid.materials.any_ife();
+      const bool minimization =
+        TimeIntegration::traits(time_integration.scheme).minimization;
       if (any_ife && nonlinear.method == Solver::NonlinearMethod::newton &&
-          time_integration.scheme != TimeIntegration::Scheme::ida)
+          minimization)
         throw InputError("Nonlinear solver/Method: newton minimizes the "
                          "energy, and Extension = ife has none; use kinsol.");
 
@@ -181,7 +183,7 @@ namespace InvertibleElasticity
           // The barrier lives in the energy: only the energy Newton sees it
           // and only its line search keeps the points clear.
           const std::string entry = "Contact/Number of obstacles: ";
-          if (time_integration.scheme == TimeIntegration::Scheme::ida)
+          if (!minimization)
             throw InputError(entry +
                              "contact needs a Scheme whose steps minimize an "
                              "energy (static, backward euler, newmark, "

@@ -184,9 +184,7 @@ namespace InvertibleElasticity
         solid->reinit_vector(v);
         // Newmark and generalized alpha carry an acceleration from step to
         // step (and in their checkpoints).
-        const bool second_order =
-          (time_axis.scheme == Scheme::newmark ||
-           time_axis.scheme == Scheme::generalized_alpha);
+        const bool second_order = traits(time_axis.scheme).acceleration;
         if (second_order)
           solid->reinit_vector(acceleration);
         solid->initial_displacement(u);

@@ -33,27 +33,6 @@ namespace InvertibleElasticity
 
 
 
-    std::string
-    scheme_name(const Scheme scheme)
-    {
-      switch (scheme)
-        {
-          case Scheme::static_loading:
-            return "static";
-          case Scheme::backward_euler:
-            return "backward_euler";
-          case Scheme::ida:
-            return "ida";
-          case Scheme::newmark:
-            return "newmark";
-          case Scheme::generalized_alpha:
-            return "generalized_alpha";
-        }
-      return "";
-    }
-
-
-
     template <int dim>
     double
     external_work_rate(const SimulationParts<dim>    &parts,

@@ -4,20 +4,58 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <stdexcept>
+#include <utility>
 
 namespace InvertibleElasticity
 {
   namespace TimeIntegration
   {
+    const std::vector<SchemeTraits> &
+    schemes()
+    {
+      //                                    dynamic  minimization  acceleration
+      static const std::vector<SchemeTraits> table{
+        {Scheme::static_loading, "static", false, true, false},
+        {Scheme::backward_euler, "backward euler", true, true, false},
+        {Scheme::ida, "ida", true, false, false},
+        {Scheme::newmark, "newmark", true, true, true},
+        {Scheme::generalized_alpha, "generalized alpha", true, true, true}};
+      return table;
+    }
+
+
+
+    const SchemeTraits &
+    traits(const Scheme scheme)
+    {
+      for (const SchemeTraits &t : schemes())
+        if (t.scheme == scheme)
+          return t;
+      throw std::logic_error("a scheme without traits");
+    }
+
+
+
+    std::string
+    scheme_name(const Scheme scheme)
+    {
+      return traits(scheme).name;
+    }
+
+
+
     void
     TimeIntegrationParameters::declare_parameters(ParameterHandler &prm)
     {
+      std::string names;
+      for (const SchemeTraits &t : schemes())
+        names += (names.empty() ? "" : "|") + std::string(t.name);
       prm.enter_subsection("Time integration");
       prm.declare_entry(
         "Scheme",
         "static",
-        Patterns::Selection(
-          "static|backward euler|ida|newmark|generalized alpha"),
+        Patterns::Selection(names),
         "static: quasi-static load stepping (no inertia; t is a pseudo-time "
         "and the expressions are evaluated at the end of each load step). "
         "backward euler: implicit Euler as the minimization of the "
@@ -224,15 +262,14 @@ namespace InvertibleElasticity
               " (raise it if the run really needs them).");
           }
       }
-      scheme =
-        parse_selection<Scheme>(prm.get("Scheme"),
-                                {{"static", Scheme::static_loading},
-                                 {"backward euler", Scheme::backward_euler},
-                                 {"ida", Scheme::ida},
-                                 {"newmark", Scheme::newmark},
-                                 {"generalized alpha",
-                                  Scheme::generalized_alpha}},
-                                "Time integration/Scheme");
+      {
+        std::vector<std::pair<std::string, Scheme>> names;
+        for (const SchemeTraits &t : schemes())
+          names.emplace_back(t.name, t.scheme);
+        scheme = parse_selection<Scheme>(prm.get("Scheme"),
+                                         names,
+                                         "Time integration/Scheme");
+      }
       mass_matrix = parse_selection<Assembly::MassMatrixType>(
         prm.get("Mass matrix"),
         {{"lumped", Assembly::MassMatrixType::lumped},

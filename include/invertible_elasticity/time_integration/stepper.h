@@ -355,10 +355,6 @@ namespace InvertibleElasticity
                             VectorType                 &force,
                             VectorType                 &scratch);
 
-    /// The name of @p scheme in checkpoints.
-    std::string
-    scheme_name(const Scheme scheme);
-
     /// A number in the progress lines' format; "n/a" for a NaN (a
     /// quantity that is not defined, as the energy with Extension = ife).
     std::string

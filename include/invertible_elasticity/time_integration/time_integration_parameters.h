@@ -34,6 +34,36 @@ namespace InvertibleElasticity
     };
 
     /**
+     * What a scheme is, in one table (schemes()): its name, the one
+     * spelling of parameter files, checkpoints and messages; whether it has
+     * inertia (a velocity); whether its step minimizes an incremental
+     * potential (the energy Newton of the static and incremental schemes,
+     * which contact needs) or is IDA's residual; whether it carries an
+     * acceleration from step to step (and in its checkpoints).
+     */
+    struct SchemeTraits
+    {
+      Scheme      scheme;
+      const char *name;
+      bool        dynamic;
+      bool        minimization;
+      bool        acceleration;
+    };
+
+    /// Every scheme, in the order of the `Scheme` entry's selection.
+    const std::vector<SchemeTraits> &
+    schemes();
+
+    /// The traits of @p scheme.
+    const SchemeTraits &
+    traits(const Scheme scheme);
+
+    /// The name of @p scheme ("static", "backward euler", "ida",
+    /// "newmark", "generalized alpha").
+    std::string
+    scheme_name(const Scheme scheme);
+
+    /**
      * The four coefficients of the generalized-alpha family (Chung and
      * Hulbert, J. Appl. Mech. 60 (1993) 371-375): the equation of motion
      * \f$M a_{n+1-\alpha_m} + C v_{n+1-\alpha_f} + f_{int}(u_{n+1-\alpha_f})
@@ -138,8 +168,7 @@ namespace InvertibleElasticity
       bool
       incremental_dynamic() const
       {
-        return scheme == Scheme::backward_euler || scheme == Scheme::newmark ||
-               scheme == Scheme::generalized_alpha;
+        return traits(scheme).dynamic && traits(scheme).minimization;
       }
 
       /// The step's mass coefficient (the tangent's factor of M) is
@@ -201,7 +230,7 @@ namespace InvertibleElasticity
       bool
       dynamic() const
       {
-        return scheme != Scheme::static_loading;
+        return traits(scheme).dynamic;
       }
 
       /// Declare the entries of `subsection Time integration` (and the
