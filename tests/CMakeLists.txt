@@ -68,6 +68,31 @@ endfunction()
 file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/quick.txt _quick_tests REGEX "^[^#]")
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/quick.txt)
+# check_tests(PREFIX <prefix> DATA <folder> CHECKS <name>... [PARALLEL
+# <name>...]): one test <category>/<prefix><name> per check of the current
+# folder's check.py, run as `check.py EXE DATA NAME` in a folder of its own
+# under the binary folder, with a timeout of 10 minutes; the checks named in
+# PARALLEL run on 2 ranks and hold 2 processors. The one registration of
+# the check scripts (contact, dynamics, experiments).
+function(check_tests)
+  cmake_parse_arguments(_c "" "PREFIX;DATA" "CHECKS;PARALLEL" ${ARGN})
+  get_filename_component(_category ${CMAKE_CURRENT_SOURCE_DIR} NAME)
+  find_program(PYTHON3_EXECUTABLE NAMES python3 HINTS /usr/bin)
+  foreach(_check ${_c_CHECKS})
+    set(_name ${_category}/${_c_PREFIX}${_check})
+    set(_dir ${CMAKE_CURRENT_BINARY_DIR}/check_${_check})
+    file(MAKE_DIRECTORY ${_dir})
+    add_test(NAME ${_name}
+      COMMAND ${PYTHON3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check.py
+        $<TARGET_FILE:invertible-elasticity> ${_c_DATA} ${_check}
+      WORKING_DIRECTORY ${_dir})
+    set_tests_properties(${_name} PROPERTIES TIMEOUT 600)
+    if(_check IN_LIST _c_PARALLEL)
+      set_tests_properties(${_name} PROPERTIES PROCESSORS 2)
+    endif()
+  endforeach()
+endfunction()
+
 function(label_tests)
   get_property(_tests DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR} PROPERTY TESTS)
   foreach(_test ${_tests})
