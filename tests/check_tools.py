@@ -19,13 +19,18 @@ def check(condition, message):
 
 def make_prm(path, folder, **entries):
     """The parameter file PATH with the given entries replaced (underscores
-    in keys stand for spaces; each entry must occur once) and Output folder
-    = FOLDER, written to FOLDER.prm; returns that path."""
+    in keys stand for spaces; each entry must occur once; a value of None
+    removes the entry's line) and Output folder = FOLDER, written to
+    FOLDER.prm; returns that path."""
     text = open(path).read()
     for key, value in entries.items():
         key = key.replace("_", " ")
-        text, n = re.subn(r"(?m)^(\s*set %s\s*=).*$" % re.escape(key),
-                          r"\g<1> %s" % value, text)
+        if value is None:
+            text, n = re.subn(r"(?m)^\s*set %s\s*=.*\n" % re.escape(key),
+                              "", text)
+        else:
+            text, n = re.subn(r"(?m)^(\s*set %s\s*=).*$" % re.escape(key),
+                              r"\g<1> %s" % value, text)
         assert n == 1, "%s: entry %s found %d times" % (path, key, n)
     text, n = re.subn(r"(?m)^(\s*set Output folder\s*=).*$",
                       r"\g<1> %s" % folder, text)

@@ -4,13 +4,74 @@
 
 #include <deal.II/base/function_parser.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace InvertibleElasticity
 {
   namespace Contact
   {
+    namespace
+    {
+      /// The size entries of an obstacle and their declared defaults.
+      const std::vector<std::pair<std::string, std::string>> &
+      size_entry_defaults()
+      {
+        static const std::vector<std::pair<std::string, std::string>> table{
+          {"Radius", "1"},
+          {"Inner radius", "0"},
+          {"Major radius", "2"},
+          {"Half length", "1"},
+          {"Teeth", "12"},
+          {"Tooth height", "0.1"},
+          {"Half sizes", "1, 1, 1"}};
+        return table;
+      }
+
+      /// The size entries @p shape uses in @p dim dimensions.
+      std::vector<std::string>
+      shape_size_entries(const Shape shape, const unsigned int dim)
+      {
+        switch (shape)
+          {
+            case Shape::half_space:
+              return {};
+            case Shape::sphere:
+              return {"Radius"};
+            case Shape::box:
+              return {"Half sizes"};
+            case Shape::cylinder:
+            case Shape::capsule:
+              return {"Radius", "Half length"};
+            case Shape::pipe:
+              return {"Radius", "Inner radius", "Half length"};
+            case Shape::torus:
+              return {"Radius", "Major radius"};
+            case Shape::gear:
+              if (dim == 2)
+                return {"Radius", "Tooth height", "Teeth"};
+              return {"Radius", "Tooth height", "Teeth", "Half length"};
+          }
+        return {};
+      }
+
+      /// The declared default of the size entry @p entry.
+      std::string
+      size_default(const std::string &entry)
+      {
+        for (const auto &[name, value] : size_entry_defaults())
+          if (name == entry)
+            return value;
+        return "";
+      }
+    } // namespace
+
+
+
     void
     ContactParameters::declare_parameters(ParameterHandler &prm)
     {
@@ -117,25 +178,28 @@ namespace InvertibleElasticity
                             Patterns::Selection("outside|inside"),
                             "Where the body is: outside of the shape, or "
                             "inside it (a body in a spherical shell).");
-          prm.declare_entry("Radius", "1", Patterns::Double(0), "(m)");
+          prm.declare_entry("Radius",
+                            size_default("Radius"),
+                            Patterns::Double(0),
+                            "(m)");
           prm.declare_entry("Inner radius",
-                            "0",
+                            size_default("Inner radius"),
                             Patterns::Double(0),
                             "pipe (m)");
           prm.declare_entry("Major radius",
-                            "2",
+                            size_default("Major radius"),
                             Patterns::Double(0),
                             "torus (m)");
           prm.declare_entry("Half length",
-                            "1",
+                            size_default("Half length"),
                             Patterns::Double(0),
                             "cylinder, pipe, capsule, gear in 3D (m)");
           prm.declare_entry("Teeth",
-                            "12",
+                            size_default("Teeth"),
                             Patterns::Integer(1, 1000),
                             "gear: the number of teeth");
           prm.declare_entry("Tooth height",
-                            "0.1",
+                            size_default("Tooth height"),
                             Patterns::Double(0),
                             "gear: the amplitude of the radius (m), below "
                             "Radius");
@@ -148,7 +212,7 @@ namespace InvertibleElasticity
                             "2D): 1, 0, 0 lays a cylinder along x. The "
                             "motion turns the frame from there.");
           prm.declare_entry("Half sizes",
-                            "1, 1, 1",
+                            size_default("Half sizes"),
                             Patterns::List(Patterns::Double(0), 2, 3),
                             "box (m; dim values; the default stands for "
                             "1, 1 in 2D)");
@@ -301,7 +365,27 @@ namespace InvertibleElasticity
                              std::to_string(dim) + " values.");
           o.teeth        = prm.get_integer("Teeth");
           o.tooth_height = prm.get_double("Tooth height");
-          o.shape_axis   = parse_list(prm.get("Axis"));
+          // A size the shape does not use, set in the file (its text not
+          // the declared default), is a mistake: refused, naming it.
+          {
+            const std::vector<std::string> used =
+              shape_size_entries(o.shape, dim);
+            for (const auto &[entry, fallback] : size_entry_defaults())
+              if (std::find(used.begin(), used.end(), entry) == used.end() &&
+                  prm.get(entry) != fallback)
+                {
+                  std::string list;
+                  for (const std::string &u : used)
+                    list += (list.empty() ? "" : ", ") + u;
+                  throw InputError(
+                    name + "/" + entry + ": a " + shape_name(o.shape) +
+                    (dim == 2 ? " in 2D" : "") + " does not use it (" +
+                    (list.empty() ? std::string("it has no sizes") :
+                                    "its sizes: " + list) +
+                    "); remove the entry or choose the Shape that has it.");
+                }
+          }
+          o.shape_axis = parse_list(prm.get("Axis"));
           if (dim == 2 && prm.get("Axis") == "0, 0, 1")
             {
               o.shape_axis                      = {0., 1.};

@@ -331,7 +331,7 @@ def bounce():
     Euler never gains energy (kinetic + stored + barrier at most the
     initial kinetic energy at every step)."""
     out = check_tools.run(EXE, prm("thin_plate.prm", "bounce",
-                                   Shape="half-space", Velocity="3; -5",
+                                   Shape="half-space", Half_sizes=None, Velocity="3; -5",
                                    End_time="0.1"))[1]
     stats = check_tools.table("bounce", "statistics.csv")
     probes = check_tools.table("bounce", "probes.csv")
@@ -361,10 +361,10 @@ def restart():
     checkpoint every step) and continued with --restart to 0.1 gives the
     uninterrupted run's probes: the lagged friction state is a function of
     the step's start, which the checkpoint holds."""
-    check_tools.run(EXE, prm("thin_plate.prm", "whole", Shape="half-space",
+    check_tools.run(EXE, prm("thin_plate.prm", "whole", Shape="half-space", Half_sizes=None,
                              Velocity="3; -5", End_time="0.1",
                              Friction_coefficient="0.3"))
-    path = prm("thin_plate.prm", "half", Shape="half-space",
+    path = prm("thin_plate.prm", "half", Shape="half-space", Half_sizes=None,
                Velocity="3; -5", End_time="0.05", Friction_coefficient="0.3")
     text = open(path).read().replace(
         "subsection Output\n", "subsection Output\n  set Checkpoint interval = 1\n", 1)

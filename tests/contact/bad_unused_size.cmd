@@ -1,0 +1,1 @@
+@SOURCE_DIR@/bad_unused_size.prm
