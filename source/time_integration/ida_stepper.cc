@@ -5,6 +5,7 @@
 #include <invertible_elasticity/solver/ida_solver.h>
 #include <invertible_elasticity/time_integration/ida_stepper.h>
 #include <invertible_elasticity/time_integration/step_reporter.h>
+#include <invertible_elasticity/time_integration/time_control.h>
 
 #include <deal.II/base/mpi.h>
 
@@ -316,11 +317,17 @@ namespace InvertibleElasticity
       y.block(0)     = u;
       y.block(1)     = v;
       y_dot.block(0) = v;
+      // The time axis: IDA takes its own steps and reports at the
+      // control's period from the start (or the checkpoint's time).
+      TimeControl control(time_axis, 0, 0);
       if (restart != nullptr)
         {
-          t0             = restart->time;
           dae.first_step = restart->step;
           reporter.restart(*restart, u, v);
+          const std::string line = control.restore(*restart);
+          if (!line.empty())
+            parts.pcout << line << std::endl;
+          t0 = control.time();
         }
       else
         reporter.start(v);
@@ -331,18 +338,10 @@ namespace InvertibleElasticity
         dae.consistent_acceleration(t0, y, y_dot);
 
       Solver::IdaSettings settings;
-      settings.initial_time = t0;
-      settings.final_time   = time_axis.end_time;
-      settings.initial_step = time_axis.ida_initial_step;
-      // Reports every Time step, the last one at End time; where End time
-      // leaves a remainder shorter than end_merge_fraction Time step, the
-      // reports are spread evenly instead (each interval longer by less
-      // than that fraction), so that no report is a sliver of its own.
-      const double rest    = time_axis.end_time - t0;
-      const double reports = time_axis.steps_from(t0);
-      settings.output_period =
-        (reports * time_axis.time_step > rest ? time_axis.time_step :
-                                                rest / reports);
+      settings.initial_time  = t0;
+      settings.final_time    = time_axis.end_time;
+      settings.initial_step  = time_axis.ida_initial_step;
+      settings.output_period = control.report_period();
       settings.minimum_step  = time_axis.ida_minimum_step;
       settings.maximum_order = time_axis.ida_maximum_order;
       settings.maximum_nonlinear_iterations =

@@ -75,6 +75,16 @@ namespace InvertibleElasticity
 
 
 
+    double
+    TimeControl::report_period() const
+    {
+      const double rest    = axis.end_time - t;
+      const double reports = axis.steps_from(t);
+      return reports * axis.time_step > rest ? axis.time_step : rest / reports;
+    }
+
+
+
     bool
     TimeControl::halve(const Trial &trial)
     {

@@ -78,6 +78,15 @@ namespace InvertibleElasticity
       Trial
       trial() const;
 
+      /// The interval of a scheme that reports at its own pace (IDA) from
+      /// the current time: Time step, the last report at End time; where
+      /// End time leaves a remainder shorter than end_merge_fraction Time
+      /// step, the reports spread evenly instead (each interval longer by
+      /// less than that fraction), so that no report is a sliver of its
+      /// own.
+      double
+      report_period() const;
+
       /// @p trial failed: true, with the next step halved, where another
       /// halving is allowed; false where the step may not shrink further.
       bool
