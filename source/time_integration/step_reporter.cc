@@ -160,18 +160,12 @@ namespace InvertibleElasticity
         return;
       TimerOutput::Scope scope(parts.timer, "checkpoint");
       const auto        &writer = parts.writer;
-      Output::Checkpoint checkpoint;
+      // The time axis's record, and the rest of the run's state.
+      Output::Checkpoint checkpoint = axis;
       checkpoint.scheme  = scheme_name(parts.time_integration.scheme);
       checkpoint.n_ranks = Utilities::MPI::n_mpi_processes(solid.communicator);
       checkpoint.n_dofs  = solid.dof_handler.n_dofs();
-      // The time axis's record.
-      checkpoint.step            = axis.step;
-      checkpoint.time            = axis.time;
-      checkpoint.next_step       = axis.next_step;
-      checkpoint.time_step       = axis.time_step;
-      checkpoint.time_anchor     = axis.time_anchor;
-      checkpoint.uniform_steps   = axis.uniform_steps;
-      checkpoint.energy          = account;
+      checkpoint.energy  = account;
       checkpoint.pvd_records     = writer.written_fields();
       checkpoint.last_field_step = writer.last_written_step();
       checkpoint.last_field_time = writer.last_written_time();
