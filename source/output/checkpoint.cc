@@ -31,29 +31,38 @@ namespace InvertibleElasticity
       namespace fs = std::filesystem;
 
       /// The first line of every header this program writes.
-      const std::string header_format = "invertible-elasticity checkpoint 4";
-      /// The keys every header has (once each, but `vectors` once per
-      /// rank); besides them only `output` lines (the field series).
+      const std::string header_format = "invertible-elasticity checkpoint 5";
+      /// The first line of the headers of the program before per-part
+      /// records (read: its keys are the records' entries by other names).
+      const std::string header_format_4 = "invertible-elasticity checkpoint 4";
+      /// The container's keys (once each, but `vectors` once per rank);
+      /// besides them only the records' entries, `NAME.KEY VALUE`.
       const std::vector<std::string> header_keys = {"id",
                                                     "identity",
                                                     "scheme",
                                                     "ranks",
                                                     "dofs",
                                                     "step",
-                                                    "time",
-                                                    "next_step",
-                                                    "time_step",
-                                                    "work",
-                                                    "dissipation",
-                                                    "friction_dissipation",
-                                                    "initial_total",
-                                                    "initial_momentum",
-                                                    "fields",
                                                     "statistics_row",
-                                                    "anchor",
-                                                    "barrier",
                                                     "parameters",
                                                     "vectors"};
+      /// A format-4 header's keys of the parts: the entry they are now.
+      const std::map<std::string, std::string> format_4_entries = {
+        {"time", "time.time"},
+        {"next_step", "time.next_step"},
+        {"time_step", "time.time_step"},
+        {"anchor", "time.anchor"},
+        {"work", "energy.work"},
+        {"dissipation", "energy.dissipation"},
+        {"friction_dissipation", "energy.friction_dissipation"},
+        {"initial_total", "energy.initial_total"},
+        {"initial_momentum", "energy.initial_momentum"},
+        {"fields", "output.fields"},
+        {"output", "output.field"},
+        {"barrier", "contact.barrier"}};
+      /// How a damaged checkpoint's message ends.
+      const std::string damaged_advice =
+        "; restart from another folder or run again.";
       /// The first bytes of every vector file.
       const char vector_magic[8] = {'I', 'E', 'C', 'K', 'P', 'T', '0', '2'};
 
@@ -140,21 +149,6 @@ namespace InvertibleElasticity
 
 
 
-      /// A number in a header: the whole text, finite.
-      bool
-      parse_number(const std::string &text, double &value)
-      {
-        if (text.empty() || text.find_first_of("xXpP") != std::string::npos)
-          return false;
-        char *end = nullptr;
-        errno     = 0;
-        value     = std::strtod(text.c_str(), &end);
-        return end == text.c_str() + text.size() && errno == 0 &&
-               std::isfinite(value);
-      }
-
-
-
       bool
       parse_count(const std::string &text, std::uint64_t &value, int base = 10)
       {
@@ -222,12 +216,13 @@ namespace InvertibleElasticity
             fail("its checksum does not match its contents");
           std::istringstream in(text.substr(0, last));
           std::string        line;
-          bool               first = true;
+          bool               first = true, format_4 = false;
           while (std::getline(in, line))
             {
               if (first)
                 {
-                  if (line != header_format)
+                  format_4 = line == header_format_4;
+                  if (line != header_format && !format_4)
                     fail("it is not a checkpoint header of this program "
                          "version (first line '" +
                          line.substr(0, 60) + "')");
@@ -238,11 +233,30 @@ namespace InvertibleElasticity
               std::string key   = line.substr(0, space);
               std::string value =
                 space == std::string::npos ? "" : line.substr(space + 1);
-              if (key != "output" &&
-                  std::find(header_keys.begin(), header_keys.end(), key) ==
-                    header_keys.end())
+              if (format_4 && format_4_entries.count(key))
+                key = format_4_entries.at(key);
+              if (const auto dot = key.find('.'); dot != std::string::npos)
+                {
+                  const std::string name  = key.substr(0, dot);
+                  const std::string entry = key.substr(dot + 1);
+                  if (!CheckpointRecord::valid_name(name) ||
+                      !CheckpointRecord::valid_name(entry))
+                    fail("unknown entry '" + key.substr(0, 40) + "'");
+                  auto found = std::find_if(records.begin(),
+                                            records.end(),
+                                            [&](const CheckpointRecord &r) {
+                                              return r.name() == name;
+                                            });
+                  if (found == records.end())
+                    found =
+                      records.insert(records.end(), CheckpointRecord(name));
+                  found->add(entry, value);
+                  continue;
+                }
+              if (std::find(header_keys.begin(), header_keys.end(), key) ==
+                  header_keys.end())
                 fail("unknown entry '" + key.substr(0, 40) + "'");
-              if (key != "output" && key != "vectors" && values.count(key))
+              if (key != "vectors" && values.count(key))
                 fail("entry '" + key + "' is there twice");
               values[key].push_back(value);
             }
@@ -250,6 +264,9 @@ namespace InvertibleElasticity
             if (values.count(key) == 0)
               fail("entry '" + key + "' is missing");
         }
+
+        /// The records' entries, by record in the order they came.
+        std::vector<CheckpointRecord> records;
 
         const std::string &
         get(const std::string &key) const
@@ -263,16 +280,6 @@ namespace InvertibleElasticity
           static const std::vector<std::string> none;
           const auto                            found = values.find(key);
           return found == values.end() ? none : found->second;
-        }
-
-        double
-        number(const std::string &key) const
-        {
-          double value = 0.;
-          if (!parse_number(get(key), value))
-            fail("entry '" + key + "' is not a finite number ('" +
-                 get(key).substr(0, 40) + "')");
-          return value;
         }
 
         std::uint64_t
@@ -495,6 +502,55 @@ namespace InvertibleElasticity
 
 
 
+    CheckpointRecord &
+    Checkpoint::record(const std::string &name)
+    {
+      for (auto &r : records)
+        if (r.name() == name)
+          return r;
+      Assert(CheckpointRecord::valid_name(name),
+             ExcMessage("a record's name is a lower-case word"));
+      records.emplace_back(name);
+      return records.back();
+    }
+
+
+
+    CheckpointRecord
+    Checkpoint::record(const std::string &name) const
+    {
+      for (const auto &r : records)
+        if (r.name() == name)
+          return r;
+      CheckpointRecord none(name);
+      none.set_source("--restart " + folder +
+                        ": damaged checkpoint: " + header_file,
+                      damaged_advice);
+      return none;
+    }
+
+
+
+    bool
+    Checkpoint::has_record(const std::string &name) const
+    {
+      return std::any_of(records.begin(),
+                         records.end(),
+                         [&](const CheckpointRecord &r) {
+                           return r.name() == name;
+                         });
+    }
+
+
+
+    void
+    Checkpoint::refuse(const std::string &what) const
+    {
+      throw InputError("--restart " + folder + ": " + what + ".");
+    }
+
+
+
     void
     write_checkpoint(const std::string &folder,
                      const Checkpoint  &checkpoint,
@@ -522,7 +578,7 @@ namespace InvertibleElasticity
         {
           std::random_device device;
           id = (static_cast<std::uint64_t>(device()) << 32) ^ device() ^
-               crc64(&checkpoint.time, sizeof(double), identity);
+               crc64(&checkpoint.step, sizeof(checkpoint.step), identity);
         }
       id = Utilities::MPI::broadcast(communicator, id, 0);
 
@@ -584,31 +640,18 @@ namespace InvertibleElasticity
       if (rank == 0)
         {
           std::ostringstream header;
-          header << std::setprecision(17) << header_format << "\nid " << hex(id)
-                 << "\nidentity " << hex(identity) << "\nscheme "
-                 << checkpoint.scheme << "\nranks " << n_ranks << "\ndofs "
-                 << u.size() << "\nstep " << checkpoint.step << "\ntime "
-                 << checkpoint.time << "\nnext_step " << checkpoint.next_step
-                 << "\ntime_step " << checkpoint.time_step << "\nwork "
-                 << checkpoint.energy.work << "\ndissipation "
-                 << checkpoint.energy.dissipation << "\nfriction_dissipation "
-                 << checkpoint.energy.friction_dissipation << "\ninitial_total "
-                 << checkpoint.energy.initial_total << "\ninitial_momentum "
-                 << checkpoint.energy.initial_momentum[0] << ' '
-                 << checkpoint.energy.initial_momentum[1] << ' '
-                 << checkpoint.energy.initial_momentum[2] << "\nfields "
-                 << checkpoint.last_field_step << ' '
-                 << checkpoint.last_field_time << "\nstatistics_row "
-                 << hex(checkpoint.statistics_row) << "\nanchor "
-                 << checkpoint.time_anchor << ' ' << checkpoint.uniform_steps
-                 << "\nbarrier " << checkpoint.barrier_stiffness << ' '
-                 << checkpoint.previous_min_gap << "\nparameters "
+          header << header_format << "\nid " << hex(id) << "\nidentity "
+                 << hex(identity) << "\nscheme " << checkpoint.scheme
+                 << "\nranks " << n_ranks << "\ndofs " << u.size() << "\nstep "
+                 << checkpoint.step << "\nstatistics_row "
+                 << hex(checkpoint.statistics_row) << "\nparameters "
                  << hex(crc64(parameters)) << '\n';
           for (unsigned int r = 0; r < n_ranks; ++r)
             header << "vectors " << r << ' ' << hex(vector_crcs[r]) << '\n';
-          // The file name is the rest of the line (it may hold spaces).
-          for (const auto &[t, file] : checkpoint.pvd_records)
-            header << "output " << t << ' ' << file << '\n';
+          // Each part's record, in the order the parts saved them.
+          for (const auto &record : checkpoint.records)
+            for (const auto &[key, value] : record.entries())
+              header << record.name() << '.' << key << ' ' << value << '\n';
           std::string text = header.str();
           text += "checksum " + hex(crc64(text)) + '\n';
           const std::string file = directory + "/header.txt";
@@ -720,68 +763,9 @@ namespace InvertibleElasticity
           count              = header.count("step");
           if (count > std::numeric_limits<unsigned int>::max() - 1)
             header.fail("entry 'step' is out of range");
-          checkpoint.step      = static_cast<unsigned int>(count);
-          checkpoint.time      = header.number("time");
-          checkpoint.next_step = header.number("next_step");
-          checkpoint.time_step = header.number("time_step");
-          if (!(checkpoint.time_step > 0))
-            header.fail("entry 'time_step' is not positive");
-          if (checkpoint.time < 0 || !(checkpoint.next_step > 0))
-            header.fail("its time or next step is out of range");
-          checkpoint.energy.work        = header.number("work");
-          checkpoint.energy.dissipation = header.number("dissipation");
-          checkpoint.energy.friction_dissipation =
-            header.number("friction_dissipation");
-          checkpoint.energy.initial_total = header.number("initial_total");
-          {
-            std::istringstream in(header.get("initial_momentum"));
-            std::string        word;
-            unsigned int       c = 0;
-            while (in >> word)
-              if (c == 3 ||
-                  !parse_number(word, checkpoint.energy.initial_momentum[c++]))
-                header.fail("entry 'initial_momentum' is damaged");
-            if (c != 3)
-              header.fail("entry 'initial_momentum' is damaged");
-          }
-          {
-            const std::string &fields = header.get("fields");
-            const auto         space  = fields.find(' ');
-            std::uint64_t      step   = 0;
-            if (space == std::string::npos ||
-                !parse_count(fields.substr(0, space), step) ||
-                !parse_number(fields.substr(space + 1),
-                              checkpoint.last_field_time))
-              header.fail("entry 'fields' is damaged");
-            checkpoint.last_field_step = static_cast<unsigned int>(step);
-          }
+          checkpoint.step           = static_cast<unsigned int>(count);
           checkpoint.statistics_row = header.count("statistics_row", 16);
-          {
-            const std::string &anchor = header.get("anchor");
-            const auto         space  = anchor.find(' ');
-            std::uint64_t      n      = 0;
-            if (space == std::string::npos ||
-                !parse_number(anchor.substr(0, space),
-                              checkpoint.time_anchor) ||
-                !parse_count(anchor.substr(space + 1), n) ||
-                n > checkpoint.step || checkpoint.time_anchor < 0 ||
-                checkpoint.time_anchor > checkpoint.time)
-              header.fail("entry 'anchor' is damaged");
-            checkpoint.uniform_steps = static_cast<unsigned int>(n);
-          }
-          {
-            const std::string &barrier = header.get("barrier");
-            const auto         space   = barrier.find(' ');
-            if (space == std::string::npos ||
-                !parse_number(barrier.substr(0, space),
-                              checkpoint.barrier_stiffness) ||
-                !parse_number(barrier.substr(space + 1),
-                              checkpoint.previous_min_gap) ||
-                !(checkpoint.barrier_stiffness >= 0.) ||
-                !(checkpoint.previous_min_gap == -1. ||
-                  checkpoint.previous_min_gap >= 0.))
-              header.fail("entry 'barrier' is damaged");
-          }
+          checkpoint.records        = header.records;
           if (header.count("parameters", 16) != crc64(parameters))
             header.fail("parameters.txt does not match its checksum in the "
                         "header (changed or from another checkpoint)");
@@ -808,16 +792,6 @@ namespace InvertibleElasticity
             if (!seen[r])
               header.fail("entry 'vectors' of rank " + std::to_string(r) +
                           " is missing");
-          for (const auto &line : header.all("output"))
-            {
-              const auto space = line.find(' ');
-              double     t     = 0.;
-              if (space == std::string::npos || space + 1 == line.size() ||
-                  !parse_number(line.substr(0, space), t))
-                header.fail("entry 'output " + line.substr(0, 40) +
-                            "' is damaged");
-              checkpoint.pvd_records.emplace_back(t, line.substr(space + 1));
-            }
         }
       catch (const Header::Damaged &damaged)
         {
@@ -830,6 +804,12 @@ namespace InvertibleElasticity
         while (std::getline(in, line))
           checkpoint.physics.push_back(line);
       }
+      checkpoint.folder      = folder;
+      checkpoint.header_file = directory + "/header.txt";
+      for (auto &record : checkpoint.records)
+        record.set_source(where +
+                            "damaged checkpoint: " + checkpoint.header_file,
+                          damaged_advice);
 
       if (checkpoint.n_ranks != n_ranks)
         throw InputError(where + "the checkpoint was written by " +

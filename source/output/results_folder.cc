@@ -213,9 +213,7 @@ namespace InvertibleElasticity
       std::string not_results, failure, refusal;
       if (restart != nullptr)
         {
-          last_step   = restart->last_field_step;
-          last_time   = restart->last_field_time;
-          pvd_records = restart->pvd_records;
+          restore(*restart);
           // A finished run's FOLDER is copied to FOLDER.partial, where the
           // restart continues; FOLDER itself stays until a successful end
           // publishes over it (a failed restart leaves it as it was).

@@ -10,6 +10,8 @@
 #include <deal.II/numerics/data_out.h>
 #include <deal.II/numerics/data_postprocessor.h>
 
+#include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
@@ -107,19 +109,49 @@ namespace InvertibleElasticity
 
 
     template <int dim>
-    double
-    ResultsWriter<dim>::last_written_time() const
+    void
+    ResultsWriter<dim>::save(Checkpoint &checkpoint) const
     {
-      return last_time;
+      checkpoint.statistics_row = statistics_row_crc;
+      CheckpointRecord &record  = checkpoint.record("output");
+      record.set_numbers("fields",
+                         {static_cast<double>(last_step),
+                          static_cast<double>(last_time)});
+      for (const auto &[t, file] : pvd_records)
+        {
+          std::ostringstream line;
+          line << std::setprecision(17) << t << ' ' << file;
+          record.add("field", line.str());
+        }
     }
 
 
 
     template <int dim>
-    const std::vector<std::pair<double, std::string>> &
-    ResultsWriter<dim>::written_fields() const
+    void
+    ResultsWriter<dim>::restore(const Checkpoint &checkpoint)
     {
-      return pvd_records;
+      const CheckpointRecord    record = checkpoint.record("output");
+      const std::vector<double> fields = record.numbers("fields", 2);
+      if (fields[0] < 0. || fields[0] > numbers::invalid_unsigned_int ||
+          fields[0] != std::floor(fields[0]))
+        record.fail("fields", "is not a step and a time");
+      last_step = static_cast<unsigned int>(fields[0]);
+      last_time = fields[1];
+      pvd_records.clear();
+      // The file name is the rest of the line (it may hold spaces).
+      for (const std::string &line : record.all("field"))
+        {
+          const auto space = line.find(' ');
+          double     t     = 0.;
+          char      *end   = nullptr;
+          if (space != std::string::npos && space > 0)
+            t = std::strtod(line.c_str(), &end);
+          if (space == std::string::npos || space + 1 == line.size() ||
+              end != line.c_str() + space || !std::isfinite(t))
+            record.fail("field", "'" + line.substr(0, 40) + "' is damaged");
+          pvd_records.emplace_back(t, line.substr(space + 1));
+        }
     }
 
 

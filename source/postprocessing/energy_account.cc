@@ -1,4 +1,5 @@
-// The energy account every stepper keeps: its final lines.
+// The energy account every stepper keeps: its checkpoint record and its
+// final lines.
 #include <invertible_elasticity/postprocessing/energy_account.h>
 
 #include <cmath>
@@ -23,6 +24,35 @@ namespace InvertibleElasticity
         return s.str();
       }
     } // namespace
+
+
+
+    void
+    EnergyAccount::save(CheckpointRecord &record) const
+    {
+      record.set("work", work);
+      record.set("dissipation", dissipation);
+      record.set("friction_dissipation", friction_dissipation);
+      record.set("initial_total", initial_total);
+      record.set_numbers("initial_momentum",
+                         {initial_momentum[0],
+                          initial_momentum[1],
+                          initial_momentum[2]});
+    }
+
+
+
+    void
+    EnergyAccount::load(const CheckpointRecord &record)
+    {
+      work                 = record.number("work");
+      dissipation          = record.number("dissipation");
+      friction_dissipation = record.number("friction_dissipation");
+      initial_total        = record.number("initial_total");
+      const auto momentum  = record.numbers("initial_momentum", 3);
+      for (unsigned int c = 0; c < 3; ++c)
+        initial_momentum[c] = momentum[c];
+    }
 
 
 

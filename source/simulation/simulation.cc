@@ -8,10 +8,7 @@
 #include <invertible_elasticity/postprocessing/postprocessor.h>
 #include <invertible_elasticity/simulation/simulation.h>
 #include <invertible_elasticity/solid/elastic_solid.h>
-#include <invertible_elasticity/time_integration/backward_euler_stepper.h>
-#include <invertible_elasticity/time_integration/ida_stepper.h>
-#include <invertible_elasticity/time_integration/newmark_stepper.h>
-#include <invertible_elasticity/time_integration/quasi_static_stepper.h>
+#include <invertible_elasticity/time_integration/stepper.h>
 
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/timer.h>
@@ -102,23 +99,67 @@ namespace InvertibleElasticity
 
 
 
+      /**
+       * The parts of a run, built in the order they need each other: the
+       * solid (mesh, FE, DoFs, Dirichlet data, loads, materials), the mass
+       * and damping of a dynamic scheme, the assemblers with their terms
+       * (the energy, residual and tangent of the elastic body, the loads,
+       * inertia and damping, the rigid-body penalty of a free body,
+       * contact), the initial state, the tangent solver, the postprocessor
+       * and the results writer.
+       */
       template <int dim>
-      void
-      run(const Parameters  &parameters,
-          ParameterHandler  &prm,
-          const MPI_Comm     communicator,
-          const std::string &restart_folder)
+      struct Model
       {
-        using namespace TimeIntegration;
-        ConditionalOStream pcout(
-          std::cout, Utilities::MPI::this_mpi_process(communicator) == 0);
-        // Without a communicator: the MPI statistics are gathered explicitly
-        // at the end, and a failed run must not meet a collective call in
-        // the destructor.
-        TimerOutput timer(pcout, TimerOutput::never, TimerOutput::wall_times);
-        const auto &time_axis = parameters.time_integration;
+        /// @p restart: the initial state is read from a checkpoint later
+        /// (contact's feasibility check of t = 0 is skipped).
+        Model(const Parameters   &parameters,
+              ParameterHandler   &prm,
+              const MPI_Comm      communicator,
+              TimerOutput        &timer,
+              ConditionalOStream &pcout,
+              const bool          restart);
 
-        std::unique_ptr<Solid::ElasticSolid<dim>> solid;
+        /// The parts as the steppers see them.
+        TimeIntegration::SimulationParts<dim>
+        parts(const Parameters   &parameters,
+              TimerOutput        &timer,
+              ConditionalOStream &pcout);
+
+        std::unique_ptr<Solid::ElasticSolid<dim>>            solid;
+        std::unique_ptr<Assembly::MassMatrix<dim>>           mass;
+        std::unique_ptr<Assembly::DampingMatrix<dim>>        damping;
+        std::unique_ptr<Assembly::Assembler<dim>>            assembler;
+        std::unique_ptr<Assembly::Assembler<dim>>            load_assembler;
+        std::unique_ptr<Assembly::Assembler<dim>>            energy_assembler;
+        std::shared_ptr<Assembly::RigidBodyPenaltyTerm<dim>> rigid;
+        std::shared_ptr<Contact::ContactTerm<dim>>           contact;
+        std::unique_ptr<Solver::TangentSolver>               tangent_solver;
+        std::unique_ptr<Postprocessing::Postprocessor<dim>>  postprocessor;
+        std::unique_ptr<Output::ResultsWriter<dim>>          writer;
+        Solid::VectorType                                    u, v;
+
+      private:
+        void
+        add_terms(const Parameters &parameters, TimerOutput &timer);
+        void
+        add_contact(const Parameters   &parameters,
+                    TimerOutput        &timer,
+                    ConditionalOStream &pcout,
+                    const bool          restart);
+      };
+
+
+
+      template <int dim>
+      Model<dim>::Model(const Parameters   &parameters,
+                        ParameterHandler   &prm,
+                        const MPI_Comm      communicator,
+                        TimerOutput        &timer,
+                        ConditionalOStream &pcout,
+                        const bool          restart)
+      {
+        const auto &time_axis = parameters.time_integration;
         {
           TimerOutput::Scope scope(timer, "setup");
           solid =
@@ -128,65 +169,22 @@ namespace InvertibleElasticity
                                                        prm,
                                                        communicator);
         }
+        const unsigned int n_ranks =
+          Utilities::MPI::n_mpi_processes(communicator);
         check_output_size(parameters,
                           solid->triangulation->n_global_active_cells(),
                           solid->dof_handler.n_dofs(),
-                          Utilities::MPI::n_mpi_processes(communicator));
+                          n_ranks);
         pcout << "mesh: " << solid->triangulation->n_global_active_cells()
               << (solid->simplex ? " simplex" : " tensor-product") << " cells, "
               << solid->dof_handler.n_dofs() << " degrees of freedom ("
               << (solid->simplex ? "FE_SimplexP" : "FE_Q") << " degree "
-              << parameters.solid.finite_element.degree << "), "
-              << Utilities::MPI::n_mpi_processes(communicator) << " MPI rank(s)"
-              << std::endl;
+              << parameters.solid.finite_element.degree << "), " << n_ranks
+              << " MPI rank(s)" << std::endl;
+        add_terms(parameters, timer);
 
-        std::unique_ptr<Assembly::MassMatrix<dim>>    mass;
-        std::unique_ptr<Assembly::DampingMatrix<dim>> damping;
-        if (time_axis.dynamic())
-          {
-            TimerOutput::Scope scope(timer, "setup");
-            mass = std::make_unique<Assembly::MassMatrix<dim>>(
-              *solid, time_axis.mass_matrix);
-          }
-
-        // The loads see the mass: with a lumped one the weight is M_L g.
-        // The work of the loads (load_assembler) uses the same vector.
-        // The stored energy the output reports (energy_assembler) is the
-        // elastic term's.
-        Assembly::Assembler<dim> assembler(*solid);
-        Assembly::Assembler<dim> load_assembler(*solid);
-        Assembly::Assembler<dim> energy_assembler(*solid);
-        const auto               elastic =
-          std::make_shared<Assembly::ElasticTerm<dim>>(*solid);
-        assembler.add_term(elastic);
-        energy_assembler.add_term(elastic);
-        const auto loads =
-          std::make_shared<Assembly::ExternalLoadTerm<dim>>(*solid, mass.get());
-        assembler.add_term(loads);
-        load_assembler.add_term(loads);
-
-        if (time_axis.dynamic())
-          {
-            TimerOutput::Scope scope(timer, "setup");
-            damping = std::make_unique<Assembly::DampingMatrix<dim>>(
-              *solid,
-              *mass,
-              time_axis.mass_damping,
-              time_axis.stiffness_damping);
-            assembler.add_term(
-              std::make_shared<Assembly::InertiaTerm<dim>>(*mass));
-            assembler.add_term(
-              std::make_shared<Assembly::DampingTerm<dim>>(*damping));
-          }
-
-        Solid::VectorType u, v, acceleration;
         solid->reinit_vector(u);
         solid->reinit_vector(v);
-        // Newmark and generalized alpha carry an acceleration from step to
-        // step (and in their checkpoints).
-        const bool second_order = traits(time_axis.scheme).acceleration;
-        if (second_order)
-          solid->reinit_vector(acceleration);
         solid->initial_displacement(u);
         if (const std::string why = solid->unresolved_displacement(u);
             !why.empty())
@@ -195,136 +193,180 @@ namespace InvertibleElasticity
                            why + "; put the mesh where the body starts.");
         if (time_axis.dynamic())
           solid->initial_velocity(v);
-
-        std::shared_ptr<Assembly::RigidBodyPenaltyTerm<dim>> rigid;
         if (parameters.rigid_body_constraint())
           {
             rigid =
               std::make_shared<Assembly::RigidBodyPenaltyTerm<dim>>(*solid, u);
-            assembler.add_term(rigid);
+            assembler->add_term(rigid);
           }
 
-        Solver::TangentSolver              tangent_solver(parameters.linear);
-        Postprocessing::Postprocessor<dim> postprocessor(
+        tangent_solver =
+          std::make_unique<Solver::TangentSolver>(parameters.linear);
+        postprocessor = std::make_unique<Postprocessing::Postprocessor<dim>>(
           *solid,
-          assembler,
-          energy_assembler,
+          *assembler,
+          *energy_assembler,
           parameters.output.probe_points,
           timer);
-        Output::ResultsWriter<dim>                 writer(*solid,
-                                          parameters.output,
-                                          time_axis.dynamic(),
-                                          timer);
-        std::shared_ptr<Contact::ContactTerm<dim>> contact;
+        writer = std::make_unique<Output::ResultsWriter<dim>>(
+          *solid, parameters.output, time_axis.dynamic(), timer);
         if (parameters.contact.enabled())
+          add_contact(parameters, timer, pcout, restart);
+      }
+
+
+
+      template <int dim>
+      void
+      Model<dim>::add_terms(const Parameters &parameters, TimerOutput &timer)
+      {
+        const auto &time_axis = parameters.time_integration;
+        if (time_axis.dynamic())
           {
             TimerOutput::Scope scope(timer, "setup");
-            contact =
-              std::make_shared<Contact::ContactTerm<dim>>(*solid,
-                                                          parameters.contact);
-            assembler.add_term(contact);
-            if (contact->n_points() == 0)
-              throw InputError(
-                "Contact/Boundary ids: no boundary node has these ids, so "
-                "no point of the body would touch an obstacle.");
-            contact->check_scales();
-            // A restart's state was feasible when it was written.
-            if (restart_folder.empty())
-              contact->check_feasible(u, 0.);
-            postprocessor.set_contact(contact.get());
-            writer.set_contact(*contact);
-            pcout << "contact: " << contact->n_points() << " boundary points, "
-                  << parameters.contact.n_obstacles
-                  << " obstacle(s), barrier stiffness " << contact->stiffness()
-                  << " Pa, activation distance "
-                  << contact->activation_distance() << " m" << std::endl;
+            mass = std::make_unique<Assembly::MassMatrix<dim>>(
+              *solid, time_axis.mass_matrix);
+            damping = std::make_unique<Assembly::DampingMatrix<dim>>(
+              *solid,
+              *mass,
+              time_axis.mass_damping,
+              time_axis.stiffness_damping);
           }
+        // The loads see the mass: with a lumped one the weight is M_L g.
+        // The work of the loads (load_assembler) uses the same vector.
+        // The stored energy the output reports (energy_assembler) is the
+        // elastic term's.
+        assembler        = std::make_unique<Assembly::Assembler<dim>>(*solid);
+        load_assembler   = std::make_unique<Assembly::Assembler<dim>>(*solid);
+        energy_assembler = std::make_unique<Assembly::Assembler<dim>>(*solid);
+        const auto elastic =
+          std::make_shared<Assembly::ElasticTerm<dim>>(*solid);
+        assembler->add_term(elastic);
+        energy_assembler->add_term(elastic);
+        const auto loads =
+          std::make_shared<Assembly::ExternalLoadTerm<dim>>(*solid, mass.get());
+        assembler->add_term(loads);
+        load_assembler->add_term(loads);
+        if (time_axis.dynamic())
+          {
+            assembler->add_term(
+              std::make_shared<Assembly::InertiaTerm<dim>>(*mass));
+            assembler->add_term(
+              std::make_shared<Assembly::DampingTerm<dim>>(*damping));
+          }
+      }
+
+
+
+      template <int dim>
+      void
+      Model<dim>::add_contact(const Parameters   &parameters,
+                              TimerOutput        &timer,
+                              ConditionalOStream &pcout,
+                              const bool          restart)
+      {
+        {
+          TimerOutput::Scope scope(timer, "setup");
+          contact =
+            std::make_shared<Contact::ContactTerm<dim>>(*solid,
+                                                        parameters.contact);
+        }
+        assembler->add_term(contact);
+        if (contact->n_points() == 0)
+          throw InputError(
+            "Contact/Boundary ids: no boundary node has these ids, so "
+            "no point of the body would touch an obstacle.");
+        contact->check_scales();
+        // A restart's state was feasible when it was written.
+        if (!restart)
+          contact->check_feasible(u, 0.);
+        postprocessor->set_contact(contact.get());
+        writer->set_contact(*contact);
+        pcout << "contact: " << contact->n_points() << " boundary points, "
+              << parameters.contact.n_obstacles
+              << " obstacle(s), barrier stiffness " << contact->stiffness()
+              << " Pa, activation distance " << contact->activation_distance()
+              << " m" << std::endl;
+      }
+
+
+
+      template <int dim>
+      TimeIntegration::SimulationParts<dim>
+      Model<dim>::parts(const Parameters   &parameters,
+                        TimerOutput        &timer,
+                        ConditionalOStream &pcout)
+      {
+        return {*solid,
+                *assembler,
+                *load_assembler,
+                *tangent_solver,
+                *writer,
+                *postprocessor,
+                timer,
+                pcout,
+                mass.get(),
+                damping.get(),
+                rigid.get(),
+                contact.get(),
+                parameters.time_integration,
+                parameters.nonlinear,
+                parameters.linear,
+                parameters.output,
+                parameters.physics};
+      }
+
+
+
+      template <int dim>
+      void
+      run(const Parameters  &parameters,
+          ParameterHandler  &prm,
+          const MPI_Comm     communicator,
+          const std::string &restart_folder)
+      {
+        ConditionalOStream pcout(
+          std::cout, Utilities::MPI::this_mpi_process(communicator) == 0);
+        // Without a communicator: the MPI statistics are gathered explicitly
+        // at the end, and a failed run must not meet a collective call in
+        // the destructor.
+        TimerOutput timer(pcout, TimerOutput::never, TimerOutput::wall_times);
+        Model<dim>  model(
+          parameters, prm, communicator, timer, pcout, !restart_folder.empty());
+        const TimeIntegration::SimulationParts<dim> parts =
+          model.parts(parameters, timer, pcout);
+        const auto stepper = TimeIntegration::make_stepper(parts);
+        auto      &writer  = *model.writer;
 
         // A restart takes the folder's lock, then reads and verifies its
-        // checkpoint, and only then prepares the folder (which holds the
-        // checkpoint): nothing is changed before all of it is checked.
+        // checkpoint and each part its record, and only then prepares the
+        // folder (which holds the checkpoint): nothing is changed before
+        // all of it is checked.
         writer.lock_folder(restart_folder);
         std::unique_ptr<Output::Checkpoint> restart;
         if (!restart_folder.empty())
           {
             restart = std::make_unique<Output::Checkpoint>();
             Output::read_checkpoint(restart_folder,
-                                    scheme_name(time_axis.scheme),
+                                    scheme_name(
+                                      parameters.time_integration.scheme),
                                     *restart,
-                                    u,
-                                    v,
-                                    second_order ? &acceleration : nullptr);
+                                    model.u,
+                                    model.v,
+                                    stepper->checkpoint_vector());
             Output::check_same_problem(*restart,
                                        parameters.physics,
                                        restart_folder);
-            // The barrier stiffness the run had reached (Adaptive barrier
-            // stiffness changes it from step to step).
-            if (contact != nullptr)
-              try
-                {
-                  contact->restore_stiffness(restart->barrier_stiffness,
-                                             restart->previous_min_gap);
-                }
-              catch (const InputError &e)
-                {
-                  throw InputError("--restart " + restart_folder + ": " +
-                                   e.what() + ".");
-                }
-            if (time_axis.end_time < restart->time - 1e-9 * time_axis.time_step)
-              {
-                std::ostringstream text;
-                text << "--restart " << restart_folder
-                     << ": the checkpoint is at t = " << restart->time
-                     << ", after the End time " << time_axis.end_time
-                     << " of this parameter file; a restart can only go on "
-                        "(set a later End time).";
-                throw InputError(text.str());
-              }
+            stepper->restore(*restart, model.u, model.v);
           }
         writer.prepare_folder(restart.get(), restart_folder);
+        stepper->run(model.u, model.v);
 
-        const SimulationParts<dim> parts{*solid,
-                                         assembler,
-                                         load_assembler,
-                                         tangent_solver,
-                                         writer,
-                                         postprocessor,
-                                         timer,
-                                         pcout,
-                                         mass.get(),
-                                         damping.get(),
-                                         rigid.get(),
-                                         contact.get(),
-                                         parameters.time_integration,
-                                         parameters.nonlinear,
-                                         parameters.linear,
-                                         parameters.output,
-                                         parameters.physics};
-        switch (time_axis.scheme)
-          {
-            case Scheme::static_loading:
-              QuasiStaticStepper<dim>(parts).run(u, v, restart.get());
-              break;
-            case Scheme::backward_euler:
-              BackwardEulerStepper<dim>(parts).run(u, v, restart.get());
-              break;
-            case Scheme::ida:
-              IdaStepper<dim>(parts).run(u, v, restart.get());
-              break;
-            case Scheme::newmark:
-              case Scheme::generalized_alpha: {
-                NewmarkStepper<dim> stepper(parts);
-                if (restart)
-                  stepper.set_acceleration(acceleration);
-                stepper.run(u, v, restart.get());
-                break;
-              }
-          }
         // A run that fails the file's requirement keeps its results in
         // FOLDER.partial like any other failed run: only exit status 0
         // publishes (and replaces an earlier FOLDER).
         const Postprocessing::StateSummary &final =
-          postprocessor.latest_summary();
+          model.postprocessor->latest_summary();
         if (parameters.output.require_no_inverted &&
             (final.inverted_cells > 0 || final.inverted_at_vertices > 0))
           throw RequirementFailure(

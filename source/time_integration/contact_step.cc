@@ -2,6 +2,7 @@
 // feasible guess, the friction lag, the core crossing and the obstacles'
 // work (a StepHook of IncrementalStepper::run).
 
+#include <invertible_elasticity/base/errors.h>
 #include <invertible_elasticity/time_integration/contact_step.h>
 
 namespace InvertibleElasticity
@@ -106,6 +107,34 @@ namespace InvertibleElasticity
       // Friction's work over the step, dissipated.
       if (contact.has_friction())
         account.add_friction_dissipation(contact.friction_work(state.u));
+    }
+
+
+
+    template <int dim>
+    void
+    ContactStep<dim>::save(Output::Checkpoint &checkpoint) const
+    {
+      checkpoint.record("contact").set_numbers("barrier",
+                                               {contact.stiffness(),
+                                                contact.previous_min_gap()});
+    }
+
+
+
+    template <int dim>
+    void
+    ContactStep<dim>::restore(const Output::Checkpoint &checkpoint)
+    {
+      const auto barrier = checkpoint.record("contact").numbers("barrier", 2);
+      try
+        {
+          contact.restore_stiffness(barrier[0], barrier[1]);
+        }
+      catch (const InputError &e)
+        {
+          checkpoint.refuse(e.what());
+        }
     }
 
 

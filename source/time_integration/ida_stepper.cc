@@ -39,11 +39,13 @@ namespace InvertibleElasticity
       public:
         SolidDae(const SimulationParts<dim> &parts,
                  TangentSystem<dim>         &tangent,
-                 StepReporter<dim>          &reporter)
+                 StepReporter<dim>          &reporter,
+                 TimeControl                &control)
           : parts(parts)
           , solid(parts.solid)
           , tangent(tangent)
           , reporter(reporter)
+          , control(control)
           , n_dofs(solid.dof_handler.n_dofs())
         {
           for (const auto dof : solid.locally_owned_dofs)
@@ -260,14 +262,13 @@ namespace InvertibleElasticity
           last_y_dot  = y_dot;
           // IDA's axis: its last internal step to go on with, anchored at
           // the report (a restart starts IDA afresh there).
-          Output::Checkpoint axis;
-          axis.step          = step;
-          axis.time          = t;
-          axis.next_step     = statistics.last_step;
-          axis.time_step     = parts.time_integration.time_step;
-          axis.time_anchor   = t;
-          axis.uniform_steps = 0;
-          reporter.checkpoint_if_due(u, v, axis);
+          control.reached(step, t, statistics.last_step);
+          if (reporter.checkpoint_due())
+            {
+              Output::Checkpoint checkpoint;
+              control.save(checkpoint);
+              reporter.write_checkpoint(u, v, checkpoint);
+            }
         }
 
         /// The step number of IDA's first output (the restart step).
@@ -277,6 +278,7 @@ namespace InvertibleElasticity
         const Solid::ElasticSolid<dim>      &solid;
         TangentSystem<dim>                  &tangent;
         StepReporter<dim>                   &reporter;
+        TimeControl                         &control;
         const types::global_dof_index        n_dofs;
         std::vector<types::global_dof_index> constrained;
         VectorType                           g, g_dot, scratch, force;
@@ -297,21 +299,38 @@ namespace InvertibleElasticity
     IdaStepper<dim>::IdaStepper(const SimulationParts<dim> &parts)
       : parts(parts)
       , tangent(parts)
+      , reporter(std::make_unique<StepReporter<dim>>(parts, true))
+      , control(parts.time_integration, 0, 0)
     {}
 
 
 
     template <int dim>
+    IdaStepper<dim>::~IdaStepper() = default;
+
+
+
+    template <int dim>
     void
-    IdaStepper<dim>::run(VectorType               &u,
-                         VectorType               &v,
-                         const Output::Checkpoint *restart)
+    IdaStepper<dim>::restore(const Output::Checkpoint &checkpoint,
+                             const VectorType         &u,
+                             const VectorType         &v)
     {
-      const auto       &time_axis = parts.time_integration;
-      StepReporter<dim> reporter(parts, true);
-      SolidDae<dim>     dae(parts, tangent, reporter);
-      double            t0 = 0.;
-      BlockVectorType   y, y_dot;
+      restart_line = control.restore(checkpoint);
+      reporter->restart(checkpoint, u, v);
+      restarted = true;
+    }
+
+
+
+    template <int dim>
+    void
+    IdaStepper<dim>::run(VectorType &u, VectorType &v)
+    {
+      const auto     &time_axis = parts.time_integration;
+      auto           &reporter  = *this->reporter;
+      SolidDae<dim>   dae(parts, tangent, reporter, control);
+      BlockVectorType y, y_dot;
       dae.reinit_vector(y);
       dae.reinit_vector(y_dot);
       y.block(0)     = u;
@@ -319,22 +338,16 @@ namespace InvertibleElasticity
       y_dot.block(0) = v;
       // The time axis: IDA takes its own steps and reports at the
       // control's period from the start (or the checkpoint's time).
-      TimeControl control(time_axis, 0, 0);
-      if (restart != nullptr)
-        {
-          dae.first_step = restart->step;
-          reporter.restart(*restart, u, v);
-          const std::string line = control.restore(*restart);
-          if (!line.empty())
-            parts.pcout << line << std::endl;
-          t0 = control.time();
-        }
-      else
+      const double t0 = control.time();
+      dae.first_step  = control.step();
+      if (!restart_line.empty())
+        parts.pcout << restart_line << std::endl;
+      if (!restarted)
         reporter.start(v);
       // A restart always starts from a consistent acceleration: IDA's
       // history (order, step sizes) is not in the checkpoint.
       if (time_axis.ida_initial_condition == InitialCondition::computed ||
-          restart != nullptr)
+          restarted)
         dae.consistent_acceleration(t0, y, y_dot);
 
       Solver::IdaSettings settings;
@@ -350,11 +363,11 @@ namespace InvertibleElasticity
       settings.relative_tolerance = time_axis.ida_relative_tolerance;
       settings.correct_initial_condition =
         (time_axis.ida_initial_condition == InitialCondition::ida &&
-         restart == nullptr);
+         !restarted);
 
       Solver::IdaStatistics statistics;
       const bool            finished =
-        restart != nullptr && !(t0 < time_axis.end_time * (1. - 1e-9));
+        restarted && !(t0 < time_axis.end_time * (1. - 1e-9));
       if (finished)
         {
           // A finished run restarted with the same End time: nothing is

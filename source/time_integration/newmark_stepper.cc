@@ -20,15 +20,6 @@ namespace InvertibleElasticity
 
     template <int dim>
     void
-    NewmarkStepper<dim>::set_acceleration(const VectorType &a)
-    {
-      acceleration = a;
-    }
-
-
-
-    template <int dim>
-    void
     NewmarkStepper<dim>::start(const VectorType &u, const VectorType &v)
     {
       consistent_acceleration(
@@ -139,8 +130,8 @@ namespace InvertibleElasticity
 
 
     template <int dim>
-    const VectorType *
-    NewmarkStepper<dim>::checkpoint_vector() const
+    VectorType *
+    NewmarkStepper<dim>::checkpoint_vector()
     {
       return &acceleration;
     }

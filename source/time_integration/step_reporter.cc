@@ -56,13 +56,14 @@ namespace InvertibleElasticity
                                const VectorType         &u,
                                const VectorType         &v)
     {
-      account               = restart.energy;
-      summary               = parts.postprocessor.summarize(u, restart.time);
-      record                = Output::StepRecord();
-      record.step           = restart.step;
-      record.time           = restart.time;
-      record.kinetic_energy = kinetic_energy(v);
-      record.external_work  = account.work;
+      account.load(restart.record("energy"));
+      const double time           = restart.record("time").number("time");
+      summary                     = parts.postprocessor.summarize(u, time);
+      record                      = Output::StepRecord();
+      record.step                 = restart.step;
+      record.time                 = time;
+      record.kinetic_energy       = kinetic_energy(v);
+      record.external_work        = account.work;
       record.damping_dissipation  = account.dissipation;
       record.friction_dissipation = account.friction_dissipation;
       record.energy_balance_error =
@@ -148,36 +149,32 @@ namespace InvertibleElasticity
 
 
     template <int dim>
-    void
-    StepReporter<dim>::checkpoint_if_due(const VectorType         &u,
-                                         const VectorType         &v,
-                                         const Output::Checkpoint &axis,
-                                         const VectorType         *acceleration)
+    bool
+    StepReporter<dim>::checkpoint_due() const
     {
-      const auto        &solid    = parts.solid;
       const unsigned int interval = parts.output.checkpoint_interval;
-      if (interval == 0 || record.step == 0 || record.step % interval != 0)
-        return;
+      return interval > 0 && record.step > 0 && record.step % interval == 0;
+    }
+
+
+
+    template <int dim>
+    void
+    StepReporter<dim>::write_checkpoint(const VectorType   &u,
+                                        const VectorType   &v,
+                                        Output::Checkpoint &checkpoint,
+                                        const VectorType   *acceleration)
+    {
       TimerOutput::Scope scope(parts.timer, "checkpoint");
-      const auto        &writer = parts.writer;
-      // The time axis's record, and the rest of the run's state.
-      Output::Checkpoint checkpoint = axis;
-      checkpoint.scheme  = scheme_name(parts.time_integration.scheme);
+      const auto        &solid = parts.solid;
+      checkpoint.scheme        = scheme_name(parts.time_integration.scheme);
       checkpoint.n_ranks = Utilities::MPI::n_mpi_processes(solid.communicator);
       checkpoint.n_dofs  = solid.dof_handler.n_dofs();
-      checkpoint.energy  = account;
-      checkpoint.pvd_records     = writer.written_fields();
-      checkpoint.last_field_step = writer.last_written_step();
-      checkpoint.last_field_time = writer.last_written_time();
-      checkpoint.physics         = parts.physics;
-      checkpoint.statistics_row  = writer.last_statistics_row();
-      if (parts.contact != nullptr)
-        {
-          checkpoint.barrier_stiffness = parts.contact->stiffness();
-          checkpoint.previous_min_gap  = parts.contact->previous_min_gap();
-        }
+      checkpoint.physics = parts.physics;
+      account.save(checkpoint.record("energy"));
+      parts.writer.save(checkpoint);
       Output::write_checkpoint(
-        writer.partial_folder(), checkpoint, u, v, acceleration);
+        parts.writer.partial_folder(), checkpoint, u, v, acceleration);
     }
 
 

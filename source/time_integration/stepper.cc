@@ -3,7 +3,11 @@
 // halving of those two schemes (what is reported: StepReporter).
 #include <invertible_elasticity/base/errors.h>
 #include <invertible_elasticity/output/checkpoint.h>
+#include <invertible_elasticity/time_integration/backward_euler_stepper.h>
 #include <invertible_elasticity/time_integration/contact_step.h>
+#include <invertible_elasticity/time_integration/ida_stepper.h>
+#include <invertible_elasticity/time_integration/newmark_stepper.h>
+#include <invertible_elasticity/time_integration/quasi_static_stepper.h>
 #include <invertible_elasticity/time_integration/step_reporter.h>
 #include <invertible_elasticity/time_integration/stepper.h>
 
@@ -459,6 +463,12 @@ namespace InvertibleElasticity
       : parts(parts)
       , tangent(parts)
       , problem(parts, tangent)
+      , reporter(
+          std::make_unique<StepReporter<dim>>(parts,
+                                              parts.time_integration.dynamic()))
+      , control(parts.time_integration,
+                parts.nonlinear.max_step_halvings,
+                parts.nonlinear.step_growth_iterations)
     {
       if (parts.contact != nullptr)
         hooks.push_back(std::make_unique<ContactStep<dim>>(parts));
@@ -467,30 +477,39 @@ namespace InvertibleElasticity
 
 
     template <int dim>
+    IncrementalStepper<dim>::~IncrementalStepper() = default;
+
+
+
+    template <int dim>
     void
-    IncrementalStepper<dim>::run(VectorType               &u,
-                                 VectorType               &v,
-                                 const Output::Checkpoint *restart)
+    IncrementalStepper<dim>::restore(const Output::Checkpoint &checkpoint,
+                                     const VectorType         &u,
+                                     const VectorType         &v)
     {
-      StepReporter<dim> reporter(parts, dynamic());
-      TimeControl       control(parts.time_integration,
-                          parts.nonlinear.max_step_halvings,
-                          parts.nonlinear.step_growth_iterations);
-      if (restart != nullptr)
-        {
-          reporter.restart(*restart, u, v);
-          // The checkpoint's state, as the final report sees it if no step
-          // is left (a finished run restarted with the same End time).
-          problem.set_step(restart->time, 0., nullptr, nullptr);
-          const std::string line = control.restore(*restart);
-          if (!line.empty())
-            parts.pcout << line << std::endl;
-        }
-      else
+      restart_line = control.restore(checkpoint);
+      for (const auto &hook : hooks)
+        hook->restore(checkpoint);
+      reporter->restart(checkpoint, u, v);
+      // The checkpoint's state, as the final report sees it if no step is
+      // left (a finished run restarted with the same End time).
+      problem.set_step(control.time(), 0., nullptr, nullptr);
+      restarted = true;
+    }
+
+
+
+    template <int dim>
+    void
+    IncrementalStepper<dim>::run(VectorType &u, VectorType &v)
+    {
+      if (!restart_line.empty())
+        parts.pcout << restart_line << std::endl;
+      if (!restarted)
         {
           start(u, v);
-          reporter.start(v);
-          reporter.report_initial_state(u, v);
+          reporter->start(v);
+          reporter->report_initial_state(u, v);
         }
       while (!control.finished())
         {
@@ -500,10 +519,10 @@ namespace InvertibleElasticity
           v_n                            = v;
           const StepState state{control.time(), trial.t_new, u_n, u};
           const Solver::NonlinearSolveResult result =
-            solve_step(state, trial.dt, reporter.account);
+            solve_step(state, trial.dt, reporter->account);
           if (!result.converged)
             {
-              reject_step(state, trial, control, result.failure, reporter, v);
+              reject_step(state, trial, result.failure, v);
               continue;
             }
           if (const std::string why = parts.solid.unresolved_displacement(u);
@@ -511,14 +530,14 @@ namespace InvertibleElasticity
             {
               u = u_n;
               v = v_n;
-              reporter.save_last_state(u, v);
+              reporter->save_last_state(u, v);
               throw SolverFailure(
                 step_name(control.step() + 1, trial.t_new) + ": " + why +
                 ". The last state (t = " + scientific(control.time()) +
                 ") is in " + parts.writer.partial_folder() + "/.");
             }
           control.accept(trial, result.iterations);
-          book_step(state, trial.dt, v, reporter.account);
+          book_step(state, trial.dt, v, reporter->account);
           Output::StepRecord record;
           record.step              = control.step();
           record.time              = control.time();
@@ -529,13 +548,27 @@ namespace InvertibleElasticity
           progress << "  dt = " << scientific(trial.dt) << "  nonlinear "
                    << std::setw(3) << result.iterations << "  linear "
                    << std::setw(4) << result.linear_iterations;
-          reporter.report(
+          reporter->report(
             record, u, v, control.finished(), false, wall, progress.str());
-          Output::Checkpoint axis;
-          control.save(axis);
-          reporter.checkpoint_if_due(u, v, axis, checkpoint_vector());
+          checkpoint_if_due(u, v);
         }
-      finish(control.time(), u, v, reporter);
+      finish(u, v);
+    }
+
+
+
+    template <int dim>
+    void
+    IncrementalStepper<dim>::checkpoint_if_due(const VectorType &u,
+                                               const VectorType &v)
+    {
+      if (!reporter->checkpoint_due())
+        return;
+      Output::Checkpoint checkpoint;
+      control.save(checkpoint);
+      for (const auto &hook : hooks)
+        hook->save(checkpoint);
+      reporter->write_checkpoint(u, v, checkpoint, this->checkpoint_vector());
     }
 
 
@@ -617,9 +650,7 @@ namespace InvertibleElasticity
     void
     IncrementalStepper<dim>::reject_step(const StepState          &state,
                                          const TimeControl::Trial &trial,
-                                         TimeControl              &control,
                                          const std::string        &failure,
-                                         StepReporter<dim>        &reporter,
                                          VectorType               &v)
     {
       state.u = u_n;
@@ -632,7 +663,7 @@ namespace InvertibleElasticity
       const unsigned int halvings = control.halvings();
       if (control.halve(trial))
         return;
-      reporter.save_last_state(state.u, v);
+      reporter->save_last_state(state.u, v);
       throw SolverFailure(
         step_name(control.step() + 1, trial.t_new) +
         " did not converge with a step of " + scientific(trial.dt) + " (" +
@@ -676,11 +707,9 @@ namespace InvertibleElasticity
 
     template <int dim>
     void
-    IncrementalStepper<dim>::finish(const double       t,
-                                    const VectorType  &u,
-                                    const VectorType  &v,
-                                    StepReporter<dim> &reporter)
+    IncrementalStepper<dim>::finish(const VectorType &u, const VectorType &v)
     {
+      const double             t = control.time();
       std::vector<std::string> lines;
       if (parts.solid.adaptive_projection)
         lines.push_back("Newton iterations with the projected tangent: " +
@@ -692,7 +721,7 @@ namespace InvertibleElasticity
       VectorType a, w;
       parts.solid.reinit_vector(a);
       parts.solid.reinit_vector(w);
-      reporter.finish(end_state(t, u, v, a, w), v, lines);
+      reporter->finish(end_state(t, u, v, a, w), v, lines);
     }
 
 
@@ -736,15 +765,29 @@ namespace InvertibleElasticity
 
 
     template <int dim>
-    const VectorType *
-    IncrementalStepper<dim>::checkpoint_vector() const
+    std::unique_ptr<Stepper<dim>>
+    make_stepper(const SimulationParts<dim> &parts)
     {
-      return nullptr;
+      switch (parts.time_integration.scheme)
+        {
+          case Scheme::static_loading:
+            return std::make_unique<QuasiStaticStepper<dim>>(parts);
+          case Scheme::backward_euler:
+            return std::make_unique<BackwardEulerStepper<dim>>(parts);
+          case Scheme::ida:
+            return std::make_unique<IdaStepper<dim>>(parts);
+          case Scheme::newmark:
+          case Scheme::generalized_alpha:
+            return std::make_unique<NewmarkStepper<dim>>(parts);
+        }
+      throw InternalError("make_stepper: a scheme without a stepper");
     }
 
 
 
 #define INSTANTIATE(dim)                                                \
+  template std::unique_ptr<Stepper<dim>> make_stepper(                  \
+    const SimulationParts<dim> &);                                      \
   template double external_work_rate(const SimulationParts<dim> &,      \
                                      const Assembly::AssemblyState &,   \
                                      const VectorType &);               \

@@ -27,21 +27,43 @@ namespace InvertibleElasticity
     std::string
     TimeControl::restore(const Output::Checkpoint &checkpoint)
     {
-      n_steps     = checkpoint.step;
-      t           = checkpoint.time;
-      dt          = checkpoint.next_step;
-      time_anchor = checkpoint.time_anchor;
-      n_uniform   = checkpoint.uniform_steps;
+      const CheckpointRecord record    = checkpoint.record("time");
+      const double           time_step = record.number("time_step");
+      if (!(time_step > 0.))
+        record.fail("time_step", "is not positive");
+      n_steps = checkpoint.step;
+      t       = record.number("time");
+      if (t < 0.)
+        record.fail("time", "is negative");
+      dt = record.number("next_step");
+      if (!(dt > 0.))
+        record.fail("next_step", "is not positive");
+      const std::vector<double> anchor = record.numbers("anchor", 2);
+      if (anchor[0] < 0. || anchor[0] > t || anchor[1] < 0. ||
+          anchor[1] > n_steps || anchor[1] != std::floor(anchor[1]))
+        record.fail("anchor",
+                    "is not a time up to the checkpoint's and a count of "
+                    "steps up to its step");
+      time_anchor = anchor[0];
+      n_uniform   = static_cast<unsigned int>(anchor[1]);
       n_halvings  = 0;
-      if (checkpoint.time_step == axis.time_step)
+      if (axis.end_time < t - 1e-9 * axis.time_step)
+        {
+          std::ostringstream text;
+          text << "the checkpoint is at t = " << t << ", after the End time "
+               << axis.end_time
+               << " of this parameter file; a restart can only go on (set a "
+                  "later End time)";
+          checkpoint.refuse(text.str());
+        }
+      if (time_step == axis.time_step)
         return "";
       time_anchor = t;
       n_uniform   = 0;
       dt          = std::min(dt, axis.time_step);
       std::ostringstream line;
       line << std::scientific << std::setprecision(3) << "restart: Time step "
-           << axis.time_step << " instead of the checkpoint's "
-           << checkpoint.time_step
+           << axis.time_step << " instead of the checkpoint's " << time_step
            << ": the time axis starts anew at t = " << t;
       return line.str();
     }
@@ -52,11 +74,27 @@ namespace InvertibleElasticity
     TimeControl::save(Output::Checkpoint &checkpoint) const
     {
       checkpoint.step          = n_steps;
-      checkpoint.time          = t;
-      checkpoint.next_step     = dt;
-      checkpoint.time_step     = axis.time_step;
-      checkpoint.time_anchor   = time_anchor;
-      checkpoint.uniform_steps = n_uniform;
+      CheckpointRecord &record = checkpoint.record("time");
+      record.set("time", t);
+      record.set("next_step", dt);
+      record.set("time_step", axis.time_step);
+      record.set_numbers("anchor",
+                         {time_anchor, static_cast<double>(n_uniform)});
+    }
+
+
+
+    void
+    TimeControl::reached(const unsigned int step,
+                         const double       time,
+                         const double       next)
+    {
+      n_steps     = step;
+      t           = time;
+      dt          = next;
+      time_anchor = time;
+      n_uniform   = 0;
+      n_halvings  = 0;
     }
 
 

@@ -952,11 +952,15 @@ case("ck_header_cut_short", args=KILLED_ARGS, prm=CHECKPOINTED, pre_runs=[(["cas
 case("ck_header_empty", args=KILLED_ARGS, prm=CHECKPOINTED, pre_runs=[(["case.prm"], 0)],
      ops=KILLED + [("keep_lines", CK + "header.txt", 0)], error=DAMAGED + r"header\.txt.*empty",
      doc="an empty header was 'written by 0 ranks'")
-for key in ("ranks", "dofs", "step", "time", "time_step", "work", "friction_dissipation", "identity", "statistics_row", "anchor",
-            "barrier", "vectors"):
-    case("ck_header_without_" + key, args=KILLED_ARGS, prm=CHECKPOINTED, pre_runs=[(["case.prm"], 0)],
+# The container's keys and the parts' records' entries (NAME.KEY); the
+# contact record's only with contact (CONTACT_CK below).
+for key in ("ranks", "dofs", "step", "time.time", "time.time_step", "energy.work",
+            "energy.friction_dissipation", "identity", "statistics_row", "time.anchor",
+            "output.fields", "vectors"):
+    case("ck_header_without_" + key.split(".")[-1], args=KILLED_ARGS, prm=CHECKPOINTED,
+         pre_runs=[(["case.prm"], 0)],
          ops=KILLED + [("header_edit", CK + "header.txt", key, None)],
-         error=DAMAGED + r"header\.txt.*'%s'.*missing" % key,
+         error=DAMAGED + r"header\.txt.*'%s'.*missing" % re.escape(key),
          doc="a header without its '%s' line (valid checksum) is refused by name" % key)
 # The checkpointed run with a plane far below it (contact on, never
 # touched): its header's barrier stiffness must be one the run can reach.
@@ -965,14 +969,18 @@ CONTACT_CK = CHECKPOINTED.replace(
     sec("Contact", s("Number of obstacles", "1") + s("Barrier stiffness", "1000")
         + s("Adaptive barrier stiffness", "true") + s("Maximum barrier stiffness", "8000")
         + sec("Obstacle 1", s("Centre", "0; -10"))) + "subsection Output", 1)
+case("ck_header_without_barrier", args=KILLED_ARGS, prm=CONTACT_CK, pre_runs=[(["case.prm"], 0)],
+     ops=KILLED + [("header_edit", CK + "header.txt", "contact.barrier", None)],
+     error=DAMAGED + r"header\.txt.*'contact\.barrier'.*missing",
+     doc="a contact run's header without contact's record (valid checksum) is refused by name")
 case("ck_header_barrier_unreachable", args=KILLED_ARGS, prm=CONTACT_CK, pre_runs=[(["case.prm"], 0)],
-     ops=KILLED + [("header_edit", CK + "header.txt", "barrier", "3000 -1")],
+     ops=KILLED + [("header_edit", CK + "header.txt", "contact.barrier", "3000 -1")],
      error=r"--restart results\.partial: the checkpoint's barrier stiffness \(3000 Pa\).*not one "
            r"this Contact section can reach",
      doc="a barrier stiffness (valid checksum) that no doubling of 1000 Pa up to 8000 Pa gives")
 case("ck_header_barrier_doubled", args=KILLED_ARGS, prm=CONTACT_CK, status=0,
      pre_runs=[(["case.prm"], 0)],
-     ops=KILLED + [("header_edit", CK + "header.txt", "barrier", "4000 0.5")],
+     ops=KILLED + [("header_edit", CK + "header.txt", "contact.barrier", "4000 0.5")],
      replaced=["results.partial"], present=["results/statistics.csv"],
      doc="a reachable barrier stiffness (1000 Pa doubled twice, valid checksum) is restarted")
 case("ck_header_other_step", args=KILLED_ARGS, prm=CHECKPOINTED, pre_runs=[(["case.prm"], 0)],
@@ -980,8 +988,8 @@ case("ck_header_other_step", args=KILLED_ARGS, prm=CHECKPOINTED, pre_runs=[(["ca
      error=DAMAGED + r"vectors\.0\.bin.*another checkpoint",
      doc="a header whose step was changed (valid checksum): the vectors are of step 4")
 case("ck_header_nan_work", args=KILLED_ARGS, prm=CHECKPOINTED, pre_runs=[(["case.prm"], 0)],
-     ops=KILLED + [("header_edit", CK + "header.txt", "work", "nan")],
-     error=DAMAGED + r"'work' is not a finite number",
+     ops=KILLED + [("header_edit", CK + "header.txt", "energy.work", "nan")],
+     error=DAMAGED + r"'energy\.work' is not a finite number",
      doc="a NaN in the header (valid checksum)")
 case("ck_header_duplicate_key", args=KILLED_ARGS, prm=CHECKPOINTED, pre_runs=[(["case.prm"], 0)],
      ops=KILLED + [("header_edit", CK + "header.txt", "scheme", "backward_euler\nscheme static")],

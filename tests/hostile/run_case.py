@@ -108,6 +108,10 @@ def apply_ops(root, ops):
                         out.append(op[2] + " " + op[3])
                 else:
                     out.append(line)
+            if not any(line.split(" ")[0] == op[2] for line in lines):
+                # An edit of a key the header does not have would make the
+                # case pass or fail for another reason.
+                raise RuntimeError("header_edit: %s has no key '%s'" % (path, op[2]))
             text = "\n".join(out) + "\n"
             text += "checksum %016x\n" % crc64(text.encode())
             with open(path, "w") as f:

@@ -1,19 +1,23 @@
 // Output::write_checkpoint and Output::read_checkpoint without a mesh (on
 // vectors of 50 DoFs split over the ranks):
-// - a checkpoint read back gives every field and both vectors bit for bit
-//   (including -0, values that need 17 digits, 1e300 and -1e-300, the
-//   largest and the smallest normal double, a field file name with spaces),
-//   reading changes no byte of it, a second checkpoint replaces the first (no
-//   .new or .old left), and a writer stopped between its renames (only
+// - a checkpoint read back gives the container's fields, every part's
+//   record (CheckpointRecord) and both vectors bit for bit (including -0,
+//   values that need 17 digits, 1e300 and -1e-300, the largest and the
+//   smallest normal double, a field file name with spaces), reading changes
+//   no byte of it, a second checkpoint replaces the first (no .new or .old
+//   left), a header of format 4 (the keys before per-part records) is read
+//   into the same records, and a writer stopped between its renames (only
 //   checkpoint.old) is read from there;
 // - every damaged checkpoint is refused, on every rank alike, with a
 //   message that names the damaged file: a flipped byte in a vector file
 //   (with and without its own checksum repaired), a vector file cut short,
 //   grown, with another magic or from another checkpoint, a removed file, a
 //   symbolic link or a FIFO in place of a file, a header with a flipped
-//   byte, cut short, empty, with another first line, a renamed, missing or
-//   repeated key or a changed value (with its checksum repaired, so that
-//   the checks behind the checksum are reached), a changed parameters.txt,
+//   byte, cut short, empty, with another first line, a renamed, missing,
+//   unknown or repeated key, a record missing, or a changed value (with its
+//   checksum repaired, so that the checks behind the checksum are reached;
+//   a record's entries are refused when its part reads them, as the test
+//   does after reading), a changed parameters.txt,
 //   a non-finite value, another number of DoFs, no checkpoint at all, a
 //   results folder that is a symbolic link, and (on more than one rank) a
 //   checkpoint read by another number of ranks;
@@ -40,12 +44,14 @@
 #include <sstream>
 #include <string>
 #include <sys/stat.h>
+#include <tuple>
 #include <vector>
 
 #include "../tests.h"
 
 using namespace dealii;
 using namespace InvertibleElasticity;
+using InvertibleElasticity::CheckpointRecord;
 using Output::Checkpoint;
 using Output::VectorType;
 namespace fs = std::filesystem;
@@ -57,42 +63,10 @@ namespace
 
   // ------------------------------------------------------------------------
   // The one place that knows the fields of a Checkpoint: a sample with a
-  // value in every field, and the comparison of two, field by field. Adapt
-  // these when the struct changes.
-  Checkpoint
-  sample_checkpoint()
-  {
-    Checkpoint c;
-    c.scheme             = "backward euler";
-    c.n_ranks            = Utilities::MPI::n_mpi_processes(communicator);
-    c.n_dofs             = n_dofs;
-    c.step               = 17;
-    c.time               = 0.1 + 0.2; // 17 digits to round-trip
-    c.next_step          = 1. / 3.;
-    c.energy.work        = -0.;
-    c.energy.dissipation = 1e300;
-    c.energy.friction_dissipation = 2.5e-7;
-    c.energy.initial_total        = -2.5e-7;
-    c.energy.initial_momentum[0]  = 1. / 7.;
-    c.energy.initial_momentum[1]  = -1e-300;
-    c.energy.initial_momentum[2]  = 0.;
-    c.last_field_step             = 16;
-    c.last_field_time             = 0.25;
-    c.pvd_records                 = {{0., "solution_000.pvtu"},
-                                     {0.125, "solution_008.pvtu"},
-                                     {0.25, "a name with spaces.pvtu"}};
-    c.physics                     = {"Dimension = 3",
-                                     "Material/Model = neo_hookean",
-                                     "Loading/Body force = 0; 0; -9.81*t"};
-    c.statistics_row              = Output::crc64("17,0.3,...\n");
-    c.time_anchor                 = 0.125;
-    c.time_step                   = 1. / 48.;
-    c.uniform_steps               = 9;
-    c.barrier_stiffness           = 3.2e5;
-    c.previous_min_gap            = 1. / 3e4;
-    return c;
-  }
-
+  // value in every field of the container and records as the program's
+  // parts write them (the time control's, the energy account's, the
+  // writer's with a list of fields, contact's), and the comparison of two.
+  // Adapt these when the struct changes.
   template <typename T>
   bool
   same_bits(const T &a, const T &b)
@@ -100,12 +74,75 @@ namespace
     return std::memcmp(&a, &b, sizeof(T)) == 0;
   }
 
-  /// The fields of @p a and @p b that differ (bit for bit), by name.
+  /// The numbers of the sample's records: -0, values that need 17 digits,
+  /// 1e300 and -1e-300, the largest and the smallest normal double.
+  const std::vector<std::tuple<std::string, std::string, std::vector<double>>> &
+  sample_numbers()
+  {
+    static const std::vector<
+      std::tuple<std::string, std::string, std::vector<double>>>
+      numbers = {{"time", "time", {0.1 + 0.2}},
+                 {"time", "next_step", {1. / 3.}},
+                 {"time", "time_step", {1. / 48.}},
+                 {"time", "anchor", {0.125, 9.}},
+                 {"energy", "work", {-0.}},
+                 {"energy", "dissipation", {1e300}},
+                 {"energy", "friction_dissipation", {2.5e-7}},
+                 {"energy", "initial_total", {-2.5e-7}},
+                 {"energy",
+                  "initial_momentum",
+                  {1. / 7., -1e-300, std::numeric_limits<double>::max()}}};
+    return numbers;
+  }
+
+  Checkpoint
+  sample_checkpoint()
+  {
+    Checkpoint c;
+    c.scheme         = "backward euler";
+    c.n_ranks        = Utilities::MPI::n_mpi_processes(communicator);
+    c.n_dofs         = n_dofs;
+    c.step           = 17;
+    c.physics        = {"Dimension = 3",
+                        "Material/Model = neo_hookean",
+                        "Loading/Body force = 0; 0; -9.81*t"};
+    c.statistics_row = Output::crc64("17,0.3,...\n");
+    for (const auto &[record, key, values] : sample_numbers())
+      c.record(record).set_numbers(key, values);
+    auto &output = c.record("output");
+    output.set_numbers("fields", {16., 0.25});
+    output.add("field", "0 solution_000.pvtu");
+    output.add("field", "0.125 solution_008.pvtu");
+    output.add("field", "0.25 a name with spaces.pvtu");
+    c.record("contact").set_numbers("barrier",
+                                    {3.2e5,
+                                     std::numeric_limits<double>::min()});
+    return c;
+  }
+
+  /// Whether every number of sample_numbers() comes back from @p read bit
+  /// for bit (the writer's 17 digits).
+  bool
+  numbers_read_back(const Checkpoint &read)
+  {
+    bool same = true;
+    for (const auto &[record, key, values] : sample_numbers())
+      {
+        const auto x = read.record(record).numbers(key, values.size());
+        for (unsigned int i = 0; i < values.size(); ++i)
+          same = same && same_bits(x[i], values[i]);
+      }
+    return same;
+  }
+
+
+  /// The fields of @p a and @p b that differ, by name (a record's entries
+  /// as their texts, and their numbers bit for bit).
   std::vector<std::string>
   differing_fields(const Checkpoint &a, const Checkpoint &b)
   {
     std::vector<std::string> d;
-    const auto               check = [&](const bool same, const char *name) {
+    const auto check = [&](const bool same, const std::string &name) {
       if (!same)
         d.emplace_back(name);
     };
@@ -113,37 +150,43 @@ namespace
     check(a.n_ranks == b.n_ranks, "n_ranks");
     check(a.n_dofs == b.n_dofs, "n_dofs");
     check(a.step == b.step, "step");
-    check(same_bits(a.time, b.time), "time");
-    check(same_bits(a.next_step, b.next_step), "next_step");
-    check(same_bits(a.energy.work, b.energy.work), "work");
-    check(same_bits(a.energy.dissipation, b.energy.dissipation), "dissipation");
-    check(same_bits(a.energy.friction_dissipation,
-                    b.energy.friction_dissipation),
-          "friction_dissipation");
-    check(same_bits(a.energy.initial_total, b.energy.initial_total),
-          "initial_total");
-    bool momentum = true;
-    for (unsigned int i = 0; i < 3; ++i)
-      momentum = momentum && same_bits(a.energy.initial_momentum[i],
-                                       b.energy.initial_momentum[i]);
-    check(momentum, "initial_momentum");
-    check(a.last_field_step == b.last_field_step, "last_field_step");
-    check(same_bits(a.last_field_time, b.last_field_time), "last_field_time");
-    bool records = a.pvd_records.size() == b.pvd_records.size();
-    for (unsigned int i = 0; records && i < a.pvd_records.size(); ++i)
-      records = same_bits(a.pvd_records[i].first, b.pvd_records[i].first) &&
-                a.pvd_records[i].second == b.pvd_records[i].second;
-    check(records, "pvd_records");
     check(a.physics == b.physics, "physics");
     check(a.statistics_row == b.statistics_row, "statistics_row");
-    check(same_bits(a.time_anchor, b.time_anchor), "time_anchor");
-    check(same_bits(a.time_step, b.time_step), "time_step");
-    check(a.uniform_steps == b.uniform_steps, "uniform_steps");
-    check(same_bits(a.barrier_stiffness, b.barrier_stiffness),
-          "barrier_stiffness");
-    check(same_bits(a.previous_min_gap, b.previous_min_gap),
-          "previous_min_gap");
+    check(a.records.size() == b.records.size(), "number of records");
+    for (const auto &record : a.records)
+      {
+        const CheckpointRecord other = b.record(record.name());
+        check(record.entries() == other.entries(), record.name());
+        for (const auto &[key, value] : record.entries())
+          if (key != "field")
+            {
+              const unsigned int n =
+                std::count(value.begin(), value.end(), ' ') + 1;
+              const auto x = record.numbers(key, n), y = other.numbers(key, n);
+              bool       same = true;
+              for (unsigned int i = 0; i < n; ++i)
+                same = same && same_bits(x[i], y[i]);
+              check(same, record.name() + "." + key + " (bits)");
+            }
+      }
     return d;
+  }
+
+  /// Read every entry of @p read that the sample has, as the parts do
+  /// (a number list by its count, the list of fields by all()): throws
+  /// what a part would throw.
+  void
+  read_as_parts(const Checkpoint &read)
+  {
+    for (const auto &record : sample_checkpoint().records)
+      {
+        const CheckpointRecord part = read.record(record.name());
+        for (const auto &[key, value] : record.entries())
+          if (key == "field")
+            part.all(key);
+          else
+            part.numbers(key, std::count(value.begin(), value.end(), ' ') + 1);
+      }
   }
   // ------------------------------------------------------------------------
 
@@ -311,6 +354,7 @@ namespace
     try
       {
         Output::read_checkpoint(from, "backward euler", checkpoint, u, v);
+        read_as_parts(checkpoint);
       }
     catch (const InputError &e)
       {
@@ -382,7 +426,7 @@ main(int argc, char **argv)
     Output::read_checkpoint(folder, "backward euler", read, u_read, v_read);
     const auto d = differing_fields(written, read);
     out() << "every field read back bit for bit: "
-          << Testing::yes_no(d.empty());
+          << Testing::yes_no(d.empty() && numbers_read_back(read));
     for (const auto &name : d)
       out() << ' ' << name;
     out() << std::endl;
@@ -398,7 +442,7 @@ main(int argc, char **argv)
   {
     Checkpoint next = written;
     next.step       = 18;
-    next.time       = 0.375;
+    next.record("time").set("time", 0.375);
     // u and v swapped.
     Output::write_checkpoint(folder, next, v, u);
     Checkpoint read;
@@ -441,6 +485,57 @@ main(int argc, char **argv)
     Output::write_checkpoint("other", written, u, v);
     if (rank == 0)
       fs::copy(directory, "good", fs::copy_options::recursive);
+    MPI_Barrier(communicator);
+  }
+
+  // 3a. A header of the format before per-part records (its keys without
+  // the records' names) is read into the same records.
+  {
+    if (rank == 0)
+      {
+        std::string text = read_file(header);
+        text             = replaced(text, "checkpoint 5\n", "checkpoint 4\n");
+        for (const auto &[now, then] :
+             std::vector<std::pair<std::string, std::string>>{
+               {"time.time ", "time "},
+               {"time.next_step ", "next_step "},
+               {"time.time_step ", "time_step "},
+               {"time.anchor ", "anchor "},
+               {"energy.work ", "work "},
+               {"energy.dissipation ", "dissipation "},
+               {"energy.friction_dissipation ", "friction_dissipation "},
+               {"energy.initial_total ", "initial_total "},
+               {"energy.initial_momentum ", "initial_momentum "},
+               {"output.fields ", "fields "},
+               {"contact.barrier ", "barrier "}})
+          text = replaced(text, "\n" + now, "\n" + then);
+        for (int i = 0; i < 3; ++i)
+          text = replaced(text, "\noutput.field ", "\noutput ");
+        write_file(header, with_checksum(text));
+      }
+    MPI_Barrier(communicator);
+    Checkpoint read;
+    VectorType u_read = make_vector(), v_read = make_vector();
+    Output::read_checkpoint(folder, "backward euler", read, u_read, v_read);
+    // The records in the order the old header had their keys.
+    std::sort(read.records.begin(),
+              read.records.end(),
+              [](const auto &x, const auto &y) { return x.name() < y.name(); });
+    Checkpoint sorted = written;
+    std::sort(sorted.records.begin(),
+              sorted.records.end(),
+              [](const auto &x, const auto &y) { return x.name() < y.name(); });
+    const auto d = differing_fields(sorted, read);
+    out() << "a format-4 header read into the same records: "
+          << Testing::yes_no(d.empty());
+    for (const auto &name : d)
+      out() << ' ' << name;
+    out() << std::endl;
+    if (rank == 0)
+      {
+        fs::remove_all(directory);
+        fs::copy("good", directory, fs::copy_options::recursive);
+      }
     MPI_Barrier(communicator);
   }
 
@@ -552,31 +647,62 @@ main(int argc, char **argv)
     [&] {
       write_file(header,
                  with_checksum(replaced(read_file(header),
-                                        "checkpoint 4\n",
-                                        "checkpoint 5\n")));
+                                        "checkpoint 5\n",
+                                        "checkpoint 6\n")));
     },
     header);
   expect_refused(
     "a renamed key in the header (checksum not repaired)",
     [&] {
-      write_file(header, replaced(read_file(header), "\nwork ", "\nwrok "));
+      write_file(header,
+                 replaced(read_file(header),
+                          "\nenergy.work ",
+                          "\nenergy.wrok "));
     },
     header);
   expect_refused(
     "a renamed key in the header (checksum repaired)",
     [&] {
       write_file(header,
-                 with_checksum(
-                   replaced(read_file(header), "\nwork ", "\nwrok ")));
+                 with_checksum(replaced(read_file(header),
+                                        "\nenergy.work ",
+                                        "\nenergy.wrok ")));
     },
     header);
   expect_refused(
     "a key missing from the header (checksum repaired)",
     [&] {
-      write_file(
-        header, with_checksum(with_line(read_file(header), "dissipation", "")));
+      write_file(header,
+                 with_checksum(
+                   with_line(read_file(header), "energy.dissipation", "")));
     },
     header);
+  expect_refused(
+    "a record missing from the header (checksum repaired)",
+    [&] {
+      write_file(header,
+                 with_checksum(
+                   with_line(read_file(header), "contact.barrier", "")));
+    },
+    "'contact.barrier' is missing");
+  expect_refused(
+    "an unknown container key in the header (checksum repaired)",
+    [&] {
+      write_file(header,
+                 with_checksum(replaced(read_file(header),
+                                        "\nstep 17\n",
+                                        "\nstep 17\nstage 17\n")));
+    },
+    "unknown entry 'stage'");
+  expect_refused(
+    "a record's entry twice in the header (checksum repaired)",
+    [&] {
+      write_file(header,
+                 with_checksum(with_line(read_file(header),
+                                         "energy.work",
+                                         "energy.work -0\nenergy.work 1")));
+    },
+    "'energy.work' is there twice");
   expect_refused(
     "a key twice in the header (checksum repaired)",
     [&] {
@@ -591,7 +717,7 @@ main(int argc, char **argv)
     [&] {
       write_file(header,
                  with_checksum(
-                   with_line(read_file(header), "time", "time nan")));
+                   with_line(read_file(header), "time.time", "time.time nan")));
     },
     header);
   expect_refused(

@@ -1,7 +1,7 @@
 #ifndef invertible_elasticity_output_checkpoint_h
 #define invertible_elasticity_output_checkpoint_h
 
-#include <invertible_elasticity/postprocessing/energy_account.h>
+#include <invertible_elasticity/base/checkpoint_record.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/tensor.h>
@@ -21,57 +21,64 @@ namespace InvertibleElasticity
 
     /**
      * What a run needs to continue from a step as if it had not stopped:
-     * the displacement and velocity (in the checkpoint's files), the step,
-     * the time and the next step size (after halvings), the energy
-     * account, and the output series so far. The mesh is not stored:
-     * it is rebuilt from the same parameter file, and the vectors are
-     * stored per rank in the order of the locally owned DoFs, so a restart
-     * needs the same parameter file and the same number of ranks (both
-     * checked).
+     * the container (what binds the checkpoint to one run, one step and
+     * one results folder) and every stateful part's named record
+     * (CheckpointRecord: "time" of the TimeControl, "energy" of the energy
+     * account, "output" of the results writer, "contact" of the adaptive
+     * barrier stiffness), with the displacement and velocity (and the
+     * acceleration of a second-order scheme) in the checkpoint's vector
+     * files. The mesh is not stored: it is rebuilt from the same parameter
+     * file, and the vectors are stored per rank in the order of the
+     * locally owned DoFs, so a restart needs the same parameter file and
+     * the same number of ranks (both checked).
      *
      * The trust model (doc/simulation.md, "Checkpoints and restarts"):
      * every file of a checkpoint carries a CRC-64 of its bytes and the
      * checkpoint's identity (a random id drawn when it is written, and a
      * hash of the problem's entries, the rank and DoF counts); the header
-     * lists every key once, the CRCs of the other files and the CRC of the
-     * row of statistics.csv written at the checkpoint's step. Reading
-     * verifies all of it before the restart touches any file.
+     * lists the container's keys once, every record's entries as
+     * `NAME.KEY VALUE`, the CRCs of the other files and the CRC of the row
+     * of statistics.csv written at the checkpoint's step. Reading verifies
+     * the container before the restart touches any file; each part then
+     * reads its own record (and refuses a damaged entry naming it) before
+     * the results folder is prepared.
      */
     struct Checkpoint
     {
       std::string  scheme;
-      unsigned int n_ranks   = 0;
-      std::size_t  n_dofs    = 0;
-      unsigned int step      = 0;
-      double       time      = 0.;
-      double       next_step = 0.;
-      /// The Time step of the run that wrote it: a restart with another
-      /// one re-anchors the time axis at the checkpoint's time.
-      double time_step = 0.;
-      /// The energy account (keys work, dissipation, initial_total and
-      /// initial_momentum of the header).
-      Postprocessing::EnergyAccount energy;
-      /// The step and time of the last fields written (the output schedule
-      /// goes on from there).
-      unsigned int last_field_step = 0;
-      double       last_field_time = 0.;
-      /// The fields written so far (time, file), for the .pvd.
-      std::vector<std::pair<double, std::string>> pvd_records;
+      unsigned int n_ranks = 0;
+      std::size_t  n_dofs  = 0;
+      /// The step of the state (the vector files carry it too).
+      unsigned int step = 0;
       /// The entries that define the problem
       /// (Simulation::Parameters::physics), in parameters.txt.
       std::vector<std::string> physics;
       /// The CRC-64 of the row of statistics.csv written at @p step (with
       /// its newline): binds the checkpoint to its results folder.
       std::uint64_t statistics_row = 0;
-      /// The time axis: full steps end at time_anchor + n Time step, and
-      /// @p uniform_steps of them have been taken since the anchor.
-      double       time_anchor   = 0.;
-      unsigned int uniform_steps = 0;
-      /// Contact's barrier stiffness kappa (Pa; 0 without contact) and the
-      /// smallest gap of the state it was last adapted at (m; -1: none),
-      /// which `Adaptive barrier stiffness` changes from step to step.
-      double barrier_stiffness = 0.;
-      double previous_min_gap  = -1.;
+      /// The parts' records, by name.
+      std::vector<CheckpointRecord> records;
+      /// The folder a restart read it from and its header (empty while
+      /// writing).
+      std::string folder, header_file;
+
+      /// The record @p name, added if there is none (for writing).
+      CheckpointRecord &
+      record(const std::string &name);
+
+      /// The record @p name as read (an empty one if the checkpoint has
+      /// none: its getters refuse every entry as missing, naming it).
+      CheckpointRecord
+      record(const std::string &name) const;
+
+      /// Whether the checkpoint has a record @p name.
+      bool
+      has_record(const std::string &name) const;
+
+      /// Throw InputError: the restart from this checkpoint cannot go on,
+      /// because @p what ("--restart FOLDER: what.").
+      [[noreturn]] void
+      refuse(const std::string &what) const;
     };
 
     /// CRC-64 (the polynomial of ECMA-182, reflected, as in xz) of

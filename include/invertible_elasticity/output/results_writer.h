@@ -102,9 +102,18 @@ namespace InvertibleElasticity
         return statistics_row_crc;
       }
 
-      /// The fields written so far (time, .pvtu file).
-      const std::vector<std::pair<double, std::string>> &
-      written_fields() const;
+      /// The writer's part of @p checkpoint: the row of statistics.csv
+      /// it binds to (the container's statistics_row) and the record
+      /// "output" (fields: the step and time of the last fields written,
+      /// from which the output schedule goes on; field: time and .pvtu
+      /// file of each output so far, for the .pvd).
+      void
+      save(Checkpoint &checkpoint) const;
+
+      /// The output record of @p checkpoint (prepare_folder() with a
+      /// restart starts with it); a damaged entry is refused naming it.
+      void
+      restore(const Checkpoint &checkpoint);
 
       void
       write_statistics(const StepRecord                   &record,
@@ -131,12 +140,9 @@ namespace InvertibleElasticity
                    const double               t,
                    const std::vector<double> &values);
 
-      /// The step and time of the last write_fields()
-      /// (invalid_unsigned_int: none).
+      /// The step of the last write_fields() (invalid_unsigned_int: none).
       unsigned int
       last_written_step() const;
-      double
-      last_written_time() const;
 
       /// Rename FOLDER.partial to FOLDER and say where the results are.
       void

@@ -1,6 +1,8 @@
 #ifndef invertible_elasticity_postprocessing_energy_account_h
 #define invertible_elasticity_postprocessing_energy_account_h
 
+#include <invertible_elasticity/base/checkpoint_record.h>
+
 #include <deal.II/base/tensor.h>
 
 #include <string>
@@ -91,6 +93,16 @@ namespace InvertibleElasticity
       balance_line(const double kinetic_energy,
                    const double balance_error,
                    const bool   with_friction) const;
+
+      /// The account's entries of a checkpoint record (work, dissipation,
+      /// friction_dissipation, initial_total, initial_momentum).
+      void
+      save(CheckpointRecord &record) const;
+
+      /// The account of a checkpoint @p record (a damaged entry is
+      /// refused naming it).
+      void
+      load(const CheckpointRecord &record);
 
       /// "linear momentum: x .. y .. (change since t = 0: ..)" for the
       /// final report.

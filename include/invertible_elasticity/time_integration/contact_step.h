@@ -19,7 +19,9 @@ namespace InvertibleElasticity
      * lagging loop (`Friction iterations`, `Friction tolerance`); after the
      * solve the check that no obstacle passed between the contact points
      * (ContactTerm::core_crossing()); at an accepted step the obstacles'
-     * work and friction's dissipation.
+     * work and friction's dissipation. Its checkpoint record "contact"
+     * holds the adaptive barrier stiffness reached (barrier: kappa in Pa
+     * and the smallest gap it was last adapted at, in m, -1 for none).
      */
     template <int dim>
     class ContactStep : public StepHook
@@ -40,6 +42,15 @@ namespace InvertibleElasticity
       void
       accepted_step(const StepState               &state,
                     Postprocessing::EnergyAccount &account) override;
+
+      void
+      save(Output::Checkpoint &checkpoint) const override;
+
+      /// The barrier stiffness of @p checkpoint; one this Contact section
+      /// cannot reach (the initial one doubled up to the maximum) is
+      /// refused.
+      void
+      restore(const Output::Checkpoint &checkpoint) override;
 
     private:
       const SimulationParts<dim> &parts;

@@ -21,19 +21,33 @@ namespace InvertibleElasticity
      * This is the only file that touches deal.II's IDA wrapper.
      */
     template <int dim>
-    class IdaStepper
+    class IdaStepper : public Stepper<dim>
     {
     public:
       explicit IdaStepper(const SimulationParts<dim> &parts);
+      ~IdaStepper() override;
 
-      /// Run from (@p u, @p v) at t = 0, or at the time of @p restart, to
+      /// The time control's record (IDA goes on from the checkpoint's
+      /// time with a consistent acceleration and its last internal step)
+      /// and the energy account's.
+      void
+      restore(const Output::Checkpoint &checkpoint,
+              const VectorType         &u,
+              const VectorType         &v) override;
+
+      /// Run from (@p u, @p v) at t = 0, or at the time restore() read, to
       /// the end time.
       void
-      run(VectorType &u, VectorType &v, const Output::Checkpoint *restart);
+      run(VectorType &u, VectorType &v) override;
 
     private:
-      const SimulationParts<dim> &parts;
-      TangentSystem<dim>          tangent;
+      const SimulationParts<dim>        &parts;
+      TangentSystem<dim>                 tangent;
+      std::unique_ptr<StepReporter<dim>> reporter;
+      /// The report period, and IDA's axis record in checkpoints.
+      TimeControl control;
+      bool        restarted = false;
+      std::string restart_line;
     };
   } // namespace TimeIntegration
 } // namespace InvertibleElasticity

@@ -46,9 +46,10 @@ namespace InvertibleElasticity
     public:
       explicit NewmarkStepper(const SimulationParts<dim> &parts);
 
-      /// The acceleration of the restart's state (read from its checkpoint).
-      void
-      set_acceleration(const VectorType &a);
+      /// The acceleration of the converged state (a restart reads its
+      /// checkpoint's there).
+      VectorType *
+      checkpoint_vector() override;
 
     protected:
       double
@@ -68,8 +69,6 @@ namespace InvertibleElasticity
                 const VectorType &v,
                 VectorType       &a,
                 VectorType       &w) const override;
-      const VectorType *
-      checkpoint_vector() const override;
 
     private:
       const AlphaCoefficients c;

@@ -1,6 +1,7 @@
 #ifndef invertible_elasticity_time_integration_step_hooks_h
 #define invertible_elasticity_time_integration_step_hooks_h
 
+#include <invertible_elasticity/output/checkpoint.h>
 #include <invertible_elasticity/postprocessing/energy_account.h>
 #include <invertible_elasticity/solid/elastic_solid.h>
 
@@ -32,7 +33,11 @@ namespace InvertibleElasticity
      * solve failed or a hook refused the step, rejected_step() before the
      * step is retried with half the length. The step loop itself names no
      * part: contact, friction and the adaptive barrier stiffness are one
-     * hook (ContactStep), and the next stateful part is another.
+     * hook (ContactStep), and the next stateful part is another. A hook
+     * with state of its own keeps it in its own checkpoint record:
+     * save() adds it to every checkpoint, restore() reads it back before
+     * the restart changes any file (and refuses a damaged entry naming
+     * it).
      */
     class StepHook
     {
@@ -75,6 +80,14 @@ namespace InvertibleElasticity
       /// The step failed (state.u is already back at state.u0).
       virtual void
       rejected_step(const StepState &)
+      {}
+
+      virtual void
+      save(Output::Checkpoint &) const
+      {}
+
+      virtual void
+      restore(const Output::Checkpoint &)
       {}
     };
   } // namespace TimeIntegration

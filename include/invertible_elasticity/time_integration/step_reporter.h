@@ -31,8 +31,9 @@ namespace InvertibleElasticity
       start(const VectorType &v);
 
       /// A restart from @p restart, whose state is (@p u, @p v): its
-      /// account, step and time, the summary of its state (what the final
-      /// report sees if no step is left), and the line "restart at step".
+      /// account (the record "energy"), step and time, the summary of its
+      /// state (what the final report sees if no step is left), and the
+      /// line "restart at step".
       void
       restart(const Output::Checkpoint &restart,
               const VectorType         &u,
@@ -62,16 +63,22 @@ namespace InvertibleElasticity
       void
       report_initial_state(const VectorType &u, const VectorType &v);
 
-      /// Write the checkpoint of the last reported step if `Checkpoint
-      /// interval` asks for it: with the time axis's record @p axis (the
-      /// step, time, step size to go on with, Time step, anchor and count
-      /// of uniform steps since it: TimeControl::save(), or IDA's), and the
-      /// scheme's @p acceleration if it has one.
+      /// Whether `Checkpoint interval` asks for a checkpoint of the last
+      /// reported step.
+      bool
+      checkpoint_due() const;
+
+      /// Write the checkpoint of the last reported step: @p checkpoint
+      /// holds the stepper's parts' records (the time control's, the step
+      /// hooks'); the reporter adds the container (scheme, ranks, DoFs,
+      /// the problem's entries), its energy account (record "energy") and
+      /// the writer's part (ResultsWriter::save()). The vectors are
+      /// @p u, @p v and the scheme's @p acceleration if it has one.
       void
-      checkpoint_if_due(const VectorType         &u,
-                        const VectorType         &v,
-                        const Output::Checkpoint &axis,
-                        const VectorType         *acceleration = nullptr);
+      write_checkpoint(const VectorType   &u,
+                       const VectorType   &v,
+                       Output::Checkpoint &checkpoint,
+                       const VectorType   *acceleration = nullptr);
 
       /// Before a failure is thrown: the fields of the last reported state
       /// (@p u, @p v at its step and time), unless they were written.

@@ -216,6 +216,50 @@ namespace InvertibleElasticity
     };
 
     /**
+     * A time integration scheme's stepper as the program drives it: made
+     * by make_stepper() from the scheme table's entry, restored from a
+     * checkpoint (each part's record read back and checked before the
+     * results folder is prepared), then run to the End time.
+     */
+    template <int dim>
+    class Stepper
+    {
+    public:
+      virtual ~Stepper() = default;
+
+      /// The vector a checkpoint stores besides u and v (the acceleration
+      /// of a second-order scheme), laid out, or null; a restart reads it
+      /// there.
+      virtual VectorType *
+      checkpoint_vector()
+      {
+        return nullptr;
+      }
+
+      /**
+       * Continue from @p checkpoint, whose state is (@p u, @p v) (and
+       * checkpoint_vector()): every part of the stepper reads its record
+       * (the time control, the energy account, the step hooks), refusing a
+       * damaged entry or a state it cannot go on from (InputError naming
+       * the entry, before any file is changed).
+       */
+      virtual void
+      restore(const Output::Checkpoint &checkpoint,
+              const VectorType         &u,
+              const VectorType         &v) = 0;
+
+      /// Run from @p u (and @p v, dynamic schemes) to the end time: from
+      /// t = 0, or from the state restore() read.
+      virtual void
+      run(VectorType &u, VectorType &v) = 0;
+    };
+
+    /// The stepper of the scheme of @p parts' time integration section.
+    template <int dim>
+    std::unique_ptr<Stepper<dim>>
+    make_stepper(const SimulationParts<dim> &parts);
+
+    /**
      * The time axis shared by the static and backward Euler schemes: steps
      * of `Time step` to `End time`, each solved by the energy Newton or
      * KINSOL from the scheme's first guess; a step that fails is retried
@@ -226,17 +270,21 @@ namespace InvertibleElasticity
      * energy account, which reports it.
      */
     template <int dim>
-    class IncrementalStepper
+    class IncrementalStepper : public Stepper<dim>
     {
     public:
       IncrementalStepper(const SimulationParts<dim> &parts);
-      virtual ~IncrementalStepper() = default;
+      ~IncrementalStepper() override;
 
-      /// Run from @p u (and @p v, dynamic schemes) to the end time; from
-      /// the step, time and energy account of @p restart if given (then u
-      /// and v are its state).
+      /// The time control's record, the energy account's and each step
+      /// hook's.
       void
-      run(VectorType &u, VectorType &v, const Output::Checkpoint *restart);
+      restore(const Output::Checkpoint &checkpoint,
+              const VectorType         &u,
+              const VectorType         &v) override;
+
+      void
+      run(VectorType &u, VectorType &v) override;
 
     protected:
       /// Prepare the step of length @p dt from the converged (@p u, @p v)
@@ -269,10 +317,6 @@ namespace InvertibleElasticity
                 const VectorType &v,
                 VectorType       &a,
                 VectorType       &w) const;
-      /// The vector a checkpoint stores besides u and v (the acceleration
-      /// of a second-order scheme), or null.
-      virtual const VectorType *
-      checkpoint_vector() const;
 
       const SimulationParts<dim> &parts;
       TangentSystem<dim>          tangent;
@@ -300,9 +344,7 @@ namespace InvertibleElasticity
       void
       reject_step(const StepState          &state,
                   const TimeControl::Trial &trial,
-                  TimeControl              &control,
                   const std::string        &failure,
-                  StepReporter<dim>        &reporter,
                   VectorType               &v);
 
       /// The accepted step's end (the scheme's end_step()), its work and
@@ -313,16 +355,24 @@ namespace InvertibleElasticity
                 VectorType                    &v,
                 Postprocessing::EnergyAccount &account);
 
-      /// The final report at time @p t.
+      /// The checkpoint of the step just reported, if it is due: the time
+      /// control's and the hooks' records, then the reporter's.
       void
-      finish(const double       t,
-             const VectorType  &u,
-             const VectorType  &v,
-             StepReporter<dim> &reporter);
+      checkpoint_if_due(const VectorType &u, const VectorType &v);
+
+      /// The final report at the control's time.
+      void
+      finish(const VectorType &u, const VectorType &v);
 
       /// The parts that act around each step, in the order they act
       /// (StepHook): contact's, where there is contact.
       std::vector<std::unique_ptr<StepHook>> hooks;
+      std::unique_ptr<StepReporter<dim>>     reporter;
+      TimeControl                            control;
+      /// Whether restore() read a checkpoint, and the time control's line
+      /// about it (a changed Time step).
+      bool        restarted = false;
+      std::string restart_line;
     };
 
     /**

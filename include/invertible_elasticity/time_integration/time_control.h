@@ -51,21 +51,28 @@ namespace InvertibleElasticity
                   const unsigned int               growth_iterations);
 
       /**
-       * Continue from @p checkpoint: its time, step, next step and the
-       * axis's anchor and uniform steps, so that the times are those of
-       * the uninterrupted run bit for bit. Where the file's Time step is
-       * not the checkpoint's (a restart that continues a struggling run
-       * with smaller steps), the axis starts anew at the checkpoint's
-       * time, from a step no longer than the new Time step; the line that
-       * says so is returned (empty otherwise).
+       * Continue from @p checkpoint: its step and this control's record
+       * "time" (time, next_step, time_step, anchor: the axis's anchor and
+       * the uniform steps since), so that the times are those of the
+       * uninterrupted run bit for bit. A damaged entry, or a checkpoint
+       * after this file's End time, is refused (InputError). Where the file's
+       * Time step is not the checkpoint's (a restart that continues a
+       * struggling run with smaller steps), the axis starts anew at the
+       * checkpoint's time, from a step no longer than the new Time step; the
+       * line that says so is returned (empty otherwise).
        */
       std::string
       restore(const Output::Checkpoint &checkpoint);
 
-      /// The entries of this control's record in @p checkpoint (time,
-      /// step, next_step, time_anchor, uniform_steps, time_step).
+      /// The step of @p checkpoint and this control's record "time" in it.
       void
       save(Output::Checkpoint &checkpoint) const;
+
+      /// A scheme that takes its own steps (IDA) reached @p step at
+      /// @p time and goes on with a step of @p next: the axis is anchored
+      /// there (a restart starts the scheme afresh at that time).
+      void
+      reached(const unsigned int step, const double time, const double next);
 
       /// Whether no step is left (TimeIntegrationParameters::at_end()).
       bool
