@@ -61,7 +61,6 @@ namespace InvertibleElasticity
         solid.reinit_vector(*output.residual);
       if (request.tangent)
         *output.tangent = 0.;
-      solid.set_load_time(state.time);
 
       const UpdateFlags flags = update_values | update_gradients |
                                 update_quadrature_points | update_JxW_values;

@@ -149,7 +149,9 @@ namespace InvertibleElasticity
       load.reinit(dim, true);
       for (unsigned int q = 0; q < fe_values.n_quadrature_points; ++q)
         {
-          solid.body_force->vector_value(fe_values.quadrature_point(q), load);
+          solid.body_force->vector_value(fe_values.quadrature_point(q),
+                                         data.time,
+                                         load);
           if (!lumped_weight)
             for (unsigned int c = 0; c < dim; ++c)
               load[c] += density * solid.gravity[c];
@@ -188,7 +190,7 @@ namespace InvertibleElasticity
           for (unsigned int q = 0; q < fe_face_values.n_quadrature_points; ++q)
             {
               solid.tractions[t->second]->vector_value(
-                fe_face_values.quadrature_point(q), load);
+                fe_face_values.quadrature_point(q), data.time, load);
               const double JxW = fe_face_values.JxW(q);
               if (request.energy)
                 for (unsigned int c = 0; c < dim; ++c)

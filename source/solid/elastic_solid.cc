@@ -157,17 +157,6 @@ namespace InvertibleElasticity
 
     template <int dim>
     void
-    ElasticSolid<dim>::set_load_time(const double t) const
-    {
-      for (auto &f : tractions)
-        f->set_time(t);
-      body_force->set_time(t);
-    }
-
-
-
-    template <int dim>
-    void
     ElasticSolid<dim>::reinit_vector(VectorType &v) const
     {
       v.reinit(locally_owned_dofs, communicator);
@@ -605,23 +594,57 @@ namespace InvertibleElasticity
 
 
 
+    /**
+     * deal.II's FunctionParser with its evaluation at a time given with the
+     * call: FunctionParser's own value() reads the time set with
+     * set_time(), its base ParserImplementation (deal.II 9.4,
+     * base/mu_parser_internal.h) evaluates at the time it is given, on
+     * thread-local parsers.
+     */
+    template <int dim>
+    class TimedParser : public FunctionParser<dim>
+    {
+    public:
+      TimedParser()
+        : FunctionParser<dim>(dim)
+      {}
+
+      double
+      value_at(const Point<dim>  &p,
+               const double       t,
+               const unsigned int component) const
+      {
+        return this->do_value(p, t, component);
+      }
+
+      void
+      vector_value_at(const Point<dim> &p,
+                      const double      t,
+                      Vector<double>   &values) const
+      {
+        ArrayView<double> view(values.begin(), values.size());
+        this->do_all_values(p, t, view);
+      }
+    };
+
+
+
     template <int dim>
     ExpressionFunction<dim>::ExpressionFunction(const std::string &expression,
                                                 const std::string &entry)
-      : Function<dim>(dim)
-      , parser(make_vector_function<dim>(expression, entry))
+      : parser(std::make_unique<TimedParser<dim>>())
       , entry(entry)
-    {}
+    {
+      parser->initialize(expression_variables(dim),
+                         split_vector_expression(expression, dim, entry),
+                         expression_constants(),
+                         true);
+    }
 
 
 
     template <int dim>
-    void
-    ExpressionFunction<dim>::set_time(const double t)
-    {
-      Function<dim>::set_time(t);
-      parser->set_time(t);
-    }
+    ExpressionFunction<dim>::~ExpressionFunction() = default;
 
 
 
@@ -629,10 +652,12 @@ namespace InvertibleElasticity
     double
     ExpressionFunction<dim>::checked(const double       value,
                                      const Point<dim>  &p,
+                                     const double       t,
                                      const unsigned int c) const
     {
       if (std::isfinite(value))
         return value;
+      std::lock_guard<std::mutex> lock(failure_mutex);
       if (first_failure.empty())
         {
           std::ostringstream text;
@@ -640,7 +665,7 @@ namespace InvertibleElasticity
                << " is " << value << " at (";
           for (unsigned int i = 0; i < dim; ++i)
             text << (i > 0 ? ", " : "") << p[i];
-          text << "), t = " << this->get_time()
+          text << "), t = " << t
                << "; the expression must be finite wherever and whenever "
                   "it is used.";
           first_failure = text.str();
@@ -653,9 +678,10 @@ namespace InvertibleElasticity
     template <int dim>
     double
     ExpressionFunction<dim>::value(const Point<dim>  &p,
+                                   const double       t,
                                    const unsigned int component) const
     {
-      return checked(parser->value(p, component), p, component);
+      return checked(parser->value_at(p, t, component), p, t, component);
     }
 
 
@@ -663,19 +689,52 @@ namespace InvertibleElasticity
     template <int dim>
     void
     ExpressionFunction<dim>::vector_value(const Point<dim> &p,
+                                          const double      t,
                                           Vector<double>   &values) const
     {
-      parser->vector_value(p, values);
+      parser->vector_value_at(p, t, values);
       for (unsigned int c = 0; c < values.size(); ++c)
-        values[c] = checked(values[c], p, c);
+        values[c] = checked(values[c], p, t, c);
     }
 
 
 
     template <int dim>
-    const std::string &
+    ExpressionFunction<dim>::AtTime::AtTime(
+      const ExpressionFunction &expression,
+      const double              t)
+      : Function<dim>(dim, t)
+      , expression(expression)
+      , t(t)
+    {}
+
+
+
+    template <int dim>
+    double
+    ExpressionFunction<dim>::AtTime::value(const Point<dim>  &p,
+                                           const unsigned int component) const
+    {
+      return expression.value(p, t, component);
+    }
+
+
+
+    template <int dim>
+    void
+    ExpressionFunction<dim>::AtTime::vector_value(const Point<dim> &p,
+                                                  Vector<double> &values) const
+    {
+      expression.vector_value(p, t, values);
+    }
+
+
+
+    template <int dim>
+    std::string
     ExpressionFunction<dim>::failure() const
     {
+      std::lock_guard<std::mutex> lock(failure_mutex);
       return first_failure;
     }
 
@@ -864,7 +923,7 @@ namespace InvertibleElasticity
         {
           const ExpressionFunction<dim> f(initial.displacement,
                                           "Initial state/Displacement");
-          interpolate(f, solution);
+          interpolate(f.at(0.), solution);
           throw_first_failure(f.failure());
         }
       else if (initial.type == InitialStateType::collapsed)
@@ -984,13 +1043,13 @@ namespace InvertibleElasticity
       std::map<types::global_dof_index, double> values;
       for (unsigned int k = 0; k < parameters.boundary.dirichlet.size(); ++k)
         {
-          const auto &d = parameters.boundary.dirichlet[k];
-          dirichlet_functions[k]->set_time(t);
+          const auto &d    = parameters.boundary.dirichlet[k];
+          const auto  at_t = dirichlet_functions[k]->at(t);
           for (const auto id : d.boundary_ids)
             VectorTools::interpolate_boundary_values(*mapping,
                                                      dof_handler,
                                                      id,
-                                                     *dirichlet_functions[k],
+                                                     at_t,
                                                      values,
                                                      ComponentMask(
                                                        d.components));
@@ -999,7 +1058,7 @@ namespace InvertibleElasticity
       for (unsigned int k = 0; k < dirichlet_vertex_dofs.size(); ++k)
         for (const auto &[dof, vertex] : dirichlet_vertex_dofs[k])
           values[dof] =
-            dirichlet_functions[k]->value(vertex.second, vertex.first);
+            dirichlet_functions[k]->value(vertex.second, t, vertex.first);
       return values;
     }
 
@@ -1084,7 +1143,7 @@ namespace InvertibleElasticity
       if (!expression.empty())
         {
           const ExpressionFunction<dim> f(expression, "Initial state/Velocity");
-          interpolate(f, v);
+          interpolate(f.at(0.), v);
           throw_first_failure(f.failure());
         }
       apply_boundary_velocities(0., v);

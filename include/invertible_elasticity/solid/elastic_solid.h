@@ -18,6 +18,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -28,42 +29,85 @@ namespace InvertibleElasticity
     using namespace dealii;
     using VectorType = TrilinosWrappers::MPI::Vector;
 
+    template <int dim>
+    class TimedParser;
+
     /**
      * A vector expression of x, y, (z), t from the parameter file (a load,
-     * a prescribed displacement) that watches its values: the first
-     * non-finite value it returns (1/(t-1) at t = 1, sqrt(0.4-t) after
-     * t = 0.4) is recorded with the entry, the component, the point and
-     * the time, and 0 returned in its place. ElasticSolid::check_expressions()
-     * turns a recorded value into an InputError on every rank, so that no
-     * NaN is silently dropped or surfaces later as a solver failure.
+     * a prescribed displacement), evaluated at a point and a time given
+     * with each call (no state of its own: safe to share between threads
+     * and between callers at different times). It watches its values: the
+     * first non-finite value it returns (1/(t-1) at t = 1, sqrt(0.4-t)
+     * after t = 0.4) is recorded with the entry, the component, the point
+     * and the time, and 0 returned in its place; that record is its only
+     * change, a diagnostic guarded by a mutex.
+     * ElasticSolid::check_expressions() turns a recorded value into an
+     * InputError on every rank, so that no NaN is silently dropped or surfaces
+     * later as a solver failure.
      */
     template <int dim>
-    class ExpressionFunction : public Function<dim>
+    class ExpressionFunction
     {
     public:
       ExpressionFunction(const std::string &expression,
                          const std::string &entry);
+      ~ExpressionFunction();
 
+      /// Component @p component at @p p and time @p t.
       double
-      value(const Point<dim> &p, const unsigned int component) const override;
+      value(const Point<dim>  &p,
+            const double       t,
+            const unsigned int component) const;
 
+      /// Every component at @p p and time @p t into @p values (of size
+      /// dim).
       void
-      vector_value(const Point<dim> &p, Vector<double> &values) const override;
+      vector_value(const Point<dim> &p,
+                   const double      t,
+                   Vector<double>   &values) const;
 
-      void
-      set_time(const double t) override;
+      /**
+       * The expression at the time @p t as a deal.II Function (for
+       * VectorTools): a view of this object, valid while it lives.
+       */
+      class AtTime : public Function<dim>
+      {
+      public:
+        AtTime(const ExpressionFunction &expression, const double t);
+
+        double
+        value(const Point<dim> &p, const unsigned int component) const override;
+
+        void
+        vector_value(const Point<dim> &p,
+                     Vector<double>   &values) const override;
+
+      private:
+        const ExpressionFunction &expression;
+        const double              t;
+      };
+
+      AtTime
+      at(const double t) const
+      {
+        return AtTime(*this, t);
+      }
 
       /// What was wrong with the first non-finite value, or "".
-      const std::string &
+      std::string
       failure() const;
 
     private:
       double
-      checked(const double value, const Point<dim> &p, unsigned int c) const;
+      checked(const double       value,
+              const Point<dim>  &p,
+              const double       t,
+              const unsigned int c) const;
 
-      std::unique_ptr<FunctionParser<dim>> parser;
-      const std::string                    entry;
-      mutable std::string                  first_failure;
+      std::unique_ptr<TimedParser<dim>> parser;
+      const std::string                 entry;
+      mutable std::mutex                failure_mutex;
+      mutable std::string               first_failure;
     };
 
     /**
@@ -101,10 +145,6 @@ namespace InvertibleElasticity
       /// The index into materials of the cells with material id @p id.
       unsigned int
       material_index(const types::material_id id) const;
-
-      /// Give the time-dependent loads (body force, tractions) the time @p t.
-      void
-      set_load_time(const double t) const;
 
       /// A vector of locally owned entries, and one with ghosts.
       void
