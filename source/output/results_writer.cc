@@ -27,7 +27,7 @@ namespace InvertibleElasticity
     namespace
     {
       /// The contact fields from a vector holding the gap in component 0
-      /// and the pressure in component 1 (ContactTerm::output_fields()):
+      /// and the pressure in component 1 (ContactModel::output_fields()):
       /// contact_gap, contact_pressure, and contact_active (1 where the
       /// pressure is positive, at a node within d_hat of an obstacle).
       template <int dim>
@@ -227,7 +227,7 @@ namespace InvertibleElasticity
 
     template <int dim>
     void
-    ResultsWriter<dim>::set_contact(const Contact::ContactTerm<dim> &term)
+    ResultsWriter<dim>::set_contact(const Contact::ContactModel<dim> &term)
     {
       contact = &term;
       Postprocessing::StateSummary schema;
@@ -287,7 +287,7 @@ namespace InvertibleElasticity
                                    DataOut<dim>::type_dof_data,
                                    interpretation);
         }
-      // The contact fields (ContactTerm::output_fields()): the gap and
+      // The contact fields (ContactModel::output_fields()): the gap and
       // the pressure are components 0 and 1 of a vector of the solid's
       // layout, the active flag the pressure's sign.
       VectorType contact_scalars, friction_traction;

@@ -1,7 +1,7 @@
 // What a state is: its summary, cell fields, probe values, reactions and
 // final report, computed through the assembler and its terms.
 #include <invertible_elasticity/base/errors.h>
-#include <invertible_elasticity/contact/contact_term.h>
+#include <invertible_elasticity/contact/contact_model.h>
 #include <invertible_elasticity/kinematics/signed_svd.h>
 #include <invertible_elasticity/postprocessing/postprocessor.h>
 

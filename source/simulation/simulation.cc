@@ -2,7 +2,7 @@
 #include <invertible_elasticity/assembly/terms.h>
 #include <invertible_elasticity/base/errors.h>
 #include <invertible_elasticity/base/resources.h>
-#include <invertible_elasticity/contact/contact_term.h>
+#include <invertible_elasticity/contact/contact_model.h>
 #include <invertible_elasticity/output/checkpoint.h>
 #include <invertible_elasticity/output/results_writer.h>
 #include <invertible_elasticity/postprocessing/postprocessor.h>
@@ -133,7 +133,7 @@ namespace InvertibleElasticity
         std::unique_ptr<Assembly::Assembler<dim>>            load_assembler;
         std::unique_ptr<Assembly::Assembler<dim>>            energy_assembler;
         std::shared_ptr<Assembly::RigidBodyPenaltyTerm<dim>> rigid;
-        std::shared_ptr<Contact::ContactTerm<dim>>           contact;
+        std::unique_ptr<Contact::ContactModel<dim>>          contact;
         std::unique_ptr<Solver::TangentSolver>               tangent_solver;
         std::unique_ptr<Postprocessing::Postprocessor<dim>>  postprocessor;
         std::unique_ptr<Output::ResultsWriter<dim>>          writer;
@@ -268,10 +268,11 @@ namespace InvertibleElasticity
         {
           TimerOutput::Scope scope(timer, "setup");
           contact =
-            std::make_shared<Contact::ContactTerm<dim>>(*solid,
-                                                        parameters.contact);
+            std::make_unique<Contact::ContactModel<dim>>(*solid,
+                                                         parameters.contact);
         }
-        assembler->add_term(contact);
+        for (const auto &term : contact->terms())
+          assembler->add_term(term);
         if (contact->n_points() == 0)
           throw InputError(
             "Contact/Boundary ids: no boundary node has these ids, so "
@@ -279,14 +280,14 @@ namespace InvertibleElasticity
         contact->check_scales();
         // A restart's state was feasible when it was written.
         if (!restart)
-          contact->check_feasible(u, 0.);
+          contact->obstacles().check_feasible(u, 0.);
         postprocessor->set_contact(contact.get());
         writer->set_contact(*contact);
         pcout << "contact: " << contact->n_points() << " boundary points, "
               << parameters.contact.n_obstacles
-              << " obstacle(s), barrier stiffness " << contact->stiffness()
-              << " Pa, activation distance " << contact->activation_distance()
-              << " m" << std::endl;
+              << " obstacle(s), barrier stiffness "
+              << contact->barrier().stiffness() << " Pa, activation distance "
+              << contact->barrier().activation_distance() << " m" << std::endl;
       }
 
 

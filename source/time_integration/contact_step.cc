@@ -35,26 +35,27 @@ namespace InvertibleElasticity
       // accepted states (once per state: a retried step finds its gap no
       // smaller); the jump of the barrier energy at u0 is work done on the
       // body.
-      account.add_work(contact.adapt_stiffness(state.u0, state.t0));
-      contact.start_step_statistics();
+      account.add_work(contact.barrier().adapt_stiffness(state.u0, state.t0));
+      contact.start_step();
       VectorType start(state.u0), carried;
       parts.solid.apply_boundary_values(state.t1, start);
       parts.solid.reinit_vector(carried);
       const auto sweep =
-        contact.carry(state.u0, start, state.t0, state.t1, carried);
+        contact.obstacles().carry(state.u0, start, state.t0, state.t1, carried);
       if (sweep.moved > 0)
         {
           start += carried;
           state.u += carried;
         }
       // The friction of the step, lagged at its start.
-      if (contact.has_friction())
-        contact.begin_step(state.u0, start, state.t0, state.t1);
+      if (auto *friction = contact.friction())
+        friction->begin_step(state.u0, start, state.t0, state.t1);
       VectorType increment(state.u);
       increment -= start;
-      const double alpha = sweep.infeasible.empty() ?
-                             contact.feasible_step(start, increment, state.t1) :
-                             1.;
+      const double alpha =
+        sweep.infeasible.empty() ?
+          contact.obstacles().feasible_step(start, increment, state.t1) :
+          1.;
       if (alpha < 1.)
         {
           state.u = start;
@@ -73,12 +74,13 @@ namespace InvertibleElasticity
     {
       // The friction lagging loop: the normal forces again at the
       // solution, and the step again, until they settle.
-      if (!contact.has_friction() || pass >= contact.friction_iterations())
+      auto *friction = contact.friction();
+      if (friction == nullptr || pass >= friction->iterations())
         return false;
       const double change =
-        contact.update_lag(state.u0, state.t0, state.u, state.t1);
+        friction->update_lag(state.u0, state.t0, state.u, state.t1);
       contact.note_lag_update();
-      return change > contact.friction_tolerance();
+      return change > friction->tolerance();
     }
 
 
@@ -91,7 +93,10 @@ namespace InvertibleElasticity
       // between them: a step in which an obstacle's core passes through
       // the contact surface (between two nodes) is not one.
       TimerOutput::Scope scope(parts.timer, "contact: core crossing");
-      return contact.core_crossing(state.u0, state.t0, state.u, state.t1);
+      return contact.obstacles().core_crossing(state.u0,
+                                               state.t0,
+                                               state.u,
+                                               state.t1);
     }
 
 
@@ -103,10 +108,14 @@ namespace InvertibleElasticity
     {
       // The moving obstacles' work on the body over the step.
       account.add_work(
-        contact.obstacle_work(state.u0, state.t0, state.u, state.t1));
+        contact.barrier().obstacle_work(state.u0, state.t0, state.u, state.t1));
       // Friction's work over the step, dissipated.
-      if (contact.has_friction())
-        account.add_friction_dissipation(contact.friction_work(state.u));
+      if (auto *friction = contact.friction())
+        {
+          const double work = friction->friction_work(state.u);
+          contact.set_step_friction_work(work);
+          account.add_friction_dissipation(work);
+        }
     }
 
 
@@ -115,9 +124,9 @@ namespace InvertibleElasticity
     void
     ContactStep<dim>::save(Output::Checkpoint &checkpoint) const
     {
-      checkpoint.record("contact").set_numbers("barrier",
-                                               {contact.stiffness(),
-                                                contact.previous_min_gap()});
+      checkpoint.record("contact").set_numbers(
+        "barrier",
+        {contact.barrier().stiffness(), contact.barrier().previous_min_gap()});
     }
 
 
@@ -129,7 +138,7 @@ namespace InvertibleElasticity
       const auto barrier = checkpoint.record("contact").numbers("barrier", 2);
       try
         {
-          contact.restore_stiffness(barrier[0], barrier[1]);
+          contact.barrier().restore_stiffness(barrier[0], barrier[1]);
         }
       catch (const InputError &e)
         {

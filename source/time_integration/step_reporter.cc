@@ -205,7 +205,7 @@ namespace InvertibleElasticity
             account.balance_line(record.kinetic_energy,
                                  record.energy_balance_error,
                                  parts.contact != nullptr &&
-                                   parts.contact->has_friction()));
+                                   parts.contact->friction() != nullptr));
           lines.push_back(account.momentum_line(parts.mass->momentum(v)));
         }
       lines.insert(lines.end(), scheme_lines.begin(), scheme_lines.end());

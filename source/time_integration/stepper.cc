@@ -323,10 +323,7 @@ namespace InvertibleElasticity
       if (parts.contact == nullptr)
         return 1.;
       TimerOutput::Scope scope(parts.timer, "contact: feasible step");
-      const double       alpha = parts.contact->feasible_step(u, d, time);
-      if (alpha < 1.)
-        parts.contact->note_clipped();
-      return alpha;
+      return parts.contact->maximum_step(u, d, time);
     }
 
 
@@ -371,7 +368,7 @@ namespace InvertibleElasticity
           noise += force.l2_norm() / mass_divisor;
         }
       // The barrier's forces carry the round-off of the gaps they are
-      // computed from (ContactTerm::residual_noise()): with a stiff barrier
+      // computed from (BarrierTerm::residual_noise()): with a stiff barrier
       // it is above the elastic forces' (measured: a residual stalled at
       // 2e-9 N against a tolerance of 1.5e-9 N under a pressed disc).
       const double contact =

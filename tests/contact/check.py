@@ -251,7 +251,7 @@ def resting():
 
 def contact_fields(folder, name, ranks, kappa, d_hat, gap, active, weight):
     """The contact fields of the last output of a resting block on the
-    floor z < 0 (ContactTerm::output_fields()): contact_gap is z + u_z at
+    floor z < 0 (ContactModel::output_fields()): contact_gap is z + u_z at
     every node, its smallest value the printed smallest gap; the pressure
     is kappa (-b'(g / d_hat)) of the node's own gap where g < d_hat,
     exactly there contact_active is 1 (as many nodes as printed active),

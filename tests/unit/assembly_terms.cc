@@ -30,7 +30,8 @@
 //   for a stretch about the centroid.
 // - All terms together as the backward Euler and the static free-body
 //   functionals.
-// - ContactTerm against a floor and a spherical shell (the body inside),
+// - ContactModel's barrier and friction terms against a floor and a
+//   spherical shell (the body inside),
 //   with and without lagged friction: residual and tangent against
 //   differences (both blocks exact there), the energy descends along
 //   -residual, friction's f0(0) = eps/3 at the step's start with zero work.
@@ -41,7 +42,7 @@
 #include <invertible_elasticity/app/program_parameters.h>
 #include <invertible_elasticity/assembly/assembler.h>
 #include <invertible_elasticity/assembly/terms.h>
-#include <invertible_elasticity/contact/contact_term.h>
+#include <invertible_elasticity/contact/contact_model.h>
 #include <invertible_elasticity/simulation/parameters.h>
 #include <invertible_elasticity/solid/elastic_solid.h>
 
@@ -1107,7 +1108,7 @@ namespace
 
 
   // ------------------------------------------------------------------------
-  // ContactTerm: the barrier and the lagged friction.
+  // ContactModel: the barrier and the lagged friction terms.
 
   template <int dim>
   void
@@ -1141,16 +1142,19 @@ namespace
                              "\n    set Friction coefficient = 0.3\n"
                              "  end\n"
                              "end\n";
-    const auto      problem = make_problem<dim>(text);
-    const auto     &solid   = *problem->solid;
-    const auto      all     = dof_mask(solid, false);
-    Testing::Random random(dim * 5000 + solid.dof_handler.n_dofs());
-    const auto      term =
-      std::make_shared<Contact::ContactTerm<dim>>(solid,
-                                                  problem->parameters.contact);
+    const auto                 problem = make_problem<dim>(text);
+    const auto                &solid   = *problem->solid;
+    const auto                 all     = dof_mask(solid, false);
+    Testing::Random            random(dim * 5000 + solid.dof_handler.n_dofs());
+    Contact::ContactModel<dim> contact(solid, problem->parameters.contact);
     report.section(title + ": contact (barrier and friction)");
+    report.check("the contact terms: the barrier, then friction",
+                 contact.terms().size() == 2 &&
+                   contact.terms()[0]->name() == "contact" &&
+                   contact.terms()[1]->name() == "friction");
     Assembly::Assembler<dim> assembler(solid);
-    assembler.add_term(term);
+    for (const auto &term : contact.terms())
+      assembler.add_term(term);
     Functional<dim> f(solid, assembler);
     f.time       = 0.1;
     VectorType u = random_vector(solid, random, all);
@@ -1164,7 +1168,7 @@ namespace
     VectorType start = random_vector(solid, random, all);
     start *= 0.02;
     const double frictionless = f.energy(start);
-    term->begin_step(start, start, 0., 0.1);
+    contact.friction()->begin_step(start, start, 0., 0.1);
     report.check("with friction: residual and tangent against differences",
                  std::max(gradient_error(f, u, all),
                           tangent_error(f, u, all, random, nullptr)),
@@ -1174,8 +1178,8 @@ namespace
     report.check("friction adds mu lambda eps / 3 per lagged pair at the "
                  "start (no slip), and no work there (round-off)",
                  f.energy(start) > frictionless &&
-                   term->friction_work(start) < 1e-10);
-    const auto summary = term->summary(u, 0.1);
+                   contact.friction()->friction_work(start) < 1e-10);
+    const auto summary = contact.summary(u, 0.1);
     report.check("some points within the activation distance",
                  summary.active > 0);
   }

@@ -174,7 +174,7 @@ namespace InvertibleElasticity
 
     /**
      * An obstacle's motion over a step [t0, t1], for the continuous
-     * collision of ContactTerm::carry(): the placements at sample times
+     * collision of ObstacleSet::carry(): the placements at sample times
      * t0 = times[0] < ... < times[m] = t1 and, for each sub-interval j, the
      * distance its frame's origin moves (|c_{j+1} - c_j|) and the angle
      * its shape turns by (Obstacle::turn_angle(): the rotations that map
@@ -332,8 +332,8 @@ namespace InvertibleElasticity
        * discs' centres in 2D), for a pipe eight of the circle in the
        * middle of its wall (the two walls' middles in 2D). None where the
        * solid is unbounded (a half-space, or a body inside the shape).
-       * ContactTerm::check_feasible() refuses a state with one of them in
-       * a cell of the body, ContactTerm::core_crossing() a step in which
+       * ObstacleSet::check_feasible() refuses a state with one of them in
+       * a cell of the body, ObstacleSet::core_crossing() a step in which
        * one passes through the contact surface.
        */
       std::vector<Point<dim>>
@@ -348,7 +348,7 @@ namespace InvertibleElasticity
        * Half the thickness of the obstacle's solid, the side the body does
        * not live on, where it is thinnest: a point that an obstacle moving
        * by less than this has pushed inside it still has its nearest
-       * surface point on the side it came from (ContactTerm::carry()
+       * surface point on the side it came from (ObstacleSet::carry()
        * projects it back). Infinite where the solid is unbounded and its
        * complement convex (a half-space; a body inside a sphere, box,
        * cylinder or capsule).

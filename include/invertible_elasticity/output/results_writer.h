@@ -2,7 +2,7 @@
 #define invertible_elasticity_output_results_writer_h
 
 #include <invertible_elasticity/base/columns.h>
-#include <invertible_elasticity/contact/contact_term.h>
+#include <invertible_elasticity/contact/contact_model.h>
 #include <invertible_elasticity/output/checkpoint.h>
 #include <invertible_elasticity/output/folder_lock.h>
 #include <invertible_elasticity/output/output_parameters.h>
@@ -158,10 +158,10 @@ namespace InvertibleElasticity
       /// (cell data `obstacle`, the obstacle's number), in the series
       /// BASE_obstacles.pvd.
       void
-      set_contact(const Contact::ContactTerm<dim> &term);
+      set_contact(const Contact::ContactModel<dim> &term);
 
     private:
-      const Contact::ContactTerm<dim> *contact = nullptr;
+      const Contact::ContactModel<dim> *contact = nullptr;
       /// Writes the obstacles' file of the field output @p stem at @p t
       /// and their series (rank 0); returns a failure or "".
       std::string

@@ -19,7 +19,7 @@ namespace InvertibleElasticity
   namespace Contact
   {
     template <int dim>
-    class ContactTerm;
+    class ContactModel;
   }
 
   namespace Postprocessing
@@ -122,19 +122,19 @@ namespace InvertibleElasticity
 
       /// Report the obstacles' contact in the final state (null: none).
       void
-      set_contact(const Contact::ContactTerm<dim> *term)
+      set_contact(const Contact::ContactModel<dim> *term)
       {
         contact = term;
       }
 
     private:
-      const Contact::ContactTerm<dim> *contact = nullptr;
-      const Solid::ElasticSolid<dim>  &solid;
-      const Assembly::Assembler<dim>  &assembler;
-      const Assembly::Assembler<dim>  &energy_assembler;
-      TimerOutput                     &timer;
-      const unsigned int               n_probes;
-      mutable VectorType               ghosted, ghosted_velocity;
+      const Contact::ContactModel<dim> *contact = nullptr;
+      const Solid::ElasticSolid<dim>   &solid;
+      const Assembly::Assembler<dim>   &assembler;
+      const Assembly::Assembler<dim>   &energy_assembler;
+      TimerOutput                      &timer;
+      const unsigned int                n_probes;
+      mutable VectorType                ghosted, ghosted_velocity;
       /// The locally owned cell and its reference point of each probe
       /// found on this rank, and the probe's number.
       std::vector<

@@ -18,7 +18,7 @@ namespace InvertibleElasticity
      * friction lagged at the swept state; after each solve the friction
      * lagging loop (`Friction iterations`, `Friction tolerance`); after the
      * solve the check that no obstacle passed between the contact points
-     * (ContactTerm::core_crossing()); at an accepted step the obstacles'
+     * (ObstacleSet::core_crossing()); at an accepted step the obstacles'
      * work and friction's dissipation. Its checkpoint record "contact"
      * holds the adaptive barrier stiffness reached (barrier: kappa in Pa
      * and the smallest gap it was last adapted at, in m, -1 for none).
@@ -54,7 +54,7 @@ namespace InvertibleElasticity
 
     private:
       const SimulationParts<dim> &parts;
-      Contact::ContactTerm<dim>  &contact;
+      Contact::ContactModel<dim> &contact;
     };
   } // namespace TimeIntegration
 } // namespace InvertibleElasticity

@@ -3,7 +3,7 @@
 
 #include <invertible_elasticity/assembly/assembler.h>
 #include <invertible_elasticity/assembly/terms.h>
-#include <invertible_elasticity/contact/contact_term.h>
+#include <invertible_elasticity/contact/contact_model.h>
 #include <invertible_elasticity/output/results_writer.h>
 #include <invertible_elasticity/postprocessing/postprocessor.h>
 #include <invertible_elasticity/solid/elastic_solid.h>
@@ -57,7 +57,7 @@ namespace InvertibleElasticity
       const Assembly::RigidBodyPenaltyTerm<dim> *rigid_body_penalty;
       /// The obstacles' term, or null without contact (the steppers set
       /// its lagged friction at the start of each step).
-      Contact::ContactTerm<dim>               *contact;
+      Contact::ContactModel<dim>              *contact;
       const TimeIntegrationParameters         &time_integration;
       const Solver::NonlinearSolverParameters &nonlinear;
       const Solver::LinearSolverParameters    &linear;
@@ -180,7 +180,7 @@ namespace InvertibleElasticity
       residual_noise(const VectorType &u) const override;
       bool
       residual(const VectorType &u, VectorType &r) override;
-      /// With contact, ContactTerm::feasible_step() at the step's time.
+      /// With contact, ContactModel::maximum_step() at the step's time.
       double
       maximum_step(const VectorType &u, const VectorType &d) override;
       void

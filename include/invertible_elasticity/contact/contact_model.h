@@ -1,0 +1,183 @@
+#ifndef invertible_elasticity_contact_contact_model_h
+#define invertible_elasticity_contact_contact_model_h
+
+#include <invertible_elasticity/contact/barrier_term.h>
+#include <invertible_elasticity/contact/contact_parameters.h>
+#include <invertible_elasticity/contact/contact_surface.h>
+#include <invertible_elasticity/contact/friction_term.h>
+#include <invertible_elasticity/contact/obstacle_set.h>
+
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace InvertibleElasticity
+{
+  namespace Contact
+  {
+    /**
+     * Contact with rigid obstacles as the rest of the program sees it: it
+     * builds its parts from `subsection Contact` and holds them, each with
+     * its own job,
+     * - the body's contact surface (ContactSurface: the boundary nodes,
+     *   their area weights, the boundary facets),
+     * - the obstacles (ObstacleSet: shapes and motions, the feasible
+     *   step, the sweep over a step, the core crossing, the start check),
+     * - the barrier (BarrierTerm, an assembly term with its adaptive
+     *   stiffness),
+     * - friction (FrictionTerm, an assembly term, where an obstacle has a
+     *   friction coefficient);
+     * and the contact report: the numbers of a state (summary(): the
+     * statistics columns and the final report) and its boundary fields
+     * (output_fields()). The nonlinear problem asks it for the feasible
+     * step of a line search (maximum_step(), counted when it clips) and
+     * the residual's noise floor; the contact step hook
+     * (TimeIntegration::ContactStep) drives the parts around each step.
+     * A second kind of collider (the body's own surface, self-contact)
+     * is one more part beside the ObstacleSet and the BarrierTerm, on the
+     * same ContactSurface.
+     */
+    template <int dim>
+    class ContactModel
+    {
+    public:
+      ContactModel(const Solid::ElasticSolid<dim> &solid,
+                   const ContactParameters        &parameters);
+
+      /// The assembly terms (the barrier, and friction where there is
+      /// some), in the order the assembler adds them.
+      std::vector<std::shared_ptr<const Assembly::AssemblyTerm<dim>>>
+      terms() const;
+
+      const ContactSurface<dim> &
+      surface() const
+      {
+        return contact_surface;
+      }
+      const ObstacleSet<dim> &
+      obstacles() const
+      {
+        return obstacle_set;
+      }
+      BarrierTerm<dim> &
+      barrier()
+      {
+        return *barrier_term;
+      }
+      const BarrierTerm<dim> &
+      barrier() const
+      {
+        return *barrier_term;
+      }
+      /// Friction, or null where no obstacle has a friction coefficient.
+      FrictionTerm<dim> *
+      friction()
+      {
+        return friction_term.get();
+      }
+
+      /// The line search's largest step along @p d from @p u at @p t
+      /// (ObstacleSet::feasible_step()); a step below 1 counts as a
+      /// clipped line search of the current step. Collective.
+      double
+      maximum_step(const VectorType &u, const VectorType &d, const double t);
+
+      /// The barrier's part of the residual's round-off
+      /// (BarrierTerm::residual_noise()). Collective.
+      double
+      residual_noise(const VectorType &u, const double t) const;
+
+      /// The scale checks of the barrier and the obstacles' placements
+      /// (InputError naming the entry).
+      void
+      check_scales() const;
+
+      /// The per-step statistics: the line searches maximum_step()
+      /// clipped, the friction work of the step and the friction
+      /// iterations taken; reset by start_step().
+      void
+      start_step();
+      void
+      note_lag_update()
+      {
+        ++lag_updates;
+      }
+      void
+      set_step_friction_work(const double work)
+      {
+        step_friction = work;
+      }
+
+      /// What the output reports of a state.
+      struct Summary
+      {
+        double       energy  = 0.;
+        double       min_gap = std::numeric_limits<double>::infinity();
+        unsigned int active  = 0;
+        /// The barrier's force of each obstacle on the body (N; normal
+        /// to the obstacle, friction not included).
+        std::vector<Tensor<1, dim>> force;
+        /// kappa (Pa), the line searches clipped by the feasible step in
+        /// the last step, its friction work (J) and friction iterations.
+        double       kappa               = 0.;
+        unsigned int clipped             = 0;
+        double       friction_work       = 0.;
+        unsigned int friction_iterations = 0;
+      };
+
+      /// Collective.
+      Summary
+      summary(const VectorType &u, const double t) const;
+
+      /**
+       * The contact fields of the output at @p u and time @p t, in two
+       * vectors of the solid's layout (locally owned entries, compressed;
+       * zero elsewhere). @p scalars holds, at every node of the mesh, in
+       * component 0 the smallest gap to any obstacle (m; negative past
+       * one), and at the contact points, in component 1, the contact
+       * pressure (BarrierTerm::pressure_field()). @p friction holds at
+       * the contact points the lagged friction's force on the body per
+       * boundary area (Pa; FrictionTerm::traction_field(), zero without
+       * friction). Collective.
+       */
+      void
+      output_fields(const VectorType &u,
+                    const double      t,
+                    VectorType       &scalars,
+                    VectorType       &friction) const;
+
+      /// The obstacles' surfaces at @p t for the output.
+      std::vector<SurfaceMesh<dim>>
+      surfaces(const double t) const
+      {
+        return obstacle_set.surfaces(t);
+      }
+
+      /// The number of contact points on all ranks. Collective.
+      unsigned int
+      n_points() const
+      {
+        return contact_surface.n_points();
+      }
+
+      unsigned int
+      n_obstacles() const
+      {
+        return obstacle_set.size();
+      }
+
+    private:
+      const Solid::ElasticSolid<dim>    &solid;
+      ContactSurface<dim>                contact_surface;
+      ObstacleSet<dim>                   obstacle_set;
+      std::shared_ptr<BarrierTerm<dim>>  barrier_term;
+      std::shared_ptr<FrictionTerm<dim>> friction_term;
+      unsigned int                       clipped_searches = 0;
+      double                             step_friction    = 0.;
+      unsigned int                       lag_updates      = 0;
+    };
+  } // namespace Contact
+} // namespace InvertibleElasticity
+
+#endif

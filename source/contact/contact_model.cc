@@ -1,0 +1,149 @@
+// Contact with rigid obstacles: its parts put together, and its report.
+
+#include <invertible_elasticity/contact/contact_model.h>
+#include <invertible_elasticity/solid/elastic_solid.h>
+
+#include <deal.II/base/mpi.h>
+
+namespace InvertibleElasticity
+{
+  namespace Contact
+  {
+    namespace
+    {
+      /// `Activation distance`, or 1 % of the mean cell size.
+      template <int dim>
+      double
+      activation_distance(const Solid::ElasticSolid<dim> &solid,
+                          const ContactParameters        &parameters)
+      {
+        return parameters.activation_distance > 0. ?
+                 parameters.activation_distance :
+                 1e-2 * solid.mean_cell_size;
+      }
+    } // namespace
+
+
+
+    template <int dim>
+    ContactModel<dim>::ContactModel(const Solid::ElasticSolid<dim> &solid,
+                                    const ContactParameters        &parameters)
+      : solid(solid)
+      , contact_surface(solid, parameters.boundary_ids)
+      , obstacle_set(contact_surface,
+                     parameters,
+                     activation_distance(solid, parameters))
+      , barrier_term(std::make_shared<BarrierTerm<dim>>(
+          contact_surface,
+          obstacle_set,
+          parameters,
+          activation_distance(solid, parameters)))
+    {
+      if (parameters.friction())
+        friction_term = std::make_shared<FrictionTerm<dim>>(contact_surface,
+                                                            obstacle_set,
+                                                            *barrier_term,
+                                                            parameters);
+    }
+
+
+
+    template <int dim>
+    std::vector<std::shared_ptr<const Assembly::AssemblyTerm<dim>>>
+    ContactModel<dim>::terms() const
+    {
+      std::vector<std::shared_ptr<const Assembly::AssemblyTerm<dim>>> result{
+        barrier_term};
+      if (friction_term)
+        result.push_back(friction_term);
+      return result;
+    }
+
+
+
+    template <int dim>
+    double
+    ContactModel<dim>::maximum_step(const VectorType &u,
+                                    const VectorType &d,
+                                    const double      t)
+    {
+      const double alpha = obstacle_set.feasible_step(u, d, t);
+      if (alpha < 1.)
+        ++clipped_searches;
+      return alpha;
+    }
+
+
+
+    template <int dim>
+    double
+    ContactModel<dim>::residual_noise(const VectorType &u, const double t) const
+    {
+      return barrier_term->residual_noise(u, t);
+    }
+
+
+
+    template <int dim>
+    void
+    ContactModel<dim>::check_scales() const
+    {
+      barrier_term->check_scales();
+      obstacle_set.check_scales();
+    }
+
+
+
+    template <int dim>
+    void
+    ContactModel<dim>::start_step()
+    {
+      clipped_searches = 0;
+      step_friction    = 0.;
+      lag_updates      = 0;
+    }
+
+
+
+    template <int dim>
+    typename ContactModel<dim>::Summary
+    ContactModel<dim>::summary(const VectorType &u, const double t) const
+    {
+      const auto barrier = barrier_term->summary(u, t);
+      Summary    result;
+      result.energy              = barrier.energy;
+      result.min_gap             = barrier.min_gap;
+      result.active              = barrier.active;
+      result.force               = barrier.force;
+      result.kappa               = barrier_term->stiffness();
+      result.clipped             = clipped_searches;
+      result.friction_work       = step_friction;
+      result.friction_iterations = lag_updates;
+      return result;
+    }
+
+
+
+    template <int dim>
+    void
+    ContactModel<dim>::output_fields(const VectorType &u,
+                                     const double      t,
+                                     VectorType       &scalars,
+                                     VectorType       &friction) const
+    {
+      solid.reinit_vector(scalars);
+      solid.reinit_vector(friction);
+      obstacle_set.gap_field(u, t, scalars);
+      barrier_term->pressure_field(u, t, scalars);
+      if (friction_term)
+        friction_term->traction_field(u, friction);
+      scalars.compress(VectorOperation::insert);
+      friction.compress(VectorOperation::insert);
+    }
+
+
+
+    template class ContactModel<2>;
+    template class ContactModel<3>;
+  } // namespace Contact
+} // namespace InvertibleElasticity
