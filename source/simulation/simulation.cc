@@ -137,7 +137,7 @@ namespace InvertibleElasticity
         std::unique_ptr<Solver::TangentSolver>               tangent_solver;
         std::unique_ptr<Postprocessing::Postprocessor<dim>>  postprocessor;
         std::unique_ptr<Output::ResultsWriter<dim>>          writer;
-        Solid::VectorType                                    u, v;
+        VectorType                                           u, v;
 
       private:
         void

@@ -22,7 +22,6 @@ namespace InvertibleElasticity
 
     namespace
     {
-      using Solver::BlockVectorType;
 
       /**
        * The solid's first-order system for IDA. Rows of y = [u; v]: on the

@@ -19,8 +19,6 @@
 
 using namespace dealii;
 using namespace InvertibleElasticity;
-using Solver::BlockVectorType;
-using Solver::VectorType;
 
 namespace
 {

@@ -23,8 +23,6 @@
 
 using namespace dealii;
 using namespace InvertibleElasticity;
-using Solver::BlockVectorType;
-using Solver::VectorType;
 
 namespace
 {

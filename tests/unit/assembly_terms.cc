@@ -65,7 +65,6 @@
 
 using namespace dealii;
 using namespace InvertibleElasticity;
-using Solid::VectorType;
 using Matrix = TrilinosWrappers::SparseMatrix;
 
 namespace

@@ -53,7 +53,6 @@ using namespace dealii;
 using namespace InvertibleElasticity;
 using InvertibleElasticity::CheckpointRecord;
 using Output::Checkpoint;
-using Output::VectorType;
 namespace fs = std::filesystem;
 
 namespace

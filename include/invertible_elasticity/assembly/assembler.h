@@ -17,7 +17,6 @@ namespace InvertibleElasticity
   namespace Assembly
   {
     using namespace dealii;
-    using Solid::VectorType;
 
     /**
      * What one pass of the Assembler computes. The total "energy" is the

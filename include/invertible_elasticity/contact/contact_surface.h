@@ -1,6 +1,8 @@
 #ifndef invertible_elasticity_contact_contact_surface_h
 #define invertible_elasticity_contact_contact_surface_h
 
+#include <invertible_elasticity/base/vector_types.h>
+
 #include <deal.II/base/point.h>
 #include <deal.II/base/types.h>
 #include <deal.II/dofs/dof_handler.h>
@@ -21,7 +23,6 @@ namespace InvertibleElasticity
   namespace Contact
   {
     using namespace dealii;
-    using VectorType = TrilinosWrappers::MPI::Vector;
 
     /**
      * The body's side of contact: the boundary nodes that may touch (of the

@@ -2,6 +2,7 @@
 #define invertible_elasticity_output_checkpoint_h
 
 #include <invertible_elasticity/base/checkpoint_record.h>
+#include <invertible_elasticity/base/vector_types.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/tensor.h>
@@ -17,7 +18,6 @@ namespace InvertibleElasticity
   namespace Output
   {
     using namespace dealii;
-    using VectorType = TrilinosWrappers::MPI::Vector;
 
     /**
      * What a run needs to continue from a step as if it had not stopped:

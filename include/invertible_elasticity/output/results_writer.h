@@ -21,7 +21,6 @@ namespace InvertibleElasticity
   namespace Output
   {
     using namespace dealii;
-    using Solid::VectorType;
 
     /// One row of statistics.csv (besides the StateSummary).
     struct StepRecord

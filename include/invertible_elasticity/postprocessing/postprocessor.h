@@ -25,7 +25,6 @@ namespace InvertibleElasticity
   namespace Postprocessing
   {
     using namespace dealii;
-    using Solid::VectorType;
 
     /**
      * What a state is, computed through the assembler and its terms: the

@@ -1,6 +1,7 @@
 #ifndef invertible_elasticity_solid_elastic_solid_h
 #define invertible_elasticity_solid_elastic_solid_h
 
+#include <invertible_elasticity/base/vector_types.h>
 #include <invertible_elasticity/material/hyperelastic_material.h>
 #include <invertible_elasticity/solid/solid_parameters.h>
 
@@ -27,7 +28,6 @@ namespace InvertibleElasticity
   namespace Solid
   {
     using namespace dealii;
-    using VectorType = TrilinosWrappers::MPI::Vector;
 
     template <int dim>
     class TimedParser;

@@ -1,6 +1,8 @@
 #ifndef invertible_elasticity_solver_ida_solver_h
 #define invertible_elasticity_solver_ida_solver_h
 
+#include <invertible_elasticity/base/vector_types.h>
+
 #include <deal.II/base/index_set.h>
 #include <deal.II/lac/trilinos_parallel_block_vector.h>
 
@@ -9,7 +11,6 @@ namespace InvertibleElasticity
   namespace Solver
   {
     using namespace dealii;
-    using BlockVectorType = TrilinosWrappers::MPI::BlockVector;
 
     /// IDA's counters after a step or at the end.
     struct IdaStatistics

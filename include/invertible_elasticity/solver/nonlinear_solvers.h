@@ -1,6 +1,7 @@
 #ifndef invertible_elasticity_solver_nonlinear_solvers_h
 #define invertible_elasticity_solver_nonlinear_solvers_h
 
+#include <invertible_elasticity/base/vector_types.h>
 #include <invertible_elasticity/solver/solver_parameters.h>
 
 #include <deal.II/base/conditional_ostream.h>
@@ -12,7 +13,6 @@ namespace InvertibleElasticity
 {
   namespace Solver
   {
-    using VectorType = TrilinosWrappers::MPI::Vector;
 
     /**
      * What a nonlinear solver needs of a discrete problem: the total energy

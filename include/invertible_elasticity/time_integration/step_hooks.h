@@ -11,7 +11,6 @@ namespace InvertibleElasticity
 {
   namespace TimeIntegration
   {
-    using Solid::VectorType;
 
     /// What a step hook sees of a step from @p t0 to @p t1: the converged
     /// state @p u0 at t0 and the unknown @p u the loop solves for (the

@@ -27,7 +27,6 @@ namespace InvertibleElasticity
   namespace TimeIntegration
   {
     using namespace dealii;
-    using Solid::VectorType;
 
     template <int dim>
     class StepReporter;
