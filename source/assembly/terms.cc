@@ -54,13 +54,16 @@ namespace InvertibleElasticity
       const std::vector<unsigned int> &component = *data.component;
       const unsigned int               n_dofs    = component.size();
       const unsigned int               n_q = fe_values.n_quadrature_points;
-      const bool                       symmetric = solid.energy_defined;
+      const bool symmetric                 = solid.materials().energy_defined();
+      // The tangent variant the nonlinear problem asks for.
+      const Solid::TangentVariant variant =
+        request.tangent && request.projected_tangent ?
+          Solid::TangentVariant::projected :
+          (request.tangent && request.exact_tangent ?
+             Solid::TangentVariant::exact :
+             Solid::TangentVariant::configured);
       const Material::HyperelasticMaterial<dim> &law =
-        (request.tangent && request.projected_tangent ?
-           solid.projected_materials :
-           (request.tangent && request.exact_tangent ?
-              solid.exact_materials :
-              solid.materials))[solid.material_index(data.cell->material_id())];
+        solid.materials().material(data.cell->material_id(), variant);
 
       shape_gradient.resize(n_dofs);
       for (unsigned int q = 0; q < n_q; ++q)
@@ -145,7 +148,7 @@ namespace InvertibleElasticity
       const std::vector<unsigned int> &component = *data.component;
       const unsigned int               n_dofs    = component.size();
       const double                     density =
-        solid.densities[solid.material_index(data.cell->material_id())];
+        solid.materials().density(data.cell->material_id());
       load.reinit(dim, true);
       for (unsigned int q = 0; q < fe_values.n_quadrature_points; ++q)
         {
@@ -266,8 +269,7 @@ namespace InvertibleElasticity
             continue;
           fe_values.reinit(cell);
           cell->get_dof_indices(dofs);
-          const double rho =
-            solid.densities[solid.material_index(cell->material_id())];
+          const double rho = solid.materials().density(cell->material_id());
           cell_matrix      = 0.;
           double cell_mass = 0.;
           for (unsigned int q = 0; q < fe_values.n_quadrature_points; ++q)
@@ -654,8 +656,8 @@ namespace InvertibleElasticity
             }
         }
       // c ~ the stiffness of one node: E h^(dim-2).
-      penalty =
-        solid.max_youngs_modulus * std::pow(solid.mean_cell_size, dim - 2.);
+      penalty = solid.materials().max_youngs_modulus() *
+                std::pow(solid.mean_cell_size, dim - 2.);
     }
 
 

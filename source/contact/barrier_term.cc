@@ -26,8 +26,9 @@ namespace InvertibleElasticity
       , solid(surface.solid)
       , obstacles(obstacles.list())
       , set(obstacles)
-      , kappa(parameters.barrier_stiffness > 0. ? parameters.barrier_stiffness :
-                                                  solid.max_youngs_modulus)
+      , kappa(parameters.barrier_stiffness > 0. ?
+                parameters.barrier_stiffness :
+                solid.materials().max_youngs_modulus())
       , d_hat(d_hat)
       , adaptive(parameters.adaptive_stiffness)
       , gap_fraction(parameters.adaptive_gap_fraction)
@@ -295,7 +296,7 @@ namespace InvertibleElasticity
     void
     BarrierTerm<dim>::check_scales() const
     {
-      if (kappa > 1e12 * solid.max_youngs_modulus)
+      if (kappa > 1e12 * solid.materials().max_youngs_modulus())
         throw InputError("Contact/Barrier stiffness: more than 1e12 times "
                          "the largest Young's modulus makes the tangent "
                          "singular to double precision.");
@@ -306,7 +307,8 @@ namespace InvertibleElasticity
           if (maximum_kappa < kappa)
             text << "Contact/Maximum barrier stiffness: " << maximum_kappa
                  << " Pa is below the barrier stiffness, " << kappa << " Pa.";
-          else if (maximum_kappa > 1e12 * solid.max_youngs_modulus)
+          else if (maximum_kappa >
+                   1e12 * solid.materials().max_youngs_modulus())
             text << "Contact/Maximum barrier stiffness: " << maximum_kappa
                  << " Pa (0 stands for 1e4 times the barrier stiffness) is "
                     "more than 1e12 times the largest Young's modulus, which "

@@ -369,7 +369,7 @@ namespace InvertibleElasticity
       const Assembly::RigidBodyPenaltyTerm<dim> *penalty) const
     {
       const std::string head = "stability of the final state: ";
-      if (!solid.energy_defined)
+      if (!solid.materials().energy_defined())
         return head + "not computed (Extension = ife has no energy)";
       if (Utilities::MPI::n_mpi_processes(solid.communicator) > 1)
         return head + "not computed (Output/Stability check runs on one "

@@ -74,7 +74,8 @@ namespace InvertibleElasticity
       , end_time(end_time)
     {
       make_mesh();
-      setup_materials(prm);
+      material_table =
+        std::make_unique<MaterialTable<dim>>(parameters.materials, prm);
       setup_system();
       check_rigid_motions_fixed();
       setup_loads();
@@ -141,16 +142,6 @@ namespace InvertibleElasticity
     ElasticSolid<dim>::~ElasticSolid()
     {
       dof_handler.clear();
-    }
-
-
-
-    template <int dim>
-    unsigned int
-    ElasticSolid<dim>::material_index(const types::material_id id) const
-    {
-      const auto material = material_of_id.find(id);
-      return material == material_of_id.end() ? 0 : material->second;
     }
 
 
@@ -308,50 +299,6 @@ namespace InvertibleElasticity
           distributed->create_triangulation(description);
           triangulation = std::move(distributed);
         }
-    }
-
-
-
-    template <int dim>
-    void
-    ElasticSolid<dim>::setup_materials(ParameterHandler &prm)
-    {
-      auto add = [&](const Material::MaterialParameters &m,
-                     const std::string                  &section) {
-        prm.enter_subsection(section);
-        materials.push_back(
-          Material::HyperelasticMaterial<dim>::create(m, prm));
-        // The twin with the projected tangent, for Tangent projection =
-        // adaptive (for the other settings it equals the material).
-        Material::MaterialParameters projected = m;
-        if (m.adaptive_projection)
-          projected.tangent_projection = Material::TangentProjection::blocks;
-        projected_materials.push_back(
-          Material::HyperelasticMaterial<dim>::create(projected, prm));
-        // The twin with the exact tangent, for the Newton's finish with
-        // Tangent projection = blocks.
-        Material::MaterialParameters exact = m;
-        exact.tangent_projection           = Material::TangentProjection::none;
-        exact_materials.push_back(
-          Material::HyperelasticMaterial<dim>::create(exact, prm));
-        blocks_projection =
-          blocks_projection ||
-          m.tangent_projection == Material::TangentProjection::blocks;
-        prm.leave_subsection();
-        adaptive_projection = adaptive_projection || m.adaptive_projection;
-        energy_defined =
-          energy_defined && m.extension != Material::Extension::ife;
-        max_youngs_modulus =
-          std::max(max_youngs_modulus, m.moduli.youngs_modulus);
-        densities.push_back(m.density);
-      };
-      add(parameters.materials.default_material, "Material");
-      for (unsigned int k = 0; k < parameters.materials.extra_materials.size();
-           ++k)
-        add(parameters.materials.extra_materials[k],
-            parameters.materials.extra_material_sections[k]);
-      for (const auto &[id, index] : parameters.materials.material_of_id)
-        material_of_id[id] = index + 1;
     }
 
 
@@ -1151,8 +1098,7 @@ namespace InvertibleElasticity
       // The kinetic energy density rho |v|^2 / 2 (and its square in the
       // norms) must stay far from the range of a double, as rho g does.
       const double speed = Utilities::MPI::max(v.linfty_norm(), communicator);
-      const double max_density =
-        *std::max_element(densities.begin(), densities.end());
+      const double max_density = material_table->max_density();
       if (!(max_density * speed * speed <= 1e100))
         {
           char text[32];

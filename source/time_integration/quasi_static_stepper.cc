@@ -83,9 +83,10 @@ namespace InvertibleElasticity
       // Exactly the boundary values on the constrained DoFs.
       solid.apply_boundary_values(t_new, predicted);
       double e = 0.;
-      if ((solid.energy_defined && this->problem.energy(predicted, e) &&
-           std::isfinite(e)) ||
-          (!solid.energy_defined && this->problem.residual(predicted, x)))
+      if ((solid.materials().energy_defined() &&
+           this->problem.energy(predicted, e) && std::isfinite(e)) ||
+          (!solid.materials().energy_defined() &&
+           this->problem.residual(predicted, x)))
         solution = predicted;
       else
         solution = target;

@@ -281,7 +281,7 @@ namespace InvertibleElasticity
     bool
     IncrementalProblem<dim>::has_energy() const
     {
-      return parts.solid.energy_defined;
+      return parts.solid.materials().energy_defined();
     }
 
 
@@ -310,7 +310,7 @@ namespace InvertibleElasticity
     IncrementalProblem<dim>::energy_round_off() const
     {
       return 1e3 * std::numeric_limits<double>::epsilon() *
-             parts.solid.max_youngs_modulus * parts.solid.volume;
+             parts.solid.materials().max_youngs_modulus() * parts.solid.volume;
     }
 
 
@@ -332,7 +332,7 @@ namespace InvertibleElasticity
     double
     IncrementalProblem<dim>::energy_scale() const
     {
-      return parts.solid.max_youngs_modulus * parts.solid.volume;
+      return parts.solid.materials().max_youngs_modulus() * parts.solid.volume;
     }
 
 
@@ -342,7 +342,7 @@ namespace InvertibleElasticity
     IncrementalProblem<dim>::residual_round_off() const
     {
       // The nodal forces are stresses of the size of E times areas.
-      return 1e-12 * parts.solid.max_youngs_modulus *
+      return 1e-12 * parts.solid.materials().max_youngs_modulus() *
              std::pow(parts.solid.volume,
                       (dim - 1.) / static_cast<double>(dim));
     }
@@ -354,7 +354,7 @@ namespace InvertibleElasticity
     IncrementalProblem<dim>::residual_noise(const VectorType &u) const
     {
       const double eps   = std::numeric_limits<double>::epsilon();
-      double       noise = parts.solid.max_youngs_modulus *
+      double       noise = parts.solid.materials().max_youngs_modulus() *
                      parts.solid.mean_cell_size * u.l2_norm();
       if (mass_divisor > 0 && parts.mass != nullptr && x_a != nullptr)
         {
@@ -412,7 +412,7 @@ namespace InvertibleElasticity
     bool
     IncrementalProblem<dim>::project_tangent()
     {
-      if (!parts.solid.adaptive_projection || projected)
+      if (!parts.solid.materials().adaptive_projection() || projected)
         return false;
       projected = true;
       try
@@ -435,8 +435,8 @@ namespace InvertibleElasticity
     bool
     IncrementalProblem<dim>::set_exact_tangent(const bool exact_)
     {
-      exact = exact_ && parts.solid.blocks_projection;
-      return parts.solid.blocks_projection;
+      exact = exact_ && parts.solid.materials().blocks_projection();
+      return parts.solid.materials().blocks_projection();
     }
 
 
@@ -708,7 +708,7 @@ namespace InvertibleElasticity
     {
       const double             t = control.time();
       std::vector<std::string> lines;
-      if (parts.solid.adaptive_projection)
+      if (parts.solid.materials().adaptive_projection())
         lines.push_back("Newton iterations with the projected tangent: " +
                         std::to_string(problem.n_projected_tangents));
       if (problem.n_exact_tangents > 0)

@@ -715,7 +715,7 @@ namespace
       for (unsigned int i = 0; i < dim; ++i)
         F[i][i] += 1.;
       Material::MaterialPointResponse<dim> response;
-      AssertThrow(solid.materials[0].evaluate(F, response, true),
+      AssertThrow(solid.materials().material(0).evaluate(F, response, true),
                   ExcInternalError());
       const VectorType uF         = affine(solid, G);
       f.request.apply_constraints = false;
@@ -791,7 +791,7 @@ namespace
     }
 
     // The projected tangent of Tangent projection = adaptive.
-    if (solid.adaptive_projection)
+    if (solid.materials().adaptive_projection())
       {
         f.request.apply_constraints = false;
         Matrix exact, projected;

@@ -3,6 +3,7 @@
 
 #include <invertible_elasticity/base/vector_types.h>
 #include <invertible_elasticity/material/hyperelastic_material.h>
+#include <invertible_elasticity/solid/material_table.h>
 #include <invertible_elasticity/solid/solid_parameters.h>
 
 #include <deal.II/base/function_parser.h>
@@ -142,9 +143,13 @@ namespace InvertibleElasticity
                    const MPI_Comm         communicator);
       ~ElasticSolid();
 
-      /// The index into materials of the cells with material id @p id.
-      unsigned int
-      material_index(const types::material_id id) const;
+      /// The materials by material id (MaterialTable: each in every
+      /// tangent variant, with its density).
+      const MaterialTable<dim> &
+      materials() const
+      {
+        return *material_table;
+      }
 
       /// A vector of locally owned entries, and one with ghosts.
       void
@@ -249,22 +254,6 @@ namespace InvertibleElasticity
       /// vertex distance of a cell over the polynomial degree (m).
       double smallest_node_spacing = 1.;
 
-      std::vector<Material::HyperelasticMaterial<dim>> materials;
-      /// The same materials with the blocks projection where `Tangent
-      /// projection = adaptive` (equal to materials elsewhere).
-      std::vector<Material::HyperelasticMaterial<dim>> projected_materials;
-      /// The same materials with the exact tangent where `Tangent
-      /// projection = blocks` (equal to materials elsewhere).
-      std::vector<Material::HyperelasticMaterial<dim>> exact_materials;
-      /// kg/m^3, per entry of materials.
-      std::vector<double> densities;
-      bool                adaptive_projection = false;
-      /// Whether any material has `Tangent projection = blocks`.
-      bool blocks_projection = false;
-      /// Whether every material has an energy (not the stress-only IFE).
-      bool   energy_defined     = true;
-      double max_youngs_modulus = 0.;
-
       std::unique_ptr<ExpressionFunction<dim>>              body_force;
       Tensor<1, dim>                                        gravity;
       std::vector<std::unique_ptr<ExpressionFunction<dim>>> tractions;
@@ -295,8 +284,6 @@ namespace InvertibleElasticity
       void
       make_mesh();
       void
-      setup_materials(ParameterHandler &prm);
-      void
       setup_system();
       /// Finds the mesh vertex of every point of the Dirichlet subsections'
       /// Vertices (an InputError names a point that is not one), fills
@@ -314,7 +301,7 @@ namespace InvertibleElasticity
       void
       setup_loads();
 
-      std::map<types::material_id, unsigned int> material_of_id;
+      std::unique_ptr<MaterialTable<dim>> material_table;
     };
 
     /// The FunctionParser of a vector expression of x, y, (z), t (entries
