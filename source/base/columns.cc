@@ -25,6 +25,14 @@ namespace InvertibleElasticity
 
 
 
+  void
+  Columns::append(const Columns &other)
+  {
+    columns.insert(columns.end(), other.columns.begin(), other.columns.end());
+  }
+
+
+
   std::string
   Columns::header() const
   {

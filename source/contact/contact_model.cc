@@ -125,6 +125,38 @@ namespace InvertibleElasticity
 
 
     template <int dim>
+    typename ContactModel<dim>::Summary
+    ContactModel<dim>::empty_summary() const
+    {
+      Summary result;
+      result.force.resize(n_obstacles());
+      return result;
+    }
+
+
+
+    template <int dim>
+    Columns
+    ContactModel<dim>::columns(const Summary &summary) const
+    {
+      Columns row;
+      row.add("contact_energy", summary.energy);
+      row.add("min_gap", summary.min_gap);
+      row.add("active_contacts", summary.active);
+      for (unsigned int k = 0; k < summary.force.size(); ++k)
+        for (unsigned int i = 0; i < dim; ++i)
+          row.add("contact_force_" + std::to_string(k + 1) + "_" + "xyz"[i],
+                  summary.force[k][i]);
+      row.add("barrier_stiffness", summary.kappa);
+      row.add("clipped_line_searches", summary.clipped);
+      row.add("friction_work", summary.friction_work);
+      row.add("friction_iterations", summary.friction_iterations);
+      return row;
+    }
+
+
+
+    template <int dim>
     void
     ContactModel<dim>::output_fields(const VectorType &u,
                                      const double      t,

@@ -177,19 +177,11 @@ namespace InvertibleElasticity
       row.add("inverted_at_vertices", summary.inverted_at_vertices);
       row.add("min_J", summary.min_J);
       row.add("wall_seconds", record.wall_seconds, 4);
+      // Contact's columns, as the contact part computed them, then the
+      // energy account's friction dissipation.
       if (summary.has_contact)
         {
-          row.add("contact_energy", summary.contact_energy);
-          row.add("min_gap", summary.min_gap);
-          row.add("active_contacts", summary.active_contacts);
-          for (unsigned int k = 0; k < summary.contact_force.size(); ++k)
-            for (unsigned int i = 0; i < dim; ++i)
-              row.add("contact_force_" + std::to_string(k + 1) + "_" + "xyz"[i],
-                      summary.contact_force[k][i]);
-          row.add("barrier_stiffness", summary.barrier_stiffness);
-          row.add("clipped_line_searches", summary.clipped_line_searches);
-          row.add("friction_work", summary.step_friction_work);
-          row.add("friction_iterations", summary.friction_iterations);
+          row.append(summary.contact_columns);
           row.add("friction_dissipation", record.friction_dissipation);
         }
       return row;
@@ -231,8 +223,8 @@ namespace InvertibleElasticity
     {
       contact = &term;
       Postprocessing::StateSummary schema;
-      schema.has_contact = true;
-      schema.contact_force.resize(term.n_obstacles());
+      schema.has_contact     = true;
+      schema.contact_columns = term.columns(term.empty_summary());
       statistics_header =
         statistics_columns<dim>(StepRecord(), schema).header();
     }

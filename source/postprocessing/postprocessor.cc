@@ -213,22 +213,10 @@ namespace InvertibleElasticity
       summary.min_J   = Utilities::MPI::min(min_J, solid.communicator);
       if (contact != nullptr)
         {
-          const auto c                  = contact->summary(u, t);
-          summary.has_contact           = true;
-          summary.contact_energy        = c.energy;
-          summary.min_gap               = c.min_gap;
-          summary.active_contacts       = c.active;
-          summary.barrier_stiffness     = c.kappa;
-          summary.clipped_line_searches = c.clipped;
-          summary.step_friction_work    = c.friction_work;
-          summary.friction_iterations   = c.friction_iterations;
-          for (const auto &f : c.force)
-            {
-              std::array<double, 3> force{{0., 0., 0.}};
-              for (unsigned int i = 0; i < dim; ++i)
-                force[i] = f[i];
-              summary.contact_force.push_back(force);
-            }
+          const auto c            = contact->summary(u, t);
+          summary.has_contact     = true;
+          summary.contact_energy  = c.energy;
+          summary.contact_columns = contact->columns(c);
         }
       latest = summary;
       return summary;

@@ -24,6 +24,10 @@ namespace InvertibleElasticity
     void
     add(const std::string &name, const unsigned int value);
 
+    /// The columns of @p other after these.
+    void
+    append(const Columns &other);
+
     /// The names, comma-separated.
     std::string
     header() const;

@@ -1,6 +1,7 @@
 #ifndef invertible_elasticity_contact_contact_model_h
 #define invertible_elasticity_contact_contact_model_h
 
+#include <invertible_elasticity/base/columns.h>
 #include <invertible_elasticity/contact/barrier_term.h>
 #include <invertible_elasticity/contact/contact_parameters.h>
 #include <invertible_elasticity/contact/contact_surface.h>
@@ -129,6 +130,20 @@ namespace InvertibleElasticity
       /// Collective.
       Summary
       summary(const VectorType &u, const double t) const;
+
+      /// A summary of no state (a force per obstacle): what the columns'
+      /// names are made of.
+      Summary
+      empty_summary() const;
+
+      /// The contact columns of statistics.csv from @p summary, by name:
+      /// contact_energy (J), min_gap (m), active_contacts, the force of
+      /// each obstacle on the body (contact_force_K_x, _y, _z; N),
+      /// barrier_stiffness (Pa), clipped_line_searches, friction_work (J)
+      /// and friction_iterations of the last step. A new contact column is
+      /// a line here.
+      Columns
+      columns(const Summary &summary) const;
 
       /**
        * The contact fields of the output at @p u and time @p t, in two

@@ -1,6 +1,8 @@
 #ifndef invertible_elasticity_postprocessing_state_summary_h
 #define invertible_elasticity_postprocessing_state_summary_h
 
+#include <invertible_elasticity/base/columns.h>
+
 #include <deal.II/lac/vector.h>
 
 #include <array>
@@ -30,21 +32,12 @@ namespace InvertibleElasticity
       unsigned int n_cells              = 0;
       double       min_J                = 0.;
       /// With contact: the barrier energy (part of the potential energy
-      /// of the balance), the smallest gap of a boundary node to an
-      /// obstacle, the nodes within the activation distance and each
-      /// obstacle's total force on the body (x, y, z; z = 0 in 2D).
-      bool                               has_contact     = false;
-      double                             contact_energy  = 0.;
-      double                             min_gap         = 0.;
-      unsigned int                       active_contacts = 0;
-      std::vector<std::array<double, 3>> contact_force;
-      /// The barrier stiffness (Pa), the line searches of the last step
-      /// that the feasible step clipped, its friction work (J) and its
-      /// friction iterations (lag updates).
-      double       barrier_stiffness     = 0.;
-      unsigned int clipped_line_searches = 0;
-      double       step_friction_work    = 0.;
-      unsigned int friction_iterations   = 0;
+      /// of the balance), and the contact part's own columns of
+      /// statistics.csv (Contact::ContactModel::columns(): what it
+      /// computes of the state, by name).
+      bool    has_contact    = false;
+      double  contact_energy = 0.;
+      Columns contact_columns;
     };
 
     /// "3 of 64 cells are inverted at their quadrature points and 5 at a
