@@ -4,6 +4,7 @@
 #include <invertible_elasticity/base/checkpoint_record.h>
 #include <invertible_elasticity/base/errors.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -15,28 +16,37 @@ namespace InvertibleElasticity
 {
   namespace
   {
-    /// A number of a header: the whole text, decimal, finite.
-    bool
-    parse_number(const std::string &text, double &value)
-    {
-      if (text.empty() || text.find_first_of("xXpP") != std::string::npos ||
-          std::isspace(static_cast<unsigned char>(text.front())))
-        return false;
-      char *end = nullptr;
-      errno     = 0;
-      value     = std::strtod(text.c_str(), &end);
-      return end == text.c_str() + text.size() && errno == 0 &&
-             std::isfinite(value);
-    }
-
-
-
     std::string
     shortened(const std::string &text)
     {
       return text.size() > 40 ? text.substr(0, 40) + "..." : text;
     }
   } // namespace
+
+
+
+  bool
+  CheckpointRecord::parse_number(const std::string &text, double &value)
+  {
+    if (text.empty() || text.find_first_of("xXpP") != std::string::npos ||
+        std::isspace(static_cast<unsigned char>(text.front())))
+      return false;
+    char *end = nullptr;
+    errno     = 0;
+    value     = std::strtod(text.c_str(), &end);
+    return end == text.c_str() + text.size() && errno == 0 &&
+           std::isfinite(value);
+  }
+
+
+
+  void
+  CheckpointRecord::expect_only(const std::vector<std::string> &keys) const
+  {
+    for (const auto &line : lines)
+      if (std::find(keys.begin(), keys.end(), line.first) == keys.end())
+        fail(line.first, "is not one this program writes");
+  }
 
 
 
@@ -172,14 +182,16 @@ namespace InvertibleElasticity
     std::istringstream  in(value);
     std::string         word;
     std::vector<double> result;
-    while (in >> word)
+    bool                valid = true;
+    // Every word a finite number, exactly n of them (a word left over is
+    // refused like a missing one).
+    while (valid && (in >> word))
       {
         double x = 0.;
-        if (result.size() == n || !parse_number(word, x))
-          break;
+        valid    = result.size() < n && parse_number(word, x);
         result.push_back(x);
       }
-    if (result.size() != n || (in >> word))
+    if (!valid || result.size() != n)
       fail(key,
            "is not " +
              (n == 1 ? std::string("a finite number") :

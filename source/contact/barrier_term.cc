@@ -58,10 +58,9 @@ namespace InvertibleElasticity
                                  Assembly::AssemblyOutput        &output) const
     {
       set.check_motions(state.time);
-      const VectorType                    &u       = *state.displacement;
-      bool                                 defined = true;
-      std::vector<types::global_dof_index> rows;
-      std::vector<double>                  values;
+      const VectorType       &u       = *state.displacement;
+      bool                    defined = true;
+      NodalContributions<dim> added(solid, request, output);
       for (const auto &node : surface.nodes())
         {
           const Point<dim> x = surface.position(node, u);
@@ -83,14 +82,8 @@ namespace InvertibleElasticity
               const DistanceValue<dim> gap = obstacle.gap(x, state.time);
               const double             b1  = barrier_derivative(s);
               if (request.residual)
-                for (unsigned int c = 0; c < dim; ++c)
-                  if (!request.apply_constraints ||
-                      !solid.zero_constraints.is_constrained(node.dofs[c]))
-                    {
-                      rows.push_back(node.dofs[c]);
-                      values.push_back(node.weight * kappa * b1 *
-                                       gap.gradient[c]);
-                    }
+                added.add_force(node,
+                                (node.weight * kappa * b1) * gap.gradient);
               if (request.tangent)
                 {
                   SymmetricTensor<2, dim> H =
@@ -105,25 +98,11 @@ namespace InvertibleElasticity
                   for (const auto &[lambda, v] : eigen)
                     if (lambda > 0.)
                       projected += lambda * symmetrize(outer_product(v, v));
-                  for (unsigned int a = 0; a < dim; ++a)
-                    for (unsigned int b = 0; b < dim; ++b)
-                      if (!solid.zero_constraints.is_constrained(
-                            node.dofs[a]) &&
-                          !solid.zero_constraints.is_constrained(node.dofs[b]))
-                        output.tangent->add(node.dofs[a],
-                                            node.dofs[b],
-                                            projected[a][b]);
+                  added.add_block(node, projected);
                 }
             }
         }
-      // Collective on every rank, also where nothing was added.
-      if (request.residual)
-        {
-          output.residual->add(rows, values);
-          output.residual->compress(VectorOperation::add);
-        }
-      if (request.tangent)
-        output.tangent->compress(VectorOperation::add);
+      added.finish();
       return defined;
     }
 

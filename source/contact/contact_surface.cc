@@ -7,6 +7,7 @@
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/fe/fe_values.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
 
 #include <algorithm>
 #include <cmath>
@@ -374,7 +375,68 @@ namespace InvertibleElasticity
 
 
 
+    template <int dim>
+    NodalContributions<dim>::NodalContributions(
+      const Solid::ElasticSolid<dim>  &solid,
+      const Assembly::AssemblyRequest &request,
+      Assembly::AssemblyOutput        &output)
+      : solid(solid)
+      , request(request)
+      , output(output)
+    {}
+
+
+
+    template <int dim>
+    void
+    NodalContributions<dim>::add_force(
+      const typename ContactSurface<dim>::Node &node,
+      const Tensor<1, dim>                     &force)
+    {
+      for (unsigned int c = 0; c < dim; ++c)
+        if (!request.apply_constraints ||
+            !solid.zero_constraints.is_constrained(node.dofs[c]))
+          {
+            rows.push_back(node.dofs[c]);
+            values.push_back(force[c]);
+          }
+    }
+
+
+
+    template <int dim>
+    void
+    NodalContributions<dim>::add_block(
+      const typename ContactSurface<dim>::Node &node,
+      const SymmetricTensor<2, dim>            &block)
+    {
+      for (unsigned int a = 0; a < dim; ++a)
+        for (unsigned int b = 0; b < dim; ++b)
+          if (!solid.zero_constraints.is_constrained(node.dofs[a]) &&
+              !solid.zero_constraints.is_constrained(node.dofs[b]))
+            output.tangent->add(node.dofs[a], node.dofs[b], block[a][b]);
+    }
+
+
+
+    template <int dim>
+    void
+    NodalContributions<dim>::finish()
+    {
+      if (request.residual)
+        {
+          output.residual->add(rows, values);
+          output.residual->compress(VectorOperation::add);
+        }
+      if (request.tangent)
+        output.tangent->compress(VectorOperation::add);
+    }
+
+
+
     template class ContactSurface<2>;
     template class ContactSurface<3>;
+    template class NodalContributions<2>;
+    template class NodalContributions<3>;
   } // namespace Contact
 } // namespace InvertibleElasticity

@@ -52,9 +52,8 @@ namespace InvertibleElasticity
                                   Assembly::AssemblyOutput        &output) const
     {
       set.check_motions(state.time);
-      const VectorType                    &u = *state.displacement;
-      std::vector<types::global_dof_index> rows;
-      std::vector<double>                  values;
+      const VectorType       &u = *state.displacement;
+      NodalContributions<dim> added(solid, request, output);
       // Lagged friction (begin_step()).
       for (unsigned int i = 0; i < surface.nodes().size(); ++i)
         for (unsigned int k = 0; k < obstacles.size(); ++k)
@@ -71,30 +70,11 @@ namespace InvertibleElasticity
             if (request.energy)
               local_energy += energy;
             if (request.residual)
-              for (unsigned int c = 0; c < dim; ++c)
-                if (!request.apply_constraints ||
-                    !solid.zero_constraints.is_constrained(node.dofs[c]))
-                  {
-                    rows.push_back(node.dofs[c]);
-                    values.push_back(force[c]);
-                  }
+              added.add_force(node, force);
             if (request.tangent)
-              for (unsigned int a = 0; a < dim; ++a)
-                for (unsigned int b = 0; b < dim; ++b)
-                  if (!solid.zero_constraints.is_constrained(node.dofs[a]) &&
-                      !solid.zero_constraints.is_constrained(node.dofs[b]))
-                    output.tangent->add(node.dofs[a],
-                                        node.dofs[b],
-                                        block[a][b]);
+              added.add_block(node, block);
           }
-      // Collective on every rank, also where nothing was added.
-      if (request.residual)
-        {
-          output.residual->add(rows, values);
-          output.residual->compress(VectorOperation::add);
-        }
-      if (request.tangent)
-        output.tangent->compress(VectorOperation::add);
+      added.finish();
       return true;
     }
 

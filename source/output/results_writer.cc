@@ -131,7 +131,8 @@ namespace InvertibleElasticity
     void
     ResultsWriter<dim>::restore(const Checkpoint &checkpoint)
     {
-      const CheckpointRecord    record = checkpoint.record("output");
+      const CheckpointRecord record = checkpoint.record("output");
+      record.expect_only({"fields", "field"});
       const std::vector<double> fields = record.numbers("fields", 2);
       if (fields[0] < 0. || fields[0] > numbers::invalid_unsigned_int ||
           fields[0] != std::floor(fields[0]))
@@ -144,11 +145,8 @@ namespace InvertibleElasticity
         {
           const auto space = line.find(' ');
           double     t     = 0.;
-          char      *end   = nullptr;
-          if (space != std::string::npos && space > 0)
-            t = std::strtod(line.c_str(), &end);
           if (space == std::string::npos || space + 1 == line.size() ||
-              end != line.c_str() + space || !std::isfinite(t))
+              !CheckpointRecord::parse_number(line.substr(0, space), t))
             record.fail("field", "'" + line.substr(0, 40) + "' is damaged");
           pvd_records.emplace_back(t, line.substr(space + 1));
         }

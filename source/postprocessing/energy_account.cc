@@ -45,6 +45,11 @@ namespace InvertibleElasticity
     void
     EnergyAccount::load(const CheckpointRecord &record)
     {
+      record.expect_only({"work",
+                          "dissipation",
+                          "friction_dissipation",
+                          "initial_total",
+                          "initial_momentum"});
       work                 = record.number("work");
       dissipation          = record.number("dissipation");
       friction_dissipation = record.number("friction_dissipation");

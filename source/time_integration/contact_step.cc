@@ -135,7 +135,9 @@ namespace InvertibleElasticity
     void
     ContactStep<dim>::restore(const Output::Checkpoint &checkpoint)
     {
-      const auto barrier = checkpoint.record("contact").numbers("barrier", 2);
+      const CheckpointRecord record = checkpoint.record("contact");
+      record.expect_only({"barrier"});
+      const auto barrier = record.numbers("barrier", 2);
       try
         {
           contact.barrier().restore_stiffness(barrier[0], barrier[1]);

@@ -339,6 +339,8 @@ namespace InvertibleElasticity
       // control's period from the start (or the checkpoint's time).
       const double t0 = control.time();
       dae.first_step  = control.step();
+      if (restarted)
+        reporter.announce_restart();
       if (!restart_line.empty())
         parts.pcout << restart_line << std::endl;
       if (!restarted)

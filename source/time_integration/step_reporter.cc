@@ -69,6 +69,14 @@ namespace InvertibleElasticity
       record.energy_balance_error =
         dynamic ? account.balance_error(potential(), record.kinetic_energy) :
                   0.;
+    }
+
+
+
+    template <int dim>
+    void
+    StepReporter<dim>::announce_restart() const
+    {
       parts.pcout << "restart at step " << record.step
                   << ", t = " << scientific(record.time) << std::endl;
     }

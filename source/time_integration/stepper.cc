@@ -500,6 +500,8 @@ namespace InvertibleElasticity
     void
     IncrementalStepper<dim>::run(VectorType &u, VectorType &v)
     {
+      if (restarted)
+        reporter->announce_restart();
       if (!restart_line.empty())
         parts.pcout << restart_line << std::endl;
       if (!restarted)

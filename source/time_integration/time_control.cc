@@ -27,8 +27,9 @@ namespace InvertibleElasticity
     std::string
     TimeControl::restore(const Output::Checkpoint &checkpoint)
     {
-      const CheckpointRecord record    = checkpoint.record("time");
-      const double           time_step = record.number("time_step");
+      const CheckpointRecord record = checkpoint.record("time");
+      record.expect_only({"time", "next_step", "time_step", "anchor"});
+      const double time_step = record.number("time_step");
       if (!(time_step > 0.))
         record.fail("time_step", "is not positive");
       n_steps = checkpoint.step;

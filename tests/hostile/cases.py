@@ -991,6 +991,14 @@ case("ck_header_nan_work", args=KILLED_ARGS, prm=CHECKPOINTED, pre_runs=[(["case
      ops=KILLED + [("header_edit", CK + "header.txt", "energy.work", "nan")],
      error=DAMAGED + r"'energy\.work' is not a finite number",
      doc="a NaN in the header (valid checksum)")
+case("ck_header_number_and_word", args=KILLED_ARGS, prm=CHECKPOINTED, pre_runs=[(["case.prm"], 0)],
+     ops=KILLED + [("header_edit", CK + "header.txt", "time.next_step", "0.25 junk")],
+     error=DAMAGED + r"'time\.next_step' is not a finite number \('0\.25 junk'\)",
+     doc="a number with a word left over (valid checksum) is refused, not read as the number")
+case("ck_header_unknown_entry", args=KILLED_ARGS, prm=CHECKPOINTED, pre_runs=[(["case.prm"], 0)],
+     ops=KILLED + [("header_edit", CK + "header.txt", "energy.work", "0\nenergy.bogus 1")],
+     error=DAMAGED + r"'energy\.bogus' is not one this program writes",
+     doc="an entry the energy account does not write (valid checksum) is refused by name")
 case("ck_header_duplicate_key", args=KILLED_ARGS, prm=CHECKPOINTED, pre_runs=[(["case.prm"], 0)],
      ops=KILLED + [("header_edit", CK + "header.txt", "scheme", "backward_euler\nscheme static")],
      error=DAMAGED + r"'scheme' is there twice", doc="a key twice (valid checksum)")

@@ -179,7 +179,11 @@ namespace
   {
     for (const auto &record : sample_checkpoint().records)
       {
-        const CheckpointRecord part = read.record(record.name());
+        const CheckpointRecord   part = read.record(record.name());
+        std::vector<std::string> keys;
+        for (const auto &entry : record.entries())
+          keys.push_back(entry.first);
+        part.expect_only(keys);
         for (const auto &[key, value] : record.entries())
           if (key == "field")
             part.all(key);
@@ -693,6 +697,33 @@ main(int argc, char **argv)
                                         "\nstep 17\nstage 17\n")));
     },
     "unknown entry 'stage'");
+  expect_refused(
+    "a number with a word left over in the header (checksum repaired)",
+    [&] {
+      write_file(header,
+                 with_checksum(with_line(read_file(header),
+                                         "time.next_step",
+                                         "time.next_step 0.25 more")));
+    },
+    "'time.next_step' is not a finite number");
+  expect_refused(
+    "three numbers and a fourth in the header (checksum repaired)",
+    [&] {
+      write_file(header,
+                 with_checksum(with_line(read_file(header),
+                                         "energy.initial_momentum",
+                                         "energy.initial_momentum 1 2 3 4")));
+    },
+    "'energy.initial_momentum' is not 3 finite numbers");
+  expect_refused(
+    "an entry of a record that its part does not write (checksum repaired)",
+    [&] {
+      write_file(header,
+                 with_checksum(replaced(read_file(header),
+                                        "\nenergy.work ",
+                                        "\nenergy.bogus 1\nenergy.work ")));
+    },
+    "'energy.bogus' is not one this program writes");
   expect_refused(
     "a record's entry twice in the header (checksum repaired)",
     [&] {

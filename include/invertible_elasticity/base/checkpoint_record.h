@@ -78,6 +78,16 @@ namespace InvertibleElasticity
     std::uint64_t
     count(const std::string &key) const;
 
+    /// Refuse (as fail()) an entry whose key is not one of @p keys: a part
+    /// reads its record whole.
+    void
+    expect_only(const std::vector<std::string> &keys) const;
+
+    /// A number as the records write them: the whole text, decimal (no
+    /// hexadecimal form), finite and in the range of a double.
+    static bool
+    parse_number(const std::string &text, double &value);
+
     /// Throw InputError: the entry @p key of this record is wrong,
     /// because @p what.
     [[noreturn]] void

@@ -1,9 +1,11 @@
 #ifndef invertible_elasticity_contact_contact_surface_h
 #define invertible_elasticity_contact_contact_surface_h
 
+#include <invertible_elasticity/assembly/assembler.h>
 #include <invertible_elasticity/base/vector_types.h>
 
 #include <deal.II/base/point.h>
+#include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/base/types.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/lac/trilinos_vector.h>
@@ -130,6 +132,43 @@ namespace InvertibleElasticity
       std::vector<Facet> facet_list;
       Point<dim>         box_centre;
       double             box_diagonal = 1.;
+    };
+
+    /**
+     * What a contact term adds at the contact points, gathered and handed
+     * to the assembler's output at once: the residual entries of each
+     * node's force (not at constrained DoFs where the request applies the
+     * constraints) and the tangent blocks (never at constrained rows or
+     * columns). finish() adds and compresses them: collective, on every
+     * rank, also where nothing was added.
+     */
+    template <int dim>
+    class NodalContributions
+    {
+    public:
+      NodalContributions(const Solid::ElasticSolid<dim>  &solid,
+                         const Assembly::AssemblyRequest &request,
+                         Assembly::AssemblyOutput        &output);
+
+      /// The residual's entries of @p force at @p node.
+      void
+      add_force(const typename ContactSurface<dim>::Node &node,
+                const Tensor<1, dim>                     &force);
+
+      /// The tangent block @p block at @p node.
+      void
+      add_block(const typename ContactSurface<dim>::Node &node,
+                const SymmetricTensor<2, dim>            &block);
+
+      void
+      finish();
+
+    private:
+      const Solid::ElasticSolid<dim>      &solid;
+      const Assembly::AssemblyRequest     &request;
+      Assembly::AssemblyOutput            &output;
+      std::vector<types::global_dof_index> rows;
+      std::vector<double>                  values;
     };
   } // namespace Contact
 } // namespace InvertibleElasticity

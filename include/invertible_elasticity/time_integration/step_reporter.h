@@ -32,12 +32,17 @@ namespace InvertibleElasticity
 
       /// A restart from @p restart, whose state is (@p u, @p v): its
       /// account (the record "energy"), step and time, the summary of its
-      /// state (what the final report sees if no step is left), and the
-      /// line "restart at step".
+      /// state (what the final report sees if no step is left). Prints
+      /// nothing: the results folder is checked after it.
       void
       restart(const Output::Checkpoint &restart,
               const VectorType         &u,
               const VectorType         &v);
+
+      /// The line "restart at step N, t = T", when the restarted run
+      /// starts.
+      void
+      announce_restart() const;
 
       /**
        * Report the state (@p u, @p v) of @p record (whose step, time, dt,
