@@ -109,12 +109,9 @@ namespace InvertibleElasticity
     typename ContactModel<dim>::Summary
     ContactModel<dim>::summary(const VectorType &u, const double t) const
     {
-      const auto barrier = barrier_term->summary(u, t);
-      Summary    result;
-      result.energy              = barrier.energy;
-      result.min_gap             = barrier.min_gap;
-      result.active              = barrier.active;
-      result.force               = barrier.force;
+      Summary result;
+      static_cast<typename BarrierTerm<dim>::Summary &>(result) =
+        barrier_term->summary(u, t);
       result.kappa               = barrier_term->stiffness();
       result.clipped             = clipped_searches;
       result.friction_work       = step_friction;

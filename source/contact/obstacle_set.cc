@@ -177,6 +177,8 @@ namespace InvertibleElasticity
                                   const double      t0,
                                   const double      t1) const
     {
+      check_motions(t0);
+      check_motions(t1);
       // The box of the contact points (all ranks), for the radius about
       // each obstacle's frame that its sweep's refinement weighs turns by.
       Point<dim> lower, upper;
@@ -204,15 +206,14 @@ namespace InvertibleElasticity
 
     template <int dim>
     std::string
-    ObstacleSet<dim>::core_crossing(const VectorType &u0,
-                                    const double      t0,
-                                    const VectorType &u1,
-                                    const double      t1) const
+    ObstacleSet<dim>::core_crossing(
+      const VectorType                      &u0,
+      const double                           t0,
+      const VectorType                      &u1,
+      const double                           t1,
+      const std::vector<ObstacleSweep<dim>> &sweeps) const
     {
-      check_motions(t0);
-      check_motions(t1);
-      const std::vector<ObstacleSweep<dim>> sweeps = step_sweeps(u0, t0, t1);
-      VectorType                            ghosted0, ghosted1;
+      VectorType ghosted0, ghosted1;
       solid.reinit_ghosted(ghosted0);
       solid.reinit_ghosted(ghosted1);
       ghosted0 = u0;
@@ -339,18 +340,16 @@ namespace InvertibleElasticity
 
     template <int dim>
     typename ObstacleSet<dim>::Carry
-    ObstacleSet<dim>::carry(const VectorType &u0,
-                            const VectorType &boundary,
-                            const double      t0,
-                            const double      t1,
-                            VectorType       &increment) const
+    ObstacleSet<dim>::carry(const VectorType                      &u0,
+                            const VectorType                      &boundary,
+                            const std::vector<ObstacleSweep<dim>> &sweeps,
+                            const double                           t0,
+                            const double                           t1,
+                            VectorType &increment) const
     {
-      check_motions(t0);
-      check_motions(t1);
-      increment                                    = 0.;
-      const std::vector<ObstacleSweep<dim>> sweeps = step_sweeps(u0, t0, t1);
-      unsigned int                          moved  = 0;
-      std::string                           why;
+      increment          = 0.;
+      unsigned int moved = 0;
+      std::string  why;
       for (const auto &node : surface.nodes())
         {
           const Point<dim>      x0 = surface.position(node, u0);

@@ -37,11 +37,12 @@ namespace InvertibleElasticity
       // body.
       account.add_work(contact.barrier().adapt_stiffness(state.u0, state.t0));
       contact.start_step();
+      sweeps = contact.obstacles().step_sweeps(state.u0, state.t0, state.t1);
       VectorType start(state.u0), carried;
       parts.solid.apply_boundary_values(state.t1, start);
       parts.solid.reinit_vector(carried);
-      const auto sweep =
-        contact.obstacles().carry(state.u0, start, state.t0, state.t1, carried);
+      const auto sweep = contact.obstacles().carry(
+        state.u0, start, sweeps, state.t0, state.t1, carried);
       if (sweep.moved > 0)
         {
           start += carried;
@@ -93,10 +94,8 @@ namespace InvertibleElasticity
       // between them: a step in which an obstacle's core passes through
       // the contact surface (between two nodes) is not one.
       TimerOutput::Scope scope(parts.timer, "contact: core crossing");
-      return contact.obstacles().core_crossing(state.u0,
-                                               state.t0,
-                                               state.u,
-                                               state.t1);
+      return contact.obstacles().core_crossing(
+        state.u0, state.t0, state.u, state.t1, sweeps);
     }
 
 

@@ -296,16 +296,9 @@ namespace InvertibleElasticity
 
     template <int dim>
     IdaStepper<dim>::IdaStepper(const SimulationParts<dim> &parts)
-      : parts(parts)
+      : Stepper<dim>(parts, 0, 0, true)
       , tangent(parts)
-      , reporter(std::make_unique<StepReporter<dim>>(parts, true))
-      , control(parts.time_integration, 0, 0)
     {}
-
-
-
-    template <int dim>
-    IdaStepper<dim>::~IdaStepper() = default;
 
 
 
@@ -315,9 +308,8 @@ namespace InvertibleElasticity
                              const VectorType         &u,
                              const VectorType         &v)
     {
-      restart_line = control.restore(checkpoint);
-      reporter->restart(checkpoint, u, v);
-      restarted = true;
+      this->restore_time(checkpoint);
+      this->restore_account(checkpoint, u, v);
     }
 
 
@@ -339,10 +331,7 @@ namespace InvertibleElasticity
       // control's period from the start (or the checkpoint's time).
       const double t0 = control.time();
       dae.first_step  = control.step();
-      if (restarted)
-        reporter.announce_restart();
-      if (!restart_line.empty())
-        parts.pcout << restart_line << std::endl;
+      this->announce_restart();
       if (!restarted)
         reporter.start(v);
       // A restart always starts from a consistent acceleration: IDA's

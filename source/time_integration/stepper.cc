@@ -452,29 +452,71 @@ namespace InvertibleElasticity
 
 
 
-    // ------------------------------ the step loop --------------------------
+    // ------------------------------ the steppers ---------------------------
 
     template <int dim>
-    IncrementalStepper<dim>::IncrementalStepper(
-      const SimulationParts<dim> &parts)
+    Stepper<dim>::Stepper(const SimulationParts<dim> &parts,
+                          const unsigned int          max_halvings,
+                          const unsigned int          growth_iterations,
+                          const bool                  dynamic)
       : parts(parts)
-      , tangent(parts)
-      , problem(parts, tangent)
-      , reporter(
-          std::make_unique<StepReporter<dim>>(parts,
-                                              parts.time_integration.dynamic()))
-      , control(parts.time_integration,
-                parts.nonlinear.max_step_halvings,
-                parts.nonlinear.step_growth_iterations)
+      , reporter(std::make_unique<StepReporter<dim>>(parts, dynamic))
+      , control(parts.time_integration, max_halvings, growth_iterations)
+    {}
+
+
+
+    template <int dim>
+    Stepper<dim>::~Stepper() = default;
+
+
+
+    template <int dim>
+    void
+    Stepper<dim>::restore_time(const Output::Checkpoint &checkpoint)
     {
-      if (parts.contact != nullptr)
-        hooks.push_back(std::make_unique<ContactStep<dim>>(parts));
+      restart_line = control.restore(checkpoint);
+      restarted    = true;
     }
 
 
 
     template <int dim>
-    IncrementalStepper<dim>::~IncrementalStepper() = default;
+    void
+    Stepper<dim>::restore_account(const Output::Checkpoint &checkpoint,
+                                  const VectorType         &u,
+                                  const VectorType         &v)
+    {
+      reporter->restart(checkpoint, u, v);
+    }
+
+
+
+    template <int dim>
+    void
+    Stepper<dim>::announce_restart() const
+    {
+      if (restarted)
+        reporter->announce_restart();
+      if (!restart_line.empty())
+        parts.pcout << restart_line << std::endl;
+    }
+
+
+
+    template <int dim>
+    IncrementalStepper<dim>::IncrementalStepper(
+      const SimulationParts<dim> &parts)
+      : Stepper<dim>(parts,
+                     parts.nonlinear.max_step_halvings,
+                     parts.nonlinear.step_growth_iterations,
+                     parts.time_integration.dynamic())
+      , tangent(parts)
+      , problem(parts, tangent)
+    {
+      if (parts.contact != nullptr)
+        hooks.push_back(std::make_unique<ContactStep<dim>>(parts));
+    }
 
 
 
@@ -484,14 +526,13 @@ namespace InvertibleElasticity
                                      const VectorType         &u,
                                      const VectorType         &v)
     {
-      restart_line = control.restore(checkpoint);
+      this->restore_time(checkpoint);
       for (const auto &hook : hooks)
         hook->restore(checkpoint);
-      reporter->restart(checkpoint, u, v);
+      this->restore_account(checkpoint, u, v);
       // The checkpoint's state, as the final report sees it if no step is
       // left (a finished run restarted with the same End time).
       problem.set_step(control.time(), 0., nullptr, nullptr);
-      restarted = true;
     }
 
 
@@ -500,10 +541,7 @@ namespace InvertibleElasticity
     void
     IncrementalStepper<dim>::run(VectorType &u, VectorType &v)
     {
-      if (restarted)
-        reporter->announce_restart();
-      if (!restart_line.empty())
-        parts.pcout << restart_line << std::endl;
+      this->announce_restart();
       if (!restarted)
         {
           start(u, v);
@@ -800,6 +838,8 @@ namespace InvertibleElasticity
     INSTANTIATE(2)
     INSTANTIATE(3)
 #undef INSTANTIATE
+    template class Stepper<2>;
+    template class Stepper<3>;
     template class TangentSystem<2>;
     template class TangentSystem<3>;
     template class IncrementalProblem<2>;

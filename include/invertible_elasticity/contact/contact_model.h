@@ -110,15 +110,11 @@ namespace InvertibleElasticity
         step_friction = work;
       }
 
-      /// What the output reports of a state.
-      struct Summary
+      /// What the output reports of a state: the barrier's numbers
+      /// (BarrierTerm::Summary: energy, smallest gap, active points, each
+      /// obstacle's force) and the step's.
+      struct Summary : BarrierTerm<dim>::Summary
       {
-        double       energy  = 0.;
-        double       min_gap = std::numeric_limits<double>::infinity();
-        unsigned int active  = 0;
-        /// The barrier's force of each obstacle on the body (N; normal
-        /// to the obstacle, friction not included).
-        std::vector<Tensor<1, dim>> force;
         /// kappa (Pa), the line searches clipped by the feasible step in
         /// the last step, its friction work (J) and friction iterations.
         double       kappa               = 0.;

@@ -63,6 +63,14 @@ namespace InvertibleElasticity
                     const VectorType &d,
                     const double      t) const;
 
+      /// The sweeps of the obstacles over the step [@p t0, @p t1] (their
+      /// motions checked at both ends), refined for the contact points' box
+      /// at @p u0, every placement checked (check_placement()): what
+      /// carry() and core_crossing() of the step share, computed once.
+      /// Collective.
+      std::vector<ObstacleSweep<dim>>
+      step_sweeps(const VectorType &u0, const double t0, const double t1) const;
+
       /// What carry() found: the number of contact points it moved (all
       /// ranks), and why the step cannot be made (empty where it can): a
       /// point the obstacles' sweep cannot keep clear.
@@ -94,17 +102,16 @@ namespace InvertibleElasticity
        * A point that cannot be kept clear (fixed by a Dirichlet boundary
        * in the obstacle's way, squeezed between two obstacles, or a
        * motion too fast for 10^5 sub-steps) makes the step infeasible:
-       * Carry::infeasible says which, the same on every rank. Throws
-       * InputError, naming the entry, where an obstacle's placement within
-       * the step is too large for its gaps to be resolved
-       * (check_placement()). Collective.
+       * Carry::infeasible says which, the same on every rank. @p sweeps
+       * are step_sweeps() of (@p u0, @p t0, @p t1). Collective.
        */
       Carry
-      carry(const VectorType &u0,
-            const VectorType &boundary,
-            const double      t0,
-            const double      t1,
-            VectorType       &increment) const;
+      carry(const VectorType                      &u0,
+            const VectorType                      &boundary,
+            const std::vector<ObstacleSweep<dim>> &sweeps,
+            const double                           t0,
+            const double                           t1,
+            VectorType                            &increment) const;
 
       /**
        * The obstacles' cores against the contact surface over the step
@@ -120,13 +127,15 @@ namespace InvertibleElasticity
        * sub-intervals). Returns, the same on every rank, empty where no
        * core point meets one, else which obstacle, where and when first
        * (the stepper then halves the step and, where that does not help,
-       * fails the run as infeasible). Collective.
+       * fails the run as infeasible). @p sweeps are step_sweeps() of
+       * (@p u0, @p t0, @p t1). Collective.
        */
       std::string
-      core_crossing(const VectorType &u0,
-                    const double      t0,
-                    const VectorType &u1,
-                    const double      t1) const;
+      core_crossing(const VectorType                      &u0,
+                    const double                           t0,
+                    const VectorType                      &u1,
+                    const double                           t1,
+                    const std::vector<ObstacleSweep<dim>> &sweeps) const;
 
       /// Throws InputError, on every rank, naming the obstacle and the
       /// point, where a node of the mesh (any node: an obstacle may
@@ -155,11 +164,6 @@ namespace InvertibleElasticity
       surfaces(const double t) const;
 
     private:
-      /// The sweeps of the obstacles over [@p t0, @p t1], refined for the
-      /// contact points' box at @p u0, every placement checked.
-      std::vector<ObstacleSweep<dim>>
-      step_sweeps(const VectorType &u0, const double t0, const double t1) const;
-
       /// One contact point's sweep (carry()): from @p x0, its Dirichlet
       /// components moving by @p own, the others (@p free) pushed.
       bool

@@ -55,6 +55,9 @@ namespace InvertibleElasticity
     private:
       const SimulationParts<dim> &parts;
       Contact::ContactModel<dim> &contact;
+      /// The obstacles' sweeps of the step being tried (begin_step()),
+      /// which carry and the core crossing share.
+      std::vector<Contact::ObstacleSweep<dim>> sweeps;
     };
   } // namespace TimeIntegration
 } // namespace InvertibleElasticity

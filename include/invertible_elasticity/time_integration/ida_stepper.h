@@ -25,7 +25,6 @@ namespace InvertibleElasticity
     {
     public:
       explicit IdaStepper(const SimulationParts<dim> &parts);
-      ~IdaStepper() override;
 
       /// The time control's record (IDA goes on from the checkpoint's
       /// time with a consistent acceleration and its last internal step)
@@ -41,13 +40,12 @@ namespace InvertibleElasticity
       run(VectorType &u, VectorType &v) override;
 
     private:
-      const SimulationParts<dim>        &parts;
-      TangentSystem<dim>                 tangent;
-      std::unique_ptr<StepReporter<dim>> reporter;
+      using Stepper<dim>::parts;
+      using Stepper<dim>::reporter;
       /// The report period, and IDA's axis record in checkpoints.
-      TimeControl control;
-      bool        restarted = false;
-      std::string restart_line;
+      using Stepper<dim>::control;
+      using Stepper<dim>::restarted;
+      TangentSystem<dim> tangent;
     };
   } // namespace TimeIntegration
 } // namespace InvertibleElasticity

@@ -224,7 +224,14 @@ namespace InvertibleElasticity
     class Stepper
     {
     public:
-      virtual ~Stepper() = default;
+      /// A stepper with the time control of @p parts' time axis
+      /// (@p max_halvings, @p growth_iterations: TimeControl) and a
+      /// reporter (@p dynamic: the scheme has a velocity).
+      Stepper(const SimulationParts<dim> &parts,
+              const unsigned int          max_halvings,
+              const unsigned int          growth_iterations,
+              const bool                  dynamic);
+      virtual ~Stepper();
 
       /// The vector a checkpoint stores besides u and v (the acceleration
       /// of a second-order scheme), laid out, or null; a restart reads it
@@ -251,6 +258,33 @@ namespace InvertibleElasticity
       /// t = 0, or from the state restore() read.
       virtual void
       run(VectorType &u, VectorType &v) = 0;
+
+    protected:
+      /// The time control's record of @p checkpoint (first: a checkpoint
+      /// after End time is refused before anything else is read).
+      void
+      restore_time(const Output::Checkpoint &checkpoint);
+
+      /// The reporter's record of @p checkpoint, whose state is (@p u,
+      /// @p v); after the parts that the state's summary sees (contact's
+      /// barrier stiffness).
+      void
+      restore_account(const Output::Checkpoint &checkpoint,
+                      const VectorType         &u,
+                      const VectorType         &v);
+
+      /// At the start of run(): the lines of a restart ("restart at step",
+      /// and the time control's about a changed Time step).
+      void
+      announce_restart() const;
+
+      const SimulationParts<dim>        &parts;
+      std::unique_ptr<StepReporter<dim>> reporter;
+      TimeControl                        control;
+      /// Whether restore() read a checkpoint, and the time control's line
+      /// about it (a changed Time step).
+      bool        restarted = false;
+      std::string restart_line;
     };
 
     /// The stepper of the scheme of @p parts' time integration section.
@@ -273,7 +307,6 @@ namespace InvertibleElasticity
     {
     public:
       IncrementalStepper(const SimulationParts<dim> &parts);
-      ~IncrementalStepper() override;
 
       /// The time control's record, the energy account's and each step
       /// hook's.
@@ -317,9 +350,9 @@ namespace InvertibleElasticity
                 VectorType       &a,
                 VectorType       &w) const;
 
-      const SimulationParts<dim> &parts;
-      TangentSystem<dim>          tangent;
-      IncrementalProblem<dim>     problem;
+      using Stepper<dim>::parts;
+      TangentSystem<dim>      tangent;
+      IncrementalProblem<dim> problem;
       /// The converged state at the start of the current step.
       VectorType u_n, v_n;
 
@@ -366,12 +399,10 @@ namespace InvertibleElasticity
       /// The parts that act around each step, in the order they act
       /// (StepHook): contact's, where there is contact.
       std::vector<std::unique_ptr<StepHook>> hooks;
-      std::unique_ptr<StepReporter<dim>>     reporter;
-      TimeControl                            control;
-      /// Whether restore() read a checkpoint, and the time control's line
-      /// about it (a changed Time step).
-      bool        restarted = false;
-      std::string restart_line;
+
+      using Stepper<dim>::reporter;
+      using Stepper<dim>::control;
+      using Stepper<dim>::restarted;
     };
 
     /**
