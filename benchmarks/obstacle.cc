@@ -1,11 +1,11 @@
 // ns per signed distance of an obstacle's shape (source/contact/
-// obstacle.cc), value only (every contact point, every energy evaluation)
+// shapes/), value only (every contact point, every energy evaluation)
 // and with derivatives (the points within d_hat), on 1024 points cycled
 // through: near the surface (within 5 cm, where the barrier acts) and far
 // from it (0.5 to 2 m away, the rest of a body's boundary). The gear of
 // Fig. 10 (12 teeth, R 0.6 m, A 0.04 m) has no closed form: its nearest
 // point is searched (doc/benchmarks.md, "Contact").
-#include <invertible_elasticity/contact/obstacle.h>
+#include <invertible_elasticity/contact/shape.h>
 
 #include <benchmark/benchmark.h>
 #include <cmath>
@@ -17,15 +17,18 @@ using namespace InvertibleElasticity::Contact;
 
 namespace
 {
-  ShapeSizes<3>
+  /// The sizes every shape here takes what it uses from (the torus's tube
+  /// of radius 0.6 about the circle of radius 1.2: its inner surface is
+  /// the circle of radius 0.6).
+  ShapeSizes
   fig10_sizes()
   {
-    ShapeSizes<3> s;
-    s.radius       = 0.6;
-    s.tooth_height = 0.04;
-    s.teeth        = 12;
-    s.half_length  = 1.5;
-    s.major_radius = 0.6;
+    ShapeSizes s;
+    s.set("Radius", 0.6);
+    s.set("Tooth height", 0.04);
+    s.set("Teeth", 12.);
+    s.set("Half length", 1.5);
+    s.set("Major radius", 1.2);
     return s;
   }
 
@@ -50,32 +53,32 @@ namespace
 
   void
   distance(benchmark::State &state,
-           const Shape       shape,
+           const char       *shape,
            const bool        near,
            const bool        derivatives)
   {
-    const ShapeDistance<3> phi(shape, fig10_sizes());
-    const auto             y = near ? points(0., 0.05) : points(0.5, 2.);
-    unsigned int           n = 0;
+    const auto   phi = ShapeRegistry::create<3>(shape, fig10_sizes());
+    const auto   y   = near ? points(0., 0.05) : points(0.5, 2.);
+    unsigned int n   = 0;
     for (auto _ : state)
       {
         if (derivatives)
           {
-            auto v = phi.evaluate(y[n++ & 1023]);
+            auto v = phi->evaluate(y[n++ & 1023]);
             benchmark::DoNotOptimize(v);
           }
         else
           {
-            double v = phi.value(y[n++ & 1023]);
+            double v = phi->value(y[n++ & 1023]);
             benchmark::DoNotOptimize(v);
           }
       }
   }
 } // namespace
 
-BENCHMARK_CAPTURE(distance, sphere_near_value, Shape::sphere, true, false);
-BENCHMARK_CAPTURE(distance, torus_near_value, Shape::torus, true, false);
-BENCHMARK_CAPTURE(distance, gear_near_value, Shape::gear, true, false);
-BENCHMARK_CAPTURE(distance, gear_far_value, Shape::gear, false, false);
-BENCHMARK_CAPTURE(distance, sphere_near_derivatives, Shape::sphere, true, true);
-BENCHMARK_CAPTURE(distance, gear_near_derivatives, Shape::gear, true, true);
+BENCHMARK_CAPTURE(distance, sphere_near_value, "sphere", true, false);
+BENCHMARK_CAPTURE(distance, torus_near_value, "torus", true, false);
+BENCHMARK_CAPTURE(distance, gear_near_value, "gear", true, false);
+BENCHMARK_CAPTURE(distance, gear_far_value, "gear", false, false);
+BENCHMARK_CAPTURE(distance, sphere_near_derivatives, "sphere", true, true);
+BENCHMARK_CAPTURE(distance, gear_near_derivatives, "gear", true, true);

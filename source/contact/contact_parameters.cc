@@ -15,63 +15,6 @@ namespace InvertibleElasticity
 {
   namespace Contact
   {
-    namespace
-    {
-      /// The size entries of an obstacle and their declared defaults.
-      const std::vector<std::pair<std::string, std::string>> &
-      size_entry_defaults()
-      {
-        static const std::vector<std::pair<std::string, std::string>> table{
-          {"Radius", "1"},
-          {"Inner radius", "0"},
-          {"Major radius", "2"},
-          {"Half length", "1"},
-          {"Teeth", "12"},
-          {"Tooth height", "0.1"},
-          {"Half sizes", "1, 1, 1"}};
-        return table;
-      }
-
-      /// The size entries @p shape uses in @p dim dimensions.
-      std::vector<std::string>
-      shape_size_entries(const Shape shape, const unsigned int dim)
-      {
-        switch (shape)
-          {
-            case Shape::half_space:
-              return {};
-            case Shape::sphere:
-              return {"Radius"};
-            case Shape::box:
-              return {"Half sizes"};
-            case Shape::cylinder:
-            case Shape::capsule:
-              return {"Radius", "Half length"};
-            case Shape::pipe:
-              return {"Radius", "Inner radius", "Half length"};
-            case Shape::torus:
-              return {"Radius", "Major radius"};
-            case Shape::gear:
-              if (dim == 2)
-                return {"Radius", "Tooth height", "Teeth"};
-              return {"Radius", "Tooth height", "Teeth", "Half length"};
-          }
-        return {};
-      }
-
-      /// The declared default of the size entry @p entry.
-      std::string
-      size_default(const std::string &entry)
-      {
-        for (const auto &[name, value] : size_entry_defaults())
-          if (name == entry)
-            return value;
-        return "";
-      }
-    } // namespace
-
-
-
     void
     ContactParameters::declare_parameters(ParameterHandler &prm)
     {
@@ -161,48 +104,24 @@ namespace InvertibleElasticity
           prm.declare_entry(
             "Shape",
             "half-space",
-            Patterns::Selection(
-              "half-space|sphere|box|cylinder|pipe|capsule|torus|gear"),
+            Patterns::Selection(ShapeRegistry::selection_pattern()),
             "In the obstacle's frame, whose z axis (y in 2D) is the "
-            "shape's axis: half-space z < 0; sphere |p| < Radius; box "
-            "|p_i| < Half sizes_i; cylinder rho < Radius, |z| < Half "
-            "length; pipe (a wall) Inner radius < rho < Radius, |z| < Half "
-            "length; capsule: within Radius of the axis segment |z| < Half "
-            "length; torus: within Radius of the circle rho = Major radius "
-            "in z = 0; gear: the disc rho < Radius + Tooth height cos(Teeth "
-            "a), a the polar angle, extruded to |z| < Half length. In 2D the "
-            "section through the axis (a disc, a rectangle, two walls, two "
-            "discs), except the gear: its profile in the plane.");
+            "shape's axis, where rho is the distance from it: " +
+              ShapeRegistry::documentation() +
+              " In 2D the section through the axis (a disc, a rectangle, "
+              "two walls, two discs), except the gear: its profile in the "
+              "plane. Each shape uses its own size entries; setting one it "
+              "does not use is an error.");
           prm.declare_entry("Side",
                             "outside",
                             Patterns::Selection("outside|inside"),
                             "Where the body is: outside of the shape, or "
                             "inside it (a body in a spherical shell).");
-          prm.declare_entry("Radius",
-                            size_default("Radius"),
-                            Patterns::Double(0),
-                            "(m)");
-          prm.declare_entry("Inner radius",
-                            size_default("Inner radius"),
-                            Patterns::Double(0),
-                            "pipe (m)");
-          prm.declare_entry("Major radius",
-                            size_default("Major radius"),
-                            Patterns::Double(0),
-                            "torus (m)");
-          prm.declare_entry("Half length",
-                            size_default("Half length"),
-                            Patterns::Double(0),
-                            "cylinder, pipe, capsule, gear in 3D (m)");
-          prm.declare_entry("Teeth",
-                            size_default("Teeth"),
-                            Patterns::Integer(1, 1000),
-                            "gear: the number of teeth");
-          prm.declare_entry("Tooth height",
-                            size_default("Tooth height"),
-                            Patterns::Double(0),
-                            "gear: the amplitude of the radius (m), below "
-                            "Radius");
+          for (const SizeEntry &size : ShapeRegistry::all_size_entries())
+            prm.declare_entry(size.name,
+                              size.default_value,
+                              *size.pattern,
+                              size.documentation);
           prm.declare_entry("Axis",
                             "0, 0, 1",
                             Patterns::List(Patterns::Double(), 2, 3),
@@ -211,11 +130,6 @@ namespace InvertibleElasticity
                             "(dim values; the default stands for 0, 1 in "
                             "2D): 1, 0, 0 lays a cylinder along x. The "
                             "motion turns the frame from there.");
-          prm.declare_entry("Half sizes",
-                            size_default("Half sizes"),
-                            Patterns::List(Patterns::Double(0), 2, 3),
-                            "box (m; dim values; the default stands for "
-                            "1, 1 in 2D)");
           prm.declare_entry("Centre",
                             "0; 0; 0",
                             Patterns::Anything(),
@@ -345,45 +259,48 @@ namespace InvertibleElasticity
           const std::string name = "Contact/Obstacle " + std::to_string(k);
           prm.enter_subsection("Obstacle " + std::to_string(k));
           ObstacleParameters o;
-          o.shape        = parse_shape(prm.get("Shape"), name + "/Shape");
-          o.body_inside  = (prm.get("Side") == "inside");
-          o.radius       = prm.get_double("Radius");
-          o.inner_radius = prm.get_double("Inner radius");
-          o.major_radius = prm.get_double("Major radius");
-          o.half_length  = prm.get_double("Half length");
-          o.half_sizes   = parse_list(prm.get("Half sizes"));
-          // The declared default names three values; in 2D it stands for
-          // two.
-          if (dim == 2 && o.half_sizes.size() == 3 &&
-              prm.get("Half sizes") == "1, 1, 1")
-            {
-              o.half_sizes.resize(2);
-              resolved_defaults[name + "/Half sizes"] = "1, 1";
-            }
-          if (o.half_sizes.size() != dim)
-            throw InputError(name + "/Half sizes: needs " +
-                             std::to_string(dim) + " values.");
-          o.teeth        = prm.get_integer("Teeth");
-          o.tooth_height = prm.get_double("Tooth height");
-          // A size the shape does not use, set in the file (its text not
-          // the declared default), is a mistake: refused, naming it.
+          o.shape           = prm.get("Shape");
+          const auto shapes = ShapeRegistry::entries();
+          if (std::none_of(shapes.begin(), shapes.end(), [&](const auto &e) {
+                return e.name == o.shape;
+              }))
+            throw InputError(name + "/Shape: unknown shape '" + o.shape +
+                             "' (" + ShapeRegistry::name_list() + ").");
+          o.body_inside = (prm.get("Side") == "inside");
+          // The shape's own sizes; one it does not use, set in the file
+          // (its text not the declared default), is a mistake: refused,
+          // naming it.
           {
             const std::vector<std::string> used =
-              shape_size_entries(o.shape, dim);
-            for (const auto &[entry, fallback] : size_entry_defaults())
-              if (std::find(used.begin(), used.end(), entry) == used.end() &&
-                  prm.get(entry) != fallback)
-                {
-                  std::string list;
-                  for (const std::string &u : used)
-                    list += (list.empty() ? "" : ", ") + u;
-                  throw InputError(
-                    name + "/" + entry + ": a " + shape_name(o.shape) +
-                    (dim == 2 ? " in 2D" : "") + " does not use it (" +
-                    (list.empty() ? std::string("it has no sizes") :
-                                    "its sizes: " + list) +
-                    "); remove the entry or choose the Shape that has it.");
-                }
+              ShapeRegistry::size_entries(o.shape, dim);
+            for (const SizeEntry &size : ShapeRegistry::all_size_entries())
+              {
+                const std::string text = prm.get(size.name);
+                // A declared default that stands for another value in 2D
+                // (compared by what it means on a restart, used or not).
+                const bool resolved = dim == 2 && text == size.default_value &&
+                                      size.default_2d != size.default_value;
+                if (resolved)
+                  resolved_defaults[name + "/" + size.name] = size.default_2d;
+                if (std::find(used.begin(), used.end(), size.name) !=
+                    used.end())
+                  {
+                    o.sizes[size.name] =
+                      parse_list(resolved ? size.default_2d : text);
+                    continue;
+                  }
+                if (text == size.default_value)
+                  continue;
+                std::string list;
+                for (const std::string &u : used)
+                  list += (list.empty() ? "" : ", ") + u;
+                throw InputError(
+                  name + "/" + size.name + ": a " + o.shape +
+                  (dim == 2 ? " in 2D" : "") + " does not use it (" +
+                  (list.empty() ? std::string("it has no sizes") :
+                                  "its sizes: " + list) +
+                  "); remove the entry or choose the Shape that has it.");
+              }
           }
           o.shape_axis = parse_list(prm.get("Axis"));
           if (dim == 2 && prm.get("Axis") == "0, 0, 1")
@@ -443,17 +360,11 @@ namespace InvertibleElasticity
         {
           const ObstacleParameters &o = obstacles[k];
           const std::string name = "Contact/Obstacle " + std::to_string(k + 1);
-          ShapeSizes<dim>   sizes;
-          sizes.radius       = o.radius;
-          sizes.inner_radius = o.inner_radius;
-          sizes.major_radius = o.major_radius;
-          sizes.half_length  = o.half_length;
-          sizes.teeth        = o.teeth;
-          sizes.tooth_height = o.tooth_height;
-          for (unsigned int i = 0; i < dim; ++i)
-            sizes.half_sizes[i] = o.half_sizes[i];
-          ShapeDistance<dim> shape(o.shape, sizes);
-          shape.check(name);
+          ShapeSizes        sizes(name);
+          for (const auto &[entry, values] : o.sizes)
+            sizes.set(entry, values);
+          const std::shared_ptr<const Shape<dim>> shape =
+            ShapeRegistry::create<dim>(o.shape, sizes);
           std::shared_ptr<FunctionParser<1>> centre =
             compile(o.centre, dim, name + "/Centre");
           std::shared_ptr<FunctionParser<1>> angle =

@@ -1,5 +1,6 @@
-// The contact geometry of issue 19 (source/contact/obstacle.cc): the
-// obstacles' signed distances, the IPC barrier and the feasible step.
+// The contact geometry of issue 19 (source/contact/obstacle.cc and the
+// shapes of source/contact/shapes/): the obstacles' signed distances, the IPC
+// barrier and the feasible step.
 //
 // 1. Every shape in 2D and 3D at random points away from its singular sets:
 //    the gradient and Hessian against central differences of the value and
@@ -22,8 +23,11 @@
 //    segment and tight; a capsule of zero length agrees with the sphere's
 //    closed form; a long step through a thin box stops before it although
 //    both ends of the segment are outside.
-// 5. Shape names both ways; an unknown shape and sizes that make no shape
-//    are refused naming the entry.
+// 5. The registry (every check here runs over every registered shape):
+//    each shape made from its own declared size entries alone, at their
+//    defaults (a shape reading a size it does not declare fails); an
+//    unknown shape and sizes that make no shape are refused naming the
+//    entry.
 // 6. The surfaces drawn for the output, of a moved and turned obstacle:
 //    every point on the surface (gap 0), every index valid.
 // 7. The sweep of a moving obstacle over a step (continuous collision):
@@ -52,6 +56,9 @@
 #include <invertible_elasticity/base/errors.h>
 #include <invertible_elasticity/contact/ccd.h>
 #include <invertible_elasticity/contact/obstacle.h>
+#include <invertible_elasticity/contact/shape.h>
+
+#include <deal.II/base/utilities.h>
 
 #include <cmath>
 #include <functional>
@@ -75,37 +82,50 @@ namespace
     return a + (b - a) * random_numbers.uniform();
   }
 
+  /// The sizes of the tests' shapes (each takes those it uses).
   template <int dim>
-  ShapeSizes<dim>
+  ShapeSizes
   sizes()
   {
-    ShapeSizes<dim> s;
-    s.radius       = 0.7;
-    s.inner_radius = 0.4;
-    s.major_radius = 1.1;
-    s.half_length  = 0.9;
+    ShapeSizes s("Contact/Obstacle 1");
+    s.set("Radius", 0.7);
+    s.set("Inner radius", 0.4);
+    s.set("Major radius", 1.1);
+    s.set("Half length", 0.9);
+    std::vector<double> half_sizes;
     for (unsigned int i = 0; i < dim; ++i)
-      s.half_sizes[i] = 0.5 + 0.2 * i;
-    s.teeth        = 8;
-    s.tooth_height = 0.1;
+      half_sizes.push_back(0.5 + 0.2 * i);
+    s.set("Half sizes", half_sizes);
+    s.set("Teeth", 8.);
+    s.set("Tooth height", 0.1);
     return s;
   }
 
-  const std::vector<Shape> shapes{Shape::half_space,
-                                  Shape::sphere,
-                                  Shape::box,
-                                  Shape::cylinder,
-                                  Shape::pipe,
-                                  Shape::capsule,
-                                  Shape::torus,
-                                  Shape::gear};
+  /// Every registered shape: a new one is held to every check here.
+  std::vector<std::string>
+  registered_shapes()
+  {
+    std::vector<std::string> names;
+    for (const auto &entry : ShapeRegistry::entries())
+      names.push_back(entry.name);
+    return names;
+  }
+
+  const std::vector<std::string> shapes = registered_shapes();
+
+  template <int dim>
+  std::shared_ptr<const Shape<dim>>
+  make(const std::string &name, const ShapeSizes &s = sizes<dim>())
+  {
+    return ShapeRegistry::create<dim>(name, s);
+  }
 
   /// Whether a point is near a set where the distance is not twice
   /// differentiable (medial surfaces, axis, edges' normal cones are fine):
   /// such points are skipped by the derivative checks.
   template <int dim>
   bool
-  near_singular(const ShapeDistance<dim> &phi, const Point<dim> &y)
+  near_singular(const Shape<dim> &phi, const Point<dim> &y)
   {
     // Differences of the gradient over a small ball: a jump means a kink
     // (a medial surface) within it.
@@ -128,10 +148,10 @@ namespace
   {
     auto &out = Testing::output();
     out << "1. Shapes in " << dim << "D" << std::endl;
-    for (const Shape shape : shapes)
+    for (const std::string &shape : shapes)
       {
-        const ShapeDistance<dim> phi(shape, sizes<dim>());
-        phi.check("test");
+        const auto        made = make<dim>(shape);
+        const Shape<dim> &phi  = *made;
         double gradient_error = 0., hessian_error = 0., unit_error = 0.,
                projection_error = 0., lipschitz = 0.;
         unsigned int inside = 0, checked = 0;
@@ -181,13 +201,13 @@ namespace
         // Points known to be inside: the frame's origin for the solids
         // (not the pipe and the torus, whose solid is off the axis).
         Point<dim> centre;
-        if (shape == Shape::pipe || shape == Shape::torus)
-          centre[0] = (shape == Shape::pipe ? 0.55 : 1.1);
-        if (shape == Shape::half_space)
+        if (shape == "pipe" || shape == "torus")
+          centre[0] = (shape == "pipe" ? 0.55 : 1.1);
+        if (shape == "half-space")
           centre[dim - 1] = -0.5;
         inside_negative = inside_negative && phi.value(centre) < 0.;
-        out << "  " << shape_name(shape) << ": " << checked
-            << " points checked (" << inside << " inside)"
+        out << "  " << shape << ": " << checked << " points checked (" << inside
+            << " inside)"
             << ", gradient error < 1e-7: "
             << (gradient_error < 1e-7 ? "yes" : "no")
             << ", Hessian error < 1e-5: "
@@ -200,9 +220,9 @@ namespace
             << std::endl;
         if (gradient_error >= 1e-7 || hessian_error >= 1e-5 ||
             unit_error >= 1e-12 || projection_error >= 1e-12)
-          std::cout << shape_name(shape) << " " << dim << "D: errors "
-                    << gradient_error << " " << hessian_error << " "
-                    << unit_error << " " << projection_error << std::endl;
+          std::cout << shape << " " << dim << "D: errors " << gradient_error
+                    << " " << hessian_error << " " << unit_error << " "
+                    << projection_error << std::endl;
       }
   }
 
@@ -215,12 +235,13 @@ namespace
   void
   check_gear_nearest()
   {
-    auto                  &out = Testing::output();
-    const ShapeSizes<2>    s   = sizes<2>();
-    const ShapeDistance<2> phi(Shape::gear, s);
-    const double           R = s.radius, A = s.tooth_height;
-    const double           n        = s.teeth;
-    const auto             distance = [&](const Point<2> &y, const double a) {
+    auto            &out  = Testing::output();
+    const ShapeSizes s    = sizes<2>();
+    const auto       made = make<2>("gear", s);
+    const Shape<2>  &phi  = *made;
+    const double     R = s.number("Radius"), A = s.number("Tooth height");
+    const double     n        = s.number("Teeth");
+    const auto       distance = [&](const Point<2> &y, const double a) {
       const double r = R + A * std::cos(n * a);
       return std::hypot(y[0] - r * std::cos(a), y[1] - r * std::sin(a));
     };
@@ -319,12 +340,9 @@ namespace
       return p;
     };
     double gradient_error = 0., hessian_error = 0., velocity_error = 0.;
-    for (const Shape shape :
-         {Shape::box, Shape::capsule, Shape::torus, Shape::gear})
+    for (const std::string shape : {"box", "capsule", "torus", "gear"})
       {
-        const Obstacle<dim> obstacle(ShapeDistance<dim>(shape, sizes<dim>()),
-                                     false,
-                                     motion);
+        const Obstacle<dim> obstacle(make<dim>(shape), false, motion);
         for (unsigned int n = 0; n < 100; ++n)
           {
             const double t = uniform(0., 2.);
@@ -398,9 +416,9 @@ namespace
         << std::endl;
     // The side: a body inside a unit sphere centred at c has the gap
     // 1 - |x - c|.
-    ShapeSizes<dim> unit;
-    unit.radius = 1.;
-    const Obstacle<dim> shell(ShapeDistance<dim>(Shape::sphere, unit), true);
+    ShapeSizes unit;
+    unit.set("Radius", 1.);
+    const Obstacle<dim> shell(make<dim>("sphere", unit), true);
     Point<dim>          x;
     x[0] = 0.25;
     out << "  inside a unit sphere at |x| = 0.25: gap "
@@ -432,12 +450,10 @@ namespace
     };
     bool   ordered = true, bounded = true, advanced = true, thick = true;
     double worst = 0.;
-    for (const Shape shape : shapes)
+    for (const std::string &shape : shapes)
       for (const bool inside : {false, true})
         {
-          const Obstacle<dim> obstacle(ShapeDistance<dim>(shape, sizes<dim>()),
-                                       inside,
-                                       screw);
+          const Obstacle<dim> obstacle(make<dim>(shape), inside, screw);
           thick                          = thick && obstacle.thickness() > 0.;
           const ObstacleSweep<dim> sweep = obstacle.sweep(0., T, 3., 1e-6);
           ordered = ordered && sweep.times.front() == 0. &&
@@ -489,19 +505,16 @@ namespace
     };
     Point<dim> x;
     x[0]                     = 1.3;
-    const auto spun_distance = [&](const Shape shape) {
-      const Obstacle<dim> o(ShapeDistance<dim>(shape, sizes<dim>()),
-                            false,
-                            spin);
+    const auto spun_distance = [&](const std::string &shape) {
+      const Obstacle<dim> o(make<dim>(shape), false, spin);
       return o.sweep(0., 1., 2., 1e-6).motion_bound(x, 0., 1.);
     };
-    out << "  a spinning sphere's surface moves by "
-        << spun_distance(Shape::sphere);
+    out << "  a spinning sphere's surface moves by " << spun_distance("sphere");
     if (dim == 3)
       out << ", a cylinder spinning about its axis by "
-          << spun_distance(Shape::cylinder);
+          << spun_distance("cylinder");
     out << ", a spinning box's by more than 1 m: "
-        << (spun_distance(Shape::box) > 1. ? "yes" : "no") << std::endl;
+        << (spun_distance("box") > 1. ? "yes" : "no") << std::endl;
   }
 
   void
@@ -550,13 +563,12 @@ namespace
     const double fraction     = 0.9;
     double       closed_error = 0., advancement_gap = 0., tightness = 0.;
     unsigned int clipped = 0, total = 0;
-    for (const Shape shape : shapes)
+    for (const std::string &shape : shapes)
       for (const bool inside : {false, true})
         {
-          if (inside && shape != Shape::sphere)
+          if (inside && shape != "sphere")
             continue;
-          const Obstacle<dim> obstacle(ShapeDistance<dim>(shape, sizes<dim>()),
-                                       inside);
+          const Obstacle<dim> obstacle(make<dim>(shape), inside);
           for (unsigned int n = 0; n < 200; ++n)
             {
               Point<dim>     x;
@@ -583,7 +595,7 @@ namespace
                 {
                   ++clipped;
                   const double at = obstacle.gap_value(x + alpha * d, 0.);
-                  if (shape == Shape::half_space || shape == Shape::sphere)
+                  if (shape == "half-space" || shape == "sphere")
                     closed_error =
                       std::max(closed_error, std::abs(at - level) / g0);
                   else
@@ -602,10 +614,10 @@ namespace
 
     // A zero-length capsule is a sphere: its advancement against the
     // sphere's closed form.
-    ShapeSizes<dim> s = sizes<dim>();
-    s.half_length     = 1e-300;
-    const Obstacle<dim> capsule(ShapeDistance<dim>(Shape::capsule, s), false);
-    const Obstacle<dim> sphere(ShapeDistance<dim>(Shape::sphere, s), false);
+    ShapeSizes s = sizes<dim>();
+    s.set("Half length", 1e-300);
+    const Obstacle<dim> capsule(make<dim>("capsule", s), false);
+    const Obstacle<dim> sphere(make<dim>("sphere", s), false);
     double              difference = 0.;
     for (unsigned int n = 0; n < 200; ++n)
       {
@@ -628,11 +640,11 @@ namespace
 
     // Through a thin plate: a box 0.02 thick, a point 1 above it moved by
     // 2 down (the end point is below the plate, outside again).
-    ShapeSizes<dim> plate;
-    for (unsigned int i = 0; i < dim; ++i)
-      plate.half_sizes[i] = 1.;
-    plate.half_sizes[dim - 1] = 0.01;
-    const Obstacle<dim> thin(ShapeDistance<dim>(Shape::box, plate), false);
+    ShapeSizes          plate;
+    std::vector<double> half_sizes(dim, 1.);
+    half_sizes[dim - 1] = 0.01;
+    plate.set("Half sizes", half_sizes);
+    const Obstacle<dim> thin(make<dim>("box", plate), false);
     Point<dim>          x;
     x[dim - 1] = 1.;
     Tensor<1, dim> d;
@@ -656,11 +668,9 @@ namespace
       p.rotation  = rotation<dim>(0.7 * t, axis);
       return p;
     };
-    for (const Shape shape : shapes)
+    for (const std::string &shape : shapes)
       {
-        const Obstacle<dim> obstacle(ShapeDistance<dim>(shape, sizes<dim>()),
-                                     false,
-                                     motion);
+        const Obstacle<dim> obstacle(make<dim>(shape), false, motion);
         Point<dim>          focus;
         focus[0]                      = 3.;
         const SurfaceMesh<dim> mesh   = obstacle.surface(0.5, focus, 2.);
@@ -671,7 +681,7 @@ namespace
         for (const auto &cell : mesh.cells)
           for (const unsigned int v : cell)
             inside = inside && v < mesh.points.size();
-        out << "  " << shape_name(shape) << ": " << mesh.cells.size()
+        out << "  " << shape << ": " << mesh.cells.size()
             << " cells, points on the surface (1e-12): "
             << (off < 1e-12 ? "yes" : "no")
             << ", indices valid: " << (inside ? "yes" : "no") << std::endl;
@@ -864,14 +874,12 @@ namespace
       return p;
     };
     bool deep = true, unbounded_empty = true;
-    for (const Shape shape : shapes)
+    for (const std::string &shape : shapes)
       for (const bool body_inside : {false, true})
         {
-          const Obstacle<dim> obstacle(ShapeDistance<dim>(shape, sizes<dim>()),
-                                       body_inside,
-                                       motion);
+          const Obstacle<dim> obstacle(make<dim>(shape), body_inside, motion);
           const auto          points = obstacle.core_points(0.4);
-          if (body_inside || shape == Shape::half_space)
+          if (body_inside || shape == "half-space")
             unbounded_empty = unbounded_empty && points.empty();
           else
             {
@@ -887,13 +895,11 @@ namespace
          std::vector<std::tuple<unsigned int, double, double>>{
            {12, 0.04, 0.6}, {24, 0.2, 1.}, {3, 0.3, 0.5}, {40, 0.01, 0.5}})
       {
-        ShapeSizes<dim> g = sizes<dim>();
-        g.teeth           = teeth;
-        g.tooth_height    = height;
-        g.radius          = radius;
-        const Obstacle<dim> gear(ShapeDistance<dim>(Shape::gear, g),
-                                 false,
-                                 motion);
+        ShapeSizes g = sizes<dim>();
+        g.set("Teeth", static_cast<double>(teeth));
+        g.set("Tooth height", height);
+        g.set("Radius", radius);
+        const Obstacle<dim> gear(make<dim>("gear", g), false, motion);
         const auto          points = gear.core_points(0.4);
         deep                       = deep && !points.empty();
         for (const Point<dim> &p : points)
@@ -910,9 +916,39 @@ namespace
   {
     auto &out = Testing::output();
     out << "5. Input" << std::endl;
-    for (const Shape shape : shapes)
-      out << "  " << shape_name(shape) << " -> "
-          << shape_name(parse_shape(shape_name(shape), "Shape")) << std::endl;
+    out << "  registered:";
+    for (const std::string &shape : shapes)
+      out << " " << shape;
+    out << std::endl;
+    // Each shape made from its own declared size entries alone, at their
+    // defaults: a shape that reads a size it does not declare fails here.
+    for (const std::string &shape : shapes)
+      for (const unsigned int dim : {2u, 3u})
+        {
+          ShapeSizes own("Contact/Obstacle 1");
+          for (const auto &entry : ShapeRegistry::entries())
+            if (entry.name == shape)
+              for (const SizeEntry &e : entry.sizes(dim))
+                {
+                  std::vector<double> values;
+                  for (const auto &item : Utilities::split_string_list(
+                         dim == 2 ? e.default_2d : e.default_value, ','))
+                    values.push_back(Utilities::string_to_double(item));
+                  own.set(e.name, values);
+                }
+          try
+            {
+              const double size = dim == 2 ? make<2>(shape, own)->size() :
+                                             make<3>(shape, own)->size();
+              out << "  " << shape << " " << dim
+                  << "D from its own sizes: size " << size << std::endl;
+            }
+          catch (const std::exception &e)
+            {
+              out << "  " << shape << " " << dim
+                  << "D from its own sizes: FAILED " << e.what() << std::endl;
+            }
+        }
     const auto refused = [&](const std::function<void()> &f) {
       try
         {
@@ -925,23 +961,28 @@ namespace
         }
       out << "  NOT refused" << std::endl;
     };
-    refused([]() { parse_shape("cone", "Contact/Obstacle 1/Shape"); });
-    ShapeSizes<3> s = sizes<3>();
-    s.inner_radius  = s.radius;
-    refused(
-      [&]() { ShapeDistance<3>(Shape::pipe, s).check("Contact/Obstacle 2"); });
-    s              = sizes<3>();
-    s.major_radius = 0.5;
-    refused(
-      [&]() { ShapeDistance<3>(Shape::torus, s).check("Contact/Obstacle 3"); });
-    s              = sizes<3>();
-    s.tooth_height = s.radius;
-    refused(
-      [&]() { ShapeDistance<3>(Shape::gear, s).check("Contact/Obstacle 5"); });
-    s.radius = std::nan("");
-    refused([&]() {
-      ShapeDistance<3>(Shape::sphere, s).check("Contact/Obstacle 4");
-    });
+    ShapeSizes s("Contact/Obstacle 1");
+    refused([&]() { make<3>("cone", s); });
+    s = sizes<3>();
+    s.set("Inner radius", 0.7);
+    refused([&]() { make<3>("pipe", s); });
+    s = sizes<3>();
+    s.set("Major radius", 0.5);
+    refused([&]() { make<3>("torus", s); });
+    s = sizes<3>();
+    s.set("Tooth height", 0.7);
+    refused([&]() { make<3>("gear", s); });
+    s = sizes<3>();
+    s.set("Teeth", 2.5);
+    refused([&]() { make<3>("gear", s); });
+    s = sizes<3>();
+    s.set("Radius", std::nan(""));
+    refused([&]() { make<3>("sphere", s); });
+    s = sizes<3>();
+    s.set("Half sizes", std::vector<double>{1., 1.});
+    refused([&]() { make<3>("box", s); });
+    s.set("Half sizes", std::vector<double>{1., 0., 1.});
+    refused([&]() { make<3>("box", s); });
   }
 } // namespace
 

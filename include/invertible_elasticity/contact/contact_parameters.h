@@ -20,13 +20,11 @@ namespace InvertibleElasticity
     /// `subsection Contact/Obstacle k`, as read (dimension-free).
     struct ObstacleParameters
     {
-      Shape  shape       = Shape::half_space;
-      bool   body_inside = false;
-      double radius = 1., inner_radius = 0., major_radius = 2.,
-             half_length = 1.;
-      std::vector<double> half_sizes{1., 1., 1.};
-      unsigned int        teeth        = 12;
-      double              tooth_height = 0.1;
+      /// A registered shape's name (ShapeRegistry).
+      std::string shape       = "half-space";
+      bool        body_inside = false;
+      /// The values of the shape's own size entries, by entry name.
+      std::map<std::string, std::vector<double>> sizes;
       /// The direction of the shape's own axis (the frame's last axis) in
       /// the world before the motion turns it (dim values).
       std::vector<double> shape_axis{0., 0., 1.};

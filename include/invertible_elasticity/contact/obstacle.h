@@ -1,13 +1,15 @@
 #ifndef invertible_elasticity_contact_obstacle_h
 #define invertible_elasticity_contact_obstacle_h
 
+#include <invertible_elasticity/contact/shape.h>
+
 #include <deal.II/base/point.h>
-#include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/base/tensor.h>
 
 #include <array>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -24,145 +26,6 @@ namespace InvertibleElasticity
    */
   namespace Contact
   {
-    /**
-     * The analytic shapes. Every shape is given in its own frame, where the
-     * last coordinate z is its axis and rho = |(y_0, ..., y_{d-2})| the
-     * distance from that axis; in 2D the frame's (x, y) plane is the
-     * section of the 3D shape through its axis (a sphere is a disc, a
-     * cylinder a rectangle, a pipe two walls, a torus two discs).
-     */
-    enum class Shape
-    {
-      /// The half-space z < 0 (the solid side); the free side is z > 0.
-      half_space,
-      /// |y| <= radius.
-      sphere,
-      /// |y_i| <= half_sizes[i].
-      box,
-      /// rho <= radius, |z| <= half_length.
-      cylinder,
-      /// The wall of a pipe: inner_radius <= rho <= radius, |z| <=
-      /// half_length (a body inside it is outside of the wall).
-      pipe,
-      /// The points within radius of the segment |z| <= half_length of
-      /// the axis.
-      capsule,
-      /// The points within radius (the tube's) of the circle rho =
-      /// major_radius in z = 0.
-      torus,
-      /// A smooth gear: the disc whose radius varies with the polar angle
-      /// a of the (y_0, y_1) plane as r(a) = radius + tooth_height
-      /// cos(teeth a), extruded to |z| <= half_length in 3D. In 2D the
-      /// gear is its profile in the plane (its axis is normal to it), not
-      /// a section through the axis.
-      gear
-    };
-
-    /// The name of a shape in parameter files ("half-space", "sphere", ...)
-    /// and back; the latter throws InputError naming @p entry.
-    std::string
-    shape_name(const Shape shape);
-    Shape
-    parse_shape(const std::string &name, const std::string &entry);
-
-    /// The sizes of a shape (those it does not use are ignored).
-    template <int dim>
-    struct ShapeSizes
-    {
-      double         radius       = 1.;
-      double         inner_radius = 0.;
-      double         major_radius = 1.;
-      double         half_length  = 1.;
-      Tensor<1, dim> half_sizes;
-      unsigned int   teeth        = 12;
-      double         tooth_height = 0.1;
-    };
-
-    /// A signed distance and its first and second derivatives.
-    template <int dim>
-    struct DistanceValue
-    {
-      double                  value = 0.;
-      Tensor<1, dim>          gradient;
-      SymmetricTensor<2, dim> hessian;
-    };
-
-    /**
-     * The signed distance phi of a shape in its own frame: negative inside
-     * the solid, positive outside, |grad phi| = 1 wherever it is
-     * differentiable, and 1-Lipschitz everywhere (the feasible step's
-     * conservative advancement relies on it). The derivatives are those of
-     * the closed form, by forward automatic differentiation (Sacado), so
-     * they are exact wherever phi is twice differentiable. On the shape's
-     * singular sets (the centre of a sphere, the axis of a pipe, the
-     * medial surfaces inside a box) the derivatives of one side are
-     * returned; those sets lie at a distance of the shape's size from its
-     * surface, where no barrier is active.
-     *
-     * The gear has no closed form: its profile's nearest point is found
-     * by sampling the polar angle (16 samples per tooth, at least 64) and
-     * a safeguarded Newton iteration on the squared distance, to round-off.
-     * The derivatives then come from one more Newton step taken in the
-     * automatic-differentiation numbers: at a converged angle a*, the step
-     * a* - f_a / f_aa has the derivative -f_ax / f_aa of the nearest angle
-     * (the implicit function theorem), so the distance's gradient and
-     * Hessian are exact (the Hessian includes the profile's curvature).
-     */
-    template <int dim>
-    class ShapeDistance
-    {
-    public:
-      ShapeDistance(const Shape shape, const ShapeSizes<dim> &sizes);
-
-      /// Throws InputError (naming @p entry) for sizes that make no shape:
-      /// a radius that is not positive and finite, an inner radius not in
-      /// [0, radius), a torus whose tube radius exceeds its major radius,
-      /// a gear without teeth or with a tooth height not in [0, radius).
-      void
-      check(const std::string &entry) const;
-
-      double
-      value(const Point<dim> &y) const;
-
-      /// The largest of the sizes the shape uses (0 for a half-space): with
-      /// the frame's distance from the origin, the scale of the gap's
-      /// round-off.
-      double
-      size() const;
-
-      DistanceValue<dim>
-      evaluate(const Point<dim> &y) const;
-
-      Shape
-      shape() const
-      {
-        return shape_;
-      }
-
-      const ShapeSizes<dim> &
-      sizes() const
-      {
-        return sizes_;
-      }
-
-    private:
-      template <typename Number>
-      Number
-      distance(const Number (&y)[dim]) const;
-
-      Shape           shape_;
-      ShapeSizes<dim> sizes_;
-    };
-
-    /// A drawing of an obstacle's surface: triangles in 3D, segments in
-    /// 2D (dim point indices per cell).
-    template <int dim>
-    struct SurfaceMesh
-    {
-      std::vector<Point<dim>>                    points;
-      std::vector<std::array<unsigned int, dim>> cells;
-    };
-
     /// Where an obstacle is at a time: its frame's origin and its rotation
     /// (frame to world), y = R^T (x - c).
     template <int dim>
@@ -230,7 +93,7 @@ namespace InvertibleElasticity
     public:
       /// @p placement gives the frame at a time; the default keeps the
       /// shape's frame at the origin for all t.
-      Obstacle(const ShapeDistance<dim>                   &shape,
+      Obstacle(std::shared_ptr<const Shape<dim>>           shape,
                const bool                                  body_inside,
                std::function<Placement<dim>(const double)> placement = {});
 
@@ -263,29 +126,30 @@ namespace InvertibleElasticity
        * returned, which is feasible). Requires g(x) > 0 and fraction in
        * (0, 1).
        */
+      double
+      feasible_step(const Point<dim>     &x,
+                    const Tensor<1, dim> &d,
+                    const double          t,
+                    const double          fraction) const;
+
       /**
-       * The surface at time @p t for the output (ParaView): the shapes of
-       * revolution from their profile in (rho, z), turned about the axis
-       * in 48 sectors (3D) or mirrored (2D); a box from its faces; a
-       * half-space as a square (a segment in 2D) of half-width @p extent
-       * about the point of its plane nearest @p focus (the body).
+       * The surface at time @p t for the output (ParaView), the shape's
+       * (Shape::surface()) moved: the shapes of revolution from their
+       * profile in (rho, z), turned about the axis in 48 sectors (3D) or
+       * mirrored (2D); a box from its faces; a half-space as a square (a
+       * segment in 2D) of half-width @p extent about the point of its
+       * plane nearest @p focus (the body).
        */
       SurfaceMesh<dim>
       surface(const double      t,
               const Point<dim> &focus,
               const double      extent) const;
 
-      const ShapeDistance<dim> &
+      const Shape<dim> &
       distance() const
       {
-        return shape;
+        return *shape;
       }
-
-      double
-      feasible_step(const Point<dim>     &x,
-                    const Tensor<1, dim> &d,
-                    const double          t,
-                    const double          fraction) const;
 
       /// Whether the obstacle has a motion (else it stays at the origin).
       bool
@@ -310,11 +174,12 @@ namespace InvertibleElasticity
 
       /**
        * The angle by which the shape turns from placement @p a to @p b,
-       * leaving out the rotations that map it onto itself: 0 for a
-       * sphere; in 3D for the shapes of revolution about their axis z
-       * (half-space, cylinder, pipe, capsule, torus) the angle between
-       * the axis's two directions; else (boxes, gears, and every shape
-       * but the sphere in 2D) the angle of R_b R_a^T, in [0, pi].
+       * leaving out the rotations that map it onto itself
+       * (Shape::symmetry()): 0 for a sphere; in 3D for the shapes of
+       * revolution about their axis z (half-space, cylinder, pipe,
+       * capsule, torus) the angle between the axis's two directions; else
+       * (boxes, gears, and every shape but the sphere in 2D) the angle of
+       * R_b R_a^T, in [0, pi].
        */
       double
       turn_angle(const Placement<dim> &a, const Placement<dim> &b) const;
@@ -357,7 +222,7 @@ namespace InvertibleElasticity
       thickness() const;
 
     private:
-      ShapeDistance<dim>                          shape;
+      std::shared_ptr<const Shape<dim>>           shape;
       double                                      side;
       std::function<Placement<dim>(const double)> motion;
       /// The last placement computed and its time: the contact term asks
