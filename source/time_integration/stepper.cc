@@ -801,30 +801,7 @@ namespace InvertibleElasticity
 
 
 
-    template <int dim>
-    std::unique_ptr<Stepper<dim>>
-    make_stepper(const SimulationParts<dim> &parts)
-    {
-      switch (parts.time_integration.scheme)
-        {
-          case Scheme::static_loading:
-            return std::make_unique<QuasiStaticStepper<dim>>(parts);
-          case Scheme::backward_euler:
-            return std::make_unique<BackwardEulerStepper<dim>>(parts);
-          case Scheme::ida:
-            return std::make_unique<IdaStepper<dim>>(parts);
-          case Scheme::newmark:
-          case Scheme::generalized_alpha:
-            return std::make_unique<NewmarkStepper<dim>>(parts);
-        }
-      throw InternalError("make_stepper: a scheme without a stepper");
-    }
-
-
-
 #define INSTANTIATE(dim)                                                \
-  template std::unique_ptr<Stepper<dim>> make_stepper(                  \
-    const SimulationParts<dim> &);                                      \
   template double external_work_rate(const SimulationParts<dim> &,      \
                                      const Assembly::AssemblyState &,   \
                                      const VectorType &);               \

@@ -11,40 +11,6 @@ namespace InvertibleElasticity
 {
   namespace TimeIntegration
   {
-    const std::vector<SchemeTraits> &
-    schemes()
-    {
-      //                                    dynamic  minimization  acceleration
-      static const std::vector<SchemeTraits> table{
-        {Scheme::static_loading, "static", false, true, false},
-        {Scheme::backward_euler, "backward euler", true, true, false},
-        {Scheme::ida, "ida", true, false, false},
-        {Scheme::newmark, "newmark", true, true, true},
-        {Scheme::generalized_alpha, "generalized alpha", true, true, true}};
-      return table;
-    }
-
-
-
-    const SchemeTraits &
-    traits(const Scheme scheme)
-    {
-      for (const SchemeTraits &t : schemes())
-        if (t.scheme == scheme)
-          return t;
-      throw std::logic_error("a scheme without traits");
-    }
-
-
-
-    std::string
-    scheme_name(const Scheme scheme)
-    {
-      return traits(scheme).name;
-    }
-
-
-
     void
     TimeIntegrationParameters::declare_parameters(ParameterHandler &prm)
     {

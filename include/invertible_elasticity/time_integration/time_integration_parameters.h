@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,11 @@ namespace InvertibleElasticity
   namespace TimeIntegration
   {
     using namespace dealii;
+
+    template <int dim>
+    class Stepper;
+    template <int dim>
+    struct SimulationParts;
 
     /// `Scheme`: which stepper advances the solid.
     enum class Scheme
@@ -39,7 +45,8 @@ namespace InvertibleElasticity
      * inertia (a velocity); whether its step minimizes an incremental
      * potential (the energy Newton of the static and incremental schemes,
      * which contact needs) or is IDA's residual; whether it carries an
-     * acceleration from step to step (and in its checkpoints).
+     * acceleration from step to step (and in its checkpoints); and the
+     * stepper that runs it (make_stepper()).
      */
     struct SchemeTraits
     {
@@ -48,9 +55,12 @@ namespace InvertibleElasticity
       bool        dynamic;
       bool        minimization;
       bool        acceleration;
+      std::unique_ptr<Stepper<2>> (*make_2d)(const SimulationParts<2> &);
+      std::unique_ptr<Stepper<3>> (*make_3d)(const SimulationParts<3> &);
     };
 
-    /// Every scheme, in the order of the `Scheme` entry's selection.
+    /// Every scheme, in the order of the `Scheme` entry's selection
+    /// (source/time_integration/schemes.cc).
     const std::vector<SchemeTraits> &
     schemes();
 
