@@ -17,8 +17,9 @@
 //    dc/dt + omega x (x - c).
 // 3. The barrier: b, b', b'' against differences, b = b' = b'' = 0 at
 //    s = 1 (C2), b' < 0 < b'' on (0, 1), b = +inf for s <= 0.
-// 4. The feasible step: the closed forms of the half-space and the sphere
-//    (from outside and from inside) land on the level (1 - c) g0; the
+// 4. The feasible step of moved and turned obstacles: the closed forms of
+//    the half-space and the sphere (from outside and from inside) land on
+//    the level (1 - c) g0; the
 //    conservative advancement of the other shapes is feasible on the whole
 //    segment and tight; a capsule of zero length agrees with the sphere's
 //    closed form; a long step through a thin box stops before it although
@@ -40,7 +41,9 @@
 //    turn, fails it); advance() stays within its budget and uses it up
 //    unless it reaches the step's end; a sphere spinning about its centre
 //    and a 3D cylinder spinning about its own axis do not move (bound 0),
-//    a box spinning does; the thickness of each solid is positive.
+//    a box spinning does; the thickness of each solid is positive; every
+//    shape declares the rotations its distance is invariant under (found
+//    at random points), no more and no fewer.
 // 8. Continuous collision of a point against a moving facet (a segment in
 //    2D, a triangle in 3D; source/contact/ccd.cc) and the obstacles' core
 //    points: a point through a resting facet at the closed-form time, a
@@ -515,6 +518,55 @@ namespace
           << spun_distance("cylinder");
     out << ", a spinning box's by more than 1 m: "
         << (spun_distance("box") > 1. ? "yes" : "no") << std::endl;
+    // Every shape declares the symmetries it has: its distance is compared
+    // at random points with the distance after a random rotation about the
+    // frame's origin (all of them: Symmetry::centre) and about its axis z
+    // (3D: Symmetry::axis). A shape that has one and does not declare it
+    // only costs the sweep refinement (the motion_bound check above fails
+    // the converse); this catches it.
+    bool declared = true;
+    for (const std::string &shape : shapes)
+      {
+        const auto   phi = make<dim>(shape);
+        Tensor<1, 3> oblique, z;
+        oblique[0]        = 0.48;
+        oblique[1]        = 0.6;
+        oblique[2]        = 0.64;
+        z[2]              = 1.;
+        bool about_centre = true, about_axis = true;
+        for (unsigned int n = 0; n < 50; ++n)
+          {
+            Point<dim> y;
+            for (unsigned int i = 0; i < dim; ++i)
+              y[i] = uniform(-2., 2.);
+            const double angle = uniform(0.1, 3.);
+            const double value = phi->value(y);
+            about_centre =
+              about_centre && std::abs(phi->value(Point<dim>(
+                                         rotation<dim>(angle, oblique) * y)) -
+                                       value) < 1e-12;
+            about_axis =
+              about_axis &&
+              std::abs(phi->value(Point<dim>(rotation<dim>(angle, z) * y)) -
+                       value) < 1e-12;
+          }
+        using Symmetry       = typename Shape<dim>::Symmetry;
+        const Symmetry found = about_centre             ? Symmetry::centre :
+                               (dim == 3 && about_axis) ? Symmetry::axis :
+                                                          Symmetry::none;
+        // In 2D an axis symmetry has no rotation to leave out.
+        Symmetry stated = phi->symmetry();
+        if (dim == 2 && stated == Symmetry::axis)
+          stated = Symmetry::none;
+        if (found != stated)
+          {
+            declared = false;
+            out << "  " << shape << ": the symmetry found is not the one "
+                << "declared" << std::endl;
+          }
+      }
+    out << "  every shape declares the symmetries its distance has: "
+        << (declared ? "yes" : "no") << std::endl;
   }
 
   void
@@ -568,7 +620,20 @@ namespace
         {
           if (inside && shape != "sphere")
             continue;
-          const Obstacle<dim> obstacle(make<dim>(shape), inside);
+          // Moved and turned: the closed forms work in the shape's frame
+          // (y = R^T (x - c), e = R^T d), and a half-space whose normal is
+          // not the world's z tells R from R^T.
+          const auto placed = [](const double) {
+            Placement<dim> p;
+            Tensor<1, 3>   axis;
+            axis[0]     = 0.6;
+            axis[2]     = 0.8;
+            p.centre[0] = 0.1;
+            p.centre[1] = -0.05;
+            p.rotation  = rotation<dim>(0.7, axis);
+            return p;
+          };
+          const Obstacle<dim> obstacle(make<dim>(shape), inside, placed);
           for (unsigned int n = 0; n < 200; ++n)
             {
               Point<dim>     x;
