@@ -51,7 +51,8 @@ namespace InvertibleElasticity
       Assert(!request.residual || output.residual != nullptr,
              ExcInternalError());
       Assert(!request.tangent || output.tangent != nullptr, ExcInternalError());
-      const AffineConstraints<double> &zero = solid.zero_constraints;
+      const AffineConstraints<double> &zero =
+        solid.discretization().zero_constraints;
       const AffineConstraints<double> &constraints =
         request.inhomogeneous_constraints != nullptr ?
           *request.inhomogeneous_constraints :
@@ -64,18 +65,18 @@ namespace InvertibleElasticity
 
       const UpdateFlags flags = update_values | update_gradients |
                                 update_quadrature_points | update_JxW_values;
-      FEValues<dim>                    fe_values(*solid.mapping,
-                              *solid.fe,
-                              solid.quadrature,
+      FEValues<dim>     fe_values(*solid.discretization().mapping,
+                              *solid.discretization().fe,
+                              solid.discretization().quadrature,
                               flags);
-      FEFaceValues<dim>                fe_face_values(*solid.mapping,
-                                       *solid.fe,
-                                       solid.face_quadrature,
+      FEFaceValues<dim> fe_face_values(*solid.discretization().mapping,
+                                       *solid.discretization().fe,
+                                       solid.discretization().face_quadrature,
                                        flags);
       const FEValuesExtractors::Vector displacement(0);
 
-      const unsigned int n_dofs = solid.fe->n_dofs_per_cell();
-      const unsigned int n_q    = solid.quadrature.size();
+      const unsigned int n_dofs = solid.discretization().fe->n_dofs_per_cell();
+      const unsigned int n_q    = solid.discretization().quadrature.size();
       CellContribution   contribution;
       contribution.residual.reinit(n_dofs);
       contribution.tangent.reinit(n_dofs, n_dofs);
@@ -84,7 +85,8 @@ namespace InvertibleElasticity
       std::vector<Tensor<1, dim>>          u_values(n_q);
       std::vector<unsigned int>            component(n_dofs);
       for (unsigned int i = 0; i < n_dofs; ++i)
-        component[i] = solid.fe->system_to_component_index(i).first;
+        component[i] =
+          solid.discretization().fe->system_to_component_index(i).first;
 
       CellData<dim> data;
       data.fe_values            = &fe_values;
@@ -97,7 +99,8 @@ namespace InvertibleElasticity
 
       bool   defined      = true;
       double local_energy = 0.;
-      for (const auto &cell : solid.dof_handler.active_cell_iterators())
+      for (const auto &cell :
+           solid.discretization().dof_handler.active_cell_iterators())
         {
           if (!cell->is_locally_owned())
             continue;

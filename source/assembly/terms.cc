@@ -122,7 +122,7 @@ namespace InvertibleElasticity
       , lumped_weight(mass != nullptr && mass->is_lumped())
     {
       if (lumped_weight)
-        mass->uniform_acceleration_force(solid.gravity, weight);
+        mass->uniform_acceleration_force(solid.loads().gravity, weight);
     }
 
 
@@ -152,12 +152,12 @@ namespace InvertibleElasticity
       load.reinit(dim, true);
       for (unsigned int q = 0; q < fe_values.n_quadrature_points; ++q)
         {
-          solid.body_force->vector_value(fe_values.quadrature_point(q),
-                                         data.time,
-                                         load);
+          solid.loads().body_force->vector_value(fe_values.quadrature_point(q),
+                                                 data.time,
+                                                 load);
           if (!lumped_weight)
             for (unsigned int c = 0; c < dim; ++c)
-              load[c] += density * solid.gravity[c];
+              load[c] += density * solid.loads().gravity[c];
           const double JxW = fe_values.JxW(q);
           if (request.energy)
             {
@@ -174,7 +174,7 @@ namespace InvertibleElasticity
         }
 
       // Dead tractions on the faces that carry one.
-      if (solid.tractions.empty())
+      if (solid.loads().tractions.empty())
         return true;
       FEFaceValues<dim>               &fe_face_values = *data.fe_face_values;
       const FEValuesExtractors::Vector displacement(0);
@@ -183,16 +183,16 @@ namespace InvertibleElasticity
         {
           if (!data.cell->face(f)->at_boundary())
             continue;
-          const auto t =
-            solid.traction_of_boundary.find(data.cell->face(f)->boundary_id());
-          if (t == solid.traction_of_boundary.end())
+          const auto t = solid.loads().traction_of_boundary.find(
+            data.cell->face(f)->boundary_id());
+          if (t == solid.loads().traction_of_boundary.end())
             continue;
           fe_face_values.reinit(data.cell, f);
           fe_face_values[displacement].get_function_values(
             *data.ghosted_displacement, face_u);
           for (unsigned int q = 0; q < fe_face_values.n_quadrature_points; ++q)
             {
-              solid.tractions[t->second]->vector_value(
+              solid.loads().tractions[t->second]->vector_value(
                 fe_face_values.quadrature_point(q), data.time, load);
               const double JxW = fe_face_values.JxW(q);
               if (request.energy)
@@ -247,23 +247,24 @@ namespace InvertibleElasticity
         solid.reinit_vector(diagonal);
       else
         {
-          full.reinit(solid.full_sparsity);
-          eliminated.reinit(solid.sparsity);
+          full.reinit(solid.discretization().full_sparsity);
+          eliminated.reinit(solid.discretization().sparsity);
         }
-      const FiniteElement<dim>            &fe = *solid.fe;
-      FEValues<dim>                        fe_values(*solid.mapping,
+      const FiniteElement<dim> &fe = *solid.discretization().fe;
+      FEValues<dim>             fe_values(*solid.discretization().mapping,
                               fe,
-                              solid.quadrature,
+                              solid.discretization().quadrature,
                               update_values | update_JxW_values);
-      const unsigned int                   n_dofs = fe.n_dofs_per_cell();
-      FullMatrix<double>                   cell_matrix(n_dofs, n_dofs);
-      Vector<double>                       cell_diagonal(n_dofs);
+      const unsigned int        n_dofs = fe.n_dofs_per_cell();
+      FullMatrix<double>        cell_matrix(n_dofs, n_dofs);
+      Vector<double>            cell_diagonal(n_dofs);
       std::vector<types::global_dof_index> dofs(n_dofs);
       std::vector<unsigned int>            component(n_dofs);
       for (unsigned int i = 0; i < n_dofs; ++i)
         component[i] = fe.system_to_component_index(i).first;
 
-      for (const auto &cell : solid.dof_handler.active_cell_iterators())
+      for (const auto &cell :
+           solid.discretization().dof_handler.active_cell_iterators())
         {
           if (!cell->is_locally_owned())
             continue;
@@ -296,9 +297,10 @@ namespace InvertibleElasticity
           else
             {
               full.add(dofs, cell_matrix);
-              solid.zero_constraints.distribute_local_to_global(cell_matrix,
-                                                                dofs,
-                                                                eliminated);
+              solid.discretization()
+                .zero_constraints.distribute_local_to_global(cell_matrix,
+                                                             dofs,
+                                                             eliminated);
             }
         }
       if (lumped)
@@ -376,7 +378,7 @@ namespace InvertibleElasticity
     MassMatrix<dim>::solve_free(VectorType &dst, const VectorType &src) const
     {
       VectorType rhs(src);
-      solid.zero_constraints.set_zero(rhs);
+      solid.discretization().zero_constraints.set_zero(rhs);
       if (lumped)
         {
           dst = rhs;
@@ -401,7 +403,7 @@ namespace InvertibleElasticity
                                   "acceleration did not converge");
             }
         }
-      solid.zero_constraints.set_zero(dst);
+      solid.discretization().zero_constraints.set_zero(dst);
     }
 
 
@@ -461,8 +463,8 @@ namespace InvertibleElasticity
       state.displacement = &zero;
       AssemblyRequest request;
       request.tangent = true;
-      full.reinit(solid.full_sparsity);
-      eliminated.reinit(solid.sparsity);
+      full.reinit(solid.discretization().full_sparsity);
+      eliminated.reinit(solid.discretization().sparsity);
       AssemblyOutput output;
       request.apply_constraints = false;
       output.tangent            = &full;
@@ -639,8 +641,8 @@ namespace InvertibleElasticity
       std::vector<VectorType> modes = solid.rigid_body_modes(nullptr);
       for (auto &m : modes)
         {
-          for (const auto dof : solid.locally_owned_dofs)
-            if (solid.zero_constraints.is_constrained(dof))
+          for (const auto dof : solid.discretization().locally_owned_dofs)
+            if (solid.discretization().zero_constraints.is_constrained(dof))
               m[dof] = 0.;
           m.compress(VectorOperation::insert);
         }
@@ -657,7 +659,7 @@ namespace InvertibleElasticity
         }
       // c ~ the stiffness of one node: E h^(dim-2).
       penalty = solid.materials().max_youngs_modulus() *
-                std::pow(solid.mean_cell_size, dim - 2.);
+                std::pow(solid.discretization().mean_cell_size, dim - 2.);
     }
 
 
@@ -699,7 +701,7 @@ namespace InvertibleElasticity
           // a shift far below the penalty keeps the AMG coarse solve and KLU
           // regular.
           const double shift = 1e-8 * penalty;
-          for (const auto dof : solid.locally_owned_dofs)
+          for (const auto dof : solid.discretization().locally_owned_dofs)
             output.tangent->add(dof, dof, shift);
           output.tangent->compress(VectorOperation::add);
         }

@@ -19,7 +19,7 @@ namespace InvertibleElasticity
       {
         return parameters.activation_distance > 0. ?
                  parameters.activation_distance :
-                 1e-2 * solid.mean_cell_size;
+                 1e-2 * solid.discretization().mean_cell_size;
       }
     } // namespace
 

@@ -137,14 +137,15 @@ namespace InvertibleElasticity
       const std::vector<types::boundary_id> &boundary_ids)
       : solid(solid)
     {
-      const FiniteElement<dim>          &fe = *solid.fe;
+      const FiniteElement<dim>          &fe = *solid.discretization().fe;
       const std::set<types::boundary_id> ids(boundary_ids.begin(),
                                              boundary_ids.end());
       // Every id named must be one of the mesh's (as for Dirichlet): the
       // boundary ids of the locally owned cells, gathered from all ranks.
       {
         std::set<types::boundary_id> local;
-        for (const auto &cell : solid.triangulation->active_cell_iterators())
+        for (const auto &cell :
+             solid.discretization().triangulation->active_cell_iterators())
           if (cell->is_locally_owned())
             for (const unsigned int f : cell->face_indices())
               if (cell->face(f)->at_boundary())
@@ -170,16 +171,17 @@ namespace InvertibleElasticity
       // sent to the owners of the DoFs.
       VectorType weights;
       solid.reinit_vector(weights);
-      FEFaceValues<dim>                    face_values(*solid.mapping,
+      FEFaceValues<dim> face_values(*solid.discretization().mapping,
                                     fe,
-                                    solid.face_quadrature,
+                                    solid.discretization().face_quadrature,
                                     update_values | update_JxW_values);
       std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
       // The owned nodes, by the DoF of their component 0.
       std::map<types::global_dof_index, Node> found;
       std::vector<types::global_dof_index>    weight_rows;
       std::vector<double>                     weight_values;
-      for (const auto &cell : solid.dof_handler.active_cell_iterators())
+      for (const auto &cell :
+           solid.discretization().dof_handler.active_cell_iterators())
         {
           if (!cell->is_locally_owned() && !cell->is_ghost())
             continue;
@@ -261,7 +263,8 @@ namespace InvertibleElasticity
                 }
               for (const unsigned int i : face_nodes)
                 {
-                  if (!solid.locally_owned_dofs.is_element(dofs[i]) ||
+                  if (!solid.discretization().locally_owned_dofs.is_element(
+                        dofs[i]) ||
                       found.count(dofs[i]) > 0)
                     continue;
                   Node node;
@@ -297,13 +300,13 @@ namespace InvertibleElasticity
       const unsigned int                                    i,
       const std::vector<types::global_dof_index>           &dofs)
     {
-      const FiniteElement<dim>                &fe = *solid.fe;
+      const FiniteElement<dim>                &fe = *solid.discretization().fe;
       std::array<types::global_dof_index, dim> node_dofs;
       const unsigned int base = fe.system_to_component_index(i).second;
       for (unsigned int j = 0; j < fe.n_dofs_per_cell(); ++j)
         if (fe.system_to_component_index(j).second == base)
           node_dofs[fe.system_to_component_index(j).first] = dofs[j];
-      return {solid.mapping->transform_unit_to_real_cell(
+      return {solid.discretization().mapping->transform_unit_to_real_cell(
                 cell, fe.get_unit_support_points()[i]),
               node_dofs};
     }
@@ -395,7 +398,8 @@ namespace InvertibleElasticity
     {
       for (unsigned int c = 0; c < dim; ++c)
         if (!request.apply_constraints ||
-            !solid.zero_constraints.is_constrained(node.dofs[c]))
+            !solid.discretization().zero_constraints.is_constrained(
+              node.dofs[c]))
           {
             rows.push_back(node.dofs[c]);
             values.push_back(force[c]);
@@ -412,8 +416,10 @@ namespace InvertibleElasticity
     {
       for (unsigned int a = 0; a < dim; ++a)
         for (unsigned int b = 0; b < dim; ++b)
-          if (!solid.zero_constraints.is_constrained(node.dofs[a]) &&
-              !solid.zero_constraints.is_constrained(node.dofs[b]))
+          if (!solid.discretization().zero_constraints.is_constrained(
+                node.dofs[a]) &&
+              !solid.discretization().zero_constraints.is_constrained(
+                node.dofs[b]))
             output.tangent->add(node.dofs[a], node.dofs[b], block[a][b]);
     }
 

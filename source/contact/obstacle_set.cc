@@ -357,7 +357,8 @@ namespace InvertibleElasticity
           Tensor<1, dim>        own;
           for (unsigned int c = 0; c < dim; ++c)
             {
-              free[c] = !solid.zero_constraints.is_constrained(node.dofs[c]);
+              free[c] = !solid.discretization().zero_constraints.is_constrained(
+                node.dofs[c]);
               own[c] = free[c] ? 0. : boundary[node.dofs[c]] - u0[node.dofs[c]];
             }
           Point<dim>  x;
@@ -584,14 +585,15 @@ namespace InvertibleElasticity
       VectorType          ghosted;
       solid.reinit_ghosted(ghosted);
       ghosted                                 = u;
-      const FiniteElement<dim>            &fe = *solid.fe;
+      const FiniteElement<dim>            &fe = *solid.discretization().fe;
       std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
       std::vector<std::vector<Point<dim>>> inside(obstacles.size());
       for (unsigned int k = 0; k < obstacles.size(); ++k)
         inside[k] = obstacles[k].core_points(t);
       // (obstacle + 1, coordinates) of an obstacle's point found in a cell.
       std::vector<double> enclosed(1 + dim, 0.);
-      for (const auto &cell : solid.dof_handler.active_cell_iterators())
+      for (const auto &cell :
+           solid.discretization().dof_handler.active_cell_iterators())
         {
           if (!cell->is_locally_owned())
             continue;
@@ -686,10 +688,12 @@ namespace InvertibleElasticity
                                 VectorType       &field) const
     {
       check_motions(t);
-      const FiniteElement<dim>            &fe = *solid.fe;
+      const FiniteElement<dim>            &fe = *solid.discretization().fe;
       std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
-      std::vector<bool> done(solid.locally_owned_dofs.n_elements(), false);
-      for (const auto &cell : solid.dof_handler.active_cell_iterators())
+      std::vector<bool>                    done(
+        solid.discretization().locally_owned_dofs.n_elements(), false);
+      for (const auto &cell :
+           solid.discretization().dof_handler.active_cell_iterators())
         {
           if (!cell->is_locally_owned())
             continue;
@@ -697,10 +701,12 @@ namespace InvertibleElasticity
           for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
             {
               if (fe.system_to_component_index(i).first != 0 ||
-                  !solid.locally_owned_dofs.is_element(dofs[i]))
+                  !solid.discretization().locally_owned_dofs.is_element(
+                    dofs[i]))
                 continue;
               const auto local =
-                solid.locally_owned_dofs.index_within_set(dofs[i]);
+                solid.discretization().locally_owned_dofs.index_within_set(
+                  dofs[i]);
               if (done[local])
                 continue;
               done[local] = true;

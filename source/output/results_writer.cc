@@ -257,7 +257,7 @@ namespace InvertibleElasticity
       TimerOutput::Scope scope(timer, "output");
 
       DataOut<dim> data_out;
-      data_out.attach_dof_handler(solid.dof_handler);
+      data_out.attach_dof_handler(solid.discretization().dof_handler);
       const std::vector<
         DataComponentInterpretation::DataComponentInterpretation>
         interpretation(
@@ -306,7 +306,7 @@ namespace InvertibleElasticity
       data_out.add_data_vector(cells.energy_density, "energy_density");
       data_out.add_data_vector(cells.material_id, "material_id");
       data_out.add_data_vector(cells.rank, "mpi_rank");
-      data_out.build_patches(*solid.mapping,
+      data_out.build_patches(*solid.discretization().mapping,
                              solid.parameters.finite_element.degree);
 
       // Every rank writes its piece, rank 0 the .pvtu record; each stream

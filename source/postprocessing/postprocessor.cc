@@ -60,9 +60,10 @@ namespace InvertibleElasticity
           try
             {
               const auto cell_and_point =
-                GridTools::find_active_cell_around_point(*solid.mapping,
-                                                         solid.dof_handler,
-                                                         p);
+                GridTools::find_active_cell_around_point(
+                  *solid.discretization().mapping,
+                  solid.discretization().dof_handler,
+                  p);
               if (cell_and_point.first.state() == IteratorState::valid &&
                   cell_and_point.first->is_locally_owned())
                 found = 1;
@@ -101,7 +102,8 @@ namespace InvertibleElasticity
                                   CellFields       *fields)
     {
       TimerOutput::Scope scope(timer, "postprocessing");
-      const unsigned int n_cells = solid.triangulation->n_active_cells();
+      const unsigned int n_cells =
+        solid.discretization().triangulation->n_active_cells();
 
       // The stored energy, and that of each cell for the energy density:
       // the ElasticTerm's, through the assembler (its loop goes on past a
@@ -131,27 +133,30 @@ namespace InvertibleElasticity
           fields->singular_values.assign(dim, Vector<float>(n_cells));
         }
       ghosted = u;
-      FEValues<dim>               fe_values(*solid.mapping,
-                              *solid.fe,
-                              solid.quadrature,
+      FEValues<dim>               fe_values(*solid.discretization().mapping,
+                              *solid.discretization().fe,
+                              solid.discretization().quadrature,
                               update_gradients | update_JxW_values);
-      FEValues<dim>               center_values(*solid.mapping,
-                                  *solid.fe,
-                                  solid.center_quadrature,
+      FEValues<dim>               center_values(*solid.discretization().mapping,
+                                  *solid.discretization().fe,
+                                  solid.discretization().center_quadrature,
                                   update_gradients);
-      FEValues<dim>               vertex_values(*solid.mapping,
-                                  *solid.fe,
-                                  solid.vertex_quadrature,
+      FEValues<dim>               vertex_values(*solid.discretization().mapping,
+                                  *solid.discretization().fe,
+                                  solid.discretization().vertex_quadrature,
                                   update_gradients);
-      std::vector<Tensor<2, dim>> grad_u_vertex(solid.vertex_quadrature.size());
+      std::vector<Tensor<2, dim>> grad_u_vertex(
+        solid.discretization().vertex_quadrature.size());
       const FEValuesExtractors::Vector displacement(0);
-      std::vector<Tensor<2, dim>>      grad_u(solid.quadrature.size());
-      std::vector<Tensor<2, dim>>      grad_u_center(1);
+      std::vector<Tensor<2, dim>>      grad_u(
+        solid.discretization().quadrature.size());
+      std::vector<Tensor<2, dim>> grad_u_center(1);
 
       unsigned int inverted = 0, inverted_at_vertices = 0;
       double       min_J = std::numeric_limits<double>::max();
       const auto   rank  = Utilities::MPI::this_mpi_process(solid.communicator);
-      for (const auto &cell : solid.dof_handler.active_cell_iterators())
+      for (const auto &cell :
+           solid.discretization().dof_handler.active_cell_iterators())
         {
           if (!cell->is_locally_owned())
             continue;
@@ -159,7 +164,8 @@ namespace InvertibleElasticity
           fe_values[displacement].get_function_gradients(ghosted, grad_u);
           bool   cell_inverted = false;
           double cell_volume   = 0.;
-          for (unsigned int q = 0; q < solid.quadrature.size(); ++q)
+          for (unsigned int q = 0; q < solid.discretization().quadrature.size();
+               ++q)
             {
               Tensor<2, dim> F = grad_u[q];
               for (unsigned int i = 0; i < dim; ++i)
@@ -209,8 +215,9 @@ namespace InvertibleElasticity
         Utilities::MPI::sum(inverted, solid.communicator);
       summary.inverted_at_vertices =
         Utilities::MPI::sum(inverted_at_vertices, solid.communicator);
-      summary.n_cells = solid.triangulation->n_global_active_cells();
-      summary.min_J   = Utilities::MPI::min(min_J, solid.communicator);
+      summary.n_cells =
+        solid.discretization().triangulation->n_global_active_cells();
+      summary.min_J = Utilities::MPI::min(min_J, solid.communicator);
       if (contact != nullptr)
         {
           const auto c            = contact->summary(u, t);
@@ -242,7 +249,8 @@ namespace InvertibleElasticity
           solid.reinit_ghosted(ghosted_velocity);
           ghosted_velocity = *v;
         }
-      std::vector<types::global_dof_index> dofs(solid.fe->n_dofs_per_cell());
+      std::vector<types::global_dof_index> dofs(
+        solid.discretization().fe->n_dofs_per_cell());
       for (unsigned int p = 0; p < probe_cells.size(); ++p)
         {
           const auto &[cell, reference] = probe_cells[p];
@@ -250,17 +258,19 @@ namespace InvertibleElasticity
           for (unsigned int i = 0; i < dofs.size(); ++i)
             {
               const unsigned int c =
-                solid.fe->system_to_component_index(i).first;
+                solid.discretization().fe->system_to_component_index(i).first;
               const double phi =
-                solid.fe->shape_value_component(i, reference, c);
+                solid.discretization().fe->shape_value_component(i,
+                                                                 reference,
+                                                                 c);
               const unsigned int k = probe_index[p];
               values[k * width + c] += phi * ghosted[dofs[i]];
               if (v != nullptr)
                 values[k * width + dim + c] += phi * ghosted_velocity[dofs[i]];
             }
           const Quadrature<dim> at_probe(std::vector<Point<dim>>{reference});
-          FEValues<dim>         probe_fe_values(*solid.mapping,
-                                        *solid.fe,
+          FEValues<dim>         probe_fe_values(*solid.discretization().mapping,
+                                        *solid.discretization().fe,
                                         at_probe,
                                         update_gradients);
           probe_fe_values.reinit(cell);
@@ -315,7 +325,8 @@ namespace InvertibleElasticity
           std::vector<bool> mask(dim, false);
           mask[c] = true;
           component_dofs.push_back(
-            DoFTools::extract_dofs(solid.dof_handler, ComponentMask(mask)));
+            DoFTools::extract_dofs(solid.discretization().dof_handler,
+                                   ComponentMask(mask)));
         }
       for (unsigned int k = 0; k < dirichlet.size(); ++k)
         {
@@ -323,12 +334,11 @@ namespace InvertibleElasticity
           const std::set<types::boundary_id> ids(d.boundary_ids.begin(),
                                                  d.boundary_ids.end());
           // An empty set of ids would mean every boundary to deal.II.
-          IndexSet boundary_dofs(solid.dof_handler.n_dofs());
+          IndexSet boundary_dofs(solid.discretization().dof_handler.n_dofs());
           if (!ids.empty())
-            boundary_dofs = DoFTools::extract_boundary_dofs(solid.dof_handler,
-                                                            ComponentMask(),
-                                                            ids);
-          for (const auto &vertex : solid.dirichlet_vertex_dofs[k])
+            boundary_dofs = DoFTools::extract_boundary_dofs(
+              solid.discretization().dof_handler, ComponentMask(), ids);
+          for (const auto &vertex : solid.dirichlet_vertex_dofs(k))
             boundary_dofs.add_index(vertex.first);
           result.emplace_back(d.section,
                               std::vector<std::pair<unsigned int, double>>());
@@ -337,7 +347,8 @@ namespace InvertibleElasticity
               {
                 double sum = 0.;
                 for (const auto dof : boundary_dofs)
-                  if (solid.locally_owned_dofs.is_element(dof) &&
+                  if (solid.discretization().locally_owned_dofs.is_element(
+                        dof) &&
                       component_dofs[c].is_element(dof))
                     sum += forces[dof];
                 result.back().second.emplace_back(
@@ -363,10 +374,12 @@ namespace InvertibleElasticity
         return head + "not computed (Output/Stability check runs on one "
                       "rank)";
       const unsigned int max_free = 4000;
-      std::vector<int>   index(solid.dof_handler.n_dofs(), -1);
+      std::vector<int>   index(solid.discretization().dof_handler.n_dofs(), -1);
       std::vector<types::global_dof_index> free;
-      for (types::global_dof_index i = 0; i < solid.dof_handler.n_dofs(); ++i)
-        if (!solid.zero_constraints.is_constrained(i))
+      for (types::global_dof_index i = 0;
+           i < solid.discretization().dof_handler.n_dofs();
+           ++i)
+        if (!solid.discretization().zero_constraints.is_constrained(i))
           {
             index[i] = static_cast<int>(free.size());
             free.push_back(i);
@@ -381,7 +394,7 @@ namespace InvertibleElasticity
 
       // The exact stiffness and the residual of the potential energy (the
       // state has no velocity or acceleration: no inertia or damping).
-      TrilinosWrappers::SparseMatrix stiffness(solid.sparsity);
+      TrilinosWrappers::SparseMatrix stiffness(solid.discretization().sparsity);
       VectorType                     residual;
       solid.reinit_vector(residual);
       Assembly::AssemblyRequest request;

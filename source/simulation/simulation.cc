@@ -171,16 +171,20 @@ namespace InvertibleElasticity
         }
         const unsigned int n_ranks =
           Utilities::MPI::n_mpi_processes(communicator);
-        check_output_size(parameters,
-                          solid->triangulation->n_global_active_cells(),
-                          solid->dof_handler.n_dofs(),
-                          n_ranks);
-        pcout << "mesh: " << solid->triangulation->n_global_active_cells()
-              << (solid->simplex ? " simplex" : " tensor-product") << " cells, "
-              << solid->dof_handler.n_dofs() << " degrees of freedom ("
-              << (solid->simplex ? "FE_SimplexP" : "FE_Q") << " degree "
-              << parameters.solid.finite_element.degree << "), " << n_ranks
-              << " MPI rank(s)" << std::endl;
+        check_output_size(
+          parameters,
+          solid->discretization().triangulation->n_global_active_cells(),
+          solid->discretization().dof_handler.n_dofs(),
+          n_ranks);
+        pcout << "mesh: "
+              << solid->discretization().triangulation->n_global_active_cells()
+              << (solid->discretization().simplex ? " simplex" :
+                                                    " tensor-product")
+              << " cells, " << solid->discretization().dof_handler.n_dofs()
+              << " degrees of freedom ("
+              << (solid->discretization().simplex ? "FE_SimplexP" : "FE_Q")
+              << " degree " << parameters.solid.finite_element.degree << "), "
+              << n_ranks << " MPI rank(s)" << std::endl;
         add_terms(parameters, timer);
 
         solid->reinit_vector(u);

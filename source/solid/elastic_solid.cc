@@ -104,8 +104,8 @@ namespace InvertibleElasticity
             modes[a] /= norm;
         }
       std::vector<double> gram(n * n, 0.);
-      for (const auto dof : locally_owned_dofs)
-        if (zero_constraints.is_constrained(dof))
+      for (const auto dof : disc.locally_owned_dofs)
+        if (disc.zero_constraints.is_constrained(dof))
           for (unsigned int a = 0; a < n; ++a)
             for (unsigned int b = 0; b < n; ++b)
               gram[a * n + b] += modes[a][dof] * modes[b][dof];
@@ -141,7 +141,7 @@ namespace InvertibleElasticity
     template <int dim>
     ElasticSolid<dim>::~ElasticSolid()
     {
-      dof_handler.clear();
+      disc.dof_handler.clear();
     }
 
 
@@ -150,7 +150,7 @@ namespace InvertibleElasticity
     void
     ElasticSolid<dim>::reinit_vector(VectorType &v) const
     {
-      v.reinit(locally_owned_dofs, communicator);
+      v.reinit(disc.locally_owned_dofs, communicator);
     }
 
 
@@ -159,7 +159,9 @@ namespace InvertibleElasticity
     void
     ElasticSolid<dim>::reinit_ghosted(VectorType &v) const
     {
-      v.reinit(locally_owned_dofs, locally_relevant_dofs, communicator);
+      v.reinit(disc.locally_owned_dofs,
+               disc.locally_relevant_dofs,
+               communicator);
     }
 
 
@@ -181,9 +183,9 @@ namespace InvertibleElasticity
       Mesh::create_mesh(coarse_parameters, serial);
 
       if (serial.all_reference_cells_are_hyper_cube())
-        simplex = false;
+        disc.simplex = false;
       else if (serial.all_reference_cells_are_simplex())
-        simplex = true;
+        disc.simplex = true;
       else
         throw InputError("Geometry/Mesh file: mixed cell types are not "
                          "supported; use only hexahedra (quadrilaterals) or "
@@ -205,10 +207,10 @@ namespace InvertibleElasticity
         // Unknowns per cell: dim p^dim for hexahedra; simplices share their
         // vertices among about 5 (tetrahedra) or 2 (triangles) cells.
         const double unknowns = cells * dim * std::pow(p, dim) /
-                                (simplex ? (dim == 3 ? 5. : 2.) : 1.);
+                                (disc.simplex ? (dim == 3 ? 5. : 2.) : 1.);
         const double couplings =
-          dim * (simplex ? (dim == 3 ? 15. : 7.) * std::pow(p, dim) :
-                           std::pow(2. * p + 1., dim));
+          dim * (disc.simplex ? (dim == 3 ? 15. : 7.) * std::pow(p, dim) :
+                                std::pow(2. * p + 1., dim));
         Resources::check_memory(
           cells * 1024. + unknowns * couplings * 36.,
           "Geometry: the mesh of " + Resources::format_count(cells) +
@@ -262,29 +264,29 @@ namespace InvertibleElasticity
             }
       }
 
-      volume = 0.;
+      disc.volume = 0.;
       for (const auto &cell : serial.active_cell_iterators())
-        volume += cell->measure();
-      mean_cell_size =
-        std::pow(volume / serial.n_active_cells(), 1. / dim) /
+        disc.volume += cell->measure();
+      disc.mean_cell_size =
+        std::pow(disc.volume / serial.n_active_cells(), 1. / dim) /
         std::pow(2., static_cast<double>(parameters.mesh.global_refinement));
       // The closest two nodes of a cell: its shortest vertex distance over
       // the polynomial degree, halved by every global refinement.
       double shortest = std::numeric_limits<double>::max();
       for (const auto &cell : serial.active_cell_iterators())
         shortest = std::min(shortest, cell->minimum_vertex_distance());
-      smallest_node_spacing =
+      disc.smallest_node_spacing =
         shortest / std::max(1u, parameters.finite_element.degree) /
         std::pow(2., static_cast<double>(parameters.mesh.global_refinement));
 
-      if (!simplex)
+      if (!disc.simplex)
         {
           auto distributed =
             std::make_unique<parallel::distributed::Triangulation<dim>>(
               communicator);
           distributed->copy_triangulation(serial);
           distributed->refine_global(parameters.mesh.global_refinement);
-          triangulation = std::move(distributed);
+          disc.triangulation = std::move(distributed);
         }
       else
         {
@@ -297,7 +299,7 @@ namespace InvertibleElasticity
             std::make_unique<parallel::fullydistributed::Triangulation<dim>>(
               communicator);
           distributed->create_triangulation(description);
-          triangulation = std::move(distributed);
+          disc.triangulation = std::move(distributed);
         }
     }
 
@@ -314,93 +316,94 @@ namespace InvertibleElasticity
           degree + 1;
       // Fewer points under-integrate the stiffness: hourglass modes make
       // the tangent singular.
-      const unsigned int needed = simplex ? degree : degree + 1;
+      const unsigned int needed = disc.simplex ? degree : degree + 1;
       if (n_points < needed)
         throw InputError(
           "Finite element/Quadrature points: " + std::to_string(n_points) +
-          (simplex ? " (QGaussSimplex order)" : " per direction") +
+          (disc.simplex ? " (QGaussSimplex order)" : " per direction") +
           " under-integrate(s) degree-" + std::to_string(degree) +
           " elements (hourglass modes, a singular tangent); use at least " +
           std::to_string(needed) + ", or 0 for the default.");
-      if (simplex && parameters.finite_element.gauss_lobatto)
+      if (disc.simplex && parameters.finite_element.gauss_lobatto)
         throw InputError("Finite element/Quadrature rule: gauss lobatto is "
                          "for tensor-product cells (quadrilaterals, "
                          "hexahedra); this mesh has simplices.");
-      if (simplex && n_points > 4)
+      if (disc.simplex && n_points > 4)
         throw InputError("Finite element/Quadrature points: simplex meshes "
                          "take at most 4 (QGaussSimplex), got " +
                          std::to_string(n_points) + ".");
-      if (simplex)
+      if (disc.simplex)
         {
-          fe = std::make_unique<FESystem<dim>>(FE_SimplexP<dim>(degree), dim);
-          mapping    = std::make_unique<MappingFE<dim>>(FE_SimplexP<dim>(1));
-          quadrature = QGaussSimplex<dim>(n_points);
-          face_quadrature   = QGaussSimplex<dim - 1>(n_points);
-          center_quadrature = QGaussSimplex<dim>(1);
-          vertex_quadrature =
+          disc.fe =
+            std::make_unique<FESystem<dim>>(FE_SimplexP<dim>(degree), dim);
+          disc.mapping = std::make_unique<MappingFE<dim>>(FE_SimplexP<dim>(1));
+          disc.quadrature        = QGaussSimplex<dim>(n_points);
+          disc.face_quadrature   = QGaussSimplex<dim - 1>(n_points);
+          disc.center_quadrature = QGaussSimplex<dim>(1);
+          disc.vertex_quadrature =
             Quadrature<dim>(FE_SimplexP<dim>(1).get_unit_support_points());
         }
       else
         {
-          fe      = std::make_unique<FESystem<dim>>(FE_Q<dim>(degree), dim);
-          mapping = std::make_unique<MappingQ<dim>>(1);
+          disc.fe = std::make_unique<FESystem<dim>>(FE_Q<dim>(degree), dim);
+          disc.mapping = std::make_unique<MappingQ<dim>>(1);
           if (parameters.finite_element.gauss_lobatto)
             {
-              quadrature      = QGaussLobatto<dim>(n_points);
-              face_quadrature = QGaussLobatto<dim - 1>(n_points);
+              disc.quadrature      = QGaussLobatto<dim>(n_points);
+              disc.face_quadrature = QGaussLobatto<dim - 1>(n_points);
             }
           else
             {
-              quadrature      = QGauss<dim>(n_points);
-              face_quadrature = QGauss<dim - 1>(n_points);
+              disc.quadrature      = QGauss<dim>(n_points);
+              disc.face_quadrature = QGauss<dim - 1>(n_points);
             }
-          center_quadrature = QGauss<dim>(1);
-          vertex_quadrature =
+          disc.center_quadrature = QGauss<dim>(1);
+          disc.vertex_quadrature =
             Quadrature<dim>(FE_Q<dim>(1).get_unit_support_points());
         }
 
-      dof_handler.reinit(*triangulation);
-      dof_handler.distribute_dofs(*fe);
-      locally_owned_dofs = dof_handler.locally_owned_dofs();
-      locally_relevant_dofs =
-        DoFTools::extract_locally_relevant_dofs(dof_handler);
+      disc.dof_handler.reinit(*disc.triangulation);
+      disc.dof_handler.distribute_dofs(*disc.fe);
+      disc.locally_owned_dofs = disc.dof_handler.locally_owned_dofs();
+      disc.locally_relevant_dofs =
+        DoFTools::extract_locally_relevant_dofs(disc.dof_handler);
 
-      zero_constraints.clear();
-      zero_constraints.reinit(locally_relevant_dofs);
+      disc.zero_constraints.clear();
+      disc.zero_constraints.reinit(disc.locally_relevant_dofs);
       for (const auto &d : parameters.boundary.dirichlet)
         for (const auto id : d.boundary_ids)
-          VectorTools::interpolate_boundary_values(*mapping,
-                                                   dof_handler,
+          VectorTools::interpolate_boundary_values(*disc.mapping,
+                                                   disc.dof_handler,
                                                    id,
                                                    Functions::ZeroFunction<dim>(
                                                      dim),
-                                                   zero_constraints,
+                                                   disc.zero_constraints,
                                                    ComponentMask(d.components));
       constrain_dirichlet_vertices();
-      zero_constraints.close();
+      disc.zero_constraints.close();
 
-      sparsity.reinit(locally_owned_dofs,
-                      locally_owned_dofs,
-                      locally_relevant_dofs,
-                      communicator);
-      DoFTools::make_sparsity_pattern(dof_handler,
-                                      sparsity,
-                                      zero_constraints,
+      disc.sparsity.reinit(disc.locally_owned_dofs,
+                           disc.locally_owned_dofs,
+                           disc.locally_relevant_dofs,
+                           communicator);
+      DoFTools::make_sparsity_pattern(disc.dof_handler,
+                                      disc.sparsity,
+                                      disc.zero_constraints,
                                       false,
                                       Utilities::MPI::this_mpi_process(
                                         communicator));
-      sparsity.compress();
-      full_sparsity.reinit(locally_owned_dofs,
-                           locally_owned_dofs,
-                           locally_relevant_dofs,
-                           communicator);
-      DoFTools::make_sparsity_pattern(dof_handler,
-                                      full_sparsity,
+      disc.sparsity.compress();
+      disc.full_sparsity.reinit(disc.locally_owned_dofs,
+                                disc.locally_owned_dofs,
+                                disc.locally_relevant_dofs,
+                                communicator);
+      DoFTools::make_sparsity_pattern(disc.dof_handler,
+                                      disc.full_sparsity,
                                       AffineConstraints<double>(),
                                       true,
                                       Utilities::MPI::this_mpi_process(
                                         communicator));
-      full_sparsity.compress();
+      disc.full_sparsity.compress();
     }
 
 
@@ -409,7 +412,7 @@ namespace InvertibleElasticity
     std::pair<Point<dim>, Point<dim>>
     ElasticSolid<dim>::global_bounding_box() const
     {
-      const auto box   = GridTools::compute_bounding_box(*triangulation);
+      const auto box   = GridTools::compute_bounding_box(*disc.triangulation);
       Point<dim> lower = box.get_boundary_points().first;
       Point<dim> upper = box.get_boundary_points().second;
       for (unsigned int i = 0; i < dim; ++i)
@@ -427,7 +430,7 @@ namespace InvertibleElasticity
     ElasticSolid<dim>::constrain_dirichlet_vertices()
     {
       const auto &dirichlet = parameters.boundary.dirichlet;
-      dirichlet_vertex_dofs.assign(dirichlet.size(), {});
+      vertex_dofs.assign(dirichlet.size(), {});
       bool any = false;
       for (const auto &d : dirichlet)
         any = any || !d.vertices.empty();
@@ -479,13 +482,13 @@ namespace InvertibleElasticity
 
       // Vertex DoFs come first in a cell's local numbering, dofs_per_vertex
       // per vertex.
-      const unsigned int                   per_vertex = fe->n_dofs_per_vertex();
-      std::vector<types::global_dof_index> dofs(fe->n_dofs_per_cell());
+      const unsigned int per_vertex = disc.fe->n_dofs_per_vertex();
+      std::vector<types::global_dof_index> dofs(disc.fe->n_dofs_per_cell());
       for (unsigned int k = 0; k < dirichlet.size(); ++k)
         for (unsigned int p = 0; p < dirichlet[k].vertices.size(); ++p)
           {
             double nearest = std::numeric_limits<double>::max();
-            for (const auto &cell : dof_handler.active_cell_iterators())
+            for (const auto &cell : disc.dof_handler.active_cell_iterators())
               if (!cell->is_artificial())
                 {
                   cell->get_dof_indices(dofs);
@@ -499,13 +502,12 @@ namespace InvertibleElasticity
                         {
                           const unsigned int i = v * per_vertex + j;
                           const unsigned int c =
-                            fe->system_to_component_index(i).first;
+                            disc.fe->system_to_component_index(i).first;
                           if (!dirichlet[k].components[c])
                             continue;
-                          dirichlet_vertex_dofs[k][dofs[i]] = {c,
-                                                               cell->vertex(v)};
-                          if (!zero_constraints.is_constrained(dofs[i]))
-                            zero_constraints.add_line(dofs[i]);
+                          vertex_dofs[k][dofs[i]] = {c, cell->vertex(v)};
+                          if (!disc.zero_constraints.is_constrained(dofs[i]))
+                            disc.zero_constraints.add_line(dofs[i]);
                         }
                     }
                 }
@@ -691,8 +693,8 @@ namespace InvertibleElasticity
     void
     ElasticSolid<dim>::check_expressions() const
     {
-      std::string failure = body_force->failure();
-      for (const auto &f : tractions)
+      std::string failure = loads_.body_force->failure();
+      for (const auto &f : loads_.tractions)
         if (failure.empty())
           failure = f->failure();
       for (const auto &f : dirichlet_functions)
@@ -738,14 +740,15 @@ namespace InvertibleElasticity
       auto make = [](const std::string &expression, const std::string &entry) {
         return std::make_unique<ExpressionFunction<dim>>(expression, entry);
       };
-      body_force = make(parameters.loading.body_force, "Loading/Body force");
+      loads_.body_force =
+        make(parameters.loading.body_force, "Loading/Body force");
       for (unsigned int k = 0; k < parameters.boundary.traction.size(); ++k)
         {
           const auto &t = parameters.boundary.traction[k];
-          tractions.push_back(
+          loads_.tractions.push_back(
             make(t.traction, "Boundary conditions/" + t.section + "/Traction"));
           for (const auto id : t.boundary_ids)
-            if (!traction_of_boundary.emplace(id, k).second)
+            if (!loads_.traction_of_boundary.emplace(id, k).second)
               throw InputError("Boundary conditions/" + t.section +
                                "/Boundary ids: id " + std::to_string(id) +
                                " already carries a traction.");
@@ -756,7 +759,7 @@ namespace InvertibleElasticity
                "Boundary conditions/" + d.section + "/Displacement"));
 
       for (unsigned int c = 0; c < dim; ++c)
-        gravity[c] = parameters.loading.gravity[c];
+        loads_.gravity[c] = parameters.loading.gravity[c];
     }
 
 
@@ -772,30 +775,34 @@ namespace InvertibleElasticity
       VectorType displacement_ghosted;
       if (displacement != nullptr)
         {
-          displacement_ghosted.reinit(locally_owned_dofs,
-                                      locally_relevant_dofs,
+          displacement_ghosted.reinit(disc.locally_owned_dofs,
+                                      disc.locally_relevant_dofs,
                                       communicator);
           displacement_ghosted = *displacement;
         }
-      const Quadrature<dim> support(fe->get_unit_support_points());
-      FEValues<dim> fe_values(*mapping, *fe, support, update_quadrature_points);
-      std::vector<types::global_dof_index> dofs(fe->n_dofs_per_cell());
-      for (const auto &cell : dof_handler.active_cell_iterators())
+      const Quadrature<dim> support(disc.fe->get_unit_support_points());
+      FEValues<dim>         fe_values(*disc.mapping,
+                              *disc.fe,
+                              support,
+                              update_quadrature_points);
+      std::vector<types::global_dof_index> dofs(disc.fe->n_dofs_per_cell());
+      for (const auto &cell : disc.dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
           {
             fe_values.reinit(cell);
             cell->get_dof_indices(dofs);
             for (unsigned int i = 0; i < dofs.size(); ++i)
               {
-                if (!locally_owned_dofs.is_element(dofs[i]))
+                if (!disc.locally_owned_dofs.is_element(dofs[i]))
                   continue;
-                const auto [component, node] = fe->system_to_component_index(i);
-                const Point<dim> X           = fe_values.quadrature_point(i);
-                Point<dim>       x           = X;
+                const auto [component, node] =
+                  disc.fe->system_to_component_index(i);
+                const Point<dim> X = fe_values.quadrature_point(i);
+                Point<dim>       x = X;
                 if (displacement != nullptr)
                   for (unsigned int c = 0; c < dim; ++c)
                     x[c] += displacement_ghosted
-                      [dofs[fe->component_to_system_index(c, node)]];
+                      [dofs[disc.fe->component_to_system_index(c, node)]];
                 v[dofs[i]] = f(X, x, component);
               }
           }
@@ -811,7 +818,7 @@ namespace InvertibleElasticity
       std::vector<VectorType> modes;
       for (unsigned int c = 0; c < dim; ++c)
         {
-          modes.emplace_back(locally_owned_dofs, communicator);
+          modes.emplace_back(disc.locally_owned_dofs, communicator);
           set_nodal_values(
             [c](const Point<dim> &, const Point<dim> &, const unsigned int k) {
               return k == c ? 1. : 0.;
@@ -821,7 +828,7 @@ namespace InvertibleElasticity
         }
       // The centroid of the nodes keeps the rotations well conditioned; the
       // translation c picks the c-th coordinates out of the positions.
-      VectorType position(locally_owned_dofs, communicator);
+      VectorType position(disc.locally_owned_dofs, communicator);
       set_nodal_values([](const Point<dim> &,
                           const Point<dim>  &x,
                           const unsigned int c) { return x[c]; },
@@ -835,7 +842,7 @@ namespace InvertibleElasticity
       const unsigned int n_rotations = (dim == 2 ? 1 : 3);
       for (unsigned int a = 0; a < n_rotations; ++a)
         {
-          modes.emplace_back(locally_owned_dofs, communicator);
+          modes.emplace_back(disc.locally_owned_dofs, communicator);
           set_nodal_values(
             [a, &centroid](const Point<dim> &,
                            const Point<dim>  &x,
@@ -950,7 +957,7 @@ namespace InvertibleElasticity
       const double largest = Utilities::MPI::max(u.linfty_norm(), communicator);
       const double resolution =
         std::numeric_limits<double>::epsilon() * largest;
-      if (!(resolution <= 1e-6 * smallest_node_spacing))
+      if (!(resolution <= 1e-6 * disc.smallest_node_spacing))
         {
           char text[320];
           std::snprintf(text,
@@ -961,7 +968,7 @@ namespace InvertibleElasticity
                         "be round-off",
                         largest,
                         resolution,
-                        smallest_node_spacing);
+                        disc.smallest_node_spacing);
           return text;
         }
       return "";
@@ -975,7 +982,7 @@ namespace InvertibleElasticity
                                              VectorType  &u) const
     {
       for (const auto &[dof, value] : boundary_values(t))
-        if (locally_owned_dofs.is_element(dof))
+        if (disc.locally_owned_dofs.is_element(dof))
           u[dof] = value;
       u.compress(VectorOperation::insert);
       check_expressions();
@@ -993,8 +1000,8 @@ namespace InvertibleElasticity
           const auto &d    = parameters.boundary.dirichlet[k];
           const auto  at_t = dirichlet_functions[k]->at(t);
           for (const auto id : d.boundary_ids)
-            VectorTools::interpolate_boundary_values(*mapping,
-                                                     dof_handler,
+            VectorTools::interpolate_boundary_values(*disc.mapping,
+                                                     disc.dof_handler,
                                                      id,
                                                      at_t,
                                                      values,
@@ -1002,8 +1009,8 @@ namespace InvertibleElasticity
                                                        d.components));
         }
       // After every boundary: a vertex condition replaces them there.
-      for (unsigned int k = 0; k < dirichlet_vertex_dofs.size(); ++k)
-        for (const auto &[dof, vertex] : dirichlet_vertex_dofs[k])
+      for (unsigned int k = 0; k < vertex_dofs.size(); ++k)
+        for (const auto &[dof, vertex] : vertex_dofs[k])
           values[dof] =
             dirichlet_functions[k]->value(vertex.second, t, vertex.first);
       return values;
@@ -1026,7 +1033,7 @@ namespace InvertibleElasticity
           const auto after  = boundary_values(t + h);
           auto       before = boundary_values(t - h);
           for (const auto &[dof, value] : after)
-            if (locally_owned_dofs.is_element(dof))
+            if (disc.locally_owned_dofs.is_element(dof))
               v[dof] = (value - before[dof]) / (2 * h);
         }
       else
@@ -1036,7 +1043,7 @@ namespace InvertibleElasticity
           auto         one = boundary_values(t + s * h);
           auto         two = boundary_values(t + 2 * s * h);
           for (const auto &[dof, value] : now)
-            if (locally_owned_dofs.is_element(dof))
+            if (disc.locally_owned_dofs.is_element(dof))
               v[dof] = (-3 * value + 4 * one[dof] - two[dof]) / (2 * s * h);
         }
       v.compress(VectorOperation::insert);
@@ -1061,7 +1068,7 @@ namespace InvertibleElasticity
           auto after  = boundary_values(t + h);
           auto before = boundary_values(t - h);
           for (const auto &[dof, value] : now)
-            if (locally_owned_dofs.is_element(dof))
+            if (disc.locally_owned_dofs.is_element(dof))
               a[dof] = (after[dof] - 2 * value + before[dof]) / (h * h);
         }
       else
@@ -1071,7 +1078,7 @@ namespace InvertibleElasticity
           auto         two   = boundary_values(t + 2 * s * h);
           auto         three = boundary_values(t + 3 * s * h);
           for (const auto &[dof, value] : now)
-            if (locally_owned_dofs.is_element(dof))
+            if (disc.locally_owned_dofs.is_element(dof))
               a[dof] = (2 * value - 5 * one[dof] + 4 * two[dof] - three[dof]) /
                        (h * h);
         }

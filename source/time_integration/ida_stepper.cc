@@ -45,10 +45,10 @@ namespace InvertibleElasticity
           , tangent(tangent)
           , reporter(reporter)
           , control(control)
-          , n_dofs(solid.dof_handler.n_dofs())
+          , n_dofs(solid.discretization().dof_handler.n_dofs())
         {
-          for (const auto dof : solid.locally_owned_dofs)
-            if (solid.zero_constraints.is_constrained(dof))
+          for (const auto dof : solid.discretization().locally_owned_dofs)
+            if (solid.discretization().zero_constraints.is_constrained(dof))
               constrained.push_back(dof);
           for (VectorType *x : {&g, &g_dot, &scratch, &force})
             solid.reinit_vector(*x);
@@ -71,16 +71,17 @@ namespace InvertibleElasticity
         void
         reinit_vector(BlockVectorType &v) const override
         {
-          v.reinit(std::vector<IndexSet>(2, solid.locally_owned_dofs),
-                   solid.communicator);
+          v.reinit(
+            std::vector<IndexSet>(2, solid.discretization().locally_owned_dofs),
+            solid.communicator);
         }
 
         IndexSet
         differential_components() const override
         {
           IndexSet differential(2 * n_dofs);
-          for (const auto dof : solid.locally_owned_dofs)
-            if (!solid.zero_constraints.is_constrained(dof))
+          for (const auto dof : solid.discretization().locally_owned_dofs)
+            if (!solid.discretization().zero_constraints.is_constrained(dof))
               {
                 differential.add_index(dof);
                 differential.add_index(n_dofs + dof);
@@ -167,7 +168,7 @@ namespace InvertibleElasticity
               reduced += force;
             }
           reduced += b_v;
-          solid.zero_constraints.set_zero(reduced);
+          solid.discretization().zero_constraints.set_zero(reduced);
           VectorType &x_u               = x.block(0);
           x_u                           = 0.;
           const unsigned int iterations = tangent.solve(reduced, x_u);

@@ -35,13 +35,13 @@ namespace InvertibleElasticity
       // side is then r + K_fc d on the free rows, and the solution x of
       // K x = rhs is -d there, so that the increment is -x.
       AffineConstraints<double> constraints;
-      constraints.reinit(solid.locally_relevant_dofs);
+      constraints.reinit(solid.discretization().locally_relevant_dofs);
       {
         VectorType increment_ghosted;
         solid.reinit_ghosted(increment_ghosted);
         increment_ghosted = increment;
-        for (const auto dof : solid.locally_relevant_dofs)
-          if (solid.zero_constraints.is_constrained(dof))
+        for (const auto dof : solid.discretization().locally_relevant_dofs)
+          if (solid.discretization().zero_constraints.is_constrained(dof))
             {
               constraints.add_line(dof);
               constraints.set_inhomogeneity(dof, -increment_ghosted[dof]);

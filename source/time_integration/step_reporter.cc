@@ -177,7 +177,7 @@ namespace InvertibleElasticity
       const auto        &solid = parts.solid;
       checkpoint.scheme        = scheme_name(parts.time_integration.scheme);
       checkpoint.n_ranks = Utilities::MPI::n_mpi_processes(solid.communicator);
-      checkpoint.n_dofs  = solid.dof_handler.n_dofs();
+      checkpoint.n_dofs  = solid.discretization().dof_handler.n_dofs();
       checkpoint.physics = parts.physics;
       account.save(checkpoint.record("energy"));
       parts.writer.save(checkpoint);

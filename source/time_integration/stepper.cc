@@ -61,8 +61,8 @@ namespace InvertibleElasticity
           VectorType forces;
           parts.postprocessor.boundary_forces(state, forces);
           double local = 0.;
-          for (const auto dof : solid.locally_owned_dofs)
-            if (solid.zero_constraints.is_constrained(dof))
+          for (const auto dof : solid.discretization().locally_owned_dofs)
+            if (solid.discretization().zero_constraints.is_constrained(dof))
               local += forces[dof] * w[dof];
           rate += Utilities::MPI::sum(local, solid.communicator);
         }
@@ -99,8 +99,8 @@ namespace InvertibleElasticity
                             "extension?)");
       force *= -1.;
       parts.mass->solve_free(scratch, force);
-      for (const auto dof : solid.locally_owned_dofs)
-        if (!solid.zero_constraints.is_constrained(dof))
+      for (const auto dof : solid.discretization().locally_owned_dofs)
+        if (!solid.discretization().zero_constraints.is_constrained(dof))
           a[dof] = scratch[dof];
       a.compress(VectorOperation::insert);
     }
@@ -113,7 +113,7 @@ namespace InvertibleElasticity
     TangentSystem<dim>::TangentSystem(const SimulationParts<dim> &parts)
       : parts(parts)
     {
-      matrix.reinit(parts.solid.sparsity);
+      matrix.reinit(parts.solid.discretization().sparsity);
     }
 
 
@@ -189,7 +189,7 @@ namespace InvertibleElasticity
       TimerOutput::Scope scope(parts.timer, "linear solve");
       const unsigned int iterations =
         parts.tangent_solver.solve(rhs, x, relative_tolerance);
-      parts.solid.zero_constraints.set_zero(x);
+      parts.solid.discretization().zero_constraints.set_zero(x);
       return iterations;
     }
 
@@ -310,7 +310,8 @@ namespace InvertibleElasticity
     IncrementalProblem<dim>::energy_round_off() const
     {
       return 1e3 * std::numeric_limits<double>::epsilon() *
-             parts.solid.materials().max_youngs_modulus() * parts.solid.volume;
+             parts.solid.materials().max_youngs_modulus() *
+             parts.solid.discretization().volume;
     }
 
 
@@ -332,7 +333,8 @@ namespace InvertibleElasticity
     double
     IncrementalProblem<dim>::energy_scale() const
     {
-      return parts.solid.materials().max_youngs_modulus() * parts.solid.volume;
+      return parts.solid.materials().max_youngs_modulus() *
+             parts.solid.discretization().volume;
     }
 
 
@@ -343,7 +345,7 @@ namespace InvertibleElasticity
     {
       // The nodal forces are stresses of the size of E times areas.
       return 1e-12 * parts.solid.materials().max_youngs_modulus() *
-             std::pow(parts.solid.volume,
+             std::pow(parts.solid.discretization().volume,
                       (dim - 1.) / static_cast<double>(dim));
     }
 
@@ -355,13 +357,13 @@ namespace InvertibleElasticity
     {
       const double eps   = std::numeric_limits<double>::epsilon();
       double       noise = parts.solid.materials().max_youngs_modulus() *
-                     parts.solid.mean_cell_size * u.l2_norm();
+                     parts.solid.discretization().mean_cell_size * u.l2_norm();
       if (mass_divisor > 0 && parts.mass != nullptr && x_a != nullptr)
         {
           VectorType size, force;
           parts.solid.reinit_vector(size);
           parts.solid.reinit_vector(force);
-          for (const auto i : parts.solid.locally_owned_dofs)
+          for (const auto i : parts.solid.discretization().locally_owned_dofs)
             size[i] = std::max(std::abs(u[i]), std::abs((*x_a)[i]));
           size.compress(VectorOperation::insert);
           parts.mass->vmult(force, size);

@@ -260,10 +260,10 @@ namespace
   std::vector<bool>
   dof_mask(const Solid::ElasticSolid<dim> &solid, const bool free_only)
   {
-    std::vector<bool> mask(solid.dof_handler.n_dofs(), true);
+    std::vector<bool> mask(solid.discretization().dof_handler.n_dofs(), true);
     if (free_only)
       for (unsigned int i = 0; i < mask.size(); ++i)
-        mask[i] = !solid.zero_constraints.is_constrained(i);
+        mask[i] = !solid.discretization().zero_constraints.is_constrained(i);
     return mask;
   }
 
@@ -303,7 +303,7 @@ namespace
   {
     VectorType v;
     solid.reinit_vector(v);
-    for (const auto i : solid.locally_owned_dofs)
+    for (const auto i : solid.discretization().locally_owned_dofs)
       v[i] = mask[i] ? random.uniform(-1., 1.) : 0.;
     v.compress(VectorOperation::insert);
     return v;
@@ -344,13 +344,15 @@ namespace
     VectorType ghosted;
     solid.reinit_ghosted(ghosted);
     ghosted = u;
-    FEValues<dim>               fe_values(*solid.mapping,
-                            *solid.fe,
-                            solid.quadrature,
+    FEValues<dim>               fe_values(*solid.discretization().mapping,
+                            *solid.discretization().fe,
+                            solid.discretization().quadrature,
                             update_gradients);
-    std::vector<Tensor<2, dim>> grad_u(solid.quadrature.size());
-    unsigned int                inverted = 0, all = 0;
-    for (const auto &cell : solid.dof_handler.active_cell_iterators())
+    std::vector<Tensor<2, dim>> grad_u(
+      solid.discretization().quadrature.size());
+    unsigned int inverted = 0, all = 0;
+    for (const auto &cell :
+         solid.discretization().dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
         {
           fe_values.reinit(cell);
@@ -411,8 +413,9 @@ namespace
     void
     tangent(const VectorType &u, Matrix &tangent) const
     {
-      tangent.reinit(request.apply_constraints ? solid.sparsity :
-                                                 solid.full_sparsity);
+      tangent.reinit(request.apply_constraints ?
+                       solid.discretization().sparsity :
+                       solid.discretization().full_sparsity);
       Assembly::AssemblyRequest r = request;
       r.tangent                   = true;
       Assembly::AssemblyOutput output;
@@ -649,7 +652,8 @@ namespace
     Assembly::Assembler<dim> assembler(solid);
     assembler.add_term(std::make_shared<Assembly::ElasticTerm<dim>>(solid));
     Functional<dim> f(solid, assembler);
-    Testing::Random random(dim * 1000 + solid.dof_handler.n_dofs());
+    Testing::Random random(dim * 1000 +
+                           solid.discretization().dof_handler.n_dofs());
 
     const auto all = dof_mask(solid, false);
     VectorType u   = random_vector(solid, random, all);
@@ -724,7 +728,7 @@ namespace
       f.residual(uF, r);
       Matrix K;
       f.tangent(uF, K);
-      const double V        = solid.volume;
+      const double V        = solid.discretization().volume;
       double residual_error = 0., tangent_error = 0., P_max = 0., C_max = 0.;
       std::vector<VectorType> w;
       for (unsigned int a = 0; a < dim; ++a)
@@ -771,7 +775,7 @@ namespace
       const VectorType uR = affine(solid, R);
       VectorType       r;
       f.residual(uR, r);
-      const double scale = 1000. * solid.volume; // E V
+      const double scale = 1000. * solid.discretization().volume; // E V
       report.check("rigid rotation: energy and residual zero",
                    std::max(std::abs(f.energy(uR)), r.linfty_norm()) / scale,
                    1e-10);
@@ -887,7 +891,8 @@ namespace
     const auto &solid     = *problem->solid;
     const auto  reference = reference_load_moments<dim>(load_expressions(dim));
     const auto  all       = dof_mask(solid, false);
-    Testing::Random  random(dim * 2000 + solid.dof_handler.n_dofs());
+    Testing::Random  random(dim * 2000 +
+                           solid.discretization().dof_handler.n_dofs());
     const VectorType u = random_vector(solid, random, all);
 
     for (const std::string gravity : {"consistent", "lumped M g"})
@@ -968,13 +973,14 @@ namespace
   {
     const auto problem = make_problem<dim>(mesh_text + material("neo_hookean") +
                                            held_dynamic(dim));
-    const auto               &solid = *problem->solid;
-    const auto                all   = dof_mask(solid, false);
-    const auto                free  = dof_mask(solid, true);
-    Testing::Random           random(dim * 3000 + solid.dof_handler.n_dofs() +
+    const auto                  &solid = *problem->solid;
+    const auto                   all   = dof_mask(solid, false);
+    const auto                   free  = dof_mask(solid, true);
+    Testing::Random              random(dim * 3000 +
+                           solid.discretization().dof_handler.n_dofs() +
                            (type == Assembly::MassMatrixType::lumped));
-    const double              dt = 0.1, alpha = 0.7, beta = 0.03;
-    Assembly::MassMatrix<dim> mass(solid, type);
+    const double                 dt = 0.1, alpha = 0.7, beta = 0.03;
+    Assembly::MassMatrix<dim>    mass(solid, type);
     Assembly::DampingMatrix<dim> damping(solid, mass, alpha, beta);
     const VectorType             u        = random_vector(solid, random, all);
     const VectorType             guess    = random_vector(solid, random, all);
@@ -1013,7 +1019,7 @@ namespace
       output.residual = &r;
       AssertThrow(assembler.assemble(request, state, output),
                   ExcInternalError());
-      const double m     = density * solid.volume;
+      const double m     = density * solid.discretization().volume;
       double       error = 0.;
       for (unsigned int c = 0; c < dim; ++c)
         {
@@ -1144,7 +1150,8 @@ namespace
     const auto                 problem = make_problem<dim>(text);
     const auto                &solid   = *problem->solid;
     const auto                 all     = dof_mask(solid, false);
-    Testing::Random            random(dim * 5000 + solid.dof_handler.n_dofs());
+    Testing::Random            random(dim * 5000 +
+                           solid.discretization().dof_handler.n_dofs());
     Contact::ContactModel<dim> contact(solid, problem->parameters.contact);
     report.section(title + ": contact (barrier and friction)");
     report.check("the contact terms: the barrier, then friction",
@@ -1196,7 +1203,8 @@ namespace
                                            free_static() + loads(dim));
     const auto     &solid = *problem->solid;
     const auto      all   = dof_mask(solid, false);
-    Testing::Random random(dim * 4000 + solid.dof_handler.n_dofs());
+    Testing::Random random(dim * 4000 +
+                           solid.discretization().dof_handler.n_dofs());
     VectorType      u0 = random_vector(solid, random, all);
     u0 *= 0.1;
     const auto penalty =

@@ -112,6 +112,65 @@ namespace InvertibleElasticity
     };
 
     /**
+     * The discretization of the body: the mesh, the finite element and its
+     * mapping, the quadratures, the DoFs, the constraints of the
+     * homogeneous Dirichlet problem and the sparsity patterns, with the
+     * mesh's sizes. Built by ElasticSolid and read through
+     * ElasticSolid::discretization().
+     */
+    template <int dim>
+    struct Discretization
+    {
+      std::unique_ptr<Triangulation<dim>> triangulation;
+      /// Whether the cells are simplices (else hypercubes).
+      bool                                simplex = false;
+      std::unique_ptr<FiniteElement<dim>> fe;
+      std::unique_ptr<Mapping<dim>>       mapping;
+      Quadrature<dim>                     quadrature;
+      Quadrature<dim - 1>                 face_quadrature;
+      /// One point per cell, for the cell fields of the output.
+      Quadrature<dim> center_quadrature;
+      /// The vertices of the reference cell, where a hexahedron may be
+      /// inverted although J > 0 at all its Gauss points.
+      Quadrature<dim>           vertex_quadrature;
+      DoFHandler<dim>           dof_handler;
+      IndexSet                  locally_owned_dofs;
+      IndexSet                  locally_relevant_dofs;
+      AffineConstraints<double> zero_constraints;
+      /// The pattern with the constrained rows and columns eliminated (the
+      /// tangent), and the full one (mass and damping matrices that act on
+      /// prescribed velocities and accelerations too).
+      TrilinosWrappers::SparsityPattern sparsity;
+      TrilinosWrappers::SparsityPattern full_sparsity;
+      /// The mean cell diameter of the refined mesh (m).
+      double mean_cell_size = 1.;
+      /// The volume of the reference configuration (m^dim).
+      double volume = 0.;
+      /// The spacing of the closest nodes of the refined mesh: the shortest
+      /// vertex distance of a cell over the polynomial degree (m).
+      double smallest_node_spacing = 1.;
+    };
+
+    /// The loads of `subsection Loading`: the body force density b(x, t)
+    /// (N/m^3) with gravity (m/s^2, times the density), and the tractions
+    /// (N/m^2) by boundary id. Read through ElasticSolid::loads().
+    template <int dim>
+    struct Loads
+    {
+      std::unique_ptr<ExpressionFunction<dim>>              body_force;
+      Tensor<1, dim>                                        gravity;
+      std::vector<std::unique_ptr<ExpressionFunction<dim>>> tractions;
+      /// The index into tractions of a boundary id's traction.
+      std::map<types::boundary_id, unsigned int> traction_of_boundary;
+    };
+
+    /// Per Dirichlet subsection: the locally relevant DoFs that its
+    /// Vertices prescribe, each with its component and its vertex.
+    template <int dim>
+    using VertexDoFs =
+      std::map<types::global_dof_index, std::pair<unsigned int, Point<dim>>>;
+
+    /**
      * The discretized elastic body, and nothing about time: the distributed
      * mesh, the finite element space, the Dirichlet constraints, the
      * materials (with their densities) of every material id, and the loads
@@ -225,45 +284,27 @@ namespace InvertibleElasticity
       /// [0, end_time].
       const double end_time;
 
-      std::unique_ptr<Triangulation<dim>> triangulation;
-      /// Whether the cells are simplices (else hypercubes).
-      bool                                simplex = false;
-      std::unique_ptr<FiniteElement<dim>> fe;
-      std::unique_ptr<Mapping<dim>>       mapping;
-      Quadrature<dim>                     quadrature;
-      Quadrature<dim - 1>                 face_quadrature;
-      /// One point per cell, for the cell fields of the output.
-      Quadrature<dim> center_quadrature;
-      /// The vertices of the reference cell, where a hexahedron may be
-      /// inverted although J > 0 at all its Gauss points.
-      Quadrature<dim>           vertex_quadrature;
-      DoFHandler<dim>           dof_handler;
-      IndexSet                  locally_owned_dofs;
-      IndexSet                  locally_relevant_dofs;
-      AffineConstraints<double> zero_constraints;
-      /// The pattern with the constrained rows and columns eliminated (the
-      /// tangent), and the full one (mass and damping matrices that act on
-      /// prescribed velocities and accelerations too).
-      TrilinosWrappers::SparsityPattern sparsity;
-      TrilinosWrappers::SparsityPattern full_sparsity;
-      /// The mean cell diameter of the refined mesh (m).
-      double mean_cell_size = 1.;
-      /// The volume of the reference configuration (m^dim).
-      double volume = 0.;
-      /// The spacing of the closest nodes of the refined mesh: the shortest
-      /// vertex distance of a cell over the polynomial degree (m).
-      double smallest_node_spacing = 1.;
+      /// The mesh, finite element, quadratures, DoFs, constraints and
+      /// patterns.
+      const Discretization<dim> &
+      discretization() const
+      {
+        return disc;
+      }
 
-      std::unique_ptr<ExpressionFunction<dim>>              body_force;
-      Tensor<1, dim>                                        gravity;
-      std::vector<std::unique_ptr<ExpressionFunction<dim>>> tractions;
-      std::map<types::boundary_id, unsigned int> traction_of_boundary;
-      std::vector<std::unique_ptr<ExpressionFunction<dim>>> dirichlet_functions;
-      /// Per Dirichlet subsection: the locally relevant DoFs that its
-      /// Vertices prescribe, each with its component and its vertex.
-      std::vector<
-        std::map<types::global_dof_index, std::pair<unsigned int, Point<dim>>>>
-        dirichlet_vertex_dofs;
+      /// The loads (body force, gravity, tractions).
+      const Loads<dim> &
+      loads() const
+      {
+        return loads_;
+      }
+
+      /// The DoFs that the Vertices of Dirichlet subsection @p k prescribe.
+      const VertexDoFs<dim> &
+      dirichlet_vertex_dofs(const unsigned int k) const
+      {
+        return vertex_dofs[k];
+      }
 
       /// Collective: throws InputError on every rank if a load or a
       /// prescribed displacement returned a non-finite value on any rank
@@ -301,6 +342,11 @@ namespace InvertibleElasticity
       void
       setup_loads();
 
+      Discretization<dim>                                   disc;
+      Loads<dim>                                            loads_;
+      std::vector<std::unique_ptr<ExpressionFunction<dim>>> dirichlet_functions;
+      /// Per Dirichlet subsection, its vertices' DoFs.
+      std::vector<VertexDoFs<dim>>        vertex_dofs;
       std::unique_ptr<MaterialTable<dim>> material_table;
     };
 
