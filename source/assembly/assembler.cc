@@ -14,9 +14,7 @@ namespace InvertibleElasticity
     template <int dim>
     Assembler<dim>::Assembler(const Solid::ElasticSolid<dim> &solid)
       : solid(solid)
-    {
-      solid.reinit_ghosted(ghosted);
-    }
+    {}
 
 
 
@@ -57,6 +55,8 @@ namespace InvertibleElasticity
         request.inhomogeneous_constraints != nullptr ?
           *request.inhomogeneous_constraints :
           zero;
+      VectorType ghosted;
+      solid.reinit_ghosted(ghosted);
       ghosted = *state.displacement;
       if (request.residual)
         solid.reinit_vector(*output.residual);
@@ -88,7 +88,13 @@ namespace InvertibleElasticity
         component[i] =
           solid.discretization().fe->system_to_component_index(i).first;
 
+      typename CellData<dim>::Scratch scratch;
+      scratch.per_dof.resize(n_dofs);
+      scratch.per_face_point.resize(
+        solid.discretization().face_quadrature.size());
+      scratch.components.reinit(dim);
       CellData<dim> data;
+      data.scratch              = &scratch;
       data.fe_values            = &fe_values;
       data.fe_face_values       = &fe_face_values;
       data.ghosted_displacement = &ghosted;

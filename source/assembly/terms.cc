@@ -65,7 +65,9 @@ namespace InvertibleElasticity
       const Material::HyperelasticMaterial<dim> &law =
         solid.materials().material(data.cell->material_id(), variant);
 
-      shape_gradient.resize(n_dofs);
+      Material::MaterialPointResponse<dim> response;
+      std::vector<Tensor<1, dim>> &shape_gradient = data.scratch->per_dof;
+      AssertDimension(shape_gradient.size(), n_dofs);
       for (unsigned int q = 0; q < n_q; ++q)
         {
           Tensor<2, dim> F = (*data.grad_u)[q];
@@ -149,7 +151,8 @@ namespace InvertibleElasticity
       const unsigned int               n_dofs    = component.size();
       const double                     density =
         solid.materials().density(data.cell->material_id());
-      load.reinit(dim, true);
+      Vector<double> &load = data.scratch->components;
+      AssertDimension(load.size(), dim);
       for (unsigned int q = 0; q < fe_values.n_quadrature_points; ++q)
         {
           solid.loads().body_force->vector_value(fe_values.quadrature_point(q),
@@ -178,7 +181,8 @@ namespace InvertibleElasticity
         return true;
       FEFaceValues<dim>               &fe_face_values = *data.fe_face_values;
       const FEValuesExtractors::Vector displacement(0);
-      face_u.resize(fe_face_values.n_quadrature_points);
+      std::vector<Tensor<1, dim>>     &face_u = data.scratch->per_face_point;
+      AssertDimension(face_u.size(), fe_face_values.n_quadrature_points);
       for (const auto f : data.cell->face_indices())
         {
           if (!data.cell->face(f)->at_boundary())

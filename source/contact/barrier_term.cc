@@ -61,12 +61,13 @@ namespace InvertibleElasticity
       const VectorType       &u       = *state.displacement;
       bool                    defined = true;
       NodalContributions<dim> added(solid, request, output);
+      const auto              placed = place(obstacles, state.time);
       for (const auto &node : surface.nodes())
         {
           const Point<dim> x = surface.position(node, u);
-          for (const Obstacle<dim> &obstacle : obstacles)
+          for (const PlacedObstacle<dim> &obstacle : placed)
             {
-              const double g = obstacle.gap_value(x, state.time);
+              const double g = obstacle.gap_value(x);
               if (!(g > 0.))
                 {
                   defined = false;
@@ -79,7 +80,7 @@ namespace InvertibleElasticity
                 local_energy += node.weight * kappa * d_hat * barrier(s);
               if (!request.residual && !request.tangent)
                 continue;
-              const DistanceValue<dim> gap = obstacle.gap(x, state.time);
+              const DistanceValue<dim> gap = obstacle.gap(x);
               const double             b1  = barrier_derivative(s);
               if (request.residual)
                 added.add_force(node,
@@ -113,21 +114,22 @@ namespace InvertibleElasticity
     BarrierTerm<dim>::residual_noise(const VectorType &u, const double t) const
     {
       set.check_motions(t);
-      double sum = 0.;
+      double     sum    = 0.;
+      const auto placed = place(obstacles, t);
       for (const auto &node : surface.nodes())
         {
           const Point<dim> x = surface.position(node, u);
-          for (const Obstacle<dim> &obstacle : obstacles)
+          for (const PlacedObstacle<dim> &obstacle : placed)
             {
-              const double g = obstacle.gap_value(x, t);
+              const double g = obstacle.gap_value(x);
               if (!(g > 0.) || g >= d_hat)
                 continue;
               const double stiffness = node.weight * kappa *
                                        barrier_second_derivative(g / d_hat) /
                                        d_hat;
-              const double round_off =
-                4. * std::numeric_limits<double>::epsilon() *
-                (x - obstacle.placement(t).centre).norm();
+              const double round_off = 4. *
+                                       std::numeric_limits<double>::epsilon() *
+                                       (x - obstacle.frame().centre).norm();
               sum += Utilities::fixed_power<2>(stiffness * round_off);
             }
         }
@@ -152,14 +154,18 @@ namespace InvertibleElasticity
             continue;
           // The barrier's power at (x, t): its force on the body times the
           // velocity of the obstacle's material point at x.
-          const auto power =
-            [&](const Point<dim> &x, const double t, const double stiffness) {
-              const DistanceValue<dim> g = obstacles[k].gap(x, t);
-              if (!(g.value > 0.) || g.value >= d_hat)
-                return 0.;
-              return -stiffness * barrier_derivative(g.value / d_hat) *
-                     (g.gradient * obstacles[k].velocity(x, t));
-            };
+          const PlacedObstacle<dim> at_start = obstacles[k].at(t0),
+                                    at_end   = obstacles[k].at(t1);
+          const auto power = [&](const PlacedObstacle<dim> &obstacle,
+                                 const Point<dim>          &x,
+                                 const double               t,
+                                 const double               stiffness) {
+            const DistanceValue<dim> g = obstacle.gap(x);
+            if (!(g.value > 0.) || g.value >= d_hat)
+              return 0.;
+            return -stiffness * barrier_derivative(g.value / d_hat) *
+                   (g.gradient * obstacles[k].velocity(x, t));
+          };
           for (const auto &node : surface.nodes())
             {
               const Point<dim> x0 = surface.position(node, u0),
@@ -170,7 +176,8 @@ namespace InvertibleElasticity
               // off within the step, so that its force at the start is no
               // trapezoid's end (the balance was off by 3 % of the work).
               work += node.weight * 0.5 * (t1 - t0) *
-                      (power(x0, t0, start_kappa) + power(x1, t1, kappa));
+                      (power(at_start, x0, t0, start_kappa) +
+                       power(at_end, x1, t1, kappa));
             }
         }
       return Utilities::MPI::sum(work, solid.communicator);
@@ -186,12 +193,13 @@ namespace InvertibleElasticity
       Summary result;
       result.force.resize(obstacles.size());
       unsigned int active = 0;
+      const auto   placed = place(obstacles, t);
       for (const auto &node : surface.nodes())
         {
           const Point<dim> x = surface.position(node, u);
           for (unsigned int k = 0; k < obstacles.size(); ++k)
             {
-              const double g = obstacles[k].gap_value(x, t);
+              const double g = placed[k].gap_value(x);
               result.min_gap = std::min(result.min_gap, g);
               if (!(g > 0.) || g >= d_hat)
                 continue;
@@ -199,7 +207,7 @@ namespace InvertibleElasticity
               const double s = g / d_hat;
               result.energy += node.weight * kappa * d_hat * barrier(s);
               result.force[k] -= node.weight * kappa * barrier_derivative(s) *
-                                 obstacles[k].gap(x, t).gradient;
+                                 placed[k].gap(x).gradient;
             }
         }
       const MPI_Comm comm = solid.communicator;
@@ -320,13 +328,14 @@ namespace InvertibleElasticity
                                      VectorType       &field) const
     {
       set.check_motions(t);
+      const auto placed = place(obstacles, t);
       for (const auto &node : surface.nodes())
         {
           const Point<dim> x        = surface.position(node, u);
           double           pressure = 0.;
-          for (const Obstacle<dim> &obstacle : obstacles)
+          for (const PlacedObstacle<dim> &obstacle : placed)
             {
-              const double g = obstacle.gap_value(x, t);
+              const double g = obstacle.gap_value(x);
               if (g > 0. && g < d_hat)
                 pressure -= kappa * barrier_derivative(g / d_hat);
             }

@@ -32,26 +32,50 @@ namespace InvertibleElasticity
     Placement<dim>
     Obstacle<dim>::placement(const double t) const
     {
-      if (!motion)
-        return Placement<dim>();
-      // NaN never equals: the first call evaluates.
-      if (t != cached_time)
-        {
-          cached_placement = motion(t);
-          cached_time      = t;
-        }
-      return cached_placement;
+      return motion ? motion(t) : Placement<dim>();
     }
 
 
 
     template <int dim>
-    DistanceValue<dim>
-    Obstacle<dim>::gap(const Point<dim> &x, const double t) const
+    PlacedObstacle<dim>
+    Obstacle<dim>::at(const double t) const
     {
-      const Placement<dim>     frame = placement(t);
-      const Tensor<2, dim>    &R     = frame.rotation;
-      const Point<dim>         y(transpose(R) * (x - frame.centre));
+      return PlacedObstacle<dim>(*shape, side, placement(t));
+    }
+
+
+
+    template <int dim>
+    std::vector<PlacedObstacle<dim>>
+    place(const std::vector<Obstacle<dim>> &obstacles, const double t)
+    {
+      std::vector<PlacedObstacle<dim>> placed;
+      placed.reserve(obstacles.size());
+      for (const Obstacle<dim> &obstacle : obstacles)
+        placed.push_back(obstacle.at(t));
+      return placed;
+    }
+
+
+
+    template <int dim>
+    PlacedObstacle<dim>::PlacedObstacle(const Shape<dim>     &shape,
+                                        const double          side,
+                                        const Placement<dim> &frame)
+      : shape(&shape)
+      , side(side)
+      , frame_(frame)
+    {}
+
+
+
+    template <int dim>
+    DistanceValue<dim>
+    PlacedObstacle<dim>::gap(const Point<dim> &x) const
+    {
+      const Tensor<2, dim>    &R = frame_.rotation;
+      const Point<dim>         y(transpose(R) * (x - frame_.centre));
       const DistanceValue<dim> local = shape->evaluate(y);
       DistanceValue<dim>       result;
       result.value    = side * local.value;
@@ -67,11 +91,28 @@ namespace InvertibleElasticity
 
     template <int dim>
     double
+    PlacedObstacle<dim>::gap_value(const Point<dim> &x) const
+    {
+      return side * shape->value(Point<dim>(transpose(frame_.rotation) *
+                                            (x - frame_.centre)));
+    }
+
+
+
+    template <int dim>
+    DistanceValue<dim>
+    Obstacle<dim>::gap(const Point<dim> &x, const double t) const
+    {
+      return at(t).gap(x);
+    }
+
+
+
+    template <int dim>
+    double
     Obstacle<dim>::gap_value(const Point<dim> &x, const double t) const
     {
-      const Placement<dim> frame = placement(t);
-      return side * shape->value(Point<dim>(transpose(frame.rotation) *
-                                            (x - frame.centre)));
+      return at(t).gap_value(x);
     }
 
 
@@ -100,19 +141,29 @@ namespace InvertibleElasticity
                                  const double          t,
                                  const double          fraction) const
     {
-      const double g0 = gap_value(x, t);
+      return at(t).feasible_step(x, d, fraction);
+    }
+
+
+
+    template <int dim>
+    double
+    PlacedObstacle<dim>::feasible_step(const Point<dim>     &x,
+                                       const Tensor<1, dim> &d,
+                                       const double          fraction) const
+    {
+      const double g0 = gap_value(x);
       Assert(g0 > 0., ExcMessage("feasible_step needs a positive gap"));
       Assert(fraction > 0. && fraction < 1., ExcMessage("fraction"));
       const double length = d.norm();
       if (length == 0.)
         return 1.;
       // The level the gap may fall to.
-      const double         level = (1. - fraction) * g0;
-      const Placement<dim> frame = placement(t);
+      const double level = (1. - fraction) * g0;
       {
         // The shape's closed form, in its frame.
-        const Point<dim>     y(transpose(frame.rotation) * (x - frame.centre));
-        const Tensor<1, dim> e = transpose(frame.rotation) * d;
+        const Point<dim> y(transpose(frame_.rotation) * (x - frame_.centre));
+        const Tensor<1, dim> e = transpose(frame_.rotation) * d;
         double               alpha;
         if (shape->feasible_step(y, e, side, g0, level, alpha))
           return alpha;
@@ -120,7 +171,7 @@ namespace InvertibleElasticity
       double alpha = 0.;
       for (unsigned int advance = 0; advance < 1000; ++advance)
         {
-          const double g    = gap_value(x + alpha * d, t);
+          const double g    = gap_value(x + alpha * d);
           const double step = (g - level) / length;
           if (!(step > 1e-12))
             break;
@@ -396,6 +447,12 @@ namespace InvertibleElasticity
 
     template class Obstacle<2>;
     template class Obstacle<3>;
+    template class PlacedObstacle<2>;
+    template class PlacedObstacle<3>;
+    template std::vector<PlacedObstacle<2>>
+    place(const std::vector<Obstacle<2>> &, const double);
+    template std::vector<PlacedObstacle<3>>
+    place(const std::vector<Obstacle<3>> &, const double);
     template struct ObstacleSweep<2>;
     template struct ObstacleSweep<3>;
   } // namespace Contact

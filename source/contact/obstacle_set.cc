@@ -146,7 +146,8 @@ namespace InvertibleElasticity
                                     const double      t) const
     {
       check_motions(t);
-      double alpha = 1.;
+      double     alpha  = 1.;
+      const auto placed = place(obstacles, t);
       for (const auto &node : surface.nodes())
         {
           Tensor<1, dim> step;
@@ -155,15 +156,15 @@ namespace InvertibleElasticity
           if (step.norm() == 0.)
             continue;
           const Point<dim> x = surface.position(node, u);
-          for (const Obstacle<dim> &obstacle : obstacles)
+          for (const PlacedObstacle<dim> &obstacle : placed)
             {
-              if (!(obstacle.gap_value(x, t) > 0.))
+              if (!(obstacle.gap_value(x) > 0.))
                 {
                   alpha = 0.;
                   continue;
                 }
               alpha =
-                std::min(alpha, obstacle.feasible_step(x, step, t, fraction));
+                std::min(alpha, obstacle.feasible_step(x, step, fraction));
             }
         }
       return Utilities::MPI::min(alpha, solid.communicator);
@@ -420,10 +421,11 @@ namespace InvertibleElasticity
       // follows it both ways, and whether any can reach it in the step.
       std::vector<double> level(n);
       std::vector<bool>   follow(n);
-      bool                near = false;
+      bool                near  = false;
+      const auto          start = place(obstacles, t0);
       for (unsigned int k = 0; k < n; ++k)
         {
-          const double g0 = obstacles[k].gap_value(x0, t0);
+          const double g0 = start[k].gap_value(x0);
           if (!(g0 > 0.))
             {
               why = "contact: the boundary point " + describe(x0, t0) +
@@ -483,13 +485,14 @@ namespace InvertibleElasticity
           // the moving obstacles.
           double       budget = std::numeric_limits<double>::infinity();
           unsigned int moving = 0;
+          const auto   now    = place(obstacles, t);
           for (unsigned int k = 0; k < n; ++k)
             {
               // A point that neither moves nor is pushed keeps its gap to
               // an obstacle that does not move either.
               if (!pushable && own_length == 0. && !sweeps[k].moves())
                 continue;
-              const double g = obstacles[k].gap_value(x, t);
+              const double g = now[k].gap_value(x);
               if (!pushable && g < 1e-6 * d_hat)
                 {
                   why = "contact: the boundary point " + describe(x, t) +
@@ -523,11 +526,12 @@ namespace InvertibleElasticity
           // its level where they recede, unless that takes it below the
           // level of another; then every obstacle pushes it out to its
           // level, in rounds (two obstacles may push it back and forth).
+          const auto then = place(obstacles, next);
           for (unsigned int k = 0; k < n; ++k)
             {
               if (!follow[k])
                 continue;
-              const DistanceValue<dim> g = obstacles[k].gap(x, next);
+              const DistanceValue<dim> g = then[k].gap(x);
               if (!(g.value > level[k]))
                 continue;
               Point<dim> pulled = x;
@@ -535,9 +539,8 @@ namespace InvertibleElasticity
                 continue;
               bool clear = true;
               for (unsigned int j = 0; j < n && clear; ++j)
-                clear = (j == k ||
-                         obstacles[j].gap_value(pulled, next) >=
-                           std::min(level[j], obstacles[j].gap_value(x, next)));
+                clear = (j == k || then[j].gap_value(pulled) >=
+                                     std::min(level[j], then[j].gap_value(x)));
               if (clear)
                 x = pulled;
             }
@@ -546,7 +549,7 @@ namespace InvertibleElasticity
               bool changed = false;
               for (unsigned int k = 0; k < n; ++k)
                 {
-                  const DistanceValue<dim> g = obstacles[k].gap(x, next);
+                  const DistanceValue<dim> g = then[k].gap(x);
                   if (g.value >= level[k] * (1. - 1e-12))
                     continue;
                   changed = along(g.gradient, level[k] - g.value, x) || changed;
@@ -555,7 +558,7 @@ namespace InvertibleElasticity
                 break;
             }
           for (unsigned int k = 0; k < n; ++k)
-            if (!(obstacles[k].gap_value(x, next) > 0.))
+            if (!(then[k].gap_value(x) > 0.))
               {
                 why = "contact: the boundary point " + describe(x, next) +
                       " cannot be kept clear of Contact/Obstacle " +
@@ -577,6 +580,7 @@ namespace InvertibleElasticity
     ObstacleSet<dim>::check_feasible(const VectorType &u, const double t) const
     {
       check_motions(t);
+      const auto placed = place(obstacles, t);
       // Every node of the mesh (not only the contact points: an obstacle
       // may enclose interior nodes), and a point of each obstacle's solid
       // against the body's cells (an obstacle that encloses no node).
@@ -612,7 +616,7 @@ namespace InvertibleElasticity
                 vertices[base] = x;
               for (unsigned int k = 0; k < obstacles.size(); ++k)
                 {
-                  const double g = obstacles[k].gap_value(x, t);
+                  const double g = placed[k].gap_value(x);
                   if (g < worst[0])
                     {
                       worst[0] = g;
@@ -688,7 +692,8 @@ namespace InvertibleElasticity
                                 VectorType       &field) const
     {
       check_motions(t);
-      const FiniteElement<dim>            &fe = *solid.discretization().fe;
+      const auto                           placed = place(obstacles, t);
+      const FiniteElement<dim>            &fe     = *solid.discretization().fe;
       std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
       std::vector<bool>                    done(
         solid.discretization().locally_owned_dofs.n_elements(), false);
@@ -715,8 +720,8 @@ namespace InvertibleElasticity
               for (unsigned int c = 0; c < dim; ++c)
                 x[c] += u[node_dofs[c]];
               double gap = std::numeric_limits<double>::max();
-              for (const Obstacle<dim> &obstacle : obstacles)
-                gap = std::min(gap, obstacle.gap_value(x, t));
+              for (const PlacedObstacle<dim> &obstacle : placed)
+                gap = std::min(gap, obstacle.gap_value(x));
               field[dofs[i]] = gap;
             }
         }

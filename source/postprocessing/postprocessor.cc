@@ -49,7 +49,6 @@ namespace InvertibleElasticity
       , timer(timer)
       , n_probes(probe_points.size())
     {
-      solid.reinit_ghosted(ghosted);
       // The probes: each is evaluated by the rank that owns a cell around it.
       for (unsigned int k = 0; k < probe_points.size(); ++k)
         {
@@ -132,6 +131,8 @@ namespace InvertibleElasticity
           fields->rank.reinit(n_cells);
           fields->singular_values.assign(dim, Vector<float>(n_cells));
         }
+      VectorType ghosted;
+      solid.reinit_ghosted(ghosted);
       ghosted = u;
       FEValues<dim>               fe_values(*solid.discretization().mapping,
                               *solid.discretization().fe,
@@ -243,6 +244,8 @@ namespace InvertibleElasticity
       std::vector<double> values(n_probes * width, 0.);
       if (n_probes == 0)
         return values;
+      VectorType ghosted, ghosted_velocity;
+      solid.reinit_ghosted(ghosted);
       ghosted = u;
       if (v != nullptr)
         {

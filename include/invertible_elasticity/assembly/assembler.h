@@ -91,6 +91,19 @@ namespace InvertibleElasticity
       /// The vector component of each cell DoF.
       const std::vector<unsigned int> *component = nullptr;
       double                           time      = 0.;
+      /// Buffers for the terms' work on the cell, owned by the assembly's
+      /// loop (so that the loop allocates nothing per cell and a term
+      /// keeps no state of its own): their contents are undefined on entry.
+      struct Scratch
+      {
+        /// One vector per cell DoF (the shape gradients of ElasticTerm).
+        std::vector<Tensor<1, dim>> per_dof;
+        /// One vector per face quadrature point.
+        std::vector<Tensor<1, dim>> per_face_point;
+        /// dim values (a load's components).
+        Vector<double> components;
+      };
+      Scratch *scratch = nullptr;
     };
 
     /// A cell term's contributions, added up over the terms of a cell.
@@ -176,7 +189,6 @@ namespace InvertibleElasticity
     private:
       const Solid::ElasticSolid<dim>                       &solid;
       std::vector<std::shared_ptr<const AssemblyTerm<dim>>> terms;
-      mutable VectorType                                    ghosted;
     };
   } // namespace Assembly
 } // namespace InvertibleElasticity

@@ -39,9 +39,6 @@ namespace InvertibleElasticity
 
     private:
       const Solid::ElasticSolid<dim> &solid;
-      /// Scratch of add_cell(), kept so that the cell loop allocates nothing.
-      mutable Material::MaterialPointResponse<dim> response;
-      mutable std::vector<Tensor<1, dim>>          shape_gradient;
     };
 
     template <int dim>
@@ -88,9 +85,6 @@ namespace InvertibleElasticity
       /// The weight is the nodal \f$M_L g\f$ in add_global().
       bool       lumped_weight = false;
       VectorType weight;
-      /// Scratch of add_cell(), kept so that the cell loop allocates nothing.
-      mutable Vector<double>              load;
-      mutable std::vector<Tensor<1, dim>> face_u;
     };
 
     /**

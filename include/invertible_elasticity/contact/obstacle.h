@@ -81,6 +81,46 @@ namespace InvertibleElasticity
     };
 
     /**
+     * An obstacle held at one time: its shape, the body's side and its
+     * frame there, for the loops over the contact points at that time (the
+     * motion's expressions are evaluated once, by Obstacle::at()). It
+     * refers to the Obstacle's shape: it lives no longer than the
+     * Obstacle.
+     */
+    template <int dim>
+    class PlacedObstacle
+    {
+    public:
+      PlacedObstacle(const Shape<dim>     &shape,
+                     const double          side,
+                     const Placement<dim> &frame);
+
+      /// The gap and its derivatives at @p x.
+      DistanceValue<dim>
+      gap(const Point<dim> &x) const;
+
+      double
+      gap_value(const Point<dim> &x) const;
+
+      /// Obstacle::feasible_step() at this time.
+      double
+      feasible_step(const Point<dim>     &x,
+                    const Tensor<1, dim> &d,
+                    const double          fraction) const;
+
+      const Placement<dim> &
+      frame() const
+      {
+        return frame_;
+      }
+
+    private:
+      const Shape<dim> *shape;
+      double            side;
+      Placement<dim>    frame_;
+    };
+
+    /**
      * A rigid obstacle: a shape, the side of it the body lives on, and a
      * rigid motion. The gap of a point x at time t is
      * g = s phi(R(t)^T (x - c(t))), with s = +1 for a body outside of the
@@ -100,7 +140,12 @@ namespace InvertibleElasticity
       Placement<dim>
       placement(const double t) const;
 
-      /// The gap and its derivatives at @p x at time @p t.
+      /// The obstacle held at time @p t.
+      PlacedObstacle<dim>
+      at(const double t) const;
+
+      /// The gap and its derivatives at @p x at time @p t (at(t).gap(x):
+      /// a loop over points at one time takes at(t) once).
       DistanceValue<dim>
       gap(const Point<dim> &x, const double t) const;
 
@@ -225,13 +270,12 @@ namespace InvertibleElasticity
       std::shared_ptr<const Shape<dim>>           shape;
       double                                      side;
       std::function<Placement<dim>(const double)> motion;
-      /// The last placement computed and its time: the contact term asks
-      /// for the same t at every node of an assembly, and each evaluation
-      /// of the motion runs muParser (the contact term runs after the cell
-      /// loop, on one thread, so the cache is not shared between threads).
-      mutable double cached_time = std::numeric_limits<double>::quiet_NaN();
-      mutable Placement<dim> cached_placement;
     };
+
+    /// Every obstacle of @p obstacles held at time @p t.
+    template <int dim>
+    std::vector<PlacedObstacle<dim>>
+    place(const std::vector<Obstacle<dim>> &obstacles, const double t);
 
     /**
      * The barrier of Incremental Potential Contact in its dimensionless

@@ -133,7 +133,6 @@ namespace InvertibleElasticity
       const Assembly::Assembler<dim>   &energy_assembler;
       TimerOutput                      &timer;
       const unsigned int                n_probes;
-      mutable VectorType                ghosted, ghosted_velocity;
       /// The locally owned cell and its reference point of each probe
       /// found on this rank, and the probe's number.
       std::vector<
