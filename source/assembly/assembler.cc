@@ -14,7 +14,9 @@ namespace InvertibleElasticity
     template <int dim>
     Assembler<dim>::Assembler(const Solid::ElasticSolid<dim> &solid)
       : solid(solid)
-    {}
+    {
+      solid.reinit_ghosted(ghosted_layout);
+    }
 
 
 
@@ -55,8 +57,7 @@ namespace InvertibleElasticity
         request.inhomogeneous_constraints != nullptr ?
           *request.inhomogeneous_constraints :
           zero;
-      VectorType ghosted;
-      solid.reinit_ghosted(ghosted);
+      VectorType ghosted(ghosted_layout);
       ghosted = *state.displacement;
       if (request.residual)
         solid.reinit_vector(*output.residual);

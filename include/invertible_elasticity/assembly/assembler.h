@@ -189,6 +189,10 @@ namespace InvertibleElasticity
     private:
       const Solid::ElasticSolid<dim>                       &solid;
       std::vector<std::shared_ptr<const AssemblyTerm<dim>>> terms;
+      /// A ghosted vector that is never written: each assembly copies its
+      /// layout (much cheaper than a reinit from the index sets) for the
+      /// displacement with ghosts.
+      VectorType ghosted_layout;
     };
   } // namespace Assembly
 } // namespace InvertibleElasticity
