@@ -64,6 +64,7 @@
 #include <deal.II/base/utilities.h>
 
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <iostream>
 #include <tuple>
@@ -83,6 +84,17 @@ namespace
   uniform(const double a, const double b)
   {
     return a + (b - a) * random_numbers.uniform();
+  }
+
+  /// A seed of its own for each shape and check (FNV-1a of the names):
+  /// a new shape adds its lines to the output and leaves the others'.
+  void
+  reseed(const std::string &shape, const std::string &check, const int dim)
+  {
+    std::uint64_t hash = 1469598103934665603ull;
+    for (const char c : shape + "/" + check + "/" + std::to_string(dim))
+      hash = (hash ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+    random_numbers = Testing::Random(hash);
   }
 
   /// The sizes of the tests' shapes (each takes those it uses).
@@ -153,6 +165,7 @@ namespace
     out << "1. Shapes in " << dim << "D" << std::endl;
     for (const std::string &shape : shapes)
       {
+        reseed(shape, "shapes", dim);
         const auto        made = make<dim>(shape);
         const Shape<dim> &phi  = *made;
         double gradient_error = 0., hessian_error = 0., unit_error = 0.,
@@ -238,6 +251,7 @@ namespace
   void
   check_gear_nearest()
   {
+    reseed("gear", "nearest", 2);
     auto            &out  = Testing::output();
     const ShapeSizes s    = sizes<2>();
     const auto       made = make<2>("gear", s);
@@ -326,6 +340,7 @@ namespace
   check_motion()
   {
     auto &out = Testing::output();
+    reseed("", "check_motion", dim);
     out << "2. A moving obstacle in " << dim << "D" << std::endl;
     Tensor<1, 3> axis;
     axis[0] = 1.;
@@ -434,6 +449,7 @@ namespace
   check_sweep()
   {
     auto &out = Testing::output();
+    reseed("", "check_sweep", dim);
     out << "7. The sweep of a moving obstacle in " << dim << "D" << std::endl;
     Tensor<1, 3> axis;
     axis[0] = 0.3;
@@ -456,6 +472,7 @@ namespace
     for (const std::string &shape : shapes)
       for (const bool inside : {false, true})
         {
+          reseed(shape, inside ? "sweep inside" : "sweep", dim);
           const Obstacle<dim> obstacle(make<dim>(shape), inside, screw);
           thick                          = thick && obstacle.thickness() > 0.;
           const ObstacleSweep<dim> sweep = obstacle.sweep(0., T, 3., 1e-6);
@@ -527,6 +544,7 @@ namespace
     bool declared = true;
     for (const std::string &shape : shapes)
       {
+        reseed(shape, "symmetry", dim);
         const auto   phi = make<dim>(shape);
         Tensor<1, 3> oblique, z;
         oblique[0]        = 0.48;
@@ -573,6 +591,7 @@ namespace
   check_barrier()
   {
     auto &out = Testing::output();
+    reseed("", "check_barrier", 0);
     out << "3. Barrier" << std::endl;
     double first = 0., second = 0.;
     bool   signs = true;
@@ -611,6 +630,7 @@ namespace
   check_feasible_step()
   {
     auto &out = Testing::output();
+    reseed("", "check_feasible_step", dim);
     out << "4. Feasible step in " << dim << "D" << std::endl;
     const double fraction     = 0.9;
     double       closed_error = 0., advancement_gap = 0., tightness = 0.;
@@ -620,6 +640,7 @@ namespace
         {
           if (inside && shape != "sphere")
             continue;
+          reseed(shape, inside ? "feasible inside" : "feasible", dim);
           // Moved and turned: the closed forms work in the shape's frame
           // (y = R^T (x - c), e = R^T d), and a half-space whose normal is
           // not the world's z tells R from R^T.
@@ -679,6 +700,7 @@ namespace
 
     // A zero-length capsule is a sphere: its advancement against the
     // sphere's closed form.
+    reseed("capsule", "zero length", dim);
     ShapeSizes s = sizes<dim>();
     s.set("Half length", 1e-300);
     const Obstacle<dim> capsule(make<dim>("capsule", s), false);
@@ -853,6 +875,7 @@ namespace
   check_ccd()
   {
     auto &out = Testing::output();
+    reseed("", "check_ccd", dim);
     out << "8. Continuous collision of a point and a facet in " << dim << "D"
         << std::endl;
     // A resting facet in z = 0 (a unit segment, a unit right triangle).
@@ -944,7 +967,22 @@ namespace
         {
           const Obstacle<dim> obstacle(make<dim>(shape), body_inside, motion);
           const auto          points = obstacle.core_points(0.4);
-          if (body_inside || shape == "half-space")
+          // The solid (the side the body does not live on) is unbounded
+          // where it reaches 1e6 along an axis or diagonal of the frame.
+          bool unbounded = body_inside;
+          for (unsigned int k = 0; k < 3 * 3 * 3 && !unbounded; ++k)
+            {
+              Point<dim> y;
+              for (unsigned int i = 0; i < dim; ++i)
+                y[i] = 1e6 * (static_cast<int>(k /
+                                               (i == 0 ? 1 :
+                                                i == 1 ? 3 :
+                                                         9) %
+                                               3) -
+                              1.);
+              unbounded = y.norm() > 0. && obstacle.distance().value(y) < 0.;
+            }
+          if (unbounded)
             unbounded_empty = unbounded_empty && points.empty();
           else
             {
