@@ -3,6 +3,7 @@
 // of revolution.
 
 #include <invertible_elasticity/base/errors.h>
+#include <invertible_elasticity/base/registry.h>
 #include <invertible_elasticity/contact/shape.templates.h>
 
 #include <algorithm>
@@ -112,14 +113,7 @@ namespace InvertibleElasticity
     {
       namespace
       {
-        // A function-local static, so that registration from other
-        // translation units' static initialisers finds it constructed.
-        std::vector<Entry> &
-        registered()
-        {
-          static std::vector<Entry> list;
-          return list;
-        }
+        using Registry = NamedRegistry<Entry>;
       } // namespace
 
 
@@ -127,16 +121,7 @@ namespace InvertibleElasticity
       bool
       register_shape(const Entry &entry)
       {
-        auto &list = registered();
-        for (const auto &existing : list)
-          if (existing.name == entry.name)
-            throw InternalError("The shape '" + entry.name +
-                                "' is registered twice.");
-        list.push_back(entry);
-        std::sort(list.begin(), list.end(), [](const Entry &a, const Entry &b) {
-          return a.name < b.name;
-        });
-        return true;
+        return Registry::add(entry, "shape");
       }
 
 
@@ -144,7 +129,7 @@ namespace InvertibleElasticity
       std::vector<Entry>
       entries()
       {
-        return registered();
+        return Registry::entries();
       }
 
 
@@ -152,10 +137,7 @@ namespace InvertibleElasticity
       std::string
       selection_pattern()
       {
-        std::string pattern;
-        for (const auto &entry : registered())
-          pattern += (pattern.empty() ? "" : "|") + entry.name;
-        return pattern;
+        return Registry::selection_pattern();
       }
 
 
@@ -163,14 +145,7 @@ namespace InvertibleElasticity
       std::string
       name_list()
       {
-        const auto &list = registered();
-        std::string text;
-        for (unsigned int k = 0; k < list.size(); ++k)
-          text += (k == 0               ? "" :
-                   k + 1 == list.size() ? " or " :
-                                          ", ") +
-                  list[k].name;
-        return text;
+        return Registry::name_list();
       }
 
 
@@ -179,7 +154,7 @@ namespace InvertibleElasticity
       documentation()
       {
         std::string text;
-        for (const auto &entry : registered())
+        for (const auto &entry : Registry::entries())
           text += (text.empty() ? "" : " ") + entry.description;
         return text;
       }
@@ -192,7 +167,7 @@ namespace InvertibleElasticity
         std::vector<SizeEntry> all;
         // Per entry, the shapes that use it and in which dimensions.
         std::vector<std::vector<std::pair<std::string, unsigned int>>> users;
-        for (const auto &shape : registered())
+        for (const auto &shape : Registry::entries())
           for (const unsigned int dim : {3u, 2u})
             for (const SizeEntry &e : shape.sizes(dim))
               {
@@ -247,7 +222,7 @@ namespace InvertibleElasticity
       size_entries(const std::string &shape, const unsigned int dim)
       {
         std::vector<std::string> names;
-        for (const auto &entry : registered())
+        for (const auto &entry : Registry::entries())
           if (entry.name == shape)
             for (const SizeEntry &e : entry.sizes(dim))
               names.push_back(e.name);
@@ -260,7 +235,7 @@ namespace InvertibleElasticity
       std::unique_ptr<Shape<dim>>
       create(const std::string &name, const ShapeSizes &sizes)
       {
-        for (const auto &entry : registered())
+        for (const auto &entry : Registry::entries())
           if (entry.name == name)
             {
               if constexpr (dim == 2)

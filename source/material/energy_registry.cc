@@ -1,4 +1,5 @@
 #include <invertible_elasticity/base/errors.h>
+#include <invertible_elasticity/base/registry.h>
 #include <invertible_elasticity/material/energy_registry.h>
 
 #include <algorithm>
@@ -11,14 +12,7 @@ namespace InvertibleElasticity
     {
       namespace
       {
-        // A function-local static, so that registration from other
-        // translation units' static initialisers finds it constructed.
-        std::vector<EnergyEntry> &
-        registered_entries()
-        {
-          static std::vector<EnergyEntry> list;
-          return list;
-        }
+        using Registry = NamedRegistry<EnergyEntry>;
       } // namespace
 
 
@@ -26,18 +20,7 @@ namespace InvertibleElasticity
       bool
       register_energy(const EnergyEntry &entry)
       {
-        auto &list = registered_entries();
-        for (const auto &existing : list)
-          if (existing.name == entry.name)
-            throw InternalError("The energy '" + entry.name +
-                                "' is registered twice.");
-        list.push_back(entry);
-        std::sort(list.begin(),
-                  list.end(),
-                  [](const EnergyEntry &a, const EnergyEntry &b) {
-                    return a.name < b.name;
-                  });
-        return true;
+        return Registry::add(entry, "energy");
       }
 
 
@@ -45,7 +28,7 @@ namespace InvertibleElasticity
       std::vector<EnergyEntry>
       entries()
       {
-        return registered_entries();
+        return Registry::entries();
       }
 
 
@@ -53,10 +36,7 @@ namespace InvertibleElasticity
       std::string
       selection_pattern()
       {
-        std::string pattern;
-        for (const auto &entry : registered_entries())
-          pattern += (pattern.empty() ? "" : "|") + entry.name;
-        return pattern;
+        return Registry::selection_pattern();
       }
 
 
@@ -65,7 +45,7 @@ namespace InvertibleElasticity
       documentation()
       {
         std::string text;
-        for (const auto &entry : registered_entries())
+        for (const auto &entry : Registry::entries())
           text += "\n" + entry.name + ": " + entry.description;
         return text;
       }
@@ -75,7 +55,7 @@ namespace InvertibleElasticity
       void
       declare_parameters(ParameterHandler &prm)
       {
-        for (const auto &entry : registered_entries())
+        for (const auto &entry : Registry::entries())
           entry.declare_parameters(prm);
       }
 
@@ -87,7 +67,7 @@ namespace InvertibleElasticity
              const ElasticModuli    &moduli,
              const ParameterHandler &prm)
       {
-        for (const auto &entry : registered_entries())
+        for (const auto &entry : Registry::entries())
           if (entry.name == name)
             {
               if constexpr (dim == 2)
