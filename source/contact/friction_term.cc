@@ -91,45 +91,49 @@ namespace InvertibleElasticity
       set.check_motions(t1);
       eps = eps_v * (t1 - t0);
       for (unsigned int k = 0; k < obstacles.size(); ++k)
-        for (unsigned int i = 0; i < surface.nodes().size(); ++i)
-          {
-            const Point<dim> x = surface.position(surface.nodes()[i], u);
-            lags[i * obstacles.size() + k] =
-              lag_at(i,
-                     k,
-                     x,
-                     t0,
-                     surface.position(surface.nodes()[i], start),
-                     t1,
-                     x,
-                     t0,
-                     t1);
-          }
+        {
+          const PlacedObstacle<dim> at_start = obstacles[k].at(t0),
+                                    at_end   = obstacles[k].at(t1);
+          for (unsigned int i = 0; i < surface.nodes().size(); ++i)
+            {
+              const Point<dim> x = surface.position(surface.nodes()[i], u);
+              lags[i * obstacles.size() + k] =
+                lag_at(i,
+                       k,
+                       x,
+                       at_start,
+                       surface.position(surface.nodes()[i], start),
+                       at_end,
+                       x,
+                       t0,
+                       t1);
+            }
+        }
     }
 
 
 
     template <int dim>
     typename FrictionTerm<dim>::Lag
-    FrictionTerm<dim>::lag_at(const unsigned int i,
-                              const unsigned int k,
-                              const Point<dim>  &x,
-                              const double       t,
-                              const Point<dim>  &x_normal,
-                              const double       t_normal,
-                              const Point<dim>  &x0,
-                              const double       t0,
-                              const double       t1) const
+    FrictionTerm<dim>::lag_at(const unsigned int         i,
+                              const unsigned int         k,
+                              const Point<dim>          &x,
+                              const PlacedObstacle<dim> &at_x,
+                              const Point<dim>          &x_normal,
+                              const PlacedObstacle<dim> &at_normal,
+                              const Point<dim>          &x0,
+                              const double               t0,
+                              const double               t1) const
     {
       Lag lag;
       if (!(mu[k] > 0.))
         return lag;
-      const DistanceValue<dim> g = obstacles[k].gap(x, t);
+      const DistanceValue<dim> g = at_x.gap(x);
       if (!(g.value > 0.) || g.value >= barrier.activation_distance())
         return lag;
       lag.lambda = -surface.nodes()[i].weight * barrier.stiffness() *
                    barrier_derivative(g.value / barrier.activation_distance());
-      const DistanceValue<dim> there = obstacles[k].gap(x_normal, t_normal);
+      const DistanceValue<dim> there = at_normal.gap(x_normal);
       lag.normal = there.value > 0. ? there.gradient : g.gradient;
       lag.start  = x0;
       // The obstacle's surface under x0 slides by its velocity times the
@@ -153,23 +157,26 @@ namespace InvertibleElasticity
       set.check_motions(t1);
       double change = 0., largest = 0.;
       for (unsigned int k = 0; k < obstacles.size(); ++k)
-        for (unsigned int i = 0; i < surface.nodes().size(); ++i)
-          {
-            Lag             &lag = lags[i * obstacles.size() + k];
-            const double     old = lag.lambda;
-            const Point<dim> x1  = surface.position(surface.nodes()[i], u1);
-            lag                  = lag_at(i,
-                         k,
-                         x1,
-                         t1,
-                         x1,
-                         t1,
-                         surface.position(surface.nodes()[i], u0),
-                         t0,
-                         t1);
-            change               = std::max(change, std::abs(lag.lambda - old));
-            largest              = std::max(largest, std::max(lag.lambda, old));
-          }
+        {
+          const PlacedObstacle<dim> at_end = obstacles[k].at(t1);
+          for (unsigned int i = 0; i < surface.nodes().size(); ++i)
+            {
+              Lag             &lag = lags[i * obstacles.size() + k];
+              const double     old = lag.lambda;
+              const Point<dim> x1  = surface.position(surface.nodes()[i], u1);
+              lag                  = lag_at(i,
+                           k,
+                           x1,
+                           at_end,
+                           x1,
+                           at_end,
+                           surface.position(surface.nodes()[i], u0),
+                           t0,
+                           t1);
+              change  = std::max(change, std::abs(lag.lambda - old));
+              largest = std::max(largest, std::max(lag.lambda, old));
+            }
+        }
       change  = Utilities::MPI::max(change, solid.communicator);
       largest = Utilities::MPI::max(largest, solid.communicator);
       return largest > 0. ? change / largest : 0.;

@@ -351,6 +351,7 @@ namespace InvertibleElasticity
       increment          = 0.;
       unsigned int moved = 0;
       std::string  why;
+      const auto   start = place(obstacles, t0);
       for (const auto &node : surface.nodes())
         {
           const Point<dim>      x0 = surface.position(node, u0);
@@ -364,7 +365,7 @@ namespace InvertibleElasticity
             }
           Point<dim>  x;
           std::string failure;
-          if (!sweep_point(x0, own, free, sweeps, t0, t1, x, failure))
+          if (!sweep_point(x0, own, free, sweeps, start, t0, t1, x, failure))
             {
               if (why.empty())
                 why = failure;
@@ -400,9 +401,10 @@ namespace InvertibleElasticity
                                   const Tensor<1, dim>                  &own,
                                   const std::array<bool, dim>           &free,
                                   const std::vector<ObstacleSweep<dim>> &sweeps,
-                                  const double                           t0,
-                                  const double                           t1,
-                                  Point<dim>                            &x,
+                                  const std::vector<PlacedObstacle<dim>> &start,
+                                  const double                            t0,
+                                  const double                            t1,
+                                  Point<dim>                             &x,
                                   std::string &why) const
     {
       const unsigned int n          = obstacles.size();
@@ -421,8 +423,7 @@ namespace InvertibleElasticity
       // follows it both ways, and whether any can reach it in the step.
       std::vector<double> level(n);
       std::vector<bool>   follow(n);
-      bool                near  = false;
-      const auto          start = place(obstacles, t0);
+      bool                near = false;
       for (unsigned int k = 0; k < n; ++k)
         {
           const double g0 = start[k].gap_value(x0);
@@ -463,6 +464,8 @@ namespace InvertibleElasticity
       double       t        = t0;
       unsigned int substeps = 0;
       x                     = x0;
+      // The obstacles held at t (the previous sub-step's end).
+      std::vector<PlacedObstacle<dim>> now = start;
       while (t < t1)
         {
           if (++substeps > 100000)
@@ -485,7 +488,6 @@ namespace InvertibleElasticity
           // the moving obstacles.
           double       budget = std::numeric_limits<double>::infinity();
           unsigned int moving = 0;
-          const auto   now    = place(obstacles, t);
           for (unsigned int k = 0; k < n; ++k)
             {
               // A point that neither moves nor is pushed keeps its gap to
@@ -526,7 +528,7 @@ namespace InvertibleElasticity
           // its level where they recede, unless that takes it below the
           // level of another; then every obstacle pushes it out to its
           // level, in rounds (two obstacles may push it back and forth).
-          const auto then = place(obstacles, next);
+          std::vector<PlacedObstacle<dim>> then = place(obstacles, next);
           for (unsigned int k = 0; k < n; ++k)
             {
               if (!follow[k])
@@ -568,7 +570,8 @@ namespace InvertibleElasticity
                                   " (held by a Dirichlet boundary)");
                 return false;
               }
-          t = next;
+          t   = next;
+          now = std::move(then);
         }
       return true;
     }

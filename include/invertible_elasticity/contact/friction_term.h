@@ -109,19 +109,19 @@ namespace InvertibleElasticity
         Tensor<1, dim> obstacle_increment;
       };
 
-      /// The lag of node @p i and obstacle @p k at @p x and @p t, its
-      /// normal at @p x_normal and @p t_normal, the slide from @p x0 over
-      /// [@p t0, @p t1].
+      /// The lag of node @p i and obstacle @p k at @p x (the obstacle held
+      /// at its time: @p at_x), its normal at @p x_normal (@p at_normal),
+      /// the slide from @p x0 over [@p t0, @p t1].
       Lag
-      lag_at(const unsigned int i,
-             const unsigned int k,
-             const Point<dim>  &x,
-             const double       t,
-             const Point<dim>  &x_normal,
-             const double       t_normal,
-             const Point<dim>  &x0,
-             const double       t0,
-             const double       t1) const;
+      lag_at(const unsigned int         i,
+             const unsigned int         k,
+             const Point<dim>          &x,
+             const PlacedObstacle<dim> &at_x,
+             const Point<dim>          &x_normal,
+             const PlacedObstacle<dim> &at_normal,
+             const Point<dim>          &x0,
+             const double               t0,
+             const double               t1) const;
 
       /// P (x - x_0 - d_obs).
       static Tensor<1, dim>

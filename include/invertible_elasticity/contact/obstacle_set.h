@@ -165,16 +165,18 @@ namespace InvertibleElasticity
 
     private:
       /// One contact point's sweep (carry()): from @p x0, its Dirichlet
-      /// components moving by @p own, the others (@p free) pushed.
+      /// components moving by @p own, the others (@p free) pushed; @p start
+      /// the obstacles held at @p t0.
       bool
-      sweep_point(const Point<dim>                      &x0,
-                  const Tensor<1, dim>                  &own,
-                  const std::array<bool, dim>           &free,
-                  const std::vector<ObstacleSweep<dim>> &sweeps,
-                  const double                           t0,
-                  const double                           t1,
-                  Point<dim>                            &x,
-                  std::string                           &why) const;
+      sweep_point(const Point<dim>                       &x0,
+                  const Tensor<1, dim>                   &own,
+                  const std::array<bool, dim>            &free,
+                  const std::vector<ObstacleSweep<dim>>  &sweeps,
+                  const std::vector<PlacedObstacle<dim>> &start,
+                  const double                            t0,
+                  const double                            t1,
+                  Point<dim>                             &x,
+                  std::string                            &why) const;
 
       /// Throws InputError, naming Contact/Obstacle k (and its Centre at
       /// t > 0), where the placement @p p of obstacle @p k at @p t is too
