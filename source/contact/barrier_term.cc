@@ -57,7 +57,6 @@ namespace InvertibleElasticity
                                  double                          &local_energy,
                                  Assembly::AssemblyOutput        &output) const
     {
-      set.check_motions(state.time);
       const VectorType       &u       = *state.displacement;
       bool                    defined = true;
       NodalContributions<dim> added(solid, request, output);
@@ -113,7 +112,6 @@ namespace InvertibleElasticity
     double
     BarrierTerm<dim>::residual_noise(const VectorType &u, const double t) const
     {
-      set.check_motions(t);
       double     sum    = 0.;
       const auto placed = place(obstacles, t);
       for (const auto &node : surface.nodes())
@@ -145,8 +143,6 @@ namespace InvertibleElasticity
                                     const VectorType &u1,
                                     const double      t1) const
     {
-      set.check_motions(t0);
-      set.check_motions(t1);
       double work = 0.;
       for (unsigned int k = 0; k < obstacles.size(); ++k)
         {
@@ -189,7 +185,6 @@ namespace InvertibleElasticity
     typename BarrierTerm<dim>::Summary
     BarrierTerm<dim>::summary(const VectorType &u, const double t) const
     {
-      set.check_motions(t);
       Summary result;
       result.force.resize(obstacles.size());
       unsigned int active = 0;
@@ -327,7 +322,6 @@ namespace InvertibleElasticity
                                      const double      t,
                                      VectorType       &field) const
     {
-      set.check_motions(t);
       const auto placed = place(obstacles, t);
       for (const auto &node : surface.nodes())
         {

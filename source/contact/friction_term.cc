@@ -87,8 +87,6 @@ namespace InvertibleElasticity
                                   const double      t0,
                                   const double      t1)
     {
-      set.check_motions(t0);
-      set.check_motions(t1);
       eps = eps_v * (t1 - t0);
       for (unsigned int k = 0; k < obstacles.size(); ++k)
         {
@@ -154,7 +152,6 @@ namespace InvertibleElasticity
                                   const double      t1)
     {
       set.check_motions(t0);
-      set.check_motions(t1);
       double change = 0., largest = 0.;
       for (unsigned int k = 0; k < obstacles.size(); ++k)
         {

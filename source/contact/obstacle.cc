@@ -310,9 +310,7 @@ namespace InvertibleElasticity
                          const double tolerance) const
     {
       ObstacleSweep<dim> result;
-      const auto         at = [&](const double t) {
-        return motion ? motion(t) : Placement<dim>();
-      };
+      const auto         at = [&](const double t) { return placement(t); };
       result.times.push_back(t0);
       result.placements.push_back(at(t0));
       if (!motion)

@@ -145,7 +145,6 @@ namespace InvertibleElasticity
                                     const VectorType &d,
                                     const double      t) const
     {
-      check_motions(t);
       double     alpha  = 1.;
       const auto placed = place(obstacles, t);
       for (const auto &node : surface.nodes())
@@ -582,7 +581,6 @@ namespace InvertibleElasticity
     void
     ObstacleSet<dim>::check_feasible(const VectorType &u, const double t) const
     {
-      check_motions(t);
       const auto placed = place(obstacles, t);
       // Every node of the mesh (not only the contact points: an obstacle
       // may enclose interior nodes), and a point of each obstacle's solid
@@ -694,7 +692,6 @@ namespace InvertibleElasticity
                                 const double      t,
                                 VectorType       &field) const
     {
-      check_motions(t);
       const auto                           placed = place(obstacles, t);
       const FiniteElement<dim>            &fe     = *solid.discretization().fe;
       std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());

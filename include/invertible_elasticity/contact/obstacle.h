@@ -272,7 +272,11 @@ namespace InvertibleElasticity
       std::function<Placement<dim>(const double)> motion;
     };
 
-    /// Every obstacle of @p obstacles held at time @p t.
+    /// Every obstacle of @p obstacles held at time @p t. It evaluates every
+    /// motion at @p t on the rank that calls it, whatever points the rank
+    /// has, so that a motion that is not finite there throws (InputError,
+    /// naming the obstacle) on every rank, as ObstacleSet::check_motions()
+    /// does.
     template <int dim>
     std::vector<PlacedObstacle<dim>>
     place(const std::vector<Obstacle<dim>> &obstacles, const double t);

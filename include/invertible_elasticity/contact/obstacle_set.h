@@ -47,7 +47,9 @@ namespace InvertibleElasticity
       }
 
       /// Every obstacle's placement at @p t exists (its motion's
-      /// expressions are finite there; InputError naming the entry).
+      /// expressions are finite there; InputError naming the entry). Where
+      /// the obstacles are placed at @p t anyway (place()), that checks
+      /// the same.
       void
       check_motions(const double t) const;
 
