@@ -53,6 +53,7 @@ deal_ii_setup_target(invertible-elasticity-lib)
 set_source_files_properties(
   ${CMAKE_SOURCE_DIR}/source/kinematics/signed_svd.cc
   ${CMAKE_SOURCE_DIR}/source/material/hyperelastic_material.cc
+  ${CMAKE_SOURCE_DIR}/source/assembly/terms.cc
   PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release>:-O3>")
 
 add_executable(invertible-elasticity ${CMAKE_SOURCE_DIR}/source/main.cc)

@@ -16,3 +16,10 @@ foreach(_target constitutive-benchmarks kernel-loop)
   # compete on equal terms.
   target_compile_options(${_target} PRIVATE "$<$<CONFIG:Release>:-O3>")
 endforeach()
+
+# The assembly per quadrature point against the kernel (its own main: MPI).
+add_executable(assembly-benchmarks ${CMAKE_CURRENT_SOURCE_DIR}/assembly.cc)
+deal_ii_setup_target(assembly-benchmarks)
+target_link_libraries(assembly-benchmarks invertible-elasticity-lib
+  benchmark::benchmark)
+target_compile_options(assembly-benchmarks PRIVATE "$<$<CONFIG:Release>:-O3>")

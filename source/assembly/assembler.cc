@@ -12,10 +12,30 @@ namespace InvertibleElasticity
   namespace Assembly
   {
     template <int dim>
-    Assembler<dim>::Assembler(const Solid::ElasticSolid<dim> &solid)
+    Assembler<dim>::Assembler(const Solid::ElasticSolid<dim>       &solid,
+                              std::shared_ptr<const CellCache<dim>> cache)
       : solid(solid)
+      , cache(cache != nullptr ? std::move(cache) :
+                                 std::make_shared<CellCache<dim>>(solid))
+    {}
+
+
+
+    template <int dim>
+    const std::shared_ptr<const CellCache<dim>> &
+    Assembler<dim>::cell_cache() const
     {
-      solid.reinit_ghosted(ghosted_layout);
+      return cache;
+    }
+
+
+
+    template <int dim>
+    std::unique_ptr<MatrixPositions>
+    Assembler<dim>::matrix_positions(
+      const TrilinosWrappers::SparseMatrix &matrix) const
+    {
+      return std::make_unique<MatrixPositions>(*cache, matrix);
     }
 
 
@@ -57,69 +77,79 @@ namespace InvertibleElasticity
         request.inhomogeneous_constraints != nullptr ?
           *request.inhomogeneous_constraints :
           zero;
-      VectorType ghosted(ghosted_layout);
+      VectorType ghosted(cache->ghosted_layout());
       ghosted = *state.displacement;
       if (request.residual)
         solid.reinit_vector(*output.residual);
       if (request.tangent)
         *output.tangent = 0.;
 
-      const UpdateFlags flags = update_values | update_gradients |
-                                update_quadrature_points | update_JxW_values;
-      FEValues<dim>     fe_values(*solid.discretization().mapping,
-                              *solid.discretization().fe,
-                              solid.discretization().quadrature,
-                              flags);
       FEFaceValues<dim> fe_face_values(*solid.discretization().mapping,
                                        *solid.discretization().fe,
                                        solid.discretization().face_quadrature,
-                                       flags);
-      const FEValuesExtractors::Vector displacement(0);
+                                       update_values |
+                                         update_quadrature_points |
+                                         update_JxW_values);
 
-      const unsigned int n_dofs = solid.discretization().fe->n_dofs_per_cell();
-      const unsigned int n_q    = solid.discretization().quadrature.size();
+      const unsigned int n_dofs = cache->n_dofs();
       CellContribution   contribution;
       contribution.residual.reinit(n_dofs);
       contribution.tangent.reinit(n_dofs, n_dofs);
       std::vector<types::global_dof_index> dofs(n_dofs);
-      std::vector<Tensor<2, dim>>          grad_u(n_q);
-      std::vector<Tensor<1, dim>>          u_values(n_q);
-      std::vector<unsigned int>            component(n_dofs);
-      for (unsigned int i = 0; i < n_dofs; ++i)
-        component[i] =
-          solid.discretization().fe->system_to_component_index(i).first;
+      std::vector<double>                  u_local(n_dofs);
 
-      typename CellData<dim>::Scratch scratch;
-      scratch.per_dof.resize(n_dofs);
+      typename CellCache<dim>::Scratch geometry(*cache);
+      typename CellData<dim>::Scratch  scratch;
       scratch.per_face_point.resize(
         solid.discretization().face_quadrature.size());
       scratch.components.reinit(dim);
+      scratch.contracted.resize(cache->n_nodes() * dim * dim * dim);
+      scratch.blocks.resize(cache->n_nodes() * cache->n_nodes() * dim * dim);
       CellData<dim> data;
+      data.cache                = cache.get();
+      data.geometry             = &geometry;
       data.scratch              = &scratch;
-      data.fe_values            = &fe_values;
       data.fe_face_values       = &fe_face_values;
       data.ghosted_displacement = &ghosted;
-      data.u_values             = &u_values;
-      data.grad_u               = &grad_u;
-      data.component            = &component;
+      data.local_displacement   = u_local.data();
       data.time                 = state.time;
+
+      // The owned entries of the residual and the matrix are written where
+      // they are stored; what belongs to other ranks, and the cells with
+      // constraints, go through deal.II's general paths.
+      const double *u_storage = ghosted.trilinos_vector()[0];
+      double       *r_storage =
+        request.residual ? output.residual->trilinos_vector()[0] : nullptr;
+      const MatrixPositions *positions =
+        (request.tangent && output.tangent_positions != nullptr &&
+         output.tangent_positions->matches(*output.tangent)) ?
+          output.tangent_positions :
+          nullptr;
+      double *matrix_values = positions != nullptr ?
+                                MatrixPositions::values(*output.tangent) :
+                                nullptr;
+      // Without constraints to apply (or with the zero ones on a cell that
+      // has none), a cell's share is added as it is.
+      const bool plain_cells = !request.apply_constraints ||
+                               request.inhomogeneous_constraints == nullptr;
 
       bool   defined      = true;
       double local_energy = 0.;
-      for (const auto &cell :
-           solid.discretization().dof_handler.active_cell_iterators())
+      for (unsigned int c = 0; c < cache->n_cells(); ++c)
         {
-          if (!cell->is_locally_owned())
-            continue;
-          fe_values.reinit(cell);
-          cell->get_dof_indices(dofs);
-          fe_values[displacement].get_function_gradients(ghosted, grad_u);
-          fe_values[displacement].get_function_values(ghosted, u_values);
-          data.cell             = cell;
-          contribution.energy   = 0.;
-          contribution.residual = 0.;
-          contribution.tangent  = 0.;
-          bool cell_defined     = true;
+          const auto                    &cell      = cache->cell(c);
+          const types::global_dof_index *cell_dofs = cache->dofs(c);
+          const int *ghosted_index                 = cache->ghosted_indices(c);
+          for (unsigned int i = 0; i < n_dofs; ++i)
+            u_local[i] = u_storage[ghosted_index[i]];
+          data.cell           = cell;
+          data.index          = c;
+          contribution.energy = 0.;
+          if (request.residual)
+            contribution.residual = 0.;
+          if (request.tangent)
+            contribution.tangent = 0.;
+          bool cell_defined = true;
           for (const auto &term : terms)
             if (!term->add_cell(data, request, contribution))
               {
@@ -138,15 +168,46 @@ namespace InvertibleElasticity
               continue;
             }
           local_energy += contribution.energy;
+          if (!request.residual && !request.tangent)
+            continue;
 
-          if (!request.apply_constraints)
+          if (plain_cells &&
+              (!request.apply_constraints || !cache->has_constraints(c)))
             {
               if (request.residual)
-                output.residual->add(dofs, contribution.residual);
+                {
+                  const int *owned = cache->owned_indices(c);
+                  for (unsigned int i = 0; i < n_dofs; ++i)
+                    if (owned[i] >= 0)
+                      r_storage[owned[i]] += contribution.residual(i);
+                    else
+                      output.residual->add(1,
+                                           &cell_dofs[i],
+                                           &contribution.residual(i));
+                }
               if (request.tangent)
-                output.tangent->add(dofs, contribution.tangent);
+                {
+                  const std::int32_t *at =
+                    positions != nullptr ? positions->of_cell(c) : nullptr;
+                  for (unsigned int i = 0; i < n_dofs; ++i)
+                    if (at != nullptr && at[i * n_dofs] >= 0)
+                      {
+                        const std::int32_t *row = at + i * n_dofs;
+                        for (unsigned int j = 0; j < n_dofs; ++j)
+                          matrix_values[row[j]] += contribution.tangent(i, j);
+                      }
+                    else
+                      output.tangent->add(cell_dofs[i],
+                                          n_dofs,
+                                          cell_dofs,
+                                          &contribution.tangent(i, 0),
+                                          false);
+                }
+              continue;
             }
-          else if (request.residual && request.tangent)
+
+          std::copy(cell_dofs, cell_dofs + n_dofs, dofs.begin());
+          if (request.residual && request.tangent)
             constraints.distribute_local_to_global(
               contribution.tangent,
               contribution.residual,
@@ -158,7 +219,7 @@ namespace InvertibleElasticity
             zero.distribute_local_to_global(contribution.residual,
                                             dofs,
                                             *output.residual);
-          else if (request.tangent)
+          else
             zero.distribute_local_to_global(contribution.tangent,
                                             dofs,
                                             *output.tangent);

@@ -44,17 +44,79 @@ namespace InvertibleElasticity
 
 
 
+    namespace
+    {
+      /**
+       * The cell matrix \f$\sum_q w_q\, \nabla N_s \cdot \partial P/\partial F
+       * \cdot \nabla N_t\f$ of one point, by node blocks: dP/dF is first
+       * contracted with each node's gradient and the weight,
+       * \f$A_s[l][a][b] = w \sum_k C[a][k][b][l]\, g_s[k]\f$ (n_nodes dim⁴
+       * products), then each block is
+       * \f$K_{st}[a][b] \mathrel{+}= \sum_l g_t[l]\, A_s[l][a][b]\f$
+       * (dim³ per block, t ≤ s where the tangent is symmetric): about half
+       * the arithmetic of contracting each pair of DoFs with the full dP/dF,
+       * in loops over the dim² entries of a block that the compiler
+       * vectorizes.
+       */
+      template <int dim>
+      void
+      add_point_blocks(const Tensor<4, dim>    &dPdF,
+                       const Tensor<1, dim>    *gradients,
+                       const unsigned int       n_nodes,
+                       const double             JxW,
+                       const bool               symmetric,
+                       double *DEAL_II_RESTRICT contracted,
+                       double *DEAL_II_RESTRICT blocks)
+      {
+        constexpr unsigned int d2 = dim * dim, d3 = dim * dim * dim;
+        const double          *C = &dPdF[0][0][0][0];
+        for (unsigned int s = 0; s < n_nodes; ++s)
+          {
+            double *A = contracted + s * d3;
+            for (unsigned int a = 0; a < dim; ++a)
+              {
+                // v[b][l] = w sum_k C[a][k][b][l] g_s[k]
+                double v[d2] = {};
+                for (unsigned int k = 0; k < dim; ++k)
+                  {
+                    const double  g   = gradients[s][k] * JxW;
+                    const double *row = C + (a * dim + k) * d2;
+                    for (unsigned int bl = 0; bl < d2; ++bl)
+                      v[bl] += row[bl] * g;
+                  }
+                for (unsigned int b = 0; b < dim; ++b)
+                  for (unsigned int l = 0; l < dim; ++l)
+                    A[l * d2 + a * dim + b] = v[b * dim + l];
+              }
+          }
+        for (unsigned int s = 0; s < n_nodes; ++s)
+          {
+            const double *A = contracted + s * d3;
+            for (unsigned int t = 0; t < (symmetric ? s + 1 : n_nodes); ++t)
+              {
+                double *DEAL_II_RESTRICT K = blocks + (s * n_nodes + t) * d2;
+                const Tensor<1, dim>    &g = gradients[t];
+                for (unsigned int l = 0; l < dim; ++l)
+                  for (unsigned int ab = 0; ab < d2; ++ab)
+                    K[ab] += g[l] * A[l * d2 + ab];
+              }
+          }
+      }
+    } // namespace
+
+
+
     template <int dim>
     bool
     ElasticTerm<dim>::add_cell(const CellData<dim>   &data,
                                const AssemblyRequest &request,
                                CellContribution      &contribution) const
     {
-      const FEValues<dim>             &fe_values = *data.fe_values;
-      const std::vector<unsigned int> &component = *data.component;
-      const unsigned int               n_dofs    = component.size();
-      const unsigned int               n_q = fe_values.n_quadrature_points;
-      const bool symmetric                 = solid.materials().energy_defined();
+      const CellCache<dim> &cache     = *data.cache;
+      const unsigned int    n_dofs    = cache.n_dofs();
+      const unsigned int    n_nodes   = cache.n_nodes();
+      const unsigned int    n_q       = cache.elastic_rule().size();
+      const bool            symmetric = solid.materials().energy_defined();
       // The tangent variant the nonlinear problem asks for.
       const Solid::TangentVariant variant =
         request.tangent && request.projected_tangent ?
@@ -63,52 +125,67 @@ namespace InvertibleElasticity
              Solid::TangentVariant::exact :
              Solid::TangentVariant::configured);
       const Material::HyperelasticMaterial<dim> &law =
-        solid.materials().material(data.cell->material_id(), variant);
+        solid.materials().material(cache.material_id(data.index), variant);
+      const typename CellCache<dim>::Geometry geometry =
+        cache.elastic(data.index, *data.geometry);
+      const double *u = data.local_displacement;
 
+      double *blocks = data.scratch->blocks.data();
+      if (request.tangent)
+        std::fill(blocks, blocks + n_nodes * n_nodes * dim * dim, 0.);
       Material::MaterialPointResponse<dim> response;
-      std::vector<Tensor<1, dim>> &shape_gradient = data.scratch->per_dof;
-      AssertDimension(shape_gradient.size(), n_dofs);
       for (unsigned int q = 0; q < n_q; ++q)
         {
-          Tensor<2, dim> F = (*data.grad_u)[q];
+          const Tensor<1, dim> *gradient = geometry.gradients + q * n_nodes;
+          // grad u summed over the DoFs in their order, as FEValues does.
+          Tensor<2, dim> F;
+          for (unsigned int i = 0; i < n_dofs; ++i)
+            F[cache.component(i)] += u[i] * gradient[cache.node(i)];
           for (unsigned int i = 0; i < dim; ++i)
             F[i][i] += 1.;
           if (!law.evaluate(F, response, request.tangent))
             return false;
-          const double JxW = fe_values.JxW(q);
+          const double JxW = geometry.JxW[q];
           if (request.energy)
             contribution.energy += response.psi * JxW;
-          if (!request.residual && !request.tangent)
-            continue;
-          for (unsigned int i = 0; i < n_dofs; ++i)
-            shape_gradient[i] =
-              fe_values.shape_grad_component(i, q, component[i]);
           if (request.residual)
             for (unsigned int i = 0; i < n_dofs; ++i)
               contribution.residual(i) +=
-                response.P[component[i]] * shape_gradient[i] * JxW;
+                response.P[cache.component(i)] * gradient[cache.node(i)] * JxW;
           if (request.tangent)
-            for (unsigned int i = 0; i < n_dofs; ++i)
-              {
-                const unsigned int a = component[i];
-                for (unsigned int j = 0; j < (symmetric ? i + 1 : n_dofs); ++j)
-                  {
-                    const unsigned int b     = component[j];
-                    double             value = 0.;
-                    for (unsigned int k = 0; k < dim; ++k)
-                      for (unsigned int l = 0; l < dim; ++l)
-                        value += response.dPdF[a][k][b][l] *
-                                 shape_gradient[i][k] * shape_gradient[j][l];
-                    contribution.tangent(i, j) += value * JxW;
-                  }
-              }
+            add_point_blocks<dim>(response.dPdF,
+                                  gradient,
+                                  n_nodes,
+                                  JxW,
+                                  symmetric,
+                                  data.scratch->contracted.data(),
+                                  blocks);
         }
-      // The strictly upper triangle holds no other term's entries: no
-      // cell term before this one has a tangent.
-      if (symmetric && request.tangent)
-        for (unsigned int i = 0; i < n_dofs; ++i)
-          for (unsigned int j = i + 1; j < n_dofs; ++j)
-            contribution.tangent(i, j) = contribution.tangent(j, i);
+      if (!request.tangent)
+        return true;
+      // No cell term before this one has a tangent. A symmetric tangent is
+      // mirrored from its lower triangle (in DoF order), so that it is
+      // symmetric to the last bit.
+      FullMatrix<double> &K = contribution.tangent;
+      for (unsigned int s = 0; s < n_nodes; ++s)
+        for (unsigned int t = 0; t < (symmetric ? s + 1 : n_nodes); ++t)
+          {
+            const double *block = blocks + (s * n_nodes + t) * dim * dim;
+            for (unsigned int a = 0; a < dim; ++a)
+              for (unsigned int b = 0; b < dim; ++b)
+                {
+                  const unsigned int i = cache.dof_of(s, a);
+                  const unsigned int j = cache.dof_of(t, b);
+                  if (!symmetric)
+                    K(i, j) += block[a * dim + b];
+                  else if (s != t || i >= j)
+                    {
+                      K(i, j) += block[a * dim + b];
+                      if (i != j)
+                        K(j, i) += block[a * dim + b];
+                    }
+                }
+          }
       return true;
     }
 
@@ -123,6 +200,11 @@ namespace InvertibleElasticity
       : solid(solid)
       , lumped_weight(mass != nullptr && mass->is_lumped())
     {
+      volume_load_is_zero = solid.loads().body_force->is_zero();
+      if (!lumped_weight)
+        for (unsigned int c = 0; c < dim; ++c)
+          volume_load_is_zero =
+            volume_load_is_zero && solid.loads().gravity[c] == 0.;
       if (lumped_weight)
         mass->uniform_acceleration_force(solid.loads().gravity, weight);
     }
@@ -146,39 +228,51 @@ namespace InvertibleElasticity
     {
       if (!request.energy && !request.residual)
         return true;
-      const FEValues<dim>             &fe_values = *data.fe_values;
-      const std::vector<unsigned int> &component = *data.component;
-      const unsigned int               n_dofs    = component.size();
-      const double                     density =
-        solid.materials().density(data.cell->material_id());
-      Vector<double> &load = data.scratch->components;
+      const CellCache<dim> &cache   = *data.cache;
+      const unsigned int    n_dofs  = cache.n_dofs();
+      const unsigned int    n_nodes = cache.n_nodes();
+      Vector<double>       &load    = data.scratch->components;
       AssertDimension(load.size(), dim);
-      for (unsigned int q = 0; q < fe_values.n_quadrature_points; ++q)
+      if (!volume_load_is_zero)
         {
-          solid.loads().body_force->vector_value(fe_values.quadrature_point(q),
-                                                 data.time,
-                                                 load);
-          if (!lumped_weight)
-            for (unsigned int c = 0; c < dim; ++c)
-              load[c] += density * solid.loads().gravity[c];
-          const double JxW = fe_values.JxW(q);
-          if (request.energy)
+          const double density =
+            solid.materials().density(cache.material_id(data.index));
+          const typename CellCache<dim>::Geometry geometry =
+            cache.load(data.index, *data.geometry);
+          const double *u = data.local_displacement;
+          for (unsigned int q = 0; q < cache.load_rule().size(); ++q)
             {
-              double work = 0.;
-              for (unsigned int c = 0; c < dim; ++c)
-                work += load[c] * (*data.u_values)[q][c];
-              contribution.energy -= work * JxW;
+              const double *N = cache.load_shape_values() + q * n_nodes;
+              solid.loads().body_force->vector_value(geometry.points[q],
+                                                     data.time,
+                                                     load);
+              if (!lumped_weight)
+                for (unsigned int c = 0; c < dim; ++c)
+                  load[c] += density * solid.loads().gravity[c];
+              const double JxW = geometry.JxW[q];
+              if (request.energy)
+                {
+                  // u at the point summed over the DoFs in their order, as
+                  // FEValues does.
+                  Tensor<1, dim> u_q;
+                  for (unsigned int i = 0; i < n_dofs; ++i)
+                    u_q[cache.component(i)] += u[i] * N[cache.node(i)];
+                  double work = 0.;
+                  for (unsigned int c = 0; c < dim; ++c)
+                    work += load[c] * u_q[c];
+                  contribution.energy -= work * JxW;
+                }
+              if (request.residual)
+                for (unsigned int i = 0; i < n_dofs; ++i)
+                  contribution.residual(i) -=
+                    load[cache.component(i)] * N[cache.node(i)] * JxW;
             }
-          if (request.residual)
-            for (unsigned int i = 0; i < n_dofs; ++i)
-              contribution.residual(i) -=
-                load[component[i]] *
-                fe_values.shape_value_component(i, q, component[i]) * JxW;
         }
 
       // Dead tractions on the faces that carry one.
       if (solid.loads().tractions.empty())
         return true;
+      const std::vector<unsigned int> &component      = cache.components();
       FEFaceValues<dim>               &fe_face_values = *data.fe_face_values;
       const FEValuesExtractors::Vector displacement(0);
       std::vector<Tensor<1, dim>>     &face_u = data.scratch->per_face_point;

@@ -240,9 +240,14 @@ namespace InvertibleElasticity
         // The work of the loads (load_assembler) uses the same vector.
         // The stored energy the output reports (energy_assembler) is the
         // elastic term's.
-        assembler        = std::make_unique<Assembly::Assembler<dim>>(*solid);
-        load_assembler   = std::make_unique<Assembly::Assembler<dim>>(*solid);
-        energy_assembler = std::make_unique<Assembly::Assembler<dim>>(*solid);
+        // All three read the cells' reference data of one cache.
+        assembler = std::make_unique<Assembly::Assembler<dim>>(*solid);
+        load_assembler =
+          std::make_unique<Assembly::Assembler<dim>>(*solid,
+                                                     assembler->cell_cache());
+        energy_assembler =
+          std::make_unique<Assembly::Assembler<dim>>(*solid,
+                                                     assembler->cell_cache());
         const auto elastic =
           std::make_shared<Assembly::ElasticTerm<dim>>(*solid);
         assembler->add_term(elastic);

@@ -361,6 +361,14 @@ namespace InvertibleElasticity
           disc.vertex_quadrature =
             Quadrature<dim>(FE_Q<dim>(1).get_unit_support_points());
         }
+      // The energy of a P1 cell is constant: one point is exact, where the
+      // mass matrix needs the degree-2 rule. A rule the user chose is used
+      // for every term.
+      disc.elastic_quadrature =
+        (disc.simplex && degree == 1 &&
+         parameters.finite_element.quadrature_points == 0) ?
+          Quadrature<dim>(QGaussSimplex<dim>(1)) :
+          disc.quadrature;
 
       disc.dof_handler.reinit(*disc.triangulation);
       disc.dof_handler.distribute_dofs(*disc.fe);
@@ -584,10 +592,27 @@ namespace InvertibleElasticity
       : parser(std::make_unique<TimedParser<dim>>())
       , entry(entry)
     {
+      const std::vector<std::string> parts =
+        split_vector_expression(expression, dim, entry);
       parser->initialize(expression_variables(dim),
-                         split_vector_expression(expression, dim, entry),
+                         parts,
                          expression_constants(),
                          true);
+      // Plain numbers (the defaults "0; 0; 0", a constant load) need no
+      // parser per point: the loads evaluate them at every quadrature point
+      // of every assembly.
+      std::vector<double> numbers;
+      for (const auto &part : parts)
+        {
+          const std::string text = Utilities::trim(part);
+          char             *end  = nullptr;
+          const double      x    = std::strtod(text.c_str(), &end);
+          if (text.empty() || end != text.c_str() + text.size() ||
+              !std::isfinite(x))
+            return;
+          numbers.push_back(x);
+        }
+      constant_values = numbers;
     }
 
 
@@ -630,6 +655,8 @@ namespace InvertibleElasticity
                                    const double       t,
                                    const unsigned int component) const
     {
+      if (!constant_values.empty())
+        return constant_values[component];
       return checked(parser->value_at(p, t, component), p, t, component);
     }
 
@@ -641,6 +668,12 @@ namespace InvertibleElasticity
                                           const double      t,
                                           Vector<double>   &values) const
     {
+      if (!constant_values.empty())
+        {
+          for (unsigned int c = 0; c < values.size(); ++c)
+            values[c] = constant_values[c];
+          return;
+        }
       parser->vector_value_at(p, t, values);
       for (unsigned int c = 0; c < values.size(); ++c)
         values[c] = checked(values[c], p, t, c);
@@ -675,6 +708,20 @@ namespace InvertibleElasticity
                                                   Vector<double> &values) const
     {
       expression.vector_value(p, t, values);
+    }
+
+
+
+    template <int dim>
+    bool
+    ExpressionFunction<dim>::is_zero() const
+    {
+      if (constant_values.empty())
+        return false;
+      for (const double x : constant_values)
+        if (x != 0.)
+          return false;
+      return true;
     }
 
 

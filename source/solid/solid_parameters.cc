@@ -25,8 +25,21 @@ namespace InvertibleElasticity
                         "0",
                         Patterns::Integer(0, 6),
                         "Gauss points per direction (tensor-product "
-                        "cells) or the QGaussSimplex order; 0 chooses "
-                        "degree + 1.");
+                        "cells) or the QGaussSimplex order, for every "
+                        "term; 0 chooses degree + 1, and one point for "
+                        "the stored energy of linear simplices (constant "
+                        "on a cell).");
+      prm.declare_entry(
+        "Cell cache (MiB)",
+        "2048",
+        Patterns::Double(0.),
+        "Memory per rank for the cells' reference data that the assembly "
+        "keeps between calls (shape-function gradients and JxW at the "
+        "quadrature points, the positions of the cell matrices in the "
+        "sparse matrix): about 4.6 kB per Q1 hexahedron, 1 kB per P1 "
+        "tetrahedron, 46 kB per Q2 hexahedron in 3D. Above it the data are "
+        "evaluated anew on every assembly (the results are the same); 0 "
+        "never keeps them.");
       prm.declare_entry(
         "Quadrature rule",
         "gauss",
@@ -49,6 +62,7 @@ namespace InvertibleElasticity
       degree            = prm.get_integer("Polynomial degree");
       quadrature_points = prm.get_integer("Quadrature points");
       gauss_lobatto     = (prm.get("Quadrature rule") == "gauss lobatto");
+      cell_cache_mib    = prm.get_double("Cell cache (MiB)");
       prm.leave_subsection();
     }
 

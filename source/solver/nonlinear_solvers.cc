@@ -302,16 +302,27 @@ namespace InvertibleElasticity
           // Whether trial_residual already holds the residual at the step
           // taken (the round-off branch computed it).
           bool residual_known = false;
+          // The first trial is mostly the step taken: its residual comes
+          // with its energy in one pass; shorter ones only need the energy.
+          bool first_trial = true;
           while (true)
             {
               trial = u;
               trial.add(alpha, d);
-              if (problem.energy(trial, trial_energy) &&
+              const bool with_residual = first_trial;
+              first_trial              = false;
+              if ((with_residual ? problem.energy_and_residual(trial,
+                                                               trial_energy,
+                                                               trial_residual) :
+                                   problem.energy(trial, trial_energy)) &&
                   std::isfinite(trial_energy))
                 {
                   if (trial_energy <=
                       energy + armijo * alpha * slope + round_off)
-                    break;
+                    {
+                      residual_known = with_residual;
+                      break;
+                    }
                   // Near the minimum the predicted decrease r.d falls below
                   // the round-off of the energy sum itself (terms of size
                   // mu cancel to ~0): there the energy cannot tell, and a
@@ -320,7 +331,8 @@ namespace InvertibleElasticity
                   if (std::abs(trial_energy - energy) <=
                         1e-10 * (std::abs(energy) + energy_scale) +
                           problem.energy_round_off() &&
-                      problem.residual(trial, trial_residual) &&
+                      (with_residual ||
+                       problem.residual(trial, trial_residual)) &&
                       trial_residual.l2_norm() <
                         (1. - armijo * alpha) * result.residual_norm)
                     {

@@ -114,6 +114,7 @@ namespace InvertibleElasticity
       : parts(parts)
     {
       matrix.reinit(parts.solid.discretization().sparsity);
+      positions = parts.assembler.matrix_positions(matrix);
     }
 
 
@@ -142,7 +143,8 @@ namespace InvertibleElasticity
         tangent_state.acceleration = state.displacement;
         tangent_state.velocity     = state.displacement;
         Assembly::AssemblyOutput output;
-        output.tangent = &matrix;
+        output.tangent           = &matrix;
+        output.tangent_positions = positions.get();
         if (!parts.assembler.assemble(request, tangent_state, output))
           throw SolverFailure("the tangent is not defined at this state (an "
                               "inverted element without extension, or an "
@@ -390,6 +392,29 @@ namespace InvertibleElasticity
       Assembly::AssemblyOutput output;
       output.residual = &r;
       return parts.assembler.assemble(request, state_at(u, a, w), output);
+    }
+
+
+
+    template <int dim>
+    bool
+    IncrementalProblem<dim>::energy_and_residual(const VectorType &u,
+                                                 double           &value,
+                                                 VectorType       &r)
+    {
+      TimerOutput::Scope scope(parts.timer, "assembly: energy and residual");
+      Assembly::AssemblyRequest request;
+      request.energy           = true;
+      request.residual         = true;
+      request.mass_coefficient = mass_divisor > 0 ? 1. / mass_divisor : 0.;
+      request.damping_coefficient =
+        mass_divisor > 0 ? 1. / damping_divisor : 0.;
+      Assembly::AssemblyOutput output;
+      output.residual = &r;
+      const bool defined =
+        parts.assembler.assemble(request, state_at(u, a, w), output);
+      value = output.energy;
+      return defined;
     }
 
 

@@ -1280,6 +1280,146 @@ namespace
       check_derivatives(f, u, random, false, true, low_rank);
     }
   }
+
+  // ------------------------------------------------------------------------
+  /**
+   * The cells' reference data kept between assemblies (CellCache), the
+   * matrix positions and the one-pass energy and residual change no bit:
+   * the same assembler terms on the same mesh, once with the data evaluated
+   * anew (Cell cache (MiB) = 0, which also leaves no room for positions),
+   * once cached with and without positions. Elastic and load terms with
+   * Dirichlet constraints (cells with and without constrained DoFs), a body
+   * force, gravity and tractions, at a random state that inverts cells
+   * (Neo-Hookean C1).
+   */
+  template <int dim>
+  void
+  check_cache(const std::string &title, const std::string &mesh_text)
+  {
+    report.section(title + ": cell cache");
+    const std::string text = mesh_text + material("neo_hookean", "c1") +
+                             loads(dim) +
+                             "subsection Boundary conditions\n"
+                             "  subsection Dirichlet 1\n"
+                             "    set Boundary ids = 0\n"
+                             "  end\n"
+                             "end\n";
+    const auto cached = make_problem<dim>(text);
+    const auto fresh  = make_problem<dim>(
+      text + "subsection Finite element\n  set Cell cache (MiB) = 0\nend\n");
+    const auto make_assembler = [](const Solid::ElasticSolid<dim> &solid) {
+      auto assembler = std::make_unique<Assembly::Assembler<dim>>(solid);
+      assembler->add_term(std::make_shared<Assembly::ElasticTerm<dim>>(solid));
+      assembler->add_term(
+        std::make_shared<Assembly::ExternalLoadTerm<dim>>(solid));
+      return assembler;
+    };
+    const auto with_cache    = make_assembler(*cached->solid);
+    const auto without_cache = make_assembler(*fresh->solid);
+    report.check("the data are kept by default",
+                 with_cache->cell_cache()->geometry_cached());
+    report.check("and not with a budget of 0",
+                 !without_cache->cell_cache()->geometry_cached());
+
+    const auto &solid = *cached->solid;
+    const auto &disc  = solid.discretization();
+    report.check("the energy's rule: one point on linear simplices, the "
+                 "mass's rule otherwise",
+                 disc.elastic_quadrature.size() ==
+                   ((disc.simplex && disc.fe->degree == 1) ?
+                      1u :
+                      disc.quadrature.size()));
+    Testing::Random  random(dim * 3000 +
+                           solid.discretization().dof_handler.n_dofs());
+    const VectorType u = random_vector(solid, random, dof_mask(solid, true));
+    const VectorType v = random_vector(solid, random, dof_mask(solid, false));
+    Functional<dim>  f_cached(solid, *with_cache);
+    Functional<dim>  f_fresh(*fresh->solid, *without_cache);
+
+    report.check("energy identical", f_cached.energy(u) == f_fresh.energy(u));
+    VectorType r_cached, r_fresh;
+    for (const bool constrained : {true, false})
+      {
+        f_cached.request.apply_constraints = constrained;
+        f_fresh.request.apply_constraints  = constrained;
+        f_cached.residual(u, r_cached);
+        f_fresh.residual(u, r_fresh);
+        r_cached -= r_fresh;
+        report.check(std::string("residual identical") +
+                       (constrained ? "" : " (raw rows)"),
+                     r_cached.linfty_norm() == 0.);
+
+        // The tangent: with positions (cached), without, and uncached (no
+        // positions fit the budget); compared through products with v.
+        const auto &sparsity = constrained ?
+                                 solid.discretization().sparsity :
+                                 solid.discretization().full_sparsity;
+        const auto &fresh_sparsity =
+          constrained ? fresh->solid->discretization().sparsity :
+                        fresh->solid->discretization().full_sparsity;
+        Matrix with_positions(sparsity), plain(sparsity),
+          uncached(fresh_sparsity);
+        const auto positions = with_cache->matrix_positions(with_positions);
+        const auto fresh_positions = without_cache->matrix_positions(uncached);
+        if (constrained)
+          {
+            report.check("positions made for the tangent", !positions->empty());
+            report.check("none within a budget of 0", fresh_positions->empty());
+            report.check("positions belong to their matrix only",
+                         positions->matches(with_positions) &&
+                           !positions->matches(plain));
+          }
+        Assembly::AssemblyRequest request;
+        request.tangent           = true;
+        request.apply_constraints = constrained;
+        Assembly::AssemblyState state;
+        state.displacement = &u;
+        state.time         = load_time;
+        double     norm[3] = {};
+        VectorType product[3];
+        Matrix    *matrices[3] = {&with_positions, &plain, &uncached};
+        for (unsigned int k = 0; k < 3; ++k)
+          {
+            Assembly::AssemblyOutput output;
+            output.tangent           = matrices[k];
+            output.tangent_positions = (k == 0 ? positions.get() :
+                                        k == 2 ? fresh_positions.get() :
+                                                 nullptr);
+            AssertThrow((k == 2 ? *without_cache : *with_cache)
+                          .assemble(request, state, output),
+                        ExcInternalError());
+            norm[k] = matrices[k]->frobenius_norm();
+            solid.reinit_vector(product[k]);
+            matrices[k]->vmult(product[k], v);
+          }
+        product[1] -= product[0];
+        product[2] -= product[0];
+        report.check(std::string("tangent identical with and without "
+                                 "positions and cache") +
+                       (constrained ? "" : " (raw rows)"),
+                     norm[0] > 0 && norm[0] == norm[1] && norm[0] == norm[2] &&
+                       product[1].linfty_norm() == 0. &&
+                       product[2].linfty_norm() == 0.);
+      }
+
+    // One pass for the energy and the residual: the same numbers as two.
+    Assembly::AssemblyRequest both;
+    both.energy   = true;
+    both.residual = true;
+    Assembly::AssemblyState state;
+    state.displacement = &u;
+    state.time         = load_time;
+    Assembly::AssemblyOutput output;
+    VectorType               r_both;
+    output.residual = &r_both;
+    AssertThrow(with_cache->assemble(both, state, output), ExcInternalError());
+    f_cached.request.apply_constraints = true;
+    f_cached.residual(u, r_cached);
+    r_both -= r_cached;
+    report.check("energy and residual in one pass identical",
+                 output.energy == f_cached.energy(u) &&
+                   r_both.linfty_norm() == 0.);
+  }
 } // namespace
 
 
@@ -1363,6 +1503,13 @@ main(int argc, char **argv)
   // The rigid-body penalty and the static free-body functional.
   check_penalty<2>("2D Q1", q1_2d);
   check_penalty<3>("3D P1", p1_3d);
+
+  // The cells' reference data kept between assemblies, on meshes with
+  // constrained and free cells.
+  check_cache<2>("2D Q1", mesh("tensor product", "4, 3", 1));
+  check_cache<2>("2D P2", mesh("simplex", "3, 2", 2));
+  check_cache<3>("3D Q2", mesh("tensor product", "2, 2, 1", 2));
+  check_cache<3>("3D P1", mesh("simplex", "3, 2, 2", 1));
 
   // Contact with obstacles: the barrier and the lagged friction.
   check_contact<2>("2D Q1", q1_2d);

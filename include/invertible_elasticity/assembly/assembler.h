@@ -1,6 +1,7 @@
 #ifndef invertible_elasticity_assembly_assembler_h
 #define invertible_elasticity_assembly_assembler_h
 
+#include <invertible_elasticity/assembly/cell_cache.h>
 #include <invertible_elasticity/solid/elastic_solid.h>
 
 #include <deal.II/fe/fe_values.h>
@@ -73,6 +74,9 @@ namespace InvertibleElasticity
       /// undefined; the loop then goes on past such a cell (the
       /// post-processing's energy density).
       Vector<double> *cell_energy = nullptr;
+      /// If given and made from @p tangent (MatrixPositions::matches), the
+      /// cell matrices are added through these positions.
+      const MatrixPositions *tangent_positions = nullptr;
     };
 
     /// What a cell term sees of one locally owned cell.
@@ -80,28 +84,31 @@ namespace InvertibleElasticity
     struct CellData
     {
       typename DoFHandler<dim>::active_cell_iterator cell;
-      const FEValues<dim>                           *fe_values = nullptr;
+      /// The cell's reference data (index: its number there), through
+      /// CellCache::elastic() and load() with @p geometry.
+      const CellCache<dim>             *cache    = nullptr;
+      unsigned int                      index    = 0;
+      typename CellCache<dim>::Scratch *geometry = nullptr;
+      /// The displacement's values on the cell's DoFs, and the whole
+      /// (ghosted) displacement for the faces.
+      const double     *local_displacement   = nullptr;
+      const VectorType *ghosted_displacement = nullptr;
       /// Face values for the term to reinit on the faces it needs.
       FEFaceValues<dim> *fe_face_values = nullptr;
-      /// The displacement (ghosted) and its values and gradients at the
-      /// quadrature points.
-      const VectorType                  *ghosted_displacement = nullptr;
-      const std::vector<Tensor<1, dim>> *u_values             = nullptr;
-      const std::vector<Tensor<2, dim>> *grad_u               = nullptr;
-      /// The vector component of each cell DoF.
-      const std::vector<unsigned int> *component = nullptr;
-      double                           time      = 0.;
+      double             time           = 0.;
       /// Buffers for the terms' work on the cell, owned by the assembly's
       /// loop (so that the loop allocates nothing per cell and a term
       /// keeps no state of its own): their contents are undefined on entry.
       struct Scratch
       {
-        /// One vector per cell DoF (the shape gradients of ElasticTerm).
-        std::vector<Tensor<1, dim>> per_dof;
         /// One vector per face quadrature point.
         std::vector<Tensor<1, dim>> per_face_point;
         /// dim values (a load's components).
         Vector<double> components;
+        /// ElasticTerm's dP/dF contracted with each shape gradient
+        /// (n_nodes × dim³) and its node blocks of the cell matrix
+        /// (n_nodes² × dim²).
+        std::vector<double> contracted, blocks;
       };
       Scratch *scratch = nullptr;
     };
@@ -169,7 +176,19 @@ namespace InvertibleElasticity
     class Assembler
     {
     public:
-      explicit Assembler(const Solid::ElasticSolid<dim> &solid);
+      /// With the cells' reference data of @p cache (made here if null:
+      /// the program's assemblers share one).
+      explicit Assembler(const Solid::ElasticSolid<dim>       &solid,
+                         std::shared_ptr<const CellCache<dim>> cache = nullptr);
+
+      /// The cells' reference data.
+      const std::shared_ptr<const CellCache<dim>> &
+      cell_cache() const;
+
+      /// The positions of the cell matrices in @p matrix (a tangent made
+      /// from the solid's sparsity), for AssemblyOutput::tangent_positions.
+      std::unique_ptr<MatrixPositions>
+      matrix_positions(const TrilinosWrappers::SparseMatrix &matrix) const;
 
       /// Append @p term (kept for the assembler's lifetime).
       void
@@ -189,10 +208,7 @@ namespace InvertibleElasticity
     private:
       const Solid::ElasticSolid<dim>                       &solid;
       std::vector<std::shared_ptr<const AssemblyTerm<dim>>> terms;
-      /// A ghosted vector that is never written: each assembly copies its
-      /// layout (much cheaper than a reinit from the index sets) for the
-      /// displacement with ghosts.
-      VectorType ghosted_layout;
+      std::shared_ptr<const CellCache<dim>>                 cache;
     };
   } // namespace Assembly
 } // namespace InvertibleElasticity

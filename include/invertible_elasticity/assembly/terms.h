@@ -85,6 +85,8 @@ namespace InvertibleElasticity
       /// The weight is the nodal \f$M_L g\f$ in add_global().
       bool       lumped_weight = false;
       VectorType weight;
+      /// No body force and no weight per cell: only the tractions.
+      bool volume_load_is_zero = false;
     };
 
     /**

@@ -98,6 +98,11 @@ namespace InvertibleElasticity
       std::string
       failure() const;
 
+      /// Whether every component is the number 0 (written as a number, not
+      /// an expression that happens to vanish).
+      bool
+      is_zero() const;
+
     private:
       double
       checked(const double       value,
@@ -107,8 +112,10 @@ namespace InvertibleElasticity
 
       std::unique_ptr<TimedParser<dim>> parser;
       const std::string                 entry;
-      mutable std::mutex                failure_mutex;
-      mutable std::string               first_failure;
+      /// The components where each is a plain number (else empty).
+      std::vector<double> constant_values;
+      mutable std::mutex  failure_mutex;
+      mutable std::string first_failure;
     };
 
     /**
@@ -126,8 +133,14 @@ namespace InvertibleElasticity
       bool                                simplex = false;
       std::unique_ptr<FiniteElement<dim>> fe;
       std::unique_ptr<Mapping<dim>>       mapping;
-      Quadrature<dim>                     quadrature;
-      Quadrature<dim - 1>                 face_quadrature;
+      /// The rule of the mass matrix, the loads and the output fields.
+      Quadrature<dim> quadrature;
+      /// The rule of the stored energy: that of `quadrature`, except for
+      /// linear simplices under the default `Quadrature points`, whose
+      /// deformation gradient is constant on a cell and whose energy one
+      /// point integrates exactly.
+      Quadrature<dim>     elastic_quadrature;
+      Quadrature<dim - 1> face_quadrature;
       /// One point per cell, for the cell fields of the output.
       Quadrature<dim> center_quadrature;
       /// The vertices of the reference cell, where a hexahedron may be

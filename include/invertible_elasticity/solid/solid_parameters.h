@@ -26,6 +26,10 @@ namespace InvertibleElasticity
       /// `Quadrature rule`: Gauss, or Gauss-Lobatto (tensor-product cells
       /// only), whose points include the vertices.
       bool gauss_lobatto = false;
+      /// `Cell cache (MiB)`: the memory per rank the assembly may keep
+      /// each cell's reference data in (shape gradients, JxW, matrix
+      /// positions); 0 evaluates them anew on every assembly.
+      double cell_cache_mib = 2048.;
 
       /// Declare the entries of `subsection Finite element`.
       static void

@@ -88,6 +88,16 @@ namespace InvertibleElasticity
       virtual bool
       residual(const VectorType &u, VectorType &r) = 0;
 
+      /// The energy and the residual at @p u together, in one pass where
+      /// the problem can (the line search's first trial, mostly the step it
+      /// takes, needs both); false where either is undefined. Default:
+      /// energy(), then residual() where the energy is defined.
+      virtual bool
+      energy_and_residual(const VectorType &u, double &value, VectorType &r)
+      {
+        return energy(u, value) && residual(u, r);
+      }
+
       /// The largest step length in (0, 1] along @p d from @p u that the
       /// problem allows (contact: no point may reach an obstacle); the
       /// line search starts there. Default: 1.

@@ -104,6 +104,8 @@ namespace InvertibleElasticity
     private:
       const SimulationParts<dim> &parts;
       VectorType                  tangent_state;
+      /// Where the cell matrices go in @p matrix.
+      std::unique_ptr<Assembly::MatrixPositions> positions;
     };
 
     /**
@@ -179,6 +181,10 @@ namespace InvertibleElasticity
       residual_noise(const VectorType &u) const override;
       bool
       residual(const VectorType &u, VectorType &r) override;
+      bool
+      energy_and_residual(const VectorType &u,
+                          double           &value,
+                          VectorType       &r) override;
       /// With contact, ContactModel::maximum_step() at the step's time.
       double
       maximum_step(const VectorType &u, const VectorType &d) override;
