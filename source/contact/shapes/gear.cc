@@ -9,6 +9,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <type_traits>
+#include <vector>
 
 namespace InvertibleElasticity
 {
@@ -37,19 +40,82 @@ namespace InvertibleElasticity
 
 
       /**
+       * The gear's sampled angles a_k = k h, h = 2 pi / samples (16 per
+       * tooth, at least 64), with cos and sin of a_k and of n a_k: the
+       * samples of every distance read them instead of calling cos and sin.
+       */
+      struct GearSamples
+      {
+        GearSamples(const unsigned int teeth)
+          : n(std::max(64u, 16u * teeth))
+          , h(2. * M_PI / n)
+        {
+          for (unsigned int k = 0; k < n; ++k)
+            {
+              c.push_back(std::cos(k * h));
+              s.push_back(std::sin(k * h));
+              cn.push_back(std::cos(teeth * (k * h)));
+              sn.push_back(std::sin(teeth * (k * h)));
+            }
+        }
+
+        unsigned int        n;
+        double              h;
+        std::vector<double> c, s, cn, sn;
+      };
+
+
+
+      /// cos and sin of n a from those of a: (c + i s)^n by squaring
+      /// (about log2 n complex products; its round-off, a few n ulp, is
+      /// that of evaluating cos(n a) at the rounded n a).
+      inline void
+      multiple_angle(const double       c,
+                     const double       s,
+                     const unsigned int n,
+                     double            &cn,
+                     double            &sn)
+      {
+        double       rc = 1., rs = 0., bc = c, bs = s;
+        unsigned int k = n;
+        while (true)
+          {
+            if (k & 1u)
+              {
+                const double t = rc * bc - rs * bs;
+                rs             = rc * bs + rs * bc;
+                rc             = t;
+              }
+            k >>= 1;
+            if (k == 0)
+              break;
+            const double t = bc * bc - bs * bs;
+            bs             = 2. * bc * bs;
+            bc             = t;
+          }
+        cn = rc;
+        sn = rs;
+      }
+
+
+
+      /**
        * The signed distance of the point p of the plane to the gear's
        * profile C(a) = r(a) (cos a, sin a): the nearest angle in doubles
        * (samples, then Newton safeguarded by the bracket of the best
        * sample, on f(a) = |p - C(a)|^2 / 2), then one Newton step in
        * Number (see Gear). Negative inside (|p| < r(polar angle of
-       * p): the profile is star-shaped about the centre).
+       * p): the profile is star-shaped about the centre). One cos and sin
+       * per Newton iteration: those of n a follow from them
+       * (multiple_angle()), the samples' from the table.
        */
       template <typename Number>
       Number
       gear_distance(const Number      *p,
                     const double       R,
                     const double       A,
-                    const unsigned int teeth)
+                    const unsigned int teeth,
+                    const GearSamples &table)
       {
         using std::cos;
         using std::sin;
@@ -59,9 +125,11 @@ namespace InvertibleElasticity
         // f_a and f_aa at the angle a, in doubles.
         const auto derivatives =
           [&](const double a, double &f, double &fa, double &faa) {
-            double r, dr, ddr;
-            gear_radius(R, A, n, a, r, dr, ddr);
             const double c = std::cos(a), s = std::sin(a);
+            double       cn, sn;
+            multiple_angle(c, s, teeth, cn, sn);
+            const double r = R + A * cn, dr = -A * n * sn,
+                         ddr = -A * n * n * cn;
             const double ex = px - r * c, ey = py - r * s;
             const double tx = dr * c - r * s, ty = dr * s + r * c;
             const double kx = ddr * c - 2. * dr * s - r * c,
@@ -70,8 +138,8 @@ namespace InvertibleElasticity
             fa              = -(ex * tx + ey * ty);
             faa             = tx * tx + ty * ty - (ex * kx + ey * ky);
           };
-        const unsigned int samples = std::max(64u, 16u * teeth);
-        const double       h       = 2. * M_PI / samples;
+        const long   samples = table.n;
+        const double h       = table.h;
         // The profile's point on p's own ray, at the polar angle phi, is
         // |rho - r(phi)| =: d0 away, and a point C(a) is at least rho
         // sin|a - phi| away (|a - phi| < pi/2; rho beyond): the nearest
@@ -81,13 +149,14 @@ namespace InvertibleElasticity
         const double rho = std::hypot(px, py), phi = std::atan2(py, px);
         double best = 0., best_f = std::numeric_limits<double>::infinity();
         double lo = 0., hi = 0.;
-        long   first = 0, last = static_cast<long>(samples) - 1;
-        double d0 = 0.;
+        long   first = 0, last = samples - 1;
+        double d0 = 0., r_phi = R + A;
         if (rho > 0.)
           {
             double r, dr, ddr;
             gear_radius(R, A, n, phi, r, dr, ddr);
-            d0 = std::abs(rho - r);
+            r_phi = r;
+            d0    = std::abs(rho - r);
           }
         const bool window = rho > 0. && d0 < rho;
         if (window)
@@ -98,31 +167,22 @@ namespace InvertibleElasticity
             best           = phi;
             best_f         = 0.5 * d0 * d0;
           }
-        if (!window || last - first + 1 >= static_cast<long>(samples))
+        if (!window || last - first + 1 >= samples)
           {
             first = 0;
-            last  = static_cast<long>(samples) - 1;
+            last  = samples - 1;
           }
-        // The samples' cos and sin of a and of n a by rotations (a sample
-        // only picks the bracket; Newton then works at exact angles).
-        double       c = std::cos(first * h), s = std::sin(first * h);
-        double       cn = std::cos(n * first * h), sn = std::sin(n * first * h);
-        const double ch = std::cos(h), sh = std::sin(h);
-        const double cnh = std::cos(n * h), snh = std::sin(n * h);
-        for (long j = first; j <= last; ++j)
+        long k = ((first % samples) + samples) % samples;
+        for (long j = first; j <= last; ++j, k = (k + 1 == samples ? 0 : k + 1))
           {
-            const double r = R + A * cn, ex = px - r * c, ey = py - r * s;
+            const double r  = R + A * table.cn[k];
+            const double ex = px - r * table.c[k], ey = py - r * table.s[k];
             const double f = 0.5 * (ex * ex + ey * ey);
             if (f < best_f)
               {
                 best_f = f;
                 best   = j * h;
               }
-            const double c1 = c * ch - s * sh, cn1 = cn * cnh - sn * snh;
-            s  = s * ch + c * sh;
-            c  = c1;
-            sn = sn * cnh + cn * snh;
-            cn = cn1;
           }
         if (best == phi && window)
           {
@@ -139,28 +199,61 @@ namespace InvertibleElasticity
             hi = best + h;
           }
         double a = best;
+        double f = 0., fa = 0., faa = 0.;
+        // f_a at the bracket's ends once evaluated there (NaN: not yet).
+        double fa_lo = std::numeric_limits<double>::quiet_NaN(), fa_hi = fa_lo;
+        unsigned int small_steps = 0;
         for (unsigned int iteration = 0; iteration < 100; ++iteration)
           {
-            double f, fa, faa;
             derivatives(a, f, fa, faa);
             if (fa > 0.)
-              hi = a;
+              {
+                hi    = a;
+                fa_hi = fa;
+              }
             else if (fa < 0.)
-              lo = a;
+              {
+                lo    = a;
+                fa_lo = fa;
+              }
             else
               break;
-            double next = (faa > 0. ? a - fa / faa : 0.5 * (lo + hi));
+            double next = (faa > 0. ? a - fa / faa : lo - 1.);
+            // Where Newton leaves the bracket (f_aa <= 0 beyond a centre of
+            // curvature, or an overshoot): the secant of f_a through the
+            // bracket's ends once both are known, else bisection. (Bisection
+            // alone took 30 to 45 halvings for a tenth of the points.)
+            if (!(next > lo && next < hi) && fa_lo < 0. && fa_hi > 0.)
+              next = lo - fa_lo * (hi - lo) / (fa_hi - fa_lo);
             if (!(next > lo && next < hi))
               next = 0.5 * (lo + hi);
-            const bool done = std::abs(next - a) <= 1e-15 * (1. + std::abs(a));
-            a               = next;
-            if (done || hi - lo <= 1e-15 * (1. + std::abs(a)))
+            const double step = std::abs(next - a);
+            a                 = next;
+            // At round-off: a step of 1e-15, or, where f_a's noise keeps
+            // the steps above that, three steps below 1e-12 (convergence is
+            // quadratic: the angle is then at its noise).
+            small_steps =
+              (step <= 1e-12 * (1. + std::abs(a)) ? small_steps + 1 : 0);
+            if (step <= 1e-15 * (1. + std::abs(a)) || small_steps >= 3 ||
+                hi - lo <= 1e-15 * (1. + std::abs(a)))
               break;
+          }
+        // f_aa's sign (below) is that of the last evaluation, at most a
+        // round-off step from a.
+        const bool inside = rho < r_phi;
+        if constexpr (std::is_same_v<Number, double>)
+          {
+            // The value alone: the angle has converged, one more step
+            // would move it by round-off.
+            const double c = std::cos(a), s = std::sin(a);
+            double       cn, sn;
+            multiple_angle(c, s, teeth, cn, sn);
+            const double r = R + A * cn;
+            const double d = std::hypot(px - r * c, py - r * s);
+            return inside ? -d : d;
           }
         // The step in Number, where f_aa > 0 (off the profile's centres of
         // curvature, where the nearest point is not unique).
-        double f, fa, faa;
-        derivatives(a, f, fa, faa);
         Number angle = 0. * p[0] + a;
         if (faa > 0.)
           {
@@ -177,10 +270,8 @@ namespace InvertibleElasticity
           }
         Number r, dr, ddr;
         gear_radius(R, A, n, angle, r, dr, ddr);
-        const Number e[2]   = {p[0] - r * cos(angle), p[1] - r * sin(angle)};
-        const Number d      = ShapeTools::norm(e, 2);
-        const double polar  = std::atan2(py, px);
-        const bool   inside = std::hypot(px, py) < R + A * std::cos(n * polar);
+        const Number e[2] = {p[0] - r * cos(angle), p[1] - r * sin(angle)};
+        const Number d    = ShapeTools::norm(e, 2);
         return inside ? -d : d;
       }
     } // namespace
@@ -213,7 +304,8 @@ namespace InvertibleElasticity
           throw InputError(sizes.path("Teeth") +
                            ": a gear needs a whole number of teeth, at "
                            "least one.");
-        teeth = static_cast<unsigned int>(n);
+        teeth   = static_cast<unsigned int>(n);
+        samples = std::make_shared<const GearSamples>(teeth);
         if (!(tooth_height >= 0.) || !(tooth_height < radius))
           throw InputError(sizes.path("Tooth height") +
                            ": the tooth height of a gear must lie in "
@@ -245,7 +337,8 @@ namespace InvertibleElasticity
       distance(const Number (&y)[dim]) const
       {
         using std::abs;
-        const Number d = gear_distance(y, radius, tooth_height, teeth);
+        const Number d =
+          gear_distance(y, radius, tooth_height, teeth, *samples);
         if (dim == 2)
           return d;
         // The extrusion of the profile: a box in (d, z).
@@ -358,6 +451,8 @@ namespace InvertibleElasticity
       double       tooth_height;
       double       half_length;
       unsigned int teeth = 1;
+      /// Shared by the copies of the shape (its placements).
+      std::shared_ptr<const GearSamples> samples;
     };
 
     INVERTIBLE_ELASTICITY_REGISTER_SHAPE(
