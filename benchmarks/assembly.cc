@@ -147,6 +147,10 @@ namespace
         benchmark::DoNotOptimize(output.energy);
       }
     per_point(state, s.n_points);
+    const auto &cache = *s.assembler->cell_cache();
+    state.counters["cache_B_per_cell"] =
+      (cache.memory_bytes() + s.positions->memory_bytes()) /
+      static_cast<double>(cache.n_cells());
   }
 
   void

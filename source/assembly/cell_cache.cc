@@ -13,6 +13,26 @@ namespace InvertibleElasticity
   {
     namespace
     {
+      /// A checksum of the row lengths of a matrix's storage (FNV-1a over
+      /// its row offsets).
+      std::uint64_t
+      row_checksum(const Epetra_CrsMatrix &m)
+      {
+        int    *row_start = nullptr, *columns = nullptr;
+        double *values = nullptr;
+        if (!m.StorageOptimized() ||
+            const_cast<Epetra_CrsMatrix &>(m).ExtractCrsDataPointers(
+              row_start, columns, values) != 0)
+          return 0;
+        std::uint64_t hash = 1469598103934665603ull;
+        for (int r = 0; r <= m.NumMyRows(); ++r)
+          {
+            hash ^= static_cast<std::uint64_t>(row_start[r]);
+            hash *= 1099511628211ull;
+          }
+        return hash;
+      }
+
       const UpdateFlags elastic_flags = update_gradients | update_JxW_values;
       const UpdateFlags load_flags =
         update_quadrature_points | update_JxW_values;
@@ -84,7 +104,8 @@ namespace InvertibleElasticity
         }
 
       budget = static_cast<std::size_t>(
-        solid.parameters.finite_element.cell_cache_mib * 1024. * 1024.);
+        std::min(solid.parameters.finite_element.cell_cache_mib, 1e12) * 1024. *
+        1024.);
       const std::size_t n_qe = elastic_rule().size(), n_ql = load.size();
       const std::size_t geometry =
         n * (n_qe * (sizeof(double) + n_scalar * sizeof(Tensor<1, dim>)) +
@@ -321,8 +342,9 @@ namespace InvertibleElasticity
       if (cache.memory_bytes() + needed > cache.budget_bytes() ||
           m.NumMyNonzeros() < 0)
         return;
-      graph      = &m.Graph();
-      n_nonzeros = m.NumMyNonzeros();
+      graph       = &m.Graph();
+      n_nonzeros  = m.NumMyNonzeros();
+      row_lengths = row_checksum(m);
       first_entry.assign(cache.n_cells(), -1);
       positions.reserve(n_free * n_per_cell);
       const Epetra_Map  &row_map = m.RowMap();
@@ -375,7 +397,8 @@ namespace InvertibleElasticity
     {
       const Epetra_CrsMatrix &m = matrix.trilinos_matrix();
       return graph != nullptr && graph == &m.Graph() &&
-             n_nonzeros == m.NumMyNonzeros() && m.StorageOptimized();
+             n_nonzeros == m.NumMyNonzeros() && m.StorageOptimized() &&
+             row_lengths == row_checksum(m);
     }
 
 

@@ -1329,6 +1329,30 @@ namespace
                    ((disc.simplex && disc.fe->degree == 1) ?
                       1u :
                       disc.quadrature.size()));
+    if (disc.simplex && disc.fe->degree == 1)
+      {
+        // A rule the user sets is every term's; on linear simplices it
+        // gives the one point's energy to round-off (F is constant).
+        const auto chosen = make_problem<dim>(
+          text + "subsection Finite element\n  set Quadrature points = "
+                 "2\nend\n");
+        const auto      &chosen_disc      = chosen->solid->discretization();
+        const auto       chosen_assembler = make_assembler(*chosen->solid);
+        Testing::Random  draw(dim * 3000 + disc.dof_handler.n_dofs());
+        const VectorType w = random_vector(solid, draw, dof_mask(solid, true));
+        Functional<dim>  one(solid, *with_cache);
+        Functional<dim>  several(*chosen->solid, *chosen_assembler);
+        const double     e1 = one.energy(w), e2 = several.energy(w);
+        report.check("with Quadrature points = 2 the energy has that rule's " +
+                       std::to_string(chosen_disc.quadrature.size()) +
+                       " points",
+                     chosen_disc.elastic_quadrature.size() ==
+                         chosen_disc.quadrature.size() &&
+                       chosen_disc.quadrature.size() > 1);
+        report.check("and the one point's energy (relative)",
+                     std::abs(e1 - e2) / std::abs(e2),
+                     1e-12);
+      }
     Testing::Random  random(dim * 3000 +
                            solid.discretization().dof_handler.n_dofs());
     const VectorType u = random_vector(solid, random, dof_mask(solid, true));

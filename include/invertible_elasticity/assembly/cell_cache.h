@@ -288,7 +288,10 @@ namespace InvertibleElasticity
      * (Epetra's SumIntoGlobalValues looks up every column). Kept for the
      * cells without constraints; their rows on other ranks (-1) and the
      * constrained cells take the general path. Valid for the matrix it was
-     * made from while its sparsity stays (matches() checks the graph).
+     * made from while its sparsity stays: matches() compares the Epetra
+     * matrix's address, its number of entries and a checksum of its rows'
+     * lengths (a reinit to another pattern that keeps all three is the one
+     * case it would miss; the program never changes a tangent's pattern).
      */
     class MatrixPositions
     {
@@ -316,9 +319,10 @@ namespace InvertibleElasticity
       memory_bytes() const;
 
     private:
-      const void               *graph      = nullptr;
-      int                       n_nonzeros = 0;
-      unsigned int              n_per_cell = 0;
+      const void               *graph       = nullptr;
+      int                       n_nonzeros  = 0;
+      std::uint64_t             row_lengths = 0;
+      unsigned int              n_per_cell  = 0;
       std::vector<std::int64_t> first_entry; // per cell, -1: none
       std::vector<std::int32_t> positions;
     };

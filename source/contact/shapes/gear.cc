@@ -218,7 +218,17 @@ namespace InvertibleElasticity
               }
             else
               break;
-            double next = (faa > 0. ? a - fa / faa : lo - 1.);
+            double next = lo - 1.;
+            if (faa > 0.)
+              {
+                const double newton = -fa / faa;
+                // Converged: the step is below the angle's round-off (a
+                // + newton would not leave a, which is one of the bracket's
+                // ends, and the fallback below would jump away from it).
+                if (std::abs(newton) <= 1e-15 * (1. + std::abs(a)))
+                  break;
+                next = a + newton;
+              }
             // Where Newton leaves the bracket (f_aa <= 0 beyond a centre of
             // curvature, or an overshoot): the secant of f_a through the
             // bracket's ends once both are known, else bisection. (Bisection
@@ -238,8 +248,8 @@ namespace InvertibleElasticity
                 hi - lo <= 1e-15 * (1. + std::abs(a)))
               break;
           }
-        // f_aa's sign (below) is that of the last evaluation, at most a
-        // round-off step from a.
+        // f_aa's sign (below) is that of the last evaluation: at a (the
+        // converged exit) or at most a round-off step from it.
         const bool inside = rho < r_phi;
         if constexpr (std::is_same_v<Number, double>)
           {
