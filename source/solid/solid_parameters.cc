@@ -36,8 +36,8 @@ namespace InvertibleElasticity
         "Memory per rank for the cells' reference data that the assembly "
         "keeps between calls (shape-function gradients and JxW at the "
         "quadrature points, the positions of the cell matrices in the "
-        "sparse matrix): about 4.6 kB per Q1 hexahedron, 1 kB per P1 "
-        "tetrahedron, 46 kB per Q2 hexahedron in 3D. Above it the data are "
+        "sparse matrix): about 4.3 kB per Q1 hexahedron, 1 kB per P1 "
+        "tetrahedron, 43 kB per Q2 hexahedron in 3D. Above it the data are "
         "evaluated anew on every assembly (the results are the same); 0 "
         "never keeps them.");
       prm.declare_entry(
