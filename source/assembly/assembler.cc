@@ -4,7 +4,9 @@
 #include <invertible_elasticity/assembly/assembler.h>
 
 #include <deal.II/base/mpi.h>
+#include <deal.II/base/work_stream.h>
 
+#include <atomic>
 #include <limits>
 
 namespace InvertibleElasticity
@@ -84,41 +86,12 @@ namespace InvertibleElasticity
       if (request.tangent)
         *output.tangent = 0.;
 
-      FEFaceValues<dim> fe_face_values(*solid.discretization().mapping,
-                                       *solid.discretization().fe,
-                                       solid.discretization().face_quadrature,
-                                       update_values |
-                                         update_quadrature_points |
-                                         update_JxW_values);
-
-      const unsigned int n_dofs = cache->n_dofs();
-      CellContribution   contribution;
-      contribution.residual.reinit(n_dofs);
-      contribution.tangent.reinit(n_dofs, n_dofs);
-      std::vector<types::global_dof_index> dofs(n_dofs);
-      std::vector<double>                  u_local(n_dofs);
-
-      typename CellCache<dim>::Scratch geometry(*cache);
-      typename CellData<dim>::Scratch  scratch;
-      scratch.per_face_point.resize(
-        solid.discretization().face_quadrature.size());
-      scratch.components.reinit(dim);
-      scratch.contracted.resize(cache->n_nodes() * dim * dim * dim);
-      scratch.blocks.resize(cache->n_nodes() * cache->n_nodes() * dim * dim);
-      CellData<dim> data;
-      data.cache                = cache.get();
-      data.geometry             = &geometry;
-      data.scratch              = &scratch;
-      data.fe_face_values       = &fe_face_values;
-      data.ghosted_displacement = &ghosted;
-      data.local_displacement   = u_local.data();
-      data.time                 = state.time;
-
       // The owned entries of the residual and the matrix are written where
       // they are stored; what belongs to other ranks, and the cells with
       // constraints, go through deal.II's general paths.
-      const double *u_storage = ghosted.trilinos_vector()[0];
-      double       *r_storage =
+      const unsigned int n_dofs    = cache->n_dofs();
+      const double      *u_storage = ghosted.trilinos_vector()[0];
+      double            *r_storage =
         request.residual ? output.residual->trilinos_vector()[0] : nullptr;
       const MatrixPositions *positions =
         (request.tangent && output.tangent_positions != nullptr &&
@@ -133,97 +106,177 @@ namespace InvertibleElasticity
       const bool plain_cells = !request.apply_constraints ||
                                request.inhomogeneous_constraints == nullptr;
 
-      bool   defined      = true;
-      double local_energy = 0.;
-      for (unsigned int c = 0; c < cache->n_cells(); ++c)
+      // The cells' shares are computed by WorkStream's workers (threads,
+      // each with its own scratch) and added by its copier, which runs on
+      // one thread at a time and in the cells' order: the sums are the
+      // serial loop's, bit for bit. Once a cell is undefined (and no cell
+      // energies are asked for) the rest is skipped.
+      struct Scratch
+      {
+        Scratch(const CellCache<dim>           &cache,
+                const Solid::ElasticSolid<dim> &solid)
+          : geometry(cache)
+          , face_values(*solid.discretization().mapping,
+                        *solid.discretization().fe,
+                        solid.discretization().face_quadrature,
+                        update_values | update_quadrature_points |
+                          update_JxW_values)
+          , u_local(cache.n_dofs())
         {
-          const auto                    &cell      = cache->cell(c);
-          const types::global_dof_index *cell_dofs = cache->dofs(c);
-          const int *ghosted_index                 = cache->ghosted_indices(c);
+          scratch.per_face_point.resize(
+            solid.discretization().face_quadrature.size());
+          scratch.components.reinit(dim);
+          scratch.contracted.resize(cache.n_nodes() * dim * dim * dim);
+          scratch.blocks.resize(cache.n_nodes() * cache.n_nodes() * dim * dim);
+        }
+        Scratch(const Scratch &other)
+          : geometry(other.geometry)
+          , scratch(other.scratch)
+          , face_values(other.face_values.get_mapping(),
+                        other.face_values.get_fe(),
+                        other.face_values.get_quadrature(),
+                        update_values | update_quadrature_points |
+                          update_JxW_values)
+          , u_local(other.u_local)
+        {}
+        typename CellCache<dim>::Scratch geometry;
+        typename CellData<dim>::Scratch  scratch;
+        FEFaceValues<dim>                face_values;
+        std::vector<double>              u_local;
+      };
+      struct Copy
+      {
+        unsigned int     cell    = 0;
+        bool             skipped = false;
+        bool             defined = true;
+        CellContribution contribution;
+      };
+      Copy sample_copy;
+      sample_copy.contribution.residual.reinit(n_dofs);
+      sample_copy.contribution.tangent.reinit(n_dofs, n_dofs);
+
+      std::atomic<bool> stop(false);
+      const auto        worker =
+        [&](const std::vector<unsigned int>::const_iterator &it,
+            Scratch                                         &scratch,
+            Copy                                            &copy) {
+          const unsigned int c = *it;
+          copy.cell            = c;
+          copy.skipped         = stop.load(std::memory_order_relaxed);
+          if (copy.skipped)
+            return;
+          const int *ghosted_index = cache->ghosted_indices(c);
           for (unsigned int i = 0; i < n_dofs; ++i)
-            u_local[i] = u_storage[ghosted_index[i]];
-          data.cell           = cell;
-          data.index          = c;
-          contribution.energy = 0.;
+            scratch.u_local[i] = u_storage[ghosted_index[i]];
+          CellData<dim> data;
+          data.cell                      = cache->cell(c);
+          data.cache                     = cache.get();
+          data.index                     = c;
+          data.geometry                  = &scratch.geometry;
+          data.scratch                   = &scratch.scratch;
+          data.fe_face_values            = &scratch.face_values;
+          data.ghosted_displacement      = &ghosted;
+          data.local_displacement        = scratch.u_local.data();
+          data.time                      = state.time;
+          CellContribution &contribution = copy.contribution;
+          contribution.energy            = 0.;
           if (request.residual)
             contribution.residual = 0.;
           if (request.tangent)
             contribution.tangent = 0.;
-          bool cell_defined = true;
+          copy.defined = true;
           for (const auto &term : terms)
             if (!term->add_cell(data, request, contribution))
               {
-                cell_defined = false;
+                copy.defined = false;
                 break;
               }
-          if (output.cell_energy != nullptr)
-            (*output.cell_energy)[cell->active_cell_index()] =
-              cell_defined ? contribution.energy :
-                             std::numeric_limits<double>::quiet_NaN();
-          if (!cell_defined)
-            {
-              defined = false;
-              if (output.cell_energy == nullptr)
-                break;
-              continue;
-            }
-          local_energy += contribution.energy;
-          if (!request.residual && !request.tangent)
-            continue;
+        };
 
-          if (plain_cells &&
-              (!request.apply_constraints || !cache->has_constraints(c)))
-            {
-              if (request.residual)
-                {
-                  const int *owned = cache->owned_indices(c);
-                  for (unsigned int i = 0; i < n_dofs; ++i)
-                    if (owned[i] >= 0)
-                      r_storage[owned[i]] += contribution.residual(i);
-                    else
-                      output.residual->add(1,
-                                           &cell_dofs[i],
-                                           &contribution.residual(i));
-                }
-              if (request.tangent)
-                {
-                  const std::int32_t *at =
-                    positions != nullptr ? positions->of_cell(c) : nullptr;
-                  for (unsigned int i = 0; i < n_dofs; ++i)
-                    if (at != nullptr && at[i * n_dofs] >= 0)
-                      {
-                        const std::int32_t *row = at + i * n_dofs;
-                        for (unsigned int j = 0; j < n_dofs; ++j)
-                          matrix_values[row[j]] += contribution.tangent(i, j);
-                      }
-                    else
-                      output.tangent->add(cell_dofs[i],
-                                          n_dofs,
-                                          cell_dofs,
-                                          &contribution.tangent(i, 0),
-                                          false);
-                }
-              continue;
-            }
+      bool                                 defined      = true;
+      double                               local_energy = 0.;
+      std::vector<types::global_dof_index> dofs(n_dofs);
+      const auto                           copier = [&](const Copy &copy) {
+        if (copy.skipped || (!defined && output.cell_energy == nullptr))
+          return;
+        const unsigned int      c = copy.cell;
+        const CellContribution &contribution = copy.contribution;
+        if (output.cell_energy != nullptr)
+          (*output.cell_energy)[cache->cell(c)->active_cell_index()] =
+            copy.defined ? contribution.energy :
+                                                     std::numeric_limits<double>::quiet_NaN();
+        if (!copy.defined)
+          {
+            defined = false;
+            if (output.cell_energy == nullptr)
+              stop.store(true, std::memory_order_relaxed);
+            return;
+          }
+        local_energy += contribution.energy;
+        if (!request.residual && !request.tangent)
+          return;
+        const types::global_dof_index *cell_dofs = cache->dofs(c);
 
-          std::copy(cell_dofs, cell_dofs + n_dofs, dofs.begin());
-          if (request.residual && request.tangent)
-            constraints.distribute_local_to_global(
-              contribution.tangent,
-              contribution.residual,
-              dofs,
-              *output.tangent,
-              *output.residual,
-              request.inhomogeneous_constraints != nullptr);
-          else if (request.residual)
-            zero.distribute_local_to_global(contribution.residual,
-                                            dofs,
-                                            *output.residual);
-          else
-            zero.distribute_local_to_global(contribution.tangent,
-                                            dofs,
-                                            *output.tangent);
-        }
+        if (plain_cells &&
+            (!request.apply_constraints || !cache->has_constraints(c)))
+          {
+            if (request.residual)
+              {
+                const int *owned = cache->owned_indices(c);
+                for (unsigned int i = 0; i < n_dofs; ++i)
+                  if (owned[i] >= 0)
+                    r_storage[owned[i]] += contribution.residual(i);
+                  else
+                    output.residual->add(1,
+                                         &cell_dofs[i],
+                                         contribution.residual.begin() + i);
+              }
+            if (request.tangent)
+              {
+                const std::int32_t *at =
+                  positions != nullptr ? positions->of_cell(c) : nullptr;
+                for (unsigned int i = 0; i < n_dofs; ++i)
+                  if (at != nullptr && at[i * n_dofs] >= 0)
+                    {
+                      const std::int32_t *row = at + i * n_dofs;
+                      for (unsigned int j = 0; j < n_dofs; ++j)
+                        matrix_values[row[j]] += contribution.tangent(i, j);
+                    }
+                  else
+                    output.tangent->add(cell_dofs[i],
+                                        n_dofs,
+                                        cell_dofs,
+                                        &contribution.tangent(i, 0),
+                                        false);
+              }
+            return;
+          }
+
+        std::copy(cell_dofs, cell_dofs + n_dofs, dofs.begin());
+        if (request.residual && request.tangent)
+          constraints.distribute_local_to_global(
+            contribution.tangent,
+            contribution.residual,
+            dofs,
+            *output.tangent,
+            *output.residual,
+            request.inhomogeneous_constraints != nullptr);
+        else if (request.residual)
+          zero.distribute_local_to_global(contribution.residual,
+                                          dofs,
+                                          *output.residual);
+        else
+          zero.distribute_local_to_global(contribution.tangent,
+                                          dofs,
+                                          *output.tangent);
+      };
+      const std::vector<unsigned int> &cells = cache->cell_numbers();
+      WorkStream::run(cells.cbegin(),
+                      cells.cend(),
+                      worker,
+                      copier,
+                      Scratch(*cache, solid),
+                      sample_copy);
 
       defined = (Utilities::MPI::min(defined ? 1 : 0, solid.communicator) == 1);
       // A load that became non-finite is the user's input, not a state the

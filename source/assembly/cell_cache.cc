@@ -61,7 +61,10 @@ namespace InvertibleElasticity
       const Quadrature<dim> &load = disc.quadrature;
       for (const auto &cell : disc.dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
-          cells.push_back(cell);
+          {
+            cell_indices.push_back(cells.size());
+            cells.push_back(cell);
+          }
       // The shape values do not depend on the cell (Lagrange elements are
       // not mapped): those FEValues computes on the first one.
       reference_load_values.resize(load.size() * n_scalar);
@@ -297,7 +300,7 @@ namespace InvertibleElasticity
     std::size_t
     CellCache<dim>::memory_bytes() const
     {
-      return cells.size() * sizeof(CellIterator) +
+      return cells.size() * (sizeof(CellIterator) + sizeof(unsigned int)) +
              dof_indices.size() * sizeof(types::global_dof_index) +
              (ghosted_lid.size() + owned_lid.size()) * sizeof(int) +
              constrained.size() / 8 +

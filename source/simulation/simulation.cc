@@ -11,8 +11,11 @@
 #include <invertible_elasticity/time_integration/stepper.h>
 
 #include <deal.II/base/conditional_ostream.h>
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/multithread_info.h>
 #include <deal.II/base/timer.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -398,6 +401,20 @@ namespace InvertibleElasticity
                    const MPI_Comm     communicator,
                    const std::string &restart_folder)
     {
+      // The assembly's threads: the cores of this node shared among its
+      // ranks unless the user gives a number (DEAL_II_NUM_THREADS, where
+      // set, bounds either).
+      unsigned int threads = parameters.solid.finite_element.threads;
+      if (threads == 0)
+        {
+          MPI_Comm node;
+          MPI_Comm_split_type(
+            communicator, MPI_COMM_TYPE_SHARED, 0, MPI_INFO_NULL, &node);
+          const unsigned int ranks_here = Utilities::MPI::n_mpi_processes(node);
+          MPI_Comm_free(&node);
+          threads = std::max(1u, MultithreadInfo::n_cores() / ranks_here);
+        }
+      MultithreadInfo::set_thread_limit(threads);
       if (parameters.solid.dimension == 2)
         run<2>(parameters, prm, communicator, restart_folder);
       else

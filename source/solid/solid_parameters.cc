@@ -41,6 +41,17 @@ namespace InvertibleElasticity
         "evaluated anew on every assembly (the results are the same); 0 "
         "never keeps them.");
       prm.declare_entry(
+        "Threads",
+        "1",
+        Patterns::Integer(0, 1024),
+        "Threads per MPI rank for the assembly's loop over the cells; 0: "
+        "the cores of the node divided among its ranks. The assembly's "
+        "sums are the same bit for bit (the cells' shares are added in "
+        "their order), but other parts of deal.II then run on threads too "
+        "and change the round-off (a bar's zero reactions: 1e-13 N "
+        "instead of 4e-13 N). The environment variable DEAL_II_NUM_THREADS "
+        "bounds it.");
+      prm.declare_entry(
         "Quadrature rule",
         "gauss",
         Patterns::Selection("gauss|gauss lobatto"),
@@ -63,6 +74,7 @@ namespace InvertibleElasticity
       quadrature_points = prm.get_integer("Quadrature points");
       gauss_lobatto     = (prm.get("Quadrature rule") == "gauss lobatto");
       cell_cache_mib    = prm.get_double("Cell cache (MiB)");
+      threads           = prm.get_integer("Threads");
       prm.leave_subsection();
     }
 

@@ -48,6 +48,7 @@
 
 #include <deal.II/base/function_parser.h>
 #include <deal.II/base/mpi.h>
+#include <deal.II/base/multithread_info.h>
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/fe/fe_values.h>
@@ -1425,6 +1426,35 @@ namespace
                        product[1].linfty_norm() == 0. &&
                        product[2].linfty_norm() == 0.);
       }
+
+    // Two threads (WorkStream's workers, the copier in the cells' order):
+    // the same numbers as one.
+    {
+      f_cached.request.apply_constraints = true;
+      const double e_serial              = f_cached.energy(u);
+      VectorType   r_serial, r_threads;
+      f_cached.residual(u, r_serial);
+      Matrix serial(solid.discretization().sparsity),
+        threads(solid.discretization().sparsity);
+      f_cached.tangent(u, serial);
+      MultithreadInfo::set_thread_limit(2);
+      const double e_threads = f_cached.energy(u);
+      f_cached.residual(u, r_threads);
+      f_cached.tangent(u, threads);
+      MultithreadInfo::set_thread_limit(1);
+      r_threads -= r_serial;
+      VectorType p_serial, p_threads;
+      solid.reinit_vector(p_serial);
+      solid.reinit_vector(p_threads);
+      serial.vmult(p_serial, v);
+      threads.vmult(p_threads, v);
+      p_threads -= p_serial;
+      report.check("two threads: energy, residual and tangent identical",
+                   MultithreadInfo::n_cores() < 2 ||
+                     (e_threads == e_serial && r_threads.linfty_norm() == 0. &&
+                      p_threads.linfty_norm() == 0. &&
+                      serial.frobenius_norm() == threads.frobenius_norm()));
+    }
 
     // One pass for the energy and the residual: the same numbers as two.
     Assembly::AssemblyRequest both;

@@ -81,6 +81,10 @@ namespace InvertibleElasticity
       /// The number of locally owned cells, and each one's iterator.
       unsigned int
       n_cells() const;
+      /// 0, 1, ..., n_cells() - 1 (the range the assembly's WorkStream runs
+      /// over).
+      const std::vector<unsigned int> &
+      cell_numbers() const;
       const CellIterator &
       cell(const unsigned int c) const;
 
@@ -145,6 +149,7 @@ namespace InvertibleElasticity
       const Solid::ElasticSolid<dim>      &solid;
       VectorType                           ghosted;
       std::vector<CellIterator>            cells;
+      std::vector<unsigned int>            cell_indices;
       unsigned int                         n_dofs_per_cell = 0, n_scalar = 0;
       std::vector<unsigned int>            node_of, component_of, dof_index_of;
       std::vector<types::global_dof_index> dof_indices;
@@ -168,6 +173,15 @@ namespace InvertibleElasticity
     CellCache<dim>::n_cells() const
     {
       return cells.size();
+    }
+
+
+
+    template <int dim>
+    inline const std::vector<unsigned int> &
+    CellCache<dim>::cell_numbers() const
+    {
+      return cell_indices;
     }
 
 

@@ -30,6 +30,9 @@ namespace InvertibleElasticity
       /// each cell's reference data in (shape gradients, JxW, matrix
       /// positions); 0 evaluates them anew on every assembly.
       double cell_cache_mib = 2048.;
+      /// `Threads`: threads per MPI rank for the assembly's cell loop; 0:
+      /// the cores of the node divided among its ranks.
+      unsigned int threads = 1;
 
       /// Declare the entries of `subsection Finite element`.
       static void
