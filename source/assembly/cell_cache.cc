@@ -125,27 +125,54 @@ namespace InvertibleElasticity
                                    elastic_rule(),
                                    elastic_flags);
       FEValues<dim> load_values(*disc.mapping, fe, load, load_flags);
-      // One DoF per node: the gradient of the system's shape function is
-      // that of its scalar one (the same numbers as FEValues gives them).
-      std::vector<unsigned int> first_dof(n_scalar);
-      for (unsigned int s = 0; s < n_scalar; ++s)
-        first_dof[s] = dof_of(s, 0);
       for (std::size_t c = 0; c < n; ++c)
         {
-          elastic_values.reinit(cells[c]);
-          for (unsigned int q = 0; q < n_qe; ++q)
-            {
-              elastic_JxW[c * n_qe + q] = elastic_values.JxW(q);
-              for (unsigned int s = 0; s < n_scalar; ++s)
-                elastic_gradients[(c * n_qe + q) * n_scalar + s] =
-                  elastic_values.shape_grad_component(first_dof[s], q, 0);
-            }
-          load_values.reinit(cells[c]);
-          for (unsigned int q = 0; q < n_ql; ++q)
-            {
-              load_JxW[c * n_ql + q]    = load_values.JxW(q);
-              load_points[c * n_ql + q] = load_values.quadrature_point(q);
-            }
+          fill_elastic(elastic_values,
+                       c,
+                       elastic_JxW.data() + c * n_qe,
+                       elastic_gradients.data() + c * n_qe * n_scalar);
+          fill_load(load_values,
+                    c,
+                    load_JxW.data() + c * n_ql,
+                    load_points.data() + c * n_ql);
+        }
+    }
+
+
+
+    template <int dim>
+    void
+    CellCache<dim>::fill_elastic(FEValues<dim>     &values,
+                                 const unsigned int c,
+                                 double            *JxW,
+                                 Tensor<1, dim>    *gradients) const
+    {
+      // One DoF per node: the gradient of the system's shape function is
+      // that of its scalar one (the same numbers as FEValues gives them).
+      values.reinit(cells[c]);
+      for (unsigned int q = 0; q < values.n_quadrature_points; ++q)
+        {
+          JxW[q] = values.JxW(q);
+          for (unsigned int s = 0; s < n_scalar; ++s)
+            gradients[q * n_scalar + s] =
+              values.shape_grad_component(dof_of(s, 0), q, 0);
+        }
+    }
+
+
+
+    template <int dim>
+    void
+    CellCache<dim>::fill_load(FEValues<dim>     &values,
+                              const unsigned int c,
+                              double            *JxW,
+                              Point<dim>        *points) const
+    {
+      values.reinit(cells[c]);
+      for (unsigned int q = 0; q < values.n_quadrature_points; ++q)
+        {
+          JxW[q]    = values.JxW(q);
+          points[q] = values.quadrature_point(q);
         }
     }
 
@@ -245,15 +272,10 @@ namespace InvertibleElasticity
           g.gradients = elastic_gradients.data() + c * n_q * n_scalar;
           return g;
         }
-      FEValues<dim> &values = *scratch.elastic_values;
-      values.reinit(cells[c]);
-      for (unsigned int q = 0; q < n_q; ++q)
-        {
-          scratch.elastic_JxW[q] = values.JxW(q);
-          for (unsigned int s = 0; s < n_scalar; ++s)
-            scratch.elastic_gradients[q * n_scalar + s] =
-              values.shape_grad_component(dof_of(s, 0), q, 0);
-        }
+      fill_elastic(*scratch.elastic_values,
+                   c,
+                   scratch.elastic_JxW.data(),
+                   scratch.elastic_gradients.data());
       g.JxW       = scratch.elastic_JxW.data();
       g.gradients = scratch.elastic_gradients.data();
       return g;
@@ -273,13 +295,10 @@ namespace InvertibleElasticity
           g.points = load_points.data() + c * n_q;
           return g;
         }
-      FEValues<dim> &values = *scratch.load_values;
-      values.reinit(cells[c]);
-      for (unsigned int q = 0; q < n_q; ++q)
-        {
-          scratch.load_JxW[q]    = values.JxW(q);
-          scratch.load_points[q] = values.quadrature_point(q);
-        }
+      fill_load(*scratch.load_values,
+                c,
+                scratch.load_JxW.data(),
+                scratch.load_points.data());
       g.JxW    = scratch.load_JxW.data();
       g.points = scratch.load_points.data();
       return g;

@@ -146,6 +146,20 @@ namespace InvertibleElasticity
       budget_bytes() const;
 
     private:
+      /// Cell @p c's JxW and gradients at the elastic rule (points at the
+      /// load rule) from @p values: the cache's and the fallback's one
+      /// source.
+      void
+      fill_elastic(FEValues<dim>     &values,
+                   const unsigned int c,
+                   double            *JxW,
+                   Tensor<1, dim>    *gradients) const;
+      void
+      fill_load(FEValues<dim>     &values,
+                const unsigned int c,
+                double            *JxW,
+                Point<dim>        *points) const;
+
       const Solid::ElasticSolid<dim>      &solid;
       VectorType                           ghosted;
       std::vector<CellIterator>            cells;
