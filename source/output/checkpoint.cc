@@ -904,8 +904,9 @@ namespace InvertibleElasticity
                                             entry.substr(equal + 3);
       };
       const std::string advice =
-        "; a restart continues the same problem (only end times, solvers "
-        "and output other than Probe points and Base name may change, and the time step).";
+        "; a restart continues the same problem (only end times, solvers, "
+        "the cell cache and threads and output other than Probe points and "
+        "Base name may change, and the time step).";
       std::map<std::string, std::string> written;
       for (const auto &entry : restart.physics)
         written[name(entry)] = value(entry);

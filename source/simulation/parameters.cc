@@ -57,7 +57,8 @@ namespace InvertibleElasticity
            {TimeIntegration::TimeIntegrationParameters::free_on_restart(),
             Solver::NonlinearSolverParameters::free_on_restart(),
             Solver::LinearSolverParameters::free_on_restart(),
-            Output::OutputParameters::free_on_restart()})
+            Output::OutputParameters::free_on_restart(),
+            Solid::FiniteElementParameters::free_on_restart()})
         free.insert(free.end(), part.begin(), part.end());
       return free;
     }

@@ -80,6 +80,14 @@ namespace InvertibleElasticity
 
 
 
+    std::vector<std::string>
+    FiniteElementParameters::free_on_restart()
+    {
+      return {"Finite element/Cell cache (MiB)", "Finite element/Threads"};
+    }
+
+
+
     void
     BoundaryParameters::declare_parameters(ParameterHandler &prm)
     {

@@ -292,14 +292,27 @@ namespace InvertibleElasticity
     bool
     IncrementalProblem<dim>::energy(const VectorType &u, double &value)
     {
-      TimerOutput::Scope        scope(parts.timer, "assembly: energy");
+      TimerOutput::Scope scope(parts.timer, "assembly: energy");
+      return energy_pass(u, value, nullptr);
+    }
+
+
+
+    template <int dim>
+    bool
+    IncrementalProblem<dim>::energy_pass(const VectorType &u,
+                                         double           &value,
+                                         VectorType       *r)
+    {
       Assembly::AssemblyRequest request;
       request.energy           = true;
+      request.residual         = (r != nullptr);
       request.mass_coefficient = mass_divisor > 0 ? 1. / mass_divisor : 0.;
       request.damping_coefficient =
         mass_divisor > 0 ? 1. / damping_divisor : 0.;
       Assembly::AssemblyOutput output;
-      const bool               defined =
+      output.residual = r;
+      const bool defined =
         parts.assembler.assemble(request, state_at(u, a, w), output);
       value = output.energy;
       return defined;
@@ -403,18 +416,7 @@ namespace InvertibleElasticity
                                                  VectorType       &r)
     {
       TimerOutput::Scope scope(parts.timer, "assembly: energy and residual");
-      Assembly::AssemblyRequest request;
-      request.energy           = true;
-      request.residual         = true;
-      request.mass_coefficient = mass_divisor > 0 ? 1. / mass_divisor : 0.;
-      request.damping_coefficient =
-        mass_divisor > 0 ? 1. / damping_divisor : 0.;
-      Assembly::AssemblyOutput output;
-      output.residual = &r;
-      const bool defined =
-        parts.assembler.assemble(request, state_at(u, a, w), output);
-      value = output.energy;
-      return defined;
+      return energy_pass(u, value, &r);
     }
 
 

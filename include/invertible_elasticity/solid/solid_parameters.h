@@ -37,6 +37,10 @@ namespace InvertibleElasticity
       /// Declare the entries of `subsection Finite element`.
       static void
       declare_parameters(ParameterHandler &prm);
+      /// The entries a restart may change: the cache's budget and the
+      /// threads, which change no result (the threads: its round-off).
+      static std::vector<std::string>
+      free_on_restart();
       /// Read and check them; throws InputError naming the entry.
       void
       parse_parameters(ParameterHandler &prm);

@@ -206,6 +206,11 @@ namespace InvertibleElasticity
       unsigned int n_exact_tangents = 0;
 
     private:
+      /// The energy at @p u, with the residual into @p r where given (one
+      /// pass of the assembler).
+      bool
+      energy_pass(const VectorType &u, double &value, VectorType *r);
+
       const SimulationParts<dim> &parts;
       TangentSystem<dim>         &tangent;
       double                      time = 0.;
