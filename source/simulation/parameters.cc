@@ -200,6 +200,7 @@ namespace InvertibleElasticity
                              "(its line search keeps every point clear of "
                              "the obstacles; KINSOL's does not).");
         }
+      linear.indefinite_tangent = any_ife;
       if (any_ife && linear.type == Solver::LinearSolverType::cg)
         throw InputError("Linear solver/Type: cg is refused with Extension = "
                          "ife: its tangent (the base energy's Hessian at the "

@@ -149,14 +149,33 @@ namespace InvertibleElasticity
     LinearSolverParameters::declare_parameters(ParameterHandler &prm)
     {
       prm.enter_subsection("Linear solver");
-      prm.declare_entry("Type",
-                        "cg",
-                        Patterns::Selection("cg|gmres|direct"),
-                        "cg: conjugate gradients with ML AMG (needs a "
-                        "symmetric positive definite tangent: set "
-                        "Tangent projection = blocks when elements "
-                        "invert); gmres: GMRES with ML AMG; direct: "
-                        "Amesos KLU (small problems).");
+      prm.declare_entry(
+        "Type",
+        "auto",
+        Patterns::Selection("auto|cg|gmres|direct"),
+        "auto: direct for a tangent of at most Direct solver limit "
+        "nonzeros, cg above (gmres with Extension = ife); cg: "
+        "conjugate gradients with ML AMG (needs a symmetric positive "
+        "definite tangent: set Tangent projection = blocks when elements "
+        "invert); gmres: GMRES with ML AMG; direct: a sparse direct "
+        "factorization (Direct solver), its symbolic part kept across "
+        "Newton iterations.");
+      prm.declare_entry("Direct solver limit",
+                        "50000",
+                        Patterns::Integer(0),
+                        "auto: the most nonzeros of a tangent that is "
+                        "factorized rather than solved by CG and AMG. "
+                        "Measured on this project's meshes "
+                        "(doc/benchmarks.md), KLU is faster up to about "
+                        "50 000: some 3 000 DoFs of Q1 in 2D, 1 200 of P1 "
+                        "tetrahedra or 600 of Q1 hexahedra in 3D.");
+      prm.declare_entry("Direct solver",
+                        "klu",
+                        Patterns::Selection("klu|mumps"),
+                        "The sparse direct solver of Type = direct, "
+                        "through Trilinos Amesos: klu (KLU, serial, "
+                        "the matrix gathered on rank 0) or mumps "
+                        "(MUMPS, distributed, multifrontal).");
       prm.declare_entry("Relative tolerance",
                         "1e-8",
                         Patterns::Double(0, 1),
@@ -201,13 +220,18 @@ namespace InvertibleElasticity
     {
       prm.enter_subsection("Linear solver");
       {
-        type =
-          parse_selection<LinearSolverType>(prm.get("Type"),
-                                            {{"cg", LinearSolverType::cg},
-                                             {"gmres", LinearSolverType::gmres},
-                                             {"direct",
-                                              LinearSolverType::direct}},
-                                            "Linear solver/Type");
+        type = parse_selection<LinearSolverType>(
+          prm.get("Type"),
+          {{"auto", LinearSolverType::automatic},
+           {"cg", LinearSolverType::cg},
+           {"gmres", LinearSolverType::gmres},
+           {"direct", LinearSolverType::direct}},
+          "Linear solver/Type");
+        direct_solver =
+          parse_selection<DirectSolver>(prm.get("Direct solver"),
+                                        {{"klu", DirectSolver::klu},
+                                         {"mumps", DirectSolver::mumps}},
+                                        "Linear solver/Direct solver");
         near_null_space = parse_selection<NearNullSpace>(
           prm.get("Near null space"),
           {{"none", NearNullSpace::none},
@@ -215,6 +239,7 @@ namespace InvertibleElasticity
            {"rigid body modes", NearNullSpace::rigid_body_modes}},
           "Linear solver/Near null space");
       }
+      direct_limit          = prm.get_integer("Direct solver limit");
       relative_tolerance    = prm.get_double("Relative tolerance");
       max_iterations        = prm.get_integer("Maximum iterations");
       aggregation_threshold = prm.get_double("AMG aggregation threshold");

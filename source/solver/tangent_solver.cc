@@ -7,6 +7,10 @@
 #include <deal.II/lac/trilinos_precondition.h>
 #include <deal.II/lac/trilinos_solver.h>
 
+#include <Amesos.h>
+#include <Amesos_BaseSolver.h>
+#include <Epetra_CrsMatrix.h>
+#include <Epetra_LinearProblem.h>
 #include <Epetra_MultiVector.h>
 #include <Teuchos_ParameterList.hpp>
 #include <cmath>
@@ -39,18 +43,106 @@ namespace InvertibleElasticity
         }
       };
 
-      /// A preconditioner that applies a direct solver.
-      class DirectPreconditioner
+      /**
+       * A sparse direct factorization through Amesos, with its symbolic
+       * part (KLU: the block triangular form and the fill-reducing
+       * ordering; MUMPS: the analysis) kept while the matrix is the same
+       * object with the same graph: the tangent's sparsity pattern does
+       * not change from one Newton iteration to the next, and the
+       * symbolic part was about a third of each factorization
+       * (doc/benchmarks.md).
+       */
+      class DirectFactorization
       {
       public:
-        TrilinosWrappers::SolverDirect *solver = nullptr;
+        /// Factorize @p matrix with Amesos' @p solver_name ("Amesos_Klu",
+        /// "Amesos_Mumps"); throws SolverFailure when it is singular.
+        void
+        factorize(const TrilinosWrappers::SparseMatrix &matrix,
+                  const std::string                    &solver_name)
+        {
+          const Epetra_CrsMatrix &A = matrix.trilinos_matrix();
+          if (!same_matrix(A) || solver_name != name)
+            {
+              solver.reset();
+              problem = std::make_unique<Epetra_LinearProblem>();
+              problem->SetOperator(const_cast<Epetra_CrsMatrix *>(&A));
+              Amesos factory;
+              solver.reset(factory.Create(solver_name.c_str(), *problem));
+              AssertThrow(solver != nullptr, ExcInternalError());
+              Teuchos::ParameterList list;
+              list.set("MaxProcs", -3); // MUMPS: all ranks
+              solver->SetParameters(list);
+              if (solver->SymbolicFactorization() != 0)
+                {
+                  solver.reset();
+                  throw SolverFailure("the direct solver's symbolic "
+                                      "factorization failed");
+                }
+              name    = solver_name;
+              matrix_ = &A;
+              graph   = &A.Graph();
+              nnz     = A.NumGlobalNonzeros64();
+              rows    = A.NumMyRows();
+              ++n_symbolic;
+            }
+          if (solver->NumericFactorization() != 0)
+            throw SolverFailure("the direct solver found the tangent "
+                                "singular");
+          ++n_numeric;
+        }
 
+        void
+        solve(TrilinosVector &x, const TrilinosVector &b) const
+        {
+          problem->SetLHS(&x.trilinos_vector());
+          problem->SetRHS(const_cast<Epetra_MultiVector *>(
+            static_cast<const Epetra_MultiVector *>(&b.trilinos_vector())));
+          const int ierr = solver->Solve();
+          problem->SetLHS(nullptr);
+          problem->SetRHS(nullptr);
+          if (ierr != 0)
+            throw SolverFailure("the direct solve failed (Amesos error " +
+                                std::to_string(ierr) + ")");
+        }
+
+        /// Also the preconditioner of GMRES with the low-rank term.
         void
         vmult(TrilinosVector &dst, const TrilinosVector &src) const
         {
-          solver->solve(dst, src);
+          solve(dst, src);
         }
+
+        void
+        release()
+        {
+          solver.reset();
+          problem.reset();
+          matrix_ = nullptr;
+          graph   = nullptr;
+        }
+
+        unsigned int n_symbolic = 0;
+        unsigned int n_numeric  = 0;
+
+      private:
+        bool
+        same_matrix(const Epetra_CrsMatrix &A) const
+        {
+          return solver != nullptr && matrix_ == &A && graph == &A.Graph() &&
+                 nnz == A.NumGlobalNonzeros64() && rows == A.NumMyRows();
+        }
+
+        std::unique_ptr<Epetra_LinearProblem> problem;
+        std::unique_ptr<Amesos_BaseSolver>    solver;
+        std::string                           name;
+        const Epetra_CrsMatrix               *matrix_ = nullptr;
+        const Epetra_CrsGraph                *graph   = nullptr;
+        long long                             nnz     = -1;
+        int                                   rows    = -1;
       };
+
+
 
       /// The decades of residual reduction a relative tolerance asks for
       /// (at least one).
@@ -65,11 +157,12 @@ namespace InvertibleElasticity
 
     struct TangentSolver::Data
     {
-      TangentOperator                                 op;
-      TrilinosWrappers::PreconditionAMG               amg;
-      std::unique_ptr<Epetra_MultiVector>             modes;
-      SolverControl                                   direct_control;
-      std::unique_ptr<TrilinosWrappers::SolverDirect> direct;
+      TangentOperator                     op;
+      TrilinosWrappers::PreconditionAMG   amg;
+      std::unique_ptr<Epetra_MultiVector> modes;
+      DirectFactorization                 direct;
+      /// What initialize() chose (Type = auto decides by size).
+      LinearSolverType type = LinearSolverType::cg;
 
       std::function<std::vector<TrilinosVector>()> near_null_space;
       unsigned int                                 n_components = 1;
@@ -100,7 +193,9 @@ namespace InvertibleElasticity
     TangentSolver::TangentSolver(const LinearSolverParameters &parameters)
       : parameters(parameters)
       , data(std::make_unique<Data>())
-    {}
+    {
+      data->type = parameters.type;
+    }
 
 
 
@@ -124,13 +219,31 @@ namespace InvertibleElasticity
       data->n_components    = n_components;
       data->higher_order    = higher_order_elements;
 
-      if (parameters.type == LinearSolverType::direct)
+      data->type = parameters.type;
+      if (data->type == LinearSolverType::automatic)
         {
-          data->direct = std::make_unique<TrilinosWrappers::SolverDirect>(
-            data->direct_control,
-            TrilinosWrappers::SolverDirect::AdditionalData(false,
-                                                           "Amesos_Klu"));
-          data->direct->initialize(matrix);
+          // Measured (doc/benchmarks.md, "The linear solver by size"): a
+          // KLU factorization costs less than an AMG set-up and its CG
+          // solves up to about 50 000 nonzeros, in 2D and in 3D. With the
+          // rigid body constraint's low-rank term, the factorization
+          // preconditions GMRES (solve()).
+          const bool small =
+            static_cast<unsigned long long>(matrix.n_nonzero_elements()) <=
+            parameters.direct_limit;
+          if (small)
+            data->type = LinearSolverType::direct;
+          else
+            data->type = parameters.indefinite_tangent ?
+                           LinearSolverType::gmres :
+                           LinearSolverType::cg;
+        }
+      if (data->type == LinearSolverType::direct)
+        {
+          data->direct.factorize(matrix,
+                                 parameters.direct_solver ==
+                                     DirectSolver::mumps ?
+                                   "Amesos_Mumps" :
+                                   "Amesos_Klu");
           return true;
         }
 
@@ -212,9 +325,9 @@ namespace InvertibleElasticity
                          TrilinosVector       &x,
                          const double          relative_tolerance)
     {
-      if (parameters.type == LinearSolverType::direct && data->op.z == nullptr)
+      if (data->type == LinearSolverType::direct && data->op.z == nullptr)
         {
-          data->direct->solve(x, rhs);
+          data->direct.solve(x, rhs);
           return 1;
         }
 
@@ -244,18 +357,16 @@ namespace InvertibleElasticity
                 x = 0.;
                 control.set_max_steps(parameters.max_iterations);
               }
-            if (parameters.type == LinearSolverType::direct)
+            if (data->type == LinearSolverType::direct)
               {
                 // GMRES, not CG: the IFE tangent is not the Jacobian
                 // of its residual (doc/architecture.md) and need not be
                 // definite. It converges in a few iterations, the
                 // low-rank term being all that KLU does not factorize.
-                DirectPreconditioner preconditioner;
-                preconditioner.solver = data->direct.get();
                 SolverGMRES<TrilinosVector> gmres(control);
-                gmres.solve(data->op, x, rhs, preconditioner);
+                gmres.solve(data->op, x, rhs, data->direct);
               }
-            else if (parameters.type == LinearSolverType::cg)
+            else if (data->type == LinearSolverType::cg)
               {
                 SolverCG<TrilinosVector> cg(control);
                 cg.solve(data->op, x, rhs, data->amg);
@@ -277,7 +388,7 @@ namespace InvertibleElasticity
               }
             throw SolverFailure(
               std::string("the linear solver (") +
-              (parameters.type == LinearSolverType::cg ? "cg" : "gmres") +
+              (data->type == LinearSolverType::cg ? "cg" : "gmres") +
               ") did not converge in " + std::to_string(e.last_step) +
               " iterations (residual " + std::to_string(e.last_residual) + ")");
           }
@@ -286,6 +397,29 @@ namespace InvertibleElasticity
         data->rate_after_build = rate;
       data->just_built = false;
       return control.last_step();
+    }
+
+
+
+    void
+    TangentSolver::release()
+    {
+      data->direct.release();
+      data->amg.clear();
+      data->modes.reset();
+      data->amg_built  = false;
+      data->stale      = false;
+      data->just_built = false;
+      data->op.matrix  = nullptr;
+    }
+
+
+
+    bool
+    TangentSolver::iterative() const
+    {
+      return data->type == LinearSolverType::cg ||
+             data->type == LinearSolverType::gmres;
     }
 
 

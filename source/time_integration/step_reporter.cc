@@ -220,7 +220,7 @@ namespace InvertibleElasticity
       if (parts.output.stability_check)
         lines.push_back(parts.postprocessor.stability_line(
           *state.displacement, state.time, parts.rigid_body_penalty));
-      if (parts.linear.type != Solver::LinearSolverType::direct)
+      if (parts.tangent_solver.iterative())
         lines.push_back(
           "AMG hierarchies built: " +
           std::to_string(parts.tangent_solver.n_preconditioner_builds()));

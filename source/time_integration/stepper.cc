@@ -120,6 +120,14 @@ namespace InvertibleElasticity
 
 
     template <int dim>
+    TangentSystem<dim>::~TangentSystem()
+    {
+      parts.tangent_solver.release();
+    }
+
+
+
+    template <int dim>
     void
     TangentSystem<dim>::setup(const Assembly::AssemblyState &state,
                               const double                   mass_coefficient,
@@ -169,8 +177,7 @@ namespace InvertibleElasticity
       parts.tangent_solver.initialize(
         matrix,
         [this, &linear]() {
-          if (linear.type == Solver::LinearSolverType::direct ||
-              linear.near_null_space == Solver::NearNullSpace::none)
+          if (linear.near_null_space == Solver::NearNullSpace::none)
             return std::vector<VectorType>();
           return parts.solid.rigid_body_modes(&tangent_state);
         },

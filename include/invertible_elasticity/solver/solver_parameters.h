@@ -77,10 +77,20 @@ namespace InvertibleElasticity
     /// `Linear solver/Type`.
     enum class LinearSolverType
     {
+      /// direct up to `Direct solver limit` nonzeros, cg (gmres for an
+      /// indefinite tangent) above.
+      automatic,
       cg,
       gmres,
       /// Amesos KLU.
       direct
+    };
+
+    /// `Linear solver/Direct solver`: Amesos' factorization.
+    enum class DirectSolver
+    {
+      klu,
+      mumps
     };
 
     /// `Linear solver/Near null space`: what AMG is told.
@@ -94,12 +104,18 @@ namespace InvertibleElasticity
     /// `subsection Linear solver`.
     struct LinearSolverParameters
     {
-      LinearSolverType type                  = LinearSolverType::cg;
-      double           relative_tolerance    = 1e-8;
-      unsigned int     max_iterations        = 1000;
-      NearNullSpace    near_null_space       = NearNullSpace::rigid_body_modes;
-      double           aggregation_threshold = 1e-4;
-      unsigned int     smoother_sweeps       = 2;
+      LinearSolverType type = LinearSolverType::automatic;
+      /// automatic: the most nonzeros of a tangent that is factorized.
+      unsigned long long direct_limit = 50000;
+      /// automatic: the tangent may be indefinite (Extension = ife), so
+      /// the iterative choice is gmres (set by Simulation::Parameters).
+      bool          indefinite_tangent    = false;
+      DirectSolver  direct_solver         = DirectSolver::klu;
+      double        relative_tolerance    = 1e-8;
+      unsigned int  max_iterations        = 1000;
+      NearNullSpace near_null_space       = NearNullSpace::rigid_body_modes;
+      double        aggregation_threshold = 1e-4;
+      unsigned int  smoother_sweeps       = 2;
       /// Keep the AMG hierarchy across Newton iterations while it works.
       bool reuse_preconditioner = true;
 

@@ -20,8 +20,10 @@ namespace InvertibleElasticity
      * rigid body constraint. Iterative: CG or GMRES preconditioned with ML
      * smoothed-aggregation AMG, told the near null space (translations, and
      * rotations about the current positions) through ML's parameter list;
-     * direct: Amesos KLU (with the low-rank term, KLU preconditions GMRES,
-     * which then converges in a few iterations).
+     * direct: Amesos KLU or MUMPS, the symbolic factorization kept while
+     * the matrix is the same (with the low-rank term, the factorization
+     * preconditions GMRES, which then converges in a few iterations);
+     * auto: direct for small tangents, CG (GMRES if indefinite) above.
      */
     class TangentSolver
     {
@@ -52,6 +54,16 @@ namespace InvertibleElasticity
         const double                                      low_rank_coefficient,
         const unsigned int                                n_components,
         const bool higher_order_elements);
+
+      /// Drop the factorization and the AMG hierarchy, which refer to the
+      /// matrix of the last initialize(): call before that matrix goes.
+      void
+      release();
+
+      /// Whether the last initialize() chose CG or GMRES with AMG (Type =
+      /// auto decides by the tangent's size) rather than a factorization.
+      bool
+      iterative() const;
 
       /// How often the AMG hierarchy was built.
       unsigned int

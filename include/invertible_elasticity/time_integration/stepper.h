@@ -76,6 +76,14 @@ namespace InvertibleElasticity
     public:
       explicit TangentSystem(const SimulationParts<dim> &parts);
 
+      /// Let the solver drop what refers to @p matrix (the factorization,
+      /// the AMG hierarchy).
+      ~TangentSystem();
+
+      TangentSystem(const TangentSystem &) = delete;
+      TangentSystem &
+      operator=(const TangentSystem &) = delete;
+
       /// Assemble at @p state (only displacement and time are used) and set
       /// up the solver; throws SolverFailure where the tangent is undefined.
       void
