@@ -92,6 +92,11 @@ check_scene_environment() {
     *) echo "$name: SCENE_RESUME: '$SCENE_RESUME' is neither 0 nor 1" >&2
        exit 2 ;;
   esac
+  case "${SCENE_RESOLUTION:-quick}" in
+    quick | fine) ;;
+    *) echo "$name: SCENE_RESOLUTION: '$SCENE_RESOLUTION' is neither quick nor fine" >&2
+       exit 2 ;;
+  esac
 }
 
 # run_scene NAME PRM GEO CAMERA: a contact scene of the paper (scripts/
@@ -102,13 +107,19 @@ check_scene_environment() {
 # tetrahedra only, "hex" hexahedra only; SCENE_CHECKPOINT=N writes a
 # checkpoint every N steps, SCENE_RESUME=1 continues a run whose
 # VARIANT.partial/checkpoint exists with --restart instead of starting it
-# afresh, its wall time the sum over the attempts); a table of the
+# afresh, its wall time the sum over the attempts; SCENE_RESOLUTION=fine
+# runs PRM's variant at about ten times the cells, PRM with _fine before
+# .prm, as NAME_fine); a table of the
 # runs (NAME_runs.md); with ParaView's pvbatch (and xvfb-run where there
 # is no display) the frames of the serial runs (scripts/render_scene.py,
 # CAMERA as there), a picture of 4 of them per mesh (NAME.png) and an
 # animation of the tetrahedral run (NAME.gif).
 run_scene() {
   local name="$1" prm="$2" geo="$3" camera="$4"
+  if [ "${SCENE_RESOLUTION:-quick}" = fine ]; then
+    prm="${prm%.prm}_fine.prm"
+    name="${name}_fine"
+  fi
   cd "$out"
   cp "$top/parameter_files/experiments/$geo" "$geo"
   if [ "$(id -u)" -eq 0 ]; then

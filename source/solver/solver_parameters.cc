@@ -209,7 +209,17 @@ namespace InvertibleElasticity
       prm.declare_entry("AMG smoother sweeps",
                         "2",
                         Patterns::Integer(1, 10),
-                        "Chebyshev smoother sweeps per level.");
+                        "Smoother sweeps per level (for chebyshev: the "
+                        "polynomial's degree).");
+      prm.declare_entry("AMG smoother",
+                        "chebyshev",
+                        Patterns::Selection(
+                          "chebyshev|symmetric gauss seidel|ilu"),
+                        "ML's smoother on every level but the coarsest: "
+                        "chebyshev (a polynomial in the diagonally scaled "
+                        "matrix, the same on any number of ranks), "
+                        "symmetric gauss seidel (within each rank), or "
+                        "ilu (IFPACK's ILU(0) within each rank).");
       prm.leave_subsection();
     }
 
@@ -232,6 +242,13 @@ namespace InvertibleElasticity
                                         {{"klu", DirectSolver::klu},
                                          {"mumps", DirectSolver::mumps}},
                                         "Linear solver/Direct solver");
+        smoother =
+          parse_selection<AmgSmoother>(prm.get("AMG smoother"),
+                                       {{"chebyshev", AmgSmoother::chebyshev},
+                                        {"symmetric gauss seidel",
+                                         AmgSmoother::symmetric_gauss_seidel},
+                                        {"ilu", AmgSmoother::ilu}},
+                                       "Linear solver/AMG smoother");
         near_null_space = parse_selection<NearNullSpace>(
           prm.get("Near null space"),
           {{"none", NearNullSpace::none},

@@ -281,6 +281,10 @@ namespace InvertibleElasticity
       Teuchos::ParameterList              ml_list;
       std::unique_ptr<Epetra_MultiVector> unused;
       amg_data.set_parameters(ml_list, unused, matrix);
+      if (parameters.smoother == AmgSmoother::symmetric_gauss_seidel)
+        ml_list.set("smoother: type", "symmetric Gauss-Seidel");
+      else if (parameters.smoother == AmgSmoother::ilu)
+        ml_list.set("smoother: type", "ILU");
 
       const std::vector<TrilinosVector> modes =
         parameters.near_null_space == NearNullSpace::none ?

@@ -919,6 +919,25 @@ def scenes():
               "%s: the hexahedral mesh has 4 cells per tetrahedron (%d, %d)"
               % (name.split("_")[0], counts[(name, "tensor product")],
                  counts[(name, "simplex")]))
+    # The higher-resolution variants (*_fine.prm, issue 30): the same
+    # scenes at about ten times the tetrahedra, run for one step here.
+    for name, geo, step in (
+            ("fig9_ball_character_neo_hookean_c1", "fig7_character.geo", 5e-3),
+            ("fig10_gears_character_neo_hookean_c2", "fig10_character.geo",
+             2.5e-3),
+            ("fig11_fish_tube_neo_hookean_c1", "fig11_fish.geo", 1.5e-3)):
+        folder = "%s_fine" % name[:5]
+        path = check_tools.make_prm(
+            os.path.join(experiments, name + "_fine.prm"), folder,
+            Mesh_file=geo, End_time=step, Output_interval=1000)
+        status, out, err = check_tools.run(EXE, path, 1)
+        cells_line = re.search(r"mesh: (\d+) ", out)
+        fine = int(cells_line.group(1)) if cells_line else 0
+        coarse = counts[(name, "simplex")]
+        check(status == 0 and 7 * coarse <= fine <= 14 * coarse,
+              "%s_fine.prm: exit %d, %d tetrahedra, %.1f times the quick "
+              "variant's %d" % (name.split("_")[0], status, fine,
+                                fine / coarse, coarse))
     ball = "fig9_ball_character_neo_hookean_c1"
     one, two = summaries[(ball, "simplex", 1)], summaries[(ball, "simplex", 2)]
     check(one["active_contacts"] > 0 and one["friction_work"] > 0.,

@@ -23,7 +23,8 @@ Usage: check_scripts.py BUILD_DIR CHECK
           puts Checkpoint interval = 7 into the run's parameter file;
           with SCENE_RESUME=1 a run whose VARIANT.partial/checkpoint exists
           is continued with --restart VARIANT.partial (both attempts' wall
-          times kept); without it the .partial folder is removed first
+          times kept); without it the .partial folder is removed first;
+          SCENE_RESOLUTION=fine runs the _fine file as figure9_fine_*
   figure1 scripts/figure1 with a relative BUILD_DIR into 'fig #1 out':
           the three pictures (about 10 s)
   figure3 scripts/figure3 and figure7 with a relative BUILD_DIR pointing to
@@ -128,7 +129,8 @@ def scene_environment_check():
                                 ("SCENE_RANKS", "two"),
                                 ("SCENE_CHECKPOINT", "ten"),
                                 ("SCENE_CHECKPOINT", "-5"),
-                                ("SCENE_RESUME", "yes")):
+                                ("SCENE_RESUME", "yes"),
+                                ("SCENE_RESOLUTION", "high")):
             with tempfile.TemporaryDirectory() as cwd:
                 result = run([script(name), "out"], cwd,
                              env={variable: value})
@@ -272,6 +274,17 @@ def scene_check():
               len(open(variant + ".time").read().split()) == 1,
               "without SCENE_RESUME: the .partial folder removed, a fresh "
               "run (%s)" % third)
+        run([script("figure9"), "out"], cwd,
+            env=dict(env, SCENE_RESOLUTION="fine"))
+        fourth = runs()[3:]
+        fine = os.path.join(cwd, "out", "figure9_fine_tet_np1.prm")
+        factor = re.findall(r"(?m)^\s*set Mesh size factor\s*=(.*)$",
+                            open(fine).read()) if os.path.exists(fine) else []
+        check(len(fourth) == 1 and fourth[0][0] == "figure9_fine_tet_np1.prm"
+              and factor != [] and float(factor[0]) < 0.5,
+              "SCENE_RESOLUTION=fine: the _fine file's run as "
+              "figure9_fine_tet_np1 (%s), Mesh size factor %s"
+              % (fourth, factor))
 
 
 CHECKS = {"help": help_check, "options": options_check, "study": study_check,

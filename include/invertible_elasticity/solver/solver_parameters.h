@@ -93,6 +93,14 @@ namespace InvertibleElasticity
       mumps
     };
 
+    /// `Linear solver/AMG smoother`.
+    enum class AmgSmoother
+    {
+      chebyshev,
+      symmetric_gauss_seidel,
+      ilu
+    };
+
     /// `Linear solver/Near null space`: what AMG is told.
     enum class NearNullSpace
     {
@@ -116,6 +124,7 @@ namespace InvertibleElasticity
       NearNullSpace near_null_space       = NearNullSpace::rigid_body_modes;
       double        aggregation_threshold = 1e-4;
       unsigned int  smoother_sweeps       = 2;
+      AmgSmoother   smoother              = AmgSmoother::chebyshev;
       /// Keep the AMG hierarchy across Newton iterations while it works.
       bool reuse_preconditioner = true;
 

@@ -1,0 +1,1 @@
+@SOURCE_DIR@/linear_amg_sgs.prm
