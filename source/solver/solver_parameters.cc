@@ -1,6 +1,10 @@
 #include <invertible_elasticity/base/errors.h>
 #include <invertible_elasticity/solver/solver_parameters.h>
 
+#include <deal.II/base/utilities.h>
+
+#include <Amesos.h>
+
 namespace InvertibleElasticity
 {
   namespace Solver
@@ -161,18 +165,19 @@ namespace InvertibleElasticity
         "factorization (Direct solver), its symbolic part kept across "
         "Newton iterations.");
       prm.declare_entry("Direct solver limit",
-                        "50000",
-                        Patterns::Integer(0),
+                        "50000, 25000",
+                        Patterns::List(Patterns::Integer(0), 2, 2),
                         "auto: the most nonzeros of a tangent that is "
-                        "factorized rather than solved by CG and AMG. "
-                        "Measured on this project's meshes "
-                        "(doc/benchmarks.md), KLU is faster up to about "
-                        "50 000: some 3 000 DoFs of Q1 in 2D, 1 200 of P1 "
-                        "tetrahedra or 600 of Q1 hexahedra in 3D.");
+                        "factorized rather than solved by CG and AMG, in "
+                        "2D and in 3D. Measured on this project's meshes "
+                        "(doc/benchmarks.md), KLU is the faster up to "
+                        "about these: some 3 000 DoFs of Q1 in 2D, 600 of "
+                        "P1 tetrahedra or 300 of Q1 hexahedra in 3D.");
       prm.declare_entry("Direct solver",
                         "klu",
                         Patterns::Selection("klu|mumps"),
-                        "The sparse direct solver of Type = direct, "
+                        "The sparse direct solver of Type = direct "
+                        "(and of auto for small tangents), "
                         "through Trilinos Amesos: klu (KLU, serial, "
                         "the matrix gathered on rank 0) or mumps "
                         "(MUMPS, distributed, multifrontal).");
@@ -256,12 +261,21 @@ namespace InvertibleElasticity
            {"rigid body modes", NearNullSpace::rigid_body_modes}},
           "Linear solver/Near null space");
       }
-      direct_limit          = prm.get_integer("Direct solver limit");
+      {
+        const auto limits =
+          Utilities::split_string_list(prm.get("Direct solver limit"));
+        for (unsigned int d = 0; d < 2; ++d)
+          direct_limit[d] = std::stoull(limits[d]);
+      }
       relative_tolerance    = prm.get_double("Relative tolerance");
       max_iterations        = prm.get_integer("Maximum iterations");
       aggregation_threshold = prm.get_double("AMG aggregation threshold");
       smoother_sweeps       = prm.get_integer("AMG smoother sweeps");
       reuse_preconditioner  = prm.get_bool("Reuse preconditioner");
+      if (direct_solver == DirectSolver::mumps &&
+          !Amesos().Query("Amesos_Mumps"))
+        throw InputError("Linear solver/Direct solver: this Trilinos has "
+                         "no MUMPS (Amesos_Mumps); use klu.");
       prm.leave_subsection();
     }
 

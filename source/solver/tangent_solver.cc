@@ -1,6 +1,7 @@
 #include <invertible_elasticity/base/errors.h>
 #include <invertible_elasticity/solver/tangent_solver.h>
 
+#include <deal.II/base/mpi.h>
 #include <deal.II/lac/solver_cg.h>
 #include <deal.II/lac/solver_control.h>
 #include <deal.II/lac/solver_gmres.h>
@@ -9,6 +10,8 @@
 
 #include <Amesos.h>
 #include <Amesos_BaseSolver.h>
+#include <Epetra_CrsGraph.h>
+#include <Epetra_CrsGraphData.h>
 #include <Epetra_CrsMatrix.h>
 #include <Epetra_LinearProblem.h>
 #include <Epetra_MultiVector.h>
@@ -48,9 +51,10 @@ namespace InvertibleElasticity
        * part (KLU: the block triangular form and the fill-reducing
        * ordering; MUMPS: the analysis) kept while the matrix is the same
        * object with the same graph: the tangent's sparsity pattern does
-       * not change from one Newton iteration to the next, and the
-       * symbolic part was about a third of each factorization
-       * (doc/benchmarks.md).
+       * not change from one Newton iteration to the next (the symbolic
+       * part was 12 % of Fig. 10's factorizations, doc/benchmarks.md).
+       * Whether the matrix is the same is decided on every rank and
+       * agreed on (the factorizations are collective).
        */
       class DirectFactorization
       {
@@ -62,7 +66,10 @@ namespace InvertibleElasticity
                   const std::string                    &solver_name)
         {
           const Epetra_CrsMatrix &A = matrix.trilinos_matrix();
-          if (!same_matrix(A) || solver_name != name)
+          const bool              same =
+            Utilities::MPI::min(same_matrix(A) && solver_name == name ? 1 : 0,
+                                matrix.get_mpi_communicator()) == 1;
+          if (!same)
             {
               solver.reset();
               problem = std::make_unique<Epetra_LinearProblem>();
@@ -81,7 +88,7 @@ namespace InvertibleElasticity
                 }
               name    = solver_name;
               matrix_ = &A;
-              graph   = &A.Graph();
+              graph   = A.Graph().DataPtr();
               nnz     = A.NumGlobalNonzeros64();
               rows    = A.NumMyRows();
               ++n_symbolic;
@@ -129,7 +136,8 @@ namespace InvertibleElasticity
         bool
         same_matrix(const Epetra_CrsMatrix &A) const
         {
-          return solver != nullptr && matrix_ == &A && graph == &A.Graph() &&
+          return solver != nullptr && matrix_ == &A &&
+                 graph == A.Graph().DataPtr() &&
                  nnz == A.NumGlobalNonzeros64() && rows == A.NumMyRows();
         }
 
@@ -137,7 +145,7 @@ namespace InvertibleElasticity
         std::unique_ptr<Amesos_BaseSolver>    solver;
         std::string                           name;
         const Epetra_CrsMatrix               *matrix_ = nullptr;
-        const Epetra_CrsGraph                *graph   = nullptr;
+        const Epetra_CrsGraphData            *graph   = nullptr;
         long long                             nnz     = -1;
         int                                   rows    = -1;
       };
@@ -224,12 +232,12 @@ namespace InvertibleElasticity
         {
           // Measured (doc/benchmarks.md, "The linear solver by size"): a
           // KLU factorization costs less than an AMG set-up and its CG
-          // solves up to about 50 000 nonzeros, in 2D and in 3D. With the
+          // solves up to about 50 000 nonzeros in 2D, 25 000 in 3D. With the
           // rigid body constraint's low-rank term, the factorization
           // preconditions GMRES (solve()).
           const bool small =
             static_cast<unsigned long long>(matrix.n_nonzero_elements()) <=
-            parameters.direct_limit;
+            parameters.direct_limit[n_components == 3 ? 1 : 0];
           if (small)
             data->type = LinearSolverType::direct;
           else
@@ -367,7 +375,13 @@ namespace InvertibleElasticity
                 // of its residual (doc/architecture.md) and need not be
                 // definite. It converges in a few iterations, the
                 // low-rank term being all that KLU does not factorize.
-                SolverGMRES<TrilinosVector> gmres(control);
+                // Right-preconditioned, so that the tolerance applies to
+                // the residual itself: left-preconditioned GMRES would
+                // stop on |K^-1 r|, a displacement compared with a
+                // force, and return x = 0 for a stiff body.
+                SolverGMRES<TrilinosVector> gmres(
+                  control,
+                  SolverGMRES<TrilinosVector>::AdditionalData(30, true));
                 gmres.solve(data->op, x, rhs, data->direct);
               }
             else if (data->type == LinearSolverType::cg)
@@ -411,10 +425,11 @@ namespace InvertibleElasticity
       data->direct.release();
       data->amg.clear();
       data->modes.reset();
-      data->amg_built  = false;
-      data->stale      = false;
-      data->just_built = false;
-      data->op.matrix  = nullptr;
+      data->amg_built       = false;
+      data->stale           = false;
+      data->just_built      = false;
+      data->op.matrix       = nullptr;
+      data->near_null_space = nullptr;
     }
 
 

@@ -739,9 +739,13 @@ def squeeze_checks(stats, probes, label):
 def inexact():
     """The inexact Newton against the constant tolerance: squeeze.prm, and
     the first steps of Fig. 10 on hexahedra."""
-    check_tools.run(EXE, prm("squeeze.prm", "constant"))
+    # CG, not the default's KLU for this small tangent: the inexact Newton
+    # only changes iterative solves.
+    cg = "subsection Linear solver\n  set Type = cg\nend\n"
+    open(prm("squeeze.prm", "constant"), "a").write(cg)
+    check_tools.run(EXE, "constant.prm")
     path = prm("squeeze.prm", "inexact")
-    open(path, "a").write("subsection Nonlinear solver\n"
+    open(path, "a").write(cg + "subsection Nonlinear solver\n"
                           "  set Linear tolerance = eisenstat walker\n"
                           "  set Iteration log = true\nend\n")
     out = check_tools.run(EXE, path)[1]
@@ -926,7 +930,7 @@ def scenes():
             ("fig10_gears_character_neo_hookean_c2", "fig10_character.geo",
              2.5e-3),
             ("fig11_fish_tube_neo_hookean_c1", "fig11_fish.geo", 1.5e-3)):
-        folder = "%s_fine" % name[:5]
+        folder = "%s_fine" % name.split("_")[0]
         path = check_tools.make_prm(
             os.path.join(experiments, name + "_fine.prm"), folder,
             Mesh_file=geo, End_time=step, Output_interval=1000)

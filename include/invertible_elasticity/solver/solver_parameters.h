@@ -3,6 +3,7 @@
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -113,8 +114,9 @@ namespace InvertibleElasticity
     struct LinearSolverParameters
     {
       LinearSolverType type = LinearSolverType::automatic;
-      /// automatic: the most nonzeros of a tangent that is factorized.
-      unsigned long long direct_limit = 50000;
+      /// automatic: the most nonzeros of a tangent that is factorized, in
+      /// 2D and in 3D.
+      std::array<unsigned long long, 2> direct_limit = {{50000, 25000}};
       /// automatic: the tangent may be indefinite (Extension = ife), so
       /// the iterative choice is gmres (set by Simulation::Parameters).
       bool          indefinite_tangent    = false;

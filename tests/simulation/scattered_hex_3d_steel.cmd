@@ -1,0 +1,1 @@
+@SOURCE_DIR@/scattered_hex_3d_steel.prm
