@@ -6,6 +6,7 @@
 #include <invertible_elasticity/solid/elastic_solid.h>
 
 #include <deal.II/base/mpi.h>
+#include <deal.II/base/parallel.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 
 #include <algorithm>
@@ -17,6 +18,40 @@ namespace InvertibleElasticity
 {
   namespace Contact
   {
+    namespace
+    {
+      /// The gap of every contact point to every obstacle, node by node
+      /// (entry node * placed.size() + obstacle), on the threads of
+      /// Finite element/Threads: each entry is computed alone, so the
+      /// values are those of one thread; what is summed from them is summed
+      /// afterwards in the nodes' order.
+      template <int dim>
+      std::vector<double>
+      gap_values(const ContactSurface<dim>              &surface,
+                 const std::vector<PlacedObstacle<dim>> &placed,
+                 const VectorType                       &u)
+      {
+        const auto         &nodes = surface.nodes();
+        const std::size_t   n     = placed.size();
+        std::vector<double> gaps(nodes.size() * n);
+        parallel::apply_to_subranges(
+          std::size_t(0),
+          nodes.size(),
+          [&](const std::size_t begin, const std::size_t end) {
+            for (std::size_t k = begin; k < end; ++k)
+              {
+                const Point<dim> x = surface.position(nodes[k], u);
+                for (std::size_t j = 0; j < n; ++j)
+                  gaps[k * n + j] = placed[j].gap_value(x);
+              }
+          },
+          64);
+        return gaps;
+      }
+    } // namespace
+
+
+
     template <int dim>
     BarrierTerm<dim>::BarrierTerm(const ContactSurface<dim> &surface,
                                   const ObstacleSet<dim>    &obstacles,
@@ -61,12 +96,16 @@ namespace InvertibleElasticity
       bool                    defined = true;
       NodalContributions<dim> added(solid, request, output);
       const auto              placed = place(obstacles, state.time);
-      for (const auto &node : surface.nodes())
+      const auto              gaps   = gap_values(surface, placed, u);
+      const auto             &nodes  = surface.nodes();
+      for (std::size_t k = 0; k < nodes.size(); ++k)
         {
-          const Point<dim> x = surface.position(node, u);
-          for (const PlacedObstacle<dim> &obstacle : placed)
+          const auto      &node = nodes[k];
+          const Point<dim> x    = surface.position(node, u);
+          for (std::size_t j = 0; j < placed.size(); ++j)
             {
-              const double g = obstacle.gap_value(x);
+              const PlacedObstacle<dim> &obstacle = placed[j];
+              const double               g        = gaps[k * placed.size() + j];
               if (!(g > 0.))
                 {
                   defined = false;

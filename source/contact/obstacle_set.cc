@@ -9,11 +9,13 @@
 
 #include <deal.II/base/bounding_box.h>
 #include <deal.II/base/mpi.h>
+#include <deal.II/base/parallel.h>
 
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <limits>
+#include <mutex>
 #include <sstream>
 
 namespace InvertibleElasticity
@@ -145,27 +147,43 @@ namespace InvertibleElasticity
                                     const VectorType &d,
                                     const double      t) const
     {
-      double     alpha  = 1.;
-      const auto placed = place(obstacles, t);
-      for (const auto &node : surface.nodes())
-        {
-          Tensor<1, dim> step;
-          for (unsigned int c = 0; c < dim; ++c)
-            step[c] = d[node.dofs[c]];
-          if (step.norm() == 0.)
-            continue;
-          const Point<dim> x = surface.position(node, u);
-          for (const PlacedObstacle<dim> &obstacle : placed)
+      const auto  placed = place(obstacles, t);
+      const auto &nodes  = surface.nodes();
+      // On the threads of Finite element/Threads: each range of contact
+      // points finds its own smallest step, and the smallest of those is
+      // the same whatever the split (a minimum is exact).
+      double     alpha = 1.;
+      std::mutex alpha_mutex;
+      parallel::apply_to_subranges(
+        std::size_t(0),
+        nodes.size(),
+        [&](const std::size_t begin, const std::size_t end) {
+          double range_alpha = 1.;
+          for (std::size_t k = begin; k < end; ++k)
             {
-              if (!(obstacle.gap_value(x) > 0.))
+              const auto    &node = nodes[k];
+              Tensor<1, dim> step;
+              for (unsigned int c = 0; c < dim; ++c)
+                step[c] = d[node.dofs[c]];
+              if (step.norm() == 0.)
+                continue;
+              const Point<dim> x = surface.position(node, u);
+              for (const PlacedObstacle<dim> &obstacle : placed)
                 {
-                  alpha = 0.;
-                  continue;
+                  if (!(obstacle.gap_value(x) > 0.))
+                    {
+                      range_alpha = 0.;
+                      continue;
+                    }
+                  range_alpha =
+                    std::min(range_alpha,
+                             obstacle.feasible_step(x, step, fraction));
                 }
-              alpha =
-                std::min(alpha, obstacle.feasible_step(x, step, fraction));
             }
-        }
+          std::lock_guard<std::mutex> lock(alpha_mutex);
+          alpha = std::min(alpha, range_alpha);
+        },
+        64);
       return Utilities::MPI::min(alpha, solid.communicator);
     }
 

@@ -30,6 +30,17 @@ namespace InvertibleElasticity
 
 
 
+    std::vector<std::string>
+    MaterialAssignment::free_on_restart()
+    {
+      std::vector<std::string> free = {"Material/Tangent projection"};
+      for (unsigned int k = 1; k <= max_extra_materials; ++k)
+        free.push_back("Material " + std::to_string(k) + "/Tangent projection");
+      return free;
+    }
+
+
+
     void
     MaterialAssignment::parse_parameters(ParameterHandler &prm)
     {

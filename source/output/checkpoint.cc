@@ -893,7 +893,8 @@ namespace InvertibleElasticity
     void
     check_same_problem(const Checkpoint               &restart,
                        const std::vector<std::string> &current,
-                       const std::string              &restart_folder)
+                       const std::string              &restart_folder,
+                       const std::function<bool(const std::string &)> &is_free)
     {
       const auto name = [](const std::string &entry) {
         return entry.substr(0, entry.find(" = "));
@@ -905,11 +906,12 @@ namespace InvertibleElasticity
       };
       const std::string advice =
         "; a restart continues the same problem (only end times, solvers, "
-        "the cell cache and threads and output other than Probe points and "
-        "Base name may change, and the time step).";
+        "tangent projections, the cell cache and threads and output other "
+        "than Probe points and Base name may change, and the time step).";
       std::map<std::string, std::string> written;
       for (const auto &entry : restart.physics)
-        written[name(entry)] = value(entry);
+        if (!is_free || !is_free(name(entry)))
+          written[name(entry)] = value(entry);
       std::set<std::string> names;
       for (const auto &entry : current)
         {

@@ -58,7 +58,8 @@ namespace InvertibleElasticity
             Solver::NonlinearSolverParameters::free_on_restart(),
             Solver::LinearSolverParameters::free_on_restart(),
             Output::OutputParameters::free_on_restart(),
-            Solid::FiniteElementParameters::free_on_restart()})
+            Solid::FiniteElementParameters::free_on_restart(),
+            Material::MaterialAssignment::free_on_restart()})
         free.insert(free.end(), part.begin(), part.end());
       return free;
     }
@@ -123,13 +124,23 @@ namespace InvertibleElasticity
 
 
 
+    bool
+    Parameters::is_free_on_restart(const std::string &path) const
+    {
+      return is_free(path, free_entries);
+    }
+
+
+
     void
     Parameters::parse_parameters(ParameterHandler               &prm,
                                  const std::vector<std::string> &also_free)
     {
-      std::vector<std::string> free = free_on_restart();
-      free.insert(free.end(), also_free.begin(), also_free.end());
-      physics = physics_entries(prm, free);
+      free_entries = free_on_restart();
+      free_entries.insert(free_entries.end(),
+                          also_free.begin(),
+                          also_free.end());
+      physics = physics_entries(prm, free_entries);
 
       solid.parse_parameters(prm);
       const unsigned int dim = solid.dimension;

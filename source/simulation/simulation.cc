@@ -369,7 +369,11 @@ namespace InvertibleElasticity
                                     stepper->checkpoint_vector());
             Output::check_same_problem(*restart,
                                        parameters.physics,
-                                       restart_folder);
+                                       restart_folder,
+                                       [&parameters](const std::string &path) {
+                                         return parameters.is_free_on_restart(
+                                           path);
+                                       });
             stepper->restore(*restart, model.u, model.v);
           }
         writer.prepare_folder(restart.get(), restart_folder);

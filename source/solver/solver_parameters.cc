@@ -223,6 +223,19 @@ namespace InvertibleElasticity
         "iterations up to the limit are lost: 15 was the best of 0, 15, "
         "30, 45 and 60 on Fig. 10 at ten times the cells "
         "(doc/benchmarks.md).");
+      prm.declare_entry(
+        "AMG prolongator",
+        "smoothed",
+        Patterns::Selection("smoothed|plain"),
+        "smoothed: ML's smoothed aggregation (the tentative prolongator "
+        "smoothed by one damped Jacobi step, damping 4/3 over the largest "
+        "eigenvalue). plain: the tentative prolongator itself (ML's "
+        "aggregation damping factor 0): a set-up costs less (on Fig. 10's "
+        "hexahedra 50 ms against 142 ms with the rigid body modes, 37 ms "
+        "against 81 ms with the translations), a V-cycle is weaker. "
+        "Pays where the hierarchy is rebuilt often and the solves are "
+        "loose (contact squeezes with the inexact Newton, "
+        "doc/benchmarks.md).");
       prm.declare_entry("AMG smoother sweeps",
                         "2",
                         Patterns::Integer(1, 10),
@@ -272,6 +285,12 @@ namespace InvertibleElasticity
            {"translations", NearNullSpace::translations},
            {"rigid body modes", NearNullSpace::rigid_body_modes}},
           "Linear solver/Near null space");
+        prolongator =
+          parse_selection<AmgProlongator>(prm.get("AMG prolongator"),
+                                          {{"smoothed",
+                                            AmgProlongator::smoothed},
+                                           {"plain", AmgProlongator::plain}},
+                                          "Linear solver/AMG prolongator");
       }
       {
         const auto limits =

@@ -307,6 +307,10 @@ namespace InvertibleElasticity
         ml_list.set("smoother: type", "symmetric Gauss-Seidel");
       else if (parameters.smoother == AmgSmoother::ilu)
         ml_list.set("smoother: type", "ILU");
+      // Plain aggregation: ML's tentative prolongator unsmoothed, whose
+      // Galerkin product is far cheaper to form.
+      if (parameters.prolongator == AmgProlongator::plain)
+        ml_list.set("aggregation: damping factor", 0.);
 
       const std::vector<TrilinosVector> modes =
         parameters.near_null_space == NearNullSpace::none ?

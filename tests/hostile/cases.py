@@ -1070,6 +1070,10 @@ case("ck_free_entries_changed", args=["--restart", "results", "other.prm"], prm=
             .replace("set Checkpoint interval = 1", "set Checkpoint interval = 2")},
      pre_runs=[(["case.prm"], 0)], status=0, replaced=["results"], present=["results/statistics.csv"],
      doc="the end time, the solvers, the primary contour and most output entries are free to change on a restart")
+case("ck_changed_tangent_projection", args=["--restart", "results", "other.prm"], prm=CHECKPOINTED,
+     files={"other.prm": LONGER.replace("set Tangent projection = blocks", "set Tangent projection = adaptive")},
+     pre_runs=[(["case.prm"], 0)], status=0, replaced=["results"], present=["results/statistics.csv"],
+     doc="a tangent projection changes the Newton directions, not the problem: free to change on a restart")
 case("ck_finished_same_end_time", args=["--restart", "results", "case.prm"], prm=CHECKPOINTED,
      pre_runs=[(["case.prm"], 0)], status=0, replaced=["results"],
      stdout_require=r"restart at step [0-9]+, t = 2\.0+e-01(.|\n)*energy balance",

@@ -42,6 +42,12 @@ namespace InvertibleElasticity
       void
       parse_parameters(ParameterHandler &prm);
 
+      /// The entries a restart may change (Parameters::physics): every
+      /// section's `Tangent projection`, which changes the Newton
+      /// directions but not the equilibria.
+      static std::vector<std::string>
+      free_on_restart();
+
       /// Whether any material uses `Extension = ife` (no energy).
       bool
       any_ife() const;

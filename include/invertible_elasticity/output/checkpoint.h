@@ -9,6 +9,7 @@
 #include <deal.II/lac/trilinos_vector.h>
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -124,12 +125,16 @@ namespace InvertibleElasticity
      * in value (canonical_value()) from the checkpoint's @p restart.physics,
      * or that one of them has and the other has not: a restart continues
      * the same problem; only the entries that each part lists as free
-     * (end time, solvers, output) may change.
+     * (end time, solvers, output) may change. An entry of the checkpoint
+     * for which @p is_free is true (one made free to change after the
+     * checkpoint was written) is not compared.
      */
     void
-    check_same_problem(const Checkpoint               &restart,
-                       const std::vector<std::string> &current,
-                       const std::string              &restart_folder);
+    check_same_problem(
+      const Checkpoint                               &restart,
+      const std::vector<std::string>                 &current,
+      const std::string                              &restart_folder,
+      const std::function<bool(const std::string &)> &is_free = {});
 
     /**
      * Write @p checkpoint with @p u and @p v (and @p a, the acceleration of

@@ -75,7 +75,16 @@ namespace InvertibleElasticity
       static std::vector<std::string>
       free_on_restart();
 
+      /// Whether @p path ("Material/Tangent projection") is one of the
+      /// entries parse_parameters() took as free to change on a restart
+      /// (an entry, or inside a free section).
+      bool
+      is_free_on_restart(const std::string &path) const;
+
     private:
+      /// free_on_restart() and parse_parameters()'s also_free.
+      std::vector<std::string> free_entries;
+
       /// Refuse inputs whose products in the assembly (rho g, rho / dt^2)
       /// would overflow a double, naming the entry.
       void

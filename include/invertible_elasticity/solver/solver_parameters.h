@@ -110,6 +110,14 @@ namespace InvertibleElasticity
       rigid_body_modes
     };
 
+    /// `Linear solver/AMG prolongator`: ML's aggregation with or without
+    /// the smoothing of its tentative prolongator.
+    enum class AmgProlongator
+    {
+      smoothed,
+      plain
+    };
+
     /// `subsection Linear solver`.
     struct LinearSolverParameters
     {
@@ -119,14 +127,15 @@ namespace InvertibleElasticity
       std::array<unsigned long long, 2> direct_limit = {{50000, 25000}};
       /// automatic: the tangent may be indefinite (Extension = ife), so
       /// the iterative choice is gmres (set by Simulation::Parameters).
-      bool          indefinite_tangent    = false;
-      DirectSolver  direct_solver         = DirectSolver::klu;
-      double        relative_tolerance    = 1e-8;
-      unsigned int  max_iterations        = 1000;
-      NearNullSpace near_null_space       = NearNullSpace::rigid_body_modes;
-      double        aggregation_threshold = 1e-4;
-      unsigned int  smoother_sweeps       = 2;
-      AmgSmoother   smoother              = AmgSmoother::chebyshev;
+      bool           indefinite_tangent    = false;
+      DirectSolver   direct_solver         = DirectSolver::klu;
+      double         relative_tolerance    = 1e-8;
+      unsigned int   max_iterations        = 1000;
+      NearNullSpace  near_null_space       = NearNullSpace::rigid_body_modes;
+      double         aggregation_threshold = 1e-4;
+      unsigned int   smoother_sweeps       = 2;
+      AmgSmoother    smoother              = AmgSmoother::chebyshev;
+      AmgProlongator prolongator           = AmgProlongator::smoothed;
       /// Keep the AMG hierarchy across Newton iterations while it works.
       bool reuse_preconditioner = true;
       /// What an AMG set-up costs, in CG iterations: how many more than a

@@ -1,0 +1,1 @@
+@SOURCE_DIR@/amg_plain_aggregation.prm
