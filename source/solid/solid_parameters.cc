@@ -44,10 +44,12 @@ namespace InvertibleElasticity
         "Threads",
         "1",
         Patterns::Integer(0, 1024),
-        "Threads per MPI rank for the assembly's loop over the cells; 0: "
-        "the cores of the node divided among its ranks. The assembly's "
-        "sums are the same bit for bit (the cells' shares are added in "
-        "their order), but other parts of deal.II then run on threads too "
+        "Threads per MPI rank for the assembly's loop over the cells, the "
+        "contact points' gaps and the feasible step; 0: the cores of the "
+        "node divided among its ranks. The assembly's sums are the same "
+        "bit for bit (the cells' shares are added in their order, the "
+        "contact points' in theirs), but other parts of deal.II then run "
+        "on threads too "
         "and change the round-off (a bar's zero reactions: 1e-13 N "
         "instead of 4e-13 N). The environment variable DEAL_II_NUM_THREADS "
         "bounds it.");

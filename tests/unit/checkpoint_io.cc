@@ -21,7 +21,9 @@
 //   a non-finite value, another number of DoFs, no checkpoint at all, a
 //   results folder that is a symbolic link, and (on more than one rank) a
 //   checkpoint read by another number of ranks;
-// - a checkpoint that cannot be written is an OutputError naming the path.
+// - a checkpoint that cannot be written is an OutputError naming the path;
+// - check_same_problem skips an older checkpoint's entry that is now free
+//   to change, and refuses it (and any changed entry) otherwise.
 // The reader's refusals are InputErrors (the restart's input is damaged;
 // include/invertible_elasticity/output/checkpoint.h), the writer's
 // failures OutputErrors. The exception class and the message are printed,
@@ -847,6 +849,39 @@ main(int argc, char **argv)
           << Testing::yes_no(message.find(directory + ".new") !=
                              std::string::npos)
           << std::endl;
+  }
+  MPI_Barrier(communicator);
+
+  // 6. check_same_problem: an entry that an older checkpoint lists and
+  // that is now free to change (is_free) is skipped; without the
+  // predicate it is refused, and a changed entry that is not free is
+  // refused either way.
+  {
+    Checkpoint older;
+    older.physics                          = {"Material/Young's modulus = 1e3",
+                                              "Material/Tangent projection = blocks"};
+    const std::vector<std::string> current = {"Material/Young's modulus = "
+                                              "1000"};
+    const auto                     is_free = [](const std::string &path) {
+      return path == "Material/Tangent projection";
+    };
+    const auto attempt =
+      [&](const std::vector<std::string>                 &now,
+          const std::function<bool(const std::string &)> &f) {
+        try
+          {
+            Output::check_same_problem(older, now, "run", f);
+            return std::string("accepted");
+          }
+        catch (const InputError &e)
+          {
+            return std::string("InputError: ") + e.what();
+          }
+      };
+    out() << "an older checkpoint's entry now free, skipped:\n  "
+          << attempt(current, is_free) << "\nthe same without is_free:\n  "
+          << attempt(current, {}) << "\na changed entry that is not free:\n  "
+          << attempt({"Material/Young's modulus = 2000"}, is_free) << std::endl;
   }
   MPI_Barrier(communicator);
   if (rank == 0)
