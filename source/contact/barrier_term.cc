@@ -151,14 +151,18 @@ namespace InvertibleElasticity
     double
     BarrierTerm<dim>::residual_noise(const VectorType &u, const double t) const
     {
-      double     sum    = 0.;
-      const auto placed = place(obstacles, t);
-      for (const auto &node : surface.nodes())
+      double      sum    = 0.;
+      const auto  placed = place(obstacles, t);
+      const auto  gaps   = gap_values(surface, placed, u);
+      const auto &nodes  = surface.nodes();
+      for (std::size_t k = 0; k < nodes.size(); ++k)
         {
-          const Point<dim> x = surface.position(node, u);
-          for (const PlacedObstacle<dim> &obstacle : placed)
+          const auto      &node = nodes[k];
+          const Point<dim> x    = surface.position(node, u);
+          for (std::size_t j = 0; j < placed.size(); ++j)
             {
-              const double g = obstacle.gap_value(x);
+              const PlacedObstacle<dim> &obstacle = placed[j];
+              const double               g        = gaps[k * placed.size() + j];
               if (!(g > 0.) || g >= d_hat)
                 continue;
               const double stiffness = node.weight * kappa *
@@ -228,12 +232,15 @@ namespace InvertibleElasticity
       result.force.resize(obstacles.size());
       unsigned int active = 0;
       const auto   placed = place(obstacles, t);
-      for (const auto &node : surface.nodes())
+      const auto   gaps   = gap_values(surface, placed, u);
+      const auto  &nodes  = surface.nodes();
+      for (std::size_t n = 0; n < nodes.size(); ++n)
         {
-          const Point<dim> x = surface.position(node, u);
+          const auto      &node = nodes[n];
+          const Point<dim> x    = surface.position(node, u);
           for (unsigned int k = 0; k < obstacles.size(); ++k)
             {
-              const double g = placed[k].gap_value(x);
+              const double g = gaps[n * placed.size() + k];
               result.min_gap = std::min(result.min_gap, g);
               if (!(g > 0.) || g >= d_hat)
                 continue;
