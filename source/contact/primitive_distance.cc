@@ -1,0 +1,525 @@
+// Distances between collision-surface primitives, IPC's barrier of a pair
+// with its exact derivatives, and additive CCD.
+
+#include <invertible_elasticity/contact/primitive_distance.h>
+
+#include <Sacado.hpp>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace InvertibleElasticity
+{
+  namespace Contact
+  {
+    namespace PrimitiveDistance
+    {
+      namespace
+      {
+        /// A point of coordinates of number type T.
+        template <typename T, int dim>
+        using Vec = std::array<T, dim>;
+
+        template <typename T, int dim>
+        Vec<T, dim>
+        minus(const Vec<T, dim> &a, const Vec<T, dim> &b)
+        {
+          Vec<T, dim> r;
+          for (int i = 0; i < dim; ++i)
+            r[i] = a[i] - b[i];
+          return r;
+        }
+
+        template <typename T, int dim>
+        T
+        dot(const Vec<T, dim> &a, const Vec<T, dim> &b)
+        {
+          T r = a[0] * b[0];
+          for (int i = 1; i < dim; ++i)
+            r += a[i] * b[i];
+          return r;
+        }
+
+        template <typename T>
+        Vec<T, 3>
+        cross(const Vec<T, 3> &a, const Vec<T, 3> &b)
+        {
+          return {{a[1] * b[2] - a[2] * b[1],
+                   a[2] * b[0] - a[0] * b[2],
+                   a[0] * b[1] - a[1] * b[0]}};
+        }
+
+        /// The formulas of the squared distance on the points @p p of the
+        /// features (in the formula's order).
+        template <typename T, int dim>
+        T
+        formula(const Type type, const std::array<Vec<T, dim>, 4> &p)
+        {
+          switch (type)
+            {
+                case Type::point_point: {
+                  const auto d = minus<T, dim>(p[0], p[1]);
+                  return dot<T, dim>(d, d);
+                }
+                case Type::point_line: {
+                  const auto a = minus<T, dim>(p[1], p[0]);
+                  const auto b = minus<T, dim>(p[2], p[0]);
+                  const auto e = minus<T, dim>(p[2], p[1]);
+                  if constexpr (dim == 2)
+                    {
+                      const T c = a[0] * b[1] - a[1] * b[0];
+                      return c * c / dot<T, dim>(e, e);
+                    }
+                  else
+                    {
+                      const auto c = cross<T>(a, b);
+                      return dot<T, dim>(c, c) / dot<T, dim>(e, e);
+                    }
+                }
+              case Type::point_plane:
+                case Type::line_line: {
+                  if constexpr (dim == 3)
+                    {
+                      // point-plane: q = p - t0, n = (t1 - t0) x (t2 - t0);
+                      // line-line: q = b0 - a0, n = (a1 - a0) x (b1 - b0).
+                      const bool plane = (type == Type::point_plane);
+                      const auto q     = plane ? minus<T, dim>(p[0], p[1]) :
+                                                 minus<T, dim>(p[2], p[0]);
+                      const auto n     = plane ?
+                                           cross<T>(minus<T, dim>(p[2], p[1]),
+                                                minus<T, dim>(p[3], p[1])) :
+                                           cross<T>(minus<T, dim>(p[1], p[0]),
+                                                minus<T, dim>(p[3], p[2]));
+                      const T    f     = dot<T, dim>(q, n);
+                      return f * f / dot<T, dim>(n, n);
+                    }
+                  break;
+                }
+            }
+          return T(std::numeric_limits<double>::quiet_NaN());
+        }
+
+        template <int dim>
+        Vec<double, dim>
+        vec(const Point<dim> &x)
+        {
+          Vec<double, dim> r;
+          for (int i = 0; i < dim; ++i)
+            r[i] = x[i];
+          return r;
+        }
+
+        /// The closest features of the point x[p] and the segment x[e0],
+        /// x[e1]: an end point where the projection falls outside.
+        template <int dim>
+        Closest
+        point_segment(const PairPoints<dim> &x,
+                      const unsigned int     p,
+                      const unsigned int     e0,
+                      const unsigned int     e1)
+        {
+          const Tensor<1, dim> e  = x[e1] - x[e0];
+          const double         ee = e * e;
+          const double         s  = ee > 0. ? ((x[p] - x[e0]) * e) / ee : 0.;
+          Closest              c;
+          if (s <= 0.)
+            {
+              c.type   = Type::point_point;
+              c.points = {{p, e0, 0, 0}};
+            }
+          else if (s >= 1.)
+            {
+              c.type   = Type::point_point;
+              c.points = {{p, e1, 0, 0}};
+            }
+          else
+            {
+              c.type   = Type::point_line;
+              c.points = {{p, e0, e1, 0}};
+            }
+          return c;
+        }
+
+        /// The nearest of @p candidates.
+        template <int dim, std::size_t n>
+        Closest
+        nearest(const std::array<Closest, n> &candidates,
+                const PairPoints<dim>        &x)
+        {
+          Closest best   = candidates[0];
+          double  best_d = squared_distance(best, x);
+          for (std::size_t k = 1; k < n; ++k)
+            {
+              const double d = squared_distance(candidates[k], x);
+              if (d < best_d)
+                {
+                  best   = candidates[k];
+                  best_d = d;
+                }
+            }
+          return best;
+        }
+      } // namespace
+
+
+
+      template <int dim>
+      Closest
+      closest(const PairKind kind, const PairPoints<dim> &x)
+      {
+        if (kind == PairKind::point_edge)
+          return point_segment<dim>(x, 0, 1, 2);
+        if constexpr (dim == 3)
+          {
+            if (kind == PairKind::point_triangle)
+              {
+                // Inside: the barycentric coordinates of the projection
+                // are all positive (a degenerate triangle has none).
+                const Tensor<1, 3> e1 = x[2] - x[1], e2 = x[3] - x[1],
+                                   q = x[0] - x[1];
+                const double g11 = e1 * e1, g12 = e1 * e2, g22 = e2 * e2;
+                const double det = g11 * g22 - g12 * g12;
+                if (det > 1e-24 * g11 * g22)
+                  {
+                    const double b1 = (g22 * (e1 * q) - g12 * (e2 * q)) / det;
+                    const double b2 = (g11 * (e2 * q) - g12 * (e1 * q)) / det;
+                    if (b1 > 0. && b2 > 0. && b1 + b2 < 1.)
+                      {
+                        Closest c;
+                        c.type = Type::point_plane;
+                        return c;
+                      }
+                  }
+                return nearest<3, 3>({{point_segment<3>(x, 0, 1, 2),
+                                       point_segment<3>(x, 0, 2, 3),
+                                       point_segment<3>(x, 0, 3, 1)}},
+                                     x);
+              }
+            // Edge-edge: the lines' closest points, where both fall inside
+            // the segments and the edges are not parallel.
+            const Tensor<1, 3> ea = x[1] - x[0], eb = x[3] - x[2],
+                               w = x[0] - x[2];
+            const double a = ea * ea, b = ea * eb, c = eb * eb;
+            const double d = ea * w, e = eb * w;
+            const double det = a * c - b * b;
+            if (det > 1e-20 * a * c)
+              {
+                const double s = (b * e - c * d) / det;
+                const double t = (a * e - b * d) / det;
+                if (s > 0. && s < 1. && t > 0. && t < 1.)
+                  {
+                    Closest result;
+                    result.type = Type::line_line;
+                    return result;
+                  }
+              }
+            return nearest<3, 4>({{point_segment<3>(x, 0, 2, 3),
+                                   point_segment<3>(x, 1, 2, 3),
+                                   point_segment<3>(x, 2, 0, 1),
+                                   point_segment<3>(x, 3, 0, 1)}},
+                                 x);
+          }
+        (void)kind;
+        return Closest();
+      }
+
+
+
+      template <int dim>
+      double
+      squared_distance(const Closest &c, const PairPoints<dim> &x)
+      {
+        std::array<Vec<double, dim>, 4> p;
+        for (unsigned int k = 0; k < 4; ++k)
+          p[k] = vec<dim>(x[c.points[k]]);
+        return formula<double, dim>(c.type, p);
+      }
+
+
+
+      double
+      barrier(const double y)
+      {
+        return y < 1. ? -(y - 1.) * (y - 1.) * std::log(y) : 0.;
+      }
+
+
+
+      double
+      mollifier_threshold(const PairPoints<3> &X)
+      {
+        return 1e-3 * (X[1] - X[0]).norm_square() * (X[3] - X[2]).norm_square();
+      }
+
+
+
+      namespace
+      {
+        /// The value of a (nested) Sacado number.
+        inline double
+        plain(const double x)
+        {
+          return x;
+        }
+        template <typename T, int N>
+        double
+        plain(const Sacado::Fad::SFad<T, N> &x)
+        {
+          return plain(x.val());
+        }
+
+        /// The energy of the pair on the coordinates @p z (point-major) in
+        /// number type T.
+        template <typename T, int dim, int N>
+        T
+        energy_of(const PairKind          kind,
+                  const Closest          &c,
+                  const std::array<T, N> &z,
+                  const double            weight_stiffness,
+                  const double            d_hat,
+                  const double            epsilon_x)
+        {
+          std::array<Vec<T, dim>, 4> all;
+          for (unsigned int k = 0; k < N / dim; ++k)
+            for (int i = 0; i < dim; ++i)
+              all[k][i] = z[k * dim + i];
+          std::array<Vec<T, dim>, 4> p;
+          for (unsigned int k = 0; k < 4; ++k)
+            p[k] = all[c.points[k] < N / dim ? c.points[k] : 0];
+          using std::log;
+          const T y = formula<T, dim>(c.type, p) / (d_hat * d_hat);
+          T       e = -(y - 1.) * (y - 1.) * log(y);
+          if constexpr (dim == 3)
+            if (kind == PairKind::edge_edge)
+              {
+                const auto n = cross<T>(minus<T, 3>(all[1], all[0]),
+                                        minus<T, 3>(all[3], all[2]));
+                const T    s = dot<T, 3>(n, n);
+                if (plain(s) < epsilon_x)
+                  e *= (2. - s / epsilon_x) * s / epsilon_x;
+              }
+          (void)kind;
+          (void)epsilon_x;
+          return 0.5 * weight_stiffness * d_hat * e;
+        }
+      } // namespace
+
+
+
+      template <int dim>
+      void
+      pair_energy(const PairKind         kind,
+                  const Closest         &c,
+                  const PairPoints<dim> &x,
+                  const double           weight_stiffness,
+                  const double           d_hat,
+                  const double           epsilon_x,
+                  const unsigned int     derivatives,
+                  PairEnergy            &result)
+      {
+        constexpr int      N = (dim == 3 ? 12 : 6);
+        const unsigned int n = n_points(kind) * dim;
+        result.value         = 0.;
+        if (derivatives > 0)
+          result.gradient.reinit(n);
+        if (derivatives > 1)
+          result.hessian.reinit(n, n);
+        if (!(squared_distance(c, x) < d_hat * d_hat))
+          return;
+        using Inner = Sacado::Fad::SFad<double, N>;
+        using Outer = Sacado::Fad::SFad<Inner, N>;
+        std::array<Outer, N> z;
+        for (unsigned int k = 0; k < static_cast<unsigned int>(N); ++k)
+          {
+            const double v = k < n ? x[k / dim][k % dim] : 0.;
+            z[k]           = Outer(N, k, Inner(N, k, v));
+          }
+        // A pair with three points: the fourth's coordinates are unused.
+        const Outer e = energy_of<Outer, dim, N>(
+          kind, c, z, weight_stiffness, d_hat, epsilon_x);
+        result.value = e.val().val();
+        for (unsigned int i = 0; i < n && derivatives > 0; ++i)
+          {
+            result.gradient[i] = e.dx(i).val();
+            if (derivatives > 1)
+              for (unsigned int j = 0; j < n; ++j)
+                result.hessian(i, j) = e.dx(i).dx(j);
+          }
+        if (derivatives > 1)
+          // Symmetric to round-off; symmetric exactly for the projection.
+          for (unsigned int i = 0; i < n; ++i)
+            for (unsigned int j = 0; j < i; ++j)
+              result.hessian(i, j) = result.hessian(j, i) =
+                0.5 * (result.hessian(i, j) + result.hessian(j, i));
+      }
+
+
+
+      void
+      project_to_psd(FullMatrix<double> &A)
+      {
+        const unsigned int n = A.m();
+        FullMatrix<double> V(n, n);
+        for (unsigned int i = 0; i < n; ++i)
+          V(i, i) = 1.;
+        double scale = 0.;
+        for (unsigned int i = 0; i < n; ++i)
+          for (unsigned int j = 0; j < n; ++j)
+            scale = std::max(scale, std::abs(A(i, j)));
+        if (scale == 0.)
+          return;
+        // Cyclic Jacobi (Golub and Van Loan, Sec. 8.5): each rotation
+        // zeroes one off-diagonal entry.
+        for (unsigned int sweep = 0; sweep < 50; ++sweep)
+          {
+            double off = 0.;
+            for (unsigned int p = 0; p < n; ++p)
+              for (unsigned int q = p + 1; q < n; ++q)
+                off += A(p, q) * A(p, q);
+            if (off <= 1e-32 * scale * scale)
+              break;
+            for (unsigned int p = 0; p < n; ++p)
+              for (unsigned int q = p + 1; q < n; ++q)
+                {
+                  if (std::abs(A(p, q)) <= 1e-300)
+                    continue;
+                  const double theta = (A(q, q) - A(p, p)) / (2. * A(p, q));
+                  const double t =
+                    (theta >= 0. ? 1. : -1.) /
+                    (std::abs(theta) + std::sqrt(theta * theta + 1.));
+                  const double cs = 1. / std::sqrt(t * t + 1.), sn = t * cs;
+                  for (unsigned int k = 0; k < n; ++k)
+                    {
+                      const double akp = A(k, p), akq = A(k, q);
+                      A(k, p) = cs * akp - sn * akq;
+                      A(k, q) = sn * akp + cs * akq;
+                    }
+                  for (unsigned int k = 0; k < n; ++k)
+                    {
+                      const double apk = A(p, k), aqk = A(q, k);
+                      A(p, k) = cs * apk - sn * aqk;
+                      A(q, k) = sn * apk + cs * aqk;
+                    }
+                  for (unsigned int k = 0; k < n; ++k)
+                    {
+                      const double vkp = V(k, p), vkq = V(k, q);
+                      V(k, p) = cs * vkp - sn * vkq;
+                      V(k, q) = sn * vkp + cs * vkq;
+                    }
+                }
+          }
+        // A = V diag(max(lambda, 0)) V^T.
+        Vector<double> lambda(n);
+        for (unsigned int i = 0; i < n; ++i)
+          lambda[i] = std::max(A(i, i), 0.);
+        for (unsigned int i = 0; i < n; ++i)
+          for (unsigned int j = 0; j < n; ++j)
+            {
+              double sum = 0.;
+              for (unsigned int k = 0; k < n; ++k)
+                sum += V(i, k) * lambda[k] * V(j, k);
+              A(i, j) = sum;
+            }
+      }
+
+
+
+      template <int dim>
+      double
+      additive_ccd(const PairKind         kind,
+                   const PairPoints<dim> &x0,
+                   const PairPoints<dim> &dx0,
+                   const double           fraction,
+                   const double           s_max,
+                   const unsigned int     max_iterations)
+      {
+        const unsigned int n = n_points(kind);
+        // The sides whose relative motion bounds the distance's rate:
+        // the point against the triangle (segment), edge against edge.
+        const unsigned int first_b = (kind == PairKind::edge_edge ? 2 : 1);
+        PairPoints<dim>    dx      = dx0;
+        Tensor<1, dim>     mean;
+        for (unsigned int k = 0; k < n; ++k)
+          mean += dx[k];
+        mean /= n;
+        double la = 0., lb = 0.;
+        for (unsigned int k = 0; k < n; ++k)
+          {
+            dx[k] -= mean;
+            (k < first_b ? la : lb) =
+              std::max(k < first_b ? la : lb, dx[k].norm());
+          }
+        const double l = la + lb;
+        double       d = std::sqrt(squared_distance<dim>(kind, x0));
+        if (!(d > 0.))
+          return 0.;
+        if (!(l > 0.))
+          return s_max;
+        const double target = fraction * d;
+        double       s      = 0.;
+        double       step   = (1. - fraction) * d / l;
+        for (unsigned int it = 0; it < max_iterations; ++it)
+          {
+            const double    next = s + step;
+            PairPoints<dim> x;
+            for (unsigned int k = 0; k < n; ++k)
+              x[k] = x0[k] + std::min(next, s_max) * dx0[k];
+            d = std::sqrt(squared_distance<dim>(kind, x));
+            if (s > 0. && d < target)
+              return s;
+            if (next >= s_max)
+              // The last advance reached s_max without the distance
+              // falling below the target at s_max: the motion over [s,
+              // s_max] is shorter than the distance's bound.
+              return d < target ? s : s_max;
+            s    = next;
+            step = 0.9 * d / l;
+          }
+        return s;
+      }
+
+
+
+      template Closest
+      closest<2>(const PairKind, const PairPoints<2> &);
+      template Closest
+      closest<3>(const PairKind, const PairPoints<3> &);
+      template double
+      squared_distance<2>(const Closest &, const PairPoints<2> &);
+      template double
+      squared_distance<3>(const Closest &, const PairPoints<3> &);
+      template void
+      pair_energy<2>(const PairKind,
+                     const Closest &,
+                     const PairPoints<2> &,
+                     const double,
+                     const double,
+                     const double,
+                     const unsigned int,
+                     PairEnergy &);
+      template void
+      pair_energy<3>(const PairKind,
+                     const Closest &,
+                     const PairPoints<3> &,
+                     const double,
+                     const double,
+                     const double,
+                     const unsigned int,
+                     PairEnergy &);
+      template double
+      additive_ccd<2>(const PairKind,
+                      const PairPoints<2> &,
+                      const PairPoints<2> &,
+                      const double,
+                      const double,
+                      const unsigned int);
+      template double
+      additive_ccd<3>(const PairKind,
+                      const PairPoints<3> &,
+                      const PairPoints<3> &,
+                      const double,
+                      const double,
+                      const unsigned int);
+    } // namespace PrimitiveDistance
+  }   // namespace Contact
+} // namespace InvertibleElasticity

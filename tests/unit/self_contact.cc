@@ -1,0 +1,651 @@
+// Self- and body-body contact (source/contact/primitive_distance.cc): the
+// primitives' distances, the barrier of a pair with its derivatives, the
+// PSD projection and additive CCD.
+//
+// 1. Squared distances of random point-triangle, edge-edge (3D) and
+//    point-edge (2D) pairs against a brute-force minimum over a grid of the
+//    primitives' points (the exact value is below every sample and within
+//    the grid's resolution of the smallest), and of pairs built to have a
+//    known distance: a point over a triangle's face, beyond an edge, beyond
+//    a vertex; crossing edges; parallel edges side by side and in line.
+// 2. The barrier energy of a pair: its gradient against central
+//    differences of the energy and its Hessian against central differences
+//    of the gradient, for every pair kind and every closest-feature type
+//    (counted: each type is met), and for nearly parallel edges inside the
+//    mollifier's range; the gradient is continuous where the type switches
+//    (a point crossing from over the face to beyond an edge, an edge
+//    turning parallel); the pressure of a point over a face is
+//    kappa (d / d_hat) (-b'(y)), y = d^2 / d_hat^2, which tends to
+//    kappa d_hat / d.
+// 3. The PSD projection of random symmetric matrices with known
+//    eigenvalues: the projection has the clamped eigenvalues (trace and
+//    Frobenius norm), is positive semidefinite, and leaves a PSD matrix.
+// 4. Additive CCD on the classic degenerate motions (parallel edges
+//    closing, a point moving within the triangle's plane onto an edge, a
+//    point grazing an edge, a point through a face), with closed-form
+//    contact times, and on random motions against sampling at 2^12 times:
+//    on [0, s] the sampled distance stays positive, at s it is at least the
+//    fraction of the start, and s is no later than the first sample below
+//    that fraction.
+
+#include <invertible_elasticity/contact/primitive_distance.h>
+
+#include <deal.II/base/tensor.h>
+#include <deal.II/base/utilities.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <random>
+
+using namespace dealii;
+using namespace InvertibleElasticity::Contact;
+using namespace InvertibleElasticity::Contact::PrimitiveDistance;
+
+namespace
+{
+  std::mt19937 generator(2026);
+
+  double
+  uniform(const double a = -1., const double b = 1.)
+  {
+    return std::uniform_real_distribution<double>(a, b)(generator);
+  }
+
+  template <int dim>
+  Point<dim>
+  random_point(const double scale = 1.)
+  {
+    Point<dim> p;
+    for (int i = 0; i < dim; ++i)
+      p[i] = scale * uniform();
+    return p;
+  }
+
+  const char *
+  type_name(const Type t)
+  {
+    switch (t)
+      {
+        case Type::point_point:
+          return "point-point";
+        case Type::point_line:
+          return "point-line";
+        case Type::point_plane:
+          return "point-plane";
+        case Type::line_line:
+          return "line-line";
+      }
+    return "?";
+  }
+
+  const char *
+  yes(const bool b)
+  {
+    return b ? "yes" : "NO";
+  }
+
+  /// The smallest squared distance between points of the two primitives
+  /// of @p x on a grid of @p n intervals per parameter.
+  template <int dim>
+  double
+  brute_force(const PairKind kind, const PairPoints<dim> &x, const int n)
+  {
+    double best = std::numeric_limits<double>::max();
+    if (kind == PairKind::point_triangle)
+      {
+        for (int i = 0; i <= n; ++i)
+          for (int j = 0; i + j <= n; ++j)
+            {
+              const double     a = double(i) / n, b = double(j) / n;
+              const Point<dim> q = x[1] + a * (x[2] - x[1]) + b * (x[3] - x[1]);
+              best               = std::min(best, (x[0] - q).norm_square());
+            }
+      }
+    else if (kind == PairKind::edge_edge)
+      {
+        for (int i = 0; i <= n; ++i)
+          for (int j = 0; j <= n; ++j)
+            {
+              const Point<dim> p = x[0] + (double(i) / n) * (x[1] - x[0]);
+              const Point<dim> q = x[2] + (double(j) / n) * (x[3] - x[2]);
+              best               = std::min(best, (p - q).norm_square());
+            }
+      }
+    else
+      for (int i = 0; i <= 16 * n; ++i)
+        {
+          const Point<dim> q = x[1] + (double(i) / (16 * n)) * (x[2] - x[1]);
+          best               = std::min(best, (x[0] - q).norm_square());
+        }
+    return best;
+  }
+
+  template <int dim>
+  void
+  check_distances(const PairKind kind, const char *name)
+  {
+    const int    n     = 400;
+    unsigned int pairs = 0;
+    bool         below = true, close = true;
+    double       worst = 0.;
+    for (unsigned int k = 0; k < 200; ++k)
+      {
+        PairPoints<dim> x;
+        for (unsigned int i = 0; i < n_points(kind); ++i)
+          x[i] = random_point<dim>();
+        const double exact = std::sqrt(squared_distance<dim>(kind, x));
+        const double brute = std::sqrt(brute_force<dim>(kind, x, n));
+        // The grid's spacing bounds how far its best point is from the
+        // closest point.
+        double diameter = 0.;
+        for (unsigned int i = 0; i < n_points(kind); ++i)
+          for (unsigned int j = 0; j < n_points(kind); ++j)
+            diameter = std::max(diameter, x[i].distance(x[j]));
+        below = below && exact <= brute + 1e-12;
+        close = close && brute - exact <= 2. * diameter / n;
+        worst = std::max(worst, (brute - exact) / (diameter / n));
+        ++pairs;
+      }
+    std::cout << "  " << name << ": " << pairs
+              << " random pairs, exact <= every sample: " << yes(below)
+              << ", within the grid's resolution: " << yes(close) << std::endl;
+  }
+
+  /// A named pair with its known distance.
+  template <int dim>
+  void
+  known(const char            *name,
+        const PairKind         kind,
+        const PairPoints<dim> &x,
+        const double           distance,
+        const Type             type)
+  {
+    const Closest c = closest<dim>(kind, x);
+    const double  d = std::sqrt(squared_distance<dim>(c, x));
+    std::cout << "  " << name << ": distance " << d << " (exact " << distance
+              << "): " << yes(std::abs(d - distance) < 1e-14) << ", type "
+              << type_name(c.type) << ": " << yes(c.type == type) << std::endl;
+  }
+
+  /// Gradient and Hessian of pair_energy() against central differences
+  /// at @p x; returns the relative errors.
+  template <int dim>
+  std::pair<double, double>
+  derivative_errors(const PairKind         kind,
+                    const PairPoints<dim> &x,
+                    const double           d_hat,
+                    const double           epsilon_x,
+                    Type                  &type)
+  {
+    const unsigned int n = n_points(kind) * dim;
+    const Closest      c = closest<dim>(kind, x);
+    type                 = c.type;
+    PairEnergy e;
+    pair_energy<dim>(kind, c, x, 3.7, d_hat, epsilon_x, 2, e);
+    const double h    = 1e-6 * d_hat;
+    double grad_error = 0., hess_error = 0., grad_scale = 0., hess_scale = 0.;
+    for (unsigned int i = 0; i < n; ++i)
+      {
+        PairPoints<dim> xp = x, xm = x;
+        xp[i / dim][i % dim] += h;
+        xm[i / dim][i % dim] -= h;
+        // The features of the perturbed points (the energy is C1, its
+        // Hessian is not continuous across a switch, which random points
+        // do not sit on).
+        PairEnergy ep, em;
+        pair_energy<dim>(
+          kind, closest<dim>(kind, xp), xp, 3.7, d_hat, epsilon_x, 1, ep);
+        pair_energy<dim>(
+          kind, closest<dim>(kind, xm), xm, 3.7, d_hat, epsilon_x, 1, em);
+        grad_error =
+          std::max(grad_error,
+                   std::abs((ep.value - em.value) / (2 * h) - e.gradient[i]));
+        grad_scale = std::max(grad_scale, std::abs(e.gradient[i]));
+        for (unsigned int j = 0; j < n; ++j)
+          {
+            hess_error =
+              std::max(hess_error,
+                       std::abs((ep.gradient[j] - em.gradient[j]) / (2 * h) -
+                                e.hessian(i, j)));
+            hess_scale = std::max(hess_scale, std::abs(e.hessian(i, j)));
+          }
+      }
+    return {grad_error / grad_scale, hess_error / hess_scale};
+  }
+
+  template <int dim>
+  void
+  check_derivatives(const PairKind kind, const char *name)
+  {
+    std::map<Type, unsigned int> met;
+    double                       worst_grad = 0., worst_hess = 0.;
+    unsigned int                 checked = 0;
+    while (checked < 300)
+      {
+        PairPoints<dim> x;
+        for (unsigned int i = 0; i < n_points(kind); ++i)
+          x[i] = random_point<dim>();
+        const double d = std::sqrt(squared_distance<dim>(kind, x));
+        if (d < 1e-2)
+          continue;
+        Type       type;
+        const auto errors = derivative_errors<dim>(kind, x, 1.5 * d, 0., type);
+        ++met[type];
+        worst_grad = std::max(worst_grad, errors.first);
+        worst_hess = std::max(worst_hess, errors.second);
+        ++checked;
+      }
+    std::cout << "  " << name << ": " << checked
+              << " pairs, gradient error < 1e-7: " << yes(worst_grad < 1e-7)
+              << ", Hessian error < 1e-5: " << yes(worst_hess < 1e-5)
+              << ", types met:";
+    for (const auto &[type, count] : met)
+      std::cout << " " << type_name(type);
+    std::cout << std::endl;
+  }
+} // namespace
+
+
+
+int
+main()
+{
+  std::cout << std::setprecision(6);
+  std::cout << "1. Distances" << std::endl;
+  check_distances<3>(PairKind::point_triangle, "point-triangle");
+  check_distances<3>(PairKind::edge_edge, "edge-edge");
+  check_distances<2>(PairKind::point_edge, "point-edge (2D)");
+  {
+    const Point<3> t0(0, 0, 0), t1(2, 0, 0), t2(0, 2, 0);
+    known<3>("point over the face",
+             PairKind::point_triangle,
+             {{Point<3>(0.5, 0.5, 0.3), t0, t1, t2}},
+             0.3,
+             Type::point_plane);
+    known<3>("point beyond the edge t1 t2",
+             PairKind::point_triangle,
+             {{Point<3>(1.5, 1.5, 0.), t0, t1, t2}},
+             std::sqrt(2.) * 0.5,
+             Type::point_line);
+    known<3>("point beyond the vertex t0",
+             PairKind::point_triangle,
+             {{Point<3>(-0.3, -0.4, 0.), t0, t1, t2}},
+             0.5,
+             Type::point_point);
+    known<3>("crossing edges",
+             PairKind::edge_edge,
+             {{Point<3>(-1, 0, 0),
+               Point<3>(1, 0, 0),
+               Point<3>(0, -1, 0.25),
+               Point<3>(0, 1, 0.25)}},
+             0.25,
+             Type::line_line);
+    known<3>("parallel edges side by side",
+             PairKind::edge_edge,
+             {{Point<3>(0, 0, 0),
+               Point<3>(1, 0, 0),
+               Point<3>(0.5, 0.2, 0),
+               Point<3>(1.5, 0.2, 0)}},
+             0.2,
+             Type::point_line);
+    known<3>("parallel edges in line",
+             PairKind::edge_edge,
+             {{Point<3>(0, 0, 0),
+               Point<3>(1, 0, 0),
+               Point<3>(1.5, 0, 0),
+               Point<3>(2.5, 0, 0)}},
+             0.5,
+             Type::point_point);
+    known<2>("point over a segment (2D)",
+             PairKind::point_edge,
+             {{Point<2>(0.5, 0.1), Point<2>(0, 0), Point<2>(1, 0)}},
+             0.1,
+             Type::point_line);
+  }
+
+  std::cout << "2. The barrier of a pair" << std::endl;
+  check_derivatives<3>(PairKind::point_triangle, "point-triangle");
+  check_derivatives<3>(PairKind::edge_edge, "edge-edge");
+  check_derivatives<2>(PairKind::point_edge, "point-edge (2D)");
+  {
+    // Nearly parallel edges within the mollifier's range.
+    double worst_grad = 0., worst_hess = 0.;
+    bool   inside = true;
+    for (unsigned int k = 0; k < 50; ++k)
+      {
+        const double  angle = 1e-2 * uniform(0.1, 1.);
+        PairPoints<3> x{
+          {Point<3>(0, 0, 0),
+           Point<3>(1, 0, 0),
+           Point<3>(0.2 + 0.1 * uniform(), 0.1, 0.05),
+           Point<3>(0.2 + std::cos(angle), 0.1 + std::sin(angle), 0.05)}};
+        const double       eps = mollifier_threshold(x);
+        const Tensor<1, 3> n   = cross_product_3d(x[1] - x[0], x[3] - x[2]);
+        inside                 = inside && n.norm_square() < eps;
+        Type       type;
+        const auto errors = derivative_errors<3>(
+          PairKind::edge_edge,
+          x,
+          1.5 * std::sqrt(squared_distance<3>(PairKind::edge_edge, x)),
+          eps,
+          type);
+        worst_grad = std::max(worst_grad, errors.first);
+        worst_hess = std::max(worst_hess, errors.second);
+      }
+    std::cout << "  nearly parallel edges (mollified): 50 pairs inside the "
+                 "mollifier's range: "
+              << yes(inside)
+              << ", gradient error < 1e-6: " << yes(worst_grad < 1e-6)
+              << ", Hessian error < 1e-4: " << yes(worst_hess < 1e-4)
+              << std::endl;
+  }
+  {
+    // C1 where the type switches: a point crossing from over the face to
+    // beyond the edge x = 0 (at height 0.1), and an edge turning parallel
+    // through the mollifier's threshold.
+    const Point<3> t0(0, 0, 0), t1(0, 2, 0), t2(2, 1, 0);
+    double         jump = 0., scale = 0.;
+    const double   d_hat = 0.3;
+    for (const double delta : {1e-3, 1e-5, 1e-7})
+      {
+        PairEnergy    a, b;
+        PairPoints<3> xa{{Point<3>(delta, 1., 0.1), t0, t1, t2}},
+          xb{{Point<3>(-delta, 1., 0.1), t0, t1, t2}};
+        const Closest ca = closest<3>(PairKind::point_triangle, xa),
+                      cb = closest<3>(PairKind::point_triangle, xb);
+        pair_energy<3>(PairKind::point_triangle, ca, xa, 1., d_hat, 0., 1, a);
+        pair_energy<3>(PairKind::point_triangle, cb, xb, 1., d_hat, 0., 1, b);
+        Vector<double> diff = a.gradient;
+        diff -= b.gradient;
+        jump  = diff.l2_norm();
+        scale = a.gradient.l2_norm();
+        std::cout << "  across the edge at " << delta << ": types "
+                  << type_name(ca.type) << " | " << type_name(cb.type)
+                  << ", gradient jump / gradient < 1e2 delta: "
+                  << yes(jump / scale < 1e2 * delta) << std::endl;
+      }
+    // Edges turning parallel: the angle through the mollifier's threshold
+    // and through the line-line / point-line switch.
+    PairPoints<3> X{{Point<3>(0, 0, 0),
+                     Point<3>(1, 0, 0),
+                     Point<3>(0.3, 0, 0.1),
+                     Point<3>(1.3, 0, 0.1)}};
+    const double  eps      = mollifier_threshold(X);
+    const double  critical = std::asin(std::sqrt(eps));
+    for (const double angle : {critical, 1e-9})
+      for (const double delta : {1e-4, 1e-6})
+        {
+          const auto at = [&](const double phi) {
+            PairPoints<3> x = X;
+            x[3]            = x[2] + Point<3>(std::cos(phi), std::sin(phi), 0.);
+            PairEnergy e;
+            pair_energy<3>(PairKind::edge_edge,
+                           closest<3>(PairKind::edge_edge, x),
+                           x,
+                           1.,
+                           0.2,
+                           eps,
+                           1,
+                           e);
+            return e;
+          };
+          const PairEnergy a  = at(angle * (1. + delta)),
+                           b  = at(angle * (1. - delta));
+          Vector<double> diff = a.gradient;
+          diff -= b.gradient;
+          std::cout << "  edges at angle "
+                    << (angle == critical ? "of the "
+                                            "mollifier's "
+                                            "threshold" :
+                                            "1e-9")
+                    << " (relative change " << delta << "): energy continuous: "
+                    << yes(std::abs(a.value - b.value) <=
+                           1e2 * delta * std::abs(a.value) + 1e-14)
+                    << ", gradient continuous: "
+                    << yes(diff.l2_norm() <=
+                           1e2 * delta * a.gradient.l2_norm() + 1e-12)
+                    << std::endl;
+        }
+    // The pressure of a point over a face.
+    const double kappa = 2.5e4, w = 0.01;
+    bool         closed_form = true;
+    for (const double d : {0.05, 0.01, 1e-4})
+      {
+        PairPoints<3> x{{Point<3>(0.5, 1., d), t0, t1, t2}};
+        PairEnergy    e;
+        pair_energy<3>(PairKind::point_triangle,
+                       closest<3>(PairKind::point_triangle, x),
+                       x,
+                       w * kappa,
+                       d_hat,
+                       0.,
+                       1,
+                       e);
+        const double y = d * d / (d_hat * d_hat);
+        const double b1 =
+          -2. * (y - 1.) * std::log(y) - (y - 1.) * (y - 1.) / y;
+        const double pressure = -e.gradient[2] / w;
+        closed_form =
+          closed_form &&
+          std::abs(pressure - kappa * (d / d_hat) * (-b1)) < 1e-12 * pressure;
+        std::cout << "  pressure at d = " << d << ": " << pressure
+                  << " Pa, kappa d_hat / d = " << kappa * d_hat / d << " Pa"
+                  << std::endl;
+      }
+    std::cout << "  pressure = kappa (d / d_hat) (-b'(y)): " << yes(closed_form)
+              << std::endl;
+  }
+
+  std::cout << "3. The PSD projection" << std::endl;
+  {
+    bool ok = true;
+    for (unsigned int k = 0; k < 20; ++k)
+      {
+        const unsigned int n = 12;
+        // A random orthogonal matrix (Gram-Schmidt) and eigenvalues.
+        FullMatrix<double> Q(n, n);
+        for (unsigned int j = 0; j < n; ++j)
+          {
+            Vector<double> v(n);
+            for (unsigned int i = 0; i < n; ++i)
+              v[i] = uniform();
+            for (unsigned int l = 0; l < j; ++l)
+              {
+                double dot = 0.;
+                for (unsigned int i = 0; i < n; ++i)
+                  dot += v[i] * Q(i, l);
+                for (unsigned int i = 0; i < n; ++i)
+                  v[i] -= dot * Q(i, l);
+              }
+            v /= v.l2_norm();
+            for (unsigned int i = 0; i < n; ++i)
+              Q(i, j) = v[i];
+          }
+        std::vector<double> lambda(n);
+        double              trace = 0., frobenius = 0.;
+        for (unsigned int i = 0; i < n; ++i)
+          {
+            lambda[i] = uniform(-5., 5.) * std::pow(10., uniform(-3., 3.));
+            trace += std::max(lambda[i], 0.);
+            frobenius += Utilities::fixed_power<2>(std::max(lambda[i], 0.));
+          }
+        FullMatrix<double> A(n, n);
+        for (unsigned int i = 0; i < n; ++i)
+          for (unsigned int j = 0; j < n; ++j)
+            for (unsigned int l = 0; l < n; ++l)
+              A(i, j) += Q(i, l) * lambda[l] * Q(j, l);
+        project_to_psd(A);
+        double t = 0., f = 0.;
+        for (unsigned int i = 0; i < n; ++i)
+          {
+            t += A(i, i);
+            for (unsigned int j = 0; j < n; ++j)
+              f += A(i, j) * A(i, j);
+          }
+        const double scale = std::sqrt(frobenius);
+        ok                 = ok && std::abs(t - trace) < 1e-10 * scale &&
+             std::abs(std::sqrt(f) - scale) < 1e-10 * scale;
+        // v^T A v >= 0 for random v.
+        for (unsigned int l = 0; l < 20; ++l)
+          {
+            Vector<double> v(n), Av(n);
+            for (unsigned int i = 0; i < n; ++i)
+              v[i] = uniform();
+            A.vmult(Av, v);
+            ok = ok && v * Av >= -1e-10 * scale;
+          }
+        // Projecting again changes nothing.
+        FullMatrix<double> B(A);
+        project_to_psd(B);
+        B.add(-1., A);
+        ok = ok && B.frobenius_norm() < 1e-10 * scale;
+      }
+    std::cout << "  20 random 12 x 12 matrices: clamped eigenvalues, PSD, "
+                 "idempotent: "
+              << yes(ok) << std::endl;
+  }
+
+  std::cout << "4. Additive CCD" << std::endl;
+  {
+    const double fraction = 0.1;
+    const auto   report =
+      [&](const char *name, const double s, const double s_contact) {
+        // The pair must stop before the contact and within a factor of its
+        // target distance.
+        std::cout << "  " << name << ": s = " << s << ", before the contact at "
+                  << s_contact << ": " << yes(s < s_contact)
+                  << ", within 15 % of the target: "
+                  << yes(s > 0.85 * (1. - fraction) * s_contact) << std::endl;
+      };
+    {
+      // Parallel edges closing at unit speed from 0.5 apart: contact at
+      // s = 0.5 / 1 (motion of length 1 over the step).
+      PairPoints<3> x{{Point<3>(0, 0, 0),
+                       Point<3>(1, 0, 0),
+                       Point<3>(0.2, 0, 0.5),
+                       Point<3>(1.2, 0, 0.5)}};
+      PairPoints<3> dx{
+        {Point<3>(), Point<3>(), Point<3>(0, 0, -1), Point<3>(0, 0, -1)}};
+      report("parallel edges closing",
+             additive_ccd<3>(PairKind::edge_edge, x, dx, fraction),
+             0.5);
+    }
+    {
+      // A point moving within the triangle's plane onto its edge x = 0
+      // from x = -0.4, speed 1: contact at s = 0.4.
+      PairPoints<3> x{{Point<3>(-0.4, 0.5, 0),
+                       Point<3>(0, 0, 0),
+                       Point<3>(0, 2, 0),
+                       Point<3>(2, 1, 0)}};
+      PairPoints<3> dx{{Point<3>(1, 0, 0), Point<3>(), Point<3>(), Point<3>()}};
+      report("coplanar point onto an edge",
+             additive_ccd<3>(PairKind::point_triangle, x, dx, fraction),
+             0.4);
+    }
+    {
+      // A point through the face from 0.3 above it at speed 0.6: contact
+      // at s = 0.5.
+      PairPoints<3> x{{Point<3>(0.5, 0.5, 0.3),
+                       Point<3>(0, 0, 0),
+                       Point<3>(2, 0, 0),
+                       Point<3>(0, 2, 0)}};
+      PairPoints<3> dx{
+        {Point<3>(0, 0, -0.6), Point<3>(), Point<3>(), Point<3>()}};
+      report("point through the face",
+             additive_ccd<3>(PairKind::point_triangle, x, dx, fraction),
+             0.5);
+    }
+    {
+      // A point grazing an edge: passing it at 0.05 from 0.5 away; the
+      // distance never falls below 0.1 of the start's, the whole step.
+      PairPoints<3> x{{Point<3>(0.5, -0.4, 0.05),
+                       Point<3>(0, 0, 0),
+                       Point<3>(1, 0, 0),
+                       Point<3>(0, 0, 0.)}};
+      PairPoints<3> dx{
+        {Point<3>(0, 0.8, 0), Point<3>(), Point<3>(), Point<3>()}};
+      // (an edge-edge pair: the point as a short edge)
+      PairPoints<3> xe{{x[0], x[0] + Point<3>(0, 0, 0.01), x[1], x[2]}};
+      PairPoints<3> de{{dx[0], dx[0], Point<3>(), Point<3>()}};
+      const double  s = additive_ccd<3>(PairKind::edge_edge, xe, de, fraction);
+      const double d0 = std::sqrt(squared_distance<3>(PairKind::edge_edge, xe));
+      std::cout << "  a short edge grazing an edge at 0.05 (start " << d0
+                << ", target " << fraction * d0 << "): s = " << s
+                << ", the whole step: " << yes(s == 1.) << std::endl;
+      // At 0.002 it is held before passing.
+      xe[0]           = Point<3>(0.5, -0.4, 0.002);
+      xe[1]           = Point<3>(0.5, -0.4, 0.012);
+      const double s2 = additive_ccd<3>(PairKind::edge_edge, xe, de, fraction);
+      std::cout << "  grazing at 0.002: s = " << s2
+                << ", held before the closest approach at 0.5: "
+                << yes(s2 < 0.5) << std::endl;
+    }
+    {
+      // 2D: a point falling onto a segment from 1 above, speed 2: contact
+      // at 0.5.
+      PairPoints<2> x{{Point<2>(0.3, 1.), Point<2>(0, 0), Point<2>(1, 0)}};
+      PairPoints<2> dx{{Point<2>(0, -2.), Point<2>(), Point<2>()}};
+      report("point onto a segment (2D)",
+             additive_ccd<2>(PairKind::point_edge, x, dx, fraction),
+             0.5);
+    }
+    // Random motions against sampling.
+    const auto random_motions =
+      [&](const auto kind, const auto tag, const char *name) {
+        constexpr int dim  = decltype(tag)::value;
+        bool          safe = true, target = true, not_late = true;
+        unsigned int  clipped = 0;
+        for (unsigned int k = 0; k < 200; ++k)
+          {
+            PairPoints<dim> x, dx;
+            for (unsigned int i = 0; i < n_points(kind); ++i)
+              {
+                x[i]  = random_point<dim>();
+                dx[i] = random_point<dim>(1.5);
+              }
+            const double d0 = std::sqrt(squared_distance<dim>(kind, x));
+            const double s  = additive_ccd<dim>(kind, x, dx, fraction);
+            if (s < 1.)
+              ++clipped;
+            const unsigned int n     = 4096;
+            double             first = 1.;
+            for (unsigned int j = 0; j <= n; ++j)
+              {
+                const double    t = double(j) / n;
+                PairPoints<dim> y;
+                for (unsigned int i = 0; i < n_points(kind); ++i)
+                  y[i] = x[i] + t * dx[i];
+                const double d = std::sqrt(squared_distance<dim>(kind, y));
+                if (t <= s)
+                  safe = safe && d > 0.;
+                if (d < fraction * d0 && first == 1.)
+                  first = t;
+              }
+            PairPoints<dim> y;
+            for (unsigned int i = 0; i < n_points(kind); ++i)
+              y[i] = x[i] + s * dx[i];
+            target = target && std::sqrt(squared_distance<dim>(kind, y)) >=
+                                 fraction * d0 * (1. - 1e-12);
+            not_late = not_late && s <= first + 1. / n;
+          }
+        std::cout << "  " << name << ": 200 random motions (" << clipped
+                  << " clipped), positive distance on [0, s]: " << yes(safe)
+                  << ", at least the fraction at s: " << yes(target)
+                  << ", no later than the sampled first approach: "
+                  << yes(not_late) << std::endl;
+      };
+    random_motions(PairKind::point_triangle,
+                   std::integral_constant<int, 3>(),
+                   "point-triangle");
+    random_motions(PairKind::edge_edge,
+                   std::integral_constant<int, 3>(),
+                   "edge-edge");
+    random_motions(PairKind::point_edge,
+                   std::integral_constant<int, 2>(),
+                   "point-edge (2D)");
+  }
+  return 0;
+}
