@@ -307,6 +307,19 @@ namespace InvertibleElasticity
 
 
 
+    template <int dim>
+    std::vector<std::vector<types::global_dof_index>>
+    Assembler<dim>::couplings(const AssemblyState &state,
+                              const bool           margin) const
+    {
+      std::vector<std::vector<types::global_dof_index>> groups;
+      for (const auto &term : terms)
+        term->couplings(state, margin, groups);
+      return groups;
+    }
+
+
+
     template class Assembler<2>;
     template class Assembler<3>;
   } // namespace Assembly

@@ -265,13 +265,18 @@ namespace InvertibleElasticity
 
     template <int dim>
     double
-    BarrierTerm<dim>::adapt_stiffness(const VectorType &u, const double t)
+    BarrierTerm<dim>::adapt_stiffness(const VectorType &u,
+                                      const double      t,
+                                      const double      other_energy,
+                                      const double      other_min_gap)
     {
       start_kappa = kappa;
       if (!adaptive)
         return 0.;
-      const Summary now   = summary(u, t);
-      double        added = 0.;
+      Summary now = summary(u, t);
+      now.energy += other_energy;
+      now.min_gap  = std::min(now.min_gap, other_min_gap);
+      double added = 0.;
       if (now.min_gap < gap_fraction * d_hat && now.min_gap < last_min_gap &&
           kappa < maximum_kappa)
         {

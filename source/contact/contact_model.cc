@@ -39,6 +39,11 @@ namespace InvertibleElasticity
           parameters,
           activation_distance(solid, parameters)))
     {
+      if (parameters.self_contact)
+        self_term =
+          std::make_shared<SelfContactTerm<dim>>(contact_surface,
+                                                 *barrier_term,
+                                                 parameters.step_fraction);
       if (parameters.friction())
         friction_term = std::make_shared<FrictionTerm<dim>>(contact_surface,
                                                             obstacle_set,
@@ -54,6 +59,8 @@ namespace InvertibleElasticity
     {
       std::vector<std::shared_ptr<const Assembly::AssemblyTerm<dim>>> result{
         barrier_term};
+      if (self_term)
+        result.push_back(self_term);
       if (friction_term)
         result.push_back(friction_term);
       return result;
@@ -67,10 +74,39 @@ namespace InvertibleElasticity
                                     const VectorType &d,
                                     const double      t)
     {
-      const double alpha = obstacle_set.feasible_step(u, d, t);
+      const double alpha = feasible_step(u, d, t);
       if (alpha < 1.)
         ++clipped_searches;
       return alpha;
+    }
+
+
+
+    template <int dim>
+    double
+    ContactModel<dim>::feasible_step(const VectorType &u,
+                                     const VectorType &d,
+                                     const double      t) const
+    {
+      double alpha = obstacle_set.feasible_step(u, d, t);
+      if (self_term)
+        alpha = std::min(alpha, self_term->feasible_step(u, d));
+      return alpha;
+    }
+
+
+
+    template <int dim>
+    double
+    ContactModel<dim>::adapt_stiffness(const VectorType &u, const double t)
+    {
+      if (!self_term)
+        return barrier_term->adapt_stiffness(u, t);
+      const auto self = self_term->summary(u);
+      return barrier_term->adapt_stiffness(u,
+                                           t,
+                                           self.energy,
+                                           self.min_distance);
     }
 
 
@@ -90,6 +126,8 @@ namespace InvertibleElasticity
     {
       barrier_term->check_scales();
       obstacle_set.check_scales();
+      if (self_term)
+        self_term->check_rest();
     }
 
 
@@ -116,6 +154,11 @@ namespace InvertibleElasticity
       result.clipped             = clipped_searches;
       result.friction_work       = step_friction;
       result.friction_iterations = lag_updates;
+      if (self_term)
+        {
+          result.self = self_term->summary(u);
+          result.energy += result.self.energy;
+        }
       return result;
     }
 
@@ -148,6 +191,14 @@ namespace InvertibleElasticity
       row.add("clipped_line_searches", summary.clipped);
       row.add("friction_work", summary.friction_work);
       row.add("friction_iterations", summary.friction_iterations);
+      if (self_term)
+        {
+          row.add("self_contact_energy", summary.self.energy);
+          row.add("min_self_distance",
+                  std::min(summary.self.min_distance,
+                           10. * barrier_term->activation_distance()));
+          row.add("active_self_pairs", summary.self.active);
+        }
       return row;
     }
 

@@ -30,6 +30,18 @@ namespace InvertibleElasticity
         "obstacle. 0: no contact. Needs an energy: Nonlinear solver/Method "
         "= newton, a Scheme other than ida, an Extension other than ife.");
       prm.declare_entry(
+        "Self contact",
+        "false",
+        Patterns::Bool(),
+        "true: the body's boundary (the faces of Boundary ids) may touch "
+        "itself and the mesh's other bodies but not cross them: IPC's "
+        "barrier between its primitives (point-triangle and edge-edge "
+        "pairs in 3D, point-segment pairs in 2D, those that share a vertex "
+        "left out) with the same kappa, d_hat and adaptive kappa as the "
+        "obstacles, and additive continuous collision detection in the "
+        "line search. Works with or without obstacles; needs what the "
+        "obstacles need. The rest shape must be clear of itself by d_hat.");
+      prm.declare_entry(
         "Barrier stiffness",
         "0",
         Patterns::Double(0),
@@ -225,6 +237,7 @@ namespace InvertibleElasticity
     {
       prm.enter_subsection("Contact");
       n_obstacles               = prm.get_integer("Number of obstacles");
+      self_contact              = prm.get_bool("Self contact");
       barrier_stiffness         = prm.get_double("Barrier stiffness");
       activation_distance       = prm.get_double("Activation distance");
       adaptive_stiffness        = prm.get_bool("Adaptive barrier stiffness");

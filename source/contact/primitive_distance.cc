@@ -326,6 +326,15 @@ namespace InvertibleElasticity
           result.hessian.reinit(n, n);
         if (!(squared_distance(c, x) < d_hat * d_hat))
           return;
+        if (derivatives == 0)
+          {
+            std::array<double, N> z{};
+            for (unsigned int k = 0; k < n; ++k)
+              z[k] = x[k / dim][k % dim];
+            result.value = energy_of<double, dim, N>(
+              kind, c, z, weight_stiffness, d_hat, epsilon_x);
+            return;
+          }
         using Inner = Sacado::Fad::SFad<double, N>;
         using Outer = Sacado::Fad::SFad<Inner, N>;
         std::array<Outer, N> z;

@@ -194,7 +194,9 @@ namespace InvertibleElasticity
         {
           // The barrier lives in the energy: only the energy Newton sees it
           // and only its line search keeps the points clear.
-          const std::string entry = "Contact/Number of obstacles: ";
+          const std::string entry = contact.n_obstacles > 0 ?
+                                      "Contact/Number of obstacles: " :
+                                      "Contact/Self contact: ";
           if (!minimization)
             throw InputError(entry +
                              "contact needs a Scheme whose steps minimize an "

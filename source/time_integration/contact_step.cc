@@ -35,7 +35,7 @@ namespace InvertibleElasticity
       // accepted states (once per state: a retried step finds its gap no
       // smaller); the jump of the barrier energy at u0 is work done on the
       // body.
-      account.add_work(contact.barrier().adapt_stiffness(state.u0, state.t0));
+      account.add_work(contact.adapt_stiffness(state.u0, state.t0));
       contact.start_step();
       sweeps = contact.obstacles().step_sweeps(state.u0, state.t0, state.t1);
       VectorType start(state.u0), carried;
@@ -53,10 +53,14 @@ namespace InvertibleElasticity
         friction->begin_step(state.u0, start, state.t0, state.t1);
       VectorType increment(state.u);
       increment -= start;
+      // With self-contact, the guess also stops before any pair of the
+      // surface meets (continuous collision detection along the way).
       const double alpha =
         sweep.infeasible.empty() ?
-          contact.obstacles().feasible_step(start, increment, state.t1) :
-          1.;
+          contact.feasible_step(start, increment, state.t1) :
+          (contact.self_contact() != nullptr ?
+             contact.self_contact()->feasible_step(start, increment) :
+             1.);
       if (alpha < 1.)
         {
           state.u = start;

@@ -61,6 +61,7 @@ namespace InvertibleElasticity
       Assembly::AssemblyOutput output;
       output.residual = &rhs;
       output.tangent  = &this->tangent.matrix;
+      this->tangent.prepare(state);
       if (!parts.assembler.assemble(request, state, output))
         {
           solution = target;

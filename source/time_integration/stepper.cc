@@ -12,7 +12,10 @@
 #include <invertible_elasticity/time_integration/stepper.h>
 
 #include <deal.II/base/mpi.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/lac/trilinos_sparsity_pattern.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <limits>
@@ -135,6 +138,7 @@ namespace InvertibleElasticity
                               const bool   projected,
                               const bool   exact)
     {
+      prepare(state);
       {
         TimerOutput::Scope        scope(parts.timer, "assembly: tangent");
         Assembly::AssemblyRequest request;
@@ -160,6 +164,88 @@ namespace InvertibleElasticity
       }
       TimerOutput::Scope scope(parts.timer, "linear solver setup");
       initialize_solver(*state.displacement);
+    }
+
+
+
+    template <int dim>
+    void
+    TangentSystem<dim>::prepare(const Assembly::AssemblyState &state)
+    {
+      const auto needed = parts.assembler.couplings(state, false);
+      // Whether every (owned row, column) of the needed groups is in the
+      // matrix's graph.
+      const auto &disc    = parts.solid.discretization();
+      const auto &graph   = matrix.trilinos_sparsity_pattern();
+      bool        present = true;
+      for (const auto &group : needed)
+        {
+          for (const auto row : group)
+            {
+              if (!disc.locally_owned_dofs.is_element(row) ||
+                  disc.zero_constraints.is_constrained(row))
+                continue;
+              const int local_row = graph.LRID(static_cast<int>(row));
+              int       n         = 0;
+              int      *columns   = nullptr;
+              if (local_row < 0 ||
+                  graph.ExtractMyRowView(local_row, n, columns) != 0)
+                {
+                  present = false;
+                  break;
+                }
+              for (const auto column : group)
+                {
+                  if (disc.zero_constraints.is_constrained(column))
+                    continue;
+                  const int local_column = graph.LCID(static_cast<int>(column));
+                  if (local_column < 0 ||
+                      std::find(columns, columns + n, local_column) ==
+                        columns + n)
+                    {
+                      present = false;
+                      break;
+                    }
+                }
+              if (!present)
+                break;
+            }
+          if (!present)
+            break;
+        }
+      if (Utilities::MPI::min(present ? 1 : 0, parts.solid.communicator) == 1)
+        return;
+      TimerOutput::Scope scope(parts.timer, "tangent pattern");
+      const auto         wider = parts.assembler.couplings(state, true);
+      TrilinosWrappers::SparsityPattern pattern(disc.locally_owned_dofs,
+                                                disc.locally_owned_dofs,
+                                                disc.locally_relevant_dofs,
+                                                parts.solid.communicator);
+      DoFTools::make_sparsity_pattern(disc.dof_handler,
+                                      pattern,
+                                      disc.zero_constraints,
+                                      false,
+                                      Utilities::MPI::this_mpi_process(
+                                        parts.solid.communicator));
+      std::vector<types::global_dof_index> columns;
+      for (const auto *groups : {&needed, &wider})
+        for (const auto &group : *groups)
+          {
+            columns.clear();
+            for (const auto column : group)
+              if (!disc.zero_constraints.is_constrained(column))
+                columns.push_back(column);
+            std::sort(columns.begin(), columns.end());
+            for (const auto row : group)
+              if (disc.locally_owned_dofs.is_element(row) &&
+                  !disc.zero_constraints.is_constrained(row))
+                pattern.add_entries(row, columns.begin(), columns.end(), true);
+          }
+      pattern.compress();
+      parts.tangent_solver.release();
+      matrix.reinit(pattern);
+      positions = parts.assembler.matrix_positions(matrix);
+      ++n_pattern_rebuilds;
     }
 
 
@@ -471,8 +557,13 @@ namespace InvertibleElasticity
     bool
     IncrementalProblem<dim>::set_exact_tangent(const bool exact_)
     {
-      exact = exact_ && parts.solid.materials().blocks_projection();
-      return parts.solid.materials().blocks_projection();
+      // The blocks projection of the materials and self-contact's
+      // projected pair Hessians have an exact tangent to finish with.
+      const bool available =
+        parts.solid.materials().blocks_projection() ||
+        (parts.contact != nullptr && parts.contact->self_contact() != nullptr);
+      exact = exact_ && available;
+      return available;
     }
 
 

@@ -165,6 +165,22 @@ namespace InvertibleElasticity
         (void)local_energy;
         return true;
       }
+
+      /// The DoFs this term's tangent couples at @p state beyond the mesh's
+      /// sparsity pattern, in groups (all DoFs of a group coupled with each
+      /// other), of the rows this rank adds; with @p margin, also those it
+      /// may couple soon (the pattern is widened by them where the needed
+      /// ones are missing). None by default. Collective where a term's
+      /// add_global() is.
+      virtual void
+      couplings(const AssemblyState                               &state,
+                const bool                                         margin,
+                std::vector<std::vector<types::global_dof_index>> &groups) const
+      {
+        (void)state;
+        (void)margin;
+        (void)groups;
+      }
     };
 
     /**
@@ -186,7 +202,8 @@ namespace InvertibleElasticity
       cell_cache() const;
 
       /// The positions of the cell matrices in @p matrix (a tangent made
-      /// from the solid's sparsity), for AssemblyOutput::tangent_positions.
+      /// from the solid's sparsity, or one widened by couplings()), for
+      /// AssemblyOutput::tangent_positions.
       std::unique_ptr<MatrixPositions>
       matrix_positions(const TrilinosWrappers::SparseMatrix &matrix) const;
 
@@ -204,6 +221,10 @@ namespace InvertibleElasticity
       assemble(const AssemblyRequest &request,
                const AssemblyState   &state,
                AssemblyOutput        &output) const;
+
+      /// Every term's AssemblyTerm::couplings() at @p state. Collective.
+      std::vector<std::vector<types::global_dof_index>>
+      couplings(const AssemblyState &state, const bool margin) const;
 
     private:
       const Solid::ElasticSolid<dim>                       &solid;

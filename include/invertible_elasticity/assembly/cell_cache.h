@@ -319,7 +319,8 @@ namespace InvertibleElasticity
      * made from while its sparsity stays: matches() compares the Epetra
      * matrix's address, its number of entries and a checksum of its rows'
      * lengths (a reinit to another pattern that keeps all three is the one
-     * case it would miss; the program never changes a tangent's pattern).
+     * case it would miss: TangentSystem, which widens a tangent's pattern
+     * for self-contact, makes its positions again when it does).
      */
     class MatrixPositions
     {

@@ -125,10 +125,17 @@ namespace InvertibleElasticity
        * minimizes one energy; a step retried from the same state finds no
        * smaller gap). Returns the barrier energy the doubling added at
        * @p u (J; 0 without one), work done on the body for the energy
-       * balance. Nothing without the option. Collective.
+       * balance. Nothing without the option. With self-contact, its
+       * barrier energy at @p u @p other_energy and its smallest distance
+       * @p other_min_gap count as the obstacles' do (one kappa for both).
+       * Collective.
        */
       double
-      adapt_stiffness(const VectorType &u, const double t);
+      adapt_stiffness(
+        const VectorType &u,
+        const double      t,
+        const double      other_energy = 0.,
+        const double other_min_gap = std::numeric_limits<double>::infinity());
 
       /// The smallest gap of the state of the last adapt_stiffness() (-1:
       /// none yet), for checkpoints.

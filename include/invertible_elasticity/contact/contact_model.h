@@ -7,6 +7,7 @@
 #include <invertible_elasticity/contact/contact_surface.h>
 #include <invertible_elasticity/contact/friction_term.h>
 #include <invertible_elasticity/contact/obstacle_set.h>
+#include <invertible_elasticity/contact/self_contact_term.h>
 
 #include <limits>
 #include <memory>
@@ -35,9 +36,10 @@ namespace InvertibleElasticity
      * step of a line search (maximum_step(), counted when it clips) and
      * the residual's noise floor; the contact step hook
      * (TimeIntegration::ContactStep) drives the parts around each step.
-     * A second kind of collider (the body's own surface, self-contact)
-     * is one more part beside the ObstacleSet and the BarrierTerm, on the
-     * same ContactSurface.
+     * With `Self contact`, the body's own surface is a second collider
+     * (SelfContactTerm, with its CollisionSurface made from the same
+     * ContactSurface): one more assembly term with the barrier's kappa and
+     * d_hat, its CCD in the feasible step, its numbers in the report.
      */
     template <int dim>
     class ContactModel
@@ -79,10 +81,34 @@ namespace InvertibleElasticity
       }
 
       /// The line search's largest step along @p d from @p u at @p t
-      /// (ObstacleSet::feasible_step()); a step below 1 counts as a
-      /// clipped line search of the current step. Collective.
+      /// (feasible_step()); a step below 1 counts as a clipped line search
+      /// of the current step. Collective.
       double
       maximum_step(const VectorType &u, const VectorType &d, const double t);
+
+      /// The largest step along @p d from @p u at @p t, at most 1, that
+      /// keeps every point clear of the obstacles
+      /// (ObstacleSet::feasible_step()) and, with self-contact, every pair
+      /// of the surface apart (SelfContactTerm::feasible_step()).
+      /// Collective.
+      double
+      feasible_step(const VectorType &u,
+                    const VectorType &d,
+                    const double      t) const;
+
+      /// The self-contact term, or null without `Self contact`.
+      const SelfContactTerm<dim> *
+      self_contact() const
+      {
+        return self_term.get();
+      }
+
+      /// `Adaptive barrier stiffness` at the start of a step from the
+      /// accepted state (@p u, @p t), over the obstacles' gaps and the
+      /// self-contact distances (BarrierTerm::adapt_stiffness()); the
+      /// barrier energy the doubling adds. Collective.
+      double
+      adapt_stiffness(const VectorType &u, const double t);
 
       /// The barrier's part of the residual's round-off
       /// (BarrierTerm::residual_noise()). Collective.
@@ -121,6 +147,9 @@ namespace InvertibleElasticity
         unsigned int clipped             = 0;
         double       friction_work       = 0.;
         unsigned int friction_iterations = 0;
+        /// With self-contact: its barrier's numbers (energy also in
+        /// `energy`).
+        typename SelfContactTerm<dim>::Summary self;
       };
 
       /// Collective.
@@ -136,8 +165,11 @@ namespace InvertibleElasticity
       /// contact_energy (J), min_gap (m), active_contacts, the force of
       /// each obstacle on the body (contact_force_K_x, _y, _z; N),
       /// barrier_stiffness (Pa), clipped_line_searches, friction_work (J)
-      /// and friction_iterations of the last step. A new contact column is
-      /// a line here.
+      /// and friction_iterations of the last step; with self-contact
+      /// self_contact_energy (J, included in contact_energy),
+      /// min_self_distance (m; the smallest distance of the pairs within
+      /// 10 d_hat of each other, 10 d_hat where none is) and
+      /// active_self_pairs. A new contact column is a line here.
       Columns
       columns(const Summary &summary) const;
 
@@ -179,14 +211,15 @@ namespace InvertibleElasticity
       }
 
     private:
-      const Solid::ElasticSolid<dim>    &solid;
-      ContactSurface<dim>                contact_surface;
-      ObstacleSet<dim>                   obstacle_set;
-      std::shared_ptr<BarrierTerm<dim>>  barrier_term;
-      std::shared_ptr<FrictionTerm<dim>> friction_term;
-      unsigned int                       clipped_searches = 0;
-      double                             step_friction    = 0.;
-      unsigned int                       lag_updates      = 0;
+      const Solid::ElasticSolid<dim>       &solid;
+      ContactSurface<dim>                   contact_surface;
+      ObstacleSet<dim>                      obstacle_set;
+      std::shared_ptr<BarrierTerm<dim>>     barrier_term;
+      std::shared_ptr<FrictionTerm<dim>>    friction_term;
+      std::shared_ptr<SelfContactTerm<dim>> self_term;
+      unsigned int                          clipped_searches = 0;
+      double                                step_friction    = 0.;
+      unsigned int                          lag_updates      = 0;
     };
   } // namespace Contact
 } // namespace InvertibleElasticity

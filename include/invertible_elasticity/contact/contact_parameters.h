@@ -50,6 +50,9 @@ namespace InvertibleElasticity
       static constexpr unsigned int max_obstacles = 8;
 
       unsigned int n_obstacles = 0;
+      /// Contact of the body's surface with itself and the mesh's other
+      /// bodies (SelfContactTerm).
+      bool self_contact = false;
       /// kappa in Pa; 0: the largest Young's modulus of the body.
       double barrier_stiffness = 0.;
       /// IPC's adaptive kappa (once per step): doubled after a step whose
@@ -87,7 +90,7 @@ namespace InvertibleElasticity
       bool
       enabled() const
       {
-        return n_obstacles > 0;
+        return n_obstacles > 0 || self_contact;
       }
 
       /// Whether an obstacle has a friction coefficient above 0.

@@ -107,6 +107,21 @@ namespace InvertibleElasticity
       void
       initialize_solver(const VectorType &u);
 
+      /**
+       * Make sure the matrix's sparsity pattern has every coupling the
+       * assembler's terms add at @p state (Assembler::couplings(): the
+       * pairs of self-contact couple DoFs the mesh does not): where one is
+       * missing on any rank, the pattern is made again from the mesh's and
+       * the couplings with margin, the solver's hold on the old matrix is
+       * released and the cell matrices' positions are made again. Called
+       * before every assembly of the tangent. Collective.
+       */
+      void
+      prepare(const Assembly::AssemblyState &state);
+
+      /// How often prepare() widened the pattern.
+      unsigned int n_pattern_rebuilds = 0;
+
       TrilinosWrappers::SparseMatrix matrix;
 
     private:

@@ -1,0 +1,144 @@
+#ifndef invertible_elasticity_contact_collision_surface_h
+#define invertible_elasticity_contact_collision_surface_h
+
+#include <invertible_elasticity/base/vector_types.h>
+#include <invertible_elasticity/contact/contact_surface.h>
+#include <invertible_elasticity/contact/primitive_distance.h>
+
+#include <deal.II/base/point.h>
+#include <deal.II/base/types.h>
+
+#include <array>
+#include <vector>
+
+namespace InvertibleElasticity
+{
+  namespace Contact
+  {
+    /**
+     * The body's surface as a collider of its own (self- and body-body
+     * contact): the vertices, edges and faces of the ContactSurface's
+     * facets (triangles in 3D, a quadrilateral face as two, a Q2 face as
+     * the triangles of its nodes; segments in 2D), on every rank the whole
+     * surface of all bodies of the mesh.
+     *
+     * Distributed rule: every rank holds the whole collision surface (its
+     * reference state, gathered once at construction, O(surface)), and
+     * the vertices' positions at a state are gathered again for each
+     * evaluation (positions(): each rank reads its own vertices' DoFs, a
+     * sum over the ranks fills in the rest). A rank finds the pairs that
+     * have a vertex it owns (candidates() with only_local) and adds, of
+     * each pair, the residual entries and tangent rows of its own
+     * vertices' DoFs; the pair's energy is counted by the owner of its
+     * first vertex. So every entry of a pair whose primitives lie on
+     * several ranks is added exactly once, by the owner of its row.
+     *
+     * The weights make the contact pressure independent of the mesh size
+     * (a pair's barrier is an area times an energy per area): a vertex's
+     * weight is a third of its incident triangles' area (2D: half of its
+     * segments' length), an edge's a third of its (two) triangles' area.
+     * A point-triangle (point-edge) pair has half its point's weight,
+     * since the other side's points see this side's faces too, and an
+     * edge-edge pair a quarter of its edges' weights.
+     */
+    template <int dim>
+    class CollisionSurface
+    {
+    public:
+      struct Vertex
+      {
+        std::array<types::global_dof_index, dim> dofs;
+        Point<dim>                               X;
+        double                                   weight = 0.;
+        /// The rank that owns the vertex's DoFs.
+        unsigned int owner = 0;
+      };
+
+      /// A candidate pair: its kind, its points' vertex indices in the
+      /// pair's order (PrimitiveDistance), its weight (m^(dim-1)) and, for
+      /// an edge-edge pair, the mollifier's threshold.
+      struct Pair
+      {
+        PrimitiveDistance::PairKind kind;
+        std::array<unsigned int, 4> v;
+        double                      weight    = 0.;
+        double                      epsilon_x = 0.;
+      };
+
+      /// Collective.
+      explicit CollisionSurface(const ContactSurface<dim> &surface);
+
+      const std::vector<Vertex> &
+      vertices() const
+      {
+        return vertex_list;
+      }
+
+      /// Triangles (3D) or segments (2D) as vertex indices.
+      const std::vector<std::array<unsigned int, dim>> &
+      faces() const
+      {
+        return face_list;
+      }
+
+      /// The edges of the triangles (3D; empty in 2D).
+      const std::vector<std::array<unsigned int, 2>> &
+      edges() const
+      {
+        return edge_list;
+      }
+
+      /// The positions of all vertices at @p u (@p with_reference: X + u;
+      /// else the values of @p u alone, a direction). Collective.
+      std::vector<Point<dim>>
+      positions(const VectorType &u, const bool with_reference = true) const;
+
+      /**
+       * The pairs whose primitives' boxes at the positions @p x, inflated
+       * by @p radius, overlap; with @p motion, of the boxes swept from x
+       * to x + motion. Pairs that share a vertex are left out; with
+       * @p only_local, those with no vertex this rank owns too. Through a
+       * bounding-volume hierarchy (deal.II's boost R-tree) of the faces
+       * (and edges), queried with each vertex's (edge's) box: no loop
+       * over all pairs of primitives.
+       */
+      std::vector<Pair>
+      candidates(const std::vector<Point<dim>> &x,
+                 const std::vector<Point<dim>> *motion,
+                 const double                   radius,
+                 const bool                     only_local) const;
+
+      /// The points of @p pair at @p x.
+      PrimitiveDistance::PairPoints<dim>
+      points(const Pair &pair, const std::vector<Point<dim>> &x) const;
+
+      /// Whether this rank owns vertex @p v.
+      bool
+      owns(const unsigned int v) const
+      {
+        return vertex_list[v].owner == rank;
+      }
+
+      /// The whole surface's area (length in 2D).
+      double
+      area() const
+      {
+        return total_area;
+      }
+
+      const Solid::ElasticSolid<dim> &solid;
+
+    private:
+      std::vector<Vertex>                        vertex_list;
+      std::vector<std::array<unsigned int, dim>> face_list;
+      std::vector<std::array<unsigned int, 2>>   edge_list;
+      std::vector<double>                        edge_weight;
+      /// Vertex indices of the vertices this rank owns.
+      std::vector<unsigned int> own;
+      unsigned int              rank       = 0;
+      double                    total_area = 0.;
+    };
+  } // namespace Contact
+} // namespace InvertibleElasticity
+
+#endif

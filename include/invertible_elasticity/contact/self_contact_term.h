@@ -1,0 +1,106 @@
+#ifndef invertible_elasticity_contact_self_contact_term_h
+#define invertible_elasticity_contact_self_contact_term_h
+
+#include <invertible_elasticity/assembly/assembler.h>
+#include <invertible_elasticity/contact/barrier_term.h>
+#include <invertible_elasticity/contact/collision_surface.h>
+
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace InvertibleElasticity
+{
+  namespace Contact
+  {
+    /**
+     * Self- and body-body contact as a term of the one assembler: the
+     * barrier of Incremental Potential Contact (Li et al. 2020) between
+     * the primitives of the CollisionSurface, \f$B(u) = \sum_{pairs}
+     * \frac12 w \kappa \hat d\, b(d^2/\hat d^2)\, m\f$ over the point-face
+     * pairs (point-triangle in 3D, point-segment in 2D) and, in 3D, the
+     * edge-edge pairs (with the mollifier m of nearly parallel edges) that
+     * share no vertex (PrimitiveDistance). kappa, its adaptive doubling
+     * and d_hat are the obstacles' (BarrierTerm: one barrier stiffness for
+     * all contact).
+     *
+     * The residual and the tangent are the pairs' exact gradients and
+     * Hessians, each pair's Hessian projected to positive semidefinite
+     * (IPC), added on the rows of the DoFs this rank owns
+     * (CollisionSurface: the distributed rule) and never at constrained
+     * rows or columns. A pair couples DoFs the mesh does not: couplings()
+     * names them, and the tangent's sparsity pattern is widened where they
+     * are missing (TimeIntegration::TangentSystem).
+     *
+     * The term is undefined where a pair touches (d = 0). The line search
+     * never goes past a contact: feasible_step() is additive CCD of every
+     * pair whose swept boxes meet, so that no pair's distance falls below
+     * 1 - `Feasible step fraction` of its start.
+     */
+    template <int dim>
+    class SelfContactTerm : public Assembly::AssemblyTerm<dim>
+    {
+    public:
+      /// Collective.
+      SelfContactTerm(const ContactSurface<dim> &surface,
+                      const BarrierTerm<dim>    &barrier,
+                      const double               step_fraction);
+
+      std::string
+      name() const override;
+
+      bool
+      add_global(const Assembly::AssemblyRequest &,
+                 const Assembly::AssemblyState &,
+                 double &,
+                 Assembly::AssemblyOutput &) const override;
+
+      /// The DoFs of each pair closer than d_hat (@p margin: 2 d_hat) at
+      /// @p state, one group per pair, where the pair has a vertex this
+      /// rank owns. Collective.
+      void
+      couplings(const Assembly::AssemblyState                     &state,
+                const bool                                         margin,
+                std::vector<std::vector<types::global_dof_index>> &groups)
+        const override;
+
+      /// The largest step along @p d from @p u (at most 1) for which no
+      /// pair's distance falls below 1 - step fraction of its distance at
+      /// @p u. Collective.
+      double
+      feasible_step(const VectorType &u, const VectorType &d) const;
+
+      /// The self-contact barrier at a state.
+      struct Summary
+      {
+        double       energy       = 0.;
+        double       min_distance = std::numeric_limits<double>::infinity();
+        unsigned int active       = 0;
+      };
+
+      /// Collective.
+      Summary
+      summary(const VectorType &u) const;
+
+      /// Throws InputError naming Contact/Activation distance where two
+      /// primitives that share no vertex are closer than d_hat at rest
+      /// (the rest shape would touch itself). Collective.
+      void
+      check_rest() const;
+
+      const CollisionSurface<dim> &
+      collision_surface() const
+      {
+        return surface;
+      }
+
+    private:
+      CollisionSurface<dim>           surface;
+      const BarrierTerm<dim>         &barrier;
+      const Solid::ElasticSolid<dim> &solid;
+      const double                    fraction;
+    };
+  } // namespace Contact
+} // namespace InvertibleElasticity
+
+#endif

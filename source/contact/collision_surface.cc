@@ -1,0 +1,283 @@
+// The body's surface as a collider of its own: vertices, edges and faces of
+// all ranks, their weights, positions and the broad phase.
+
+#include <invertible_elasticity/contact/collision_surface.h>
+#include <invertible_elasticity/solid/elastic_solid.h>
+
+#include <deal.II/base/bounding_box.h>
+#include <deal.II/base/mpi.h>
+#include <deal.II/numerics/rtree.h>
+
+#include <algorithm>
+#include <map>
+
+namespace InvertibleElasticity
+{
+  namespace Contact
+  {
+    namespace
+    {
+      template <int dim>
+      BoundingBox<dim>
+      box_of(const std::vector<Point<dim>> &x,
+             const std::vector<Point<dim>> *motion,
+             const unsigned int            *v,
+             const unsigned int             n,
+             const double                   radius)
+      {
+        Point<dim> lower = x[v[0]], upper = x[v[0]];
+        for (unsigned int k = 0; k < n; ++k)
+          for (unsigned int c = 0; c < dim; ++c)
+            {
+              lower[c] = std::min(lower[c], x[v[k]][c]);
+              upper[c] = std::max(upper[c], x[v[k]][c]);
+              if (motion != nullptr)
+                {
+                  const double end = x[v[k]][c] + (*motion)[v[k]][c];
+                  lower[c]         = std::min(lower[c], end);
+                  upper[c]         = std::max(upper[c], end);
+                }
+            }
+        for (unsigned int c = 0; c < dim; ++c)
+          {
+            lower[c] -= radius;
+            upper[c] += radius;
+          }
+        return BoundingBox<dim>(std::make_pair(lower, upper));
+      }
+    } // namespace
+
+
+
+    template <int dim>
+    CollisionSurface<dim>::CollisionSurface(const ContactSurface<dim> &surface)
+      : solid(surface.solid)
+      , rank(Utilities::MPI::this_mpi_process(surface.solid.communicator))
+    {
+      const MPI_Comm comm = solid.communicator;
+      // This rank's facets (of its owned cells: each boundary facet is on
+      // exactly one rank), gathered on every rank.
+      std::vector<types::global_dof_index> dofs;
+      std::vector<double>                  coordinates;
+      for (const auto &facet : surface.facets())
+        for (unsigned int v = 0; v < dim; ++v)
+          for (unsigned int c = 0; c < dim; ++c)
+            {
+              dofs.push_back(facet.dofs[v][c]);
+              coordinates.push_back(facet.X[v][c]);
+            }
+      const auto all_dofs = Utilities::MPI::all_gather(comm, dofs);
+      const auto all_coordinates =
+        Utilities::MPI::all_gather(comm, coordinates);
+      // The vertices by the DoF of their component 0, in its order.
+      std::map<types::global_dof_index, unsigned int> index;
+      for (unsigned int r = 0; r < all_dofs.size(); ++r)
+        for (std::size_t k = 0; k < all_dofs[r].size(); k += dim)
+          index.emplace(all_dofs[r][k], 0);
+      vertex_list.resize(index.size());
+      {
+        unsigned int i = 0;
+        for (auto &[dof, idx] : index)
+          idx = i++;
+      }
+      for (unsigned int r = 0; r < all_dofs.size(); ++r)
+        for (std::size_t k = 0; k < all_dofs[r].size(); k += dim * dim)
+          {
+            std::array<unsigned int, dim> face;
+            for (unsigned int v = 0; v < dim; ++v)
+              {
+                const std::size_t  at     = k + v * dim;
+                const unsigned int i      = index.at(all_dofs[r][at]);
+                Vertex            &vertex = vertex_list[i];
+                for (unsigned int c = 0; c < dim; ++c)
+                  {
+                    vertex.dofs[c] = all_dofs[r][at + c];
+                    vertex.X[c]    = all_coordinates[r][at + c];
+                  }
+                face[v] = i;
+              }
+            face_list.push_back(face);
+          }
+      // Owners, and the weights from the faces' reference areas.
+      std::vector<unsigned int> owners(vertex_list.size(), 0);
+      for (unsigned int i = 0; i < vertex_list.size(); ++i)
+        if (solid.discretization().locally_owned_dofs.is_element(
+              vertex_list[i].dofs[0]))
+          owners[i] = rank;
+      MPI_Allreduce(MPI_IN_PLACE,
+                    owners.data(),
+                    owners.size(),
+                    MPI_UNSIGNED,
+                    MPI_MAX,
+                    comm);
+      std::map<std::array<unsigned int, 2>, double> edges;
+      for (const auto &face : face_list)
+        {
+          double area = 0.;
+          if constexpr (dim == 2)
+            area = vertex_list[face[0]].X.distance(vertex_list[face[1]].X);
+          else
+            area =
+              0.5 *
+              cross_product_3d(vertex_list[face[1]].X - vertex_list[face[0]].X,
+                               vertex_list[face[2]].X - vertex_list[face[0]].X)
+                .norm();
+          total_area += area;
+          for (unsigned int v = 0; v < dim; ++v)
+            vertex_list[face[v]].weight += area / dim;
+          if constexpr (dim == 3)
+            for (unsigned int v = 0; v < 3; ++v)
+              {
+                const unsigned int a = face[v], b = face[(v + 1) % 3];
+                edges[{{std::min(a, b), std::max(a, b)}}] += area / 3.;
+              }
+        }
+      for (const auto &[edge, weight] : edges)
+        {
+          edge_list.push_back(edge);
+          edge_weight.push_back(weight);
+        }
+      for (unsigned int i = 0; i < vertex_list.size(); ++i)
+        {
+          vertex_list[i].owner = owners[i];
+          if (owners[i] == rank)
+            own.push_back(i);
+        }
+    }
+
+
+
+    template <int dim>
+    std::vector<Point<dim>>
+    CollisionSurface<dim>::positions(const VectorType &u,
+                                     const bool        with_reference) const
+    {
+      std::vector<double> values(vertex_list.size() * dim, 0.);
+      for (const unsigned int i : own)
+        for (unsigned int c = 0; c < dim; ++c)
+          values[i * dim + c] = u[vertex_list[i].dofs[c]];
+      MPI_Allreduce(MPI_IN_PLACE,
+                    values.data(),
+                    values.size(),
+                    MPI_DOUBLE,
+                    MPI_SUM,
+                    solid.communicator);
+      std::vector<Point<dim>> x(vertex_list.size());
+      for (unsigned int i = 0; i < vertex_list.size(); ++i)
+        for (unsigned int c = 0; c < dim; ++c)
+          x[i][c] =
+            (with_reference ? vertex_list[i].X[c] : 0.) + values[i * dim + c];
+      return x;
+    }
+
+
+
+    template <int dim>
+    PrimitiveDistance::PairPoints<dim>
+    CollisionSurface<dim>::points(const Pair                    &pair,
+                                  const std::vector<Point<dim>> &x) const
+    {
+      PrimitiveDistance::PairPoints<dim> p;
+      for (unsigned int k = 0; k < PrimitiveDistance::n_points(pair.kind); ++k)
+        p[k] = x[pair.v[k]];
+      return p;
+    }
+
+
+
+    template <int dim>
+    std::vector<typename CollisionSurface<dim>::Pair>
+    CollisionSurface<dim>::candidates(const std::vector<Point<dim>> &x,
+                                      const std::vector<Point<dim>> *motion,
+                                      const double                   radius,
+                                      const bool only_local) const
+    {
+      using Leaf    = std::pair<BoundingBox<dim>, unsigned int>;
+      namespace bgi = boost::geometry::index;
+      std::vector<Pair> result;
+      // Point-face pairs: the faces in a tree, each vertex's box queried.
+      {
+        std::vector<Leaf> boxes;
+        boxes.reserve(face_list.size());
+        for (unsigned int f = 0; f < face_list.size(); ++f)
+          boxes.emplace_back(
+            box_of<dim>(x, motion, face_list[f].data(), dim, 0.), f);
+        const auto        tree = pack_rtree(boxes);
+        std::vector<Leaf> hits;
+        for (unsigned int v = 0; v < vertex_list.size(); ++v)
+          {
+            hits.clear();
+            tree.query(bgi::intersects(box_of<dim>(x, motion, &v, 1, radius)),
+                       std::back_inserter(hits));
+            for (const auto &hit : hits)
+              {
+                const auto &face = face_list[hit.second];
+                if (std::find(face.begin(), face.end(), v) != face.end())
+                  continue;
+                bool local = owns(v);
+                for (const unsigned int w : face)
+                  local = local || owns(w);
+                if (only_local && !local)
+                  continue;
+                Pair pair;
+                pair.kind =
+                  (dim == 3 ? PrimitiveDistance::PairKind::point_triangle :
+                              PrimitiveDistance::PairKind::point_edge);
+                pair.v = {{v, face[0], face[1], dim == 3 ? face[dim - 1] : 0}};
+                pair.weight = 0.5 * vertex_list[v].weight;
+                result.push_back(pair);
+              }
+          }
+      }
+      // Edge-edge pairs (3D).
+      if (dim == 3 && !edge_list.empty())
+        {
+          std::vector<Leaf> boxes;
+          boxes.reserve(edge_list.size());
+          for (unsigned int e = 0; e < edge_list.size(); ++e)
+            boxes.emplace_back(
+              box_of<dim>(x, motion, edge_list[e].data(), 2, 0.), e);
+          const auto        tree = pack_rtree(boxes);
+          std::vector<Leaf> hits;
+          for (unsigned int a = 0; a < edge_list.size(); ++a)
+            {
+              hits.clear();
+              tree.query(bgi::intersects(box_of<dim>(
+                           x, motion, edge_list[a].data(), 2, radius)),
+                         std::back_inserter(hits));
+              const auto &ea = edge_list[a];
+              for (const auto &hit : hits)
+                {
+                  const unsigned int b = hit.second;
+                  if (b <= a)
+                    continue;
+                  const auto &eb = edge_list[b];
+                  if (ea[0] == eb[0] || ea[0] == eb[1] || ea[1] == eb[0] ||
+                      ea[1] == eb[1])
+                    continue;
+                  if (only_local && !owns(ea[0]) && !owns(ea[1]) &&
+                      !owns(eb[0]) && !owns(eb[1]))
+                    continue;
+                  Pair pair;
+                  pair.kind   = PrimitiveDistance::PairKind::edge_edge;
+                  pair.v      = {{ea[0], ea[1], eb[0], eb[1]}};
+                  pair.weight = 0.25 * (edge_weight[a] + edge_weight[b]);
+                  if constexpr (dim == 3)
+                    pair.epsilon_x = PrimitiveDistance::mollifier_threshold(
+                      {{vertex_list[ea[0]].X,
+                        vertex_list[ea[1]].X,
+                        vertex_list[eb[0]].X,
+                        vertex_list[eb[1]].X}});
+                  result.push_back(pair);
+                }
+            }
+        }
+      return result;
+    }
+
+
+
+    template class CollisionSurface<2>;
+    template class CollisionSurface<3>;
+  } // namespace Contact
+} // namespace InvertibleElasticity

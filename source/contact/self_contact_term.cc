@@ -1,0 +1,276 @@
+// Self- and body-body contact: IPC's barrier between the collision
+// surface's primitives, its couplings, its feasible step (additive CCD) and
+// its report.
+
+#include <invertible_elasticity/base/errors.h>
+#include <invertible_elasticity/contact/self_contact_term.h>
+#include <invertible_elasticity/solid/elastic_solid.h>
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace InvertibleElasticity
+{
+  namespace Contact
+  {
+    template <int dim>
+    SelfContactTerm<dim>::SelfContactTerm(const ContactSurface<dim> &contact,
+                                          const BarrierTerm<dim>    &barrier,
+                                          const double step_fraction)
+      : surface(contact)
+      , barrier(barrier)
+      , solid(contact.solid)
+      , fraction(1. - step_fraction)
+    {}
+
+
+
+    template <int dim>
+    std::string
+    SelfContactTerm<dim>::name() const
+    {
+      return "self contact";
+    }
+
+
+
+    template <int dim>
+    bool
+    SelfContactTerm<dim>::add_global(const Assembly::AssemblyRequest &request,
+                                     const Assembly::AssemblyState   &state,
+                                     double                   &local_energy,
+                                     Assembly::AssemblyOutput &output) const
+    {
+      const double d_hat = barrier.activation_distance();
+      const double kappa = barrier.stiffness();
+      const auto   x     = surface.positions(*state.displacement);
+      const auto   pairs = surface.candidates(x, nullptr, d_hat, true);
+      const auto  &verts = surface.vertices();
+      const auto  &disc  = solid.discretization();
+      const auto   free  = [&](const types::global_dof_index dof) {
+        return !disc.zero_constraints.is_constrained(dof);
+      };
+      const unsigned int derivatives =
+        request.tangent ? 2 : (request.residual ? 1 : 0);
+      bool                                 defined = true;
+      std::vector<types::global_dof_index> rows;
+      std::vector<double>                  values;
+      PrimitiveDistance::PairEnergy        e;
+      std::vector<types::global_dof_index> dofs;
+      std::vector<types::global_dof_index> columns;
+      std::vector<double>                  row_values;
+      for (const auto &pair : pairs)
+        {
+          const auto   p  = surface.points(pair, x);
+          const auto   c  = PrimitiveDistance::closest<dim>(pair.kind, p);
+          const double d2 = PrimitiveDistance::squared_distance<dim>(c, p);
+          if (!(d2 > 0.))
+            {
+              defined = false;
+              continue;
+            }
+          if (d2 >= d_hat * d_hat)
+            continue;
+          if (!request.energy && derivatives == 0)
+            continue;
+          PrimitiveDistance::pair_energy<dim>(pair.kind,
+                                              c,
+                                              p,
+                                              pair.weight * kappa,
+                                              d_hat,
+                                              pair.epsilon_x,
+                                              derivatives,
+                                              e);
+          if (request.energy && surface.owns(pair.v[0]))
+            local_energy += e.value;
+          if (derivatives == 0)
+            continue;
+          const unsigned int n = PrimitiveDistance::n_points(pair.kind);
+          dofs.resize(n * dim);
+          for (unsigned int k = 0; k < n; ++k)
+            for (unsigned int a = 0; a < dim; ++a)
+              dofs[k * dim + a] = verts[pair.v[k]].dofs[a];
+          if (request.residual)
+            for (unsigned int k = 0; k < n; ++k)
+              if (surface.owns(pair.v[k]))
+                for (unsigned int a = 0; a < dim; ++a)
+                  if (!request.apply_constraints || free(dofs[k * dim + a]))
+                    {
+                      rows.push_back(dofs[k * dim + a]);
+                      values.push_back(e.gradient[k * dim + a]);
+                    }
+          if (request.tangent)
+            {
+              // Projected, as IPC does, except for the exact tangent the
+              // Newton iterations finish with near the minimum.
+              if (!request.exact_tangent)
+                PrimitiveDistance::project_to_psd(e.hessian);
+              for (unsigned int i = 0; i < n * dim; ++i)
+                {
+                  if (!surface.owns(pair.v[i / dim]) || !free(dofs[i]))
+                    continue;
+                  columns.clear();
+                  row_values.clear();
+                  for (unsigned int j = 0; j < n * dim; ++j)
+                    if (free(dofs[j]))
+                      {
+                        columns.push_back(dofs[j]);
+                        row_values.push_back(e.hessian(i, j));
+                      }
+                  output.tangent->add(dofs[i],
+                                      columns.size(),
+                                      columns.data(),
+                                      row_values.data(),
+                                      false,
+                                      true);
+                }
+            }
+        }
+      if (request.residual)
+        {
+          output.residual->add(rows, values);
+          output.residual->compress(VectorOperation::add);
+        }
+      if (request.tangent)
+        output.tangent->compress(VectorOperation::add);
+      return defined;
+    }
+
+
+
+    template <int dim>
+    void
+    SelfContactTerm<dim>::couplings(
+      const Assembly::AssemblyState                     &state,
+      const bool                                         margin,
+      std::vector<std::vector<types::global_dof_index>> &groups) const
+    {
+      const double radius = (margin ? 2. : 1.) * barrier.activation_distance();
+      const auto   x      = surface.positions(*state.displacement);
+      const auto  &verts  = surface.vertices();
+      for (const auto &pair : surface.candidates(x, nullptr, radius, true))
+        {
+          const auto p = surface.points(pair, x);
+          if (!(PrimitiveDistance::squared_distance<dim>(pair.kind, p) <
+                radius * radius))
+            continue;
+          std::vector<types::global_dof_index> group;
+          for (unsigned int k = 0; k < PrimitiveDistance::n_points(pair.kind);
+               ++k)
+            for (unsigned int a = 0; a < dim; ++a)
+              group.push_back(verts[pair.v[k]].dofs[a]);
+          groups.push_back(std::move(group));
+        }
+    }
+
+
+
+    template <int dim>
+    double
+    SelfContactTerm<dim>::feasible_step(const VectorType &u,
+                                        const VectorType &d) const
+    {
+      const auto x      = surface.positions(u);
+      const auto motion = surface.positions(d, false);
+      double     alpha  = 1.;
+      for (const auto &pair : surface.candidates(x, &motion, 0., true))
+        {
+          PrimitiveDistance::PairPoints<dim> p  = surface.points(pair, x),
+                                             dp = surface.points(pair, motion);
+          alpha                                 = std::min(alpha,
+                           PrimitiveDistance::additive_ccd<dim>(
+                             pair.kind, p, dp, fraction, alpha));
+        }
+      return Utilities::MPI::min(alpha, solid.communicator);
+    }
+
+
+
+    template <int dim>
+    typename SelfContactTerm<dim>::Summary
+    SelfContactTerm<dim>::summary(const VectorType &u) const
+    {
+      Summary                       result;
+      const double                  d_hat = barrier.activation_distance();
+      const auto                    x     = surface.positions(u);
+      PrimitiveDistance::PairEnergy e;
+      // The smallest distance of the pairs within 10 d_hat.
+      for (const auto &pair : surface.candidates(x, nullptr, 10. * d_hat, true))
+        {
+          if (!surface.owns(pair.v[0]))
+            continue;
+          const auto   p      = surface.points(pair, x);
+          const auto   c      = PrimitiveDistance::closest<dim>(pair.kind, p);
+          const double d2     = PrimitiveDistance::squared_distance<dim>(c, p);
+          result.min_distance = std::min(result.min_distance, std::sqrt(d2));
+          if (!(d2 < d_hat * d_hat))
+            continue;
+          ++result.active;
+          PrimitiveDistance::pair_energy<dim>(pair.kind,
+                                              c,
+                                              p,
+                                              pair.weight * barrier.stiffness(),
+                                              d_hat,
+                                              pair.epsilon_x,
+                                              0,
+                                              e);
+          result.energy += e.value;
+        }
+      const MPI_Comm comm = solid.communicator;
+      result.energy       = Utilities::MPI::sum(result.energy, comm);
+      result.min_distance = Utilities::MPI::min(result.min_distance, comm);
+      result.active       = Utilities::MPI::sum(result.active, comm);
+      return result;
+    }
+
+
+
+    template <int dim>
+    void
+    SelfContactTerm<dim>::check_rest() const
+    {
+      const double            d_hat = barrier.activation_distance();
+      std::vector<Point<dim>> X;
+      for (const auto &v : surface.vertices())
+        X.push_back(v.X);
+      double     closest = std::numeric_limits<double>::infinity();
+      Point<dim> where_a, where_b;
+      for (const auto &pair : surface.candidates(X, nullptr, d_hat, false))
+        {
+          const auto   p = surface.points(pair, X);
+          const double d =
+            std::sqrt(PrimitiveDistance::squared_distance<dim>(pair.kind, p));
+          if (d < closest)
+            {
+              closest = d;
+              where_a = p[0];
+              where_b =
+                p[pair.kind == PrimitiveDistance::PairKind::edge_edge ? 2 : 1];
+            }
+        }
+      if (closest < d_hat)
+        {
+          std::ostringstream text;
+          text << std::setprecision(6)
+               << "Contact/Activation distance: the body's surface comes "
+                  "within "
+               << closest << " m of itself at rest (near " << where_a << " and "
+               << where_b << "), closer than d_hat = " << d_hat
+               << " m, so self-contact would push it apart at rest; choose "
+                  "a smaller Activation distance, or a mesh whose bodies "
+                  "are apart.";
+          throw InputError(text.str());
+        }
+    }
+
+
+
+    template class SelfContactTerm<2>;
+    template class SelfContactTerm<3>;
+  } // namespace Contact
+} // namespace InvertibleElasticity
