@@ -190,7 +190,8 @@ namespace InvertibleElasticity
     CollisionSurface<dim>::candidates(const std::vector<Point<dim>> &x,
                                       const std::vector<Point<dim>> *motion,
                                       const double                   radius,
-                                      const bool only_local) const
+                                      const bool                     only_local,
+                                      const bool corrections) const
     {
       using Leaf    = std::pair<BoundingBox<dim>, unsigned int>;
       namespace bgi = boost::geometry::index;
@@ -202,31 +203,88 @@ namespace InvertibleElasticity
         for (unsigned int f = 0; f < face_list.size(); ++f)
           boxes.emplace_back(
             box_of<dim>(x, motion, face_list[f].data(), dim, 0.), f);
-        const auto        tree = pack_rtree(boxes);
-        std::vector<Leaf> hits;
+        const auto                tree = pack_rtree(boxes);
+        std::vector<Leaf>         hits;
+        std::vector<unsigned int> found;
         for (unsigned int v = 0; v < vertex_list.size(); ++v)
           {
             hits.clear();
             tree.query(bgi::intersects(box_of<dim>(x, motion, &v, 1, radius)),
                        std::back_inserter(hits));
+            found.clear();
+            bool local = owns(v);
             for (const auto &hit : hits)
               {
                 const auto &face = face_list[hit.second];
                 if (std::find(face.begin(), face.end(), v) != face.end())
                   continue;
-                bool local = owns(v);
+                found.push_back(hit.second);
                 for (const unsigned int w : face)
                   local = local || owns(w);
-                if (only_local && !local)
-                  continue;
-                Pair pair;
+              }
+            if (found.empty() || (only_local && !local))
+              continue;
+            // In the faces' order, so that the sums do not depend on the
+            // tree.
+            std::sort(found.begin(), found.end());
+            const double weight = 0.5 * vertex_list[v].weight;
+            for (const unsigned int f : found)
+              {
+                const auto &face = face_list[f];
+                Pair        pair;
                 pair.kind =
                   (dim == 3 ? PrimitiveDistance::PairKind::point_triangle :
                               PrimitiveDistance::PairKind::point_edge);
-                pair.v = {{v, face[0], face[1], dim == 3 ? face[dim - 1] : 0}};
-                pair.weight = 0.5 * vertex_list[v].weight;
+                pair.v      = {{v, face[0], face[1], face[dim - 1]}};
+                pair.weight = weight;
+                pair.group  = v;
                 result.push_back(pair);
               }
+            if (!corrections)
+              continue;
+            // The faces' edges (3D) and vertices, with the number of found
+            // faces they belong to.
+            std::map<std::array<unsigned int, 2>, int> n_faces;
+            std::map<unsigned int, int>                k_faces;
+            for (const unsigned int f : found)
+              {
+                const auto &face = face_list[f];
+                for (unsigned int i = 0; i < dim; ++i)
+                  ++k_faces[face[i]];
+                if constexpr (dim == 3)
+                  for (unsigned int i = 0; i < 3; ++i)
+                    {
+                      const unsigned int a = face[i], b = face[(i + 1) % 3];
+                      ++n_faces[{{std::min(a, b), std::max(a, b)}}];
+                    }
+              }
+            std::map<unsigned int, int> vertex_term;
+            for (const auto &[q, k] : k_faces)
+              vertex_term[q] = 1 - k;
+            for (const auto &[edge, n] : n_faces)
+              if (n > 1)
+                {
+                  Pair pair;
+                  pair.kind       = PrimitiveDistance::PairKind::point_edge;
+                  pair.v          = {{v, edge[0], edge[1], 0}};
+                  pair.weight     = -(n - 1) * weight;
+                  pair.group      = v;
+                  pair.correction = true;
+                  result.push_back(pair);
+                  vertex_term[edge[0]] += n - 1;
+                  vertex_term[edge[1]] += n - 1;
+                }
+            for (const auto &[q, c] : vertex_term)
+              if (c != 0)
+                {
+                  Pair pair;
+                  pair.kind       = PrimitiveDistance::PairKind::point_point;
+                  pair.v          = {{v, q, 0, 0}};
+                  pair.weight     = c * weight;
+                  pair.group      = v;
+                  pair.correction = true;
+                  result.push_back(pair);
+                }
           }
       }
       // Edge-edge pairs (3D).

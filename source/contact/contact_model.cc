@@ -181,8 +181,12 @@ namespace InvertibleElasticity
     {
       Columns row;
       row.add("contact_energy", summary.energy);
-      row.add("min_gap", summary.min_gap);
-      row.add("active_contacts", summary.active);
+      // Self-contact alone has no obstacle gaps.
+      if (n_obstacles() > 0 || !self_term)
+        {
+          row.add("min_gap", summary.min_gap);
+          row.add("active_contacts", summary.active);
+        }
       for (unsigned int k = 0; k < summary.force.size(); ++k)
         for (unsigned int i = 0; i < dim; ++i)
           row.add("contact_force_" + std::to_string(k + 1) + "_" + "xyz"[i],

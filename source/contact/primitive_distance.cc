@@ -169,6 +169,12 @@ namespace InvertibleElasticity
       {
         if (kind == PairKind::point_edge)
           return point_segment<dim>(x, 0, 1, 2);
+        if (kind == PairKind::point_point)
+          {
+            Closest c;
+            c.points = {{0, 1, 0, 0}};
+            return c;
+          }
         if constexpr (dim == 3)
           {
             if (kind == PairKind::point_triangle)

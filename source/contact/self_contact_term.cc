@@ -49,7 +49,7 @@ namespace InvertibleElasticity
       const double d_hat = barrier.activation_distance();
       const double kappa = barrier.stiffness();
       const auto   x     = surface.positions(*state.displacement);
-      const auto   pairs = surface.candidates(x, nullptr, d_hat, true);
+      const auto   pairs = surface.candidates(x, nullptr, d_hat, true, true);
       const auto  &verts = surface.vertices();
       const auto  &disc  = solid.discretization();
       const auto   free  = [&](const types::global_dof_index dof) {
@@ -60,12 +60,86 @@ namespace InvertibleElasticity
       bool                                 defined = true;
       std::vector<types::global_dof_index> rows;
       std::vector<double>                  values;
-      PrimitiveDistance::PairEnergy        e;
-      std::vector<types::global_dof_index> dofs;
       std::vector<types::global_dof_index> columns;
       std::vector<double>                  row_values;
+      PrimitiveDistance::PairEnergy        e;
+      // The sum of a point's pairs with the surface (its point-face pairs
+      // and their inclusion-exclusion terms, some of negative weight) is
+      // one function of the point and the vertices near it: its Hessian is
+      // projected as a whole, as an edge-edge pair's is.
+      std::vector<unsigned int> group_vertices;
+      Vector<double>            g;
+      FullMatrix<double>        H;
+      double                    group_energy = 0.;
+      bool                      group_active = false;
+      const auto                local_index  = [&](const unsigned int v) {
+        const auto at =
+          std::find(group_vertices.begin(), group_vertices.end(), v);
+        if (at != group_vertices.end())
+          return static_cast<unsigned int>(at - group_vertices.begin());
+        group_vertices.push_back(v);
+        return static_cast<unsigned int>(group_vertices.size() - 1);
+      };
+      const auto flush = [&]() {
+        if (!group_active)
+          return;
+        group_active = false;
+        if (request.energy && surface.owns(group_vertices[0]))
+          local_energy += group_energy;
+        const unsigned int n = group_vertices.size() * dim;
+        if (request.residual)
+          for (unsigned int i = 0; i < n; ++i)
+            {
+              const unsigned int v   = group_vertices[i / dim];
+              const auto         dof = verts[v].dofs[i % dim];
+              if (surface.owns(v) && (!request.apply_constraints || free(dof)))
+                {
+                  rows.push_back(dof);
+                  values.push_back(g[i]);
+                }
+            }
+        if (request.tangent)
+          {
+            // Projected, as IPC does, except for the exact tangent the
+            // Newton iterations finish with near the minimum.
+            if (!request.exact_tangent)
+              PrimitiveDistance::project_to_psd(H);
+            for (unsigned int i = 0; i < n; ++i)
+              {
+                const unsigned int v   = group_vertices[i / dim];
+                const auto         dof = verts[v].dofs[i % dim];
+                if (!surface.owns(v) || !free(dof))
+                  continue;
+                columns.clear();
+                row_values.clear();
+                for (unsigned int j = 0; j < n; ++j)
+                  {
+                    const auto column =
+                      verts[group_vertices[j / dim]].dofs[j % dim];
+                    if (free(column))
+                      {
+                        columns.push_back(column);
+                        row_values.push_back(H(i, j));
+                      }
+                  }
+                output.tangent->add(dof,
+                                    columns.size(),
+                                    columns.data(),
+                                    row_values.data(),
+                                    false,
+                                    true);
+              }
+          }
+      };
+      unsigned int current = numbers::invalid_unsigned_int;
       for (const auto &pair : pairs)
         {
+          if (pair.group != current ||
+              pair.group == numbers::invalid_unsigned_int)
+            {
+              flush();
+              current = pair.group;
+            }
           const auto   p  = surface.points(pair, x);
           const auto   c  = PrimitiveDistance::closest<dim>(pair.kind, p);
           const double d2 = PrimitiveDistance::squared_distance<dim>(c, p);
@@ -76,8 +150,6 @@ namespace InvertibleElasticity
             }
           if (d2 >= d_hat * d_hat)
             continue;
-          if (!request.energy && derivatives == 0)
-            continue;
           PrimitiveDistance::pair_energy<dim>(pair.kind,
                                               c,
                                               p,
@@ -86,51 +158,50 @@ namespace InvertibleElasticity
                                               pair.epsilon_x,
                                               derivatives,
                                               e);
-          if (request.energy && surface.owns(pair.v[0]))
-            local_energy += e.value;
+          const unsigned int n = PrimitiveDistance::n_points(pair.kind);
+          if (!group_active)
+            {
+              // The group's first vertex is its point (or the edge-edge
+              // pair's first), whose owner counts the energy.
+              group_vertices.clear();
+              local_index(pair.group != numbers::invalid_unsigned_int ?
+                            pair.group :
+                            pair.v[0]);
+              group_energy = 0.;
+              group_active = true;
+              g.reinit(0);
+              H.reinit(0, 0);
+            }
+          std::array<unsigned int, 4> at;
+          for (unsigned int k = 0; k < n; ++k)
+            at[k] = local_index(pair.v[k]);
+          const unsigned int size = group_vertices.size() * dim;
+          if (g.size() < size)
+            {
+              Vector<double>     g2(size);
+              FullMatrix<double> H2(size, size);
+              for (unsigned int i = 0; i < g.size(); ++i)
+                {
+                  g2[i] = g[i];
+                  for (unsigned int j = 0; j < g.size(); ++j)
+                    H2(i, j) = H(i, j);
+                }
+              g.swap(g2);
+              H = H2;
+            }
+          group_energy += e.value;
           if (derivatives == 0)
             continue;
-          const unsigned int n = PrimitiveDistance::n_points(pair.kind);
-          dofs.resize(n * dim);
-          for (unsigned int k = 0; k < n; ++k)
-            for (unsigned int a = 0; a < dim; ++a)
-              dofs[k * dim + a] = verts[pair.v[k]].dofs[a];
-          if (request.residual)
-            for (unsigned int k = 0; k < n; ++k)
-              if (surface.owns(pair.v[k]))
-                for (unsigned int a = 0; a < dim; ++a)
-                  if (!request.apply_constraints || free(dofs[k * dim + a]))
-                    {
-                      rows.push_back(dofs[k * dim + a]);
-                      values.push_back(e.gradient[k * dim + a]);
-                    }
-          if (request.tangent)
+          for (unsigned int i = 0; i < n * dim; ++i)
             {
-              // Projected, as IPC does, except for the exact tangent the
-              // Newton iterations finish with near the minimum.
-              if (!request.exact_tangent)
-                PrimitiveDistance::project_to_psd(e.hessian);
-              for (unsigned int i = 0; i < n * dim; ++i)
-                {
-                  if (!surface.owns(pair.v[i / dim]) || !free(dofs[i]))
-                    continue;
-                  columns.clear();
-                  row_values.clear();
-                  for (unsigned int j = 0; j < n * dim; ++j)
-                    if (free(dofs[j]))
-                      {
-                        columns.push_back(dofs[j]);
-                        row_values.push_back(e.hessian(i, j));
-                      }
-                  output.tangent->add(dofs[i],
-                                      columns.size(),
-                                      columns.data(),
-                                      row_values.data(),
-                                      false,
-                                      true);
-                }
+              const unsigned int I = at[i / dim] * dim + i % dim;
+              g[I] += e.gradient[i];
+              if (derivatives > 1)
+                for (unsigned int j = 0; j < n * dim; ++j)
+                  H(I, at[j / dim] * dim + j % dim) += e.hessian(i, j);
             }
         }
+      flush();
       if (request.residual)
         {
           output.residual->add(rows, values);
@@ -153,18 +224,30 @@ namespace InvertibleElasticity
       const double radius = (margin ? 2. : 1.) * barrier.activation_distance();
       const auto   x      = surface.positions(*state.displacement);
       const auto  &verts  = surface.vertices();
+      // A point's pairs with the surface are projected together
+      // (add_global()): the DoFs of all its pairs within the radius are
+      // coupled.
+      unsigned int current = numbers::invalid_unsigned_int;
       for (const auto &pair : surface.candidates(x, nullptr, radius, true))
         {
           const auto p = surface.points(pair, x);
           if (!(PrimitiveDistance::squared_distance<dim>(pair.kind, p) <
                 radius * radius))
             continue;
-          std::vector<types::global_dof_index> group;
+          if (pair.group == numbers::invalid_unsigned_int ||
+              pair.group != current || groups.empty())
+            {
+              groups.emplace_back();
+              current = pair.group;
+            }
+          auto &group = groups.back();
           for (unsigned int k = 0; k < PrimitiveDistance::n_points(pair.kind);
                ++k)
             for (unsigned int a = 0; a < dim; ++a)
-              group.push_back(verts[pair.v[k]].dofs[a]);
-          groups.push_back(std::move(group));
+              if (std::find(group.begin(),
+                            group.end(),
+                            verts[pair.v[k]].dofs[a]) == group.end())
+                group.push_back(verts[pair.v[k]].dofs[a]);
         }
     }
 
@@ -200,17 +283,20 @@ namespace InvertibleElasticity
       const auto                    x     = surface.positions(u);
       PrimitiveDistance::PairEnergy e;
       // The smallest distance of the pairs within 10 d_hat.
-      for (const auto &pair : surface.candidates(x, nullptr, 10. * d_hat, true))
+      for (const auto &pair :
+           surface.candidates(x, nullptr, 10. * d_hat, true, true))
         {
           if (!surface.owns(pair.v[0]))
             continue;
-          const auto   p      = surface.points(pair, x);
-          const auto   c      = PrimitiveDistance::closest<dim>(pair.kind, p);
-          const double d2     = PrimitiveDistance::squared_distance<dim>(c, p);
-          result.min_distance = std::min(result.min_distance, std::sqrt(d2));
+          const auto   p  = surface.points(pair, x);
+          const auto   c  = PrimitiveDistance::closest<dim>(pair.kind, p);
+          const double d2 = PrimitiveDistance::squared_distance<dim>(c, p);
+          if (!pair.correction)
+            result.min_distance = std::min(result.min_distance, std::sqrt(d2));
           if (!(d2 < d_hat * d_hat))
             continue;
-          ++result.active;
+          if (!pair.correction)
+            ++result.active;
           PrimitiveDistance::pair_energy<dim>(pair.kind,
                                               c,
                                               p,

@@ -547,12 +547,23 @@ namespace InvertibleElasticity
         {
           const auto c = contact->summary(*state.displacement, state.time);
           // A point near two obstacles makes two pairs.
-          out << "contact: " << c.active
-              << " (boundary point, obstacle) pairs within the activation "
-                 "distance, of "
-              << contact->n_points() << " boundary points; smallest gap "
-              << std::setprecision(10) << c.min_gap << " m, barrier energy "
-              << c.energy << " J\n";
+          if (contact->n_obstacles() > 0)
+            out << "contact: " << c.active
+                << " (boundary point, obstacle) pairs within the activation "
+                   "distance, of "
+                << contact->n_points() << " boundary points; smallest gap "
+                << std::setprecision(10) << c.min_gap << " m, barrier energy "
+                << c.energy - c.self.energy << " J\n";
+          if (const auto *self = contact->self_contact())
+            out << "self-contact: " << c.self.active
+                << " pairs of the surface within the activation distance, of "
+                << self->collision_surface().vertices().size()
+                << " surface vertices; smallest distance "
+                << std::setprecision(10)
+                << std::min(c.self.min_distance,
+                            10. * contact->barrier().activation_distance())
+                << " m (10 d_hat: none closer), barrier energy "
+                << c.self.energy << " J\n";
           for (unsigned int k = 0; k < c.force.size(); ++k)
             {
               out << "contact force of Obstacle " << k + 1 << " on the body:";

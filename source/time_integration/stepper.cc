@@ -213,7 +213,13 @@ namespace InvertibleElasticity
           if (!present)
             break;
         }
-      if (Utilities::MPI::min(present ? 1 : 0, parts.solid.communicator) == 1)
+      // A pattern widened in an earlier step is made again at a step's
+      // first tangent, so that it depends on the step's state alone: a run
+      // restarted from a checkpoint then assembles into the same pattern
+      // and repeats the uninterrupted run's solves exactly.
+      const bool new_step = !(state.time == pattern_time);
+      if (Utilities::MPI::min(present ? 1 : 0, parts.solid.communicator) == 1 &&
+          !(new_step && widened))
         return;
       TimerOutput::Scope scope(parts.timer, "tangent pattern");
       const auto         wider = parts.assembler.couplings(state, true);
@@ -246,6 +252,9 @@ namespace InvertibleElasticity
       matrix.reinit(pattern);
       positions = parts.assembler.matrix_positions(matrix);
       ++n_pattern_rebuilds;
+      pattern_time = state.time;
+      widened = Utilities::MPI::max(needed.empty() && wider.empty() ? 0 : 1,
+                                    parts.solid.communicator) == 1;
     }
 
 
@@ -880,7 +889,8 @@ namespace InvertibleElasticity
                         std::to_string(problem.n_projected_tangents));
       if (problem.n_exact_tangents > 0)
         lines.push_back("Newton iterations with the exact tangent (after "
-                        "the blocks projection converged linearly): " +
+                        "the blocks projection or self-contact's projected "
+                        "pairs converged linearly): " +
                         std::to_string(problem.n_exact_tangents));
       VectorType a, w;
       parts.solid.reinit_vector(a);

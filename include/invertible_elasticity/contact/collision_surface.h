@@ -55,14 +55,21 @@ namespace InvertibleElasticity
       };
 
       /// A candidate pair: its kind, its points' vertex indices in the
-      /// pair's order (PrimitiveDistance), its weight (m^(dim-1)) and, for
-      /// an edge-edge pair, the mollifier's threshold.
+      /// pair's order (PrimitiveDistance), its weight (m^(dim-1); negative
+      /// for an inclusion-exclusion term) and, for an edge-edge pair, the
+      /// mollifier's threshold. The pairs of one point against the surface
+      /// (its point-face pairs and their inclusion-exclusion terms) have
+      /// the point's vertex index as @p group and come one after another;
+      /// edge-edge pairs have none (numbers::invalid_unsigned_int).
       struct Pair
       {
         PrimitiveDistance::PairKind kind;
         std::array<unsigned int, 4> v;
         double                      weight    = 0.;
         double                      epsilon_x = 0.;
+        unsigned int                group     = numbers::invalid_unsigned_int;
+        /// Whether the pair is an inclusion-exclusion term.
+        bool correction = false;
       };
 
       /// Collective.
@@ -97,16 +104,38 @@ namespace InvertibleElasticity
        * The pairs whose primitives' boxes at the positions @p x, inflated
        * by @p radius, overlap; with @p motion, of the boxes swept from x
        * to x + motion. Pairs that share a vertex are left out; with
-       * @p only_local, those with no vertex this rank owns too. Through a
-       * bounding-volume hierarchy (deal.II's boost R-tree) of the faces
-       * (and edges), queried with each vertex's (edge's) box: no loop
-       * over all pairs of primitives.
+       * @p only_local, the pairs of a point against the surface where no
+       * vertex of any of them is this rank's, and the edge-edge pairs
+       * with no vertex of this rank's. Through a bounding-volume
+       * hierarchy (deal.II's boost R-tree) of the faces (and edges),
+       * queried with each vertex's (edge's) box: no loop over all pairs
+       * of primitives.
+       *
+       * With @p corrections, each point's pairs with the faces are
+       * followed by the inclusion-exclusion terms that make a point near
+       * an edge or a vertex of the other surface count once, as over a
+       * face (the "improved max approximator" of Huang et al.,
+       * "Convergent Incremental Potential Contact", 2024): the sum over
+       * the faces T near a point p, \f$\sum_T b(d(p, T))\f$, counts the
+       * distance to an edge e once for each face that shares it and to a
+       * vertex q once for each face around it, so point-edge terms of
+       * weight -(n_T(e) - 1) and point-point terms of weight
+       * \f$1 - k_T(q) + \sum_{e \ni q} (n_T(e) - 1)\f$ are added (in
+       * 2D point-point terms of weight -(n(q) - 1)), n and k counted over
+       * the faces near p. Over a flat surface the point's energy is then
+       * the barrier of its distance to the surface, which has no pull
+       * along it; without them a point over a vertex (conforming meshes)
+       * counts that vertex twice or more and is pulled off it sideways.
+       * Every face not found is farther than @p radius, and so are its
+       * edges and vertices, so the counts over the faces found are exact
+       * for the barrier when radius >= d_hat.
        */
       std::vector<Pair>
       candidates(const std::vector<Point<dim>> &x,
                  const std::vector<Point<dim>> *motion,
                  const double                   radius,
-                 const bool                     only_local) const;
+                 const bool                     only_local,
+                 const bool                     corrections = false) const;
 
       /// The points of @p pair at @p x.
       PrimitiveDistance::PairPoints<dim>

@@ -162,7 +162,8 @@ namespace InvertibleElasticity
       empty_summary() const;
 
       /// The contact columns of statistics.csv from @p summary, by name:
-      /// contact_energy (J), min_gap (m), active_contacts, the force of
+      /// contact_energy (J), min_gap (m) and active_contacts (where there
+      /// are obstacles), the force of
       /// each obstacle on the body (contact_force_K_x, _y, _z; N),
       /// barrier_stiffness (Pa), clipped_line_searches, friction_work (J)
       /// and friction_iterations of the last step; with self-contact

@@ -59,14 +59,19 @@ namespace InvertibleElasticity
       {
         point_triangle,
         edge_edge,
-        point_edge
+        point_edge,
+        /// The inclusion-exclusion terms of a point against a surface
+        /// (CollisionSurface::candidates()): (p, q).
+        point_point
       };
 
       /// The number of points of a pair of @p kind.
       constexpr unsigned int
       n_points(const PairKind kind)
       {
-        return kind == PairKind::point_edge ? 3 : 4;
+        return kind == PairKind::point_edge ?
+                 3 :
+                 (kind == PairKind::point_point ? 2 : 4);
       }
 
       /// The formula of the squared distance.

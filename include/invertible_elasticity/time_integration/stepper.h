@@ -113,13 +113,16 @@ namespace InvertibleElasticity
        * pairs of self-contact couple DoFs the mesh does not): where one is
        * missing on any rank, the pattern is made again from the mesh's and
        * the couplings with margin, the solver's hold on the old matrix is
-       * released and the cell matrices' positions are made again. Called
-       * before every assembly of the tangent. Collective.
+       * released and the cell matrices' positions are made again; a
+       * widened pattern is also made again at the first tangent of a step
+       * (a state of another time), so that it is a function of the step's
+       * state (restarts repeat a run exactly). Called before every
+       * assembly of the tangent. Collective.
        */
       void
       prepare(const Assembly::AssemblyState &state);
 
-      /// How often prepare() widened the pattern.
+      /// How often prepare() made the pattern again.
       unsigned int n_pattern_rebuilds = 0;
 
       TrilinosWrappers::SparseMatrix matrix;
@@ -129,6 +132,10 @@ namespace InvertibleElasticity
       VectorType                  tangent_state;
       /// Where the cell matrices go in @p matrix.
       std::unique_ptr<Assembly::MatrixPositions> positions;
+      /// The time of the state prepare() last made the pattern for, and
+      /// whether it has couplings beyond the mesh's.
+      double pattern_time = std::numeric_limits<double>::quiet_NaN();
+      bool   widened      = false;
     };
 
     /**

@@ -1,0 +1,8 @@
+# Tests of self- and body-body contact (issue 31) against answers known in
+# advance (check.py); the primitives' distances, barrier and CCD are in
+# unit/self_contact.
+check_tests(PREFIX check_ DATA ${CMAKE_CURRENT_SOURCE_DIR}
+  CHECKS pressed collide thin restart refusals
+  PARALLEL pressed collide)
+
+label_tests()

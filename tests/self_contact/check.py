@@ -1,0 +1,231 @@
+#!/usr/bin/python3
+"""Checks of self- and body-body contact (issue 31) against answers known in
+advance. The meshes of several bodies are written here (blocks.py).
+
+Usage: check.py EXECUTABLE SOURCE_DIR CHECK
+
+  pressed   pressed.prm: a block pressed onto another through self-contact
+            alone (the upper one's top moved down 2 cm in static steps), in
+            2D on 4 x 4 and 8 x 8 quadrilaterals, in 3D on hexahedra and on
+            tetrahedra, the tetrahedra also on 2 MPI ranks: the load at the
+            top reaches the clamped bottom (the reactions balance to 1e-8
+            and are those of a real compression, above 1 kN); at every step
+            the smallest distance between the bodies' surfaces is positive,
+            at the end below d_hat; the gap at the middle of the interface
+            is the same on the coarse and the fine 2D mesh (1 %: the
+            primitives' area weights and the inclusion-exclusion terms make
+            the barrier's pressure independent of the mesh size); 2 ranks
+            give the serial energies and distance (1e-8).
+  collide   collide.prm: two free blocks flying at each other at 5 m/s
+            (backward Euler, frictionless), serial and on 2 ranks: the
+            total momentum stays zero (1e-9 of one block's); the total
+            energy (kinetic, stored, barrier) never grows from a step to the
+            next; they meet (barrier energy above 0), never cross (the
+            facing sides' middles stay apart at every step) and part, each
+            moving back.
+  thin      thin.prm: a block at 100 m/s against a plate 2 cm thick, steps
+            of 1 m of free flight: the block's bottom stays above the
+            plate's top at every step, the smallest distance is positive at
+            every step, the block rebounds.
+  restart   pressed.prm stopped at t = 0.6 (a checkpoint every step) and
+            continued with --restart: the uninterrupted run's energies and
+            smallest distance (1e-9, the solver's tolerance).
+  refusals  bodies closer than d_hat at rest are refused naming
+            Contact/Activation distance and the distance found; self-contact
+            with Scheme = ida is refused naming Contact/Self contact; both
+            with exit status 1.
+"""
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, ".."))
+sys.path.insert(0, HERE)
+import check_tools  # noqa: E402
+from check_tools import check, failures  # noqa: E402
+from blocks import blocks  # noqa: E402
+
+EXE, SOURCE = sys.argv[1], sys.argv[2]
+D_HAT = 1e-3
+
+
+def prm(name, folder, **entries):
+    return check_tools.make_prm(os.path.join(SOURCE, name), folder, **entries)
+
+
+def reactions(out):
+    """{section number: {component: force}} of the final report."""
+    result = {}
+    for k, line in re.findall(r"reaction force on Dirichlet (\d+):(.*)", out):
+        result[int(k)] = {c: float(v)
+                          for c, v in re.findall(r"([xyz]) (\S+)", line)}
+    return result
+
+
+def probes_at(folder, step=None):
+    rows = check_tools.table(folder, "probes.csv")
+    if step is None:
+        step = rows[-1]["step"]
+    return [r for r in rows if r["step"] == step]
+
+
+def pressed():
+    blocks("blocks_2d.msh", 2, [([0, 0], [1, 1], [4, 4], 1),
+                                ([0, 1.01], [1, 2.01], [4, 4], 2)])
+    blocks("blocks_2d_fine.msh", 2, [([0, 0], [1, 1], [8, 8], 1),
+                                     ([0, 1.01], [1, 2.01], [8, 8], 2)])
+    for simplex, name in ((False, "blocks_3d.msh"), (True, "blocks_3d_tet.msh")):
+        blocks(name, 3, [([0, 0, 0], [1, 1, 1], [3, 3, 3], 1),
+                         ([0, 0, 1.01], [1, 1, 2.01], [3, 3, 3], 2)],
+               simplex=simplex)
+    middle = {}
+    finals = {}
+    for case, source, mesh, ranks in (
+            ("coarse", "pressed.prm", "blocks_2d.msh", 1),
+            ("fine", "pressed.prm", "blocks_2d_fine.msh", 1),
+            ("hex", "pressed_3d.prm", "blocks_3d.msh", 1),
+            ("tet", "pressed_3d.prm", "blocks_3d_tet.msh", 1),
+            ("tet2", "pressed_3d.prm", "blocks_3d_tet.msh", 2)):
+        entries = dict(Mesh_file=mesh)
+        if source == "pressed.prm":
+            entries["Probe_points"] = ("0.5, 1; 0.5, 1.01; 0.75, 1; "
+                                       "0.75, 1.01")
+        _, out, _ = check_tools.run(EXE, prm(source, case, **entries), ranks)
+        r = reactions(out)
+        axis = "y" if source == "pressed.prm" else "z"
+        top, bottom = r[3][axis], r[1][axis]
+        check(abs(top + bottom) <= 1e-8 * abs(top) and abs(top) > 1e3,
+              "%s: the top's load reaches the bottom through contact "
+              "(reactions %.10g and %.10g N)" % (case, top, bottom))
+        rows = check_tools.table(case, "statistics.csv")
+        distances = [row["min_self_distance"] for row in rows]
+        check(min(distances) > 0 and distances[-1] < D_HAT,
+              "%s: smallest distance positive at every step (least %.4g m), "
+              "%.6g m < d_hat at the end" % (case, min(distances),
+                                             distances[-1]))
+        finals[case] = rows[-1]
+        if source == "pressed.prm":
+            p = probes_at(case)
+            gap = (1.01 + p[1]["u_y"]) - (1 + p[0]["u_y"])
+            middle[case] = gap
+    check(abs(middle["coarse"] - middle["fine"]) < 1e-2 * middle["fine"],
+          "the gap at the middle on 4 x 4 and 8 x 8 cells: %.8g and %.8g m"
+          % (middle["coarse"], middle["fine"]))
+    a, b = finals["tet"], finals["tet2"]
+    difference = max(abs(a[k] - b[k]) / max(abs(a[k]), 1e-300)
+                     for k in ("elastic_energy", "self_contact_energy",
+                               "min_self_distance"))
+    check(difference < 1e-8 and a["active_self_pairs"] == b["active_self_pairs"],
+          "tetrahedra on 2 ranks give the serial energies, distance and %d "
+          "active pairs (largest relative difference %.1e)"
+          % (a["active_self_pairs"], difference))
+
+
+def collide():
+    blocks("collide.msh", 2, [([0, 0], [1, 1], [4, 4], 1),
+                              ([1.1, 0], [2.1, 1], [4, 4], 2)])
+    for ranks in (1, 2):
+        folder = "collide_%d" % ranks
+        _, out, _ = check_tools.run(EXE, prm("collide.prm", folder), ranks)
+        m = re.search(r"linear momentum: x (\S+) y (\S+) \(change since t = 0: "
+                      r"(\S+)\)", out)
+        change = float(m.group(3))
+        check(change < 1e-9 * 5000.,
+              "%d rank(s): the total momentum stays zero (change %.2e N s)"
+              % (ranks, change))
+        rows = check_tools.table(folder, "statistics.csv")
+        total = [r["kinetic_energy"] + r["elastic_energy"] + r["contact_energy"]
+                 for r in rows]
+        growth = max(b - a for a, b in zip(total, total[1:]))
+        check(growth <= 1e-9 * total[0],
+              "%d rank(s): no step gains energy (largest change %.3g J of "
+              "%.6g J)" % (ranks, growth, total[0]))
+        check(max(r["contact_energy"] for r in rows) > 0,
+              "%d rank(s): the blocks meet" % ranks)
+        table = check_tools.table(folder, "probes.csv")
+        steps = sorted(set(r["step"] for r in table))
+        apart = True
+        for s in steps:
+            a, b = [r for r in table if r["step"] == s]
+            apart = apart and 1 + a["u_x"] < 1.1 + b["u_x"]
+        a, b = probes_at(folder)
+        check(apart and a["v_x"] < 0 < b["v_x"],
+              "%d rank(s): the facing sides never cross, and they part "
+              "(velocities %.3g and %.3g m/s)" % (ranks, a["v_x"], b["v_x"]))
+
+
+def thin():
+    blocks("thin.msh", 2, [([0, 0], [1, 0.02], [10, 1], 1),
+                           ([0.3, 0.1], [0.7, 0.5], [4, 4], 2)])
+    check_tools.run(EXE, prm("thin.prm", "thin"))
+    table = check_tools.table("thin", "probes.csv")
+    steps = sorted(set(r["step"] for r in table))
+    above = True
+    for s in steps:
+        block, plate = [r for r in table if r["step"] == s]
+        above = above and 0.1 + block["u_y"] > 0.02 + plate["u_y"]
+    rows = check_tools.table("thin", "statistics.csv")
+    block, plate = probes_at("thin")
+    check(above and len(steps) > 3,
+          "the block's bottom stays above the plate's top at all %d steps"
+          % len(steps))
+    check(min(r["min_self_distance"] for r in rows) > 0 and block["v_y"] > 0,
+          "smallest distance positive at every step, the block rebounds "
+          "(v = %.4g m/s)" % block["v_y"])
+
+
+def restart():
+    blocks("blocks_2d.msh", 2, [([0, 0], [1, 1], [4, 4], 1),
+                                ([0, 1.01], [1, 2.01], [4, 4], 2)])
+    check_tools.run(EXE, prm("pressed.prm", "whole"))
+    path = prm("pressed.prm", "half", End_time="0.6")
+    text = open(path).read().replace(
+        "subsection Output\n",
+        "subsection Output\n  set Checkpoint interval = 1\n", 1)
+    open(path, "w").write(text)
+    check_tools.run(EXE, path)
+    open(path, "w").write(text.replace("set End time  = 0.6",
+                                       "set End time  = 1"))
+    result = subprocess.run([EXE, "--restart", "half", path],
+                            capture_output=True, text=True)
+    check(result.returncode == 0, "--restart half exits 0%s"
+          % ("" if result.returncode == 0 else ": " + result.stderr[-400:]))
+    a = check_tools.table("whole", "statistics.csv")[-1]
+    b = check_tools.table("half", "statistics.csv")[-1]
+    difference = max(abs(a[k] - b[k]) / abs(a[k])
+                     for k in ("elastic_energy", "self_contact_energy",
+                               "min_self_distance"))
+    # (The restart builds its solver afresh, and its first step's guess
+    # has no earlier increment to go on: its solves differ within the
+    # solver's tolerance, as contact/check_adaptive's.)
+    check(a["time"] == b["time"] and difference < 1e-9,
+          "the restart continues the uninterrupted run (largest relative "
+          "difference %.1e)" % difference)
+
+
+def refusals():
+    blocks("touching.msh", 2, [([0, 0], [1, 1], [2, 2], 1),
+                               ([0, 1.0005], [1, 2.0005], [2, 2], 2)])
+    path = prm("pressed.prm", "touching", Mesh_file="touching.msh")
+    status, _, err = check_tools.run(EXE, path, allowed=(1,))
+    check(status == 1 and err.count("\n") == 1 and
+          "Contact/Activation distance: the body's surface comes within "
+          "0.0005 m of itself at rest" in err,
+          "bodies 0.5 mm apart with d_hat = 1 mm: exit %d, %s"
+          % (status, err.strip()))
+    blocks("collide.msh", 2, [([0, 0], [1, 1], [4, 4], 1),
+                              ([1.1, 0], [2.1, 1], [4, 4], 2)])
+    path = prm("collide.prm", "ida", Scheme="ida")
+    status, _, err = check_tools.run(EXE, path, allowed=(1,))
+    check(status == 1 and err.count("\n") == 1 and
+          "Contact/Self contact: contact needs a Scheme" in err,
+          "self-contact with IDA: exit %d, %s" % (status, err.strip()))
+
+
+{"pressed": pressed, "collide": collide, "thin": thin, "restart": restart,
+ "refusals": refusals}[sys.argv[3]]()
+if failures:
+    sys.exit(1)
