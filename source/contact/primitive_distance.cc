@@ -244,14 +244,6 @@ namespace InvertibleElasticity
 
 
       double
-      barrier(const double y)
-      {
-        return y < 1. ? -(y - 1.) * (y - 1.) * std::log(y) : 0.;
-      }
-
-
-
-      double
       mollifier_threshold(const PairPoints<3> &X)
       {
         return 1e-3 * (X[1] - X[0]).norm_square() * (X[3] - X[2]).norm_square();

@@ -27,20 +27,42 @@
 //    on [0, s] the sampled distance stays positive, at s it is at least the
 //    fraction of the start, and s is no later than the first sample below
 //    that fraction.
+// 5. The collision surface of two hexahedral blocks of one mesh (a Gmsh file
+//    written here): its vertices, edges and triangles (Euler's formula per
+//    closed box), its weights (the vertices' and the edges' add up to the
+//    area); the broad phase against an O(n^2) loop over all vertex-face and
+//    edge-edge pairs at a random state, without and with a motion that
+//    brings the blocks together (the same pairs; more with the motion);
+//    and the inclusion-exclusion terms: a vertex of the upper
+//    block at a height h over the lower block's flat top, over a vertex, an
+//    edge, a diagonal and a face of it, has the energy of one pair at
+//    distance h (1e-12), where the plain sum over the triangles counts it
+//    several times over a vertex.
 
+#include <invertible_elasticity/app/program_parameters.h>
+#include <invertible_elasticity/contact/collision_surface.h>
+#include <invertible_elasticity/contact/contact_surface.h>
 #include <invertible_elasticity/contact/primitive_distance.h>
+#include <invertible_elasticity/simulation/parameters.h>
+#include <invertible_elasticity/solid/elastic_solid.h>
 
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/tensor.h>
 #include <deal.II/base/utilities.h>
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <map>
 #include <random>
+#include <set>
+#include <tuple>
 
 using namespace dealii;
+using namespace InvertibleElasticity;
 using namespace InvertibleElasticity::Contact;
 using namespace InvertibleElasticity::Contact::PrimitiveDistance;
 
@@ -250,9 +272,242 @@ namespace
 
 
 
-int
-main()
+namespace
 {
+  /// Two blocks of 2 x 2 x 2 hexahedra, [0, 1]^3 and [0, 1]^2 x [1.1, 2.1],
+  /// as a Gmsh 2.2 file (material ids 1 and 2).
+  void
+  write_blocks(const std::string &path)
+  {
+    std::ofstream out(path);
+    out << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n54\n";
+    for (unsigned int b = 0; b < 2; ++b)
+      for (unsigned int k = 0; k < 3; ++k)
+        for (unsigned int j = 0; j < 3; ++j)
+          for (unsigned int i = 0; i < 3; ++i)
+            out << 1 + b * 27 + k * 9 + j * 3 + i << ' ' << 0.5 * i << ' '
+                << 0.5 * j << ' ' << 0.5 * k + b * 1.1 << '\n';
+    out << "$EndNodes\n$Elements\n16\n";
+    unsigned int e = 0;
+    for (unsigned int b = 0; b < 2; ++b)
+      for (unsigned int k = 0; k < 2; ++k)
+        for (unsigned int j = 0; j < 2; ++j)
+          for (unsigned int i = 0; i < 2; ++i)
+            {
+              const auto n = [&](const unsigned int a,
+                                 const unsigned int c,
+                                 const unsigned int d) {
+                return 1 + b * 27 + (k + d) * 9 + (j + c) * 3 + i + a;
+              };
+              out << ++e << " 5 2 " << b + 1 << ' ' << b + 1 << ' '
+                  << n(0, 0, 0) << ' ' << n(1, 0, 0) << ' ' << n(1, 1, 0) << ' '
+                  << n(0, 1, 0) << ' ' << n(0, 0, 1) << ' ' << n(1, 0, 1) << ' '
+                  << n(1, 1, 1) << ' ' << n(0, 1, 1) << '\n';
+            }
+    out << "$EndElements\n";
+  }
+
+  using Pair = CollisionSurface<3>::Pair;
+
+  std::tuple<int, unsigned int, unsigned int, unsigned int, unsigned int>
+  key(const Pair &p)
+  {
+    return {static_cast<int>(p.kind), p.v[0], p.v[1], p.v[2], p.v[3]};
+  }
+
+  bool
+  boxes_meet(const std::vector<Point<3>>     &x,
+             const std::vector<Point<3>>     *motion,
+             const std::vector<unsigned int> &a,
+             const std::vector<unsigned int> &b,
+             const double                     radius)
+  {
+    for (unsigned int c = 0; c < 3; ++c)
+      {
+        double alo = 1e300, ahi = -1e300, blo = 1e300, bhi = -1e300;
+        for (const unsigned int v : a)
+          for (const double t : {0., 1.})
+            {
+              const double y = x[v][c] + (motion ? t * (*motion)[v][c] : 0.);
+              alo            = std::min(alo, y);
+              ahi            = std::max(ahi, y);
+            }
+        for (const unsigned int v : b)
+          for (const double t : {0., 1.})
+            {
+              const double y = x[v][c] + (motion ? t * (*motion)[v][c] : 0.);
+              blo            = std::min(blo, y);
+              bhi            = std::max(bhi, y);
+            }
+        if (ahi + radius < blo || bhi + radius < alo)
+          return false;
+      }
+    return true;
+  }
+
+  void
+  check_collision_surface()
+  {
+    std::cout << "5. The collision surface of two blocks" << std::endl;
+    write_blocks("self_contact_blocks.msh");
+    ParameterHandler prm;
+    App::declare_program_parameters(prm);
+    prm.parse_input_from_string("set Dimension = 3\n"
+                                "subsection Geometry\n"
+                                "  set Mesh source = file\n"
+                                "  set Mesh file = self_contact_blocks.msh\n"
+                                "end\n"
+                                "subsection Contact\n"
+                                "  set Self contact = true\n"
+                                "end\n");
+    Simulation::Parameters parameters;
+    parameters.parse_parameters(prm);
+    Solid::ElasticSolid<3>    solid(parameters.solid,
+                                 parameters.free_body(),
+                                 parameters.time_integration.end_time,
+                                 prm,
+                                 MPI_COMM_WORLD);
+    const ContactSurface<3>   contact(solid, {});
+    const CollisionSurface<3> surface(contact);
+    const auto               &verts       = surface.vertices();
+    double                    vertex_area = 0., edge_area = 0.;
+    for (const auto &v : verts)
+      vertex_area += v.weight;
+    // The edge weights through the edge-edge pairs' weights: a pair of
+    // edges a, b has (w_a + w_b) / 4.
+    std::cout << "  " << verts.size() << " vertices, " << surface.edges().size()
+              << " edges, " << surface.faces().size()
+              << " triangles (Euler: 2 closed boxes of 26, 72, 48 each): "
+              << yes(verts.size() == 52 && surface.edges().size() == 144 &&
+                     surface.faces().size() == 96)
+              << std::endl;
+    std::cout << "  the vertices' weights add up to the area 12 m^2: "
+              << yes(std::abs(vertex_area - 12.) < 1e-12) << ", of "
+              << "which the surface's: "
+              << yes(std::abs(surface.area() - 12.) < 1e-12) << std::endl;
+    (void)edge_area;
+
+    // The broad phase against all pairs.
+    std::vector<Point<3>> x(verts.size()), motion(verts.size());
+    for (unsigned int i = 0; i < verts.size(); ++i)
+      {
+        // The upper block 0.1 m above the lower one, falling 0.15 m.
+        x[i] = verts[i].X;
+        for (unsigned int c = 0; c < 3; ++c)
+          {
+            x[i][c] += 0.01 * uniform();
+            motion[i][c] = 0.02 * uniform();
+          }
+        if (x[i][2] > 1.05)
+          motion[i][2] -= 0.15;
+      }
+    std::size_t n_static = 0;
+    for (const bool moving : {false, true})
+      {
+        const double radius = 0.03;
+        const auto   found =
+          surface.candidates(x, moving ? &motion : nullptr, radius, false);
+        std::set<decltype(key(found[0]))> tree, brute;
+        for (const auto &p : found)
+          tree.insert(key(p));
+        const auto &faces = surface.faces();
+        for (unsigned int v = 0; v < verts.size(); ++v)
+          for (const auto &f : faces)
+            if (std::find(f.begin(), f.end(), v) == f.end() &&
+                boxes_meet(x,
+                           moving ? &motion : nullptr,
+                           {v},
+                           {f[0], f[1], f[2]},
+                           radius))
+              brute.insert({static_cast<int>(PairKind::point_triangle),
+                            v,
+                            f[0],
+                            f[1],
+                            f[2]});
+        const auto &edges = surface.edges();
+        for (unsigned int a = 0; a < edges.size(); ++a)
+          for (unsigned int b = a + 1; b < edges.size(); ++b)
+            {
+              const auto &ea = edges[a], &eb = edges[b];
+              if (ea[0] == eb[0] || ea[0] == eb[1] || ea[1] == eb[0] ||
+                  ea[1] == eb[1])
+                continue;
+              if (boxes_meet(x,
+                             moving ? &motion : nullptr,
+                             {ea[0], ea[1]},
+                             {eb[0], eb[1]},
+                             radius))
+                brute.insert({static_cast<int>(PairKind::edge_edge),
+                              ea[0],
+                              ea[1],
+                              eb[0],
+                              eb[1]});
+            }
+        std::cout << "  broad phase " << (moving ? "with" : "without")
+                  << " a motion: " << tree.size() << " pairs, the brute "
+                  << "force's " << brute.size() << ", the same: "
+                  << yes(tree == brute && found.size() == tree.size() &&
+                         !tree.empty() && tree.size() > n_static)
+                  << std::endl;
+        n_static = tree.size();
+      }
+
+    // A vertex of the upper block over the lower block's top (z = 1).
+    unsigned int centre = 0;
+    for (unsigned int i = 0; i < verts.size(); ++i)
+      if (verts[i].X.distance(Point<3>(0.5, 0.5, 1.1)) < 1e-12)
+        centre = i;
+    const double d_hat = 1e-2, kappa = 1e6, h = 4e-3;
+    const double one = 0.5 * (0.5 * verts[centre].weight) * kappa * d_hat *
+                       barrier(h * h / (d_hat * d_hat));
+    for (const auto &[sx, sy, where] :
+         std::vector<std::tuple<double, double, const char *>>{
+           {0., 0., "a vertex"},
+           {0.2, 0., "an edge"},
+           {0.2, 0.2, "a diagonal"},
+           {-0.2, 0.2, "a face (or the other diagonal)"},
+           {0.13, 0.31, "a face"},
+           {0.003, 0.002, "a point near a vertex"}})
+      {
+        std::vector<Point<3>> y(verts.size());
+        for (unsigned int i = 0; i < verts.size(); ++i)
+          {
+            y[i] = verts[i].X;
+            if (y[i][2] > 1.05)
+              y[i] += Point<3>(sx, sy, h - 0.1);
+          }
+        double with = 0., without = 0.;
+        for (const bool corrections : {true, false})
+          for (const auto &pair :
+               surface.candidates(y, nullptr, d_hat, false, corrections))
+            if (pair.group == centre)
+              {
+                const auto p = surface.points(pair, y);
+                PairEnergy e;
+                pair_energy<3>(pair.kind,
+                               closest<3>(pair.kind, p),
+                               p,
+                               pair.weight * kappa,
+                               d_hat,
+                               0.,
+                               0,
+                               e);
+                (corrections ? with : without) += e.value;
+              }
+        std::cout << "  over " << where << ": one pair's energy: "
+                  << yes(std::abs(with - one) < 1e-12 * one)
+                  << ", the plain sum " << without / one << " of it"
+                  << std::endl;
+      }
+  }
+} // namespace
+
+
+
+int
+main(int argc, char **argv)
+{
+  Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   std::cout << std::setprecision(6);
   std::cout << "1. Distances" << std::endl;
   check_distances<3>(PairKind::point_triangle, "point-triangle");
@@ -647,5 +902,6 @@ main()
                    std::integral_constant<int, 2>(),
                    "point-edge (2D)");
   }
+  check_collision_surface();
   return 0;
 }

@@ -38,7 +38,8 @@ namespace InvertibleElasticity
      *
      * The barrier of a pair is IPC's barrier on the squared distance,
      * \f$E = \frac12 w \kappa \hat d\, b(d^2/\hat d^2)\, m\f$, with
-     * \f$b(y) = -(y - 1)^2 \ln y\f$ for 0 < y < 1 and 0 beyond, so that the
+     * \f$b(y) = -(y - 1)^2 \ln y\f$ for 0 < y < 1 and 0 beyond (the
+     * obstacles' barrier(), here of the squared distance), so that the
      * pressure of a pair of weight w (an area) is
      * \f$-\frac{1}{w}\partial E/\partial d \approx \kappa \hat d / d\f$ for
      * \f$d \ll \hat d\f$, as for the rigid obstacles (BarrierTerm). For
@@ -113,10 +114,6 @@ namespace InvertibleElasticity
       {
         return squared_distance(closest(kind, x), x);
       }
-
-      /// IPC's barrier b(y) = -(y - 1)^2 ln y (0 for y >= 1).
-      double
-      barrier(const double y);
 
       /// The edge-edge mollifier's threshold from the rest positions
       /// @p X: 1e-3 |A1 - A0|^2 |B1 - B0|^2.
