@@ -5,7 +5,9 @@
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/work_stream.h>
+#include <deal.II/dofs/dof_tools.h>
 
+#include <algorithm>
 #include <atomic>
 #include <limits>
 
@@ -316,6 +318,41 @@ namespace InvertibleElasticity
       for (const auto &term : terms)
         term->couplings(state, margin, groups);
       return groups;
+    }
+
+
+
+    template <int dim>
+    void
+    Assembler<dim>::make_pattern(
+      const std::vector<std::vector<types::global_dof_index>> &groups,
+      TrilinosWrappers::SparsityPattern                       &pattern) const
+    {
+      const auto &disc = solid.discretization();
+      pattern.reinit(disc.locally_owned_dofs,
+                     disc.locally_owned_dofs,
+                     disc.locally_relevant_dofs,
+                     solid.communicator);
+      DoFTools::make_sparsity_pattern(disc.dof_handler,
+                                      pattern,
+                                      disc.zero_constraints,
+                                      false,
+                                      Utilities::MPI::this_mpi_process(
+                                        solid.communicator));
+      std::vector<types::global_dof_index> columns;
+      for (const auto &group : groups)
+        {
+          columns.clear();
+          for (const auto column : group)
+            if (!disc.zero_constraints.is_constrained(column))
+              columns.push_back(column);
+          std::sort(columns.begin(), columns.end());
+          for (const auto row : group)
+            if (disc.locally_owned_dofs.is_element(row) &&
+                !disc.zero_constraints.is_constrained(row))
+              pattern.add_entries(row, columns.begin(), columns.end(), true);
+        }
+      pattern.compress();
     }
 
 

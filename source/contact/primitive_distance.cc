@@ -185,7 +185,9 @@ namespace InvertibleElasticity
                                    q = x[0] - x[1];
                 const double g11 = e1 * e1, g12 = e1 * e2, g22 = e2 * e2;
                 const double det = g11 * g22 - g12 * g12;
-                if (det > 1e-24 * g11 * g22)
+                // (Below 1e-12: a sliver whose plane is round-off; its
+                // edges give the distance.)
+                if (det > 1e-12 * g11 * g22)
                   {
                     const double b1 = (g22 * (e1 * q) - g12 * (e2 * q)) / det;
                     const double b2 = (g11 * (e2 * q) - g12 * (e1 * q)) / det;
@@ -208,7 +210,9 @@ namespace InvertibleElasticity
             const double a = ea * ea, b = ea * eb, c = eb * eb;
             const double d = ea * w, e = eb * w;
             const double det = a * c - b * b;
-            if (det > 1e-20 * a * c)
+            // Parallel to round-off (sin^2 of the angle below 1e-10, where
+            // det carries errors of 1e-16 a c): the point-edge distances.
+            if (det > 1e-10 * a * c)
               {
                 const double s = (b * e - c * d) / det;
                 const double t = (a * e - b * d) / det;

@@ -127,7 +127,7 @@ namespace InvertibleElasticity
                                     columns.data(),
                                     row_values.data(),
                                     false,
-                                    true);
+                                    false);
               }
           }
       };
@@ -256,18 +256,20 @@ namespace InvertibleElasticity
     template <int dim>
     double
     SelfContactTerm<dim>::feasible_step(const VectorType &u,
-                                        const VectorType &d) const
+                                        const VectorType &d,
+                                        const double      kept) const
     {
-      const auto x      = surface.positions(u);
-      const auto motion = surface.positions(d, false);
-      double     alpha  = 1.;
+      const double least  = kept >= 0. ? kept : fraction;
+      const auto   x      = surface.positions(u);
+      const auto   motion = surface.positions(d, false);
+      double       alpha  = 1.;
       for (const auto &pair : surface.candidates(x, &motion, 0., true))
         {
           PrimitiveDistance::PairPoints<dim> p  = surface.points(pair, x),
                                              dp = surface.points(pair, motion);
           alpha                                 = std::min(alpha,
                            PrimitiveDistance::additive_ccd<dim>(
-                             pair.kind, p, dp, fraction, alpha));
+                             pair.kind, p, dp, least, alpha));
         }
       return Utilities::MPI::min(alpha, solid.communicator);
     }

@@ -397,16 +397,26 @@ namespace InvertibleElasticity
 
       // The exact stiffness and the residual of the potential energy (the
       // state has no velocity or acceleration: no inertia or damping).
-      TrilinosWrappers::SparseMatrix stiffness(solid.discretization().sparsity);
-      VectorType                     residual;
+      Assembly::AssemblyState state;
+      state.displacement = &u;
+      state.time         = time;
+      // With self-contact the pattern has its pairs' couplings too.
+      TrilinosWrappers::SparseMatrix stiffness;
+      const auto couplings = assembler.couplings(state, false);
+      if (couplings.empty())
+        stiffness.reinit(solid.discretization().sparsity);
+      else
+        {
+          TrilinosWrappers::SparsityPattern pattern;
+          assembler.make_pattern(couplings, pattern);
+          stiffness.reinit(pattern);
+        }
+      VectorType residual;
       solid.reinit_vector(residual);
       Assembly::AssemblyRequest request;
       request.tangent       = true;
       request.residual      = true;
       request.exact_tangent = true;
-      Assembly::AssemblyState state;
-      state.displacement = &u;
-      state.time         = time;
       Assembly::AssemblyOutput output;
       output.tangent  = &stiffness;
       output.residual = &residual;

@@ -288,7 +288,7 @@ namespace InvertibleElasticity
         if (contact->n_points() == 0)
           throw InputError(
             "Contact/Boundary ids: no boundary node has these ids, so "
-            "no point of the body would touch an obstacle.");
+            "no point of the body would touch anything.");
         contact->check_scales();
         // A restart's state was feasible when it was written.
         if (!restart)

@@ -48,6 +48,22 @@ namespace InvertibleElasticity
           start += carried;
           state.u += carried;
         }
+      // Self-contact: the jump to `start` (the Dirichlet values of t1, the
+      // obstacles' carry) is prescribed, not searched; a step whose jump
+      // brings two primitives of the surface within 1 % of their distance
+      // (or through each other) is refused before it is solved, and the
+      // step loop halves it.
+      if (const auto *self = contact.self_contact())
+        {
+          VectorType jump(start);
+          jump -= state.u0;
+          if (jump.linfty_norm() > 0. &&
+              self->feasible_step(state.u0, jump, 1e-2) < 1.)
+            return "the step's prescribed motion (the Dirichlet values of "
+                   "the new time, the obstacles' carry) brings two "
+                   "primitives of the body's surface within 1 % of their "
+                   "distance";
+        }
       // The friction of the step, lagged at its start.
       if (auto *friction = contact.friction())
         friction->begin_step(state.u0, start, state.t0, state.t1);

@@ -185,9 +185,10 @@ namespace InvertibleElasticity
               if (!disc.locally_owned_dofs.is_element(row) ||
                   disc.zero_constraints.is_constrained(row))
                 continue;
-              const int local_row = graph.LRID(static_cast<int>(row));
-              int       n         = 0;
-              int      *columns   = nullptr;
+              const int local_row =
+                graph.LRID(static_cast<TrilinosWrappers::types::int_type>(row));
+              int  n       = 0;
+              int *columns = nullptr;
               if (local_row < 0 ||
                   graph.ExtractMyRowView(local_row, n, columns) != 0)
                 {
@@ -198,7 +199,8 @@ namespace InvertibleElasticity
                 {
                   if (disc.zero_constraints.is_constrained(column))
                     continue;
-                  const int local_column = graph.LCID(static_cast<int>(column));
+                  const int local_column = graph.LCID(
+                    static_cast<TrilinosWrappers::types::int_type>(column));
                   if (local_column < 0 ||
                       std::find(columns, columns + n, local_column) ==
                         columns + n)
@@ -223,31 +225,10 @@ namespace InvertibleElasticity
         return;
       TimerOutput::Scope scope(parts.timer, "tangent pattern");
       const auto         wider = parts.assembler.couplings(state, true);
-      TrilinosWrappers::SparsityPattern pattern(disc.locally_owned_dofs,
-                                                disc.locally_owned_dofs,
-                                                disc.locally_relevant_dofs,
-                                                parts.solid.communicator);
-      DoFTools::make_sparsity_pattern(disc.dof_handler,
-                                      pattern,
-                                      disc.zero_constraints,
-                                      false,
-                                      Utilities::MPI::this_mpi_process(
-                                        parts.solid.communicator));
-      std::vector<types::global_dof_index> columns;
-      for (const auto *groups : {&needed, &wider})
-        for (const auto &group : *groups)
-          {
-            columns.clear();
-            for (const auto column : group)
-              if (!disc.zero_constraints.is_constrained(column))
-                columns.push_back(column);
-            std::sort(columns.begin(), columns.end());
-            for (const auto row : group)
-              if (disc.locally_owned_dofs.is_element(row) &&
-                  !disc.zero_constraints.is_constrained(row))
-                pattern.add_entries(row, columns.begin(), columns.end(), true);
-          }
-      pattern.compress();
+      std::vector<std::vector<types::global_dof_index>> groups = needed;
+      groups.insert(groups.end(), wider.begin(), wider.end());
+      TrilinosWrappers::SparsityPattern pattern;
+      parts.assembler.make_pattern(groups, pattern);
       parts.tangent_solver.release();
       matrix.reinit(pattern);
       positions = parts.assembler.matrix_positions(matrix);
@@ -567,7 +548,9 @@ namespace InvertibleElasticity
     IncrementalProblem<dim>::set_exact_tangent(const bool exact_)
     {
       // The blocks projection of the materials and self-contact's
-      // projected pair Hessians have an exact tangent to finish with.
+      // projected pair Hessians have an exact tangent to finish with. (For
+      // a material of Tangent projection = none or adaptive the exact
+      // tangent is its own: self-contact's switch changes nothing there.)
       const bool available =
         parts.solid.materials().blocks_projection() ||
         (parts.contact != nullptr && parts.contact->self_contact() != nullptr);
@@ -888,10 +871,14 @@ namespace InvertibleElasticity
         lines.push_back("Newton iterations with the projected tangent: " +
                         std::to_string(problem.n_projected_tangents));
       if (problem.n_exact_tangents > 0)
-        lines.push_back("Newton iterations with the exact tangent (after "
-                        "the blocks projection or self-contact's projected "
-                        "pairs converged linearly): " +
-                        std::to_string(problem.n_exact_tangents));
+        lines.push_back(
+          "Newton iterations with the exact tangent (after "
+          "the blocks projection" +
+          std::string(parts.contact != nullptr &&
+                          parts.contact->self_contact() != nullptr ?
+                        " or self-contact's projected pairs" :
+                        "") +
+          " converged linearly): " + std::to_string(problem.n_exact_tangents));
       VectorType a, w;
       parts.solid.reinit_vector(a);
       parts.solid.reinit_vector(w);

@@ -14,7 +14,8 @@ Usage: check.py EXECUTABLE SOURCE_DIR CHECK
             at the end below d_hat; the gap at the middle of the interface
             is the same on the coarse and the fine 2D mesh (1 %: the
             primitives' area weights and the inclusion-exclusion terms make
-            the barrier's pressure independent of the mesh size); 2 ranks
+            the barrier's pressure independent of the mesh size), and on
+            3^3 and 6^3 hexahedra per block (1 %); 2 ranks
             give the serial energies and distance (1e-8).
   collide   collide.prm: two free blocks flying at each other at 5 m/s
             (backward Euler, frictionless), serial and on 2 ranks: the
@@ -27,6 +28,12 @@ Usage: check.py EXECUTABLE SOURCE_DIR CHECK
             of 1 m of free flight: the block's bottom stays above the
             plate's top at every step, the smallest distance is positive at
             every step, the block rebounds.
+  driven    driven.prm: a face driven by its Dirichlet values into a free
+            block: the steps whose prescribed jump would bring the surfaces
+            too close are refused and halved (the refusal's line is
+            printed), the driven face and the block's top stay apart at
+            every step, the run reaches its End time and the block is
+            pushed along (downward velocity).
   restart   pressed.prm stopped at t = 0.6 (a checkpoint every step) and
             continued with --restart: the uninterrupted run's energies and
             smallest distance (1e-9, the solver's tolerance).
@@ -77,9 +84,11 @@ def pressed():
                                 ([0, 1.01], [1, 2.01], [4, 4], 2)])
     blocks("blocks_2d_fine.msh", 2, [([0, 0], [1, 1], [8, 8], 1),
                                      ([0, 1.01], [1, 2.01], [8, 8], 2)])
-    for simplex, name in ((False, "blocks_3d.msh"), (True, "blocks_3d_tet.msh")):
-        blocks(name, 3, [([0, 0, 0], [1, 1, 1], [3, 3, 3], 1),
-                         ([0, 0, 1.01], [1, 1, 2.01], [3, 3, 3], 2)],
+    for simplex, n, name in ((False, 3, "blocks_3d.msh"),
+                             (False, 6, "blocks_3d_fine.msh"),
+                             (True, 3, "blocks_3d_tet.msh")):
+        blocks(name, 3, [([0, 0, 0], [1, 1, 1], [n, n, n], 1),
+                         ([0, 0, 1.01], [1, 1, 2.01], [n, n, n], 2)],
                simplex=simplex)
     middle = {}
     finals = {}
@@ -87,6 +96,7 @@ def pressed():
             ("coarse", "pressed.prm", "blocks_2d.msh", 1),
             ("fine", "pressed.prm", "blocks_2d_fine.msh", 1),
             ("hex", "pressed_3d.prm", "blocks_3d.msh", 1),
+            ("hex_fine", "pressed_3d.prm", "blocks_3d_fine.msh", 1),
             ("tet", "pressed_3d.prm", "blocks_3d_tet.msh", 1),
             ("tet2", "pressed_3d.prm", "blocks_3d_tet.msh", 2)):
         entries = dict(Mesh_file=mesh)
@@ -107,13 +117,14 @@ def pressed():
               "%.6g m < d_hat at the end" % (case, min(distances),
                                              distances[-1]))
         finals[case] = rows[-1]
-        if source == "pressed.prm":
-            p = probes_at(case)
-            gap = (1.01 + p[1]["u_y"]) - (1 + p[0]["u_y"])
-            middle[case] = gap
+        p = probes_at(case)
+        middle[case] = (1.01 + p[1]["u_" + axis]) - (1 + p[0]["u_" + axis])
     check(abs(middle["coarse"] - middle["fine"]) < 1e-2 * middle["fine"],
           "the gap at the middle on 4 x 4 and 8 x 8 cells: %.8g and %.8g m"
           % (middle["coarse"], middle["fine"]))
+    check(abs(middle["hex"] - middle["hex_fine"]) < 1e-2 * middle["hex_fine"],
+          "the gap at the middle on 3^3 and 6^3 hexahedra: %.8g and %.8g m"
+          % (middle["hex"], middle["hex_fine"]))
     a, b = finals["tet"], finals["tet2"]
     difference = max(abs(a[k] - b[k]) / max(abs(a[k]), 1e-300)
                      for k in ("elastic_energy", "self_contact_energy",
@@ -177,6 +188,27 @@ def thin():
           "(v = %.4g m/s)" % block["v_y"])
 
 
+def driven():
+    blocks("driven.msh", 2, [([0, 1.01], [1, 2.01], [4, 4], 1),
+                             ([0, 0], [1, 1], [4, 4], 2)])
+    _, out, _ = check_tools.run(EXE, prm("driven.prm", "driven"))
+    refused = out.count("the step's prescribed motion")
+    table = check_tools.table("driven", "probes.csv")
+    steps = sorted(set(r["step"] for r in table))
+    gaps = []
+    for s in steps:
+        face, top = [r for r in table if r["step"] == s]
+        gaps.append((1.01 + face["u_y"]) - (1 + top["u_y"]))
+    rows = check_tools.table("driven", "statistics.csv")
+    _, top = probes_at("driven")
+    check(refused > 0 and min(gaps) > 0 and abs(rows[-1]["time"] - 0.1) < 1e-12
+          and top["v_y"] < -0.5,
+          "%d steps refused for their prescribed jump; the driven face stays "
+          "above the block (least gap %.3g m), the run ends at t = %g, the "
+          "block is pushed (v = %.3g m/s)" % (refused, min(gaps),
+                                             rows[-1]["time"], top["v_y"]))
+
+
 def restart():
     blocks("blocks_2d.msh", 2, [([0, 0], [1, 1], [4, 4], 1),
                                 ([0, 1.01], [1, 2.01], [4, 4], 2)])
@@ -225,7 +257,8 @@ def refusals():
           "self-contact with IDA: exit %d, %s" % (status, err.strip()))
 
 
-{"pressed": pressed, "collide": collide, "thin": thin, "restart": restart,
+{"pressed": pressed, "collide": collide, "thin": thin, "driven": driven,
+ "restart": restart,
  "refusals": refusals}[sys.argv[3]]()
 if failures:
     sys.exit(1)

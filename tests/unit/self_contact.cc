@@ -554,6 +554,25 @@ main(int argc, char **argv)
                Point<3>(2.5, 0, 0)}},
              0.5,
              Type::point_point);
+    // Parallel edges whose coordinates are not exact (the face diagonals
+    // of a mesh: their cross product is round-off, not zero).
+    known<3>("parallel face diagonals (inexact)",
+             PairKind::edge_edge,
+             {{Point<3>(0, 0.5, 2. / 3.),
+               Point<3>(0, 2. / 3., 0.5),
+               Point<3>(0, 2. / 3., 5. / 6.),
+               Point<3>(0, 5. / 6., 2. / 3.)}},
+             std::sqrt(2.) / 6.,
+             Type::point_line);
+    // A sliver triangle (collinear to round-off) under a point.
+    known<3>("point over a sliver triangle",
+             PairKind::point_triangle,
+             {{Point<3>(0.3, 0.1, 0.2),
+               Point<3>(0, 0, 0),
+               Point<3>(1. / 3., 1. / 3., 1. / 3.),
+               Point<3>(2. / 3., 2. / 3., 2. / 3.)}},
+             (Point<3>(0.3, 0.1, 0.2) - Point<3>(0.2, 0.2, 0.2)).norm(),
+             Type::point_line);
     known<2>("point over a segment (2D)",
              PairKind::point_edge,
              {{Point<2>(0.5, 0.1), Point<2>(0, 0), Point<2>(1, 0)}},

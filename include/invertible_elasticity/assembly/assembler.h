@@ -7,6 +7,7 @@
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_sparsity_pattern.h>
 #include <deal.II/lac/vector.h>
 
 #include <memory>
@@ -225,6 +226,14 @@ namespace InvertibleElasticity
       /// Every term's AssemblyTerm::couplings() at @p state. Collective.
       std::vector<std::vector<types::global_dof_index>>
       couplings(const AssemblyState &state, const bool margin) const;
+
+      /// The solid's sparsity pattern of the tangent (constrained rows and
+      /// columns eliminated) with the couplings of @p groups added on this
+      /// rank's rows, into @p pattern. Collective.
+      void
+      make_pattern(
+        const std::vector<std::vector<types::global_dof_index>> &groups,
+        TrilinosWrappers::SparsityPattern                       &pattern) const;
 
     private:
       const Solid::ElasticSolid<dim>                       &solid;

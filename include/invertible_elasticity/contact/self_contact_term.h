@@ -35,7 +35,7 @@ namespace InvertibleElasticity
      * The term is undefined where a pair touches (d = 0). The line search
      * never goes past a contact: feasible_step() is additive CCD of every
      * pair whose swept boxes meet, so that no pair's distance falls below
-     * 1 - `Feasible step fraction` of its start.
+     * 1 - `Step fraction` of its start.
      */
     template <int dim>
     class SelfContactTerm : public Assembly::AssemblyTerm<dim>
@@ -55,9 +55,10 @@ namespace InvertibleElasticity
                  double &,
                  Assembly::AssemblyOutput &) const override;
 
-      /// The DoFs of each pair closer than d_hat (@p margin: 2 d_hat) at
-      /// @p state, one group per pair, where the pair has a vertex this
-      /// rank owns. Collective.
+      /// The DoFs of the pairs closer than d_hat (@p margin: 2 d_hat) at
+      /// @p state that add_global() assembles on this rank: one group per
+      /// point against the surface (its pairs are projected together), one
+      /// per edge-edge pair. Collective.
       void
       couplings(const Assembly::AssemblyState                     &state,
                 const bool                                         margin,
@@ -65,10 +66,12 @@ namespace InvertibleElasticity
         const override;
 
       /// The largest step along @p d from @p u (at most 1) for which no
-      /// pair's distance falls below 1 - step fraction of its distance at
-      /// @p u. Collective.
+      /// pair's distance falls below @p kept (by default 1 - step
+      /// fraction) of its distance at @p u. Collective.
       double
-      feasible_step(const VectorType &u, const VectorType &d) const;
+      feasible_step(const VectorType &u,
+                    const VectorType &d,
+                    const double      kept = -1.) const;
 
       /// The self-contact barrier at a state.
       struct Summary
