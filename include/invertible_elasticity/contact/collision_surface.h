@@ -128,7 +128,11 @@ namespace InvertibleElasticity
        * counts that vertex twice or more and is pulled off it sideways.
        * Every face not found is farther than @p radius, and so are its
        * edges and vertices, so the counts over the faces found are exact
-       * for the barrier when radius >= d_hat.
+       * for the barrier when radius >= d_hat. Edge-edge pairs get no such
+       * terms: where two surfaces' vertices lie over each other, the edges
+       * at both add pairs at the same distance (in 3D a given pressure
+       * keeps a wider gap; the same one under refinement of one layout,
+       * doc/simulation.md).
        */
       std::vector<Pair>
       candidates(const std::vector<Point<dim>> &x,
