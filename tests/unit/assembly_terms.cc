@@ -30,6 +30,9 @@
 //   for a stretch about the centroid.
 // - All terms together as the backward Euler and the static free-body
 //   functionals.
+// - SelfContactTerm on one cell whose surface is within d_hat of itself
+//   (2D Q1, 3D Q1, 3D P1): residual and tangent (the exact one, on the
+//   pattern widened by the pairs) against differences on the free rows.
 // - ContactModel's barrier and friction terms against a floor and a
 //   spherical shell (the body inside),
 //   with and without lagged friction: residual and tangent against
@@ -414,9 +417,21 @@ namespace
     void
     tangent(const VectorType &u, Matrix &tangent) const
     {
-      tangent.reinit(request.apply_constraints ?
-                       solid.discretization().sparsity :
-                       solid.discretization().full_sparsity);
+      // With self-contact, the eliminated pattern widened by its pairs.
+      Assembly::AssemblyState state;
+      state.displacement = &u;
+      state.time         = time;
+      const auto groups  = assembler.couplings(state, false);
+      if (request.apply_constraints && !groups.empty())
+        {
+          TrilinosWrappers::SparsityPattern pattern;
+          assembler.make_pattern(groups, pattern);
+          tangent.reinit(pattern);
+        }
+      else
+        tangent.reinit(request.apply_constraints ?
+                         solid.discretization().sparsity :
+                         solid.discretization().full_sparsity);
       Assembly::AssemblyRequest r = request;
       r.tangent                   = true;
       Assembly::AssemblyOutput output;
@@ -460,7 +475,9 @@ namespace
     }
   };
 
-  constexpr double h            = 1e-5;
+  /// The difference step (a variable: the self-contact checks take a
+  /// shorter one).
+  double           h            = 1e-5;
   constexpr double fd_tolerance = 1e-6;
 
   /// |r - grad E| / |r| over the masked DoFs, grad E by central differences
@@ -1194,6 +1211,55 @@ namespace
 
 
   // ------------------------------------------------------------------------
+  // SelfContactTerm.
+
+  template <int dim>
+  void
+  check_self_contact(const std::string &title, const std::string &mesh_text)
+  {
+    // A unit square or cube whose own surface is within d_hat = 1.5 of
+    // itself everywhere: every vertex against the faces it is not on,
+    // with the inclusion-exclusion terms of the far vertices and edges, and
+    // in 3D the edge-edge pairs; the tangent on the pattern widened by the
+    // pairs' couplings (Assembler::make_pattern). The exact tangent (no
+    // projection), held on x = 0 (components x and y) for the constrained
+    // rows, the free rows checked (the raw rows' full pattern has no
+    // couplings of the pairs).
+    const std::string text = mesh_text + material("neo_hookean") +
+                             held_dynamic(dim) +
+                             "subsection Contact\n"
+                             "  set Self contact = true\n"
+                             "  set Activation distance = 1.5\n"
+                             "end\n";
+    const auto                 problem = make_problem<dim>(text);
+    const auto                &solid   = *problem->solid;
+    Testing::Random            random(dim * 7000 + 31);
+    Contact::ContactModel<dim> contact(solid, problem->parameters.contact);
+    report.section(title + ": self-contact");
+    report.check("the contact terms: the barrier, then self-contact",
+                 contact.terms().size() == 2 &&
+                   contact.terms()[1]->name() == "self contact");
+    Assembly::Assembler<dim> assembler(solid);
+    for (const auto &term : contact.terms())
+      assembler.add_term(term);
+    Functional<dim> f(solid, assembler);
+    f.request.exact_tangent = true;
+    VectorType u = random_vector(solid, random, dof_mask(solid, false));
+    u *= 0.05;
+    // The mollifier of the cube's nearly parallel edges (epsilon_x = 1e-3
+    // |e|^4) makes the third derivatives large: the differences' error
+    // with h = 1e-5 was 2.9e-6, falling as h^2 (1.2e-7 at 2e-6).
+    h = 2e-6;
+    check_derivatives(f, u, random, false);
+    h                  = 1e-5;
+    const auto summary = contact.summary(u, 0.);
+    report.check("pairs within the activation distance, energy positive",
+                 summary.self.active > 0 && summary.self.energy > 0.);
+  }
+
+
+
+  // ------------------------------------------------------------------------
   // RigidBodyPenaltyTerm.
 
   template <int dim>
@@ -1553,6 +1619,11 @@ main(int argc, char **argv)
   check_dynamics<2>("2D P2, consistent mass", p2_2d, MassMatrix::consistent);
   check_dynamics<3>("3D Q2, lumped mass", q2_3d, MassMatrix::lumped);
   check_dynamics<3>("3D P1, consistent mass", p1_3d, MassMatrix::consistent);
+
+  // Self-contact's barrier on one cell.
+  check_self_contact<2>("2D Q1", mesh("tensor product", "2, 1", 1));
+  check_self_contact<3>("3D Q1", q1_3d);
+  check_self_contact<3>("3D P1", mesh("simplex", "1, 1, 1", 1));
 
   // The rigid-body penalty and the static free-body functional.
   check_penalty<2>("2D Q1", q1_2d);
