@@ -34,6 +34,13 @@ Usage: check.py EXECUTABLE SOURCE_DIR CHECK
             printed), the driven face and the block's top stay apart at
             every step, the run reaches its End time and the block is
             pushed along (downward velocity).
+  balls     parameter_files/scenes/two_balls_collide.prm, the shipped
+            scene (two tetrahedral balls from a Gmsh script at 1 m/s
+            head-on, backward Euler), serial and on 2 ranks: the momentum
+            does not change (1e-9 of one ball's), no step gains energy, the
+            smallest distance is positive at every step, the facing poles
+            never cross, the balls part (far sides moving apart at the
+            end); 2 ranks end with the serial kinetic energy (1e-6).
   restart   pressed.prm stopped at t = 0.6 (a checkpoint every step) and
             continued with --restart: the uninterrupted run's energies and
             smallest distance (1e-9, the solver's tolerance).
@@ -209,6 +216,43 @@ def driven():
                                              rows[-1]["time"], top["v_y"]))
 
 
+def balls():
+    scene = os.path.join(SOURCE, "..", "..", "parameter_files", "scenes")
+    kinetic = {}
+    for ranks in (1, 2):
+        folder = "balls_%d" % ranks
+        path = check_tools.make_prm(
+            os.path.join(scene, "two_balls_collide.prm"), folder,
+            Mesh_file=os.path.join(scene, "two_balls.geo"))
+        _, out, _ = check_tools.run(EXE, path, ranks)
+        m = re.search(r"linear momentum: x (\S+) y (\S+) z (\S+) \(change "
+                      r"since t = 0: (\S+)\)", out)
+        check(float(m.group(4)) < 1e-9 * 523.6,
+              "%d rank(s): the momentum does not change (%.2e N s)"
+              % (ranks, float(m.group(4))))
+        rows = check_tools.table(folder, "statistics.csv")
+        total = [r["kinetic_energy"] + r["elastic_energy"] + r["contact_energy"]
+                 for r in rows]
+        growth = max(b - a for a, b in zip(total, total[1:]))
+        check(growth <= 1e-9 * total[0] and
+              min(r["min_self_distance"] for r in rows) > 0 and
+              max(r["self_contact_energy"] for r in rows) > 0,
+              "%d rank(s): no step gains energy (largest change %.3g J), "
+              "the balls touch, the smallest distance stays positive"
+              % (ranks, growth))
+        table = check_tools.table(folder, "probes.csv")
+        apart = all(-0.15 + a["u_x"] < 0.15 + b["u_x"]
+                    for a, b in zip(table[0::4], table[1::4]))
+        left, right = table[-2], table[-1]
+        check(apart and left["v_x"] < 0 < right["v_x"],
+              "%d rank(s): the poles never cross, the balls part (far sides "
+              "at %.3g and %.3g m/s)" % (ranks, left["v_x"], right["v_x"]))
+        kinetic[ranks] = rows[-1]["kinetic_energy"]
+    check(abs(kinetic[1] - kinetic[2]) < 1e-6 * kinetic[1],
+          "2 ranks end with the serial kinetic energy (%.10g and %.10g J)"
+          % (kinetic[1], kinetic[2]))
+
+
 def restart():
     blocks("blocks_2d.msh", 2, [([0, 0], [1, 1], [4, 4], 1),
                                 ([0, 1.01], [1, 2.01], [4, 4], 2)])
@@ -258,6 +302,7 @@ def refusals():
 
 
 {"pressed": pressed, "collide": collide, "thin": thin, "driven": driven,
+ "balls": balls,
  "restart": restart,
  "refusals": refusals}[sys.argv[3]]()
 if failures:
