@@ -358,6 +358,25 @@ namespace InvertibleElasticity
 
 
 
+    template <int dim>
+    void
+    SelfContactTerm<dim>::check_initial(const VectorType &u) const
+    {
+      if (u.linfty_norm() == 0.)
+        return;
+      VectorType rest(u);
+      rest = 0.;
+      if (feasible_step(rest, u, 1e-2) < 1.)
+        throw InputError(
+          "Initial state: the initial displacement (with the Dirichlet "
+          "values of t = 0) brings the body's surface within 1 % of its "
+          "distance at rest to itself, or through itself, on the way from "
+          "the rest shape; self-contact cannot start from a surface that "
+          "crosses itself.");
+    }
+
+
+
     template class SelfContactTerm<2>;
     template class SelfContactTerm<3>;
   } // namespace Contact

@@ -292,7 +292,11 @@ namespace InvertibleElasticity
         contact->check_scales();
         // A restart's state was feasible when it was written.
         if (!restart)
-          contact->obstacles().check_feasible(u, 0.);
+          {
+            contact->obstacles().check_feasible(u, 0.);
+            if (const auto *self = contact->self_contact())
+              self->check_initial(u);
+          }
         postprocessor->set_contact(contact.get());
         writer->set_contact(*contact);
         pcout << "contact: " << contact->n_points() << " boundary points, "

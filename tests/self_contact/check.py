@@ -45,9 +45,11 @@ Usage: check.py EXECUTABLE SOURCE_DIR CHECK
             continued with --restart: the uninterrupted run's energies and
             smallest distance (1e-9, the solver's tolerance).
   refusals  bodies closer than d_hat at rest are refused naming
-            Contact/Activation distance and the distance found; self-contact
-            with Scheme = ida is refused naming Contact/Self contact; both
-            with exit status 1.
+            Contact/Activation distance and the distance found; an initial
+            displacement that moves one block through the other is refused
+            naming Initial state (no results folder); self-contact with
+            Scheme = ida is refused naming Contact/Self contact; all with
+            exit status 1.
 """
 import os
 import re
@@ -294,6 +296,20 @@ def refusals():
           % (status, err.strip()))
     blocks("collide.msh", 2, [([0, 0], [1, 1], [4, 4], 1),
                               ([1.1, 0], [2.1, 1], [4, 4], 2)])
+    # An initial displacement that moves the right block 0.2 m into the
+    # left one.
+    path = prm("collide.prm", "crossed")
+    text = open(path).read().replace(
+        "subsection Initial state\n",
+        "subsection Initial state\n  set Type = displacement\n"
+        "  set Displacement = if(x > 1.05, -0.2, 0); 0\n", 1)
+    open(path, "w").write(text)
+    status, _, err = check_tools.run(EXE, path, allowed=(1,))
+    check(status == 1 and err.count("\n") == 1 and
+          "Initial state: the initial displacement" in err and
+          not os.path.exists("crossed"),
+          "an initial state through itself: exit %d, %s"
+          % (status, err.strip()))
     path = prm("collide.prm", "ida", Scheme="ida")
     status, _, err = check_tools.run(EXE, path, allowed=(1,))
     check(status == 1 and err.count("\n") == 1 and

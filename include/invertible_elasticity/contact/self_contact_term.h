@@ -91,6 +91,13 @@ namespace InvertibleElasticity
       void
       check_rest() const;
 
+      /// Throws InputError naming Initial state where the straight path
+      /// from the rest shape to the initial displacement @p u brings two
+      /// primitives within 1 % of their distance at rest (the initial
+      /// state touches or crosses itself; additive CCD). Collective.
+      void
+      check_initial(const VectorType &u) const;
+
       const CollisionSurface<dim> &
       collision_surface() const
       {
