@@ -3,10 +3,13 @@
 
 #include <invertible_elasticity/contact/primitive_distance.h>
 
+#include <deal.II/lac/lapack_templates.h>
+
 #include <Sacado.hpp>
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace InvertibleElasticity
 {
@@ -366,72 +369,137 @@ namespace InvertibleElasticity
 
 
 
+      namespace
+      {
+        /// The projection by cyclic Jacobi rotations (the fallback where
+        /// LAPACK fails).
+        void
+        project_by_jacobi(FullMatrix<double> &A);
+      } // namespace
+
+
+
       void
       project_to_psd(FullMatrix<double> &A)
       {
-        const unsigned int n = A.m();
-        FullMatrix<double> V(n, n);
-        for (unsigned int i = 0; i < n; ++i)
-          V(i, i) = 1.;
-        double scale = 0.;
-        for (unsigned int i = 0; i < n; ++i)
-          for (unsigned int j = 0; j < n; ++j)
-            scale = std::max(scale, std::abs(A(i, j)));
-        if (scale == 0.)
+        // LAPACK's dsyev (the symmetric QR algorithm); a matrix that is
+        // positive semidefinite already is left as it is.
+        const types::blas_int n = A.m();
+        if (n == 0)
           return;
-        // Cyclic Jacobi (Golub and Van Loan, Sec. 8.5): each rotation
-        // zeroes one off-diagonal entry.
-        for (unsigned int sweep = 0; sweep < 50; ++sweep)
+        std::vector<double> a(n * n), w(n);
+        for (types::blas_int j = 0; j < n; ++j)
+          for (types::blas_int i = 0; i < n; ++i)
+            a[j * n + i] = A(i, j);
+        const char      jobz = 'V', uplo = 'U';
+        types::blas_int info = 0, lwork = -1;
+        double          size = 0.;
+        syev(&jobz, &uplo, &n, a.data(), &n, w.data(), &size, &lwork, &info);
+        lwork = static_cast<types::blas_int>(size);
+        std::vector<double> work(std::max<types::blas_int>(lwork, 1));
+        if (info == 0)
+          syev(&jobz,
+               &uplo,
+               &n,
+               a.data(),
+               &n,
+               w.data(),
+               work.data(),
+               &lwork,
+               &info);
+        if (info != 0)
           {
-            double off = 0.;
-            for (unsigned int p = 0; p < n; ++p)
-              for (unsigned int q = p + 1; q < n; ++q)
-                off += A(p, q) * A(p, q);
-            if (off <= 1e-32 * scale * scale)
-              break;
-            for (unsigned int p = 0; p < n; ++p)
-              for (unsigned int q = p + 1; q < n; ++q)
-                {
-                  if (std::abs(A(p, q)) <= 1e-300)
-                    continue;
-                  const double theta = (A(q, q) - A(p, p)) / (2. * A(p, q));
-                  const double t =
-                    (theta >= 0. ? 1. : -1.) /
-                    (std::abs(theta) + std::sqrt(theta * theta + 1.));
-                  const double cs = 1. / std::sqrt(t * t + 1.), sn = t * cs;
-                  for (unsigned int k = 0; k < n; ++k)
-                    {
-                      const double akp = A(k, p), akq = A(k, q);
-                      A(k, p) = cs * akp - sn * akq;
-                      A(k, q) = sn * akp + cs * akq;
-                    }
-                  for (unsigned int k = 0; k < n; ++k)
-                    {
-                      const double apk = A(p, k), aqk = A(q, k);
-                      A(p, k) = cs * apk - sn * aqk;
-                      A(q, k) = sn * apk + cs * aqk;
-                    }
-                  for (unsigned int k = 0; k < n; ++k)
-                    {
-                      const double vkp = V(k, p), vkq = V(k, q);
-                      V(k, p) = cs * vkp - sn * vkq;
-                      V(k, q) = sn * vkp + cs * vkq;
-                    }
-                }
+            project_by_jacobi(A);
+            return;
           }
-        // A = V diag(max(lambda, 0)) V^T.
-        Vector<double> lambda(n);
-        for (unsigned int i = 0; i < n; ++i)
-          lambda[i] = std::max(A(i, i), 0.);
-        for (unsigned int i = 0; i < n; ++i)
-          for (unsigned int j = 0; j < n; ++j)
+        if (w[0] >= 0.)
+          return;
+        // A = V diag(max(lambda, 0)) V^T, the eigenvectors in a's columns.
+        for (types::blas_int i = 0; i < n; ++i)
+          for (types::blas_int j = 0; j <= i; ++j)
             {
               double sum = 0.;
-              for (unsigned int k = 0; k < n; ++k)
-                sum += V(i, k) * lambda[k] * V(j, k);
-              A(i, j) = sum;
+              for (types::blas_int k = 0; k < n; ++k)
+                if (w[k] > 0.)
+                  sum += a[k * n + i] * w[k] * a[k * n + j];
+              A(i, j) = A(j, i) = sum;
             }
       }
+
+
+
+      namespace
+      {
+        void
+        project_by_jacobi(FullMatrix<double> &A)
+        {
+          const unsigned int n = A.m();
+          FullMatrix<double> V(n, n);
+          for (unsigned int i = 0; i < n; ++i)
+            V(i, i) = 1.;
+          double scale = 0.;
+          for (unsigned int i = 0; i < n; ++i)
+            for (unsigned int j = 0; j < n; ++j)
+              scale = std::max(scale, std::abs(A(i, j)));
+          if (scale == 0.)
+            return;
+          // Cyclic Jacobi (Golub and Van Loan, Sec. 8.5): each rotation
+          // zeroes one off-diagonal entry.
+          for (unsigned int sweep = 0; sweep < 50; ++sweep)
+            {
+              double off = 0.;
+              for (unsigned int p = 0; p < n; ++p)
+                for (unsigned int q = p + 1; q < n; ++q)
+                  off += A(p, q) * A(p, q);
+              if (off <= 1e-32 * scale * scale)
+                break;
+              for (unsigned int p = 0; p < n; ++p)
+                for (unsigned int q = p + 1; q < n; ++q)
+                  {
+                    if (std::abs(A(p, q)) <= 1e-300)
+                      continue;
+                    const double theta = (A(q, q) - A(p, p)) / (2. * A(p, q));
+                    const double t =
+                      (theta >= 0. ? 1. : -1.) /
+                      (std::abs(theta) + std::sqrt(theta * theta + 1.));
+                    const double cs = 1. / std::sqrt(t * t + 1.), sn = t * cs;
+                    for (unsigned int k = 0; k < n; ++k)
+                      {
+                        const double akp = A(k, p), akq = A(k, q);
+                        A(k, p) = cs * akp - sn * akq;
+                        A(k, q) = sn * akp + cs * akq;
+                      }
+                    for (unsigned int k = 0; k < n; ++k)
+                      {
+                        const double apk = A(p, k), aqk = A(q, k);
+                        A(p, k) = cs * apk - sn * aqk;
+                        A(q, k) = sn * apk + cs * aqk;
+                      }
+                    for (unsigned int k = 0; k < n; ++k)
+                      {
+                        const double vkp = V(k, p), vkq = V(k, q);
+                        V(k, p) = cs * vkp - sn * vkq;
+                        V(k, q) = sn * vkp + cs * vkq;
+                      }
+                  }
+            }
+          // A = V diag(max(lambda, 0)) V^T.
+          Vector<double> lambda(n);
+          for (unsigned int i = 0; i < n; ++i)
+            lambda[i] = std::max(A(i, i), 0.);
+          for (unsigned int i = 0; i < n; ++i)
+            for (unsigned int j = 0; j < n; ++j)
+              {
+                double sum = 0.;
+                for (unsigned int k = 0; k < n; ++k)
+                  sum += V(i, k) * lambda[k] * V(j, k);
+                A(i, j) = sum;
+              }
+        }
+
+
+
+      } // namespace
 
 
 

@@ -150,8 +150,9 @@ namespace InvertibleElasticity
                   PairEnergy            &result);
 
       /// The positive semidefinite part of the symmetric @p matrix (its
-      /// negative eigenvalues set to zero), in place: cyclic Jacobi
-      /// rotations to round-off.
+      /// negative eigenvalues set to zero), in place: LAPACK's symmetric
+      /// eigensolver (dsyev; cyclic Jacobi rotations where it fails); a
+      /// matrix without a negative eigenvalue is left as it is.
       void
       project_to_psd(FullMatrix<double> &matrix);
 
