@@ -216,9 +216,11 @@ namespace InvertibleElasticity
             break;
         }
       // A pattern widened in an earlier step is made again at a step's
-      // first tangent, so that it depends on the step's state alone: a run
-      // restarted from a checkpoint then assembles into the same pattern
-      // and repeats the uninterrupted run's solves exactly.
+      // first tangent, so that it does not keep the couplings of pairs long
+      // apart. (A run restarted from a checkpoint starts from the mesh's
+      // pattern and may keep it where the uninterrupted run widened it by
+      // the margin: the same matrix entries, other structural zeros, so
+      // solves that differ by round-off.)
       const bool new_step = !(state.time == pattern_time);
       if (Utilities::MPI::min(present ? 1 : 0, parts.solid.communicator) == 1 &&
           !(new_step && widened))

@@ -115,9 +115,9 @@ namespace InvertibleElasticity
        * the couplings with margin, the solver's hold on the old matrix is
        * released and the cell matrices' positions are made again; a
        * widened pattern is also made again at the first tangent of a step
-       * (a state of another time), so that it is a function of the step's
-       * state (restarts repeat a run exactly). Called before every
-       * assembly of the tangent. Collective.
+       * (a state of another time), so that it does not keep the couplings
+       * of pairs long apart. Called before every assembly of the tangent.
+       * Collective.
        */
       void
       prepare(const Assembly::AssemblyState &state);
