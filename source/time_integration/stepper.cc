@@ -233,8 +233,7 @@ namespace InvertibleElasticity
       parts.assembler.make_pattern(groups, pattern);
       parts.tangent_solver.release();
       matrix.reinit(pattern);
-      positions = parts.assembler.matrix_positions(matrix);
-      ++n_pattern_rebuilds;
+      positions    = parts.assembler.matrix_positions(matrix);
       pattern_time = state.time;
       widened = Utilities::MPI::max(needed.empty() && wider.empty() ? 0 : 1,
                                     parts.solid.communicator) == 1;

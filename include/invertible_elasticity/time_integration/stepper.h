@@ -122,9 +122,6 @@ namespace InvertibleElasticity
       void
       prepare(const Assembly::AssemblyState &state);
 
-      /// How often prepare() made the pattern again.
-      unsigned int n_pattern_rebuilds = 0;
-
       TrilinosWrappers::SparseMatrix matrix;
 
     private:
