@@ -59,6 +59,9 @@ namespace InvertibleElasticity
       // exactly one rank), gathered on every rank.
       std::vector<types::global_dof_index> dofs;
       std::vector<double>                  coordinates;
+      std::vector<unsigned int>            bodies;
+      for (const auto &facet : surface.facets())
+        bodies.push_back(facet.body);
       for (const auto &facet : surface.facets())
         for (unsigned int v = 0; v < dim; ++v)
           for (unsigned int c = 0; c < dim; ++c)
@@ -69,6 +72,7 @@ namespace InvertibleElasticity
       const auto all_dofs = Utilities::MPI::all_gather(comm, dofs);
       const auto all_coordinates =
         Utilities::MPI::all_gather(comm, coordinates);
+      const auto all_bodies = Utilities::MPI::all_gather(comm, bodies);
       // The vertices by the DoF of their component 0, in its order.
       std::map<types::global_dof_index, unsigned int> index;
       for (unsigned int r = 0; r < all_dofs.size(); ++r)
@@ -94,7 +98,8 @@ namespace InvertibleElasticity
                     vertex.dofs[c] = all_dofs[r][at + c];
                     vertex.X[c]    = all_coordinates[r][at + c];
                   }
-                face[v] = i;
+                vertex.body = all_bodies[r][k / (dim * dim)];
+                face[v]     = i;
               }
             face_list.push_back(face);
           }

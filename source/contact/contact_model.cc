@@ -48,6 +48,7 @@ namespace InvertibleElasticity
         friction_term = std::make_shared<FrictionTerm<dim>>(contact_surface,
                                                             obstacle_set,
                                                             *barrier_term,
+                                                            self_term.get(),
                                                             parameters);
     }
 

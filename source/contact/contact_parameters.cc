@@ -42,6 +42,22 @@ namespace InvertibleElasticity
         "line search. Works with or without obstacles; needs what the "
         "obstacles need. The rest shape must be clear of itself by d_hat.");
       prm.declare_entry(
+        "Self friction coefficient",
+        "0",
+        Patterns::Double(0),
+        "Coulomb's mu between two parts of one body's surface that touch "
+        "(Self contact): lagged, smoothed friction on the primitive pairs "
+        "(IPC, Li et al. 2020, Sec. 5) with the obstacles' Friction "
+        "smoothing velocity, iterations and tolerance. A body is a "
+        "connected part of the mesh. Needs Self contact = true.");
+      prm.declare_entry(
+        "Body-body friction coefficient",
+        "0",
+        Patterns::Double(0),
+        "Coulomb's mu between the surfaces of two different bodies of the "
+        "mesh (its connected parts) that touch, as Self friction "
+        "coefficient. Needs Self contact = true.");
+      prm.declare_entry(
         "Barrier stiffness",
         "0",
         Patterns::Double(0),
@@ -236,8 +252,23 @@ namespace InvertibleElasticity
                                         const unsigned int dim)
     {
       prm.enter_subsection("Contact");
-      n_obstacles               = prm.get_integer("Number of obstacles");
-      self_contact              = prm.get_bool("Self contact");
+      n_obstacles   = prm.get_integer("Number of obstacles");
+      self_contact  = prm.get_bool("Self contact");
+      self_friction = prm.get_double("Self friction coefficient");
+      body_friction = prm.get_double("Body-body friction coefficient");
+      for (const auto &[entry, value] :
+           {std::make_pair("Self friction coefficient", self_friction),
+            std::make_pair("Body-body friction coefficient", body_friction)})
+        {
+          if (!std::isfinite(value))
+            throw InputError(std::string("Contact/") + entry +
+                             ": must be finite.");
+          if (value > 0. && !self_contact)
+            throw InputError(std::string("Contact/") + entry +
+                             ": friction between surfaces needs their "
+                             "contact: set Contact/Self contact = true, or "
+                             "the coefficient to 0.");
+        }
       barrier_stiffness         = prm.get_double("Barrier stiffness");
       activation_distance       = prm.get_double("Activation distance");
       adaptive_stiffness        = prm.get_bool("Adaptive barrier stiffness");

@@ -233,6 +233,7 @@ namespace InvertibleElasticity
                   for (const auto &piece : face_facets(X, vertices))
                     {
                       Facet facet;
+                      facet.body = solid.discretization().body(cell);
                       for (unsigned int v = 0; v < dim; ++v)
                         {
                           facet.X[v]    = X[piece[v]];

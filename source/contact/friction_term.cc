@@ -14,11 +14,58 @@ namespace InvertibleElasticity
 {
   namespace Contact
   {
+    namespace
+    {
+      /**
+       * IPC's smoothed Coulomb potential of the tangential slip @p slip
+       * (normal to @p n) with the factor @p scale = mu lambda: its
+       * @p energy, @p gradient and Hessian @p hessian (not projected;
+       * positive semidefinite for scale > 0). The mollifier f0 (C1 at
+       * y = eps): f0 = -y^3/(3 eps^2) + y^2/eps + eps/3 below eps, y above;
+       * f1(y)/y = 2/eps - y/eps^2 below, 1/y above.
+       */
+      template <int dim>
+      void
+      smoothed_friction(const double             scale,
+                        const Tensor<1, dim>    &n,
+                        const Tensor<1, dim>    &slip,
+                        const double             eps,
+                        double                  &energy,
+                        Tensor<1, dim>          &gradient,
+                        SymmetricTensor<2, dim> &hessian)
+      {
+        const double            y = slip.norm();
+        SymmetricTensor<2, dim> P = unit_symmetric_tensor<dim>();
+        P -= symmetrize(outer_product(n, n));
+        if (y < eps)
+          {
+            energy =
+              scale * (-y * y * y / (3. * eps * eps) + y * y / eps + eps / 3.);
+            const double f1_over_y = 2. / eps - y / (eps * eps);
+            gradient               = scale * f1_over_y * slip;
+            hessian                = scale * f1_over_y * P;
+            if (y > 0.)
+              hessian -= (scale / (eps * eps * y)) *
+                         symmetrize(outer_product(slip, slip));
+          }
+        else
+          {
+            energy   = scale * y;
+            gradient = (scale / y) * slip;
+            hessian  = (scale / y) * P - (scale / (y * y * y)) *
+                                          symmetrize(outer_product(slip, slip));
+          }
+      }
+    } // namespace
+
+
+
     template <int dim>
-    FrictionTerm<dim>::FrictionTerm(const ContactSurface<dim> &surface,
-                                    const ObstacleSet<dim>    &obstacles,
-                                    const BarrierTerm<dim>    &barrier,
-                                    const ContactParameters   &parameters)
+    FrictionTerm<dim>::FrictionTerm(const ContactSurface<dim>  &surface,
+                                    const ObstacleSet<dim>     &obstacles,
+                                    const BarrierTerm<dim>     &barrier,
+                                    const SelfContactTerm<dim> *self,
+                                    const ContactParameters    &parameters)
       : surface(surface)
       , solid(surface.solid)
       , obstacles(obstacles.list())
@@ -27,6 +74,9 @@ namespace InvertibleElasticity
       , eps_v(parameters.friction_velocity)
       , max_lag_iterations(parameters.friction_iterations)
       , lag_tolerance(parameters.friction_tolerance)
+      , self(self)
+      , self_mu(parameters.self_friction)
+      , body_mu(parameters.body_friction)
     {
       for (const auto &o : parameters.obstacles)
         mu.push_back(o.friction);
@@ -75,7 +125,136 @@ namespace InvertibleElasticity
               added.add_block(node, block);
           }
       added.finish();
+      if (!pair_friction())
+        return true;
+      // The collision surface's pairs: a point's pairs are one group.
+      const auto         x = self->collision_surface().positions(u);
+      PairGroup<dim>     group(self->collision_surface(), request, output);
+      Vector<double>     gradient;
+      FullMatrix<double> hessian;
+      for (unsigned int l = 0; l < pair_lags.size(); ++l)
+        {
+          const PairLag &lag = pair_lags[l];
+          if (l == 0 || lag.group != pair_lags[l - 1].group ||
+              lag.group == numbers::invalid_unsigned_int)
+            {
+              group.finish(local_energy);
+              group.start(lag.group != numbers::invalid_unsigned_int ?
+                            lag.group :
+                            lag.v[0]);
+            }
+          double                  energy = 0.;
+          Tensor<1, dim>          g;
+          SymmetricTensor<2, dim> h;
+          smoothed_friction(
+            lag.mu_lambda, lag.normal, pair_slip(lag, x), eps, energy, g, h);
+          // The slip is linear in the points (beta fixed): the point k's
+          // gradient is beta_k g, the block (k, l) beta_k beta_l h.
+          const unsigned int n = lag.n * dim;
+          gradient.reinit(n);
+          hessian.reinit(n, n);
+          for (unsigned int i = 0; i < n; ++i)
+            {
+              gradient[i] = lag.beta[i / dim] * g[i % dim];
+              for (unsigned int j = 0; j < n; ++j)
+                hessian(i, j) =
+                  lag.beta[i / dim] * lag.beta[j / dim] * h[i % dim][j % dim];
+            }
+          group.add(lag.v, lag.n, energy, gradient, hessian);
+        }
+      group.finish(local_energy);
+      group.compress();
       return true;
+    }
+
+
+
+    template <int dim>
+    Tensor<1, dim>
+    FrictionTerm<dim>::pair_slip(const PairLag                 &lag,
+                                 const std::vector<Point<dim>> &x)
+    {
+      Tensor<1, dim> slip = -lag.start;
+      for (unsigned int k = 0; k < lag.n; ++k)
+        slip += lag.beta[k] * x[lag.v[k]];
+      slip -= (slip * lag.normal) * lag.normal;
+      return slip;
+    }
+
+
+
+    template <int dim>
+    void
+    FrictionTerm<dim>::lag_pairs(const std::vector<Point<dim>> &x,
+                                 const std::vector<Point<dim>> &x0,
+                                 std::vector<double>           &load)
+    {
+      const auto  &collision = self->collision_surface();
+      const auto  &verts     = collision.vertices();
+      const double d_hat     = barrier.activation_distance();
+      pair_lags.clear();
+      load.assign(verts.size(), 0.);
+      for (const auto &pair :
+           collision.candidates(x, nullptr, d_hat, true, true))
+        {
+          const unsigned int n = PrimitiveDistance::n_points(pair.kind);
+          // One body, or two: the pair's first vertex against its last.
+          const double mu = verts[pair.v[0]].body == verts[pair.v[n - 1]].body ?
+                              self_mu :
+                              body_mu;
+          if (!(mu > 0.))
+            continue;
+          const auto   p = collision.points(pair, x);
+          const auto   c = PrimitiveDistance::closest<dim>(pair.kind, p);
+          const double lambda =
+            PrimitiveDistance::normal_force<dim>(pair.kind,
+                                                 c,
+                                                 p,
+                                                 pair.weight *
+                                                   barrier.stiffness(),
+                                                 d_hat,
+                                                 pair.epsilon_x);
+          if (lambda == 0.)
+            continue;
+          PairLag lag;
+          lag.v = pair.v;
+          lag.n = n;
+          lag.beta =
+            PrimitiveDistance::difference_coefficients<dim>(pair.kind, c, p);
+          lag.mu_lambda = mu * lambda;
+          lag.group     = pair.group;
+          Tensor<1, dim> r;
+          for (unsigned int k = 0; k < n; ++k)
+            {
+              r += lag.beta[k] * x[pair.v[k]];
+              lag.start += lag.beta[k] * x0[pair.v[k]];
+            }
+          lag.normal = r / r.norm();
+          const unsigned int first =
+            pair.group != numbers::invalid_unsigned_int ? pair.group :
+                                                          pair.v[0];
+          if (collision.owns(first))
+            for (unsigned int k = 0; k < n; ++k)
+              load[pair.v[k]] += std::abs(lag.mu_lambda * lag.beta[k]);
+          pair_lags.push_back(lag);
+        }
+      Utilities::MPI::sum(load, solid.communicator, load);
+    }
+
+
+
+    template <int dim>
+    unsigned int
+    FrictionTerm<dim>::n_lagged_pairs() const
+    {
+      unsigned int n = 0;
+      if (pair_friction())
+        for (const auto &lag : pair_lags)
+          if (self->collision_surface().owns(
+                lag.group != numbers::invalid_unsigned_int ? lag.group :
+                                                             lag.v[0]))
+            ++n;
+      return Utilities::MPI::sum(n, solid.communicator);
     }
 
 
@@ -106,6 +285,12 @@ namespace InvertibleElasticity
                        t0,
                        t1);
             }
+        }
+      // The pairs lagged at the converged state, their slips from it.
+      if (pair_friction())
+        {
+          const auto x = self->collision_surface().positions(u);
+          lag_pairs(x, x, pair_load);
         }
     }
 
@@ -174,9 +359,29 @@ namespace InvertibleElasticity
               largest = std::max(largest, std::max(lag.lambda, old));
             }
         }
-      change  = Utilities::MPI::max(change, solid.communicator);
-      largest = Utilities::MPI::max(largest, solid.communicator);
-      return largest > 0. ? change / largest : 0.;
+      change          = Utilities::MPI::max(change, solid.communicator);
+      largest         = Utilities::MPI::max(largest, solid.communicator);
+      double relative = largest > 0. ? change / largest : 0.;
+      // The pairs at the solution (the set may change: compared by the
+      // load of each vertex, the same on all ranks).
+      if (pair_friction())
+        {
+          const auto         &collision = self->collision_surface();
+          std::vector<double> load;
+          lag_pairs(collision.positions(u1), collision.positions(u0), load);
+          double pair_change = 0., pair_largest = 0.;
+          for (unsigned int v = 0; v < load.size(); ++v)
+            {
+              pair_change =
+                std::max(pair_change, std::abs(load[v] - pair_load[v]));
+              pair_largest =
+                std::max(pair_largest, std::max(load[v], pair_load[v]));
+            }
+          pair_load.swap(load);
+          if (pair_largest > 0.)
+            relative = std::max(relative, pair_change / pair_largest);
+        }
+      return relative;
     }
 
 
@@ -202,34 +407,15 @@ namespace InvertibleElasticity
                                 SymmetricTensor<2, dim> &tangent) const
     {
       // The tangential slip relative to the obstacle, u = P (x - x_0 -
-      // d_obs), and IPC's mollifier f0 (C1 at y = eps):
-      // f0 = -y^3/(3 eps^2) + y^2/eps + eps/3 below eps, y above;
-      // f1(y)/y = 2/eps - y/eps^2 below, 1/y above.
-      const Tensor<1, dim>    n     = lag.normal;
-      const Tensor<1, dim>    slip  = tangential_slip(lag, x);
-      const double            y     = slip.norm();
-      const double            scale = coefficient * lag.lambda;
-      SymmetricTensor<2, dim> P     = unit_symmetric_tensor<dim>();
-      P -= symmetrize(outer_product(n, n));
+      // d_obs).
       SymmetricTensor<2, dim> H;
-      if (y < eps)
-        {
-          energy =
-            scale * (-y * y * y / (3. * eps * eps) + y * y / eps + eps / 3.);
-          const double f1_over_y = 2. / eps - y / (eps * eps);
-          force                  = scale * f1_over_y * slip;
-          H                      = scale * f1_over_y * P;
-          if (y > 0.)
-            H -=
-              (scale / (eps * eps * y)) * symmetrize(outer_product(slip, slip));
-        }
-      else
-        {
-          energy = scale * y;
-          force  = (scale / y) * slip;
-          H      = (scale / y) * P -
-              (scale / (y * y * y)) * symmetrize(outer_product(slip, slip));
-        }
+      smoothed_friction(coefficient * lag.lambda,
+                        lag.normal,
+                        tangential_slip(lag, x),
+                        eps,
+                        energy,
+                        force,
+                        H);
       tangent = SymmetricTensor<2, dim>();
       for (const auto &[value, v] : eigenvectors(H))
         if (value > 0.)
@@ -254,6 +440,16 @@ namespace InvertibleElasticity
               tangential_slip(lag, surface.position(surface.nodes()[i], u))
                 .norm();
           }
+      if (pair_friction())
+        {
+          const auto &collision = self->collision_surface();
+          const auto  x         = collision.positions(u);
+          for (const auto &lag : pair_lags)
+            if (collision.owns(lag.group != numbers::invalid_unsigned_int ?
+                                 lag.group :
+                                 lag.v[0]))
+              work += lag.mu_lambda * pair_slip(lag, x).norm();
+        }
       return Utilities::MPI::sum(work, solid.communicator);
     }
 
@@ -283,6 +479,40 @@ namespace InvertibleElasticity
             }
           for (unsigned int c = 0; c < dim; ++c)
             field[node.dofs[c]] = traction[c];
+        }
+      // The pairs' friction on the collision surface's vertices this rank
+      // owns (a rank holds every pair with a vertex of its own), per the
+      // vertices' area.
+      if (pair_friction())
+        {
+          const auto                 &collision = self->collision_surface();
+          const auto                 &verts     = collision.vertices();
+          const auto                  x         = collision.positions(u);
+          std::vector<Tensor<1, dim>> force(verts.size());
+          for (const auto &lag : pair_lags)
+            {
+              double                  energy = 0.;
+              Tensor<1, dim>          g;
+              SymmetricTensor<2, dim> h;
+              smoothed_friction(lag.mu_lambda,
+                                lag.normal,
+                                pair_slip(lag, x),
+                                eps,
+                                energy,
+                                g,
+                                h);
+              for (unsigned int k = 0; k < lag.n; ++k)
+                force[lag.v[k]] -= lag.beta[k] * g;
+            }
+          for (unsigned int v = 0; v < verts.size(); ++v)
+            if (collision.owns(v) && verts[v].weight > 0.)
+              for (unsigned int c = 0; c < dim; ++c)
+                {
+                  // (Read and set: an add would mix with the inserts.)
+                  const double obstacles = field[verts[v].dofs[c]];
+                  field[verts[v].dofs[c]] =
+                    obstacles + force[v][c] / verts[v].weight;
+                }
         }
     }
 

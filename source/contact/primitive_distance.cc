@@ -1,6 +1,7 @@
 // Distances between collision-surface primitives, IPC's barrier of a pair
 // with its exact derivatives, and additive CCD.
 
+#include <invertible_elasticity/contact/obstacle.h>
 #include <invertible_elasticity/contact/primitive_distance.h>
 
 #include <deal.II/lac/lapack_templates.h>
@@ -369,6 +370,109 @@ namespace InvertibleElasticity
 
 
 
+      template <int dim>
+      std::array<double, 4>
+      difference_coefficients(const PairKind         kind,
+                              const Closest         &c,
+                              const PairPoints<dim> &x)
+      {
+        // The features' coefficients, in the formula's order.
+        std::array<double, 4> f{{1., -1., 0., 0.}};
+        const auto           &q = c.points;
+        switch (c.type)
+          {
+            case Type::point_point:
+              break;
+              case Type::point_line: {
+                // p - ((1 - t) e0 + t e1), t of the projection.
+                const Tensor<1, dim> e  = x[q[2]] - x[q[1]];
+                const double         ee = e * e;
+                const double         t =
+                  ee > 0. ? std::clamp(((x[q[0]] - x[q[1]]) * e) / ee, 0., 1.) :
+                                    0.;
+                f = {{1., -(1. - t), -t, 0.}};
+                break;
+              }
+              case Type::point_plane: {
+                // p - (b0 t0 + b1 t1 + b2 t2), the projection's barycentric
+                // coordinates.
+                const Tensor<1, dim> e1 = x[q[2]] - x[q[1]],
+                                     e2 = x[q[3]] - x[q[1]],
+                                     w  = x[q[0]] - x[q[1]];
+                const double g11 = e1 * e1, g12 = e1 * e2, g22 = e2 * e2;
+                const double det = g11 * g22 - g12 * g12;
+                const double b1 =
+                  det > 0. ? (g22 * (e1 * w) - g12 * (e2 * w)) / det : 0.;
+                const double b2 =
+                  det > 0. ? (g11 * (e2 * w) - g12 * (e1 * w)) / det : 0.;
+                f = {{1., -(1. - b1 - b2), -b1, -b2}};
+                break;
+              }
+              case Type::line_line: {
+                // (1 - s) a0 + s a1 - ((1 - t) b0 + t b1), the lines'
+                // closest points.
+                const Tensor<1, dim> u = x[q[1]] - x[q[0]],
+                                     v = x[q[3]] - x[q[2]],
+                                     w = x[q[0]] - x[q[2]];
+                const double a = u * u, b = u * v, cc = v * v, d = u * w,
+                             e   = v * w;
+                const double det = a * cc - b * b;
+                const double s   = det > 0. ? (b * e - cc * d) / det : 0.;
+                const double t   = det > 0. ? (a * e - b * d) / det : 0.;
+                f                = {{1. - s, s, -(1. - t), -t}};
+                break;
+              }
+          }
+        std::array<double, 4> beta{{0., 0., 0., 0.}};
+        const unsigned int    n = n_points(kind);
+        const unsigned int    m = c.type == Type::point_point ?
+                                    2 :
+                                    (c.type == Type::point_line ? 3 : 4);
+        for (unsigned int k = 0; k < m; ++k)
+          if (q[k] < n)
+            beta[q[k]] += f[k];
+        // The first primitive's point first: its coefficients sum to 1.
+        double first = 0.;
+        for (unsigned int k = 0; k < (kind == PairKind::edge_edge ? 2u : 1u);
+             ++k)
+          first += beta[k];
+        if (first < 0.)
+          for (auto &b : beta)
+            b = -b;
+        return beta;
+      }
+
+
+
+      template <int dim>
+      double
+      normal_force(const PairKind         kind,
+                   const Closest         &c,
+                   const PairPoints<dim> &x,
+                   const double           weight_stiffness,
+                   const double           d_hat,
+                   const double           epsilon_x)
+      {
+        const double d2 = squared_distance(c, x);
+        if (!(d2 < d_hat * d_hat) || !(d2 > 0.))
+          return 0.;
+        double m = 1.;
+        if constexpr (dim == 3)
+          if (kind == PairKind::edge_edge)
+            {
+              const double s =
+                cross_product_3d(x[1] - x[0], x[3] - x[2]).norm_square();
+              if (s < epsilon_x)
+                m = (2. - s / epsilon_x) * s / epsilon_x;
+            }
+        (void)kind;
+        (void)epsilon_x;
+        return -weight_stiffness * m * (std::sqrt(d2) / d_hat) *
+               barrier_derivative(d2 / (d_hat * d_hat));
+      }
+
+
+
       namespace
       {
         /// The projection by cyclic Jacobi rotations (the fallback where
@@ -585,6 +689,28 @@ namespace InvertibleElasticity
                      const double,
                      const unsigned int,
                      PairEnergy &);
+      template std::array<double, 4>
+      difference_coefficients<2>(const PairKind,
+                                 const Closest &,
+                                 const PairPoints<2> &);
+      template std::array<double, 4>
+      difference_coefficients<3>(const PairKind,
+                                 const Closest &,
+                                 const PairPoints<3> &);
+      template double
+      normal_force<2>(const PairKind,
+                      const Closest &,
+                      const PairPoints<2> &,
+                      const double,
+                      const double,
+                      const double);
+      template double
+      normal_force<3>(const PairKind,
+                      const Closest &,
+                      const PairPoints<3> &,
+                      const double,
+                      const double,
+                      const double);
       template double
       additive_ccd<2>(const PairKind,
                       const PairPoints<2> &,

@@ -19,6 +19,158 @@ namespace InvertibleElasticity
   namespace Contact
   {
     template <int dim>
+    PairGroup<dim>::PairGroup(const CollisionSurface<dim>     &surface,
+                              const Assembly::AssemblyRequest &request,
+                              Assembly::AssemblyOutput        &output)
+      : surface(surface)
+      , constraints(surface.solid.discretization().zero_constraints)
+      , request(request)
+      , output(output)
+    {}
+
+
+
+    template <int dim>
+    void
+    PairGroup<dim>::start(const unsigned int first)
+    {
+      group.assign(1, first);
+      energy = 0.;
+      g.reinit(0);
+      H.reinit(0, 0);
+    }
+
+
+
+    template <int dim>
+    unsigned int
+    PairGroup<dim>::index(const unsigned int v)
+    {
+      const auto at = std::find(group.begin(), group.end(), v);
+      if (at != group.end())
+        return at - group.begin();
+      group.push_back(v);
+      return group.size() - 1;
+    }
+
+
+
+    template <int dim>
+    void
+    PairGroup<dim>::add(const std::array<unsigned int, 4> &v,
+                        const unsigned int                 n,
+                        const double                       value,
+                        const Vector<double>              &gradient,
+                        const FullMatrix<double>          &hessian)
+    {
+      std::array<unsigned int, 4> at;
+      for (unsigned int k = 0; k < n; ++k)
+        at[k] = index(v[k]);
+      const unsigned int size = group.size() * dim;
+      if (g.size() < size)
+        {
+          Vector<double>     g2(size);
+          FullMatrix<double> H2(size, size);
+          for (unsigned int i = 0; i < g.size(); ++i)
+            {
+              g2[i] = g[i];
+              for (unsigned int j = 0; j < g.size(); ++j)
+                H2(i, j) = H(i, j);
+            }
+          g.swap(g2);
+          H = H2;
+        }
+      energy += value;
+      if (!request.residual && !request.tangent)
+        return;
+      for (unsigned int i = 0; i < n * dim; ++i)
+        {
+          const unsigned int I = at[i / dim] * dim + i % dim;
+          g[I] += gradient[i];
+          if (request.tangent)
+            for (unsigned int j = 0; j < n * dim; ++j)
+              H(I, at[j / dim] * dim + j % dim) += hessian(i, j);
+        }
+    }
+
+
+
+    template <int dim>
+    void
+    PairGroup<dim>::finish(double &local_energy)
+    {
+      if (!active())
+        return;
+      const auto &verts = surface.vertices();
+      const auto  free  = [&](const types::global_dof_index dof) {
+        return !constraints.is_constrained(dof);
+      };
+      if (request.energy && surface.owns(group[0]))
+        local_energy += energy;
+      const unsigned int n = group.size() * dim;
+      if (request.residual)
+        for (unsigned int i = 0; i < n; ++i)
+          {
+            const unsigned int v   = group[i / dim];
+            const auto         dof = verts[v].dofs[i % dim];
+            if (surface.owns(v) && (!request.apply_constraints || free(dof)))
+              {
+                rows.push_back(dof);
+                values.push_back(g[i]);
+              }
+          }
+      if (request.tangent)
+        {
+          // Projected, as IPC does, except for the exact tangent the
+          // Newton iterations finish with near the minimum.
+          if (!request.exact_tangent)
+            PrimitiveDistance::project_to_psd(H);
+          for (unsigned int i = 0; i < n; ++i)
+            {
+              const unsigned int v   = group[i / dim];
+              const auto         dof = verts[v].dofs[i % dim];
+              if (!surface.owns(v) || !free(dof))
+                continue;
+              columns.clear();
+              row_values.clear();
+              for (unsigned int j = 0; j < n; ++j)
+                {
+                  const auto column = verts[group[j / dim]].dofs[j % dim];
+                  if (free(column))
+                    {
+                      columns.push_back(column);
+                      row_values.push_back(H(i, j));
+                    }
+                }
+              output.tangent->add(dof,
+                                  columns.size(),
+                                  columns.data(),
+                                  row_values.data(),
+                                  false,
+                                  false);
+            }
+        }
+      group.clear();
+    }
+
+
+
+    template <int dim>
+    void
+    PairGroup<dim>::compress()
+    {
+      if (request.residual)
+        {
+          output.residual->add(rows, values);
+          output.residual->compress(VectorOperation::add);
+        }
+      if (request.tangent)
+        output.tangent->compress(VectorOperation::add);
+    }
+
+
+
+    template <int dim>
     SelfContactTerm<dim>::SelfContactTerm(const ContactSurface<dim> &contact,
                                           const BarrierTerm<dim>    &barrier,
                                           const double step_fraction)
@@ -50,94 +202,22 @@ namespace InvertibleElasticity
       const double kappa = barrier.stiffness();
       const auto   x     = surface.positions(*state.displacement);
       const auto   pairs = surface.candidates(x, nullptr, d_hat, true, true);
-      const auto  &verts = surface.vertices();
-      const auto  &disc  = solid.discretization();
-      const auto   free  = [&](const types::global_dof_index dof) {
-        return !disc.zero_constraints.is_constrained(dof);
-      };
       const unsigned int derivatives =
         request.tangent ? 2 : (request.residual ? 1 : 0);
-      bool                                 defined = true;
-      std::vector<types::global_dof_index> rows;
-      std::vector<double>                  values;
-      std::vector<types::global_dof_index> columns;
-      std::vector<double>                  row_values;
-      PrimitiveDistance::PairEnergy        e;
+      bool                          defined = true;
+      PrimitiveDistance::PairEnergy e;
       // The sum of a point's pairs with the surface (its point-face pairs
       // and their inclusion-exclusion terms, some of negative weight) is
       // one function of the point and the vertices near it: its Hessian is
       // projected as a whole, as an edge-edge pair's is.
-      std::vector<unsigned int> group_vertices;
-      Vector<double>            g;
-      FullMatrix<double>        H;
-      double                    group_energy = 0.;
-      bool                      group_active = false;
-      const auto                local_index  = [&](const unsigned int v) {
-        const auto at =
-          std::find(group_vertices.begin(), group_vertices.end(), v);
-        if (at != group_vertices.end())
-          return static_cast<unsigned int>(at - group_vertices.begin());
-        group_vertices.push_back(v);
-        return static_cast<unsigned int>(group_vertices.size() - 1);
-      };
-      const auto flush = [&]() {
-        if (!group_active)
-          return;
-        group_active = false;
-        if (request.energy && surface.owns(group_vertices[0]))
-          local_energy += group_energy;
-        const unsigned int n = group_vertices.size() * dim;
-        if (request.residual)
-          for (unsigned int i = 0; i < n; ++i)
-            {
-              const unsigned int v   = group_vertices[i / dim];
-              const auto         dof = verts[v].dofs[i % dim];
-              if (surface.owns(v) && (!request.apply_constraints || free(dof)))
-                {
-                  rows.push_back(dof);
-                  values.push_back(g[i]);
-                }
-            }
-        if (request.tangent)
-          {
-            // Projected, as IPC does, except for the exact tangent the
-            // Newton iterations finish with near the minimum.
-            if (!request.exact_tangent)
-              PrimitiveDistance::project_to_psd(H);
-            for (unsigned int i = 0; i < n; ++i)
-              {
-                const unsigned int v   = group_vertices[i / dim];
-                const auto         dof = verts[v].dofs[i % dim];
-                if (!surface.owns(v) || !free(dof))
-                  continue;
-                columns.clear();
-                row_values.clear();
-                for (unsigned int j = 0; j < n; ++j)
-                  {
-                    const auto column =
-                      verts[group_vertices[j / dim]].dofs[j % dim];
-                    if (free(column))
-                      {
-                        columns.push_back(column);
-                        row_values.push_back(H(i, j));
-                      }
-                  }
-                output.tangent->add(dof,
-                                    columns.size(),
-                                    columns.data(),
-                                    row_values.data(),
-                                    false,
-                                    false);
-              }
-          }
-      };
-      unsigned int current = numbers::invalid_unsigned_int;
+      PairGroup<dim> group(surface, request, output);
+      unsigned int   current = numbers::invalid_unsigned_int;
       for (const auto &pair : pairs)
         {
           if (pair.group != current ||
               pair.group == numbers::invalid_unsigned_int)
             {
-              flush();
+              group.finish(local_energy);
               current = pair.group;
             }
           const auto   p  = surface.points(pair, x);
@@ -158,57 +238,20 @@ namespace InvertibleElasticity
                                               pair.epsilon_x,
                                               derivatives,
                                               e);
-          const unsigned int n = PrimitiveDistance::n_points(pair.kind);
-          if (!group_active)
-            {
-              // The group's first vertex is its point (or the edge-edge
-              // pair's first), whose owner counts the energy.
-              group_vertices.clear();
-              local_index(pair.group != numbers::invalid_unsigned_int ?
-                            pair.group :
-                            pair.v[0]);
-              group_energy = 0.;
-              group_active = true;
-              g.reinit(0);
-              H.reinit(0, 0);
-            }
-          std::array<unsigned int, 4> at;
-          for (unsigned int k = 0; k < n; ++k)
-            at[k] = local_index(pair.v[k]);
-          const unsigned int size = group_vertices.size() * dim;
-          if (g.size() < size)
-            {
-              Vector<double>     g2(size);
-              FullMatrix<double> H2(size, size);
-              for (unsigned int i = 0; i < g.size(); ++i)
-                {
-                  g2[i] = g[i];
-                  for (unsigned int j = 0; j < g.size(); ++j)
-                    H2(i, j) = H(i, j);
-                }
-              g.swap(g2);
-              H = H2;
-            }
-          group_energy += e.value;
-          if (derivatives == 0)
-            continue;
-          for (unsigned int i = 0; i < n * dim; ++i)
-            {
-              const unsigned int I = at[i / dim] * dim + i % dim;
-              g[I] += e.gradient[i];
-              if (derivatives > 1)
-                for (unsigned int j = 0; j < n * dim; ++j)
-                  H(I, at[j / dim] * dim + j % dim) += e.hessian(i, j);
-            }
+          if (!group.active())
+            // The group's first vertex is its point (or the edge-edge
+            // pair's first), whose owner counts the energy.
+            group.start(pair.group != numbers::invalid_unsigned_int ?
+                          pair.group :
+                          pair.v[0]);
+          group.add(pair.v,
+                    PrimitiveDistance::n_points(pair.kind),
+                    e.value,
+                    e.gradient,
+                    e.hessian);
         }
-      flush();
-      if (request.residual)
-        {
-          output.residual->add(rows, values);
-          output.residual->compress(VectorOperation::add);
-        }
-      if (request.tangent)
-        output.tangent->compress(VectorOperation::add);
+      group.finish(local_energy);
+      group.compress();
       return defined;
     }
 
@@ -377,6 +420,8 @@ namespace InvertibleElasticity
 
 
 
+    template class PairGroup<2>;
+    template class PairGroup<3>;
     template class SelfContactTerm<2>;
     template class SelfContactTerm<3>;
   } // namespace Contact

@@ -25,6 +25,7 @@
 #include <cstdio>
 #include <iomanip>
 #include <limits>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -278,6 +279,38 @@ namespace InvertibleElasticity
       disc.smallest_node_spacing =
         shortest / std::max(1u, parameters.finite_element.degree) /
         std::pow(2., static_cast<double>(parameters.mesh.global_refinement));
+
+      // The bodies: the connected parts of the coarse mesh (union-find
+      // over the coarse cells' vertices). Refinement connects no two, and
+      // both triangulations below keep the coarse cells' ids.
+      {
+        std::vector<unsigned int> parent(serial.n_vertices());
+        for (unsigned int v = 0; v < parent.size(); ++v)
+          parent[v] = v;
+        const auto root = [&](unsigned int v) {
+          while (parent[v] != v)
+            v = parent[v] = parent[parent[v]];
+          return v;
+        };
+        for (const auto &cell : serial.cell_iterators_on_level(0))
+          for (const unsigned int v : cell->vertex_indices())
+            {
+              const unsigned int a = root(cell->vertex_index(0)),
+                                 b = root(cell->vertex_index(v));
+              if (a != b)
+                parent[std::max(a, b)] = std::min(a, b);
+            }
+        std::map<unsigned int, unsigned int> number;
+        disc.body_of_coarse_cell.assign(serial.n_cells(0), 0);
+        for (const auto &cell : serial.cell_iterators_on_level(0))
+          {
+            const auto at =
+              number.emplace(root(cell->vertex_index(0)), number.size()).first;
+            disc.body_of_coarse_cell[cell->id().get_coarse_cell_id()] =
+              at->second;
+          }
+        disc.n_bodies = number.size();
+      }
 
       if (!disc.simplex)
         {

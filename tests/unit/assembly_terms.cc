@@ -1230,15 +1230,18 @@ namespace
                              "subsection Contact\n"
                              "  set Self contact = true\n"
                              "  set Activation distance = 1.5\n"
+                             "  set Self friction coefficient = 0.4\n"
+                             "  set Friction smoothing velocity = 0.5\n"
                              "end\n";
     const auto                 problem = make_problem<dim>(text);
     const auto                &solid   = *problem->solid;
     Testing::Random            random(dim * 7000 + 31);
     Contact::ContactModel<dim> contact(solid, problem->parameters.contact);
     report.section(title + ": self-contact");
-    report.check("the contact terms: the barrier, then self-contact",
-                 contact.terms().size() == 2 &&
-                   contact.terms()[1]->name() == "self contact");
+    report.check("the contact terms: the barrier, self-contact, friction",
+                 contact.terms().size() == 3 &&
+                   contact.terms()[1]->name() == "self contact" &&
+                   contact.terms()[2]->name() == "friction");
     Assembly::Assembler<dim> assembler(solid);
     for (const auto &term : contact.terms())
       assembler.add_term(term);
@@ -1255,6 +1258,26 @@ namespace
     const auto summary = contact.summary(u, 0.);
     report.check("pairs within the activation distance, energy positive",
                  summary.self.active > 0 && summary.self.energy > 0.);
+    // The pairs' friction lagged at a start 0.02 away (eps = 0.5 * 0.1:
+    // slips on both sides of it), as a whole (the groups with their
+    // negative-weight terms), then projected.
+    VectorType start = random_vector(solid, random, dof_mask(solid, false));
+    start *= 0.02;
+    const double frictionless = f.energy(start);
+    auto        &friction     = *contact.friction();
+    friction.begin_step(start, start, 0., 0.1);
+    report.check("friction: pairs lagged", friction.n_lagged_pairs() > 0);
+    h = 2e-6;
+    check_derivatives(f, u, random, false);
+    h = 1e-5;
+    report.check("friction adds mu lambda eps / 3 per lagged pair at the "
+                 "start (no slip), and no work there (round-off)",
+                 f.energy(start) > frictionless &&
+                   friction.friction_work(start) < 1e-10);
+    f.request.exact_tangent = false;
+    report.check("with friction, projected: energy decreases along "
+                 "-residual",
+                 descends(f, u));
   }
 
 

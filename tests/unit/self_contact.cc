@@ -504,6 +504,75 @@ namespace
 
 
 
+/// The closest points' difference (difference_coefficients()) and the
+/// normal force (normal_force()) of random pairs of @p kind and of the
+/// pairs @p special: |sum beta_k x_k| is the distance, the first
+/// primitive's coefficients sum to 1 and the second's to -1, and the
+/// normal force is minus the energy's derivative along the distance (the
+/// first primitive moved along r / |r|, which turns no edge: the
+/// mollifier is held), by central differences.
+template <int dim>
+void
+check_friction_data(const PairKind                      kind,
+                    const char                         *name,
+                    const std::vector<PairPoints<dim>> &special)
+{
+  const unsigned int n              = n_points(kind);
+  const unsigned int first          = kind == PairKind::edge_edge ? 2 : 1;
+  double             worst_distance = 0., worst_sum = 0., worst_force = 0.;
+  std::set<Type>     types;
+  std::vector<PairPoints<dim>> pairs = special;
+  for (unsigned int k = 0; k < 300; ++k)
+    {
+      PairPoints<dim> x;
+      for (unsigned int i = 0; i < n; ++i)
+        x[i] = random_point<dim>();
+      pairs.push_back(x);
+    }
+  for (const auto &x : pairs)
+    {
+      const Closest c    = closest<dim>(kind, x);
+      const auto    beta = difference_coefficients<dim>(kind, c, x);
+      types.insert(c.type);
+      Tensor<1, dim> r;
+      double         a = 0., b = 0.;
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          r += beta[i] * x[i];
+          (i < first ? a : b) += beta[i];
+        }
+      const double d = std::sqrt(squared_distance<dim>(c, x));
+      worst_distance = std::max(worst_distance, std::abs(r.norm() - d) / d);
+      worst_sum = std::max({worst_sum, std::abs(a - 1.), std::abs(b + 1.)});
+      // d_hat 1.5 d; the mollifier's threshold 10 times the edges' cross
+      // product, so that it acts on edge-edge pairs.
+      double eps_x = 0.;
+      if constexpr (dim == 3)
+        eps_x = 10. * cross_product_3d(x[1] - x[0], x[3] - x[2]).norm_square();
+      const double d_hat = 1.5 * d, h = 1e-6 * d;
+      const double lambda = normal_force<dim>(kind, c, x, 2., d_hat, eps_x);
+      const auto   moved  = [&](const double t) {
+        PairPoints<dim> y = x;
+        for (unsigned int i = 0; i < first; ++i)
+          y[i] += t * r / r.norm();
+        PairEnergy e;
+        pair_energy<dim>(kind, c, y, 2., d_hat, eps_x, 0, e);
+        return e.value;
+      };
+      const double fd = -(moved(h) - moved(-h)) / (2. * h);
+      worst_force =
+        std::max(worst_force, std::abs(lambda - fd) / std::abs(lambda));
+    }
+  std::cout << "  " << name << ": " << pairs.size() << " pairs ("
+            << types.size() << " types of closest features), |r| = d: "
+            << yes(worst_distance < 1e-12)
+            << ", coefficients sum to 1 and -1: " << yes(worst_sum < 1e-12)
+            << ", normal force = -dE/dd: " << yes(worst_force < 1e-6)
+            << std::endl;
+}
+
+
+
 int
 main(int argc, char **argv)
 {
@@ -922,5 +991,47 @@ main(int argc, char **argv)
                    "point-edge (2D)");
   }
   check_collision_surface();
+
+  std::cout << "6. The friction of a pair: the closest points' difference "
+               "and the normal force"
+            << std::endl;
+  check_friction_data<3>(PairKind::point_triangle,
+                         "point-triangle",
+                         {{{Point<3>(0.5, 0.5, 0.3),
+                            Point<3>(0, 0, 0),
+                            Point<3>(2, 0, 0),
+                            Point<3>(0, 2, 0)}},
+                          {{Point<3>(1.5, 1.5, 0.),
+                            Point<3>(0, 0, 0),
+                            Point<3>(2, 0, 0),
+                            Point<3>(0, 2, 0)}},
+                          {{Point<3>(-0.3, -0.4, 0.),
+                            Point<3>(0, 0, 0),
+                            Point<3>(2, 0, 0),
+                            Point<3>(0, 2, 0)}}});
+  check_friction_data<3>(PairKind::edge_edge,
+                         "edge-edge",
+                         {{{Point<3>(-1, 0, 0),
+                            Point<3>(1, 0, 0),
+                            Point<3>(0, -1, 0.25),
+                            Point<3>(0, 1, 0.25)}},
+                          {{Point<3>(0, 0, 0),
+                            Point<3>(1, 0, 0),
+                            Point<3>(0.5, 0.2, 0),
+                            Point<3>(1.5, 0.2, 0)}},
+                          {{Point<3>(0, 0, 0),
+                            Point<3>(1, 0, 0),
+                            Point<3>(1.5, 0, 0),
+                            Point<3>(2.5, 0, 0)}},
+                          {{Point<3>(0, 0, 0),
+                            Point<3>(1, 0, 0),
+                            Point<3>(0.3, 0.1, 0.05),
+                            Point<3>(1.3, 0.1 + 1e-3, 0.05)}}});
+  check_friction_data<2>(
+    PairKind::point_edge,
+    "point-edge (2D)",
+    {{{Point<2>(0.5, 0.1), Point<2>(0, 0), Point<2>(1, 0)}},
+     {{Point<2>(-0.5, 0.1), Point<2>(0, 0), Point<2>(1, 0)}}});
+  check_friction_data<3>(PairKind::point_point, "point-point", {});
   return 0;
 }

@@ -52,6 +52,8 @@ namespace InvertibleElasticity
         double                                   weight = 0.;
         /// The rank that owns the vertex's DoFs.
         unsigned int owner = 0;
+        /// The body it is on (Solid::Discretization::body()).
+        unsigned int body = 0;
       };
 
       /// A candidate pair: its kind, its points' vertex indices in the

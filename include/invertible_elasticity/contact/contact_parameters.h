@@ -53,6 +53,11 @@ namespace InvertibleElasticity
       /// Contact of the body's surface with itself and the mesh's other
       /// bodies (SelfContactTerm).
       bool self_contact = false;
+      /// Coulomb's mu of self-contact: between two parts of one body's
+      /// surface, and between two bodies' surfaces (Self friction
+      /// coefficient, Body-body friction coefficient).
+      double self_friction = 0.;
+      double body_friction = 0.;
       /// kappa in Pa; 0: the largest Young's modulus of the body.
       double barrier_stiffness = 0.;
       /// IPC's adaptive kappa (once per step): doubled after a step whose
@@ -93,14 +98,15 @@ namespace InvertibleElasticity
         return n_obstacles > 0 || self_contact;
       }
 
-      /// Whether an obstacle has a friction coefficient above 0.
+      /// Whether an obstacle, or self-contact, has a friction coefficient
+      /// above 0.
       bool
       friction() const
       {
         for (const auto &o : obstacles)
           if (o.friction > 0.)
             return true;
-        return false;
+        return self_contact && (self_friction > 0. || body_friction > 0.);
       }
 
       /// The obstacles for the simulation: shapes checked, motions compiled

@@ -61,6 +61,8 @@ namespace InvertibleElasticity
       {
         std::array<std::array<types::global_dof_index, dim>, dim> dofs;
         std::array<Point<dim>, dim>                               X;
+        /// The body of the facet's cell (Discretization::body()).
+        unsigned int body = 0;
       };
 
       /// The nodes and facets of the faces with @p boundary_ids (every

@@ -2,6 +2,7 @@
 #define invertible_elasticity_contact_friction_term_h
 
 #include <invertible_elasticity/contact/barrier_term.h>
+#include <invertible_elasticity/contact/self_contact_term.h>
 
 #include <string>
 #include <vector>
@@ -22,15 +23,33 @@ namespace InvertibleElasticity
      * velocity`), x_0 the point's position at the step's start and d_obs
      * the obstacle surface's slide under it over the step. Its tangent
      * blocks are projected to positive semidefinite.
+     *
+     * With self-contact (@p self) and a coefficient for it (`Self friction
+     * coefficient` between two parts of one body, `Body-body friction
+     * coefficient` between two bodies: the bodies of the surface's
+     * vertices), each pair of the collision surface within d_hat at the
+     * lag has the same potential on its relative slip: with beta the
+     * coefficients of its closest points' difference r (PrimitiveDistance::
+     * difference_coefficients(), at the lag) and n = r/|r|, the slip of
+     * the pair's points x is \f$P(\sum_k \beta_k (x_k - x_{0,k}))\f$, P =
+     * I - n n^T (IPC's tangent bases span that plane, for every pair type),
+     * and lambda = PrimitiveDistance::normal_force() (the inclusion-
+     * exclusion terms with their negative weights, so a point over an edge
+     * or a vertex has the normal force of one face). The friction of a
+     * point's pairs is one group (PairGroup: its Hessian projected as a
+     * whole, assembled by the owners of the rows), an edge-edge pair's
+     * another.
      */
     template <int dim>
     class FrictionTerm : public Assembly::AssemblyTerm<dim>
     {
     public:
-      FrictionTerm(const ContactSurface<dim> &surface,
-                   const ObstacleSet<dim>    &obstacles,
-                   const BarrierTerm<dim>    &barrier,
-                   const ContactParameters   &parameters);
+      /// @p self: self-contact, or null.
+      FrictionTerm(const ContactSurface<dim>  &surface,
+                   const ObstacleSet<dim>     &obstacles,
+                   const BarrierTerm<dim>     &barrier,
+                   const SelfContactTerm<dim> *self,
+                   const ContactParameters    &parameters);
 
       std::string
       name() const override;
@@ -81,9 +100,14 @@ namespace InvertibleElasticity
 
       /// At the contact points, in @p field (locally owned entries, not
       /// compressed), the lagged friction's force on the body per boundary
-      /// area at @p u (Pa).
+      /// area at @p u (Pa). Collective.
       void
       traction_field(const VectorType &u, VectorType &field) const;
+
+      /// The number of lagged pairs of the collision surface (self- and
+      /// body-body friction; all ranks). Collective.
+      unsigned int
+      n_lagged_pairs() const;
 
       /// Friction iterations per step and their tolerance (Contact/
       /// Friction iterations, Friction tolerance).
@@ -137,6 +161,42 @@ namespace InvertibleElasticity
                Tensor<1, dim>          &force,
                SymmetricTensor<2, dim> &tangent) const;
 
+      /// A pair of the collision surface's lag: its vertices, the
+      /// coefficients of its closest points' difference, its normal, that
+      /// difference at the step's start, its normal force (negative for
+      /// an inclusion-exclusion term) times mu, and the first vertex of
+      /// its group (PairGroup).
+      struct PairLag
+      {
+        std::array<unsigned int, 4> v;
+        unsigned int                n = 0;
+        std::array<double, 4>       beta;
+        Tensor<1, dim>              normal;
+        Tensor<1, dim>              start;
+        double                      mu_lambda = 0.;
+        unsigned int                group     = 0;
+      };
+
+      /// The pairs' lags at the positions @p x, their slips measured from
+      /// @p x0; per collision-surface vertex, the sum of |mu lambda beta|
+      /// of the pairs whose group this rank counts, in @p load (to compare
+      /// two lags, update_lag()).
+      void
+      lag_pairs(const std::vector<Point<dim>> &x,
+                const std::vector<Point<dim>> &x0,
+                std::vector<double>           &load);
+
+      /// Whether pairs of the collision surface have friction.
+      bool
+      pair_friction() const
+      {
+        return self != nullptr && (self_mu > 0. || body_mu > 0.);
+      }
+
+      /// A lagged pair's relative slip at @p x.
+      static Tensor<1, dim>
+      pair_slip(const PairLag &lag, const std::vector<Point<dim>> &x);
+
       const ContactSurface<dim>        &surface;
       const Solid::ElasticSolid<dim>   &solid;
       const std::vector<Obstacle<dim>> &obstacles;
@@ -151,6 +211,16 @@ namespace InvertibleElasticity
       double eps = 0.;
       /// Per node and obstacle (node-major).
       std::vector<Lag> lags;
+      /// Self-contact (or null), its coefficients of one body and of two.
+      const SelfContactTerm<dim> *self;
+      const double                self_mu;
+      const double                body_mu;
+      /// The lagged pairs of this rank (those with a vertex it owns), a
+      /// point's pairs one after another.
+      std::vector<PairLag> pair_lags;
+      /// Per collision-surface vertex, the lag's sum of |mu lambda beta|
+      /// (all ranks').
+      std::vector<double> pair_load;
     };
   } // namespace Contact
 } // namespace InvertibleElasticity

@@ -149,6 +149,38 @@ namespace InvertibleElasticity
                   const unsigned int     derivatives,
                   PairEnergy            &result);
 
+      /**
+       * The coefficients beta of the difference of the closest points of
+       * the pair @p x of @p kind with the features @p c, \f$r = \sum_k
+       * \beta_k x_k\f$ (the first primitive's closest point minus the
+       * second's), over the pair's n_points(kind) points (0 for a point
+       * that is not among the features): |r|^2 is the squared distance,
+       * and beta, held fixed, maps the points' displacements to their
+       * relative displacement at the contact (the lagged friction of IPC,
+       * Li et al. 2020, Sec. 5, whose tangent bases span the plane normal
+       * to r).
+       */
+      template <int dim>
+      std::array<double, 4>
+      difference_coefficients(const PairKind         kind,
+                              const Closest         &c,
+                              const PairPoints<dim> &x);
+
+      /**
+       * The normal force of a pair, \f$\lambda = -\partial E/\partial d\f$
+       * with the mollifier held fixed: \f$-w\kappa\, m\, (d/\hat d)\,
+       * b'(d^2/\hat d^2)\f$ for the pair_energy() of the same arguments
+       * (N; negative for a negative weight, 0 beyond d_hat).
+       */
+      template <int dim>
+      double
+      normal_force(const PairKind         kind,
+                   const Closest         &c,
+                   const PairPoints<dim> &x,
+                   const double           weight_stiffness,
+                   const double           d_hat,
+                   const double           epsilon_x);
+
       /// The positive semidefinite part of the symmetric @p matrix (its
       /// negative eigenvalues set to zero), in place: LAPACK's symmetric
       /// eigensolver (dsyev; cyclic Jacobi rotations where it fails); a

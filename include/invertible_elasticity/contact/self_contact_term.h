@@ -14,6 +14,76 @@ namespace InvertibleElasticity
   namespace Contact
   {
     /**
+     * One function of a few vertices of the CollisionSurface (a point's
+     * pairs with the surface, an edge-edge pair, or their friction),
+     * gathered pair by pair: its energy, gradient and Hessian, added to the
+     * global residual and tangent on the rows of the DoFs this rank owns
+     * (never at constrained rows or columns where the request applies the
+     * constraints), the energy counted by the owner of the group's first
+     * vertex (CollisionSurface: the distributed rule). The Hessian is
+     * projected to positive semidefinite as a whole, unless the request
+     * asks for the exact tangent.
+     */
+    template <int dim>
+    class PairGroup
+    {
+    public:
+      PairGroup(const CollisionSurface<dim>     &surface,
+                const Assembly::AssemblyRequest &request,
+                Assembly::AssemblyOutput        &output);
+
+      /// Whether a group is being gathered.
+      bool
+      active() const
+      {
+        return !group.empty();
+      }
+
+      /// Starts a group whose first vertex is @p first.
+      void
+      start(const unsigned int first);
+
+      /// Adds a pair of the vertices @p v (@p n of them): its @p value and,
+      /// where the request asks for them, its @p gradient and @p hessian
+      /// (point-major, n dim entries).
+      void
+      add(const std::array<unsigned int, 4> &v,
+          const unsigned int                 n,
+          const double                       value,
+          const Vector<double>              &gradient,
+          const FullMatrix<double>          &hessian);
+
+      /// Adds the group to the tangent and to the residual rows kept for
+      /// compress(), its energy to @p local_energy; ends it.
+      void
+      finish(double &local_energy);
+
+      /// Adds the residual rows of all groups and compresses the output.
+      /// Collective: once, after the last group.
+      void
+      compress();
+
+    private:
+      unsigned int
+      index(const unsigned int v);
+
+      const CollisionSurface<dim>         &surface;
+      const AffineConstraints<double>     &constraints;
+      const Assembly::AssemblyRequest     &request;
+      Assembly::AssemblyOutput            &output;
+      std::vector<unsigned int>            group;
+      Vector<double>                       g;
+      FullMatrix<double>                   H;
+      double                               energy = 0.;
+      std::vector<types::global_dof_index> rows;
+      std::vector<double>                  values;
+      std::vector<types::global_dof_index> columns;
+      std::vector<double>                  row_values;
+    };
+
+
+
+    /**
      * Self- and body-body contact as a term of the one assembler: the
      * barrier of Incremental Potential Contact (Li et al. 2020) between
      * the primitives of the CollisionSurface, \f$B(u) = \sum_{pairs}

@@ -170,6 +170,20 @@ namespace InvertibleElasticity
       /// that the rigid body modes of every AMG set-up need no cell loop.
       std::vector<Point<dim>>                               node_points;
       std::vector<std::array<types::global_dof_index, dim>> node_dofs;
+      /// The bodies of the mesh (its connected parts: coarse cells that
+      /// share a vertex, directly or through others, are one body),
+      /// numbered from 0 in the order of their first coarse cell: the
+      /// body of each coarse cell, by its coarse cell id.
+      std::vector<unsigned int> body_of_coarse_cell;
+      unsigned int              n_bodies = 1;
+
+      /// The body of @p cell (of any level, on any rank).
+      template <class CellIterator>
+      unsigned int
+      body(const CellIterator &cell) const
+      {
+        return body_of_coarse_cell[cell->id().get_coarse_cell_id()];
+      }
     };
 
     /// The loads of `subsection Loading`: the body force density b(x, t)
