@@ -170,6 +170,34 @@ namespace InvertibleElasticity
 
 
     template <int dim>
+    void
+    FrictionTerm<dim>::couplings(
+      const Assembly::AssemblyState &,
+      const bool,
+      std::vector<std::vector<types::global_dof_index>> &groups) const
+    {
+      if (!pair_friction())
+        return;
+      const auto &verts = self->collision_surface().vertices();
+      for (unsigned int l = 0; l < pair_lags.size(); ++l)
+        {
+          const PairLag &lag = pair_lags[l];
+          if (l == 0 || lag.group != pair_lags[l - 1].group ||
+              lag.group == numbers::invalid_unsigned_int)
+            groups.emplace_back();
+          auto &group = groups.back();
+          for (unsigned int k = 0; k < lag.n; ++k)
+            for (unsigned int a = 0; a < dim; ++a)
+              if (std::find(group.begin(),
+                            group.end(),
+                            verts[lag.v[k]].dofs[a]) == group.end())
+                group.push_back(verts[lag.v[k]].dofs[a]);
+        }
+    }
+
+
+
+    template <int dim>
     Tensor<1, dim>
     FrictionTerm<dim>::pair_slip(const PairLag                 &lag,
                                  const std::vector<Point<dim>> &x)

@@ -281,8 +281,9 @@ namespace InvertibleElasticity
         std::pow(2., static_cast<double>(parameters.mesh.global_refinement));
 
       // The bodies: the connected parts of the coarse mesh (union-find
-      // over the coarse cells' vertices). Refinement connects no two, and
-      // both triangulations below keep the coarse cells' ids.
+      // over the coarse cells' vertices), by the serial coarse cells'
+      // index. Refinement connects no two.
+      std::vector<unsigned int> body_of_coarse_index;
       {
         std::vector<unsigned int> parent(serial.n_vertices());
         for (unsigned int v = 0; v < parent.size(); ++v)
@@ -301,14 +302,11 @@ namespace InvertibleElasticity
                 parent[std::max(a, b)] = std::min(a, b);
             }
         std::map<unsigned int, unsigned int> number;
-        disc.body_of_coarse_cell.assign(serial.n_cells(0), 0);
+        body_of_coarse_index.assign(serial.n_cells(0), 0);
         for (const auto &cell : serial.cell_iterators_on_level(0))
-          {
-            const auto at =
-              number.emplace(root(cell->vertex_index(0)), number.size()).first;
-            disc.body_of_coarse_cell[cell->id().get_coarse_cell_id()] =
-              at->second;
-          }
+          body_of_coarse_index[cell->index()] =
+            number.emplace(root(cell->vertex_index(0)), number.size())
+              .first->second;
         disc.n_bodies = number.size();
       }
 
@@ -319,6 +317,12 @@ namespace InvertibleElasticity
               communicator);
           distributed->copy_triangulation(serial);
           distributed->refine_global(parameters.mesh.global_refinement);
+          // The copy keeps the coarse cells' order (their index); their
+          // ids are p4est's trees, a permutation of it.
+          disc.body_of_coarse_cell.assign(body_of_coarse_index.size(), 0);
+          for (const auto &cell : distributed->cell_iterators_on_level(0))
+            disc.body_of_coarse_cell[cell->id().get_coarse_cell_id()] =
+              body_of_coarse_index[cell->index()];
           disc.triangulation = std::move(distributed);
         }
       else
@@ -332,7 +336,9 @@ namespace InvertibleElasticity
             std::make_unique<parallel::fullydistributed::Triangulation<dim>>(
               communicator);
           distributed->create_triangulation(description);
-          disc.triangulation = std::move(distributed);
+          // The description's coarse cell ids are the serial mesh's.
+          disc.body_of_coarse_cell = body_of_coarse_index;
+          disc.triangulation       = std::move(distributed);
         }
     }
 

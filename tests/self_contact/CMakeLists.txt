@@ -2,7 +2,7 @@
 # advance (check.py); the primitives' distances, barrier and CCD are in
 # unit/self_contact.
 check_tests(PREFIX check_ DATA ${CMAKE_CURRENT_SOURCE_DIR}
-  CHECKS pressed collide thin driven balls restart refusals
-  PARALLEL pressed collide balls)
+  CHECKS pressed collide thin driven balls slide restart refusals
+  PARALLEL pressed collide balls slide)
 
 label_tests()

@@ -41,15 +41,24 @@ Usage: check.py EXECUTABLE SOURCE_DIR CHECK
             smallest distance is positive at every step, the facing poles
             never cross, the balls part (far sides moving apart at the
             end); 2 ranks end with the serial kinetic energy (1e-6).
+  slide     slide.prm: a block thrown at 1 m/s along another under gravity
+            with Body-body friction coefficient mu = 0.3 (backward Euler),
+            in 2D serial and on 2 ranks, on hexahedra, on tetrahedra on 2
+            ranks: Coulomb's law, it decelerates at mu g (1 %) and stops
+            after v0^2 / (2 mu g) (plus at most the first step's slide,
+            before any pair is within d_hat); 2 ranks stop where 1 does
+            (1e-8 m); with Self friction coefficient instead (one body's
+            surface), it slides on unbraked.
   restart   pressed.prm stopped at t = 0.6 (a checkpoint every step) and
             continued with --restart: the uninterrupted run's energies and
             smallest distance (1e-9, the solver's tolerance).
   refusals  bodies closer than d_hat at rest are refused naming
             Contact/Activation distance and the distance found; an initial
             displacement that moves one block through the other is refused
-            naming Initial state (no results folder); self-contact with
-            Scheme = ida is refused naming Contact/Self contact; all with
-            exit status 1.
+            naming Initial state (no results folder); a Self friction
+            coefficient without Self contact is refused naming it;
+            self-contact with Scheme = ida is refused naming Contact/Self
+            contact; all with exit status 1.
 """
 import os
 import re
@@ -255,6 +264,51 @@ def balls():
           % (kinetic[1], kinetic[2]))
 
 
+def slide():
+    mu, g, v0, dt = 0.3, 9.81, 1.0, 0.01
+    stop = v0 * v0 / (2 * mu * g)
+    blocks("slide.msh", 2, [([0, 0], [2, 0.2], [10, 1], 1),
+                            ([0.2, 0.20105], [0.6, 0.40105], [4, 2], 2)])
+    for simplex, name in ((False, "slide_3d.msh"), (True, "slide_tet.msh")):
+        blocks(name, 3, [([0, 0, 0], [2, 1, 0.2], [5, 2, 1], 1),
+                         ([0.2, 0.3, 0.20105], [0.6, 0.7, 0.40105], [2, 2, 2],
+                          2)], simplex=simplex)
+    three = dict(Dimension=3, Gravity="0, 0, -9.81",
+                 Velocity="if(z > 0.2005, 1, 0); 0; 0", Components="x, y, z",
+                 Probe_points="0.4, 0.5, 0.30105")
+    finals = {}
+    for case, ranks, entries in (
+            ("slide_2d", 1, {}),
+            ("slide_2d_2", 2, {}),
+            ("slide_hex", 1, dict(three, Mesh_file="slide_3d.msh")),
+            ("slide_tet_2", 2, dict(three, Mesh_file="slide_tet.msh"))):
+        check_tools.run(EXE, prm("slide.prm", case, **entries), ranks)
+        rows = {round(r["time"], 6): r for r in check_tools.table(
+            case, "probes.csv")}
+        slope = (rows[0.05]["v_x"] - rows[0.25]["v_x"]) / 0.2
+        final = rows[0.5]
+        check(abs(slope - mu * g) < 1e-2 * mu * g,
+              "%s: sliding, the block decelerates at %.5g m/s^2 (mu g = "
+              "%.5g)" % (case, slope, mu * g))
+        check(abs(final["v_x"]) < 1e-3 and
+              stop <= final["u_x"] <= stop + v0 * dt,
+              "%s: it stops (v = %.2g m/s) after %.5g m (v0^2 / (2 mu g) = "
+              "%.5g, plus at most the first step's free slide)"
+              % (case, final["v_x"], final["u_x"], stop))
+        finals[case] = final["u_x"]
+    check(abs(finals["slide_2d"] - finals["slide_2d_2"]) < 1e-8,
+          "2 ranks stop where 1 does (%.10g and %.10g m)"
+          % (finals["slide_2d"], finals["slide_2d_2"]))
+    # The coefficient of one body's surface does not act between two.
+    check_tools.run(EXE, prm("slide.prm", "slide_self", **{
+        "Body-body_friction_coefficient": "0\n"
+        "  set Self friction coefficient = 0.3"}))
+    final = check_tools.table("slide_self", "probes.csv")[-1]
+    check(final["v_x"] > 0.999 * v0,
+          "Self friction coefficient alone: the block slides on at %.6g m/s"
+          % final["v_x"])
+
+
 def restart():
     blocks("blocks_2d.msh", 2, [([0, 0], [1, 1], [4, 4], 1),
                                 ([0, 1.01], [1, 2.01], [4, 4], 2)])
@@ -310,6 +364,14 @@ def refusals():
           not os.path.exists("crossed"),
           "an initial state through itself: exit %d, %s"
           % (status, err.strip()))
+    path = prm("collide.prm", "self_friction", Self_contact="false\n"
+               "  set Self friction coefficient = 0.2")
+    status, _, err = check_tools.run(EXE, path, allowed=(1,))
+    check(status == 1 and err.count("\n") == 1 and
+          "Contact/Self friction coefficient: friction between surfaces "
+          "needs their contact" in err,
+          "a friction coefficient without self-contact: exit %d, %s"
+          % (status, err.strip()))
     path = prm("collide.prm", "ida", Scheme="ida")
     status, _, err = check_tools.run(EXE, path, allowed=(1,))
     check(status == 1 and err.count("\n") == 1 and
@@ -318,7 +380,7 @@ def refusals():
 
 
 {"pressed": pressed, "collide": collide, "thin": thin, "driven": driven,
- "balls": balls,
+ "balls": balls, "slide": slide,
  "restart": restart,
  "refusals": refusals}[sys.argv[3]]()
 if failures:

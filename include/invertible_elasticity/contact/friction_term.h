@@ -60,6 +60,15 @@ namespace InvertibleElasticity
                  double &,
                  Assembly::AssemblyOutput &) const override;
 
+      /// The DoFs of the lagged pairs of the collision surface (their
+      /// groups, as add_global() assembles them; the lag's, whatever the
+      /// state).
+      void
+      couplings(const Assembly::AssemblyState                     &state,
+                const bool                                         margin,
+                std::vector<std::vector<types::global_dof_index>> &groups)
+        const override;
+
       /**
        * The lag of the step from @p t0 to @p t1 from the state @p u
        * (collective): each pair's normal force and normal (at its
