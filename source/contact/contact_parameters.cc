@@ -121,7 +121,9 @@ namespace InvertibleElasticity
                         "1e-2",
                         Patterns::Double(0),
                         "The lagging loop stops when no normal force "
-                        "changes by more than this share of the largest.");
+                        "changes by more than this share of the largest "
+                        "(self-contact's pairs: the sum of their mu lambda "
+                        "at a vertex).");
       declare_id_list(prm,
                       "Boundary ids",
                       "The boundary ids whose nodes touch the obstacles; "

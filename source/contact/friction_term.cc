@@ -102,6 +102,11 @@ namespace InvertibleElasticity
                                   Assembly::AssemblyOutput        &output) const
     {
       set.check_motions(state.time);
+      // The lag is the step's to lag_time: a state of another time (the
+      // next step's predictor, before its lag) has no friction, as after a
+      // restart.
+      if (!(state.time == lag_time))
+        return true;
       const VectorType       &u = *state.displacement;
       NodalContributions<dim> added(solid, request, output);
       // Lagged friction (begin_step()).
@@ -294,7 +299,8 @@ namespace InvertibleElasticity
                                   const double      t0,
                                   const double      t1)
     {
-      eps = eps_v * (t1 - t0);
+      eps      = eps_v * (t1 - t0);
+      lag_time = t1;
       for (unsigned int k = 0; k < obstacles.size(); ++k)
         {
           const PlacedObstacle<dim> at_start = obstacles[k].at(t0),

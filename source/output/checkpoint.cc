@@ -894,7 +894,8 @@ namespace InvertibleElasticity
     check_same_problem(const Checkpoint               &restart,
                        const std::vector<std::string> &current,
                        const std::string              &restart_folder,
-                       const std::function<bool(const std::string &)> &is_free)
+                       const std::function<bool(const std::string &)> &is_free,
+                       const std::map<std::string, std::string>       &added)
     {
       const auto name = [](const std::string &entry) {
         return entry.substr(0, entry.find(" = "));
@@ -917,6 +918,13 @@ namespace InvertibleElasticity
         {
           names.insert(name(entry));
           const auto found = written.find(name(entry));
+          if (found == written.end())
+            {
+              const auto later = added.find(name(entry));
+              if (later != added.end() && canonical_value(later->second) ==
+                                            canonical_value(value(entry)))
+                continue;
+            }
           if (found == written.end() ||
               canonical_value(found->second) != canonical_value(value(entry)))
             throw InputError(

@@ -66,6 +66,16 @@ namespace InvertibleElasticity
 
 
 
+    std::map<std::string, std::string>
+    Parameters::added_entries()
+    {
+      return {{"Contact/Self contact", "false"},
+              {"Contact/Self friction coefficient", "0"},
+              {"Contact/Body-body friction coefficient", "0"}};
+    }
+
+
+
     namespace
     {
       /// Whether @p path ("Time integration/IDA/Maximum order") is one of

@@ -371,13 +371,14 @@ namespace InvertibleElasticity
                                     model.u,
                                     model.v,
                                     stepper->checkpoint_vector());
-            Output::check_same_problem(*restart,
-                                       parameters.physics,
-                                       restart_folder,
-                                       [&parameters](const std::string &path) {
-                                         return parameters.is_free_on_restart(
-                                           path);
-                                       });
+            Output::check_same_problem(
+              *restart,
+              parameters.physics,
+              restart_folder,
+              [&parameters](const std::string &path) {
+                return parameters.is_free_on_restart(path);
+              },
+              Simulation::Parameters::added_entries());
             stepper->restore(*restart, model.u, model.v);
           }
         writer.prepare_folder(restart.get(), restart_folder);

@@ -1263,6 +1263,7 @@ namespace
     // negative-weight terms), then projected.
     VectorType start = random_vector(solid, random, dof_mask(solid, false));
     start *= 0.02;
+    f.time                    = 0.1;
     const double frictionless = f.energy(start);
     auto        &friction     = *contact.friction();
     friction.begin_step(start, start, 0., 0.1);

@@ -882,6 +882,30 @@ main(int argc, char **argv)
           << attempt(current, is_free) << "\nthe same without is_free:\n  "
           << attempt(current, {}) << "\na changed entry that is not free:\n  "
           << attempt({"Material/Young's modulus = 2000"}, is_free) << std::endl;
+    // An entry added to the program after the checkpoint: accepted at the
+    // value that means the old behaviour, refused at another.
+    const std::map<std::string, std::string> added = {
+      {"Contact/Self friction coefficient", "0"}};
+    const auto with_added = [&](const std::string &value) {
+      try
+        {
+          Output::check_same_problem(older,
+                                     {"Material/Young's modulus = 1000",
+                                      "Contact/Self friction coefficient = " +
+                                        value},
+                                     "run",
+                                     is_free,
+                                     added);
+          return std::string("accepted");
+        }
+      catch (const InputError &e)
+        {
+          return std::string("InputError: ") + e.what();
+        }
+    };
+    out() << "an entry added later, at its old meaning (0.0):\n  "
+          << with_added("0.0") << "\nat another value:\n  " << with_added("0.3")
+          << std::endl;
   }
   MPI_Barrier(communicator);
   if (rank == 0)

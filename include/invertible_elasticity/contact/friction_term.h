@@ -4,6 +4,7 @@
 #include <invertible_elasticity/contact/barrier_term.h>
 #include <invertible_elasticity/contact/self_contact_term.h>
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -22,7 +23,9 @@ namespace InvertibleElasticity
      * f_0 IPC's mollified |y| with eps = eps_v (t1 - t0) (`Friction
      * velocity`), x_0 the point's position at the step's start and d_obs
      * the obstacle surface's slide under it over the step. Its tangent
-     * blocks are projected to positive semidefinite.
+     * blocks are projected to positive semidefinite. The lag of a step
+     * acts at states of the step's end time only: the next step's
+     * predictor, assembled before its lag, has none, as after a restart.
      *
      * With self-contact (@p self) and a coefficient for it (`Self friction
      * coefficient` between two parts of one body, `Body-body friction
@@ -93,7 +96,9 @@ namespace InvertibleElasticity
        * contact during the step gain friction), the slip still measured
        * from the step's start @p u0 at @p t0. Returns the largest change
        * of a normal force relative to the largest normal force (0 without
-       * any; all ranks). Collective.
+       * any; all ranks); for the collision surface's pairs, whose set may
+       * change, of the sum of mu lambda |beta_k| at a vertex relative to
+       * the largest such sum, the larger of the two. Collective.
        */
       double
       update_lag(const VectorType &u0,
@@ -216,8 +221,10 @@ namespace InvertibleElasticity
       const double        eps_v;
       const unsigned int  max_lag_iterations;
       const double        lag_tolerance;
-      /// eps_v times the step.
-      double eps = 0.;
+      /// eps_v times the step, and the step's end time (add_global()
+      /// adds friction at states of that time only).
+      double eps      = 0.;
+      double lag_time = std::numeric_limits<double>::quiet_NaN();
       /// Per node and obstacle (node-major).
       std::vector<Lag> lags;
       /// Self-contact (or null), its coefficients of one body and of two.

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -127,14 +128,19 @@ namespace InvertibleElasticity
      * the same problem; only the entries that each part lists as free
      * (end time, solvers, output) may change. An entry of the checkpoint
      * for which @p is_free is true (one made free to change after the
-     * checkpoint was written) is not compared.
+     * checkpoint was written) is not compared. An entry of @p current that
+     * the checkpoint does not have is accepted where @p added gives its
+     * path with the value it has (an entry added to the program after the
+     * checkpoint was written, at the value that means what the program
+     * did before it).
      */
     void
     check_same_problem(
       const Checkpoint                               &restart,
       const std::vector<std::string>                 &current,
       const std::string                              &restart_folder,
-      const std::function<bool(const std::string &)> &is_free = {});
+      const std::function<bool(const std::string &)> &is_free = {},
+      const std::map<std::string, std::string>       &added   = {});
 
     /**
      * Write @p checkpoint with @p u and @p v (and @p a, the acceleration of

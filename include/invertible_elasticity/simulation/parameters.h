@@ -9,6 +9,7 @@
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -80,6 +81,13 @@ namespace InvertibleElasticity
       /// (an entry, or inside a free section).
       bool
       is_free_on_restart(const std::string &path) const;
+
+      /// The entries added to the program after checkpoints were first
+      /// written that change nothing at the value given here (the
+      /// behaviour before them): a restart from an older checkpoint that
+      /// lacks one is accepted at that value (Output::check_same_problem).
+      static std::map<std::string, std::string>
+      added_entries();
 
     private:
       /// free_on_restart() and parse_parameters()'s also_free.
