@@ -159,6 +159,20 @@ namespace InvertibleElasticity
         {
           result.self = self_term->summary(u);
           result.energy += result.self.energy;
+          // The pairs' friction on each body, with the barrier's.
+          if (friction_term)
+            {
+              const auto &collision = self_term->collision_surface();
+              std::vector<Tensor<1, dim>> force(collision.vertices().size());
+              friction_term->add_pair_forces(collision.positions(u), force);
+              std::vector<Tensor<1, dim>> body(result.self.body_force.size());
+              for (unsigned int v = 0; v < force.size(); ++v)
+                if (collision.owns(v))
+                  body[collision.vertices()[v].body] += force[v];
+              for (unsigned int b = 0; b < body.size(); ++b)
+                result.self.body_force[b] +=
+                  Utilities::MPI::sum(body[b], solid.communicator);
+            }
         }
       return result;
     }
@@ -171,6 +185,7 @@ namespace InvertibleElasticity
     {
       Summary result;
       result.force.resize(n_obstacles());
+      result.self.body_force.resize(solid.discretization().n_bodies);
       return result;
     }
 
@@ -203,6 +218,13 @@ namespace InvertibleElasticity
                   std::min(summary.self.min_distance,
                            10. * barrier_term->activation_distance()));
           row.add("active_self_pairs", summary.self.active);
+          // With several bodies, the force of the surfaces on each.
+          if (summary.self.body_force.size() > 1)
+            for (unsigned int b = 0; b < summary.self.body_force.size(); ++b)
+              for (unsigned int i = 0; i < dim; ++i)
+                row.add("self_contact_force_" + std::to_string(b + 1) + "_" +
+                          "xyz"[i],
+                        summary.self.body_force[b][i]);
         }
       return row;
     }
@@ -214,10 +236,17 @@ namespace InvertibleElasticity
     ContactModel<dim>::output_fields(const VectorType &u,
                                      const double      t,
                                      VectorType       &scalars,
-                                     VectorType       &friction) const
+                                     VectorType       &friction,
+                                     VectorType       &self) const
     {
       solid.reinit_vector(scalars);
       solid.reinit_vector(friction);
+      solid.reinit_vector(self);
+      if (self_term)
+        {
+          self_term->output_field(u, self);
+          self.compress(VectorOperation::insert);
+        }
       obstacle_set.gap_field(u, t, scalars);
       barrier_term->pressure_field(u, t, scalars);
       if (friction_term)

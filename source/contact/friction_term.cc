@@ -277,6 +277,27 @@ namespace InvertibleElasticity
 
 
     template <int dim>
+    void
+    FrictionTerm<dim>::add_pair_forces(const std::vector<Point<dim>> &x,
+                                       std::vector<Tensor<1, dim>> &force) const
+    {
+      if (!pair_friction())
+        return;
+      for (const auto &lag : pair_lags)
+        {
+          double                  energy = 0.;
+          Tensor<1, dim>          g;
+          SymmetricTensor<2, dim> h;
+          smoothed_friction(
+            lag.mu_lambda, lag.normal, pair_slip(lag, x), eps, energy, g, h);
+          for (unsigned int k = 0; k < lag.n; ++k)
+            force[lag.v[k]] -= lag.beta[k] * g;
+        }
+    }
+
+
+
+    template <int dim>
     unsigned int
     FrictionTerm<dim>::n_lagged_pairs() const
     {
@@ -523,21 +544,7 @@ namespace InvertibleElasticity
           const auto                 &verts     = collision.vertices();
           const auto                  x         = collision.positions(u);
           std::vector<Tensor<1, dim>> force(verts.size());
-          for (const auto &lag : pair_lags)
-            {
-              double                  energy = 0.;
-              Tensor<1, dim>          g;
-              SymmetricTensor<2, dim> h;
-              smoothed_friction(lag.mu_lambda,
-                                lag.normal,
-                                pair_slip(lag, x),
-                                eps,
-                                energy,
-                                g,
-                                h);
-              for (unsigned int k = 0; k < lag.n; ++k)
-                force[lag.v[k]] -= lag.beta[k] * g;
-            }
+          add_pair_forces(x, force);
           for (unsigned int v = 0; v < verts.size(); ++v)
             if (collision.owns(v) && verts[v].weight > 0.)
               for (unsigned int c = 0; c < dim; ++c)

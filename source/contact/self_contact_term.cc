@@ -327,7 +327,9 @@ namespace InvertibleElasticity
       const double                  d_hat = barrier.activation_distance();
       const auto                    x     = surface.positions(u);
       PrimitiveDistance::PairEnergy e;
-      // The smallest distance of the pairs within 10 d_hat.
+      // The smallest distance of the pairs within 10 d_hat, the energy and
+      // the active pairs, each pair counted by the owner of its first
+      // vertex.
       for (const auto &pair :
            surface.candidates(x, nullptr, 10. * d_hat, true, true))
         {
@@ -352,11 +354,86 @@ namespace InvertibleElasticity
                                               e);
           result.energy += e.value;
         }
+      // The surfaces' force on each body: its owned vertices' forces.
+      std::vector<Tensor<1, dim>> force(surface.vertices().size());
+      std::vector<double>         distance;
+      vertex_forces(x, force, distance);
+      result.body_force.assign(solid.discretization().n_bodies,
+                               Tensor<1, dim>());
+      for (unsigned int v = 0; v < force.size(); ++v)
+        if (surface.owns(v))
+          result.body_force[surface.vertices()[v].body] += force[v];
       const MPI_Comm comm = solid.communicator;
+      for (auto &f : result.body_force)
+        f = Utilities::MPI::sum(f, comm);
       result.energy       = Utilities::MPI::sum(result.energy, comm);
       result.min_distance = Utilities::MPI::min(result.min_distance, comm);
       result.active       = Utilities::MPI::sum(result.active, comm);
       return result;
+    }
+
+
+
+    template <int dim>
+    void
+    SelfContactTerm<dim>::vertex_forces(const std::vector<Point<dim>> &x,
+                                        std::vector<Tensor<1, dim>>   &force,
+                                        std::vector<double> &distance) const
+    {
+      const double d_hat = barrier.activation_distance();
+      distance.assign(x.size(), 10. * d_hat);
+      PrimitiveDistance::PairEnergy e;
+      // A rank holds every pair with a vertex it owns (candidates() with
+      // only_local): its vertices' sums are complete.
+      for (const auto &pair :
+           surface.candidates(x, nullptr, 10. * d_hat, true, true))
+        {
+          const unsigned int n = PrimitiveDistance::n_points(pair.kind);
+          const auto         p = surface.points(pair, x);
+          const auto         c = PrimitiveDistance::closest<dim>(pair.kind, p);
+          const double d2      = PrimitiveDistance::squared_distance<dim>(c, p);
+          if (!pair.correction)
+            for (unsigned int k = 0; k < n; ++k)
+              distance[pair.v[k]] =
+                std::min(distance[pair.v[k]], std::sqrt(d2));
+          if (!(d2 < d_hat * d_hat) || !(d2 > 0.))
+            continue;
+          PrimitiveDistance::pair_energy<dim>(pair.kind,
+                                              c,
+                                              p,
+                                              pair.weight * barrier.stiffness(),
+                                              d_hat,
+                                              pair.epsilon_x,
+                                              1,
+                                              e);
+          for (unsigned int k = 0; k < n; ++k)
+            for (unsigned int a = 0; a < dim; ++a)
+              force[pair.v[k]][a] -= e.gradient[k * dim + a];
+        }
+    }
+
+
+
+    template <int dim>
+    void
+    SelfContactTerm<dim>::output_field(const VectorType &u,
+                                       VectorType       &field) const
+    {
+      const double d_hat = barrier.activation_distance();
+      for (const auto &dofs : solid.discretization().node_dofs)
+        field[dofs[0]] = 10. * d_hat;
+      const auto                  x     = surface.positions(u);
+      const auto                 &verts = surface.vertices();
+      std::vector<Tensor<1, dim>> force(verts.size());
+      std::vector<double>         distance;
+      vertex_forces(x, force, distance);
+      for (unsigned int v = 0; v < verts.size(); ++v)
+        if (surface.owns(v))
+          {
+            field[verts[v].dofs[0]] = distance[v];
+            field[verts[v].dofs[1]] =
+              verts[v].weight > 0. ? force[v].norm() / verts[v].weight : 0.;
+          }
     }
 
 

@@ -10,6 +10,7 @@
 #include <deal.II/numerics/data_out.h>
 #include <deal.II/numerics/data_postprocessor.h>
 
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -29,11 +30,18 @@ namespace InvertibleElasticity
       /// The contact fields from a vector holding the gap in component 0
       /// and the pressure in component 1 (ContactModel::output_fields()):
       /// contact_gap, contact_pressure, and contact_active (1 where the
-      /// pressure is positive, at a node within d_hat of an obstacle).
+      /// pressure is positive, at a node within d_hat of an obstacle); or
+      /// self-contact's distance, pressure and active flag.
       template <int dim>
       class ContactFields : public DataPostprocessor<dim>
       {
       public:
+        /// The three names (the obstacles': contact_gap, contact_pressure,
+        /// contact_active; self-contact's: self_contact_distance, ...).
+        explicit ContactFields(const std::array<std::string, 3> &names)
+          : names(names)
+        {}
+
         void
         evaluate_vector_field(
           const DataPostprocessorInputs::Vector<dim> &inputs,
@@ -50,7 +58,7 @@ namespace InvertibleElasticity
         std::vector<std::string>
         get_names() const override
         {
-          return {"contact_gap", "contact_pressure", "contact_active"};
+          return {names[0], names[1], names[2]};
         }
 
         std::vector<DataComponentInterpretation::DataComponentInterpretation>
@@ -66,6 +74,9 @@ namespace InvertibleElasticity
         {
           return update_values;
         }
+
+      private:
+        const std::array<std::string, 3> names;
       };
     } // namespace
 
@@ -280,18 +291,32 @@ namespace InvertibleElasticity
       // The contact fields (ContactModel::output_fields()): the gap and
       // the pressure are components 0 and 1 of a vector of the solid's
       // layout, the active flag the pressure's sign.
-      VectorType contact_scalars, friction_traction;
-      std::unique_ptr<DataPostprocessor<dim>> contact_fields;
+      VectorType contact_scalars, friction_traction, self_scalars;
+      std::unique_ptr<DataPostprocessor<dim>> contact_fields, self_fields;
       if (contact != nullptr)
         {
-          VectorType scalars, friction;
-          contact->output_fields(u, t, scalars, friction);
+          VectorType scalars, friction, self;
+          contact->output_fields(u, t, scalars, friction, self);
           solid.reinit_ghosted(contact_scalars);
           solid.reinit_ghosted(friction_traction);
           contact_scalars   = scalars;
           friction_traction = friction;
-          contact_fields    = std::make_unique<ContactFields<dim>>();
+          contact_fields =
+            std::make_unique<ContactFields<dim>>(std::array<std::string, 3>{
+              {"contact_gap", "contact_pressure", "contact_active"}});
           data_out.add_data_vector(contact_scalars, *contact_fields);
+          // Self-contact's: the smallest distance of the surface's pairs
+          // at a node, the barrier's pressure, where it acts.
+          if (contact->self_contact() != nullptr)
+            {
+              solid.reinit_ghosted(self_scalars);
+              self_scalars = self;
+              self_fields  = std::make_unique<ContactFields<dim>>(
+                std::array<std::string, 3>{{"self_contact_distance",
+                                             "self_contact_pressure",
+                                             "self_contact_active"}});
+              data_out.add_data_vector(self_scalars, *self_fields);
+            }
           data_out.add_data_vector(
             friction_traction,
             std::vector<std::string>(dim, "friction_traction"),

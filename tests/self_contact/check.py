@@ -47,7 +47,12 @@ Usage: check.py EXECUTABLE SOURCE_DIR CHECK
             ranks: Coulomb's law, it decelerates at mu g (1 %) and stops
             after v0^2 / (2 mu g) (plus at most the first step's slide,
             before any pair is within d_hat); 2 ranks stop where 1 does
-            (1e-8 m); with Self friction coefficient instead (one body's
+            (1e-8 m); the columns self_contact_force_B_*: the two
+            bodies' forces opposite (1e-9), the upper one's its weight
+            (1e-3) and -mu W while it slides (1 %); the VTU fields
+            self_contact_distance / _pressure / _active: below d_hat and
+            about the weight per length at the interface, none away from
+            it; with Self friction coefficient instead (one body's
             surface), it slides on unbraked.
   restart   pressed.prm stopped at t = 0.6 (a checkpoint every step) and
             continued with --restart: the uninterrupted run's energies and
@@ -277,8 +282,10 @@ def slide():
                  Velocity="if(z > 0.2005, 1, 0); 0; 0", Components="x, y, z",
                  Probe_points="0.4, 0.5, 0.30105")
     finals = {}
+    weights = {2: 0.4 * 0.2 * 1000 * g, 3: 0.4 * 0.4 * 0.2 * 1000 * g}
     for case, ranks, entries in (
-            ("slide_2d", 1, {}),
+            ("slide_2d", 1, dict(Write_fields="true\n"
+                                 "  set Output interval = 50")),
             ("slide_2d_2", 2, {}),
             ("slide_hex", 1, dict(three, Mesh_file="slide_3d.msh")),
             ("slide_tet_2", 2, dict(three, Mesh_file="slide_tet.msh"))):
@@ -296,6 +303,47 @@ def slide():
               "%.5g, plus at most the first step's free slide)"
               % (case, final["v_x"], final["u_x"], stop))
         finals[case] = final["u_x"]
+        # The surfaces' force on each body (statistics.csv): equal and
+        # opposite; on the upper block (body 2) its weight, and while it
+        # slides mu times that against the motion.
+        dim = 3 if "Dimension" in entries else 2
+        stats = {round(r["time"], 6): r for r in check_tools.table(
+            case, "statistics.csv")}
+        up = "xyz"[dim - 1]
+        opposite = max(abs(r["self_contact_force_1_" + c] +
+                           r["self_contact_force_2_" + c])
+                       for r in stats.values() for c in "xyz"[:dim])
+        W = weights[dim]
+        check(opposite < 1e-9 * W and
+              abs(stats[0.5]["self_contact_force_2_" + up] - W) < 1e-3 * W and
+              abs(stats[0.1]["self_contact_force_2_x"] + mu * W) <
+              1e-2 * mu * W,
+              "%s: the bodies' contact forces are opposite (to %.1e N), the "
+              "upper one's is its weight %.6g N (%.6g) and while sliding "
+              "-mu W = %.5g N (%.5g)"
+              % (case, opposite, W, stats[0.5]["self_contact_force_2_" + up],
+                 -mu * W, stats[0.1]["self_contact_force_2_x"]))
+    # Self-contact's boundary fields at the end of the 2D run: where the
+    # barrier acts (the upper block's bottom, the lower one's top under
+    # it) the distance is below d_hat and the pressure about the weight per
+    # length; elsewhere no pressure and no pair nearer than 10 d_hat.
+    points, fields = check_tools.read_vtu(
+        os.path.join("slide_2d", "solution_0050.pvtu"))
+    touching = [k for k, p in enumerate(points)
+                if fields["self_contact_active"][k][0] > 0]
+    far = [k for k, p in enumerate(points) if p[1] > 0.3 or p[1] < 0.1]
+    pressures = [fields["self_contact_pressure"][k][0] for k in touching]
+    check(len(touching) > 4 and
+          all(fields["self_contact_distance"][k][0] < D_HAT
+              for k in touching) and
+          all(fields["self_contact_pressure"][k][0] == 0 and
+              fields["self_contact_distance"][k][0] > 9.99 * D_HAT
+              for k in far) and
+          0.5 < max(pressures) / (weights[2] / 0.4) < 1.5,
+          "the VTU fields: %d nodes in contact, nearer than d_hat, largest "
+          "pressure %.5g Pa (weight per length %.5g Pa); none at the %d "
+          "nodes away from the interface"
+          % (len(touching), max(pressures), weights[2] / 0.4, len(far)))
     check(abs(finals["slide_2d"] - finals["slide_2d_2"]) < 1e-8,
           "2 ranks stop where 1 does (%.10g and %.10g m)"
           % (finals["slide_2d"], finals["slide_2d_2"]))

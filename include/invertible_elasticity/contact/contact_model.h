@@ -170,12 +170,14 @@ namespace InvertibleElasticity
       /// self_contact_energy (J, included in contact_energy),
       /// min_self_distance (m; the smallest distance of the pairs within
       /// 10 d_hat of each other, 10 d_hat where none is) and
-      /// active_self_pairs. A new contact column is a line here.
+      /// active_self_pairs, and with several bodies the surfaces' force
+      /// on body b (self_contact_force_B_x, _y, _z; N, barrier and
+      /// friction; B from 1). A new contact column is a line here.
       Columns
       columns(const Summary &summary) const;
 
       /**
-       * The contact fields of the output at @p u and time @p t, in two
+       * The contact fields of the output at @p u and time @p t, in three
        * vectors of the solid's layout (locally owned entries, compressed;
        * zero elsewhere). @p scalars holds, at every node of the mesh, in
        * component 0 the smallest gap to any obstacle (m; negative past
@@ -183,13 +185,17 @@ namespace InvertibleElasticity
        * pressure (BarrierTerm::pressure_field()). @p friction holds at
        * the contact points the lagged friction's force on the body per
        * boundary area (Pa; FrictionTerm::traction_field(), zero without
-       * friction). Collective.
+       * friction). @p self holds with self-contact the smallest distance
+       * of the surface's pairs at each node (component 0) and the
+       * barrier's pressure (component 1; SelfContactTerm::output_field()),
+       * zero without. Collective.
        */
       void
       output_fields(const VectorType &u,
                     const double      t,
                     VectorType       &scalars,
-                    VectorType       &friction) const;
+                    VectorType       &friction,
+                    VectorType       &self) const;
 
       /// The obstacles' surfaces at @p t for the output.
       std::vector<SurfaceMesh<dim>>

@@ -118,6 +118,13 @@ namespace InvertibleElasticity
       void
       traction_field(const VectorType &u, VectorType &field) const;
 
+      /// Per vertex of the collision surface at the positions @p x, the
+      /// lagged pairs' friction force on it (N), added to @p force:
+      /// complete at the vertices this rank owns.
+      void
+      add_pair_forces(const std::vector<Point<dim>> &x,
+                      std::vector<Tensor<1, dim>>   &force) const;
+
       /// The number of lagged pairs of the collision surface (self- and
       /// body-body friction; all ranks). Collective.
       unsigned int

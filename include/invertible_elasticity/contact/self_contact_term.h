@@ -143,17 +143,39 @@ namespace InvertibleElasticity
                     const VectorType &d,
                     const double      kept = -1.) const;
 
-      /// The self-contact barrier at a state.
+      /// The self-contact barrier at a state: its energy, the smallest
+      /// distance of the pairs within 10 d_hat, the pairs within d_hat,
+      /// and per body of the mesh (Solid::Discretization::body()) the
+      /// force of the surfaces on it (N; its own surface's pairs cancel).
       struct Summary
       {
         double       energy       = 0.;
         double       min_distance = std::numeric_limits<double>::infinity();
         unsigned int active       = 0;
+        std::vector<Tensor<1, dim>> body_force;
       };
 
       /// Collective.
       Summary
       summary(const VectorType &u) const;
+
+      /// Per vertex of the collision surface at the positions @p x, the
+      /// barrier's force on it (N), added to @p force, and the smallest
+      /// distance of the pairs it is in within 10 d_hat (10 d_hat where
+      /// none), in @p distance: complete at the vertices this rank owns.
+      void
+      vertex_forces(const std::vector<Point<dim>> &x,
+                    std::vector<Tensor<1, dim>>   &force,
+                    std::vector<double>           &distance) const;
+
+      /// The boundary fields of self-contact at @p u into @p field
+      /// (locally owned entries, not compressed): at every node in
+      /// component 0 the smallest distance of the surface's pairs it is
+      /// in (10 d_hat where none is nearer, and at nodes off the
+      /// surface), in component 1 the barrier's force on it per vertex
+      /// area (Pa). Collective.
+      void
+      output_field(const VectorType &u, VectorType &field) const;
 
       /// Throws InputError naming Contact/Activation distance where two
       /// primitives that share no vertex are closer than d_hat at rest
