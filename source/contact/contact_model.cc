@@ -5,6 +5,8 @@
 
 #include <deal.II/base/mpi.h>
 
+#include <cmath>
+
 namespace InvertibleElasticity
 {
   namespace Contact
@@ -116,7 +118,11 @@ namespace InvertibleElasticity
     double
     ContactModel<dim>::residual_noise(const VectorType &u, const double t) const
     {
-      return barrier_term->residual_noise(u, t);
+      const double obstacles = barrier_term->residual_noise(u, t);
+      if (!self_term)
+        return obstacles;
+      // Both parts' round-off, summed in the l2 sense.
+      return std::hypot(obstacles, self_term->residual_noise(u));
     }
 
 

@@ -375,6 +375,47 @@ namespace InvertibleElasticity
 
 
     template <int dim>
+    double
+    SelfContactTerm<dim>::residual_noise(const VectorType &u) const
+    {
+      const double d_hat = barrier.activation_distance();
+      const double kappa = barrier.stiffness();
+      const auto   x     = surface.positions(u);
+      double       sum   = 0.;
+      for (const auto &pair : surface.candidates(x, nullptr, d_hat, true, true))
+        {
+          if (!surface.owns(pair.v[0]))
+            continue;
+          const auto   p  = surface.points(pair, x);
+          const auto   c  = PrimitiveDistance::closest<dim>(pair.kind, p);
+          const double d2 = PrimitiveDistance::squared_distance<dim>(c, p);
+          if (!(d2 > 0.) || !(d2 < d_hat * d_hat))
+            continue;
+          // E = 1/2 w kappa d_hat b(y) m, y = d^2 / d_hat^2: d^2E/dd^2 =
+          // w kappa m (2 y b''(y) + b'(y)) / d_hat; the mollifier m <= 1 is
+          // bounded by 1 here, and the barrier's derivatives are the
+          // obstacles' (b of one argument).
+          const double y = d2 / (d_hat * d_hat);
+          const double stiffness =
+            std::abs(pair.weight) * kappa *
+            std::abs(2. * y * barrier_second_derivative(y) +
+                     barrier_derivative(y)) /
+            d_hat;
+          double largest = 0.;
+          for (unsigned int k = 0; k < PrimitiveDistance::n_points(pair.kind);
+               ++k)
+            for (unsigned int a = 0; a < dim; ++a)
+              largest = std::max(largest, std::abs(p[k][a]));
+          const double round_off =
+            4. * std::numeric_limits<double>::epsilon() * largest;
+          sum += Utilities::fixed_power<2>(stiffness * round_off);
+        }
+      return std::sqrt(Utilities::MPI::sum(sum, solid.communicator));
+    }
+
+
+
+    template <int dim>
     void
     SelfContactTerm<dim>::vertex_forces(const std::vector<Point<dim>> &x,
                                         std::vector<Tensor<1, dim>>   &force,

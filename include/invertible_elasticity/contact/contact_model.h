@@ -110,8 +110,10 @@ namespace InvertibleElasticity
       double
       adapt_stiffness(const VectorType &u, const double t);
 
-      /// The barrier's part of the residual's round-off
-      /// (BarrierTerm::residual_noise()). Collective.
+      /// The contact's part of the residual's round-off: the obstacles'
+      /// barrier's (BarrierTerm::residual_noise()) and self-contact's
+      /// (SelfContactTerm::residual_noise()), summed in the l2 sense.
+      /// Collective.
       double
       residual_noise(const VectorType &u, const double t) const;
 

@@ -159,6 +159,14 @@ namespace InvertibleElasticity
       Summary
       summary(const VectorType &u) const;
 
+      /// The round-off of self-contact's part of the residual at @p u (N,
+      /// all ranks): each pair's stiffness along its distance,
+      /// |d^2E/dd^2| with the mollifier held, times the round-off of the
+      /// distance, 4 eps times its points' largest coordinate, summed in
+      /// the l2 sense. Collective.
+      double
+      residual_noise(const VectorType &u) const;
+
       /// Per vertex of the collision surface at the positions @p x, the
       /// barrier's force on it (N), added to @p force, and the smallest
       /// distance of the pairs it is in within 10 d_hat (10 d_hat where
