@@ -9,6 +9,7 @@
 #include <deal.II/grid/grid_in.h>
 #include <deal.II/grid/grid_tools.h>
 #include <deal.II/grid/manifold_lib.h>
+#include <deal.II/physics/transformations.h>
 
 #include <cmath>
 #include <filesystem>
@@ -95,6 +96,26 @@ namespace InvertibleElasticity
                         "tetrahedron into 4 hexahedra (its "
                         "Mesh.SubdivisionAlgorithm), so the same script "
                         "gives a hexahedral mesh.");
+      prm.declare_entry(
+        "Copies",
+        "",
+        Patterns::Anything(),
+        "More bodies from the same mesh: placements separated by ';', each "
+        "'dx, dy' or 'dx, dy, angle' in 2D, 'dx, dy, dz' or 'dx, dy, dz, "
+        "angle, ax, ay, az' in 3D: a copy of the mesh (after Scale) turned "
+        "by angle (radians, counter-clockwise; in 3D about the axis (ax, "
+        "ay, az) through the origin), then moved by (dx, dy, dz). Each copy "
+        "keeps the mesh's boundary ids and is a body of its own (with Self "
+        "contact, its surface touches the others'); copies must not "
+        "overlap. Not with Generator = ball or cylinder (their curved "
+        "boundaries are not copied). Empty: the mesh alone.");
+      prm.declare_entry(
+        "Copy material ids",
+        "",
+        Patterns::Anything(),
+        "One material id in [0, 254] per copy (comma-separated) given to "
+        "all its cells, so that Material k subsections can tell the bodies "
+        "apart; empty: the copies keep the mesh's material ids.");
       prm.declare_entry("Global refinement",
                         "0",
                         Patterns::Integer(0, 12),
@@ -134,6 +155,54 @@ namespace InvertibleElasticity
       script_cell_type  = prm.get("Script cell type");
       if (!(mesh_size_factor >= 1e-3 && mesh_size_factor <= 1e3))
         throw InputError("Geometry/Mesh size factor: must lie in [1e-3, 1e3].");
+      copies.clear();
+      for (const auto &placement :
+           Utilities::split_string_list(prm.get("Copies"), ';'))
+        {
+          if (placement.empty())
+            continue;
+          const auto values = parse_numbers(placement, "Geometry/Copies");
+          const unsigned int turned = (dim == 2 ? 3 : 7);
+          if (values.size() != dim && values.size() != turned)
+            throw InputError("Geometry/Copies: '" + placement + "' has " +
+                             std::to_string(values.size()) +
+                             " numbers; a placement is " +
+                             (dim == 2 ? "'dx, dy' or 'dx, dy, angle'" :
+                                         "'dx, dy, dz' or 'dx, dy, dz, "
+                                         "angle, ax, ay, az'") +
+                             ".");
+          for (const double v : values)
+            if (!std::isfinite(v))
+              throw InputError("Geometry/Copies: '" + placement +
+                               "' is not finite.");
+          if (dim == 3 && values.size() == 7 &&
+              !(std::hypot(values[4], values[5], values[6]) > 0.))
+            throw InputError("Geometry/Copies: '" + placement +
+                             "' turns about the zero axis.");
+          copies.push_back(values);
+        }
+      copy_material_ids.clear();
+      for (const auto &id :
+           Utilities::split_string_list(prm.get("Copy material ids"), ','))
+        {
+          const auto value = parse_numbers(id, "Geometry/Copy material ids");
+          if (value.size() != 1 || !(value[0] >= 0. && value[0] <= 254.) ||
+              value[0] != std::floor(value[0]))
+            throw InputError("Geometry/Copy material ids: '" + id +
+                             "' is not a material id in [0, 254].");
+          copy_material_ids.push_back(static_cast<unsigned int>(value[0]));
+        }
+      if (!copy_material_ids.empty() &&
+          copy_material_ids.size() != copies.size())
+        throw InputError("Geometry/Copy material ids: " +
+                         std::to_string(copy_material_ids.size()) +
+                         " ids for " + std::to_string(copies.size()) +
+                         " Copies; give one per copy, or none.");
+      if (!copies.empty() && prm.get("Mesh source") == "generator" &&
+          prm.get("Generator") != "box")
+        throw InputError("Geometry/Copies: a " + prm.get("Generator") +
+                         "'s curved boundary is not copied; mesh it from a "
+                         "file (or a Gmsh script) to copy it.");
 
       if (!(scale > 0))
         throw InputError("Geometry/Scale: must be positive.");
@@ -306,6 +375,83 @@ namespace InvertibleElasticity
           mesh.set_manifold(0, SphericalManifold<dim>(Point<dim>()));
         else if constexpr (dim == 3)
           mesh.set_manifold(0, CylindricalManifold<dim>(0));
+      }
+    } // namespace
+
+
+
+    namespace
+    {
+      /// The mesh and its copies (Geometry/Copies) as one coarse mesh: each
+      /// copy's vertices turned and moved, its cells with the mesh's
+      /// material ids or the copy's, its boundary faces with the mesh's
+      /// ids. (deal.II's merge_triangulations() keeps no boundary ids, and
+      /// would merge the vertices of copies that touch.)
+      template <int dim>
+      void
+      place_copies(const MeshParameters &parameters, Triangulation<dim> &mesh)
+      {
+        const auto                &original = mesh.get_vertices();
+        std::vector<Point<dim>>    vertices;
+        std::vector<CellData<dim>> cells;
+        SubCellData                faces;
+        for (unsigned int k = 0; k <= parameters.copies.size(); ++k)
+          {
+            const unsigned int base = vertices.size();
+            // x -> R x + d.
+            Tensor<2, dim> R = unit_symmetric_tensor<dim>();
+            Tensor<1, dim> d;
+            if (k > 0)
+              {
+                const auto &p = parameters.copies[k - 1];
+                for (unsigned int i = 0; i < dim; ++i)
+                  d[i] = p[i];
+                if (p.size() > dim)
+                  {
+                    if constexpr (dim == 2)
+                      R =
+                        Physics::Transformations::Rotations::rotation_matrix_2d(
+                          p[2]);
+                    else
+                      {
+                        Tensor<1, 3> axis({p[4], p[5], p[6]});
+                        R = Physics::Transformations::Rotations::
+                          rotation_matrix_3d(Point<3>(axis / axis.norm()),
+                                             p[3]);
+                      }
+                  }
+              }
+            for (const auto &v : original)
+              vertices.push_back(Point<dim>(R * v + d));
+            for (const auto &cell : mesh.active_cell_iterators())
+              {
+                CellData<dim> data(cell->n_vertices());
+                for (unsigned int i = 0; i < cell->n_vertices(); ++i)
+                  data.vertices[i] = base + cell->vertex_index(i);
+                data.material_id =
+                  (k > 0 && !parameters.copy_material_ids.empty()) ?
+                    parameters.copy_material_ids[k - 1] :
+                    cell->material_id();
+                cells.push_back(data);
+                for (const auto f : cell->face_indices())
+                  if (cell->face(f)->at_boundary() &&
+                      cell->face(f)->boundary_id() != 0)
+                    {
+                      CellData<dim - 1> face(cell->face(f)->n_vertices());
+                      for (unsigned int i = 0; i < cell->face(f)->n_vertices();
+                           ++i)
+                        face.vertices[i] =
+                          base + cell->face(f)->vertex_index(i);
+                      face.boundary_id = cell->face(f)->boundary_id();
+                      if constexpr (dim == 2)
+                        faces.boundary_lines.push_back(face);
+                      else
+                        faces.boundary_quads.push_back(face);
+                    }
+              }
+          }
+        mesh.clear();
+        mesh.create_triangulation(vertices, cells, faces);
       }
     } // namespace
 
@@ -537,6 +683,14 @@ namespace InvertibleElasticity
         }
       if (parameters.scale != 1.)
         GridTools::scale(parameters.scale, mesh);
+      if (!parameters.copies.empty())
+        {
+          check_mesh_size(mesh.n_active_cells() *
+                            (parameters.copies.size() + 1.),
+                          dim,
+                          parameters);
+          place_copies(parameters, mesh);
+        }
       check_mesh_size(mesh.n_active_cells(), dim, parameters);
       check_cells(mesh,
                   parameters.source == "file" ?

@@ -71,7 +71,9 @@ namespace InvertibleElasticity
     {
       return {{"Contact/Self contact", "false"},
               {"Contact/Self friction coefficient", "0"},
-              {"Contact/Body-body friction coefficient", "0"}};
+              {"Contact/Body-body friction coefficient", "0"},
+              {"Geometry/Copies", ""},
+              {"Geometry/Copy material ids", ""}};
     }
 
 

@@ -18,7 +18,10 @@ Usage: check.py EXECUTABLE SOURCE_DIR CHECK
             3^3 and 6^3 hexahedra per block (1 %); 2 ranks
             give the serial energies and distance (1e-8).
   collide   collide.prm: two free blocks flying at each other at 5 m/s
-            (backward Euler, frictionless), serial and on 2 ranks: the
+            (backward Euler, frictionless), serial and on 2 ranks, and
+            with the second block made by Geometry/Copies (the first
+            turned by pi/2 and moved; it parts with the mesh file's
+            kinetic energy, 1e-4): the
             total momentum stays zero (1e-9 of one block's); the total
             energy (kinetic, stored, barrier) never grows from a step to the
             next; they meet (barrier energy above 0), never cross (the
@@ -61,7 +64,9 @@ Usage: check.py EXECUTABLE SOURCE_DIR CHECK
             Contact/Activation distance and the distance found; an initial
             displacement that moves one block through the other is refused
             naming Initial state (no results folder); a Self friction
-            coefficient without Self contact is refused naming it;
+            coefficient without Self contact is refused naming it, and
+            Copies of a wrong length or Copy material ids of another
+            count naming those;
             self-contact with Scheme = ida is refused naming Contact/Self
             contact; all with exit status 1.
 """
@@ -158,27 +163,45 @@ def pressed():
           % (a["active_self_pairs"], difference))
 
 
+def copies_prm():
+    """collide.prm with the second block a copy of the first (Geometry/
+    Copies: the unit square of 4 x 4 cells turned by pi/2 and moved by
+    (2.1, 0), material id 2): the same two blocks."""
+    text = open(os.path.join(SOURCE, "collide.prm")).read().replace(
+        "  set Mesh source = file\n  set Mesh file   = collide.msh\n",
+        "  set Mesh source = generator\n  set Lower corner = 0, 0\n"
+        "  set Upper corner = 1, 1\n  set Subdivisions = 4, 4\n"
+        "  set Copies = 2.1, 0, 1.5707963267948966\n"
+        "  set Copy material ids = 2\n", 1)
+    open("collide_copies_source.prm", "w").write(text)
+    return "collide_copies_source.prm"
+
+
 def collide():
     blocks("collide.msh", 2, [([0, 0], [1, 1], [4, 4], 1),
                               ([1.1, 0], [2.1, 1], [4, 4], 2)])
-    for ranks in (1, 2):
-        folder = "collide_%d" % ranks
-        _, out, _ = check_tools.run(EXE, prm("collide.prm", folder), ranks)
+    kinetic = {}
+    for ranks, folder, source in ((1, "collide_1", "collide.prm"),
+                                  (2, "collide_2", "collide.prm"),
+                                  (1, "collide_copies", None)):
+        path = (prm(source, folder) if source else
+                check_tools.make_prm(copies_prm(), folder))
+        _, out, _ = check_tools.run(EXE, path, ranks)
         m = re.search(r"linear momentum: x (\S+) y (\S+) \(change since t = 0: "
                       r"(\S+)\)", out)
         change = float(m.group(3))
         check(change < 1e-9 * 5000.,
-              "%d rank(s): the total momentum stays zero (change %.2e N s)"
-              % (ranks, change))
+              "%s: the total momentum stays zero (change %.2e N s)"
+              % (folder, change))
         rows = check_tools.table(folder, "statistics.csv")
         total = [r["kinetic_energy"] + r["elastic_energy"] + r["contact_energy"]
                  for r in rows]
         growth = max(b - a for a, b in zip(total, total[1:]))
         check(growth <= 1e-9 * total[0],
-              "%d rank(s): no step gains energy (largest change %.3g J of "
-              "%.6g J)" % (ranks, growth, total[0]))
+              "%s: no step gains energy (largest change %.3g J of "
+              "%.6g J)" % (folder, growth, total[0]))
         check(max(r["contact_energy"] for r in rows) > 0,
-              "%d rank(s): the blocks meet" % ranks)
+              "%s: the blocks meet" % folder)
         table = check_tools.table(folder, "probes.csv")
         steps = sorted(set(r["step"] for r in table))
         apart = True
@@ -187,8 +210,16 @@ def collide():
             apart = apart and 1 + a["u_x"] < 1.1 + b["u_x"]
         a, b = probes_at(folder)
         check(apart and a["v_x"] < 0 < b["v_x"],
-              "%d rank(s): the facing sides never cross, and they part "
-              "(velocities %.3g and %.3g m/s)" % (ranks, a["v_x"], b["v_x"]))
+              "%s: the facing sides never cross, and they part "
+              "(velocities %.3g and %.3g m/s)" % (folder, a["v_x"], b["v_x"]))
+        kinetic[folder] = rows[-1]["kinetic_energy"]
+    # The copy is the second block: the same collision (to the round-off
+    # that the stiff barrier amplifies at the first touch: measured 4e-6).
+    check(abs(kinetic["collide_copies"] - kinetic["collide_1"]) <
+          1e-4 * kinetic["collide_1"],
+          "Geometry/Copies (the square turned and moved): the blocks part "
+          "with the kinetic energy of the mesh file's (%.10g and %.10g J)"
+          % (kinetic["collide_copies"], kinetic["collide_1"]))
 
 
 def thin():
@@ -420,6 +451,15 @@ def refusals():
           "needs their contact" in err,
           "a friction coefficient without self-contact: exit %d, %s"
           % (status, err.strip()))
+    for entries, message in (
+            (dict(Copies="2.1, 0, 1.57, 1"), "Geometry/Copies: '2.1, 0, "
+             "1.57, 1' has 4 numbers"),
+            ({"Copy_material_ids": "2, 3"}, "Geometry/Copy material ids: 2 "
+             "ids for 1 Copies")):
+        path = check_tools.make_prm(copies_prm(), "bad_copies", **entries)
+        status, _, err = check_tools.run(EXE, path, allowed=(1,))
+        check(status == 1 and err.count("\n") == 1 and message in err,
+              "bad copies: exit %d, %s" % (status, err.strip()))
     path = prm("collide.prm", "ida", Scheme="ida")
     status, _, err = check_tools.run(EXE, path, allowed=(1,))
     check(status == 1 and err.count("\n") == 1 and

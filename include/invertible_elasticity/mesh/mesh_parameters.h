@@ -35,6 +35,11 @@ namespace InvertibleElasticity
       double mesh_size_factor = 1.;
       /// For a Gmsh script: "simplex" or "tensor product" (subdivided).
       std::string script_cell_type = "simplex";
+      /// Geometry/Copies: per copy its offset (dim values) and, where
+      /// turned, the angle (2D) or the angle and the axis (3D).
+      std::vector<std::vector<double>> copies;
+      /// Geometry/Copy material ids: one per copy, or none.
+      std::vector<unsigned int> copy_material_ids;
 
       /// Declare the entries of `subsection Geometry`.
       static void
@@ -46,7 +51,8 @@ namespace InvertibleElasticity
     };
 
     /**
-     * Build the (serial, globally refined) mesh that @p parameters describe.
+     * Build the (serial, globally refined) mesh that @p parameters describe,
+     * with its Copies.
      * Boundary ids: the generators' colorized ids (box: 2i and 2i+1 for the
      * faces x_i = lower and upper; ball: 0; cylinder: 0 mantle, 1 and 2 the
      * ends), or the file's physical tags. A missing or unreadable file
