@@ -59,9 +59,13 @@ namespace InvertibleElasticity
       // exactly one rank), gathered on every rank.
       std::vector<types::global_dof_index> dofs;
       std::vector<double>                  coordinates;
-      std::vector<unsigned int>            bodies;
+      // Per facet its body and its material id.
+      std::vector<unsigned int> bodies;
       for (const auto &facet : surface.facets())
-        bodies.push_back(facet.body);
+        {
+          bodies.push_back(facet.body);
+          bodies.push_back(facet.material);
+        }
       for (const auto &facet : surface.facets())
         for (unsigned int v = 0; v < dim; ++v)
           for (unsigned int c = 0; c < dim; ++c)
@@ -98,8 +102,9 @@ namespace InvertibleElasticity
                     vertex.dofs[c] = all_dofs[r][at + c];
                     vertex.X[c]    = all_coordinates[r][at + c];
                   }
-                vertex.body = all_bodies[r][k / (dim * dim)];
-                face[v]     = i;
+                vertex.body     = all_bodies[r][2 * (k / (dim * dim))];
+                vertex.material = all_bodies[r][2 * (k / (dim * dim)) + 1];
+                face[v]         = i;
               }
             face_list.push_back(face);
           }

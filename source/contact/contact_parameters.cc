@@ -58,6 +58,15 @@ namespace InvertibleElasticity
         "mesh (its connected parts) that touch, as Self friction "
         "coefficient. Needs Self contact = true.");
       prm.declare_entry(
+        "Friction by material ids",
+        "",
+        Patterns::Anything(),
+        "Coulomb's mu of self-contact between the surfaces of two material "
+        "ids, before Self friction coefficient and Body-body friction "
+        "coefficient: entries 'a, b: mu' separated by ';' (the pair a, b "
+        "either way round; a vertex at an interface of two materials takes "
+        "one of them). Needs Self contact = true. Empty: none.");
+      prm.declare_entry(
         "Barrier stiffness",
         "0",
         Patterns::Double(0),
@@ -270,6 +279,46 @@ namespace InvertibleElasticity
                              ": friction between surfaces needs their "
                              "contact: set Contact/Self contact = true, or "
                              "the coefficient to 0.");
+        }
+      material_friction.clear();
+      for (const auto &item :
+           Utilities::split_string_list(prm.get("Friction by material ids"),
+                                        ';'))
+        {
+          if (item.empty())
+            continue;
+          const std::string entry = "Contact/Friction by material ids";
+          const auto        colon = item.find(':');
+          const auto        ids   = colon == std::string::npos ?
+                                      std::vector<double>() :
+                                      parse_numbers(item.substr(0, colon), entry);
+          const auto        mu    = colon == std::string::npos ?
+                                      std::vector<double>() :
+                                      parse_numbers(item.substr(colon + 1), entry);
+          if (ids.size() != 2 || mu.size() != 1)
+            throw InputError(entry + ": '" + item +
+                             "' is not 'a, b: mu' (two material ids, a "
+                             "coefficient).");
+          for (const double id : ids)
+            if (!(id >= 0. && id <= 254.) || id != std::floor(id))
+              throw InputError(entry + ": '" + item + "' has " +
+                               Utilities::to_string(id) +
+                               ", not a material id in [0, 254].");
+          if (!(mu[0] >= 0.) || !std::isfinite(mu[0]))
+            throw InputError(entry + ": '" + item +
+                             "' needs a finite coefficient >= 0.");
+          const std::pair<unsigned int, unsigned int> key =
+            std::minmax(static_cast<unsigned int>(ids[0]),
+                        static_cast<unsigned int>(ids[1]));
+          if (material_friction.count(key) > 0)
+            throw InputError(entry + ": the pair " + std::to_string(key.first) +
+                             ", " + std::to_string(key.second) +
+                             " is given twice.");
+          material_friction[key] = mu[0];
+          if (mu[0] > 0. && !self_contact)
+            throw InputError(entry + ": friction between surfaces needs "
+                                     "their contact: set Contact/Self contact "
+                                     "= true, or leave the entry empty.");
         }
       barrier_stiffness         = prm.get_double("Barrier stiffness");
       activation_distance       = prm.get_double("Activation distance");

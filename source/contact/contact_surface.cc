@@ -233,7 +233,8 @@ namespace InvertibleElasticity
                   for (const auto &piece : face_facets(X, vertices))
                     {
                       Facet facet;
-                      facet.body = solid.discretization().body(cell);
+                      facet.body     = solid.discretization().body(cell);
+                      facet.material = cell->material_id();
                       for (unsigned int v = 0; v < dim; ++v)
                         {
                           facet.X[v]    = X[piece[v]];

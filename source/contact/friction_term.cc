@@ -77,6 +77,7 @@ namespace InvertibleElasticity
       , self(self)
       , self_mu(parameters.self_friction)
       , body_mu(parameters.body_friction)
+      , material_mu(parameters.material_friction)
     {
       for (const auto &o : parameters.obstacles)
         mu.push_back(o.friction);
@@ -231,10 +232,14 @@ namespace InvertibleElasticity
            collision.candidates(x, nullptr, d_hat, true, true))
         {
           const unsigned int n = PrimitiveDistance::n_points(pair.kind);
-          // One body, or two: the pair's first vertex against its last.
-          const double mu = verts[pair.v[0]].body == verts[pair.v[n - 1]].body ?
-                              self_mu :
-                              body_mu;
+          // The pair's first vertex against its last: by their material
+          // ids where given, else one body or two.
+          const auto &a = verts[pair.v[0]], &b = verts[pair.v[n - 1]];
+          const auto  by_material =
+            material_mu.find(std::minmax(a.material, b.material));
+          const double mu = by_material != material_mu.end() ?
+                              by_material->second :
+                              (a.body == b.body ? self_mu : body_mu);
           if (!(mu > 0.))
             continue;
           const auto   p = collision.points(pair, x);

@@ -72,6 +72,7 @@ namespace InvertibleElasticity
       return {{"Contact/Self contact", "false"},
               {"Contact/Self friction coefficient", "0"},
               {"Contact/Body-body friction coefficient", "0"},
+              {"Contact/Friction by material ids", ""},
               {"Geometry/Copies", ""},
               {"Geometry/Copy material ids", ""}};
     }

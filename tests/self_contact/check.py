@@ -56,7 +56,9 @@ Usage: check.py EXECUTABLE SOURCE_DIR CHECK
             self_contact_distance / _pressure / _active: below d_hat and
             about the weight per length at the interface, none away from
             it; with Self friction coefficient instead (one body's
-            surface), it slides on unbraked.
+            surface), it slides on unbraked; Friction by material ids
+            2, 1: 0.3 brakes it at mu g before a Body-body coefficient of
+            0.1, pairs of other ids do not.
   restart   pressed.prm stopped at t = 0.6 (a checkpoint every step) and
             continued with --restart: the uninterrupted run's energies and
             smallest distance (1e-9, the solver's tolerance).
@@ -64,7 +66,9 @@ Usage: check.py EXECUTABLE SOURCE_DIR CHECK
             Contact/Activation distance and the distance found; an initial
             displacement that moves one block through the other is refused
             naming Initial state (no results folder); a Self friction
-            coefficient without Self contact is refused naming it, and
+            coefficient without Self contact is refused naming it, so are
+            Friction by material ids without it and malformed, twice
+            given, out-of-range and negative entries of it, and
             Copies of a wrong length or Copy material ids of another
             count naming those;
             self-contact with Scheme = ida is refused naming Contact/Self
@@ -378,14 +382,29 @@ def slide():
     check(abs(finals["slide_2d"] - finals["slide_2d_2"]) < 1e-8,
           "2 ranks stop where 1 does (%.10g and %.10g m)"
           % (finals["slide_2d"], finals["slide_2d_2"]))
-    # The coefficient of one body's surface does not act between two.
-    check_tools.run(EXE, prm("slide.prm", "slide_self", **{
-        "Body-body_friction_coefficient": "0\n"
-        "  set Self friction coefficient = 0.3"}))
-    final = check_tools.table("slide_self", "probes.csv")[-1]
-    check(final["v_x"] > 0.999 * v0,
-          "Self friction coefficient alone: the block slides on at %.6g m/s"
-          % final["v_x"])
+    # The coefficient of one body's surface does not act between two; one
+    # by material ids does, before the others, and only for its pair.
+    for folder, entries, braked in (
+            ("slide_self", "0\n  set Self friction coefficient = 0.3",
+             False),
+            ("slide_materials", "0.1\n  set Friction by material ids = "
+             "2, 1: 0.3; 1, 1: 0.9", True),
+            ("slide_materials_other", "0\n  set Friction by material ids "
+             "= 1, 1: 0.3; 2, 2: 0.3", False)):
+        check_tools.run(EXE, prm("slide.prm", folder, **{
+            "Body-body_friction_coefficient": entries}))
+        rows = {round(r["time"], 6): r for r in check_tools.table(
+            folder, "probes.csv")}
+        if braked:
+            slope = (rows[0.05]["v_x"] - rows[0.25]["v_x"]) / 0.2
+            check(abs(slope - mu * g) < 1e-2 * mu * g,
+                  "Friction by material ids 2, 1: 0.3 (Body-body 0.1): it "
+                  "decelerates at %.5g m/s^2 (mu g = %.5g)" % (slope, mu * g))
+        else:
+            check(rows[0.5]["v_x"] > 0.999 * v0,
+                  "%s: not the pair of these bodies' ids, the block slides "
+                  "on at %.6g m/s" % (entries.split("\n")[1].strip(),
+                                      rows[0.5]["v_x"]))
 
 
 def restart():
@@ -451,6 +470,25 @@ def refusals():
           "needs their contact" in err,
           "a friction coefficient without self-contact: exit %d, %s"
           % (status, err.strip()))
+    path = prm("collide.prm", "material_friction", Self_contact="false\n"
+               "  set Friction by material ids = 1, 2: 0.2")
+    status, _, err = check_tools.run(EXE, path, allowed=(1,))
+    check(status == 1 and err.count("\n") == 1 and
+          "Contact/Friction by material ids: friction between surfaces "
+          "needs their contact" in err,
+          "friction by material ids without self-contact: exit %d, %s"
+          % (status, err.strip()))
+    for text, message in (("1: 0.2", "is not 'a, b: mu'"),
+                          ("1, 2: 0.2; 2, 1: 0.3", "the pair 1, 2 is given "
+                           "twice"),
+                          ("1, 300: 0.2", "not a material id"),
+                          ("1, 2: -1", "needs a finite coefficient")):
+        path = prm("collide.prm", "material_friction", Self_contact="true\n"
+                   "  set Friction by material ids = " + text)
+        status, _, err = check_tools.run(EXE, path, allowed=(1,))
+        check(status == 1 and err.count("\n") == 1 and message in err,
+              "Friction by material ids = %s: exit %d, %s"
+              % (text, status, err.strip()))
     for entries, message in (
             (dict(Copies="2.1, 0, 1.57, 1"), "Geometry/Copies: '2.1, 0, "
              "1.57, 1' has 4 numbers"),

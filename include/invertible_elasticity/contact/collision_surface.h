@@ -52,8 +52,11 @@ namespace InvertibleElasticity
         double                                   weight = 0.;
         /// The rank that owns the vertex's DoFs.
         unsigned int owner = 0;
-        /// The body it is on (Solid::Discretization::body()).
-        unsigned int body = 0;
+        /// The body it is on (Solid::Discretization::body()), and the
+        /// material id of a cell it is on (at an interface of two
+        /// materials, one of them).
+        unsigned int body     = 0;
+        unsigned int material = 0;
       };
 
       /// A candidate pair: its kind, its points' vertex indices in the

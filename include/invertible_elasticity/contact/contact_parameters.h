@@ -58,6 +58,9 @@ namespace InvertibleElasticity
       /// coefficient, Body-body friction coefficient).
       double self_friction = 0.;
       double body_friction = 0.;
+      /// Friction by material ids: mu of the pairs between two material
+      /// ids (the smaller first), before the two coefficients above.
+      std::map<std::pair<unsigned int, unsigned int>, double> material_friction;
       /// kappa in Pa; 0: the largest Young's modulus of the body.
       double barrier_stiffness = 0.;
       /// IPC's adaptive kappa (once per step): doubled after a step whose
@@ -106,7 +109,11 @@ namespace InvertibleElasticity
         for (const auto &o : obstacles)
           if (o.friction > 0.)
             return true;
-        return self_contact && (self_friction > 0. || body_friction > 0.);
+        bool by_material = false;
+        for (const auto &[ids, mu] : material_friction)
+          by_material = by_material || mu > 0.;
+        return self_contact &&
+               (self_friction > 0. || body_friction > 0. || by_material);
       }
 
       /// The obstacles for the simulation: shapes checked, motions compiled

@@ -61,8 +61,10 @@ namespace InvertibleElasticity
       {
         std::array<std::array<types::global_dof_index, dim>, dim> dofs;
         std::array<Point<dim>, dim>                               X;
-        /// The body of the facet's cell (Discretization::body()).
-        unsigned int body = 0;
+        /// The body of the facet's cell (Discretization::body()) and its
+        /// material id.
+        unsigned int body     = 0;
+        unsigned int material = 0;
       };
 
       /// The nodes and facets of the faces with @p boundary_ids (every

@@ -5,6 +5,7 @@
 #include <invertible_elasticity/contact/self_contact_term.h>
 
 #include <limits>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -30,15 +31,16 @@ namespace InvertibleElasticity
      * With self-contact (@p self) and a coefficient for it (`Self friction
      * coefficient` between two parts of one body, `Body-body friction
      * coefficient` between two bodies: the bodies of the surface's
-     * vertices), each pair of the collision surface within d_hat at the
-     * lag has the same potential on its relative slip: with beta the
-     * coefficients of its closest points' difference r (PrimitiveDistance::
-     * difference_coefficients(), at the lag) and n = r/|r|, the slip of
-     * the pair's points x is \f$P(\sum_k \beta_k (x_k - x_{0,k}))\f$, P =
-     * I - n n^T (IPC's tangent bases span that plane, for every pair type),
-     * and lambda = PrimitiveDistance::normal_force() (the inclusion-
-     * exclusion terms with their negative weights, so a point over an edge
-     * or a vertex has the normal force of one face). The friction of a
+     * vertices; before them `Friction by material ids`, by the material
+     * ids of the pair's first and last vertices), each pair of the collision
+     * surface within d_hat at the lag has the same potential on its relative
+     * slip: with beta the coefficients of its closest points' difference r
+     * (PrimitiveDistance:: difference_coefficients(), at the lag) and n =
+     * r/|r|, the slip of the pair's points x is \f$P(\sum_k \beta_k (x_k -
+     * x_{0,k}))\f$, P = I - n n^T (IPC's tangent bases span that plane, for
+     * every pair type), and lambda = PrimitiveDistance::normal_force() (the
+     * inclusion- exclusion terms with their negative weights, so a point over
+     * an edge or a vertex has the normal force of one face). The friction of a
      * point's pairs is one group (PairGroup: its Hessian projected as a
      * whole, assembled by the owners of the rows), an edge-edge pair's
      * another.
@@ -211,7 +213,10 @@ namespace InvertibleElasticity
       bool
       pair_friction() const
       {
-        return self != nullptr && (self_mu > 0. || body_mu > 0.);
+        bool by_material = false;
+        for (const auto &[ids, mu] : material_mu)
+          by_material = by_material || mu > 0.;
+        return self != nullptr && (self_mu > 0. || body_mu > 0. || by_material);
       }
 
       /// A lagged pair's relative slip at @p x.
@@ -238,6 +243,8 @@ namespace InvertibleElasticity
       const SelfContactTerm<dim> *self;
       const double                self_mu;
       const double                body_mu;
+      /// Friction by material ids (ContactParameters::material_friction).
+      const std::map<std::pair<unsigned int, unsigned int>, double> material_mu;
       /// The lagged pairs of this rank (those with a vertex it owns), a
       /// point's pairs one after another.
       std::vector<PairLag> pair_lags;
