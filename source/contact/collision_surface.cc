@@ -102,9 +102,13 @@ namespace InvertibleElasticity
                     vertex.dofs[c] = all_dofs[r][at + c];
                     vertex.X[c]    = all_coordinates[r][at + c];
                   }
-                vertex.body     = all_bodies[r][2 * (k / (dim * dim))];
-                vertex.material = all_bodies[r][2 * (k / (dim * dim)) + 1];
-                face[v]         = i;
+                vertex.body = all_bodies[r][2 * (k / (dim * dim))];
+                // At an interface of materials the smallest id, whatever
+                // the partition.
+                vertex.material =
+                  std::min(vertex.material,
+                           all_bodies[r][2 * (k / (dim * dim)) + 1]);
+                face[v] = i;
               }
             face_list.push_back(face);
           }

@@ -64,8 +64,8 @@ namespace InvertibleElasticity
         "Coulomb's mu of self-contact between the surfaces of two material "
         "ids, before Self friction coefficient and Body-body friction "
         "coefficient: entries 'a, b: mu' separated by ';' (the pair a, b "
-        "either way round; a vertex at an interface of two materials takes "
-        "one of them). Needs Self contact = true. Empty: none.");
+        "either way round; a vertex at an interface of materials takes the "
+        "smallest id). Needs Self contact = true. Empty: none.");
       prm.declare_entry(
         "Barrier stiffness",
         "0",

@@ -1,6 +1,7 @@
 // Lagged smoothed Coulomb friction of the contact points against the
 // rigid obstacles (IPC, Li et al. 2020, Sec. 5).
 
+#include <invertible_elasticity/base/errors.h>
 #include <invertible_elasticity/contact/friction_term.h>
 #include <invertible_elasticity/solid/elastic_solid.h>
 
@@ -9,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 namespace InvertibleElasticity
 {
@@ -79,6 +81,32 @@ namespace InvertibleElasticity
       , body_mu(parameters.body_friction)
       , material_mu(parameters.material_friction)
     {
+      // Friction by material ids names ids of the mesh.
+      if (!material_mu.empty())
+        {
+          std::set<unsigned int> local;
+          for (const auto &cell :
+               solid.discretization().dof_handler.active_cell_iterators())
+            if (cell->is_locally_owned())
+              local.insert(cell->material_id());
+          std::set<unsigned int> present;
+          for (const auto &part : Utilities::MPI::all_gather(
+                 solid.communicator,
+                 std::vector<unsigned int>(local.begin(), local.end())))
+            present.insert(part.begin(), part.end());
+          for (const auto &[ids, value] : material_mu)
+            for (const unsigned int id : {ids.first, ids.second})
+              if (present.count(id) == 0)
+                {
+                  std::string list;
+                  for (const auto m : present)
+                    list += (list.empty() ? "" : ", ") + std::to_string(m);
+                  throw InputError("Contact/Friction by material ids: the "
+                                   "mesh has no cell with material id " +
+                                   std::to_string(id) + " (it has " + list +
+                                   ").");
+                }
+        }
       for (const auto &o : parameters.obstacles)
         mu.push_back(o.friction);
       lags.resize(surface.nodes().size() * this->obstacles.size());

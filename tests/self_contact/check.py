@@ -68,7 +68,8 @@ Usage: check.py EXECUTABLE SOURCE_DIR CHECK
             naming Initial state (no results folder); a Self friction
             coefficient without Self contact is refused naming it, so are
             Friction by material ids without it and malformed, twice
-            given, out-of-range and negative entries of it, and
+            given, out-of-range, negative and absent ids' entries of it,
+            and
             Copies of a wrong length or Copy material ids of another
             count naming those;
             self-contact with Scheme = ida is refused naming Contact/Self
@@ -217,8 +218,33 @@ def collide():
               "%s: the facing sides never cross, and they part "
               "(velocities %.3g and %.3g m/s)" % (folder, a["v_x"], b["v_x"]))
         kinetic[folder] = rows[-1]["kinetic_energy"]
+    # Copies in 3D keep the mesh's boundary ids (each copy its faces of
+    # every id) and take their material ids, on hexahedra and tetrahedra
+    # (--mesh-info of a 2 x 2 x 2 box, each cube 5 tetrahedra in
+    # simplices, and two turned or moved copies).
+    for cells, per_cell in (("tensor product", 1), ("simplex", 5)):
+        path = "copies_3d.prm"
+        open(path, "w").write(
+            "set Dimension = 3\nsubsection Geometry\n"
+            "  set Cell type = %s\n  set Subdivisions = 2, 2, 2\n"
+            "  set Copies = 2.1, 0, 0, 1.5707963267948966, 0, 0, 1; "
+            "0, 0, 1.2, 0.5, 1, 1, 0\n  set Copy material ids = 2, 3\n"
+            "end\n" % cells)
+        info = subprocess.run([EXE, "--mesh-info", path], capture_output=True,
+                              text=True).stdout
+        faces = dict(re.findall(r"(\d+): (\d+)", re.search(
+            r"boundary faces per boundary id:(.*)", info).group(1)))
+        materials = dict(re.findall(r"(\d+): (\d+)", re.search(
+            r"cells per material id:(.*)", info).group(1)))
+        one_face = 4 * (2 if cells == "simplex" else 1)
+        one_body = 8 * per_cell
+        check(faces == {str(b): str(3 * one_face) for b in range(6)} and
+              materials == {"0": str(one_body), "2": str(one_body),
+                            "3": str(one_body)},
+              "Copies on %s: boundary faces per id %s, cells per material "
+              "id %s (three times the box's)" % (cells, faces, materials))
     # The copy is the second block: the same collision (to the round-off
-    # that the stiff barrier amplifies at the first touch: measured 4e-6).
+    # that the stiff barrier amplifies at the first touch: measured 5e-6).
     check(abs(kinetic["collide_copies"] - kinetic["collide_1"]) <
           1e-4 * kinetic["collide_1"],
           "Geometry/Copies (the square turned and moved): the blocks part "
@@ -482,7 +508,9 @@ def refusals():
                           ("1, 2: 0.2; 2, 1: 0.3", "the pair 1, 2 is given "
                            "twice"),
                           ("1, 300: 0.2", "not a material id"),
-                          ("1, 2: -1", "needs a finite coefficient")):
+                          ("1, 2: -1", "needs a finite coefficient"),
+                          ("1, 7: 0.2", "the mesh has no cell with material "
+                           "id 7 (it has 1, 2)")):
         path = prm("collide.prm", "material_friction", Self_contact="true\n"
                    "  set Friction by material ids = " + text)
         status, _, err = check_tools.run(EXE, path, allowed=(1,))

@@ -53,10 +53,10 @@ namespace InvertibleElasticity
         /// The rank that owns the vertex's DoFs.
         unsigned int owner = 0;
         /// The body it is on (Solid::Discretization::body()), and the
-        /// material id of a cell it is on (at an interface of two
-        /// materials, one of them).
+        /// material id of the cells it is on (at an interface of
+        /// materials, the smallest).
         unsigned int body     = 0;
-        unsigned int material = 0;
+        unsigned int material = numbers::invalid_unsigned_int;
       };
 
       /// A candidate pair: its kind, its points' vertex indices in the

@@ -35,11 +35,11 @@ namespace InvertibleElasticity
      * ids of the pair's first and last vertices), each pair of the collision
      * surface within d_hat at the lag has the same potential on its relative
      * slip: with beta the coefficients of its closest points' difference r
-     * (PrimitiveDistance:: difference_coefficients(), at the lag) and n =
+     * (PrimitiveDistance::difference_coefficients(), at the lag) and n =
      * r/|r|, the slip of the pair's points x is \f$P(\sum_k \beta_k (x_k -
      * x_{0,k}))\f$, P = I - n n^T (IPC's tangent bases span that plane, for
      * every pair type), and lambda = PrimitiveDistance::normal_force() (the
-     * inclusion- exclusion terms with their negative weights, so a point over
+     * inclusion-exclusion terms with their negative weights, so a point over
      * an edge or a vertex has the normal force of one face). The friction of a
      * point's pairs is one group (PairGroup: its Hessian projected as a
      * whole, assembled by the owners of the rows), an edge-edge pair's
