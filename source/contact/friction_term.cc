@@ -131,10 +131,11 @@ namespace InvertibleElasticity
                                   Assembly::AssemblyOutput        &output) const
     {
       set.check_motions(state.time);
-      // The lag is the step's to lag_time: a state of another time (the
-      // next step's predictor, before its lag) has no friction, as after a
-      // restart.
-      if (!(state.time == lag_time))
+      // The lag is the step's, from lag_start to lag_time: a state of a
+      // time outside (the next step's predictor, before its lag) has no
+      // friction, as after a restart. (Generalized-alpha's states are at
+      // t1 - alpha_f dt, inside.)
+      if (!(state.time > lag_start && state.time <= lag_time))
         return true;
       const VectorType       &u = *state.displacement;
       NodalContributions<dim> added(solid, request, output);
@@ -353,8 +354,9 @@ namespace InvertibleElasticity
                                   const double      t0,
                                   const double      t1)
     {
-      eps      = eps_v * (t1 - t0);
-      lag_time = t1;
+      eps       = eps_v * (t1 - t0);
+      lag_start = t0;
+      lag_time  = t1;
       for (unsigned int k = 0; k < obstacles.size(); ++k)
         {
           const PlacedObstacle<dim> at_start = obstacles[k].at(t0),

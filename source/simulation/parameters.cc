@@ -225,6 +225,18 @@ namespace InvertibleElasticity
                              "contact needs Nonlinear solver/Method = newton "
                              "(its line search keeps every point clear of "
                              "the obstacles; KINSOL's does not).");
+          // The lagged friction at generalized-alpha's intermediate states
+          // is wrong (measured: a block on an incline at mu = 0.2 kept a
+          // tenth of backward Euler's kinetic energy, a block sliding on
+          // another turned back); refused until it is derived for them.
+          if (contact.friction() &&
+              time_integration.scheme ==
+                TimeIntegration::Scheme::generalized_alpha)
+            throw InputError(
+              "Time integration/Scheme: generalized alpha does not take "
+              "contact friction yet (its lagged friction at the scheme's "
+              "intermediate states does not give Coulomb's law); use "
+              "backward euler or newmark, or friction coefficients of 0.");
         }
       linear.indefinite_tangent = any_ife;
       if (any_ife && linear.type == Solver::LinearSolverType::cg)

@@ -69,7 +69,8 @@ Usage: check.py EXECUTABLE SOURCE_DIR CHECK
             coefficient without Self contact is refused naming it, so are
             Friction by material ids without it and malformed, twice
             given, out-of-range, negative and absent ids' entries of it,
-            and
+            contact friction with Scheme = generalized alpha naming the
+            Scheme, and
             Copies of a wrong length or Copy material ids of another
             count naming those;
             self-contact with Scheme = ida is refused naming Contact/Self
@@ -526,6 +527,13 @@ def refusals():
         status, _, err = check_tools.run(EXE, path, allowed=(1,))
         check(status == 1 and err.count("\n") == 1 and message in err,
               "bad copies: exit %d, %s" % (status, err.strip()))
+    path = prm("slide.prm", "slide_alpha", Scheme="generalized alpha")
+    status, _, err = check_tools.run(EXE, path, allowed=(1,))
+    check(status == 1 and err.count("\n") == 1 and
+          "Time integration/Scheme: generalized alpha does not take contact "
+          "friction yet" in err and not os.path.exists("slide_alpha"),
+          "friction with generalized alpha: exit %d, %s"
+          % (status, err.strip()))
     path = prm("collide.prm", "ida", Scheme="ida")
     status, _, err = check_tools.run(EXE, path, allowed=(1,))
     check(status == 1 and err.count("\n") == 1 and

@@ -25,7 +25,7 @@ namespace InvertibleElasticity
      * velocity`), x_0 the point's position at the step's start and d_obs
      * the obstacle surface's slide under it over the step. Its tangent
      * blocks are projected to positive semidefinite. The lag of a step
-     * acts at states of the step's end time only: the next step's
+     * acts at states of the step's times only, (t0, t1]: the next step's
      * predictor, assembled before its lag, has none, as after a restart.
      *
      * With self-contact (@p self) and a coefficient for it (`Self friction
@@ -233,10 +233,11 @@ namespace InvertibleElasticity
       const double        eps_v;
       const unsigned int  max_lag_iterations;
       const double        lag_tolerance;
-      /// eps_v times the step, and the step's end time (add_global()
-      /// adds friction at states of that time only).
-      double eps      = 0.;
-      double lag_time = std::numeric_limits<double>::quiet_NaN();
+      /// eps_v times the step, and the step's times (add_global() adds
+      /// friction at states of times in (lag_start, lag_time] only).
+      double eps       = 0.;
+      double lag_start = std::numeric_limits<double>::quiet_NaN();
+      double lag_time  = std::numeric_limits<double>::quiet_NaN();
       /// Per node and obstacle (node-major).
       std::vector<Lag> lags;
       /// Self-contact (or null), its coefficients of one body and of two.
