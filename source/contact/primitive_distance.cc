@@ -653,8 +653,13 @@ namespace InvertibleElasticity
             if (next >= s_max)
               // The last advance reached s_max without the distance
               // falling below the target at s_max: the motion over [s,
-              // s_max] is shorter than the distance's bound.
-              return d < target ? s : s_max;
+              // s_max] is shorter than the distance's bound. The first
+              // advance, (1 - fraction) d / l, is safe by the bound itself
+              // (the distance falls by at most l s): a distance a round-off
+              // below the target there (s_max the pair's own first advance,
+              // found by another pair of the same point) is not a reason
+              // to stop at 0.
+              return (s > 0. && d < target) ? s : s_max;
             s    = next;
             step = 0.9 * d / l;
           }

@@ -935,6 +935,24 @@ main(int argc, char **argv)
              additive_ccd<2>(PairKind::point_edge, x, dx, fraction),
              0.5);
     }
+    {
+      // A point over the vertex two segments share, rising onto it (the
+      // line search of a point carried along with a surface obstacle):
+      // both pairs' first advances end at the same s, and the second
+      // pair, capped by the first's answer, must keep it (it returned 0,
+      // a round-off under the target there, and the line search stalled).
+      PairPoints<2> a{
+        {Point<2>(0.5, -1.5e-3), Point<2>(0.5, 0), Point<2>(-1, 0)}};
+      PairPoints<2> b{
+        {Point<2>(0.5, -1.5e-3), Point<2>(2, 0), Point<2>(0.5, 0)}};
+      PairPoints<2> dx{{Point<2>(0, 2.4565e-3), Point<2>(), Point<2>()}};
+      const double  first = additive_ccd<2>(PairKind::point_edge, a, dx, 0.1);
+      const double  second =
+        additive_ccd<2>(PairKind::point_edge, b, dx, 0.1, first);
+      std::cout << "  a point rising onto the vertex of two segments: the "
+                   "second pair, capped by the first's s, keeps it: "
+                << yes(first > 0.5 && second == first) << std::endl;
+    }
     // Random motions against sampling.
     const auto random_motions =
       [&](const auto kind, const auto tag, const char *name) {
