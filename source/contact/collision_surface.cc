@@ -1,6 +1,7 @@
 // The body's surface as a collider of its own: vertices, edges and faces of
 // all ranks, their weights, positions and the broad phase.
 
+#include <invertible_elasticity/contact/ccd.h>
 #include <invertible_elasticity/contact/collision_surface.h>
 #include <invertible_elasticity/solid/elastic_solid.h>
 
@@ -50,8 +51,13 @@ namespace InvertibleElasticity
 
 
     template <int dim>
-    CollisionSurface<dim>::CollisionSurface(const ContactSurface<dim> &surface)
+    CollisionSurface<dim>::CollisionSurface(
+      const ContactSurface<dim>               &surface,
+      const std::vector<SurfaceObstacle<dim>> &rigid,
+      const bool                               self_pairs)
       : solid(surface.solid)
+      , rigid_parts(rigid)
+      , self_pairs(self_pairs)
       , rank(Utilities::MPI::this_mpi_process(surface.solid.communicator))
     {
       const MPI_Comm comm = solid.communicator;
@@ -112,6 +118,7 @@ namespace InvertibleElasticity
               }
             face_list.push_back(face);
           }
+      n_body = vertex_list.size();
       // Owners, and the weights from the faces' reference areas.
       std::vector<unsigned int> owners(vertex_list.size(), 0);
       for (unsigned int i = 0; i < vertex_list.size(); ++i)
@@ -124,10 +131,36 @@ namespace InvertibleElasticity
                     MPI_UNSIGNED,
                     MPI_MAX,
                     comm);
-      std::map<std::array<unsigned int, 2>, double> edges;
-      for (const auto &face : face_list)
+      // The surface obstacles' vertices and faces follow the bodies',
+      // owned by no rank.
+      const unsigned int n_body_faces = face_list.size();
+      for (unsigned int k = 0; k < rigid_parts.size(); ++k)
         {
-          double area = 0.;
+          const unsigned int first = vertex_list.size();
+          for (const Point<dim> &y : rigid_parts[k].points)
+            {
+              Vertex vertex;
+              for (auto &dof : vertex.dofs)
+                dof = numbers::invalid_dof_index;
+              vertex.X     = y;
+              vertex.rigid = k;
+              vertex.body  = solid.discretization().n_bodies + k;
+              vertex_list.push_back(vertex);
+              owners.push_back(numbers::invalid_unsigned_int);
+            }
+          for (const auto &face : rigid_parts[k].faces)
+            {
+              std::array<unsigned int, dim> f;
+              for (unsigned int v = 0; v < dim; ++v)
+                f[v] = first + face[v];
+              face_list.push_back(f);
+            }
+        }
+      std::map<std::array<unsigned int, 2>, double> edges;
+      for (unsigned int f = 0; f < face_list.size(); ++f)
+        {
+          const auto &face = face_list[f];
+          double      area = 0.;
           if constexpr (dim == 2)
             area = vertex_list[face[0]].X.distance(vertex_list[face[1]].X);
           else
@@ -136,7 +169,8 @@ namespace InvertibleElasticity
               cross_product_3d(vertex_list[face[1]].X - vertex_list[face[0]].X,
                                vertex_list[face[2]].X - vertex_list[face[0]].X)
                 .norm();
-          total_area += area;
+          if (f < n_body_faces)
+            total_area += area;
           for (unsigned int v = 0; v < dim; ++v)
             vertex_list[face[v]].weight += area / dim;
           if constexpr (dim == 3)
@@ -162,14 +196,42 @@ namespace InvertibleElasticity
 
 
     template <int dim>
-    std::vector<Point<dim>>
-    CollisionSurface<dim>::positions(const VectorType &u,
-                                     const bool        with_reference) const
+    bool
+    CollisionSurface<dim>::rigid_moves() const
     {
-      std::vector<double> values(vertex_list.size() * dim, 0.);
+      for (const auto &part : rigid_parts)
+        if (part.moving)
+          return true;
+      return false;
+    }
+
+
+
+    template <int dim>
+    void
+    CollisionSurface<dim>::place_rigid(const double             t,
+                                       std::vector<Point<dim>> &x) const
+    {
+      unsigned int i = n_body;
+      for (const auto &part : rigid_parts)
+        {
+          const Placement<dim> p = part.motion(t);
+          for (const Point<dim> &y : part.points)
+            x[i++] = SurfaceObstacle<dim>::place(p, y);
+        }
+    }
+
+
+
+    template <int dim>
+    std::vector<Point<dim>>
+    CollisionSurface<dim>::directions(const VectorType &d) const
+    {
+      // The bodies' vertices' values, each rank its own, summed.
+      std::vector<double> values(n_body * dim, 0.);
       for (const unsigned int i : own)
         for (unsigned int c = 0; c < dim; ++c)
-          values[i * dim + c] = u[vertex_list[i].dofs[c]];
+          values[i * dim + c] = d[vertex_list[i].dofs[c]];
       MPI_Allreduce(MPI_IN_PLACE,
                     values.data(),
                     values.size(),
@@ -177,10 +239,22 @@ namespace InvertibleElasticity
                     MPI_SUM,
                     solid.communicator);
       std::vector<Point<dim>> x(vertex_list.size());
-      for (unsigned int i = 0; i < vertex_list.size(); ++i)
+      for (unsigned int i = 0; i < n_body; ++i)
         for (unsigned int c = 0; c < dim; ++c)
-          x[i][c] =
-            (with_reference ? vertex_list[i].X[c] : 0.) + values[i * dim + c];
+          x[i][c] = values[i * dim + c];
+      return x;
+    }
+
+
+
+    template <int dim>
+    std::vector<Point<dim>>
+    CollisionSurface<dim>::positions(const VectorType &u, const double t) const
+    {
+      std::vector<Point<dim>> x = directions(u);
+      for (unsigned int i = 0; i < n_body; ++i)
+        x[i] += vertex_list[i].X;
+      place_rigid(t, x);
       return x;
     }
 
@@ -231,6 +305,12 @@ namespace InvertibleElasticity
               {
                 const auto &face = face_list[hit.second];
                 if (std::find(face.begin(), face.end(), v) != face.end())
+                  continue;
+                // A surface obstacle's point against its own faces (or
+                // another's), or with no self pairs two bodies' primitives:
+                // no pair. A face is one part's (body or obstacle) alone.
+                if (is_rigid(v) ? is_rigid(face[0]) :
+                                  !self_pairs && !is_rigid(face[0]))
                   continue;
                 found.push_back(hit.second);
                 for (const unsigned int w : face)
@@ -327,6 +407,9 @@ namespace InvertibleElasticity
                   if (ea[0] == eb[0] || ea[0] == eb[1] || ea[1] == eb[0] ||
                       ea[1] == eb[1])
                     continue;
+                  if (is_rigid(ea[0]) ? is_rigid(eb[0]) :
+                                        !self_pairs && !is_rigid(eb[0]))
+                    continue;
                   if (only_local && !owns(ea[0]) && !owns(ea[1]) &&
                       !owns(eb[0]) && !owns(eb[1]))
                     continue;
@@ -345,6 +428,60 @@ namespace InvertibleElasticity
             }
         }
       return result;
+    }
+
+
+
+    template <int dim>
+    bool
+    CollisionSurface<dim>::rigid_crossing(const std::vector<Point<dim>> &x,
+                                          unsigned int                  &part,
+                                          Point<dim> &where) const
+    {
+      if (rigid_parts.empty())
+        return false;
+      using Leaf    = std::pair<BoundingBox<dim>, unsigned int>;
+      namespace bgi = boost::geometry::index;
+      std::vector<Leaf> boxes;
+      for (unsigned int f = 0; f < face_list.size(); ++f)
+        boxes.emplace_back(
+          box_of<dim>(x, nullptr, face_list[f].data(), dim, 0.), f);
+      const auto tree = pack_rtree(boxes);
+      // The segments: the edges in 3D, the faces in 2D.
+      std::vector<std::array<unsigned int, 2>> segments;
+      if constexpr (dim == 3)
+        segments = edge_list;
+      else
+        for (const auto &f : face_list)
+          segments.push_back({{f[0], f[1]}});
+      std::vector<Leaf> hits;
+      for (const auto &e : segments)
+        {
+          hits.clear();
+          tree.query(bgi::intersects(box_of<dim>(x, nullptr, e.data(), 2, 0.)),
+                     std::back_inserter(hits));
+          for (const auto &hit : hits)
+            {
+              const auto &face = face_list[hit.second];
+              // One side rigid, the other a body's.
+              if (is_rigid(e[0]) == is_rigid(face[0]))
+                continue;
+              if (std::find(face.begin(), face.end(), e[0]) != face.end() ||
+                  std::find(face.begin(), face.end(), e[1]) != face.end())
+                continue;
+              std::array<Point<dim>, dim> v;
+              for (unsigned int i = 0; i < dim; ++i)
+                v[i] = x[face[i]];
+              double s = 0.;
+              if (CCD::point_facet<dim>(x[e[0]], x[e[1]], v, v, s, 0.))
+                {
+                  part  = vertex_list[is_rigid(e[0]) ? e[0] : face[0]].rigid;
+                  where = x[e[0]] + s * (x[e[1]] - x[e[0]]);
+                  return true;
+                }
+            }
+        }
+      return false;
     }
 
 

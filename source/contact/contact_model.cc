@@ -41,11 +41,13 @@ namespace InvertibleElasticity
           parameters,
           activation_distance(solid, parameters)))
     {
-      if (parameters.self_contact)
-        self_term =
-          std::make_shared<SelfContactTerm<dim>>(contact_surface,
-                                                 *barrier_term,
-                                                 parameters.step_fraction);
+      if (parameters.surface_contact())
+        self_term = std::make_shared<SelfContactTerm<dim>>(
+          contact_surface,
+          *barrier_term,
+          parameters.step_fraction,
+          parameters.make_surface_obstacles<dim>(),
+          parameters.self_contact);
       if (parameters.friction())
         friction_term = std::make_shared<FrictionTerm<dim>>(contact_surface,
                                                             obstacle_set,
@@ -93,7 +95,7 @@ namespace InvertibleElasticity
     {
       double alpha = obstacle_set.feasible_step(u, d, t);
       if (self_term)
-        alpha = std::min(alpha, self_term->feasible_step(u, d));
+        alpha = std::min(alpha, self_term->feasible_step(u, d, t));
       return alpha;
     }
 
@@ -105,7 +107,7 @@ namespace InvertibleElasticity
     {
       if (!self_term)
         return barrier_term->adapt_stiffness(u, t);
-      const auto self = self_term->summary(u);
+      const auto self = self_term->summary(u, t);
       return barrier_term->adapt_stiffness(u,
                                            t,
                                            self.energy,
@@ -122,7 +124,7 @@ namespace InvertibleElasticity
       if (!self_term)
         return obstacles;
       // Both parts' round-off, summed in the l2 sense.
-      return std::hypot(obstacles, self_term->residual_noise(u));
+      return std::hypot(obstacles, self_term->residual_noise(u, t));
     }
 
 
@@ -163,21 +165,27 @@ namespace InvertibleElasticity
       result.friction_iterations = lag_updates;
       if (self_term)
         {
-          result.self = self_term->summary(u);
+          result.self = self_term->summary(u, t);
           result.energy += result.self.energy;
           // The pairs' friction on each body, with the barrier's.
           if (friction_term)
             {
               const auto &collision = self_term->collision_surface();
               std::vector<Tensor<1, dim>> force(collision.vertices().size());
-              friction_term->add_pair_forces(collision.positions(u), force);
+              friction_term->add_pair_forces(collision.positions(u, t), force);
               std::vector<Tensor<1, dim>> body(result.self.body_force.size());
+              std::vector<Tensor<1, dim>> rigid(result.self.rigid_force.size());
               for (unsigned int v = 0; v < force.size(); ++v)
                 if (collision.owns(v))
                   body[collision.vertices()[v].body] += force[v];
+                else if (collision.is_rigid(v))
+                  rigid[collision.vertices()[v].rigid] -= force[v];
               for (unsigned int b = 0; b < body.size(); ++b)
                 result.self.body_force[b] +=
                   Utilities::MPI::sum(body[b], solid.communicator);
+              for (unsigned int k = 0; k < rigid.size(); ++k)
+                result.self.rigid_force[k] +=
+                  Utilities::MPI::sum(rigid[k], solid.communicator);
             }
         }
       return result;
@@ -192,6 +200,9 @@ namespace InvertibleElasticity
       Summary result;
       result.force.resize(n_obstacles());
       result.self.body_force.resize(solid.discretization().n_bodies);
+      if (self_term)
+        result.self.rigid_force.resize(
+          self_term->collision_surface().rigid().size());
       return result;
     }
 
@@ -203,7 +214,7 @@ namespace InvertibleElasticity
     {
       Columns row;
       row.add("contact_energy", summary.energy);
-      // Self-contact alone has no obstacle gaps.
+      // Self-contact (or surface obstacles) alone has no obstacle gaps.
       if (n_obstacles() > 0 || !self_term)
         {
           row.add("min_gap", summary.min_gap);
@@ -231,6 +242,12 @@ namespace InvertibleElasticity
                 row.add("self_contact_force_" + std::to_string(b + 1) + "_" +
                           "xyz"[i],
                         summary.self.body_force[b][i]);
+          // Each surface obstacle's force on the bodies.
+          for (unsigned int k = 0; k < summary.self.rigid_force.size(); ++k)
+            for (unsigned int i = 0; i < dim; ++i)
+              row.add("surface_obstacle_force_" + std::to_string(k + 1) + "_" +
+                        "xyz"[i],
+                      summary.self.rigid_force[k][i]);
         }
       return row;
     }
@@ -250,7 +267,7 @@ namespace InvertibleElasticity
       solid.reinit_vector(self);
       if (self_term)
         {
-          self_term->output_field(u, self);
+          self_term->output_field(u, t, self);
           self.compress(VectorOperation::insert);
         }
       obstacle_set.gap_field(u, t, scalars);

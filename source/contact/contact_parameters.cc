@@ -194,6 +194,55 @@ namespace InvertibleElasticity
                             "expression of t (radians).");
           prm.leave_subsection();
         }
+      prm.declare_entry(
+        "Number of surface obstacles",
+        "0",
+        Patterns::Integer(0, max_surface_obstacles),
+        "Rigid obstacles given by a triangulated surface (subsections "
+        "Surface obstacle 1 .. n): a user's part from an STL or Gmsh file, "
+        "moved by a prescribed rigid motion. Its faces, edges and vertices "
+        "join the body's collision surface (the barrier and CCD of Self "
+        "contact, with the same kappa and d_hat), so that no vertex, edge "
+        "or face of it passes into the body, nor the body into it; without "
+        "Self contact only the pairs with a surface obstacle are kept. "
+        "Needs what the obstacles need.");
+      for (unsigned int k = 1; k <= max_surface_obstacles; ++k)
+        {
+          prm.enter_subsection("Surface obstacle " + std::to_string(k));
+          prm.declare_entry("Surface file",
+                            "",
+                            Patterns::Anything(),
+                            "The surface: an STL file (.stl, ASCII or "
+                            "binary; 3D), or a Gmsh file (.msh, text) of "
+                            "triangles and quadrilaterals in 3D, of lines "
+                            "in 2D. Its coordinates are the frame's; it "
+                            "need not be closed.");
+          prm.declare_entry("Centre",
+                            "0; 0; 0",
+                            Patterns::Anything(),
+                            "The frame's origin as expressions of t, "
+                            "separated by ';' (m; the default stands for "
+                            "0; 0 in 2D): the file's point y is at "
+                            "Centre + R(t) y.");
+          prm.declare_entry("Rotation axis",
+                            "0, 0, 1",
+                            Patterns::List(Patterns::Double(), 3, 3),
+                            "3D: the axis the frame turns about (in 2D "
+                            "always z).");
+          prm.declare_entry("Rotation angle",
+                            "0",
+                            Patterns::Anything(),
+                            "The frame's angle about the axis as an "
+                            "expression of t (radians).");
+          prm.declare_entry("Friction coefficient",
+                            "0",
+                            Patterns::Double(0),
+                            "Coulomb's mu between the body and this "
+                            "surface (0: frictionless): lagged, smoothed "
+                            "friction on its pairs, as Self friction "
+                            "coefficient.");
+          prm.leave_subsection();
+        }
       prm.leave_subsection();
     }
 
@@ -239,6 +288,9 @@ namespace InvertibleElasticity
       {
         const auto parts = split_vector_expression(expression, n, entry);
         auto       f     = std::make_unique<FunctionParser<1>>(n);
+        // muParser's report of a syntax error goes to std::cerr before
+        // deal.II throws; the error is reported on one line.
+        CaptureStandardError quiet;
         try
           {
             f->initialize("t", parts, expression_constants());
@@ -253,6 +305,88 @@ namespace InvertibleElasticity
                              "constant pi).");
           }
         return f;
+      }
+
+
+
+      /// The rotation that turns the frame's last axis e onto the unit
+      /// @p shape_axis a: about e x a by the angle between them (by pi
+      /// about the first axis when a = -e).
+      Tensor<2, 3>
+      axis_rotation(const std::vector<double> &shape_axis,
+                    const unsigned int         dim)
+      {
+        Tensor<1, 3> a, e;
+        for (unsigned int i = 0; i < dim; ++i)
+          a[i] = shape_axis[i];
+        a /= a.norm();
+        e[dim - 1]           = 1.;
+        const Tensor<1, 3> w = cross_product_3d(e, a);
+        const double       s = w.norm(), c = e * a;
+        Tensor<1, 3>       u;
+        if (s > 1e-14)
+          u = w / s;
+        else
+          u[dim == 3 ? 0 : 2] = 1.;
+        return rodrigues(u, std::atan2(s, c));
+      }
+
+
+
+      /// The motion t -> (c(t), R(t) Q) of the expressions @p centre and
+      /// @p angle about @p rotation_axis (3D; z in 2D), @p name's entries
+      /// named in its messages; throws InputError where an expression
+      /// does not compile. @p moving: whether either depends on t.
+      template <int dim>
+      std::function<Placement<dim>(const double)>
+      make_motion(const std::string         &centre_text,
+                  const std::string         &angle_text,
+                  const std::vector<double> &rotation_axis,
+                  const Tensor<2, 3>        &Q,
+                  const std::string         &name,
+                  bool                      *moving = nullptr)
+      {
+        std::shared_ptr<FunctionParser<1>> centre =
+          compile(centre_text, dim, name + "/Centre");
+        std::shared_ptr<FunctionParser<1>> angle =
+          compile(angle_text, 1, name + "/Rotation angle");
+        Tensor<1, 3> axis;
+        if (dim == 3)
+          for (unsigned int i = 0; i < 3; ++i)
+            axis[i] =
+              rotation_axis[i] /
+              std::hypot(rotation_axis[0], rotation_axis[1], rotation_axis[2]);
+        else
+          axis[2] = 1.;
+        const auto motion = [centre, angle, axis, Q, name](const double t) {
+          Placement<dim> p;
+          for (unsigned int i = 0; i < dim; ++i)
+            p.centre[i] = centre->value(Point<1>(t), i);
+          const double theta  = angle->value(Point<1>(t), 0);
+          bool         finite = std::isfinite(theta);
+          for (unsigned int i = 0; i < dim; ++i)
+            finite = finite && std::isfinite(p.centre[i]);
+          if (!finite)
+            {
+              std::ostringstream text;
+              text << name << ": the motion is not finite at t = " << t << ".";
+              throw InputError(text.str());
+            }
+          const Tensor<2, 3> R = rodrigues(axis, theta) * Q;
+          for (unsigned int i = 0; i < dim; ++i)
+            for (unsigned int j = 0; j < dim; ++j)
+              p.rotation[i][j] = R[i][j];
+          return p;
+        };
+        if (moving != nullptr)
+          {
+            // Whether the motion may depend on t: an expression without
+            // the letter t is constant (with one, "sqrt(2)" say, it is
+            // taken for moving: only the sweep's work is wasted).
+            *moving = centre_text.find('t') != std::string::npos ||
+                      angle_text.find('t') != std::string::npos;
+          }
+        return motion;
       }
     } // namespace
 
@@ -435,6 +569,36 @@ namespace InvertibleElasticity
           prm.leave_subsection();
           obstacles.push_back(o);
         }
+      n_surface_obstacles = prm.get_integer("Number of surface obstacles");
+      surface_obstacles.clear();
+      for (unsigned int k = 1; k <= n_surface_obstacles; ++k)
+        {
+          const std::string name =
+            "Contact/Surface obstacle " + std::to_string(k);
+          prm.enter_subsection("Surface obstacle " + std::to_string(k));
+          SurfaceObstacleParameters o;
+          o.file = prm.get("Surface file");
+          if (o.file.empty())
+            throw InputError(name + "/Surface file: empty; name the "
+                                    "surface's STL or Gmsh file.");
+          o.centre = prm.get("Centre");
+          if (dim == 2 && o.centre == "0; 0; 0")
+            {
+              o.centre                            = "0; 0";
+              resolved_defaults[name + "/Centre"] = "0; 0";
+            }
+          o.axis     = parse_list(prm.get("Rotation axis"));
+          o.angle    = prm.get("Rotation angle");
+          o.friction = prm.get_double("Friction coefficient");
+          if (!(o.friction <= 1e3))
+            throw InputError(name + "/Friction coefficient: at most 1e3 "
+                                    "(Coulomb's coefficients are of order "
+                                    "1).");
+          if (dim == 3 && !(std::hypot(o.axis[0], o.axis[1], o.axis[2]) > 0.))
+            throw InputError(name + "/Rotation axis: must not be zero.");
+          prm.leave_subsection();
+          surface_obstacles.push_back(o);
+        }
       prm.leave_subsection();
       // Check the shapes and compile the motions now, so that an error
       // names its entry before the mesh is built.
@@ -442,6 +606,10 @@ namespace InvertibleElasticity
         (void)make_obstacles<2>();
       else
         (void)make_obstacles<3>();
+      if (dim == 2)
+        (void)make_surface_obstacles<2>();
+      else
+        (void)make_surface_obstacles<3>();
     }
 
 
@@ -460,56 +628,8 @@ namespace InvertibleElasticity
             sizes.set(entry, values);
           const std::shared_ptr<const Shape<dim>> shape =
             ShapeRegistry::create<dim>(o.shape, sizes);
-          std::shared_ptr<FunctionParser<1>> centre =
-            compile(o.centre, dim, name + "/Centre");
-          std::shared_ptr<FunctionParser<1>> angle =
-            compile(o.angle, 1, name + "/Rotation angle");
-          Tensor<1, 3> axis;
-          if (dim == 3)
-            for (unsigned int i = 0; i < 3; ++i)
-              axis[i] = o.axis[i] / std::hypot(o.axis[0], o.axis[1], o.axis[2]);
-          else
-            axis[2] = 1.;
-          // Q turns the frame's last axis e onto the shape's axis a: the
-          // rotation about e x a by the angle between them (by pi about
-          // the first axis when a = -e).
-          Tensor<2, 3> Q = unit_symmetric_tensor<3>();
-          {
-            Tensor<1, 3> a, e;
-            for (unsigned int i = 0; i < dim; ++i)
-              a[i] = o.shape_axis[i];
-            a /= a.norm();
-            e[dim - 1]           = 1.;
-            const Tensor<1, 3> w = cross_product_3d(e, a);
-            const double       s = w.norm(), c = e * a;
-            Tensor<1, 3>       u;
-            if (s > 1e-14)
-              u = w / s;
-            else
-              u[dim == 3 ? 0 : 2] = 1.;
-            Q = rodrigues(u, std::atan2(s, c));
-          }
-          const auto motion = [centre, angle, axis, Q, name](const double t) {
-            Placement<dim> p;
-            for (unsigned int i = 0; i < dim; ++i)
-              p.centre[i] = centre->value(Point<1>(t), i);
-            const double theta  = angle->value(Point<1>(t), 0);
-            bool         finite = std::isfinite(theta);
-            for (unsigned int i = 0; i < dim; ++i)
-              finite = finite && std::isfinite(p.centre[i]);
-            if (!finite)
-              {
-                std::ostringstream text;
-                text << name << ": the motion is not finite at t = " << t
-                     << ".";
-                throw InputError(text.str());
-              }
-            const Tensor<2, 3> R = rodrigues(axis, theta) * Q;
-            for (unsigned int i = 0; i < dim; ++i)
-              for (unsigned int j = 0; j < dim; ++j)
-                p.rotation[i][j] = R[i][j];
-            return p;
-          };
+          const auto motion = make_motion<dim>(
+            o.centre, o.angle, o.axis, axis_rotation(o.shape_axis, dim), name);
           result.emplace_back(shape, o.body_inside, motion);
         }
       return result;
@@ -517,6 +637,39 @@ namespace InvertibleElasticity
 
 
 
+    template <int dim>
+    std::vector<SurfaceObstacle<dim>>
+    ContactParameters::make_surface_obstacles() const
+    {
+      std::vector<SurfaceObstacle<dim>> result;
+      for (unsigned int k = 0; k < surface_obstacles.size(); ++k)
+        {
+          const SurfaceObstacleParameters &o = surface_obstacles[k];
+          SurfaceObstacle<dim>             s;
+          s.name     = "Contact/Surface obstacle " + std::to_string(k + 1);
+          s.file     = o.file;
+          s.motion   = make_motion<dim>(o.centre,
+                                      o.angle,
+                                      o.axis,
+                                      unit_symmetric_tensor<3>(),
+                                      s.name,
+                                      &s.moving);
+          s.friction = o.friction;
+          read_surface_mesh<dim>(o.file,
+                                 s.name + "/Surface file",
+                                 s.points,
+                                 s.faces);
+          result.push_back(std::move(s));
+        }
+      return result;
+    }
+
+
+
+    template std::vector<SurfaceObstacle<2>>
+    ContactParameters::make_surface_obstacles<2>() const;
+    template std::vector<SurfaceObstacle<3>>
+    ContactParameters::make_surface_obstacles<3>() const;
     template std::vector<Obstacle<2>>
     ContactParameters::make_obstacles<2>() const;
     template std::vector<Obstacle<3>>

@@ -109,6 +109,8 @@ namespace InvertibleElasticity
         }
       for (const auto &o : parameters.obstacles)
         mu.push_back(o.friction);
+      for (const auto &o : parameters.surface_obstacles)
+        rigid_mu = rigid_mu || o.friction > 0.;
       lags.resize(surface.nodes().size() * this->obstacles.size());
     }
 
@@ -163,7 +165,7 @@ namespace InvertibleElasticity
       if (!pair_friction())
         return true;
       // The collision surface's pairs: a point's pairs are one group.
-      const auto         x = self->collision_surface().positions(u);
+      const auto         x = self->collision_surface().positions(u, state.time);
       PairGroup<dim>     group(self->collision_surface(), request, output);
       Vector<double>     gradient;
       FullMatrix<double> hessian;
@@ -223,7 +225,8 @@ namespace InvertibleElasticity
           auto &group = groups.back();
           for (unsigned int k = 0; k < lag.n; ++k)
             for (unsigned int a = 0; a < dim; ++a)
-              if (std::find(group.begin(),
+              if (!self->collision_surface().is_rigid(lag.v[k]) &&
+                  std::find(group.begin(),
                             group.end(),
                             verts[lag.v[k]].dofs[a]) == group.end())
                 group.push_back(verts[lag.v[k]].dofs[a]);
@@ -257,18 +260,25 @@ namespace InvertibleElasticity
       const double d_hat     = barrier.activation_distance();
       pair_lags.clear();
       load.assign(verts.size(), 0.);
+      const unsigned int rank =
+        Utilities::MPI::this_mpi_process(solid.communicator);
       for (const auto &pair :
            collision.candidates(x, nullptr, d_hat, true, true))
         {
           const unsigned int n = PrimitiveDistance::n_points(pair.kind);
-          // The pair's first vertex against its last: by their material
-          // ids where given, else one body or two.
+          // The pair's first vertex against its last: a surface
+          // obstacle's coefficient, else by their material ids where
+          // given, else one body or two.
           const auto &a = verts[pair.v[0]], &b = verts[pair.v[n - 1]];
           const auto  by_material =
             material_mu.find(std::minmax(a.material, b.material));
-          const double mu = by_material != material_mu.end() ?
-                              by_material->second :
-                              (a.body == b.body ? self_mu : body_mu);
+          const unsigned int rigid =
+            std::min(a.rigid, b.rigid); // invalid_unsigned_int: none
+          const double mu = rigid != numbers::invalid_unsigned_int ?
+                              collision.rigid()[rigid].friction :
+                              (by_material != material_mu.end() ?
+                                 by_material->second :
+                                 (a.body == b.body ? self_mu : body_mu));
           if (!(mu > 0.))
             continue;
           const auto   p = collision.points(pair, x);
@@ -297,10 +307,7 @@ namespace InvertibleElasticity
               lag.start += lag.beta[k] * x0[pair.v[k]];
             }
           lag.normal = r / r.norm();
-          const unsigned int first =
-            pair.group != numbers::invalid_unsigned_int ? pair.group :
-                                                          pair.v[0];
-          if (collision.owns(first))
+          if (collision.counter(pair.v, n) == rank)
             for (unsigned int k = 0; k < n; ++k)
               load[pair.v[k]] += std::abs(lag.mu_lambda * lag.beta[k]);
           pair_lags.push_back(lag);
@@ -317,6 +324,9 @@ namespace InvertibleElasticity
     {
       if (!pair_friction())
         return;
+      const auto        &collision = self->collision_surface();
+      const unsigned int rank =
+        Utilities::MPI::this_mpi_process(solid.communicator);
       for (const auto &lag : pair_lags)
         {
           double                  energy = 0.;
@@ -324,8 +334,12 @@ namespace InvertibleElasticity
           SymmetricTensor<2, dim> h;
           smoothed_friction(
             lag.mu_lambda, lag.normal, pair_slip(lag, x), eps, energy, g, h);
+          // At a surface obstacle's vertex (owned by none) only the pairs
+          // this rank counts.
+          const bool counts = collision.counter(lag.v, lag.n) == rank;
           for (unsigned int k = 0; k < lag.n; ++k)
-            force[lag.v[k]] -= lag.beta[k] * g;
+            if (counts || !collision.is_rigid(lag.v[k]))
+              force[lag.v[k]] -= lag.beta[k] * g;
         }
     }
 
@@ -335,12 +349,12 @@ namespace InvertibleElasticity
     unsigned int
     FrictionTerm<dim>::n_lagged_pairs() const
     {
-      unsigned int n = 0;
+      unsigned int       n = 0;
+      const unsigned int rank =
+        Utilities::MPI::this_mpi_process(solid.communicator);
       if (pair_friction())
         for (const auto &lag : pair_lags)
-          if (self->collision_surface().owns(
-                lag.group != numbers::invalid_unsigned_int ? lag.group :
-                                                             lag.v[0]))
+          if (self->collision_surface().counter(lag.v, lag.n) == rank)
             ++n;
       return Utilities::MPI::sum(n, solid.communicator);
     }
@@ -379,7 +393,7 @@ namespace InvertibleElasticity
       // The pairs lagged at the converged state, their slips from it.
       if (pair_friction())
         {
-          const auto x = self->collision_surface().positions(u);
+          const auto x = self->collision_surface().positions(u, t0);
           lag_pairs(x, x, pair_load);
         }
     }
@@ -458,7 +472,9 @@ namespace InvertibleElasticity
         {
           const auto         &collision = self->collision_surface();
           std::vector<double> load;
-          lag_pairs(collision.positions(u1), collision.positions(u0), load);
+          lag_pairs(collision.positions(u1, t1),
+                    collision.positions(u0, t0),
+                    load);
           double pair_change = 0., pair_largest = 0.;
           for (unsigned int v = 0; v < load.size(); ++v)
             {
@@ -532,13 +548,55 @@ namespace InvertibleElasticity
           }
       if (pair_friction())
         {
-          const auto &collision = self->collision_surface();
-          const auto  x         = collision.positions(u);
+          const auto        &collision = self->collision_surface();
+          const auto         x         = collision.positions(u, lag_time);
+          const unsigned int rank =
+            Utilities::MPI::this_mpi_process(solid.communicator);
           for (const auto &lag : pair_lags)
-            if (collision.owns(lag.group != numbers::invalid_unsigned_int ?
-                                 lag.group :
-                                 lag.v[0]))
+            if (collision.counter(lag.v, lag.n) == rank)
               work += lag.mu_lambda * pair_slip(lag, x).norm();
+        }
+      return Utilities::MPI::sum(work, solid.communicator);
+    }
+
+
+
+    template <int dim>
+    double
+    FrictionTerm<dim>::rigid_work(const VectorType &u) const
+    {
+      if (!pair_friction() || !self->collision_surface().rigid_moves())
+        return 0.;
+      const auto        &collision = self->collision_surface();
+      const auto         x1        = collision.positions(u, lag_time);
+      auto               x0        = x1;
+      const unsigned int rank =
+        Utilities::MPI::this_mpi_process(solid.communicator);
+      collision.place_rigid(lag_start, x0);
+      // The lagged friction's gradient at the surface obstacles' vertices
+      // (beta_k times its gradient in the slip) times their motion over
+      // the step: the work their prescribed motion does through friction.
+      double work = 0.;
+      for (const auto &lag : pair_lags)
+        {
+          if (collision.counter(lag.v, lag.n) != rank)
+            continue;
+          Tensor<1, dim> moved;
+          bool           rigid = false;
+          for (unsigned int k = 0; k < lag.n; ++k)
+            if (collision.is_rigid(lag.v[k]))
+              {
+                moved += lag.beta[k] * (x1[lag.v[k]] - x0[lag.v[k]]);
+                rigid = true;
+              }
+          if (!rigid)
+            continue;
+          double                  energy = 0.;
+          Tensor<1, dim>          g;
+          SymmetricTensor<2, dim> h;
+          smoothed_friction(
+            lag.mu_lambda, lag.normal, pair_slip(lag, x1), eps, energy, g, h);
+          work += g * moved;
         }
       return Utilities::MPI::sum(work, solid.communicator);
     }
@@ -577,7 +635,7 @@ namespace InvertibleElasticity
         {
           const auto                 &collision = self->collision_surface();
           const auto                 &verts     = collision.vertices();
-          const auto                  x         = collision.positions(u);
+          const auto                  x = collision.positions(u, lag_time);
           std::vector<Tensor<1, dim>> force(verts.size());
           add_pair_forces(x, force);
           for (unsigned int v = 0; v < verts.size(); ++v)

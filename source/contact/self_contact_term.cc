@@ -105,8 +105,15 @@ namespace InvertibleElasticity
       const auto  free  = [&](const types::global_dof_index dof) {
         return !constraints.is_constrained(dof);
       };
-      if (request.energy && surface.owns(group[0]))
-        local_energy += energy;
+      // The group's first vertex that is a body's (a surface obstacle's
+      // point is owned by no rank) counts its energy.
+      {
+        unsigned int first = 0;
+        while (first + 1 < group.size() && surface.is_rigid(group[first]))
+          ++first;
+        if (request.energy && surface.owns(group[first]))
+          local_energy += energy;
+      }
       const unsigned int n = group.size() * dim;
       if (request.residual)
         for (unsigned int i = 0; i < n; ++i)
@@ -135,6 +142,8 @@ namespace InvertibleElasticity
               row_values.clear();
               for (unsigned int j = 0; j < n; ++j)
                 {
+                  if (surface.is_rigid(group[j / dim]))
+                    continue;
                   const auto column = verts[group[j / dim]].dofs[j % dim];
                   if (free(column))
                     {
@@ -171,10 +180,13 @@ namespace InvertibleElasticity
 
 
     template <int dim>
-    SelfContactTerm<dim>::SelfContactTerm(const ContactSurface<dim> &contact,
-                                          const BarrierTerm<dim>    &barrier,
-                                          const double step_fraction)
-      : surface(contact)
+    SelfContactTerm<dim>::SelfContactTerm(
+      const ContactSurface<dim>               &contact,
+      const BarrierTerm<dim>                  &barrier,
+      const double                             step_fraction,
+      const std::vector<SurfaceObstacle<dim>> &rigid,
+      const bool                               self_pairs)
+      : surface(contact, rigid, self_pairs)
       , barrier(barrier)
       , solid(contact.solid)
       , fraction(1. - step_fraction)
@@ -200,7 +212,7 @@ namespace InvertibleElasticity
     {
       const double d_hat = barrier.activation_distance();
       const double kappa = barrier.stiffness();
-      const auto   x     = surface.positions(*state.displacement);
+      const auto   x     = surface.positions(*state.displacement, state.time);
       const auto   pairs = surface.candidates(x, nullptr, d_hat, true, true);
       const unsigned int derivatives =
         request.tangent ? 2 : (request.residual ? 1 : 0);
@@ -240,7 +252,8 @@ namespace InvertibleElasticity
                                               e);
           if (!group.active())
             // The group's first vertex is its point (or the edge-edge
-            // pair's first), whose owner counts the energy.
+            // pair's first), whose owner counts the energy (its first
+            // vertex that is a body's: PairGroup::finish()).
             group.start(pair.group != numbers::invalid_unsigned_int ?
                           pair.group :
                           pair.v[0]);
@@ -265,7 +278,7 @@ namespace InvertibleElasticity
       std::vector<std::vector<types::global_dof_index>> &groups) const
     {
       const double radius = (margin ? 2. : 1.) * barrier.activation_distance();
-      const auto   x      = surface.positions(*state.displacement);
+      const auto   x      = surface.positions(*state.displacement, state.time);
       const auto  &verts  = surface.vertices();
       // A point's pairs with the surface are projected together
       // (add_global()): the DoFs of all its pairs within the radius are
@@ -287,7 +300,8 @@ namespace InvertibleElasticity
           for (unsigned int k = 0; k < PrimitiveDistance::n_points(pair.kind);
                ++k)
             for (unsigned int a = 0; a < dim; ++a)
-              if (std::find(group.begin(),
+              if (!surface.is_rigid(pair.v[k]) &&
+                  std::find(group.begin(),
                             group.end(),
                             verts[pair.v[k]].dofs[a]) == group.end())
                 group.push_back(verts[pair.v[k]].dofs[a]);
@@ -300,11 +314,12 @@ namespace InvertibleElasticity
     double
     SelfContactTerm<dim>::feasible_step(const VectorType &u,
                                         const VectorType &d,
+                                        const double      t,
                                         const double      kept) const
     {
       const double least  = kept >= 0. ? kept : fraction;
-      const auto   x      = surface.positions(u);
-      const auto   motion = surface.positions(d, false);
+      const auto   x      = surface.positions(u, t);
+      const auto   motion = surface.directions(d);
       double       alpha  = 1.;
       for (const auto &pair : surface.candidates(x, &motion, 0., true))
         {
@@ -321,19 +336,22 @@ namespace InvertibleElasticity
 
     template <int dim>
     typename SelfContactTerm<dim>::Summary
-    SelfContactTerm<dim>::summary(const VectorType &u) const
+    SelfContactTerm<dim>::summary(const VectorType &u, const double t) const
     {
       Summary                       result;
       const double                  d_hat = barrier.activation_distance();
-      const auto                    x     = surface.positions(u);
+      const auto                    x     = surface.positions(u, t);
       PrimitiveDistance::PairEnergy e;
       // The smallest distance of the pairs within 10 d_hat, the energy and
       // the active pairs, each pair counted by the owner of its first
       // vertex.
+      const unsigned int rank =
+        Utilities::MPI::this_mpi_process(solid.communicator);
       for (const auto &pair :
            surface.candidates(x, nullptr, 10. * d_hat, true, true))
         {
-          if (!surface.owns(pair.v[0]))
+          if (surface.counter(pair.v, PrimitiveDistance::n_points(pair.kind)) !=
+              rank)
             continue;
           const auto   p  = surface.points(pair, x);
           const auto   c  = PrimitiveDistance::closest<dim>(pair.kind, p);
@@ -360,11 +378,18 @@ namespace InvertibleElasticity
       vertex_forces(x, force, distance);
       result.body_force.assign(solid.discretization().n_bodies,
                                Tensor<1, dim>());
+      result.rigid_force.assign(surface.rigid().size(), Tensor<1, dim>());
       for (unsigned int v = 0; v < force.size(); ++v)
         if (surface.owns(v))
           result.body_force[surface.vertices()[v].body] += force[v];
+        else if (surface.is_rigid(v))
+          // vertex_forces() added at a surface obstacle's vertices only
+          // the pairs this rank counts.
+          result.rigid_force[surface.vertices()[v].rigid] -= force[v];
       const MPI_Comm comm = solid.communicator;
       for (auto &f : result.body_force)
+        f = Utilities::MPI::sum(f, comm);
+      for (auto &f : result.rigid_force)
         f = Utilities::MPI::sum(f, comm);
       result.energy       = Utilities::MPI::sum(result.energy, comm);
       result.min_distance = Utilities::MPI::min(result.min_distance, comm);
@@ -376,15 +401,19 @@ namespace InvertibleElasticity
 
     template <int dim>
     double
-    SelfContactTerm<dim>::residual_noise(const VectorType &u) const
+    SelfContactTerm<dim>::residual_noise(const VectorType &u,
+                                         const double      t) const
     {
-      const double d_hat = barrier.activation_distance();
-      const double kappa = barrier.stiffness();
-      const auto   x     = surface.positions(u);
-      double       sum   = 0.;
+      const double       d_hat = barrier.activation_distance();
+      const double       kappa = barrier.stiffness();
+      const auto         x     = surface.positions(u, t);
+      double             sum   = 0.;
+      const unsigned int rank =
+        Utilities::MPI::this_mpi_process(solid.communicator);
       for (const auto &pair : surface.candidates(x, nullptr, d_hat, true, true))
         {
-          if (!surface.owns(pair.v[0]))
+          if (surface.counter(pair.v, PrimitiveDistance::n_points(pair.kind)) !=
+              rank)
             continue;
           const auto   p  = surface.points(pair, x);
           const auto   c  = PrimitiveDistance::closest<dim>(pair.kind, p);
@@ -424,11 +453,17 @@ namespace InvertibleElasticity
       const double d_hat = barrier.activation_distance();
       distance.assign(x.size(), 10. * d_hat);
       PrimitiveDistance::PairEnergy e;
+      const unsigned int            rank =
+        Utilities::MPI::this_mpi_process(solid.communicator);
       // A rank holds every pair with a vertex it owns (candidates() with
-      // only_local): its vertices' sums are complete.
+      // only_local): its vertices' sums are complete. At a surface
+      // obstacle's vertices (owned by none) it adds the pairs it counts.
       for (const auto &pair :
            surface.candidates(x, nullptr, 10. * d_hat, true, true))
         {
+          const bool counts =
+            surface.counter(pair.v, PrimitiveDistance::n_points(pair.kind)) ==
+            rank;
           const unsigned int n = PrimitiveDistance::n_points(pair.kind);
           const auto         p = surface.points(pair, x);
           const auto         c = PrimitiveDistance::closest<dim>(pair.kind, p);
@@ -448,8 +483,9 @@ namespace InvertibleElasticity
                                               1,
                                               e);
           for (unsigned int k = 0; k < n; ++k)
-            for (unsigned int a = 0; a < dim; ++a)
-              force[pair.v[k]][a] -= e.gradient[k * dim + a];
+            if (counts || !surface.is_rigid(pair.v[k]))
+              for (unsigned int a = 0; a < dim; ++a)
+                force[pair.v[k]][a] -= e.gradient[k * dim + a];
         }
     }
 
@@ -458,12 +494,13 @@ namespace InvertibleElasticity
     template <int dim>
     void
     SelfContactTerm<dim>::output_field(const VectorType &u,
+                                       const double      t,
                                        VectorType       &field) const
     {
       const double d_hat = barrier.activation_distance();
       for (const auto &dofs : solid.discretization().node_dofs)
         field[dofs[0]] = 10. * d_hat;
-      const auto                  x     = surface.positions(u);
+      const auto                  x     = surface.positions(u, t);
       const auto                 &verts = surface.vertices();
       std::vector<Tensor<1, dim>> force(verts.size());
       std::vector<double>         distance;
@@ -487,20 +524,61 @@ namespace InvertibleElasticity
       std::vector<Point<dim>> X;
       for (const auto &v : surface.vertices())
         X.push_back(v.X);
-      double     closest = std::numeric_limits<double>::infinity();
-      Point<dim> where_a, where_b;
+      surface.place_rigid(0., X);
+      double       closest = std::numeric_limits<double>::infinity();
+      Point<dim>   where_a, where_b;
+      unsigned int part = numbers::invalid_unsigned_int;
+      // A surface obstacle may start within d_hat of a body (as an
+      // analytic obstacle may), not on it or through it.
+      {
+        unsigned int k = 0;
+        Point<dim>   where;
+        if (surface.rigid_crossing(X, k, where))
+          {
+            std::ostringstream text;
+            text << std::setprecision(6) << surface.rigid()[k].name
+                 << "/Centre: at t = 0 the surface passes through the "
+                    "body's surface (near "
+                 << where
+                 << "); place it clear of the body (the body may start "
+                    "within d_hat of it).";
+            throw InputError(text.str());
+          }
+      }
       for (const auto &pair : surface.candidates(X, nullptr, d_hat, false))
         {
           const auto   p = surface.points(pair, X);
           const double d =
             std::sqrt(PrimitiveDistance::squared_distance<dim>(pair.kind, p));
+          bool rigid = false;
+          for (unsigned int k = 0; k < PrimitiveDistance::n_points(pair.kind);
+               ++k)
+            rigid = rigid || surface.is_rigid(pair.v[k]);
+          if (rigid && d > 0.)
+            continue;
           if (d < closest)
             {
               closest = d;
               where_a = p[0];
               where_b =
                 p[pair.kind == PrimitiveDistance::PairKind::edge_edge ? 2 : 1];
+              part = numbers::invalid_unsigned_int;
+              for (unsigned int k = 0;
+                   k < PrimitiveDistance::n_points(pair.kind);
+                   ++k)
+                if (surface.is_rigid(pair.v[k]))
+                  part = surface.vertices()[pair.v[k]].rigid;
             }
+        }
+      if (closest < d_hat && part != numbers::invalid_unsigned_int)
+        {
+          std::ostringstream text;
+          text << std::setprecision(6) << surface.rigid()[part].name
+               << "/Centre: at t = 0 the surface touches the body (near "
+               << where_a << " and " << where_b
+               << "); place it clear of the body (the body may start "
+                  "within d_hat of it).";
+          throw InputError(text.str());
         }
       if (closest < d_hat)
         {
@@ -527,13 +605,320 @@ namespace InvertibleElasticity
         return;
       VectorType rest(u);
       rest = 0.;
-      if (feasible_step(rest, u, 1e-2) < 1.)
+      if (feasible_step(rest, u, 0., 1e-2) < 1.)
         throw InputError(
           "Initial state: the initial displacement (with the Dirichlet "
           "values of t = 0) brings the body's surface within 1 % of its "
           "distance at rest to itself, or through itself, on the way from "
           "the rest shape; self-contact cannot start from a surface that "
           "crosses itself.");
+    }
+
+
+
+    template <int dim>
+    std::vector<std::vector<Placement<dim>>>
+    SelfContactTerm<dim>::rigid_samples(const double         t0,
+                                        const double         t1,
+                                        std::vector<double> &times) const
+    {
+      const double d_hat = barrier.activation_distance();
+      const auto  &parts = surface.rigid();
+      // The largest distance of a part's vertex from its frame's origin.
+      std::vector<double> radius(parts.size(), 0.);
+      for (unsigned int k = 0; k < parts.size(); ++k)
+        for (const auto &y : parts[k].points)
+          radius[k] = std::max(radius[k], y.norm());
+      // Halved until every part's vertex strays from the chord of each
+      // sub-interval by at most d_hat / 10 at its middle: |c_m - (c_a +
+      // c_b) / 2| + r |R_m - (R_a + R_b) / 2| (Frobenius norm).
+      unsigned int                             m = 1;
+      std::vector<std::vector<Placement<dim>>> placements(parts.size());
+      while (true)
+        {
+          times.resize(m + 1);
+          for (unsigned int j = 0; j <= m; ++j)
+            times[j] = t0 + (t1 - t0) * j / m;
+          times[m]      = t1;
+          bool straight = true;
+          for (unsigned int k = 0; k < parts.size(); ++k)
+            {
+              placements[k].resize(m + 1);
+              for (unsigned int j = 0; j <= m; ++j)
+                placements[k][j] = parts[k].moving ? parts[k].motion(times[j]) :
+                                                     parts[k].motion(t1);
+              if (!parts[k].moving)
+                continue;
+              for (unsigned int j = 0; j < m && straight; ++j)
+                {
+                  const Placement<dim> mid =
+                    parts[k].motion(0.5 * (times[j] + times[j + 1]));
+                  const auto  &a = placements[k][j], &b = placements[k][j + 1];
+                  const double stray =
+                    (mid.centre - 0.5 * (a.centre + b.centre)).norm() +
+                    radius[k] *
+                      (mid.rotation - 0.5 * (a.rotation + b.rotation)).norm();
+                  straight = stray <= 0.1 * d_hat;
+                }
+            }
+          if (straight || m >= 4096)
+            return placements;
+          m *= 2;
+        }
+    }
+
+
+
+    template <int dim>
+    double
+    SelfContactTerm<dim>::feasible_jump(const VectorType &u0,
+                                        const double      t0,
+                                        const VectorType &u1,
+                                        const double      t1,
+                                        const double      kept) const
+    {
+      const bool moves = surface.rigid_moves() && t1 != t0;
+      VectorType jump(u1);
+      jump -= u0;
+      if (!moves)
+        return jump.linfty_norm() > 0. ? feasible_step(u0, jump, t1, kept) : 1.;
+      // The bodies' vertices move on the straight line from u0 to u1, the
+      // surface obstacles' along their motions, sampled (rigid_samples())
+      // and taken on the chords between the samples: the additive CCD of
+      // each sub-interval keeps every pair at kept of its distance at the
+      // jump's start.
+      std::vector<double> times;
+      const auto          placements = rigid_samples(t0, t1, times);
+      const unsigned int  m          = times.size() - 1;
+      const auto          x0         = surface.positions(u0, t0);
+      const auto          dx         = surface.directions(jump);
+      const auto         &verts      = surface.vertices();
+      const auto          at = [&](const unsigned int v, const unsigned int j) {
+        if (!surface.is_rigid(v))
+          return Point<dim>(x0[v] + (double(j) / m) * dx[v]);
+        return SurfaceObstacle<dim>::place(placements[verts[v].rigid][j],
+                                           verts[v].X);
+      };
+      // The pairs whose boxes over the whole jump meet: every vertex's box
+      // over its samples.
+      std::vector<Point<dim>> lower(x0), span(x0.size());
+      {
+        std::vector<Point<dim>> upper(x0);
+        for (unsigned int v = 0; v < x0.size(); ++v)
+          for (unsigned int j = 0; j <= m; ++j)
+            {
+              const Point<dim> x = at(v, j);
+              for (unsigned int c = 0; c < dim; ++c)
+                {
+                  lower[v][c] = std::min(lower[v][c], x[c]);
+                  upper[v][c] = std::max(upper[v][c], x[c]);
+                }
+            }
+        for (unsigned int v = 0; v < x0.size(); ++v)
+          span[v] = Point<dim>(upper[v] - lower[v]);
+      }
+      // The chords' stray (rigid_samples()) is covered by a radius.
+      const double radius = 0.1 * barrier.activation_distance();
+      double       alpha  = 1.;
+      for (const auto &pair : surface.candidates(lower, &span, radius, true))
+        {
+          const unsigned int n = PrimitiveDistance::n_points(pair.kind);
+          PrimitiveDistance::PairPoints<dim> p, dp;
+          for (unsigned int k = 0; k < n; ++k)
+            p[k] = at(pair.v[k], 0);
+          const double d0 =
+            std::sqrt(PrimitiveDistance::squared_distance<dim>(pair.kind, p));
+          for (unsigned int j = 0; j < m && double(j) / m < alpha; ++j)
+            {
+              for (unsigned int k = 0; k < n; ++k)
+                {
+                  p[k]  = at(pair.v[k], j);
+                  dp[k] = at(pair.v[k], j + 1) - p[k];
+                }
+              const double d = std::sqrt(
+                PrimitiveDistance::squared_distance<dim>(pair.kind, p));
+              if (!(d > kept * d0))
+                {
+                  alpha = std::min(alpha, double(j) / m);
+                  break;
+                }
+              const double s = PrimitiveDistance::additive_ccd<dim>(
+                pair.kind, p, dp, kept * d0 / d, 1.);
+              if (s < 1.)
+                {
+                  alpha = std::min(alpha, (j + s) / m);
+                  break;
+                }
+            }
+        }
+      return Utilities::MPI::min(alpha, solid.communicator);
+    }
+
+
+
+    template <int dim>
+    unsigned int
+    SelfContactTerm<dim>::carry(const VectorType &u0,
+                                const double      t0,
+                                const double      t1,
+                                VectorType       &increment) const
+    {
+      if (!surface.rigid_moves() || t1 == t0)
+        return 0;
+      const double d_hat = barrier.activation_distance();
+      const auto   x0    = surface.positions(u0, t0);
+      const auto  &verts = surface.vertices();
+      std::vector<std::pair<Placement<dim>, Placement<dim>>> ends;
+      for (const auto &o : surface.rigid())
+        ends.emplace_back(o.motion(t0), o.motion(t1));
+      // The reach: d_hat and the farthest an obstacle's vertex moves over
+      // the step (its chord), so that a vertex the obstacle reaches within
+      // the step goes along too (its gap kept; the solve lets it go).
+      double reach = 0.;
+      for (unsigned int v = surface.n_body_vertices(); v < verts.size(); ++v)
+        {
+          const auto &[a, b] = ends[verts[v].rigid];
+          reach =
+            std::max(reach,
+                     SurfaceObstacle<dim>::place(b, verts[v].X)
+                       .distance(SurfaceObstacle<dim>::place(a, verts[v].X)));
+        }
+      const double radius = d_hat + reach;
+      // Each of this rank's vertices within the reach of a moving surface
+      // obstacle: the first such obstacle (by its pairs' order).
+      std::vector<unsigned int> part(verts.size(),
+                                     numbers::invalid_unsigned_int);
+      for (const auto &pair : surface.candidates(x0, nullptr, radius, true))
+        {
+          const unsigned int n = PrimitiveDistance::n_points(pair.kind);
+          unsigned int       k = numbers::invalid_unsigned_int;
+          for (unsigned int i = 0; i < n; ++i)
+            if (surface.is_rigid(pair.v[i]))
+              k = verts[pair.v[i]].rigid;
+          if (k == numbers::invalid_unsigned_int || !surface.rigid()[k].moving)
+            continue;
+          if (!(PrimitiveDistance::squared_distance<dim>(
+                  pair.kind, surface.points(pair, x0)) < radius * radius))
+            continue;
+          for (unsigned int i = 0; i < n; ++i)
+            if (surface.owns(pair.v[i]) &&
+                part[pair.v[i]] == numbers::invalid_unsigned_int)
+              part[pair.v[i]] = k;
+        }
+      const auto  &constraints = solid.discretization().zero_constraints;
+      unsigned int moved       = 0;
+      for (unsigned int v = 0; v < verts.size(); ++v)
+        {
+          if (part[v] == numbers::invalid_unsigned_int)
+            continue;
+          // Its position in the obstacle's frame at t0, placed at t1.
+          const auto &[a, b] = ends[part[v]];
+          const Point<dim> y(transpose(a.rotation) * (x0[v] - a.centre));
+          const Point<dim> x1  = SurfaceObstacle<dim>::place(b, y);
+          bool             any = false;
+          for (unsigned int c = 0; c < dim; ++c)
+            if (!constraints.is_constrained(verts[v].dofs[c]))
+              {
+                increment[verts[v].dofs[c]] = x1[c] - x0[v][c];
+                any                         = true;
+              }
+          moved += any ? 1 : 0;
+        }
+      increment.compress(VectorOperation::insert);
+      return Utilities::MPI::sum(moved, solid.communicator);
+    }
+
+
+
+    template <int dim>
+    double
+    SelfContactTerm<dim>::rigid_work(const VectorType &u0,
+                                     const double      t0,
+                                     const double      kappa0,
+                                     const VectorType &u1,
+                                     const double      t1,
+                                     const double      kappa1) const
+    {
+      if (!surface.rigid_moves() || t1 == t0)
+        return 0.;
+      const double       d_hat = barrier.activation_distance();
+      const unsigned int rank =
+        Utilities::MPI::this_mpi_process(solid.communicator);
+      const auto &verts = surface.vertices();
+      // The barrier's power at (u, t): its gradient at the surface
+      // obstacles' vertices times their velocities (central differences
+      // of the motion, one-sided at t = 0), each pair's by the rank that
+      // counts it.
+      const auto power =
+        [&](const VectorType &u, const double t, const double kappa) {
+          const auto   x  = surface.positions(u, t);
+          const double h  = 1e-6 * std::max(1., std::abs(t));
+          const double ta = std::max(0., t - h), tb = t + h;
+          std::vector<std::pair<Placement<dim>, Placement<dim>>> ends;
+          for (const auto &o : surface.rigid())
+            ends.emplace_back(o.motion(ta), o.motion(tb));
+          PrimitiveDistance::PairEnergy e;
+          double                        sum = 0.;
+          for (const auto &pair :
+               surface.candidates(x, nullptr, d_hat, true, true))
+            {
+              const unsigned int n = PrimitiveDistance::n_points(pair.kind);
+              if (surface.counter(pair.v, n) != rank)
+                continue;
+              bool rigid = false;
+              for (unsigned int k = 0; k < n; ++k)
+                rigid = rigid || surface.is_rigid(pair.v[k]);
+              if (!rigid)
+                continue;
+              const auto   p  = surface.points(pair, x);
+              const auto   c  = PrimitiveDistance::closest<dim>(pair.kind, p);
+              const double d2 = PrimitiveDistance::squared_distance<dim>(c, p);
+              if (!(d2 > 0.) || !(d2 < d_hat * d_hat))
+                continue;
+              PrimitiveDistance::pair_energy<dim>(pair.kind,
+                                                  c,
+                                                  p,
+                                                  pair.weight * kappa,
+                                                  d_hat,
+                                                  pair.epsilon_x,
+                                                  1,
+                                                  e);
+              for (unsigned int k = 0; k < n; ++k)
+                if (surface.is_rigid(pair.v[k]))
+                  {
+                    const auto &[a, b] = ends[verts[pair.v[k]].rigid];
+                    const Tensor<1, dim> velocity =
+                      (SurfaceObstacle<dim>::place(b, verts[pair.v[k]].X) -
+                       SurfaceObstacle<dim>::place(a, verts[pair.v[k]].X)) /
+                      (tb - ta);
+                    for (unsigned int i = 0; i < dim; ++i)
+                      sum += e.gradient[k * dim + i] * velocity[i];
+                  }
+            }
+          return sum;
+        };
+      const double work =
+        0.5 * (t1 - t0) * (power(u0, t0, kappa0) + power(u1, t1, kappa1));
+      return Utilities::MPI::sum(work, solid.communicator);
+    }
+
+
+
+    template <int dim>
+    std::vector<SurfaceMesh<dim>>
+    SelfContactTerm<dim>::rigid_surfaces(const double t) const
+    {
+      std::vector<SurfaceMesh<dim>> result;
+      for (const auto &o : surface.rigid())
+        {
+          SurfaceMesh<dim>     mesh;
+          const Placement<dim> p = o.motion(t);
+          for (const auto &y : o.points)
+            mesh.points.push_back(SurfaceObstacle<dim>::place(p, y));
+          mesh.cells = o.faces;
+          result.push_back(std::move(mesh));
+        }
+      return result;
     }
 
 

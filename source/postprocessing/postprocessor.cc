@@ -581,6 +581,14 @@ namespace InvertibleElasticity
                 out << ' ' << "xyz"[i] << ' ' << c.force[k][i];
               out << '\n';
             }
+          for (unsigned int k = 0; k < c.self.rigid_force.size(); ++k)
+            {
+              out << "contact force of Surface obstacle " << k + 1
+                  << " on the bodies:";
+              for (unsigned int i = 0; i < dim; ++i)
+                out << ' ' << "xyz"[i] << ' ' << c.self.rigid_force[k][i];
+              out << '\n';
+            }
         }
       for (const auto &line : extra_lines)
         out << line << '\n';

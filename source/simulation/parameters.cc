@@ -69,12 +69,27 @@ namespace InvertibleElasticity
     std::map<std::string, std::string>
     Parameters::added_entries()
     {
-      return {{"Contact/Self contact", "false"},
-              {"Contact/Self friction coefficient", "0"},
-              {"Contact/Body-body friction coefficient", "0"},
-              {"Contact/Friction by material ids", ""},
-              {"Geometry/Copies", ""},
-              {"Geometry/Copy material ids", ""}};
+      std::map<std::string, std::string> added{
+        {"Contact/Self contact", "false"},
+        {"Contact/Self friction coefficient", "0"},
+        {"Contact/Body-body friction coefficient", "0"},
+        {"Contact/Friction by material ids", ""},
+        {"Geometry/Copies", ""},
+        {"Geometry/Copy material ids", ""},
+        {"Contact/Number of surface obstacles", "0"}};
+      for (unsigned int k = 1;
+           k <= Contact::ContactParameters::max_surface_obstacles;
+           ++k)
+        {
+          const std::string section =
+            "Contact/Surface obstacle " + std::to_string(k) + "/";
+          added[section + "Surface file"]         = "";
+          added[section + "Centre"]               = "0; 0; 0";
+          added[section + "Rotation axis"]        = "0, 0, 1";
+          added[section + "Rotation angle"]       = "0";
+          added[section + "Friction coefficient"] = "0";
+        }
+      return added;
     }
 
 
@@ -207,9 +222,10 @@ namespace InvertibleElasticity
         {
           // The barrier lives in the energy: only the energy Newton sees it
           // and only its line search keeps the points clear.
-          const std::string entry = contact.n_obstacles > 0 ?
-                                      "Contact/Number of obstacles: " :
-                                      "Contact/Self contact: ";
+          const std::string entry =
+            contact.n_obstacles > 0 ? "Contact/Number of obstacles: " :
+            contact.self_contact    ? "Contact/Self contact: " :
+                                      "Contact/Number of surface obstacles: ";
           if (!minimization)
             throw InputError(entry +
                              "contact needs a Scheme whose steps minimize an "

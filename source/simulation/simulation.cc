@@ -300,9 +300,13 @@ namespace InvertibleElasticity
         postprocessor->set_contact(contact.get());
         writer->set_contact(*contact);
         pcout << "contact: " << contact->n_points() << " boundary points, "
-              << parameters.contact.n_obstacles
-              << " obstacle(s), barrier stiffness "
-              << contact->barrier().stiffness() << " Pa, activation distance "
+              << parameters.contact.n_obstacles << " obstacle(s), "
+              << (parameters.contact.n_surface_obstacles > 0 ?
+                    std::to_string(parameters.contact.n_surface_obstacles) +
+                      " surface obstacle(s), " :
+                    std::string())
+              << "barrier stiffness " << contact->barrier().stiffness()
+              << " Pa, activation distance "
               << contact->barrier().activation_distance() << " m" << std::endl;
       }
 

@@ -48,21 +48,28 @@ namespace InvertibleElasticity
           start += carried;
           state.u += carried;
         }
-      // Self-contact: the jump to `start` (the Dirichlet values of t1, the
-      // obstacles' carry) is prescribed, not searched; a step whose jump
-      // brings two primitives of the surface within 1 % of their distance
-      // (or through each other) is refused before it is solved, and the
-      // step loop halves it.
+      // The surface barrier (self-contact, surface obstacles): the body's
+      // vertices near a moving surface obstacle go along with it. The jump
+      // to `start` (the Dirichlet values of t1, the obstacles' carry, the
+      // surface obstacles' motion over the step) is prescribed, not
+      // searched; a step whose jump brings two primitives within 1 % of
+      // their distance (or through each other) is refused before it is
+      // solved, and the step loop halves it.
       if (const auto *self = contact.self_contact())
         {
-          VectorType jump(start);
-          jump -= state.u0;
-          if (jump.linfty_norm() > 0. &&
-              self->feasible_step(state.u0, jump, 1e-2) < 1.)
+          VectorType along;
+          parts.solid.reinit_vector(along);
+          if (self->carry(state.u0, state.t0, state.t1, along) > 0)
+            {
+              start += along;
+              state.u += along;
+            }
+          if (self->feasible_jump(state.u0, state.t0, start, state.t1, 1e-2) <
+              1.)
             return "the step's prescribed motion (the Dirichlet values of "
-                   "the new time, the obstacles' carry) brings two "
-                   "primitives of the body's surface within 1 % of their "
-                   "distance";
+                   "the new time, the obstacles' carry, the surface "
+                   "obstacles' motion) brings two primitives of the "
+                   "surfaces within 1 % of their distance";
         }
       // The friction of the step, lagged at its start.
       if (auto *friction = contact.friction())
@@ -75,7 +82,7 @@ namespace InvertibleElasticity
         sweep.infeasible.empty() ?
           contact.feasible_step(start, increment, state.t1) :
           (contact.self_contact() != nullptr ?
-             contact.self_contact()->feasible_step(start, increment) :
+             contact.self_contact()->feasible_step(start, increment, state.t1) :
              1.);
       if (alpha < 1.)
         {
@@ -128,12 +135,23 @@ namespace InvertibleElasticity
       // The moving obstacles' work on the body over the step.
       account.add_work(
         contact.barrier().obstacle_work(state.u0, state.t0, state.u, state.t1));
+      // The surface obstacles' work.
+      if (const auto *self = contact.self_contact())
+        account.add_work(
+          self->rigid_work(state.u0,
+                           state.t0,
+                           contact.barrier().step_start_stiffness(),
+                           state.u,
+                           state.t1,
+                           contact.barrier().stiffness()));
       // Friction's work over the step, dissipated.
       if (auto *friction = contact.friction())
         {
           const double work = friction->friction_work(state.u);
           contact.set_step_friction_work(work);
           account.add_friction_dissipation(work);
+          // A moving surface obstacle's work through friction.
+          account.add_work(friction->rigid_work(state.u));
         }
     }
 

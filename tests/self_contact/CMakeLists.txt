@@ -3,6 +3,8 @@
 # unit/self_contact.
 check_tests(PREFIX check_ DATA ${CMAKE_CURRENT_SOURCE_DIR}
   CHECKS pressed collide thin driven balls slide restart refusals
-  PARALLEL pressed collide balls slide)
+         surface_rest surface_press surface_blade surface_friction
+         surface_refusals
+  PARALLEL pressed collide balls slide surface_rest surface_blade)
 
 label_tests()

@@ -75,6 +75,54 @@ Usage: check.py EXECUTABLE SOURCE_DIR CHECK
             count naming those;
             self-contact with Scheme = ida is refused naming Contact/Self
             contact; all with exit status 1.
+  surface_rest  surface_rest.prm: a block resting under gravity on a rigid
+            plate from an STL file (Contact/Surface obstacle 1), on
+            hexahedra and tetrahedra, the plate as 2 and as 128 triangles,
+            ASCII and binary STL, the tetrahedra also on 2 MPI ranks, and
+            in 2D on a floor of lines from a Gmsh file: the plate's force
+            on the block (surface_obstacle_force_1_*) is its weight rho g
+            V (1e-7, the solver's tolerance), and what the plate pushes
+            sideways (the edge-edge pairs' pull at the plate's edges, see
+            doc/simulation.md) is what the rollers hold (1e-6 of the
+            weight); the smallest distance lies in (0, d_hat); 2 ranks give
+            the serial answer (1e-8).
+  surface_press surface_press.prm: a plate of lines (a Gmsh file) pressed 5
+            cm into a block fixed at its bottom in 10 static steps,
+            straight and tilting by 0.05 t rad as it goes: no step is
+            halved (the nodes it reaches go along with it), every top node
+            stays below the plate's line at every step, the plate's force
+            balances the support's reaction (1e-8) and is normal to the
+            plate (frictionless: its angle to the vertical is the tilt,
+            1e-3); straight, it is the force of the analytic half-space
+            obstacle moved alike (Contact/Obstacle 1) to 0.5 %; stopped at
+            t = 0.6 and continued with --restart it ends as the
+            uninterrupted run (1e-9); with backward Euler the energy
+            balance, which counts the plate's work on the body, closes to
+            1 % of that work.
+  surface_blade surface_blade.prm: a rigid blade 4 cm thick (an STL box)
+            pressed 5 cm into the middle of a top cell of a block of 3^3
+            hexahedra and of tetrahedra, the tetrahedra also on 2 ranks:
+            at every step the blade's bottom edge stays above the body's
+            dented top under it (the edges and corners of the obstacle
+            are kept clear of the body's faces, not only the body's nodes
+            of the obstacle), the dent follows the blade to 2 d_hat, no
+            step is halved, forces balance (1e-8), 2 ranks give the serial
+            answer (1e-8).
+  surface_friction  a block thrown at 1 m/s on a floor of lines (a Gmsh
+            file) with the surface obstacle's Friction coefficient mu =
+            0.3 (backward Euler) decelerates at mu g (1 %) and stops after
+            v0^2 / (2 mu g) plus at most one step's slide; on the same
+            floor moving at 1 m/s (a conveyor), the block at rest
+            accelerates at mu g (1 %) to the floor's speed (1e-6), and the
+            energy balance, which counts the floor's work through friction
+            (its kinetic energy and the dissipation), closes to backward
+            Euler's own 1.5 J as on the fixed floor.
+  surface_refusals  a surface obstacle with no file, a missing file, an
+            unknown extension, an STL file in 2D, broken ASCII STL, a
+            triangle of no area, a Gmsh file of no lines, one through the
+            body or touching it at t = 0, an expression of its Centre
+            that is not one, and a surface obstacle with Scheme = ida are
+            refused naming the entry; all with exit status 1.
 """
 import os
 import re
@@ -88,6 +136,7 @@ sys.path.insert(0, HERE)
 import check_tools  # noqa: E402
 from check_tools import check, failures  # noqa: E402
 from blocks import blocks  # noqa: E402
+import surface_files  # noqa: E402
 
 EXE, SOURCE = sys.argv[1], sys.argv[2]
 D_HAT = 1e-3
@@ -541,9 +590,324 @@ def refusals():
           "self-contact with IDA: exit %d, %s" % (status, err.strip()))
 
 
+def surface_report(out):
+    """The surface obstacle's force (the final report), the smallest
+    distance of the surface pairs."""
+    force = {c: float(v) for c, v in re.findall(
+        r"([xyz]) (\S+)", re.search(r"contact force of Surface obstacle 1 "
+                                    r"on the bodies:(.*)", out).group(1))}
+    distance = float(re.search(r"smallest distance (\S+) m", out).group(1))
+    return force, distance
+
+
+def rest_prm(folder, dim=3, **entries):
+    """surface_rest.prm (in 2D: a square of 4 x 4 cells on a floor of
+    lines, rollers on its side x = 0) with @p entries."""
+    text = open(os.path.join(SOURCE, "surface_rest.prm")).read()
+    if dim == 2:
+        for a, b in (("Dimension = 3", "Dimension = 2"),
+                     ("0, 0, 0.0005", "0, 0.0005"),
+                     ("1, 1, 1.0005", "1, 1.0005"),
+                     ("Subdivisions = 3, 3, 3", "Subdivisions = 4, 4"),
+                     ("0, 0, -9.81", "0, -9.81"),
+                     ("  subsection Dirichlet 2\n    set Boundary ids = 2\n"
+                      "    set Components   = y\n  end\n", ""),
+                     ("plate.stl", "floor.msh")):
+            assert a in text
+            text = text.replace(a, b)
+    if "Centre" in entries:
+        text = text.replace("    set Surface file = plate.stl\n",
+                            "    set Surface file = plate.stl\n"
+                            "    set Centre = 0; 0; 0\n")
+    source = folder + "_source.prm"
+    open(source, "w").write(text)
+    return check_tools.make_prm(source, folder, **entries)
+
+
+def surface_rest():
+    triangles = surface_files.plate_triangles(-1, 2, 0., 1)
+    surface_files.write_stl("plate.stl", triangles)
+    surface_files.write_stl("plate_binary.stl", triangles, binary=True)
+    surface_files.write_stl("plate128.stl",
+                            surface_files.plate_triangles(-1, 2, 0., 8))
+    surface_files.write_lines("floor.msh", [(-1, 0), (0.3, 0), (2, 0)])
+    finals = {}
+    for case, ranks, entries in (
+            ("rest_hex", 1, {}),
+            ("rest_binary", 1, dict(Surface_file="plate_binary.stl")),
+            ("rest_fine", 1, dict(Surface_file="plate128.stl")),
+            ("rest_tet", 1, dict(Cell_type="simplex")),
+            ("rest_tet_2", 2, dict(Cell_type="simplex")),
+            ("rest_2d", 1, {})):
+        dim = 2 if case == "rest_2d" else 3
+        _, out, _ = check_tools.run(EXE, rest_prm(case, dim, **entries),
+                                    ranks)
+        weight = 1000 * 9.81 * 1.
+        force, distance = surface_report(out)
+        up = "xyz"[dim - 1]
+        check(abs(force[up] - weight) < 1e-7 * weight,
+              "%s: the plate carries the weight: %.10g N (rho g V = %.10g)"
+              % (case, force[up], weight))
+        r = reactions(out)
+        sideways = max(abs(force[c] + sum(r[k].get(c, 0.) for k in r))
+                       for c in "xyz"[:dim - 1])
+        check(sideways < 1e-6 * weight,
+              "%s: the rollers hold what the plate pushes sideways "
+              "(%s N; unbalanced %.2e N)"
+              % (case, ", ".join("%.4g" % force[c] for c in "xyz"[:dim - 1]),
+                 sideways))
+        check(0. < distance < D_HAT, "%s: smallest distance %.6g m in (0, "
+              "d_hat)" % (case, distance))
+        finals[case] = (force[up], distance)
+    a, b = finals["rest_tet"], finals["rest_tet_2"]
+    check(abs(a[1] - b[1]) < 1e-8 * a[1] and abs(a[0] - b[0]) < 1e-8 * a[0],
+          "tetrahedra on 2 ranks: the serial force and distance (%.10g, "
+          "%.10g m)" % b)
+    check(finals["rest_binary"] == finals["rest_hex"],
+          "binary STL gives the ASCII file's answer")
+
+
+def top_probes(dim):
+    if dim == 2:
+        return "; ".join("%g, 1" % (i / 8) for i in range(9))
+    return "; ".join("%g, %g, 1" % (i / 3, j / 3) for i in range(4)
+                     for j in range(4))
+
+
+def surface_press():
+    import math
+    surface_files.write_lines("top.msh", [(2, 0), (0.5, 0), (-1, 0)])
+    forces = {}
+    for case, tilt, extra in (("press", 0., {}),
+                              ("press_tilt", 0.05,
+                               dict(Rotation_angle="0.05*t"))):
+        _, out, _ = check_tools.run(EXE, prm(
+            "surface_press.prm", case,
+            Timer_summary="false\n  set Probe points = " + top_probes(2),
+            **extra))
+        steps = [r["dt"] for r in check_tools.table(case, "statistics.csv")
+                 [1:]]
+        check(len(steps) == 10 and all(abs(dt - 0.1) < 1e-12 for dt in steps),
+              "%s: 10 steps of 0.1, none halved" % case)
+        worst = 1.
+        for row in check_tools.table(case, "probes.csv"):
+            t = row["time"]
+            x = (row["probe"] - 1) / 8 + row["u_x"]
+            y = 1 + row["u_y"]
+            a = tilt * t
+            # The line through (0, c) along (cos a, sin a); the body below.
+            worst = min(worst, math.sin(a) * x - math.cos(a) *
+                        (y - (1.0005 - 0.05 * t)))
+        check(worst > 0, "%s: every top node stays below the plate at every "
+              "step (least distance %.4g m)" % (case, worst))
+        force, _ = surface_report(out)
+        r = reactions(out)[1]
+        check(abs(force["y"] + r["y"]) < 1e-8 * abs(force["y"]) and
+              abs(force["x"] + r["x"]) < 1e-8 * abs(force["y"]),
+              "%s: the plate's force (%.10g, %.10g) N balances the support's"
+              % (case, force["x"], force["y"]))
+        angle = math.atan2(force["x"], -force["y"])
+        check(abs(angle - tilt) < 1e-3,
+              "%s: the force is normal to the plate (%.6f rad from the "
+              "vertical, tilt %.2f)" % (case, angle, tilt))
+        forces[case] = force["y"]
+    # The analytic half-space moved alike: the body below the plane y = c.
+    path = prm("surface_press.prm", "press_analytic",
+               Number_of_surface_obstacles="0\n  set Number of obstacles = 1")
+    text = open(path).read().replace(
+        "subsection Surface obstacle 1", "subsection Obstacle 1\n"
+        "    set Axis = 0, -1").replace("    set Surface file   = top.msh\n",
+                                       "").replace(
+        "    set Rotation angle = 0\n", "")
+    open(path, "w").write(text)
+    _, out, _ = check_tools.run(EXE, path)
+    analytic = float(re.search(r"contact force of Obstacle 1 on the body: "
+                               r"x \S+ y (\S+)", out).group(1))
+    check(abs(forces["press"] - analytic) < 5e-3 * abs(analytic),
+          "the plate's force %.8g N against the analytic half-space's "
+          "%.8g N" % (forces["press"], analytic))
+    # Stopped at t = 0.6 (a checkpoint every step) and continued with
+    # --restart: the uninterrupted run's energies and distance.
+    path = prm("surface_press.prm", "press_half", End_time="0.6",
+               Timer_summary="false\n  set Checkpoint interval = 1")
+    check_tools.run(EXE, path)
+    text = open(path).read()
+    open(path, "w").write(text.replace("set End time  = 0.6",
+                                       "set End time  = 1"))
+    result = subprocess.run([EXE, "--restart", "press_half", path],
+                            capture_output=True, text=True)
+    a = check_tools.table("press", "statistics.csv")[-1]
+    b = check_tools.table("press_half", "statistics.csv")[-1]
+    difference = max(abs(a[k] - b[k]) / abs(a[k])
+                     for k in ("elastic_energy", "self_contact_energy",
+                               "min_self_distance",
+                               "surface_obstacle_force_1_y"))
+    check(result.returncode == 0 and a["time"] == b["time"] and
+          difference < 1e-9,
+          "the restart at t = 0.6 continues the uninterrupted run (largest "
+          "relative difference %.1e)" % difference)
+    _, out, _ = check_tools.run(EXE, prm("surface_press.prm", "press_be",
+                                         Scheme="backward euler",
+                                         Centre="0; 1.0015 - 0.1*t"))
+    m = re.search(r"work of loads and boundaries (\S+), dissipated by "
+                  r"damping (\S+), balance error (\S+)", out)
+    work, error = float(m.group(1)), float(m.group(3))
+    steps = [r["dt"] for r in check_tools.table("press_be",
+                                                "statistics.csv")[1:]]
+    check(work > 1000. and abs(error) < 1e-2 * work and len(steps) == 10,
+          "backward Euler: the plate's work %.2f J, balance error %.3f J, "
+          "%d steps" % (work, error, len(steps)))
+
+
+def surface_blade():
+    surface_files.write_stl("blade.stl", surface_files.box_triangles(
+        (0.48, -0.5, 0.), (0.52, 1.5, 0.2)))
+    finals = {}
+    for case, ranks, entries in (("blade_hex", 1, {}),
+                                 ("blade_tet", 1, dict(Cell_type="simplex")),
+                                 ("blade_tet_2", 2,
+                                  dict(Cell_type="simplex"))):
+        _, out, _ = check_tools.run(EXE, prm("surface_blade.prm", case,
+                                             **entries), ranks)
+        steps = [r["dt"] for r in check_tools.table(case, "statistics.csv")
+                 [1:]]
+        check(len(steps) == 5 and all(abs(dt - 0.2) < 1e-12 for dt in steps),
+              "%s: 5 steps of 0.2, none halved" % case)
+        least, follow = 1., 0.
+        for row in check_tools.table(case, "probes.csv"):
+            if row["probe"] != 1 or row["step"] == 0:
+                continue
+            blade = 1.0005 - 0.05 * row["time"]
+            top = 1 + row["u_z"]
+            least = min(least, blade - top)
+            follow = max(follow, blade - top)
+        check(least > 0 and follow < 2 * D_HAT,
+              "%s: the blade's edge stays above the dented top under it "
+              "(%.4g to %.4g m, below 2 d_hat: the dent follows it)"
+              % (case, least, follow))
+        force, distance = surface_report(out)
+        r = reactions(out)[1]
+        check(abs(force["z"] + r["z"]) < 1e-8 * abs(force["z"]) and
+              abs(force["z"]) > 1e4,
+              "%s: the blade's force %.10g N balances the support's"
+              % (case, force["z"]))
+        finals[case] = (force["z"], distance)
+    a, b = finals["blade_tet"], finals["blade_tet_2"]
+    check(abs(a[0] - b[0]) < 1e-8 * abs(a[0]) and
+          abs(a[1] - b[1]) < 1e-8 * a[1],
+          "tetrahedra on 2 ranks: the serial force and distance")
+
+
+def surface_friction():
+    mu, g, v0, dt = 0.3, 9.81, 1.0, 0.01
+    surface_files.write_lines("floor.msh", [(-1, 0), (0.7, 0), (3, 0)])
+    text = ("set Dimension = 2\nsubsection Geometry\n  set Generator = box\n"
+            "  set Lower corner = 0.2, 0.00105\n"
+            "  set Upper corner = 0.6, 0.20105\n  set Subdivisions = 4, 2\n"
+            "end\nsubsection Material\n  set Model = neo_hookean\n"
+            "  set Extension = c2\n  set Young's modulus = 1e7\n"
+            "  set Poisson's ratio = 0.3\n  set Density = 1000\nend\n"
+            "subsection Loading\n  set Gravity = 0, -9.81\nend\n"
+            "subsection Initial state\n  set Velocity = %s; 0\nend\n"
+            "subsection Contact\n  set Activation distance = 1e-3\n"
+            "  set Number of surface obstacles = 1\n"
+            "  subsection Surface obstacle 1\n"
+            "    set Surface file = floor.msh\n"
+            "    set Friction coefficient = 0.3\n    set Centre = %s\n  end\n"
+            "end\nsubsection Time integration\n"
+            "  set Scheme = backward euler\n  set End time = 0.5\n"
+            "  set Time step = 0.01\nend\nsubsection Output\n"
+            "  set Write fields = false\n  set Timer summary = false\n"
+            "  set Probe points = 0.4, 0.10105\nend\n")
+    errors = {}
+    for case, velocity, centre in (("floor_slide", "1", "0; 0"),
+                                   ("conveyor", "0", "t; 0")):
+        source = case + "_source.prm"
+        open(source, "w").write(text % (velocity, centre))
+        _, out, _ = check_tools.run(EXE, check_tools.make_prm(source, case))
+        rows = {round(r["time"], 6): r for r in check_tools.table(
+            case, "probes.csv")}
+        slope = abs(rows[0.05]["v_x"] - rows[0.25]["v_x"]) / 0.2
+        check(abs(slope - mu * g) < 1e-2 * mu * g,
+              "%s: friction accelerates the block at %.5g m/s^2 (mu g = "
+              "%.5g)" % (case, slope, mu * g))
+        m = re.search(r"balance error (\S+)", out)
+        errors[case] = float(m.group(1))
+        if case == "floor_slide":
+            stop = v0 * v0 / (2 * mu * g)
+            check(abs(rows[0.5]["v_x"]) < 1e-3 and
+                  stop <= rows[0.5]["u_x"] <= stop + v0 * dt,
+                  "on the fixed floor it stops after %.5g m (v0^2 / (2 mu g)"
+                  " = %.5g)" % (rows[0.5]["u_x"], stop))
+        else:
+            check(abs(rows[0.5]["v_x"] - 1.) < 1e-6,
+                  "on the conveyor it reaches the belt's speed (%.8f m/s)"
+                  % rows[0.5]["v_x"])
+    check(abs(errors["conveyor"] - errors["floor_slide"]) < 0.05 and
+          abs(errors["conveyor"]) < 1.5,
+          "the energy balance on the conveyor (its work through friction "
+          "counted) closes as on the fixed floor: %.4f and %.4f J"
+          % (errors["conveyor"], errors["floor_slide"]))
+
+
+def surface_refusals():
+    surface_files.write_stl("plate.stl",
+                            surface_files.plate_triangles(-1, 2, 0., 1))
+    open("broken.stl", "w").write("solid x\n facet normal 0 0 1\n  outer "
+                                  "loop\n   vertex 0 0 zero\n")
+    degenerate = surface_files.plate_triangles(-1, 2, 0., 1)
+    degenerate.append(((0, 0, 0), (1, 1, 0), (2, 2, 0)))
+    surface_files.write_stl("degenerate.stl", degenerate)
+    surface_files.write_lines("floor.msh", [(-1, 0), (0.3, 0), (2, 0)])
+    open("plate.obj", "w").write("v 0 0 0\n")
+    open("points.msh", "w").write(
+        "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n1\n1 0 0 0\n"
+        "$EndNodes\n$Elements\n1\n1 15 2 1 1 1\n$EndElements\n")
+    surface = "Contact/Surface obstacle 1/"
+    for case, entries, message in (
+            ("no_file", dict(Surface_file=""), surface + "Surface file: "
+             "empty"),
+            ("missing", dict(Surface_file="nowhere.stl"), surface +
+             "Surface file"),
+            ("extension", dict(Surface_file="plate.obj"), surface +
+             "Surface file: unknown format '.obj'"),
+            ("broken", dict(Surface_file="broken.stl"), surface +
+             "Surface file: 'broken.stl': vertex 1 has the coordinate "
+             "'zero', not a number"),
+            ("degenerate", dict(Surface_file="degenerate.stl"), surface +
+             "Surface file: 'degenerate.stl': triangle 3 (at 0 0 0) has no "
+             "area"),
+            ("stl_2d", dict(dim=2, Surface_file="plate.stl"), surface +
+             "Surface file: 'plate.stl' is an STL file"),
+            ("no_lines", dict(dim=2, Surface_file="points.msh"), surface +
+             "Surface file"),
+            ("through", dict(Lower_corner="0, 0, -0.5",
+                             Upper_corner="1, 1, 0.5"), surface +
+             "Centre: at t = 0 the surface passes through the body's "
+             "surface"),
+            # (Its faces on the plate's: CCD's coplanar test finds the
+            # edges on them, a crossing too.)
+            ("touching", dict(Lower_corner="0, 0, 0",
+                              Upper_corner="1, 1, 1"), surface +
+             "Centre: at t = 0 the surface passes through the body's"),
+            ("centre", dict(Centre="0; 0; sin(", Surface_file="plate.stl"),
+             surface + "Centre: "),
+            ("ida", dict(Scheme="ida"), "Contact/Number of surface "
+             "obstacles: contact needs a Scheme")):
+        dim = entries.pop("dim", 3)
+        path = rest_prm(case, dim, **entries)
+        status, _, err = check_tools.run(EXE, path, allowed=(1,))
+        check(status == 1 and err.count("\n") == 1 and message in err and
+              not os.path.exists(case),
+              "%s: exit %d, %s" % (case, status, err.strip()))
+
+
 {"pressed": pressed, "collide": collide, "thin": thin, "driven": driven,
  "balls": balls, "slide": slide,
  "restart": restart,
- "refusals": refusals}[sys.argv[3]]()
+ "refusals": refusals, "surface_rest": surface_rest,
+ "surface_press": surface_press, "surface_blade": surface_blade,
+ "surface_friction": surface_friction,
+ "surface_refusals": surface_refusals}[sys.argv[3]]()
 if failures:
     sys.exit(1)

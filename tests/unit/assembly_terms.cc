@@ -33,6 +33,11 @@
 // - SelfContactTerm on one cell whose surface is within d_hat of itself
 //   (2D Q1, 3D Q1, 3D P1): residual and tangent (the exact one, on the
 //   pattern widened by the pairs) against differences on the free rows.
+// - A surface obstacle (a bent plate moving and turning under one cell,
+//   2D Q1 and 3D Q1): residual and tangent against differences, without
+//   and with lagged friction; its force on the body (summary) is minus the
+//   barrier's gradient summed over the body; friction's slip counts the
+//   obstacle's motion; the feasible jump against brute force sampling.
 // - ContactModel's barrier and friction terms against a floor and a
 //   spherical shell (the body inside),
 //   with and without lagged friction: residual and tangent against
@@ -58,9 +63,12 @@
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <fstream>
 #include <functional>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -1284,6 +1292,176 @@ namespace
 
 
   // ------------------------------------------------------------------------
+  // A surface obstacle (a rigid part of the collision surface).
+
+  template <int dim>
+  void
+  check_surface_obstacle(const std::string &title, const std::string &mesh_text)
+  {
+    // A bent plate (a polyline of two segments in 2D, two triangles in
+    // 3D) under the unit square or cube, within d_hat = 1.5 of it, moving
+    // and turning with t; no self pairs (Self contact off): the obstacle's
+    // vertices against the body's faces, the body's against the
+    // obstacle's, in 3D their edges, with friction (mu = 0.4) lagged at
+    // the step's start: the slip counts the obstacle's motion.
+    const std::string file =
+      dim == 2 ? "surface_obstacle.msh" : "surface_obstacle.stl";
+    {
+      std::ofstream out(file);
+      if (dim == 2)
+        out << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n3\n"
+               "1 -0.5 -0.3 0\n2 0.4 -0.4 0\n3 1.5 -0.25 0\n$EndNodes\n"
+               "$Elements\n2\n1 1 2 1 1 1 2\n2 1 2 1 1 2 3\n$EndElements\n";
+      else
+        {
+          const double p[4][3] = {{-0.5, -0.5, -0.3},
+                                  {1.5, -0.5, -0.4},
+                                  {1.5, 1.5, -0.25},
+                                  {-0.5, 1.5, -0.35}};
+          out << "solid plate\n";
+          for (const auto &t :
+               {std::array<int, 3>{{0, 1, 2}}, std::array<int, 3>{{0, 2, 3}}})
+            {
+              out << "facet normal 0 0 1\nouter loop\n";
+              for (const int v : t)
+                out << "vertex " << p[v][0] << ' ' << p[v][1] << ' ' << p[v][2]
+                    << '\n';
+              out << "endloop\nendfacet\n";
+            }
+          out << "endsolid plate\n";
+        }
+    }
+    const std::string centre = dim == 2 ? "0.1*t; 0.25*t" : "0.1*t; 0; 0.25*t";
+    const std::string text   = mesh_text + material("neo_hookean") +
+                             held_dynamic(dim) +
+                             "subsection Contact\n"
+                             "  set Activation distance = 1.5\n"
+                             "  set Friction smoothing velocity = 0.5\n"
+                             "  set Number of surface obstacles = 1\n"
+                             "  subsection Surface obstacle 1\n"
+                             "    set Surface file = " +
+                             file + "\n    set Centre = " + centre +
+                             "\n    set Rotation axis = 0, 1, 0"
+                             "\n    set Rotation angle = 0.2*t"
+                             "\n    set Friction coefficient = 0.4\n"
+                             "  end\nend\n";
+    const auto                 problem = make_problem<dim>(text);
+    const auto                &solid   = *problem->solid;
+    Testing::Random            random(dim * 9000 + 17);
+    Contact::ContactModel<dim> contact(solid, problem->parameters.contact);
+    report.section(title + ": surface obstacle");
+    report.check("the contact terms: the barrier, the surface barrier, "
+                 "friction",
+                 contact.terms().size() == 3 &&
+                   contact.terms()[1]->name() == "self contact" &&
+                   contact.terms()[2]->name() == "friction");
+    Assembly::Assembler<dim> assembler(solid);
+    for (const auto &term : contact.terms())
+      assembler.add_term(term);
+    Functional<dim> f(solid, assembler);
+    f.request.exact_tangent = true;
+    f.time                  = 0.1;
+    VectorType u = random_vector(solid, random, dof_mask(solid, false));
+    u *= 0.05;
+    check_derivatives(f, u, random, false);
+    const auto summary = contact.summary(u, 0.1);
+    report.check("pairs within the activation distance, energy positive",
+                 summary.self.active > 0 && summary.self.energy > 0.);
+    // The obstacle's force on the body is the body's vertices' barrier
+    // force: minus the gradient's sum over the body's DoFs (unconstrained
+    // residual, summed by component).
+    {
+      VectorType r;
+      solid.reinit_vector(r);
+      Assembly::AssemblyState state;
+      state.displacement = &u;
+      state.time         = 0.1;
+      Assembly::AssemblyRequest request;
+      request.residual          = true;
+      request.apply_constraints = false;
+      Assembly::AssemblyOutput output;
+      output.residual = &r;
+      double energy   = 0.;
+      contact.terms()[1]->add_global(request, state, energy, output);
+      Tensor<1, dim> sum;
+      for (const auto &dofs : solid.discretization().node_dofs)
+        for (unsigned int c = 0; c < dim; ++c)
+          sum[c] -= r[dofs[c]];
+      report.check("the obstacle's force on the body (summary) is minus the "
+                   "barrier's gradient summed over the body (relative)",
+                   (sum - summary.self.rigid_force[0]).norm() / sum.norm(),
+                   1e-10);
+    }
+    VectorType start = random_vector(solid, random, dof_mask(solid, false));
+    start *= 0.02;
+    auto &friction = *contact.friction();
+    friction.begin_step(start, start, 0., 0.1);
+    report.check("friction: pairs lagged", friction.n_lagged_pairs() > 0);
+    check_derivatives(f, u, random, false);
+    report.check("friction: the obstacle's motion slips the lagged pairs "
+                 "at the start (work > 0 there)",
+                 friction.friction_work(start) > 1e-6);
+    f.request.exact_tangent = false;
+    report.check("with friction, projected: energy decreases along "
+                 "-residual",
+                 descends(f, u));
+
+    // The feasible share of the way from the rest at t = 0 to u at t = 2
+    // (the plate rises 0.5 through the body's bottom, turning by 0.4)
+    // against brute force: 400 samples of every pair's distance.
+    const auto &self    = *contact.self_contact();
+    const auto &surface = self.collision_surface();
+    VectorType  rest(u);
+    rest               = 0.;
+    const double kept  = 0.1;
+    const double alpha = self.feasible_jump(rest, 0., u, 2., kept);
+    std::map<std::array<unsigned int, 5>, double> start_distance;
+    double                                        first_below = 2.;
+    double                                        worst       = 1e300;
+    for (unsigned int i = 0; i <= 400; ++i)
+      {
+        const double s = i / 400.;
+        VectorType   us(u);
+        us *= s;
+        const auto x = surface.positions(us, 2. * s);
+        for (const auto &pair : surface.candidates(x, nullptr, 10., false))
+          {
+            if (pair.correction)
+              continue;
+            const std::array<unsigned int, 5> key{
+              {static_cast<unsigned int>(pair.kind),
+               pair.v[0],
+               pair.v[1],
+               pair.v[2],
+               pair.v[3]}};
+            const double d =
+              std::sqrt(Contact::PrimitiveDistance::squared_distance<dim>(
+                pair.kind, surface.points(pair, x)));
+            if (i == 0)
+              start_distance[key] = d;
+            const auto at = start_distance.find(key);
+            if (at == start_distance.end())
+              continue;
+            if (d < kept * at->second)
+              first_below = std::min(first_below, s);
+            if (s <= alpha)
+              worst = std::min(worst, d / at->second);
+          }
+      }
+    std::cerr << title << ": feasible jump " << alpha
+              << ", brute force first below kept " << first_below
+              << ", least kept share up to it " << worst << std::endl;
+    report.check("the plate's rise is cut short by the feasible jump, no "
+                 "sampled pair below the kept share before it (1 % of the "
+                 "chords' stray), and it stops no earlier than half way to "
+                 "the first sampled violation",
+                 alpha < 1. && worst >= 0.99 * kept &&
+                   alpha >= 0.5 * first_below);
+  }
+
+
+
+  // ------------------------------------------------------------------------
   // RigidBodyPenaltyTerm.
 
   template <int dim>
@@ -1648,6 +1826,10 @@ main(int argc, char **argv)
   check_self_contact<2>("2D Q1", mesh("tensor product", "2, 1", 1));
   check_self_contact<3>("3D Q1", q1_3d);
   check_self_contact<3>("3D P1", mesh("simplex", "1, 1, 1", 1));
+
+  // A surface obstacle's pairs with one cell.
+  check_surface_obstacle<2>("2D Q1", mesh("tensor product", "2, 1", 1));
+  check_surface_obstacle<3>("3D Q1", q1_3d);
 
   // The rigid-body penalty and the static free-body functional.
   check_penalty<2>("2D Q1", q1_2d);

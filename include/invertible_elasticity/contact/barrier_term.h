@@ -109,6 +109,13 @@ namespace InvertibleElasticity
         return kappa;
       }
 
+      /// kappa at the start of the current step, before adapt_stiffness().
+      double
+      step_start_stiffness() const
+      {
+        return start_kappa;
+      }
+
       double
       activation_distance() const
       {

@@ -4,6 +4,7 @@
 #include <invertible_elasticity/base/vector_types.h>
 #include <invertible_elasticity/contact/contact_surface.h>
 #include <invertible_elasticity/contact/primitive_distance.h>
+#include <invertible_elasticity/contact/surface_obstacle.h>
 
 #include <deal.II/base/point.h>
 #include <deal.II/base/types.h>
@@ -40,6 +41,16 @@ namespace InvertibleElasticity
      * A point-triangle (point-edge) pair has half its point's weight,
      * since the other side's points see this side's faces too, and an
      * edge-edge pair a quarter of its edges' weights.
+     *
+     * Surface obstacles (SurfaceObstacle, rigid parts of a user's file)
+     * are more vertices, edges and faces of the same surface, after the
+     * bodies' (rigid()): their positions come from their motions at the
+     * state's time, not from DoFs (a direction moves them not at all), no
+     * rank owns them, and a pair of one's primitives with a body's is
+     * assembled as any other, its energy counted by the owner of its
+     * first vertex that is a body's (counter()). Pairs of two rigid
+     * primitives are left out; without self pairs (Self contact off),
+     * so are the pairs of two bodies' primitives.
      */
     template <int dim>
     class CollisionSurface
@@ -57,6 +68,11 @@ namespace InvertibleElasticity
         /// materials, the smallest).
         unsigned int body     = 0;
         unsigned int material = numbers::invalid_unsigned_int;
+        /// The surface obstacle it is a vertex of (numbers::
+        /// invalid_unsigned_int: a body's): its dofs are invalid, its X
+        /// is the point of the obstacle's frame, its owner is
+        /// numbers::invalid_unsigned_int and its body n_bodies + k.
+        unsigned int rigid = numbers::invalid_unsigned_int;
       };
 
       /// A candidate pair: its kind, its points' vertex indices in the
@@ -77,8 +93,54 @@ namespace InvertibleElasticity
         bool correction = false;
       };
 
-      /// Collective.
-      explicit CollisionSurface(const ContactSurface<dim> &surface);
+      /// The surface of the bodies of @p surface and of the surface
+      /// obstacles @p rigid; @p self_pairs: whether pairs of two bodies'
+      /// primitives are kept. Collective.
+      explicit CollisionSurface(
+        const ContactSurface<dim>               &surface,
+        const std::vector<SurfaceObstacle<dim>> &rigid      = {},
+        const bool                               self_pairs = true);
+
+      /// The surface obstacles.
+      const std::vector<SurfaceObstacle<dim>> &
+      rigid() const
+      {
+        return rigid_parts;
+      }
+
+      /// Whether vertex @p v is a surface obstacle's.
+      bool
+      is_rigid(const unsigned int v) const
+      {
+        return vertex_list[v].rigid != numbers::invalid_unsigned_int;
+      }
+
+      /// The number of the bodies' vertices (the rigid ones follow).
+      unsigned int
+      n_body_vertices() const
+      {
+        return n_body;
+      }
+
+      /// The rank that counts a pair of the vertices @p v (@p n of them):
+      /// the owner of its first vertex that is a body's.
+      unsigned int
+      counter(const std::array<unsigned int, 4> &v, const unsigned int n) const
+      {
+        for (unsigned int k = 0; k < n; ++k)
+          if (!is_rigid(v[k]))
+            return vertex_list[v[k]].owner;
+        return numbers::invalid_unsigned_int;
+      }
+
+      /// Whether some surface obstacle moves.
+      bool
+      rigid_moves() const;
+
+      /// The surface obstacles' vertices at time @p t into @p x (sized to
+      /// all vertices).
+      void
+      place_rigid(const double t, std::vector<Point<dim>> &x) const;
 
       const std::vector<Vertex> &
       vertices() const
@@ -100,10 +162,16 @@ namespace InvertibleElasticity
         return edge_list;
       }
 
-      /// The positions of all vertices at @p u (@p with_reference: X + u;
-      /// else the values of @p u alone, a direction). Collective.
+      /// The positions of all vertices at @p u and time @p t (X + u; the
+      /// surface obstacles' placed at t). Collective.
       std::vector<Point<dim>>
-      positions(const VectorType &u, const bool with_reference = true) const;
+      positions(const VectorType &u, const double t) const;
+
+      /// The motion of all vertices along the direction @p d (its values;
+      /// zero at the surface obstacles', held in a line search).
+      /// Collective.
+      std::vector<Point<dim>>
+      directions(const VectorType &d) const;
 
       /**
        * The pairs whose primitives' boxes at the positions @p x, inflated
@@ -146,6 +214,17 @@ namespace InvertibleElasticity
                  const bool                     only_local,
                  const bool                     corrections = false) const;
 
+      /// Whether at the positions @p x an edge of a surface obstacle
+      /// passes through a face of a body or a body's edge through an
+      /// obstacle's face (2D: their segments cross), by CCD::point_facet()
+      /// of the edge's ends against the resting face; the surface
+      /// obstacle's index and a point of the crossing edge in @p part and
+      /// @p where. On every rank alike (all of the surface).
+      bool
+      rigid_crossing(const std::vector<Point<dim>> &x,
+                     unsigned int                  &part,
+                     Point<dim>                    &where) const;
+
       /// The points of @p pair at @p x.
       PrimitiveDistance::PairPoints<dim>
       points(const Pair &pair, const std::vector<Point<dim>> &x) const;
@@ -157,7 +236,7 @@ namespace InvertibleElasticity
         return vertex_list[v].owner == rank;
       }
 
-      /// The whole surface's area (length in 2D).
+      /// The bodies' surface's area (length in 2D).
       double
       area() const
       {
@@ -171,6 +250,9 @@ namespace InvertibleElasticity
       std::vector<std::array<unsigned int, dim>> face_list;
       std::vector<std::array<unsigned int, 2>>   edge_list;
       std::vector<double>                        edge_weight;
+      std::vector<SurfaceObstacle<dim>>          rigid_parts;
+      bool                                       self_pairs = true;
+      unsigned int                               n_body     = 0;
       /// Vertex indices of the vertices this rank owns.
       std::vector<unsigned int> own;
       unsigned int              rank       = 0;

@@ -96,7 +96,8 @@ namespace InvertibleElasticity
                     const VectorType &d,
                     const double      t) const;
 
-      /// The self-contact term, or null without `Self contact`.
+      /// The surface barrier (self-contact and surface obstacles), or null
+      /// without `Self contact` and surface obstacles.
       const SelfContactTerm<dim> *
       self_contact() const
       {
@@ -174,7 +175,11 @@ namespace InvertibleElasticity
       /// 10 d_hat of each other, 10 d_hat where none is) and
       /// active_self_pairs, and with several bodies the surfaces' force
       /// on body b (self_contact_force_B_x, _y, _z; N, barrier and
-      /// friction; B from 1). A new contact column is a line here.
+      /// friction; B from 1); with surface obstacles, the force of
+      /// surface obstacle K on the bodies (surface_obstacle_force_K_x,
+      /// _y, _z; N, barrier and friction). The self-contact columns are
+      /// those of the surface barrier, surface obstacles' pairs included.
+      /// A new contact column is a line here.
       Columns
       columns(const Summary &summary) const;
 
@@ -199,11 +204,23 @@ namespace InvertibleElasticity
                     VectorType       &friction,
                     VectorType       &self) const;
 
-      /// The obstacles' surfaces at @p t for the output.
+      /// The obstacles' surfaces at @p t for the output, the surface
+      /// obstacles' after the analytic ones'.
       std::vector<SurfaceMesh<dim>>
       surfaces(const double t) const
       {
-        return obstacle_set.surfaces(t);
+        auto result = obstacle_set.surfaces(t);
+        if (self_term)
+          for (auto &mesh : self_term->rigid_surfaces(t))
+            result.push_back(std::move(mesh));
+        return result;
+      }
+
+      /// The number of surface obstacles.
+      unsigned int
+      n_surface_obstacles() const
+      {
+        return self_term ? self_term->collision_surface().rigid().size() : 0;
       }
 
       /// The number of contact points on all ranks. Collective.

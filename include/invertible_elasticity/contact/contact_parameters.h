@@ -2,6 +2,7 @@
 #define invertible_elasticity_contact_contact_parameters_h
 
 #include <invertible_elasticity/contact/obstacle.h>
+#include <invertible_elasticity/contact/surface_obstacle.h>
 
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/types.h>
@@ -38,6 +39,22 @@ namespace InvertibleElasticity
       double friction = 0.;
     };
 
+    /// `subsection Contact/Surface obstacle k`, as read.
+    struct SurfaceObstacleParameters
+    {
+      /// The surface's file (STL, or a Gmsh .msh of triangles, quadrilaterals
+      /// or, in 2D, lines).
+      std::string file;
+      /// The motion: Centre, Rotation axis and Rotation angle as for the
+      /// analytic obstacles (the file's coordinates are the frame's).
+      std::string         centre = "0; 0; 0";
+      std::vector<double> axis{0., 0., 1.};
+      std::string         angle    = "0";
+      double              friction = 0.;
+    };
+
+
+
     /**
      * `subsection Contact`: rigid obstacles the body's boundary must not
      * reach, through the barrier energy of Incremental Potential Contact
@@ -47,7 +64,12 @@ namespace InvertibleElasticity
      */
     struct ContactParameters
     {
-      static constexpr unsigned int max_obstacles = 8;
+      static constexpr unsigned int max_obstacles         = 8;
+      static constexpr unsigned int max_surface_obstacles = 4;
+      /// Rigid obstacles given by a triangulated surface (SurfaceObstacle):
+      /// colliders of the self-contact barrier.
+      unsigned int                           n_surface_obstacles = 0;
+      std::vector<SurfaceObstacleParameters> surface_obstacles;
 
       unsigned int n_obstacles = 0;
       /// Contact of the body's surface with itself and the mesh's other
@@ -98,7 +120,15 @@ namespace InvertibleElasticity
       bool
       enabled() const
       {
-        return n_obstacles > 0 || self_contact;
+        return n_obstacles > 0 || self_contact || n_surface_obstacles > 0;
+      }
+
+      /// Whether the surface barrier (SelfContactTerm) is needed: self-
+      /// contact, or a surface obstacle.
+      bool
+      surface_contact() const
+      {
+        return self_contact || n_surface_obstacles > 0;
       }
 
       /// Whether an obstacle, or self-contact, has a friction coefficient
@@ -107,6 +137,9 @@ namespace InvertibleElasticity
       friction() const
       {
         for (const auto &o : obstacles)
+          if (o.friction > 0.)
+            return true;
+        for (const auto &o : surface_obstacles)
           if (o.friction > 0.)
             return true;
         bool by_material = false;
@@ -121,6 +154,12 @@ namespace InvertibleElasticity
       template <int dim>
       std::vector<Obstacle<dim>>
       make_obstacles() const;
+
+      /// The surface obstacles: files read, motions compiled (throws
+      /// InputError naming the entry).
+      template <int dim>
+      std::vector<SurfaceObstacle<dim>>
+      make_surface_obstacles() const;
     };
   } // namespace Contact
 } // namespace InvertibleElasticity

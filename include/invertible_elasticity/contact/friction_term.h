@@ -109,10 +109,19 @@ namespace InvertibleElasticity
                  const double      t1);
 
       /// The friction work of the step to @p u (the sum of mu lambda |slip|
-      /// over the lagged pairs: the energy friction dissipates, J).
+      /// over the lagged pairs, at the lag's end time: the energy friction
+      /// dissipates, J).
       /// Collective.
       double
       friction_work(const VectorType &u) const;
+
+      /// The work the surface obstacles' prescribed motion does through
+      /// the lagged pairs' friction over the step to @p u (J): the friction
+      /// energy's gradient at their vertices at the step's end times their
+      /// motion over the step (a conveyor's belt accelerating a block puts
+      /// in its kinetic energy and the dissipation). Collective.
+      double
+      rigid_work(const VectorType &u) const;
 
       /// At the contact points, in @p field (locally owned entries, not
       /// compressed), the lagged friction's force on the body per boundary
@@ -122,7 +131,8 @@ namespace InvertibleElasticity
 
       /// Per vertex of the collision surface at the positions @p x, the
       /// lagged pairs' friction force on it (N), added to @p force:
-      /// complete at the vertices this rank owns.
+      /// complete at the vertices this rank owns; at a surface obstacle's
+      /// vertices the pairs this rank counts (CollisionSurface::counter()).
       void
       add_pair_forces(const std::vector<Point<dim>> &x,
                       std::vector<Tensor<1, dim>>   &force) const;
@@ -216,8 +226,12 @@ namespace InvertibleElasticity
         bool by_material = false;
         for (const auto &[ids, mu] : material_mu)
           by_material = by_material || mu > 0.;
-        return self != nullptr && (self_mu > 0. || body_mu > 0. || by_material);
+        return self != nullptr &&
+               (self_mu > 0. || body_mu > 0. || by_material || rigid_mu);
       }
+
+      /// Whether a surface obstacle has a friction coefficient above 0.
+      bool rigid_mu = false;
 
       /// A lagged pair's relative slip at @p x.
       static Tensor<1, dim>

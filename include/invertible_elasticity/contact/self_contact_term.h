@@ -106,15 +106,27 @@ namespace InvertibleElasticity
      * never goes past a contact: feasible_step() is additive CCD of every
      * pair whose swept boxes meet, so that no pair's distance falls below
      * 1 - `Step fraction` of its start.
+     *
+     * Surface obstacles (`Contact/Surface obstacle k`) are rigid parts of
+     * the CollisionSurface: their pairs with the bodies' primitives are
+     * assembled alike (their vertices have no DoFs), held at the state's
+     * time. Over a step they move: carry() takes the body's vertices
+     * within d_hat of one along with it into the step's first state, and
+     * feasible_jump() checks the way there, the obstacles on their
+     * motions (rigid_samples()); rigid_work() is their work on the body.
      */
     template <int dim>
     class SelfContactTerm : public Assembly::AssemblyTerm<dim>
     {
     public:
-      /// Collective.
-      SelfContactTerm(const ContactSurface<dim> &surface,
-                      const BarrierTerm<dim>    &barrier,
-                      const double               step_fraction);
+      /// The barrier between the primitives of the bodies of @p surface
+      /// (with @p self_pairs: Self contact) and of the surface obstacles
+      /// @p rigid. Collective.
+      SelfContactTerm(const ContactSurface<dim>               &surface,
+                      const BarrierTerm<dim>                  &barrier,
+                      const double                             step_fraction,
+                      const std::vector<SurfaceObstacle<dim>> &rigid = {},
+                      const bool self_pairs                          = true);
 
       std::string
       name() const override;
@@ -137,27 +149,89 @@ namespace InvertibleElasticity
 
       /// The largest step along @p d from @p u (at most 1) for which no
       /// pair's distance falls below @p kept (by default 1 - step
-      /// fraction) of its distance at @p u. Collective.
+      /// fraction) of its distance at @p u, the surface obstacles held at
+      /// time @p t. Collective.
       double
       feasible_step(const VectorType &u,
                     const VectorType &d,
+                    const double      t,
                     const double      kept = -1.) const;
+
+      /**
+       * The share of the way from (@p u0, @p t0) to (@p u1, @p t1), the
+       * bodies' vertices on straight lines, the surface obstacles along
+       * their motions, over which no pair's distance falls below @p kept
+       * of its distance at the start (1: the whole way). The motions are
+       * sampled (rigid_samples()) and taken on the chords between the
+       * samples, each sub-interval by additive CCD, the pairs found with
+       * the boxes of all samples inflated by the chords' stray.
+       * Collective.
+       */
+      double
+      feasible_jump(const VectorType &u0,
+                    const double      t0,
+                    const VectorType &u1,
+                    const double      t1,
+                    const double      kept) const;
+
+      /// Sample times of [@p t0, @p t1] (into @p times, t0 first, t1
+      /// last) and the surface obstacles' placements there: halved, up to
+      /// 4096 sub-intervals, until no obstacle's vertex strays from the
+      /// chord of a sub-interval by more than d_hat / 10 at its middle
+      /// (a fixed obstacle at its one placement).
+      std::vector<std::vector<Placement<dim>>>
+      rigid_samples(const double         t0,
+                    const double         t1,
+                    std::vector<double> &times) const;
+
+      /// The body's vertices within d_hat of a moving surface obstacle at
+      /// (@p u0, @p t0), or within the farthest any obstacle's vertex moves
+      /// over the step more, move with it to its placement at @p t1 (x ->
+      /// c(t1) + R(t1) R(t0)^T (x - c(t0))): their free components'
+      /// displacement into @p increment (locally owned entries; others
+      /// left untouched; compressed). Returns the vertices moved on all
+      /// ranks. Collective.
+      unsigned int
+      carry(const VectorType &u0,
+            const double      t0,
+            const double      t1,
+            VectorType       &increment) const;
+
+      /// The surface obstacles' work on the body from (@p u0, @p t0) to
+      /// (@p u1, @p t1) (J): the trapezoid of the barrier's power, its
+      /// gradient at the obstacles' vertices times their velocities, with
+      /// kappa @p kappa0 at the start and @p kappa1 at the end.
+      /// Collective.
+      double
+      rigid_work(const VectorType &u0,
+                 const double      t0,
+                 const double      kappa0,
+                 const VectorType &u1,
+                 const double      t1,
+                 const double      kappa1) const;
+
+      /// The surface obstacles' surfaces at @p t, for the output.
+      std::vector<SurfaceMesh<dim>>
+      rigid_surfaces(const double t) const;
 
       /// The self-contact barrier at a state: its energy, the smallest
       /// distance of the pairs within 10 d_hat, the pairs within d_hat,
       /// and per body of the mesh (Solid::Discretization::body()) the
-      /// force of the surfaces on it (N; its own surface's pairs cancel).
+      /// force of the surfaces on it (N; its own surface's pairs cancel;
+      /// the surface obstacles' included), and per surface obstacle its
+      /// force on the bodies (N).
       struct Summary
       {
         double       energy       = 0.;
         double       min_distance = std::numeric_limits<double>::infinity();
         unsigned int active       = 0;
         std::vector<Tensor<1, dim>> body_force;
+        std::vector<Tensor<1, dim>> rigid_force;
       };
 
-      /// Collective.
+      /// At (@p u, @p t). Collective.
       Summary
-      summary(const VectorType &u) const;
+      summary(const VectorType &u, const double t) const;
 
       /// The round-off of self-contact's part of the residual at @p u (N,
       /// all ranks): each pair's stiffness along its distance,
@@ -165,7 +239,7 @@ namespace InvertibleElasticity
       /// distance, 4 eps times its points' largest coordinate, summed in
       /// the l2 sense. Collective.
       double
-      residual_noise(const VectorType &u) const;
+      residual_noise(const VectorType &u, const double t) const;
 
       /// Per vertex of the collision surface at the positions @p x, the
       /// barrier's force on it (N), added to @p force, and the smallest
@@ -183,7 +257,9 @@ namespace InvertibleElasticity
       /// surface), in component 1 the barrier's force on it per vertex
       /// area (Pa). Collective.
       void
-      output_field(const VectorType &u, VectorType &field) const;
+      output_field(const VectorType &u,
+                   const double      t,
+                   VectorType       &field) const;
 
       /// Throws InputError naming Contact/Activation distance where two
       /// primitives that share no vertex are closer than d_hat at rest
