@@ -273,7 +273,7 @@ namespace InvertibleElasticity
       obstacle_set.gap_field(u, t, scalars);
       barrier_term->pressure_field(u, t, scalars);
       if (friction_term)
-        friction_term->traction_field(u, friction);
+        friction_term->traction_field(u, t, friction);
       scalars.compress(VectorOperation::insert);
       friction.compress(VectorOperation::insert);
     }

@@ -546,7 +546,8 @@ namespace InvertibleElasticity
               tangential_slip(lag, surface.position(surface.nodes()[i], u))
                 .norm();
           }
-      if (pair_friction())
+      // (Before any lag, lag_time is not a time: no pairs to count.)
+      if (pair_friction() && !pair_lags.empty())
         {
           const auto        &collision = self->collision_surface();
           const auto         x         = collision.positions(u, lag_time);
@@ -565,7 +566,8 @@ namespace InvertibleElasticity
     double
     FrictionTerm<dim>::rigid_work(const VectorType &u) const
     {
-      if (!pair_friction() || !self->collision_surface().rigid_moves())
+      if (!pair_friction() || pair_lags.empty() ||
+          !self->collision_surface().rigid_moves())
         return 0.;
       const auto        &collision = self->collision_surface();
       const auto         x1        = collision.positions(u, lag_time);
@@ -606,6 +608,7 @@ namespace InvertibleElasticity
     template <int dim>
     void
     FrictionTerm<dim>::traction_field(const VectorType &u,
+                                      const double      t,
                                       VectorType       &field) const
     {
       const auto &nodes = surface.nodes();
@@ -635,7 +638,7 @@ namespace InvertibleElasticity
         {
           const auto                 &collision = self->collision_surface();
           const auto                 &verts     = collision.vertices();
-          const auto                  x = collision.positions(u, lag_time);
+          const auto                  x         = collision.positions(u, t);
           std::vector<Tensor<1, dim>> force(verts.size());
           add_pair_forces(x, force);
           for (unsigned int v = 0; v < verts.size(); ++v)

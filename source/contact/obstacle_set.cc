@@ -692,6 +692,62 @@ namespace InvertibleElasticity
 
 
     template <int dim>
+    void
+    ObstacleSet<dim>::check_outside(
+      const VectorType                                      &u,
+      const std::vector<std::pair<std::string, Point<dim>>> &points) const
+    {
+      if (points.empty())
+        return;
+      VectorType ghosted;
+      solid.reinit_ghosted(ghosted);
+      ghosted                                 = u;
+      const FiniteElement<dim>            &fe = *solid.discretization().fe;
+      std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
+      // The first of the points found in a cell (its index + 1).
+      unsigned int found = 0;
+      for (const auto &cell :
+           solid.discretization().dof_handler.active_cell_iterators())
+        {
+          if (!cell->is_locally_owned() || found > 0)
+            continue;
+          cell->get_dof_indices(dofs);
+          std::vector<Point<dim>> vertices(cell->n_vertices());
+          for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+            {
+              if (fe.system_to_component_index(i).first != 0)
+                continue;
+              const unsigned int base = fe.system_to_component_index(i).second;
+              if (base >= cell->n_vertices())
+                continue;
+              auto [x, node_dofs] =
+                ContactSurface<dim>::node_of(solid, cell, i, dofs);
+              for (unsigned int c = 0; c < dim; ++c)
+                x[c] += ghosted[node_dofs[c]];
+              vertices[base] = x;
+            }
+          for (unsigned int k = 0; k < points.size() && found == 0; ++k)
+            if (cell_contains(vertices, points[k].second))
+              found = k + 1;
+        }
+      // The smallest index found on any rank.
+      unsigned int first = found == 0 ? numbers::invalid_unsigned_int : found;
+      first              = Utilities::MPI::min(first, solid.communicator);
+      if (first != numbers::invalid_unsigned_int)
+        {
+          std::ostringstream text;
+          text << points[first - 1].first << ": its vertex ("
+               << points[first - 1].second
+               << ") lies inside the body at t = 0 (inside a cell; no edge "
+                  "crosses a face: the part is inside the body): place it "
+                  "outside the bodies.";
+          throw InputError(text.str());
+        }
+    }
+
+
+
+    template <int dim>
     std::vector<SurfaceMesh<dim>>
     ObstacleSet<dim>::surfaces(const double t) const
     {

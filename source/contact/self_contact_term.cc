@@ -609,9 +609,9 @@ namespace InvertibleElasticity
         throw InputError(
           "Initial state: the initial displacement (with the Dirichlet "
           "values of t = 0) brings the body's surface within 1 % of its "
-          "distance at rest to itself, or through itself, on the way from "
-          "the rest shape; self-contact cannot start from a surface that "
-          "crosses itself.");
+          "distance at rest to itself or to a surface obstacle, or through "
+          "one, on the way from the rest shape; contact cannot start from "
+          "surfaces that cross.");
     }
 
 
@@ -620,7 +620,8 @@ namespace InvertibleElasticity
     std::vector<std::vector<Placement<dim>>>
     SelfContactTerm<dim>::rigid_samples(const double         t0,
                                         const double         t1,
-                                        std::vector<double> &times) const
+                                        std::vector<double> &times,
+                                        bool                &straight) const
     {
       const double d_hat = barrier.activation_distance();
       const auto  &parts = surface.rigid();
@@ -639,8 +640,8 @@ namespace InvertibleElasticity
           times.resize(m + 1);
           for (unsigned int j = 0; j <= m; ++j)
             times[j] = t0 + (t1 - t0) * j / m;
-          times[m]      = t1;
-          bool straight = true;
+          times[m] = t1;
+          straight = true;
           for (unsigned int k = 0; k < parts.size(); ++k)
             {
               placements[k].resize(m + 1);
@@ -688,12 +689,16 @@ namespace InvertibleElasticity
       // each sub-interval keeps every pair at kept of its distance at the
       // jump's start.
       std::vector<double> times;
-      const auto          placements = rigid_samples(t0, t1, times);
-      const unsigned int  m          = times.size() - 1;
-      const auto          x0         = surface.positions(u0, t0);
-      const auto          dx         = surface.directions(jump);
-      const auto         &verts      = surface.vertices();
-      const auto          at = [&](const unsigned int v, const unsigned int j) {
+      bool                straight   = true;
+      const auto          placements = rigid_samples(t0, t1, times, straight);
+      // A motion that 4096 chords do not follow to d_hat / 10: no step.
+      if (!straight)
+        return 0.;
+      const unsigned int m     = times.size() - 1;
+      const auto         x0    = surface.positions(u0, t0);
+      const auto         dx    = surface.directions(jump);
+      const auto        &verts = surface.vertices();
+      const auto         at = [&](const unsigned int v, const unsigned int j) {
         if (!surface.is_rigid(v))
           return Point<dim>(x0[v] + (double(j) / m) * dx[v]);
         return SurfaceObstacle<dim>::place(placements[verts[v].rigid][j],
@@ -758,7 +763,7 @@ namespace InvertibleElasticity
 
     template <int dim>
     unsigned int
-    SelfContactTerm<dim>::carry(const VectorType &u0,
+    SelfContactTerm<dim>::carry(const VectorType &u,
                                 const double      t0,
                                 const double      t1,
                                 VectorType       &increment) const
@@ -766,60 +771,102 @@ namespace InvertibleElasticity
       if (!surface.rigid_moves() || t1 == t0)
         return 0;
       const double d_hat = barrier.activation_distance();
-      const auto   x0    = surface.positions(u0, t0);
+      const auto   x     = surface.positions(u, t0);
       const auto  &verts = surface.vertices();
+      const auto  &parts = surface.rigid();
       std::vector<std::pair<Placement<dim>, Placement<dim>>> ends;
-      for (const auto &o : surface.rigid())
+      for (const auto &o : parts)
         ends.emplace_back(o.motion(t0), o.motion(t1));
-      // The reach: d_hat and the farthest an obstacle's vertex moves over
-      // the step (its chord), so that a vertex the obstacle reaches within
-      // the step goes along too (its gap kept; the solve lets it go).
+      // The reach: d_hat and a bound of how far an obstacle's surface
+      // moves along its sampled motion over the step (|dc| + r |dR| per
+      // sub-interval, r its farthest vertex from its frame's origin), so
+      // that a vertex the obstacle reaches within the step goes along.
       double reach = 0.;
-      for (unsigned int v = surface.n_body_vertices(); v < verts.size(); ++v)
-        {
-          const auto &[a, b] = ends[verts[v].rigid];
-          reach =
-            std::max(reach,
-                     SurfaceObstacle<dim>::place(b, verts[v].X)
-                       .distance(SurfaceObstacle<dim>::place(a, verts[v].X)));
-        }
+      {
+        std::vector<double> times;
+        bool                straight   = true;
+        const auto          placements = rigid_samples(t0, t1, times, straight);
+        for (unsigned int k = 0; k < parts.size(); ++k)
+          {
+            double radius = 0.;
+            for (const auto &y : parts[k].points)
+              radius = std::max(radius, y.norm());
+            double path = 0.;
+            for (unsigned int j = 0; j + 1 < times.size(); ++j)
+              path +=
+                (placements[k][j + 1].centre - placements[k][j].centre).norm() +
+                radius *
+                  (placements[k][j + 1].rotation - placements[k][j].rotation)
+                    .norm();
+            reach = std::max(reach, path);
+          }
+      }
       const double radius = d_hat + reach;
-      // Each of this rank's vertices within the reach of a moving surface
-      // obstacle: the first such obstacle (by its pairs' order).
-      std::vector<unsigned int> part(verts.size(),
-                                     numbers::invalid_unsigned_int);
-      for (const auto &pair : surface.candidates(x0, nullptr, radius, true))
+      // Each of this rank's vertices' nearest pair with a moving surface
+      // obstacle within the reach: its distance, the normal from the
+      // obstacle's side to the body's (r = sum beta_k x_k, turned where
+      // the pair's first primitive is the obstacle's) and the normal
+      // motion of the obstacle's closest point (sum of |beta_k| x_k over
+      // its points) over the step.
+      struct Near
+      {
+        double         distance      = std::numeric_limits<double>::infinity();
+        double         normal_motion = 0.;
+        Tensor<1, dim> normal;
+      };
+      std::vector<Near> near(verts.size());
+      for (const auto &pair : surface.candidates(x, nullptr, radius, true))
         {
           const unsigned int n = PrimitiveDistance::n_points(pair.kind);
           unsigned int       k = numbers::invalid_unsigned_int;
           for (unsigned int i = 0; i < n; ++i)
             if (surface.is_rigid(pair.v[i]))
               k = verts[pair.v[i]].rigid;
-          if (k == numbers::invalid_unsigned_int || !surface.rigid()[k].moving)
+          if (k == numbers::invalid_unsigned_int || !parts[k].moving)
             continue;
-          if (!(PrimitiveDistance::squared_distance<dim>(
-                  pair.kind, surface.points(pair, x0)) < radius * radius))
+          const auto   p = surface.points(pair, x);
+          const auto   c = PrimitiveDistance::closest<dim>(pair.kind, p);
+          const double d =
+            std::sqrt(PrimitiveDistance::squared_distance<dim>(c, p));
+          if (!(d < radius) || !(d > 0.))
             continue;
+          const auto beta =
+            PrimitiveDistance::difference_coefficients<dim>(pair.kind, c, p);
+          Tensor<1, dim> r;
+          Point<dim>     closest;
           for (unsigned int i = 0; i < n; ++i)
-            if (surface.owns(pair.v[i]) &&
-                part[pair.v[i]] == numbers::invalid_unsigned_int)
-              part[pair.v[i]] = k;
+            {
+              r += beta[i] * p[i];
+              if (surface.is_rigid(pair.v[i]))
+                closest += std::abs(beta[i]) * p[i];
+            }
+          const Tensor<1, dim> normal =
+            (surface.is_rigid(pair.v[0]) ? -1. : 1.) * r / r.norm();
+          const auto &[a, b] = ends[k];
+          const Point<dim> y(transpose(a.rotation) * (closest - a.centre));
+          const double     moved =
+            (SurfaceObstacle<dim>::place(b, y) - closest) * normal;
+          for (unsigned int i = 0; i < n; ++i)
+            if (surface.owns(pair.v[i]) && d < near[pair.v[i]].distance)
+              near[pair.v[i]] = {d, moved, normal};
         }
+      // Only the obstacle's motion normal to its surface moves a vertex
+      // (a spinning roller or a belt moves none: they act through
+      // friction), pushed where it approaches, and within d_hat followed
+      // where it recedes: the vertex's gap is kept both ways.
       const auto  &constraints = solid.discretization().zero_constraints;
       unsigned int moved       = 0;
       for (unsigned int v = 0; v < verts.size(); ++v)
         {
-          if (part[v] == numbers::invalid_unsigned_int)
+          const Near &m = near[v];
+          if (!(m.distance < radius) ||
+              !(m.normal_motion > 0. || m.distance < d_hat))
             continue;
-          // Its position in the obstacle's frame at t0, placed at t1.
-          const auto &[a, b] = ends[part[v]];
-          const Point<dim> y(transpose(a.rotation) * (x0[v] - a.centre));
-          const Point<dim> x1  = SurfaceObstacle<dim>::place(b, y);
-          bool             any = false;
+          bool any = false;
           for (unsigned int c = 0; c < dim; ++c)
             if (!constraints.is_constrained(verts[v].dofs[c]))
               {
-                increment[verts[v].dofs[c]] = x1[c] - x0[v][c];
+                increment[verts[v].dofs[c]] = m.normal_motion * m.normal[c];
                 any                         = true;
               }
           moved += any ? 1 : 0;
@@ -851,8 +898,11 @@ namespace InvertibleElasticity
       // counts it.
       const auto power =
         [&](const VectorType &u, const double t, const double kappa) {
-          const auto   x  = surface.positions(u, t);
-          const double h  = 1e-6 * std::max(1., std::abs(t));
+          const auto x = surface.positions(u, t);
+          // (A step of at most 1e-3 of the time step: the velocity at t,
+          // not an average over steps.)
+          const double h  = std::min(1e-6 * std::max(1., std::abs(t)),
+                                    1e-3 * std::abs(t1 - t0));
           const double ta = std::max(0., t - h), tb = t + h;
           std::vector<std::pair<Placement<dim>, Placement<dim>>> ends;
           for (const auto &o : surface.rigid())
@@ -900,6 +950,36 @@ namespace InvertibleElasticity
       const double work =
         0.5 * (t1 - t0) * (power(u0, t0, kappa0) + power(u1, t1, kappa1));
       return Utilities::MPI::sum(work, solid.communicator);
+    }
+
+
+
+    template <int dim>
+    std::vector<std::pair<std::string, Point<dim>>>
+    SelfContactTerm<dim>::rigid_probes(const double t) const
+    {
+      std::vector<std::pair<std::string, Point<dim>>> result;
+      for (const auto &o : surface.rigid())
+        {
+          // Connected parts by a union-find over the faces' vertices.
+          std::vector<unsigned int> root(o.points.size());
+          for (unsigned int i = 0; i < root.size(); ++i)
+            root[i] = i;
+          const auto find = [&](unsigned int i) {
+            while (root[i] != i)
+              i = root[i] = root[root[i]];
+            return i;
+          };
+          for (const auto &f : o.faces)
+            for (unsigned int v = 1; v < dim; ++v)
+              root[find(f[v])] = find(f[0]);
+          const Placement<dim> p = o.motion(t);
+          for (unsigned int i = 0; i < root.size(); ++i)
+            if (find(i) == i)
+              result.emplace_back(o.name + "/Centre",
+                                  SurfaceObstacle<dim>::place(p, o.points[i]));
+        }
+      return result;
     }
 
 

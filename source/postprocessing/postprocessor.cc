@@ -567,9 +567,16 @@ namespace InvertibleElasticity
           if (const auto *self = contact->self_contact())
             out << "self-contact: " << c.self.active
                 << " pairs of the surface within the activation distance, of "
-                << self->collision_surface().vertices().size()
-                << " surface vertices; smallest distance "
-                << std::setprecision(10)
+                << self->collision_surface().n_body_vertices()
+                << " surface vertices"
+                << (self->collision_surface().rigid().empty() ?
+                      std::string() :
+                      " (and " +
+                        std::to_string(
+                          self->collision_surface().vertices().size() -
+                          self->collision_surface().n_body_vertices()) +
+                        " of surface obstacles)")
+                << "; smallest distance " << std::setprecision(10)
                 << std::min(c.self.min_distance,
                             10. * contact->barrier().activation_distance())
                 << " m (10 d_hat: none closer), barrier energy "

@@ -295,7 +295,10 @@ namespace InvertibleElasticity
           {
             contact->obstacles().check_feasible(u, 0.);
             if (const auto *self = contact->self_contact())
-              self->check_initial(u);
+              {
+                contact->obstacles().check_outside(u, self->rigid_probes(0.));
+                self->check_initial(u);
+              }
           }
         postprocessor->set_contact(contact.get());
         writer->set_contact(*contact);

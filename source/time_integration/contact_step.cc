@@ -59,8 +59,15 @@ namespace InvertibleElasticity
         {
           VectorType along;
           parts.solid.reinit_vector(along);
-          if (self->carry(state.u0, state.t0, state.t1, along) > 0)
+          // From the swept state (a vertex is moved once), and kept clear
+          // of the analytic obstacles at t1 on the way.
+          if (self->carry(start, state.t0, state.t1, along) > 0)
             {
+              if (sweep.infeasible.empty() &&
+                  contact.obstacles().feasible_step(start, along, state.t1) <
+                    1.)
+                return "the surface obstacles' carry moves a contact point "
+                       "onto an analytic obstacle";
               start += along;
               state.u += along;
             }

@@ -78,10 +78,12 @@ Usage: check.py EXECUTABLE SOURCE_DIR CHECK
   surface_rest  surface_rest.prm: a block resting under gravity on a rigid
             plate from an STL file (Contact/Surface obstacle 1), on
             hexahedra and tetrahedra, the plate as 2 and as 128 triangles,
-            ASCII and binary STL, the tetrahedra also on 2 MPI ranks, and
+            ASCII and binary STL and as 3 x 3 quadrilaterals of a Gmsh
+            file, the tetrahedra also on 2 MPI ranks, and
             in 2D on a floor of lines from a Gmsh file: the plate's force
             on the block (surface_obstacle_force_1_*) is its weight rho g
-            V (1e-7, the solver's tolerance), and what the plate pushes
+            V (1e-8, with the solver's Relative tolerance 1e-11), and what
+            the plate pushes
             sideways (the edge-edge pairs' pull at the plate's edges, see
             doc/simulation.md) is what the rollers hold (1e-6 of the
             weight); the smallest distance lies in (0, d_hat); 2 ranks give
@@ -116,11 +118,13 @@ Usage: check.py EXECUTABLE SOURCE_DIR CHECK
             accelerates at mu g (1 %) to the floor's speed (1e-6), and the
             energy balance, which counts the floor's work through friction
             (its kinetic energy and the dissipation), closes to backward
-            Euler's own 1.5 J as on the fixed floor.
+            Euler's own 1.5 J as on the fixed floor; the fields are written
+            from t = 0 on.
   surface_refusals  a surface obstacle with no file, a missing file, an
             unknown extension, an STL file in 2D, broken ASCII STL, a
             triangle of no area, a Gmsh file of no lines, one through the
-            body or touching it at t = 0, an expression of its Centre
+            body, touching it or inside it at t = 0, an expression of its
+            Centre
             that is not one, and a surface obstacle with Scheme = ida are
             refused naming the entry; all with exit status 1.
 """
@@ -631,11 +635,13 @@ def surface_rest():
     surface_files.write_stl("plate128.stl",
                             surface_files.plate_triangles(-1, 2, 0., 8))
     surface_files.write_lines("floor.msh", [(-1, 0), (0.3, 0), (2, 0)])
+    surface_files.write_quad_plate("plate_quads.msh", -1, 2, 0., 3)
     finals = {}
     for case, ranks, entries in (
             ("rest_hex", 1, {}),
             ("rest_binary", 1, dict(Surface_file="plate_binary.stl")),
             ("rest_fine", 1, dict(Surface_file="plate128.stl")),
+            ("rest_quads", 1, dict(Surface_file="plate_quads.msh")),
             ("rest_tet", 1, dict(Cell_type="simplex")),
             ("rest_tet_2", 2, dict(Cell_type="simplex")),
             ("rest_2d", 1, {})):
@@ -645,7 +651,7 @@ def surface_rest():
         weight = 1000 * 9.81 * 1.
         force, distance = surface_report(out)
         up = "xyz"[dim - 1]
-        check(abs(force[up] - weight) < 1e-7 * weight,
+        check(abs(force[up] - weight) < 1e-8 * weight,
               "%s: the plate carries the weight: %.10g N (rho g V = %.10g)"
               % (case, force[up], weight))
         r = reactions(out)
@@ -817,7 +823,8 @@ def surface_friction():
             "end\nsubsection Time integration\n"
             "  set Scheme = backward euler\n  set End time = 0.5\n"
             "  set Time step = 0.01\nend\nsubsection Output\n"
-            "  set Write fields = false\n  set Timer summary = false\n"
+            "  set Write fields = true\n  set Output interval = 25\n"
+            "  set Timer summary = false\n"
             "  set Probe points = 0.4, 0.10105\nend\n")
     errors = {}
     for case, velocity, centre in (("floor_slide", "1", "0; 0"),
@@ -827,6 +834,12 @@ def surface_friction():
         _, out, _ = check_tools.run(EXE, check_tools.make_prm(source, case))
         rows = {round(r["time"], 6): r for r in check_tools.table(
             case, "probes.csv")}
+        # The fields at t = 0 (before any lag) and at the end: the
+        # friction traction under the block is mu times the pressure.
+        _, fields = check_tools.read_vtu(os.path.join(
+            case, "solution_0000.pvtu"))
+        check("friction_traction" in fields,
+              "%s: the fields written from t = 0 on" % case)
         slope = abs(rows[0.05]["v_x"] - rows[0.25]["v_x"]) / 0.2
         check(abs(slope - mu * g) < 1e-2 * mu * g,
               "%s: friction accelerates the block at %.5g m/s^2 (mu g = "
@@ -860,6 +873,8 @@ def surface_refusals():
     surface_files.write_stl("degenerate.stl", degenerate)
     surface_files.write_lines("floor.msh", [(-1, 0), (0.3, 0), (2, 0)])
     open("plate.obj", "w").write("v 0 0 0\n")
+    surface_files.write_stl("inner.stl", surface_files.box_triangles(
+        (0.4, 0.4, 0.4), (0.6, 0.6, 0.6)))
     open("points.msh", "w").write(
         "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n1\n1 0 0 0\n"
         "$EndNodes\n$Elements\n1\n1 15 2 1 1 1\n$EndElements\n")
@@ -890,6 +905,9 @@ def surface_refusals():
             ("touching", dict(Lower_corner="0, 0, 0",
                               Upper_corner="1, 1, 1"), surface +
              "Centre: at t = 0 the surface passes through the body's"),
+            ("inside", dict(Surface_file="inner.stl"), surface +
+             "Centre: its vertex (0.4 0.4 0.4) lies inside the body at t = "
+             "0"),
             ("centre", dict(Centre="0; 0; sin(", Surface_file="plate.stl"),
              surface + "Centre: "),
             ("ida", dict(Scheme="ida"), "Contact/Number of surface "

@@ -65,3 +65,24 @@ def write_lines(path, points):
         for i in range(len(points) - 1):
             f.write("%d 1 2 1 1 %d %d\n" % (i + 1, i + 1, i + 2))
         f.write("$EndElements\n")
+
+
+def write_quad_plate(path, lower, upper, z, n):
+    """A Gmsh MSH 2.2 surface of n x n quadrilaterals, the plate at height
+    z over [lower, upper]^2 (3D)."""
+    with open(path, "w") as f:
+        f.write("$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n%d\n"
+                % ((n + 1) ** 2))
+        for j in range(n + 1):
+            for i in range(n + 1):
+                f.write("%d %.17g %.17g %.17g\n"
+                        % (j * (n + 1) + i + 1,
+                           lower + (upper - lower) * i / n,
+                           lower + (upper - lower) * j / n, z))
+        f.write("$EndNodes\n$Elements\n%d\n" % (n * n))
+        for j in range(n):
+            for i in range(n):
+                a = j * (n + 1) + i + 1
+                f.write("%d 3 2 1 1 %d %d %d %d\n"
+                        % (j * n + i + 1, a, a + 1, a + n + 2, a + n + 1))
+        f.write("$EndElements\n")

@@ -125,9 +125,11 @@ namespace InvertibleElasticity
 
       /// At the contact points, in @p field (locally owned entries, not
       /// compressed), the lagged friction's force on the body per boundary
-      /// area at @p u (Pa). Collective.
+      /// area at @p u and time @p t (Pa). Collective.
       void
-      traction_field(const VectorType &u, VectorType &field) const;
+      traction_field(const VectorType &u,
+                     const double      t,
+                     VectorType       &field) const;
 
       /// Per vertex of the collision surface at the positions @p x, the
       /// lagged pairs' friction force on it (N), added to @p force:

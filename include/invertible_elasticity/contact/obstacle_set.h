@@ -148,6 +148,15 @@ namespace InvertibleElasticity
       void
       check_feasible(const VectorType &u, const double t) const;
 
+      /// Throws InputError, on every rank, naming the entry of @p points
+      /// (entry, point) whose point lies in a cell of the body at @p u (a
+      /// surface obstacle's vertex inside the body, where no edge crosses
+      /// a face: the whole part inside). Collective.
+      void
+      check_outside(
+        const VectorType                                      &u,
+        const std::vector<std::pair<std::string, Point<dim>>> &points) const;
+
       /// Every obstacle's placement at t = 0 resolves gaps of d_hat
       /// (check_placement()).
       void

@@ -164,8 +164,8 @@ namespace InvertibleElasticity
        * of its distance at the start (1: the whole way). The motions are
        * sampled (rigid_samples()) and taken on the chords between the
        * samples, each sub-interval by additive CCD, the pairs found with
-       * the boxes of all samples inflated by the chords' stray.
-       * Collective.
+       * the boxes of all samples inflated by the chords' stray; 0 where
+       * 4096 chords do not follow the motion. Collective.
        */
       double
       feasible_jump(const VectorType &u0,
@@ -178,19 +178,25 @@ namespace InvertibleElasticity
       /// last) and the surface obstacles' placements there: halved, up to
       /// 4096 sub-intervals, until no obstacle's vertex strays from the
       /// chord of a sub-interval by more than d_hat / 10 at its middle
-      /// (a fixed obstacle at its one placement).
+      /// (a fixed obstacle at its one placement); @p straight false where
+      /// 4096 did not get there (the middles are samples, not a bound).
       std::vector<std::vector<Placement<dim>>>
       rigid_samples(const double         t0,
                     const double         t1,
-                    std::vector<double> &times) const;
+                    std::vector<double> &times,
+                    bool                &straight) const;
 
-      /// The body's vertices within d_hat of a moving surface obstacle at
-      /// (@p u0, @p t0), or within the farthest any obstacle's vertex moves
-      /// over the step more, move with it to its placement at @p t1 (x ->
-      /// c(t1) + R(t1) R(t0)^T (x - c(t0))): their free components'
-      /// displacement into @p increment (locally owned entries; others
-      /// left untouched; compressed). Returns the vertices moved on all
-      /// ranks. Collective.
+      /// The body's vertices near a moving surface obstacle at (@p u,
+      /// @p t0) move with its surface's normal motion over the step to
+      /// @p t1: each by its nearest pair with one (within d_hat plus a
+      /// bound of the obstacles' path over the step), along that pair's
+      /// normal by the normal motion of the obstacle's closest point, where
+      /// the obstacle approaches and, within d_hat, where it recedes (the
+      /// gap kept both ways; its tangential motion, a spinning roller's or
+      /// a belt's, moves none). Their free components' displacement into
+      /// @p increment (locally owned entries; others left untouched;
+      /// compressed). Returns the vertices moved on all ranks.
+      /// Collective.
       unsigned int
       carry(const VectorType &u0,
             const double      t0,
@@ -209,6 +215,13 @@ namespace InvertibleElasticity
                  const VectorType &u1,
                  const double      t1,
                  const double      kappa1) const;
+
+      /// One vertex of each connected part of each surface obstacle at
+      /// @p t, with its obstacle's Centre entry: a part with no edge
+      /// through a face of a body is inside it where this vertex is
+      /// (ObstacleSet::check_outside()).
+      std::vector<std::pair<std::string, Point<dim>>>
+      rigid_probes(const double t) const;
 
       /// The surface obstacles' surfaces at @p t, for the output.
       std::vector<SurfaceMesh<dim>>

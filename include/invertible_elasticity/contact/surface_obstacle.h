@@ -51,8 +51,9 @@ namespace InvertibleElasticity
 
     /**
      * The surface in @p file: an STL file (ASCII or binary; 3D), or a Gmsh
-     * .msh file (text) of triangles and quadrilaterals (3D) or of lines
-     * (2D), its other elements ignored. STL's repeated vertices are merged
+     * .msh surface mesh (text) of triangles and quadrilaterals (3D) or of
+     * lines (2D) (deal.II's reader refuses cells of the space's own
+     * dimension). STL's repeated vertices are merged
      * where their coordinates are equal. Throws InputError naming @p entry
      * where the file is missing or cannot be read, holds no faces, has a
      * coordinate that is not finite or or a face of zero area (length).
