@@ -114,9 +114,11 @@ check_scene_environment() {
   esac
 }
 
-# run_scene NAME PRM GEO CAMERA: a contact scene of the paper (scripts/
-# figure9, figure10, figure11) in $out: the parameter file PRM (of
-# parameter_files/experiments) with its Gmsh script GEO copied next to it,
+# run_scene NAME PRM GEO CAMERA [FOLDER [FILE...]]: a contact scene
+# (scripts/figure9, figure10, figure11, scene_pile) in $out: the parameter
+# file PRM (of parameter_files/FOLDER, by default experiments) with its
+# Gmsh script GEO and the surface obstacles' FILEs (its Surface file
+# entries pointed at the copies) copied next to it,
 # run on tetrahedra and on hexahedra (Geometry/Script cell type), serial
 # and on 2 MPI ranks (SCENE_RANKS="1" runs serial only, SCENE_MESHES="tet"
 # tetrahedra only, "hex" hexahedra only; SCENE_CHECKPOINT=N writes a
@@ -130,13 +132,17 @@ check_scene_environment() {
 # CAMERA as there), a picture of 4 of them per mesh (NAME.png) and an
 # animation of the tetrahedral run (NAME.gif).
 run_scene() {
-  local name="$1" prm="$2" geo="$3" camera="$4"
+  local name="$1" prm="$2" geo="$3" camera="$4" source="${5:-experiments}"
+  local files=("${@:6}") file
   if [ "${SCENE_RESOLUTION:-quick}" = fine ]; then
     prm="${prm%.prm}_fine.prm"
     name="${name}_fine"
   fi
   cd "$out"
-  cp "$top/parameter_files/experiments/$geo" "$geo"
+  cp "$top/parameter_files/$source/$geo" "$geo"
+  for file in "${files[@]}"; do
+    cp "$top/parameter_files/$source/$file" "$file"
+  done
   if [ "$(id -u)" -eq 0 ]; then
     export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
   fi
@@ -156,7 +162,8 @@ run_scene() {
           -e "s|^\( *set Script cell type *=\).*|\1 $cells|" \
           -e "s|^\( *set Output folder *=\).*|\1 $variant|" \
           -e "s|^\( *set Output interval *=.*\)|\1\n  set Checkpoint interval = ${SCENE_CHECKPOINT:-0}|" \
-          "$top/parameter_files/experiments/$prm" > "$variant.prm"
+          -e "s|^\( *set Surface file *=\).*/\([^/]*\)$|\1 \2|" \
+          "$top/parameter_files/$source/$prm" > "$variant.prm"
       local restart=()
       if [ "${SCENE_RESUME:-0}" = 1 ] && [ -f "$variant.partial/checkpoint/header.txt" ]; then
         restart=(--restart "$variant.partial")
@@ -180,7 +187,8 @@ run_scene() {
   /usr/bin/python3 - "$name" <<'PY'
 import csv, os, sys
 name = sys.argv[1]
-lines = ["| run | exit | steps | Newton iterations | wall (s) | cells | inverted (max) | min J | active contacts (max) | min gap (m) | clipped line searches |",
+# Obstacles' contacts and gaps, or (self-contact alone) the surface's.
+lines = ["| run | exit | steps | Newton iterations | wall (s) | cells | inverted (max) | min J | active contacts or pairs (max) | min gap or distance (m) | clipped line searches |",
          "|---|---|---|---|---|---|---|---|---|---|---|"]
 for entry in open("runs.txt"):
     variant, status, wall = entry.split()
@@ -202,8 +210,8 @@ for entry in open("runs.txt"):
         sum(int(r["newton_iterations"]) for r in rows), wall, cells,
         max(int(r["inverted_cells"]) for r in rows),
         min(float(r["min_J"]) for r in rows),
-        max(int(r["active_contacts"]) for r in rows),
-        min(float(r["min_gap"]) for r in rows),
+        max(int(r.get("active_contacts", r.get("active_self_pairs", 0))) for r in rows),
+        min(float(r.get("min_gap", r.get("min_self_distance", "nan"))) for r in rows),
         sum(int(r["clipped_line_searches"]) for r in rows)))
 open(name + "_runs.md", "w").write("\n".join(lines) + "\n")
 print("\n".join(lines))

@@ -1,6 +1,7 @@
 """Helpers of the tests' check.py scripts (tests/dynamics, tests/experiments):
 parameter files with entries replaced, runs of the program, CSV tables."""
 import csv
+import math
 import os
 import re
 import shutil
@@ -69,11 +70,12 @@ def table(folder, name):
         return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(f)]
 
 
-def read_vtu(path):
+def read_vtu(path, cells=None):
     """The points and point data of a VTU file written by deal.II (binary
     DataArrays, zlib-compressed, base64; or ascii), and of each piece of a
     .pvtu. Returns (points, fields): points a list of coordinate triples,
-    fields a dict name -> list of per-point tuples."""
+    fields a dict name -> list of per-point tuples. With a list @p cells,
+    each cell's (VTK type, point indices into points) is appended to it."""
     import base64
     import struct
     import zlib
@@ -82,7 +84,11 @@ def read_vtu(path):
     if path.endswith(".pvtu"):
         points, fields = [], {}
         for piece in re.findall(r'<Piece Source="([^"]+)"', text):
-            p, f = read_vtu(os.path.join(folder, piece))
+            mine = [] if cells is not None else None
+            p, f = read_vtu(os.path.join(folder, piece), mine)
+            if cells is not None:
+                cells.extend((kind, [len(points) + i for i in ids])
+                             for kind, ids in mine)
             points += p
             for name, values in f.items():
                 fields.setdefault(name, []).extend(values)
@@ -114,6 +120,16 @@ def read_vtu(path):
 
     arrays = re.findall(r"<DataArray([^>]*)>(.*?)</DataArray>", text, re.S)
     points = decode(*arrays[0])
+    if cells is not None:
+        named = {re.search(r'Name="([^"]+)"', a).group(1): (a, b)
+                 for a, b in arrays if 'Name="' in a}
+        connectivity = [int(v[0]) for v in decode(*named["connectivity"])]
+        offsets = [int(v[0]) for v in decode(*named["offsets"])]
+        types = [int(v[0]) for v in decode(*named["types"])]
+        start = 0
+        for kind, end in zip(types, offsets):
+            cells.append((kind, connectivity[start:end]))
+            start = end
     point_data = text.split("<PointData", 1)
     fields = {}
     if len(point_data) == 2:
@@ -123,3 +139,121 @@ def read_vtu(path):
             name = re.search(r'Name="([^"]+)"', attributes).group(1)
             fields[name] = decode(attributes, body)
     return points, fields
+
+
+def surface_crossings(pvtu, obstacles=None):
+    """The pairs of boundary triangles that cross at the state of the .pvtu
+    @p pvtu (the mesh's points moved by its "displacement" field), and
+    of those against the triangles of @p obstacles (an _obstacles.vtu):
+    an edge of one through the other, pairs that share a vertex left out.
+    Tetrahedra (VTK 10) and triangles (5) of the body; hexahedra (12) and
+    quadrilaterals (9) as two triangles a face. The points of the cells'
+    patches are merged where their reference coordinates are equal (to
+    1e-9). Returns (crossing pairs, boundary triangles)."""
+    cells = []
+    points, fields = read_vtu(pvtu, cells)
+    index, merged = {}, []
+    for p in points:
+        key = tuple(round(c, 9) for c in p)
+        merged.append(index.setdefault(key, len(index)))
+    x = [None] * len(index)
+    u = fields["displacement"]
+    for i, p in enumerate(points):
+        x[merged[i]] = tuple(p[c] + (u[i][c] if c < len(u[i]) else 0.)
+                             for c in range(3))
+    faces = {}
+    tet = ((0, 1, 2), (0, 1, 3), (0, 2, 3), (1, 2, 3))
+    hexa = ((0, 1, 2, 3), (4, 5, 6, 7), (0, 1, 5, 4), (1, 2, 6, 5),
+            (2, 3, 7, 6), (3, 0, 4, 7))
+    for kind, ids in cells:
+        v = [merged[i] for i in ids]
+        if kind == 10:
+            for f in tet:
+                key = tuple(sorted(v[i] for i in f))
+                faces[key] = faces.get(key, 0) + 1
+        elif kind == 12:
+            for f in hexa:
+                key = tuple(sorted(v[i] for i in f))
+                faces.setdefault(key, [0, [v[i] for i in f]])[0] += 1
+    triangles = []
+    for key, count in faces.items():
+        if isinstance(count, list):
+            if count[0] == 1:
+                a, b, c, d = count[1]
+                triangles += [(a, b, c), (a, c, d)]
+        elif count == 1:
+            triangles.append(key)
+    n_body = len(triangles)
+    if obstacles is not None:
+        text = open(obstacles).read()
+        arrays = re.findall(r"<DataArray([^>]*)>(.*?)</DataArray>", text,
+                            re.S)
+        coordinates = [float(v) for v in arrays[0][1].split()]
+        connectivity = [int(v) for v in arrays[1][1].split()]
+        first = len(x)
+        for i in range(0, len(coordinates), 3):
+            x.append(tuple(coordinates[i:i + 3]))
+        for i in range(0, len(connectivity), 3):
+            triangles.append(tuple(first + v for v in connectivity[i:i + 3]))
+
+    def sub(a, b):
+        return (a[0] - b[0], a[1] - b[1], a[2] - b[2])
+
+    def cross(a, b):
+        return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
+                a[0] * b[1] - a[1] * b[0])
+
+    def dot(a, b):
+        return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+
+    def segment_through(p, q, t):
+        a, b, c = x[t[0]], x[t[1]], x[t[2]]
+        n = cross(sub(b, a), sub(c, a))
+        dp, dq = dot(n, sub(p, a)), dot(n, sub(q, a))
+        if dp * dq > 0 or dp == dq:
+            return False
+        s = dp / (dp - dq)
+        y = tuple(p[i] + s * (q[i] - p[i]) for i in range(3))
+        for e0, e1 in ((a, b), (b, c), (c, a)):
+            if dot(cross(sub(e1, e0), sub(y, e0)), n) < 0:
+                return False
+        return True
+
+    # A uniform grid of boxes of the mean edge length.
+    lengths = [math.dist(x[t[0]], x[t[1]]) for t in triangles[:n_body]]
+    h = max(sum(lengths) / max(len(lengths), 1), 1e-12)
+    grid = {}
+    boxes = []
+    for k, t in enumerate(triangles):
+        lo = [min(x[v][c] for v in t) for c in range(3)]
+        hi = [max(x[v][c] for v in t) for c in range(3)]
+        boxes.append((lo, hi))
+        for i in range(int(math.floor(lo[0] / h)), int(math.floor(hi[0] / h)) + 1):
+            for j in range(int(math.floor(lo[1] / h)),
+                           int(math.floor(hi[1] / h)) + 1):
+                for m in range(int(math.floor(lo[2] / h)),
+                               int(math.floor(hi[2] / h)) + 1):
+                    grid.setdefault((i, j, m), []).append(k)
+    seen, crossing = set(), 0
+    for members in grid.values():
+        for ia in range(len(members)):
+            for ib in range(ia + 1, len(members)):
+                a, b = members[ia], members[ib]
+                if a >= n_body and b >= n_body:
+                    continue
+                key = (min(a, b), max(a, b))
+                if key in seen:
+                    continue
+                seen.add(key)
+                ta, tb = triangles[a], triangles[b]
+                if set(ta) & set(tb):
+                    continue
+                (la, ha), (lb, hb) = boxes[a], boxes[b]
+                if any(ha[c] < lb[c] or hb[c] < la[c] for c in range(3)):
+                    continue
+                if any(segment_through(x[ta[i]], x[ta[(i + 1) % 3]], tb)
+                       for i in range(3)) or \
+                   any(segment_through(x[tb[i]], x[tb[(i + 1) % 3]], ta)
+                       for i in range(3)):
+                    crossing += 1
+    return crossing, n_body

@@ -546,8 +546,9 @@ namespace InvertibleElasticity
               tangential_slip(lag, surface.position(surface.nodes()[i], u))
                 .norm();
           }
-      // (Before any lag, lag_time is not a time: no pairs to count.)
-      if (pair_friction() && !pair_lags.empty())
+      // (Before any lag, lag_time is not a time: no pairs to count. The
+      // condition is the same on every rank: positions() is collective.)
+      if (pair_friction() && std::isfinite(lag_time))
         {
           const auto        &collision = self->collision_surface();
           const auto         x         = collision.positions(u, lag_time);
@@ -566,7 +567,8 @@ namespace InvertibleElasticity
     double
     FrictionTerm<dim>::rigid_work(const VectorType &u) const
     {
-      if (!pair_friction() || pair_lags.empty() ||
+      // (The same on every rank: positions() is collective.)
+      if (!pair_friction() || !std::isfinite(lag_time) ||
           !self->collision_surface().rigid_moves())
         return 0.;
       const auto        &collision = self->collision_surface();

@@ -42,8 +42,10 @@ Usage: check.py EXECUTABLE SOURCE_DIR CHECK
             head-on, backward Euler), serial and on 2 ranks: the momentum
             does not change (1e-9 of one ball's), no step gains energy, the
             smallest distance is positive at every step, the facing poles
-            never cross, the balls part (far sides moving apart at the
-            end); 2 ranks end with the serial kinetic energy (1e-6).
+            never cross, no face of one crosses the other's at any output
+            (check_tools.surface_crossings), the balls part (far sides
+            moving apart at the end); 2 ranks end with the serial kinetic
+            energy (1e-6).
   slide     slide.prm: a block thrown at 1 m/s along another under gravity
             with Body-body friction coefficient mu = 0.3 (backward Euler),
             in 2D serial and on 2 ranks, on hexahedra, on tetrahedra on 2
@@ -75,6 +77,14 @@ Usage: check.py EXECUTABLE SOURCE_DIR CHECK
             count naming those;
             self-contact with Scheme = ida is refused naming Contact/Self
             contact; all with exit status 1.
+  pile      parameter_files/scenes/pile_of_characters.prm, the shipped
+            scene at twice the mesh size (1136 tetrahedra), to t = 0.8 s on
+            2 ranks: four characters dropped into an open box from an STL
+            file: the smallest distance positive at every step, no face of
+            a character crossing another's or the box's at any output
+            (check_tools.surface_crossings), all four touching at the end
+            and the box carrying them, no energy gained (backward Euler
+            dissipates), no inverted cell.
   surface_rest  surface_rest.prm: a block resting under gravity on a rigid
             plate from an STL file (Contact/Surface obstacle 1), on
             hexahedra and tetrahedra, the plate as 2 and as 128 triangles,
@@ -378,10 +388,58 @@ def balls():
         check(apart and left["v_x"] < 0 < right["v_x"],
               "%d rank(s): the poles never cross, the balls part (far sides "
               "at %.3g and %.3g m/s)" % (ranks, left["v_x"], right["v_x"]))
+        crossing = max(check_tools.surface_crossings(
+            os.path.join(folder, name))[0] for name in frames(folder))
+        check(crossing == 0, "%d rank(s): no face of one ball crosses the "
+              "other's at any output" % ranks)
         kinetic[ranks] = rows[-1]["kinetic_energy"]
     check(abs(kinetic[1] - kinetic[2]) < 1e-6 * kinetic[1],
           "2 ranks end with the serial kinetic energy (%.10g and %.10g J)"
           % (kinetic[1], kinetic[2]))
+
+
+def frames(folder):
+    """The .pvtu files of a results folder, in the order of their steps."""
+    return sorted(f for f in os.listdir(folder) if f.endswith(".pvtu"))
+
+
+def pile():
+    scene = os.path.join(SOURCE, "..", "..", "parameter_files", "scenes")
+    folder = "pile_2"
+    path = check_tools.make_prm(
+        os.path.join(scene, "pile_of_characters.prm"), folder,
+        Mesh_file=os.path.join(scene, "pile_character.geo") +
+        "\n  set Mesh size factor = 2",
+        Surface_file=os.path.join(scene, "open_box.stl"), End_time="0.8")
+    _, out, _ = check_tools.run(EXE, path, 2)
+    rows = check_tools.table(folder, "statistics.csv")
+    check(min(r["min_self_distance"] for r in rows) > 0 and
+          "inverted cells = 0" in out,
+          "the smallest distance positive at every step (least %.3g m), no "
+          "inverted cell at the end" % min(r["min_self_distance"]
+                                           for r in rows))
+    worst, checked = 0, 0
+    for name in frames(folder):
+        crossing, _ = check_tools.surface_crossings(
+            os.path.join(folder, name),
+            os.path.join(folder, name.replace(".pvtu", "_obstacles.vtu")))
+        worst = max(worst, crossing)
+        checked += 1
+    check(worst == 0 and checked >= 17,
+          "no face of a character crosses another's or the box's at any of "
+          "the %d outputs (most crossing pairs %d)" % (checked, worst))
+    last = rows[-1]
+    touched = [b for b in range(1, 5)
+               if abs(last["self_contact_force_%d_z" % b]) > 1.]
+    check(len(touched) == 4 and last["surface_obstacle_force_1_z"] > 0,
+          "at t = 0.8 s all four characters touch (bodies %s), the box "
+          "carries %.5g N" % (touched, last["surface_obstacle_force_1_z"]))
+    m = re.search(r"work of loads and boundaries (\S+), .* balance error "
+                  r"(\S+)", out)
+    work, error = float(m.group(1)), float(m.group(2))
+    check(error <= 1e-6 * work,
+          "no energy gained: the balance's remainder %.5g J of %.5g J of "
+          "work is backward Euler's dissipation" % (error, work))
 
 
 def slide():
@@ -923,7 +981,7 @@ def surface_refusals():
 {"pressed": pressed, "collide": collide, "thin": thin, "driven": driven,
  "balls": balls, "slide": slide,
  "restart": restart,
- "refusals": refusals, "surface_rest": surface_rest,
+ "refusals": refusals, "surface_rest": surface_rest, "pile": pile,
  "surface_press": surface_press, "surface_blade": surface_blade,
  "surface_friction": surface_friction,
  "surface_refusals": surface_refusals}[sys.argv[3]]()
