@@ -481,6 +481,24 @@ namespace InvertibleElasticity
         throw InputError("Contact/Activation distance: must be finite.");
       boundary_ids =
         parse_id_list(prm.get("Boundary ids"), "Contact/Boundary ids");
+      // The motion and friction entries an analytic obstacle and a surface
+      // obstacle share, in the subsection @p name entered.
+      const auto read_motion = [&](const std::string &name, auto &o) {
+        o.centre = prm.get("Centre");
+        if (dim == 2 && o.centre == "0; 0; 0")
+          {
+            o.centre                            = "0; 0";
+            resolved_defaults[name + "/Centre"] = "0; 0";
+          }
+        o.axis     = parse_list(prm.get("Rotation axis"));
+        o.angle    = prm.get("Rotation angle");
+        o.friction = prm.get_double("Friction coefficient");
+        if (!(o.friction <= 1e3))
+          throw InputError(name + "/Friction coefficient: at most 1e3 "
+                                  "(Coulomb's coefficients are of order 1).");
+        if (dim == 3 && !(std::hypot(o.axis[0], o.axis[1], o.axis[2]) > 0.))
+          throw InputError(name + "/Rotation axis: must not be zero.");
+      };
       obstacles.clear();
       resolved_defaults.clear();
       for (unsigned int k = 1; k <= n_obstacles; ++k)
@@ -551,21 +569,7 @@ namespace InvertibleElasticity
             for (double &a : o.shape_axis)
               a /= length;
           }
-          o.centre = prm.get("Centre");
-          if (dim == 2 && o.centre == "0; 0; 0")
-            {
-              o.centre                            = "0; 0";
-              resolved_defaults[name + "/Centre"] = "0; 0";
-            }
-          o.axis     = parse_list(prm.get("Rotation axis"));
-          o.angle    = prm.get("Rotation angle");
-          o.friction = prm.get_double("Friction coefficient");
-          if (!(o.friction <= 1e3))
-            throw InputError(name + "/Friction coefficient: at most 1e3 "
-                                    "(Coulomb's coefficients are of order "
-                                    "1).");
-          if (dim == 3 && !(std::hypot(o.axis[0], o.axis[1], o.axis[2]) > 0.))
-            throw InputError(name + "/Rotation axis: must not be zero.");
+          read_motion(name, o);
           prm.leave_subsection();
           obstacles.push_back(o);
         }
@@ -581,21 +585,7 @@ namespace InvertibleElasticity
           if (o.file.empty())
             throw InputError(name + "/Surface file: empty; name the "
                                     "surface's STL or Gmsh file.");
-          o.centre = prm.get("Centre");
-          if (dim == 2 && o.centre == "0; 0; 0")
-            {
-              o.centre                            = "0; 0";
-              resolved_defaults[name + "/Centre"] = "0; 0";
-            }
-          o.axis     = parse_list(prm.get("Rotation axis"));
-          o.angle    = prm.get("Rotation angle");
-          o.friction = prm.get_double("Friction coefficient");
-          if (!(o.friction <= 1e3))
-            throw InputError(name + "/Friction coefficient: at most 1e3 "
-                                    "(Coulomb's coefficients are of order "
-                                    "1).");
-          if (dim == 3 && !(std::hypot(o.axis[0], o.axis[1], o.axis[2]) > 0.))
-            throw InputError(name + "/Rotation axis: must not be zero.");
+          read_motion(name, o);
           prm.leave_subsection();
           surface_obstacles.push_back(o);
         }

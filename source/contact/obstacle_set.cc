@@ -29,6 +29,38 @@ namespace InvertibleElasticity
       /// triangles and a hexahedron as the six tetrahedra about its
       /// diagonal from vertex 0 to 7 (exact for affine cells; a bilinear
       /// cell is told apart to the bulge of its faces).
+      /// The vertices of @p cell at the displacement @p ghosted (its
+      /// nodes of component 0 at the cell's vertices; @p dofs a buffer of
+      /// the cell's DoF count).
+      template <int dim>
+      std::vector<Point<dim>>
+      current_vertices(
+        const Solid::ElasticSolid<dim>                       &solid,
+        const typename DoFHandler<dim>::active_cell_iterator &cell,
+        const VectorType                                     &ghosted,
+        std::vector<types::global_dof_index>                 &dofs)
+      {
+        const FiniteElement<dim> &fe = *solid.discretization().fe;
+        cell->get_dof_indices(dofs);
+        std::vector<Point<dim>> vertices(cell->n_vertices());
+        for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+          {
+            if (fe.system_to_component_index(i).first != 0)
+              continue;
+            const unsigned int base = fe.system_to_component_index(i).second;
+            if (base >= cell->n_vertices())
+              continue;
+            auto [x, node_dofs] =
+              ContactSurface<dim>::node_of(solid, cell, i, dofs);
+            for (unsigned int c = 0; c < dim; ++c)
+              x[c] += ghosted[node_dofs[c]];
+            vertices[base] = x;
+          }
+        return vertices;
+      }
+
+
+
       template <int dim>
       bool
       cell_contains(const std::vector<Point<dim>> &vertices,
@@ -711,21 +743,8 @@ namespace InvertibleElasticity
         {
           if (!cell->is_locally_owned() || found > 0)
             continue;
-          cell->get_dof_indices(dofs);
-          std::vector<Point<dim>> vertices(cell->n_vertices());
-          for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
-            {
-              if (fe.system_to_component_index(i).first != 0)
-                continue;
-              const unsigned int base = fe.system_to_component_index(i).second;
-              if (base >= cell->n_vertices())
-                continue;
-              auto [x, node_dofs] =
-                ContactSurface<dim>::node_of(solid, cell, i, dofs);
-              for (unsigned int c = 0; c < dim; ++c)
-                x[c] += ghosted[node_dofs[c]];
-              vertices[base] = x;
-            }
+          const std::vector<Point<dim>> vertices =
+            current_vertices(solid, cell, ghosted, dofs);
           for (unsigned int k = 0; k < points.size() && found == 0; ++k)
             if (cell_contains(vertices, points[k].second))
               found = k + 1;
