@@ -528,6 +528,28 @@ namespace InvertibleElasticity
       double       closest = std::numeric_limits<double>::infinity();
       Point<dim>   where_a, where_b;
       unsigned int part = numbers::invalid_unsigned_int;
+      // A surface obstacle's coordinates at t = 0 must resolve gaps of
+      // d_hat (as an analytic obstacle's placement: the round-off of a
+      // distance, 1e3 eps |x|_1, below d_hat).
+      for (unsigned int v = surface.n_body_vertices(); v < X.size(); ++v)
+        {
+          double scale = 0.;
+          for (unsigned int c = 0; c < dim; ++c)
+            scale += std::abs(X[v][c]);
+          if (!(1e3 * std::numeric_limits<double>::epsilon() * scale < d_hat))
+            {
+              std::ostringstream text;
+              text << std::scientific << std::setprecision(3)
+                   << surface.rigid()[surface.vertices()[v].rigid].name
+                   << "/Surface file: its vertices at t = 0 (up to " << scale
+                   << " m) are too large for gaps of the Activation "
+                      "distance "
+                   << d_hat
+                   << " m to be resolved in double precision (the gap's "
+                      "round-off must stay below 1e-3 d_hat).";
+              throw InputError(text.str());
+            }
+        }
       // A surface obstacle may start within d_hat of a body (as an
       // analytic obstacle may), not on it or through it.
       {

@@ -133,7 +133,8 @@ Usage: check.py EXECUTABLE SOURCE_DIR CHECK
   surface_refusals  a surface obstacle with no file, a missing file, an
             unknown extension, an STL file in 2D, broken ASCII STL, a
             triangle of no area, a Gmsh file of no lines, one through the
-            body, touching it or inside it at t = 0, an expression of its
+            body, touching it or inside it at t = 0, one with coordinates
+            too large to resolve d_hat, an expression of its
             Centre
             that is not one, and a surface obstacle with Scheme = ida are
             refused naming the entry; all with exit status 1.
@@ -931,6 +932,9 @@ def surface_refusals():
     surface_files.write_stl("degenerate.stl", degenerate)
     surface_files.write_lines("floor.msh", [(-1, 0), (0.3, 0), (2, 0)])
     open("plate.obj", "w").write("v 0 0 0\n")
+    surface_files.write_stl("huge.stl", [((-1e300, -1e300, 0.),
+                                          (1e300, -1e300, 0.),
+                                          (0., 1e300, 0.))])
     surface_files.write_stl("inner.stl", surface_files.box_triangles(
         (0.4, 0.4, 0.4), (0.6, 0.6, 0.6)))
     open("points.msh", "w").write(
@@ -963,6 +967,8 @@ def surface_refusals():
             ("touching", dict(Lower_corner="0, 0, 0",
                               Upper_corner="1, 1, 1"), surface +
              "Centre: at t = 0 the surface passes through the body's"),
+            ("huge", dict(Surface_file="huge.stl"), surface +
+             "Surface file: its vertices at t = 0 (up to"),
             ("inside", dict(Surface_file="inner.stl"), surface +
              "Centre: its vertex (0.4 0.4 0.4) lies inside the body at t = "
              "0"),
