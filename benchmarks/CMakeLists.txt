@@ -23,3 +23,12 @@ deal_ii_setup_target(assembly-benchmarks)
 target_link_libraries(assembly-benchmarks invertible-elasticity-lib
   benchmark::benchmark)
 target_compile_options(assembly-benchmarks PRIVATE "$<$<CONFIG:Release>:-O3>")
+
+# What a Newton iteration pays for self-contact (its own main: MPI).
+add_executable(self-contact-benchmarks
+  ${CMAKE_CURRENT_SOURCE_DIR}/self_contact.cc)
+deal_ii_setup_target(self-contact-benchmarks)
+target_link_libraries(self-contact-benchmarks invertible-elasticity-lib
+  benchmark::benchmark)
+target_compile_options(self-contact-benchmarks PRIVATE
+  "$<$<CONFIG:Release>:-O3>")
