@@ -147,7 +147,8 @@ def surface_crossings(pvtu, obstacles=None):
     of those against the triangles of @p obstacles (an _obstacles.vtu):
     an edge of one through the other, pairs that share a vertex left out.
     Tetrahedra (VTK 10) and triangles (5) of the body; hexahedra (12) and
-    quadrilaterals (9) as two triangles a face. The points of the cells'
+    quadrilaterals (9) as two triangles a face (a hexahedron's faces along
+    the diagonal the program's collision surface takes). The points of the cells'
     patches are merged where their reference coordinates are equal (to
     1e-9). Returns (crossing pairs, boundary triangles)."""
     cells = []
@@ -163,8 +164,14 @@ def surface_crossings(pvtu, obstacles=None):
                              for c in range(3))
     faces = {}
     tet = ((0, 1, 2), (0, 1, 3), (0, 2, 3), (1, 2, 3))
+    # Each face from the corner whose two coordinates along it are the
+    # cell's lower ones, so that a, c of (a, b, c), (a, c, d) below is the
+    # diagonal the program's collision surface takes (deal.II's face
+    # vertices 0 and 3, ContactSurface's face_facets): a warped (twisted)
+    # quadrilateral split along the other one is another surface, whose
+    # triangles can cross where the program's are apart.
     hexa = ((0, 1, 2, 3), (4, 5, 6, 7), (0, 1, 5, 4), (1, 2, 6, 5),
-            (2, 3, 7, 6), (3, 0, 4, 7))
+            (3, 7, 6, 2), (0, 4, 7, 3))
     for kind, ids in cells:
         v = [merged[i] for i in ids]
         if kind == 10:
