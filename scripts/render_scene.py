@@ -48,7 +48,12 @@ obstacles_file = os.path.join(results, "solution_obstacles.pvd")
 if os.path.exists(obstacles_file):
     obstacles = PVDReader(FileName=obstacles_file)
     drawn = Show(obstacles, view)
-    ColorBy(drawn, None)
+    try:
+        ColorBy(drawn, None)
+    except RuntimeError:
+        # Without obstacles the series holds empty meshes without arrays
+        # (self-contact scenes): nothing to colour.
+        pass
     drawn.DiffuseColor = [0.35, 0.5, 0.85]
     drawn.AmbientColor = [0.35, 0.5, 0.85]
     drawn.Opacity = 0.45

@@ -115,11 +115,12 @@ check_scene_environment() {
 }
 
 # run_scene NAME PRM GEO CAMERA [FOLDER [FILE...]]: a contact scene
-# (scripts/figure9, figure10, figure11, scene_pile) in $out: the parameter
-# file PRM (of parameter_files/FOLDER, by default experiments) with its
-# Gmsh script GEO and the surface obstacles' FILEs (its Surface file
-# entries pointed at the copies) copied next to it,
-# run on tetrahedra and on hexahedra (Geometry/Script cell type), serial
+# (scripts/figure9, figure10, figure11, scene_pile, scene_coil) in $out:
+# the parameter file PRM (of parameter_files/FOLDER, by default
+# experiments) with its Gmsh script GEO (- for a generated mesh) and the
+# surface obstacles' FILEs (its Surface file entries pointed at the
+# copies) copied next to it, run on tetrahedra and on hexahedra
+# (Geometry/Script cell type and Geometry/Cell type), serial
 # and on 2 MPI ranks (SCENE_RANKS="1" runs serial only, SCENE_MESHES="tet"
 # tetrahedra only, "hex" hexahedra only; SCENE_CHECKPOINT=N writes a
 # checkpoint every N steps, SCENE_RESUME=1 continues a run whose
@@ -139,7 +140,9 @@ run_scene() {
     name="${name}_fine"
   fi
   cd "$out"
-  cp "$top/parameter_files/$source/$geo" "$geo"
+  if [ "$geo" != - ]; then
+    cp "$top/parameter_files/$source/$geo" "$geo"
+  fi
   for file in "${files[@]}"; do
     cp "$top/parameter_files/$source/$file" "$file"
   done
@@ -160,6 +163,7 @@ run_scene() {
       variant="${name}_$([ "$cells" = simplex ] && echo tet || echo hex)_np$ranks"
       sed -e "s|^\( *set Mesh file *=\).*|\1 $geo|" \
           -e "s|^\( *set Script cell type *=\).*|\1 $cells|" \
+          -e "s|^\( *set Cell type *=\).*|\1 $cells|" \
           -e "s|^\( *set Output folder *=\).*|\1 $variant|" \
           -e "s|^\( *set Output interval *=.*\)|\1\n  set Checkpoint interval = ${SCENE_CHECKPOINT:-0}|" \
           -e "s|^\( *set Surface file *=\).*/\([^/]*\)$|\1 \2|" \

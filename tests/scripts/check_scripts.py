@@ -72,7 +72,7 @@ HELP = {
     "test": ["ctest", "--help", "BUILD_DIR", "BUILD_TYPE"],
     "figure1": FIGURE, "figure3": FIGURE, "figure6": FIGURE,
     "figure7": FIGURE, "figure9": SCENE, "figure10": SCENE,
-    "figure11": SCENE, "scene_pile": SCENE,
+    "figure11": SCENE, "scene_pile": SCENE, "scene_coil": SCENE,
     "make_doc_figures": ["--help", "BUILD_DIR"],
     "robustness_study": ["OUTPUT_FOLDER", "--variants", "--nu", "--starts",
                          "--meshes", "--dims", "--schemes", "--jobs",
@@ -107,7 +107,7 @@ def help_check():
 
 def options_check():
     for name in ("figure1", "figure3", "figure6", "figure7", "figure9",
-                 "figure10", "figure11", "scene_pile"):
+                 "figure10", "figure11", "scene_pile", "scene_coil"):
         for args in (["--frobnicate"], ["a", "b"]):
             with tempfile.TemporaryDirectory() as cwd:
                 result = run([script(name)] + args, cwd)
@@ -123,7 +123,8 @@ def options_check():
 def scene_environment_check():
     # The scenes' SCENE_MESHES and SCENE_RANKS: a wrong word is refused
     # with one line naming it, exit status 2, before anything is created.
-    for name in ("figure9", "figure10", "figure11", "scene_pile"):
+    for name in ("figure9", "figure10", "figure11", "scene_pile",
+                 "scene_coil"):
         for variable, value in (("SCENE_MESHES", "tet cube"),
                                 ("SCENE_RANKS", "1 0"),
                                 ("SCENE_RANKS", "two"),

@@ -85,6 +85,15 @@ Usage: check.py EXECUTABLE SOURCE_DIR CHECK
             (check_tools.surface_crossings), all four touching at the end
             and the box carrying them, no energy gained (backward Euler
             dissipates), no inverted cell.
+  coil      parameter_files/scenes/twisted_bar_coil.prm, the shipped
+            twisted bar coarse (50 x 2 x 2 cells, 20 ms steps, to 4.6 s),
+            on hexahedra on 2 ranks and on tetrahedra serially: the loop
+            closes on the bar (self-contact pairs), the smallest distance
+            positive at every step, no inverted cell, the bar's middle
+            more than 5 cm off its axis at the end, no face crossing
+            another at any output, no energy gained; without Self
+            contact the hexahedral bar crosses itself (the crossing
+            check finds them).
   surface_rest  surface_rest.prm: a block resting under gravity on a rigid
             plate from an STL file (Contact/Surface obstacle 1), on
             hexahedra and tetrahedra, the plate as 2 and as 128 triangles,
@@ -139,6 +148,7 @@ Usage: check.py EXECUTABLE SOURCE_DIR CHECK
             that is not one, and a surface obstacle with Scheme = ida are
             refused naming the entry; all with exit status 1.
 """
+import math
 import os
 import re
 import shutil
@@ -154,6 +164,8 @@ from blocks import blocks  # noqa: E402
 import surface_files  # noqa: E402
 
 EXE, SOURCE = sys.argv[1], sys.argv[2]
+# The coarse coil (check_coil) runs to a little after its loop closes.
+COIL_END = "4.6"
 D_HAT = 1e-3
 
 
@@ -441,6 +453,60 @@ def pile():
     check(error <= 1e-6 * work,
           "no energy gained: the balance's remainder %.5g J of %.5g J of "
           "work is backward Euler's dissipation" % (error, work))
+
+
+def coil():
+    scene = os.path.join(SOURCE, "..", "..", "parameter_files", "scenes")
+    for cells, ranks in (("tensor product", 2), ("simplex", 1)):
+        folder = "coil_%s_%d" % (cells[0], ranks)
+        path = check_tools.make_prm(
+            os.path.join(scene, "twisted_bar_coil.prm"), folder,
+            Subdivisions="50, 2, 2", Time_step="0.02", End_time=COIL_END,
+            Output_interval="5", Cell_type=cells)
+        open(path, "a").write("subsection Output\n  set Probe points = 0, 0, "
+                              "0\nend\n")
+        _, out, _ = check_tools.run(EXE, path, ranks)
+        rows = check_tools.table(folder, "statistics.csv")
+        touching = [r["time"] for r in rows if r["active_self_pairs"] > 0]
+        check(touching and min(r["min_self_distance"] for r in rows) > 0 and
+              max(r["inverted_cells"] for r in rows) == 0,
+              "%s, %d rank(s): the loop closes on the bar at t = %s s, the "
+              "smallest distance positive at every step (least %.3g m), no "
+              "cell inverted" % (cells, ranks,
+                                 touching[0] if touching else "-",
+                                 min(r["min_self_distance"] for r in rows)))
+        middle = check_tools.table(folder, "probes.csv")[-1]
+        aside = math.hypot(middle["u_y"], middle["u_z"])
+        check(aside > 0.05,
+              "%s, %d rank(s): the bar's middle %.3g m off the axis at the "
+              "end (coiled)" % (cells, ranks, aside))
+        worst, checked = 0, 0
+        for name in frames(folder):
+            worst = max(worst, check_tools.surface_crossings(
+                os.path.join(folder, name))[0])
+            checked += 1
+        check(worst == 0 and checked >= 10,
+              "%s, %d rank(s): no face of the bar crosses another at any of "
+              "the %d outputs (most crossing pairs %d)"
+              % (cells, ranks, checked, worst))
+        m = re.search(r"work of loads and boundaries (\S+), .* balance error "
+                      r"(\S+)", out)
+        work, error = float(m.group(1)), float(m.group(2))
+        check(work > 0 and error <= 1e-6 * work,
+              "%s, %d rank(s): no energy gained: the balance's remainder "
+              "%.5g J of %.5g J of the clamps' work" % (cells, ranks, error,
+                                                        work))
+    # The same bar without self-contact passes through itself: the check
+    # of the crossings finds them on hexahedra.
+    path = check_tools.make_prm(
+        os.path.join(scene, "twisted_bar_coil.prm"), "coil_free",
+        Subdivisions="50, 2, 2", Time_step="0.02", End_time=COIL_END,
+        Output_interval="5", Self_contact="false")
+    check_tools.run(EXE, path)
+    worst = max(check_tools.surface_crossings(os.path.join("coil_free", n))[0]
+                for n in frames("coil_free"))
+    check(worst > 10, "without Self contact the coarse hexahedral bar "
+          "crosses itself (%d crossing pairs at most)" % worst)
 
 
 def slide():
@@ -988,6 +1054,7 @@ def surface_refusals():
  "balls": balls, "slide": slide,
  "restart": restart,
  "refusals": refusals, "surface_rest": surface_rest, "pile": pile,
+ "coil": coil,
  "surface_press": surface_press, "surface_blade": surface_blade,
  "surface_friction": surface_friction,
  "surface_refusals": surface_refusals}[sys.argv[3]]()
