@@ -2,17 +2,19 @@
 // parts of the surface barrier against the elastic assembly, on two plates
 // of N x N x 1 hexahedra (1 m wide, 1/N thick; Geometry/Copies, the second
 // plate a copy of the first, half a cell aside) whose faces are 0.5 d_hat
-// apart, so that every vertex of the facing sides has pairs within d_hat
-// (the most a contact of two surfaces costs); their faces x = 0 held. Cases by
-// the surface's triangles (a quadrilateral face as two): 1e4 (N = 35) and 1e5
-// (N = 111).
+// apart, so that every vertex of the facing sides but one row of each (the
+// row the half-cell shift puts past the other plate's edge) has pairs
+// within d_hat: the most a contact of two surfaces costs. Their faces x = 0
+// held. Cases by the surface's triangles (a quadrilateral face as two): 1e4
+// (N = 35) and 1e5 (N = 111).
 //
 //   gather      CollisionSurface::positions(): every rank's vertices' current
 //               positions, summed over the ranks (one allreduce)
 //   broad       CollisionSurface::candidates() within d_hat with the
 //               inclusion-exclusion terms (the R-tree built and queried)
-//   energy      SelfContactTerm::add_global() for the energy alone (gather,
-//               broad phase and the pairs' distances and barrier)
+//   energy      SelfContactTerm::add_global() for the energy alone, through
+//               an assembler of that term alone (its loop over the cells is
+//               empty): gather, broad phase, the pairs' distances and barrier
 //   tangent     the same for residual and tangent (the pairs' gradients,
 //               Hessians, the groups' PSD projection, the matrix entries)
 //   couplings   SelfContactTerm::couplings() (the tangent's pattern)
@@ -21,7 +23,9 @@
 //   elastic     the elastic assembly of residual and tangent (ElasticTerm)
 //
 // Fixed iteration counts, so that the ranks of an MPI run call the
-// collectives alike; only rank 0 reports. Run (doc/benchmarks.md):
+// collectives alike; only rank 0 reports (to the console: a
+// --benchmark_out file is written by every rank, give it to serial runs). Run
+// (doc/benchmarks.md):
 //
 //   build/benchmarks/self-contact-benchmarks
 //   mpirun -np 2 build/benchmarks/self-contact-benchmarks
@@ -46,8 +50,9 @@ using namespace InvertibleElasticity;
 
 namespace
 {
-  // The activation distance and the plates' gap at rest (1.5 d_hat, the
-  // rest check's least); the upper plate is then moved d_hat down.
+  // The activation distance; the plates are 1.5 d_hat apart at rest (the
+  // rest check refuses less than d_hat), and the upper plate is then moved
+  // d_hat down.
   constexpr double d_hat = 1e-3;
 
   struct Setup

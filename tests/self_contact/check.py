@@ -480,17 +480,25 @@ def coil():
         check(aside > 0.05,
               "%s, %d rank(s): the bar's middle %.3g m off the axis at the "
               "end (coiled)" % (cells, ranks, aside))
-        worst, checked = 0, 0
+        worst, checked, fewest = 0, 0, None
         for name in frames(folder):
-            worst = max(worst, check_tools.surface_crossings(
-                os.path.join(folder, name))[0])
+            crossing, triangles = check_tools.surface_crossings(
+                os.path.join(folder, name))
+            worst = max(worst, crossing)
+            fewest = triangles if fewest is None else min(fewest, triangles)
             checked += 1
-        check(worst == 0 and checked >= 10,
+        # The bar's 50 x 2 x 2 cells have 2 (50 * 4 + 4) quadrilaterals on
+        # their boundary, two triangles each, on both meshes.
+        check(worst == 0 and checked >= 10 and fewest == 816,
               "%s, %d rank(s): no face of the bar crosses another at any of "
-              "the %d outputs (most crossing pairs %d)"
-              % (cells, ranks, checked, worst))
+              "the %d outputs (most crossing pairs %d, of %s boundary "
+              "triangles)" % (cells, ranks, checked, worst, fewest))
         m = re.search(r"work of loads and boundaries (\S+), .* balance error "
                       r"(\S+)", out)
+        if not m:
+            check(False, "%s, %d rank(s): the energy balance is reported"
+                  % (cells, ranks))
+            continue
         work, error = float(m.group(1)), float(m.group(2))
         check(work > 0 and error <= 1e-6 * work,
               "%s, %d rank(s): no energy gained: the balance's remainder "
