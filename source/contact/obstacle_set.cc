@@ -24,11 +24,6 @@ namespace InvertibleElasticity
   {
     namespace
     {
-      /// Whether @p p lies in the cell with the (current) @p vertices, in
-      /// deal.II's numbering: a simplex directly, a quadrilateral as two
-      /// triangles and a hexahedron as the six tetrahedra about its
-      /// diagonal from vertex 0 to 7 (exact for affine cells; a bilinear
-      /// cell is told apart to the bulge of its faces).
       /// The vertices of @p cell at the displacement @p ghosted (its
       /// nodes of component 0 at the cell's vertices; @p dofs a buffer of
       /// the cell's DoF count).
@@ -61,6 +56,11 @@ namespace InvertibleElasticity
 
 
 
+      /// Whether @p p lies in the cell with the (current) @p vertices, in
+      /// deal.II's numbering: a simplex directly, a quadrilateral as two
+      /// triangles and a hexahedron as the six tetrahedra about its
+      /// diagonal from vertex 0 to 7 (exact for affine cells; a bilinear
+      /// cell is told apart to the bulge of its faces).
       template <int dim>
       bool
       cell_contains(const std::vector<Point<dim>> &vertices,

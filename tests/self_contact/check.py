@@ -401,8 +401,7 @@ def balls():
         check(apart and left["v_x"] < 0 < right["v_x"],
               "%d rank(s): the poles never cross, the balls part (far sides "
               "at %.3g and %.3g m/s)" % (ranks, left["v_x"], right["v_x"]))
-        crossing = max(check_tools.surface_crossings(
-            os.path.join(folder, name))[0] for name in frames(folder))
+        crossing = crossings(folder)[0]
         check(crossing == 0, "%d rank(s): no face of one ball crosses the "
               "other's at any output" % ranks)
         kinetic[ranks] = rows[-1]["kinetic_energy"]
@@ -414,6 +413,22 @@ def balls():
 def frames(folder):
     """The .pvtu files of a results folder, in the order of their steps."""
     return sorted(f for f in os.listdir(folder) if f.endswith(".pvtu"))
+
+
+def crossings(folder, obstacles=False):
+    """check_tools.surface_crossings over every output of @p folder (with
+    @p obstacles, against each output's _obstacles.vtu too): the most
+    crossing pairs, the number of outputs and the fewest boundary
+    triangles of the body found in one."""
+    most, fewest, names = 0, None, frames(folder)
+    for name in names:
+        crossing, triangles = check_tools.surface_crossings(
+            os.path.join(folder, name),
+            os.path.join(folder, name.replace(".pvtu", "_obstacles.vtu"))
+            if obstacles else None)
+        most = max(most, crossing)
+        fewest = triangles if fewest is None else min(fewest, triangles)
+    return most, len(names), fewest
 
 
 def pile():
@@ -431,13 +446,7 @@ def pile():
           "the smallest distance positive at every step (least %.3g m), no "
           "inverted cell at the end" % min(r["min_self_distance"]
                                            for r in rows))
-    worst, checked = 0, 0
-    for name in frames(folder):
-        crossing, _ = check_tools.surface_crossings(
-            os.path.join(folder, name),
-            os.path.join(folder, name.replace(".pvtu", "_obstacles.vtu")))
-        worst = max(worst, crossing)
-        checked += 1
+    worst, checked, _ = crossings(folder, obstacles=True)
     check(worst == 0 and checked >= 17,
           "no face of a character crosses another's or the box's at any of "
           "the %d outputs (most crossing pairs %d)" % (checked, worst))
@@ -457,12 +466,16 @@ def pile():
 
 def coil():
     scene = os.path.join(SOURCE, "..", "..", "parameter_files", "scenes")
-    for cells, ranks in (("tensor product", 2), ("simplex", 1)):
-        folder = "coil_%s_%d" % (cells[0], ranks)
-        path = check_tools.make_prm(
+
+    def coarse(folder, **entries):
+        return check_tools.make_prm(
             os.path.join(scene, "twisted_bar_coil.prm"), folder,
             Subdivisions="50, 2, 2", Time_step="0.02", End_time=COIL_END,
-            Output_interval="5", Cell_type=cells)
+            Output_interval="5", **entries)
+
+    for cells, ranks in (("tensor product", 2), ("simplex", 1)):
+        folder = "coil_%s_%d" % (cells[0], ranks)
+        path = coarse(folder, Cell_type=cells)
         open(path, "a").write("subsection Output\n  set Probe points = 0, 0, "
                               "0\nend\n")
         _, out, _ = check_tools.run(EXE, path, ranks)
@@ -480,13 +493,7 @@ def coil():
         check(aside > 0.05,
               "%s, %d rank(s): the bar's middle %.3g m off the axis at the "
               "end (coiled)" % (cells, ranks, aside))
-        worst, checked, fewest = 0, 0, None
-        for name in frames(folder):
-            crossing, triangles = check_tools.surface_crossings(
-                os.path.join(folder, name))
-            worst = max(worst, crossing)
-            fewest = triangles if fewest is None else min(fewest, triangles)
-            checked += 1
+        worst, checked, fewest = crossings(folder)
         # The bar's 50 x 2 x 2 cells have 2 (50 * 4 + 4) quadrilaterals on
         # their boundary, two triangles each, on both meshes.
         check(worst == 0 and checked >= 10 and fewest == 816,
@@ -506,13 +513,9 @@ def coil():
                                                         work))
     # The same bar without self-contact passes through itself: the check
     # of the crossings finds them on hexahedra.
-    path = check_tools.make_prm(
-        os.path.join(scene, "twisted_bar_coil.prm"), "coil_free",
-        Subdivisions="50, 2, 2", Time_step="0.02", End_time=COIL_END,
-        Output_interval="5", Self_contact="false")
+    path = coarse("coil_free", Self_contact="false")
     check_tools.run(EXE, path)
-    worst = max(check_tools.surface_crossings(os.path.join("coil_free", n))[0]
-                for n in frames("coil_free"))
+    worst = crossings("coil_free")[0]
     check(worst > 10, "without Self contact the coarse hexahedral bar "
           "crosses itself (%d crossing pairs at most)" % worst)
 
