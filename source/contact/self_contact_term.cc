@@ -321,13 +321,20 @@ namespace InvertibleElasticity
       const auto   x      = surface.positions(u, t);
       const auto   motion = surface.directions(d);
       double       alpha  = 1.;
+      // Each pair's step on the whole way (s_max = 1), not capped by the
+      // smallest step so far: capped, a pair returns the cap wherever its
+      // distance there is above the target, which another order of the
+      // pairs (another partition: each rank takes its own pairs first)
+      // would not, and 2 ranks started their line searches from other
+      // lengths than 1. So the step is the smallest over the pairs of
+      // their own steps, the same whatever the order and partition.
       for (const auto &pair : surface.candidates(x, &motion, 0., true))
         {
           PrimitiveDistance::PairPoints<dim> p  = surface.points(pair, x),
                                              dp = surface.points(pair, motion);
-          alpha                                 = std::min(alpha,
-                           PrimitiveDistance::additive_ccd<dim>(
-                             pair.kind, p, dp, least, alpha));
+          alpha                                 = std::min(
+            alpha,
+            PrimitiveDistance::additive_ccd<dim>(pair.kind, p, dp, least, 1.));
         }
       return Utilities::MPI::min(alpha, solid.communicator);
     }

@@ -336,6 +336,24 @@ namespace InvertibleElasticity
             std::make_unique<parallel::fullydistributed::Triangulation<dim>>(
               communicator);
           distributed->create_triangulation(description);
+          // The faces of the ghost layer that have no neighbour on this
+          // rank are at the boundary of the local mesh, and the description
+          // leaves them the default boundary id 0 (it names the ids of the
+          // serial mesh's boundary faces only): VectorTools::
+          // interpolate_boundary_values() then constrained the DoFs of
+          // those faces as if they were on the body's boundary 0, on this
+          // rank only. Those DoFs are on no locally owned cell, so the
+          // cells' assembly never saw it, but the self-contact pairs that
+          // couple them did (a tangent without those columns: 2 ranks
+          // converged linearly where 1 converged quadratically). They get
+          // the id of no boundary of the body.
+          for (const auto &cell : distributed->active_cell_iterators())
+            for (const unsigned int f : cell->face_indices())
+              if (cell->face(f)->at_boundary() &&
+                  !serial.create_cell_iterator(cell->id())
+                     ->face(f)
+                     ->at_boundary())
+                cell->face(f)->set_boundary_id(ghost_layer_boundary_id);
           // The description's coarse cell ids are the serial mesh's.
           disc.body_of_coarse_cell = body_of_coarse_index;
           disc.triangulation       = std::move(distributed);
@@ -428,6 +446,36 @@ namespace InvertibleElasticity
                                                    ComponentMask(d.components));
       constrain_dirichlet_vertices();
       disc.zero_constraints.close();
+      // Every rank's constraints agree with the owners' on all its locally
+      // relevant DoFs: the contact pairs couple DoFs of no common cell, and
+      // a ghost DoF constrained on one rank only drops a pair's columns
+      // there (a tangent that is not the residual's derivative; the
+      // fully distributed meshes' ghost layer did, see make_grid()).
+      if (Utilities::MPI::n_mpi_processes(communicator) > 1)
+        {
+          VectorType owned(disc.locally_owned_dofs, communicator);
+          for (const auto dof : disc.locally_owned_dofs)
+            owned[dof] = disc.zero_constraints.is_constrained(dof) ? 1. : 0.;
+          owned.compress(VectorOperation::insert);
+          VectorType relevant(disc.locally_owned_dofs,
+                              disc.locally_relevant_dofs,
+                              communicator);
+          relevant                      = owned;
+          types::global_dof_index first = numbers::invalid_dof_index;
+          for (const auto dof : disc.locally_relevant_dofs)
+            if ((relevant[dof] != 0.) !=
+                disc.zero_constraints.is_constrained(dof))
+              {
+                first = dof;
+                break;
+              }
+          const auto worst = Utilities::MPI::min(first, communicator);
+          if (worst != numbers::invalid_dof_index)
+            throw InternalError(
+              "the Dirichlet constraints of DoF " + std::to_string(worst) +
+              " differ between its owner and a rank that holds it as a "
+              "ghost.");
+        }
 
       disc.sparsity.reinit(disc.locally_owned_dofs,
                            disc.locally_owned_dofs,

@@ -87,13 +87,15 @@ Usage: check.py EXECUTABLE SOURCE_DIR CHECK
             dissipates), no inverted cell.
   coil      parameter_files/scenes/twisted_bar_coil.prm, the shipped
             twisted bar coarse (50 x 2 x 2 cells, 20 ms steps, to 4.6 s),
-            on hexahedra on 2 ranks and on tetrahedra serially: the loop
-            closes on the bar (self-contact pairs), the smallest distance
-            positive at every step, no inverted cell, the bar's middle
-            more than 5 cm off its axis at the end, no face crossing
-            another at any output, no energy gained; without Self
-            contact the hexahedral bar crosses itself (the crossing
-            check finds them).
+            on hexahedra on 2 ranks and on tetrahedra serially and on 2
+            ranks: the loop closes on the bar (self-contact pairs), the
+            smallest distance positive at every step, no inverted cell,
+            the bar's middle more than 5 cm off its axis at the end, no
+            face crossing another at any output, no energy gained; the
+            tetrahedra on 2 ranks take the serial states (1e-8) and
+            Newton iterations (5 %) to t = 3.9 s; without Self contact
+            the hexahedral bar crosses itself (the crossing check finds
+            them).
   surface_rest  surface_rest.prm: a block resting under gravity on a rigid
             plate from an STL file (Contact/Surface obstacle 1), on
             hexahedra and tetrahedra, the plate as 2 and as 128 triangles,
@@ -473,7 +475,8 @@ def coil():
             Subdivisions="50, 2, 2", Time_step="0.02", End_time=COIL_END,
             Output_interval="5", **entries)
 
-    for cells, ranks in (("tensor product", 2), ("simplex", 1)):
+    for cells, ranks in (("tensor product", 2), ("simplex", 1),
+                         ("simplex", 2)):
         folder = "coil_%s_%d" % (cells[0], ranks)
         path = coarse(folder, Cell_type=cells)
         open(path, "a").write("subsection Output\n  set Probe points = 0, 0, "
@@ -511,6 +514,26 @@ def coil():
               "%s, %d rank(s): no energy gained: the balance's remainder "
               "%.5g J of %.5g J of the clamps' work" % (cells, ranks, error,
                                                         work))
+    # 2 ranks go the serial way on tetrahedra until the loop snaps shut
+    # (from t = 3.94 s the two take different branches of an unstable
+    # state, from round-off: CG's answers differ with the partition): the
+    # same energy at every step to 1e-8 and the same Newton iterations
+    # within 5 %. A ghost DoF constrained on one rank only (the fully
+    # distributed mesh's ghost layer once was) drops a pair's columns
+    # there, and 2 ranks needed twice the iterations.
+    one, two = (check_tools.table("coil_s_%d" % n, "statistics.csv")
+                for n in (1, 2))
+    one, two = ([r for r in rows if r["time"] <= 3.9] for rows in (one, two))
+    scale = max(abs(r["elastic_energy"]) for r in one)
+    gap = max(abs(a["elastic_energy"] - b["elastic_energy"])
+              for a, b in zip(two, one)) / scale
+    newton = [sum(r["newton_iterations"] for r in rows) for rows in (one, two)]
+    check(len(one) == len(two) and len(one) > 150 and gap <= 1e-8 and
+          abs(newton[1] - newton[0]) <= 0.05 * newton[0],
+          "simplex: 2 ranks give the serial states to t = 3.9 s (%d steps, "
+          "largest energy difference %.2g of the largest energy; Newton "
+          "iterations %d "
+          "serially, %d on 2 ranks)" % (len(two), gap, newton[0], newton[1]))
     # The same bar without self-contact passes through itself: the check
     # of the crossings finds them on hexahedra.
     path = coarse("coil_free", Self_contact="false")

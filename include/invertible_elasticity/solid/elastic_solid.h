@@ -120,6 +120,16 @@ namespace InvertibleElasticity
     };
 
     /**
+     * The boundary id of the faces of a simplex mesh's ghost layer that
+     * have no neighbour on this rank but one in the whole mesh (a
+     * parallel::fullydistributed::Triangulation holds them at its
+     * boundary): the id of no boundary of the body, so that no Dirichlet
+     * value, load or contact surface takes them.
+     */
+    constexpr types::boundary_id ghost_layer_boundary_id =
+      numbers::internal_face_boundary_id - 1;
+
+    /**
      * The discretization of the body: the mesh, the finite element and its
      * mapping, the quadratures, the DoFs, the constraints of the
      * homogeneous Dirichlet problem and the sparsity patterns, with the
