@@ -614,6 +614,7 @@ namespace InvertibleElasticity
                    const PairPoints<dim> &dx0,
                    const double           fraction,
                    const double           s_max,
+                   const double           stop,
                    const unsigned int     max_iterations)
       {
         const unsigned int n = n_points(kind);
@@ -660,7 +661,9 @@ namespace InvertibleElasticity
               // found by another pair of the same point) is not a reason
               // to stop at 0.
               return (s > 0. && d < target) ? s : s_max;
-            s    = next;
+            s = next;
+            if (s >= stop)
+              return s;
             step = 0.9 * d / l;
           }
         return s;
@@ -722,11 +725,13 @@ namespace InvertibleElasticity
                       const PairPoints<2> &,
                       const double,
                       const double,
+                      const double,
                       const unsigned int);
       template double
       additive_ccd<3>(const PairKind,
                       const PairPoints<3> &,
                       const PairPoints<3> &,
+                      const double,
                       const double,
                       const double,
                       const unsigned int);

@@ -327,14 +327,16 @@ namespace InvertibleElasticity
       // pairs (another partition: each rank takes its own pairs first)
       // would not, and 2 ranks started their line searches from other
       // lengths than 1. So the step is the smallest over the pairs of
-      // their own steps, the same whatever the order and partition.
+      // their own steps, the same whatever the order and partition; each
+      // pair's search stops at the smallest so far (past it, its own step
+      // cannot change the minimum).
       for (const auto &pair : surface.candidates(x, &motion, 0., true))
         {
           PrimitiveDistance::PairPoints<dim> p  = surface.points(pair, x),
                                              dp = surface.points(pair, motion);
-          alpha                                 = std::min(
-            alpha,
-            PrimitiveDistance::additive_ccd<dim>(pair.kind, p, dp, least, 1.));
+          alpha                                 = std::min(alpha,
+                           PrimitiveDistance::additive_ccd<dim>(
+                             pair.kind, p, dp, least, 1., alpha));
         }
       return Utilities::MPI::min(alpha, solid.communicator);
     }

@@ -335,6 +335,14 @@ namespace InvertibleElasticity
           auto distributed =
             std::make_unique<parallel::fullydistributed::Triangulation<dim>>(
               communicator);
+          // The description holds the coarse cells and the refinement, not
+          // the manifolds: without them the rebuilt levels' new vertices
+          // lay on the coarse cells' straight faces (the simplex disc of
+          // radius 1 refined twice kept its coarse area 3.0615 instead of
+          // 3.1366).
+          for (const auto id : serial.get_manifold_ids())
+            if (id != numbers::flat_manifold_id)
+              distributed->set_manifold(id, serial.get_manifold(id));
           distributed->create_triangulation(description);
           // The faces of the ghost layer that have no neighbour on this
           // rank are at the boundary of the local mesh, and the description
@@ -348,12 +356,13 @@ namespace InvertibleElasticity
           // converged linearly where 1 converged quadratically). They get
           // the id of no boundary of the body.
           for (const auto &cell : distributed->active_cell_iterators())
-            for (const unsigned int f : cell->face_indices())
-              if (cell->face(f)->at_boundary() &&
-                  !serial.create_cell_iterator(cell->id())
-                     ->face(f)
-                     ->at_boundary())
-                cell->face(f)->set_boundary_id(ghost_layer_boundary_id);
+            if (!cell->is_artificial())
+              for (const unsigned int f : cell->face_indices())
+                if (cell->face(f)->at_boundary() &&
+                    !serial.create_cell_iterator(cell->id())
+                       ->face(f)
+                       ->at_boundary())
+                  cell->face(f)->set_boundary_id(ghost_layer_boundary_id);
           // The description's coarse cell ids are the serial mesh's.
           disc.body_of_coarse_cell = body_of_coarse_index;
           disc.triangulation       = std::move(distributed);
@@ -446,11 +455,14 @@ namespace InvertibleElasticity
                                                    ComponentMask(d.components));
       constrain_dirichlet_vertices();
       disc.zero_constraints.close();
-      // Every rank's constraints agree with the owners' on all its locally
-      // relevant DoFs: the contact pairs couple DoFs of no common cell, and
-      // a ghost DoF constrained on one rank only drops a pair's columns
-      // there (a tangent that is not the residual's derivative; the
-      // fully distributed meshes' ghost layer did, see make_grid()).
+      // The owners' constraints on every locally relevant DoF: a rank sees
+      // the boundary faces of its own and its ghost cells only, and a ghost
+      // DoF on a Dirichlet face of a cell beyond them (one that touches the
+      // ghost layer at an edge or a vertex) is constrained by its owner
+      // alone. The cells' assembly never reads such a DoF's line, but the
+      // contact pairs couple DoFs of no common cell and need the owner's
+      // answer on every rank. The lines are homogeneous, so the owners' set
+      // of constrained DoFs is the whole of them.
       if (Utilities::MPI::n_mpi_processes(communicator) > 1)
         {
           VectorType owned(disc.locally_owned_dofs, communicator);
@@ -460,21 +472,13 @@ namespace InvertibleElasticity
           VectorType relevant(disc.locally_owned_dofs,
                               disc.locally_relevant_dofs,
                               communicator);
-          relevant                      = owned;
-          types::global_dof_index first = numbers::invalid_dof_index;
+          relevant = owned;
+          disc.zero_constraints.clear();
+          disc.zero_constraints.reinit(disc.locally_relevant_dofs);
           for (const auto dof : disc.locally_relevant_dofs)
-            if ((relevant[dof] != 0.) !=
-                disc.zero_constraints.is_constrained(dof))
-              {
-                first = dof;
-                break;
-              }
-          const auto worst = Utilities::MPI::min(first, communicator);
-          if (worst != numbers::invalid_dof_index)
-            throw InternalError(
-              "the Dirichlet constraints of DoF " + std::to_string(worst) +
-              " differ between its owner and a rank that holds it as a "
-              "ghost.");
+            if (relevant[dof] != 0.)
+              disc.zero_constraints.add_line(dof);
+          disc.zero_constraints.close();
         }
 
       disc.sparsity.reinit(disc.locally_owned_dofs,

@@ -73,6 +73,7 @@ HELP = {
     "figure1": FIGURE, "figure3": FIGURE, "figure6": FIGURE,
     "figure7": FIGURE, "figure9": SCENE, "figure10": SCENE,
     "figure11": SCENE, "scene_pile": SCENE, "scene_coil": SCENE,
+    "scene_balls": SCENE,
     "make_doc_figures": ["--help", "BUILD_DIR"],
     "robustness_study": ["OUTPUT_FOLDER", "--variants", "--nu", "--starts",
                          "--meshes", "--dims", "--schemes", "--jobs",
@@ -107,7 +108,8 @@ def help_check():
 
 def options_check():
     for name in ("figure1", "figure3", "figure6", "figure7", "figure9",
-                 "figure10", "figure11", "scene_pile", "scene_coil"):
+                 "figure10", "figure11", "scene_pile", "scene_coil",
+                 "scene_balls"):
         for args in (["--frobnicate"], ["a", "b"]):
             with tempfile.TemporaryDirectory() as cwd:
                 result = run([script(name)] + args, cwd)
@@ -124,7 +126,7 @@ def scene_environment_check():
     # The scenes' SCENE_MESHES and SCENE_RANKS: a wrong word is refused
     # with one line naming it, exit status 2, before anything is created.
     for name in ("figure9", "figure10", "figure11", "scene_pile",
-                 "scene_coil"):
+                 "scene_coil", "scene_balls"):
         for variable, value in (("SCENE_MESHES", "tet cube"),
                                 ("SCENE_RANKS", "1 0"),
                                 ("SCENE_RANKS", "two"),

@@ -528,7 +528,9 @@ def coil():
     gap = max(abs(a["elastic_energy"] - b["elastic_energy"])
               for a, b in zip(two, one)) / scale
     newton = [sum(r["newton_iterations"] for r in rows) for rows in (one, two)]
-    check(len(one) == len(two) and len(one) > 150 and gap <= 1e-8 and
+    check(len(one) == len(two) and len(one) > 150 and
+          all(a["time"] == b["time"] for a, b in zip(one, two)) and
+          gap <= 1e-8 and
           abs(newton[1] - newton[0]) <= 0.05 * newton[0],
           "simplex: 2 ranks give the serial states to t = 3.9 s (%d steps, "
           "largest energy difference %.2g of the largest energy; Newton "

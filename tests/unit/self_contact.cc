@@ -954,50 +954,57 @@ main(int argc, char **argv)
                 << yes(first > 0.5 && second == first) << std::endl;
     }
     // Random motions against sampling.
-    const auto random_motions =
-      [&](const auto kind, const auto tag, const char *name) {
-        constexpr int dim  = decltype(tag)::value;
-        bool          safe = true, target = true, not_late = true;
-        unsigned int  clipped = 0;
-        for (unsigned int k = 0; k < 200; ++k)
-          {
-            PairPoints<dim> x, dx;
-            for (unsigned int i = 0; i < n_points(kind); ++i)
-              {
-                x[i]  = random_point<dim>();
-                dx[i] = random_point<dim>(1.5);
-              }
-            const double d0 = std::sqrt(squared_distance<dim>(kind, x));
-            const double s  = additive_ccd<dim>(kind, x, dx, fraction);
-            if (s < 1.)
-              ++clipped;
-            const unsigned int n     = 4096;
-            double             first = 1.;
-            for (unsigned int j = 0; j <= n; ++j)
-              {
-                const double    t = double(j) / n;
-                PairPoints<dim> y;
-                for (unsigned int i = 0; i < n_points(kind); ++i)
-                  y[i] = x[i] + t * dx[i];
-                const double d = std::sqrt(squared_distance<dim>(kind, y));
-                if (t <= s)
-                  safe = safe && d > 0.;
-                if (d < fraction * d0 && first == 1.)
-                  first = t;
-              }
-            PairPoints<dim> y;
-            for (unsigned int i = 0; i < n_points(kind); ++i)
-              y[i] = x[i] + s * dx[i];
-            target = target && std::sqrt(squared_distance<dim>(kind, y)) >=
-                                 fraction * d0 * (1. - 1e-12);
-            not_late = not_late && s <= first + 1. / n;
-          }
-        std::cout << "  " << name << ": 200 random motions (" << clipped
-                  << " clipped), positive distance on [0, s]: " << yes(safe)
-                  << ", at least the fraction at s: " << yes(target)
-                  << ", no later than the sampled first approach: "
-                  << yes(not_late) << std::endl;
-      };
+    const auto random_motions = [&](const auto  kind,
+                                    const auto  tag,
+                                    const char *name) {
+      constexpr int dim  = decltype(tag)::value;
+      bool          safe = true, target = true, not_late = true, stopped = true;
+      unsigned int  clipped = 0;
+      for (unsigned int k = 0; k < 200; ++k)
+        {
+          PairPoints<dim> x, dx;
+          for (unsigned int i = 0; i < n_points(kind); ++i)
+            {
+              x[i]  = random_point<dim>();
+              dx[i] = random_point<dim>(1.5);
+            }
+          const double d0 = std::sqrt(squared_distance<dim>(kind, x));
+          const double s  = additive_ccd<dim>(kind, x, dx, fraction);
+          if (s < 1.)
+            ++clipped;
+          // Stopped at 0.3, the search answers the same below 0.3.
+          stopped = stopped &&
+                    std::min(additive_ccd<dim>(kind, x, dx, fraction, 1., 0.3),
+                             0.3) == std::min(s, 0.3);
+          const unsigned int n     = 4096;
+          double             first = 1.;
+          for (unsigned int j = 0; j <= n; ++j)
+            {
+              const double    t = double(j) / n;
+              PairPoints<dim> y;
+              for (unsigned int i = 0; i < n_points(kind); ++i)
+                y[i] = x[i] + t * dx[i];
+              const double d = std::sqrt(squared_distance<dim>(kind, y));
+              if (t <= s)
+                safe = safe && d > 0.;
+              if (d < fraction * d0 && first == 1.)
+                first = t;
+            }
+          PairPoints<dim> y;
+          for (unsigned int i = 0; i < n_points(kind); ++i)
+            y[i] = x[i] + s * dx[i];
+          target = target && std::sqrt(squared_distance<dim>(kind, y)) >=
+                               fraction * d0 * (1. - 1e-12);
+          not_late = not_late && s <= first + 1. / n;
+        }
+      std::cout << "  " << name << ": 200 random motions (" << clipped
+                << " clipped), positive distance on [0, s]: " << yes(safe)
+                << ", at least the fraction at s: " << yes(target)
+                << ", no later than the sampled first approach: "
+                << yes(not_late)
+                << ", stopped at 0.3 the same below it: " << yes(stopped)
+                << std::endl;
+    };
     random_motions(PairKind::point_triangle,
                    std::integral_constant<int, 3>(),
                    "point-triangle");

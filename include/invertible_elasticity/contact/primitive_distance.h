@@ -6,6 +6,7 @@
 #include <deal.II/lac/vector.h>
 
 #include <array>
+#include <limits>
 
 namespace InvertibleElasticity
 {
@@ -202,7 +203,11 @@ namespace InvertibleElasticity
        * After @p max_iterations steps (a pair that grazes with a motion
        * much longer than its distance) the s reached so far is returned:
        * still safe, only conservative. Zero where the pair touches at
-       * s = 0.
+       * s = 0. With @p stop, the search ends at the first safe s at or
+       * past it and returns that s (whatever lies beyond): min(result,
+       * stop) is the same as without it, at the cost of the advances up
+       * to stop (the smallest step over many pairs, each pair's own
+       * step, not capped by the others').
        */
       template <int dim>
       double
@@ -210,8 +215,9 @@ namespace InvertibleElasticity
                    const PairPoints<dim> &x,
                    const PairPoints<dim> &dx,
                    const double           fraction,
-                   const double           s_max          = 1.,
-                   const unsigned int     max_iterations = 100000);
+                   const double           s_max = 1.,
+                   const double stop = std::numeric_limits<double>::infinity(),
+                   const unsigned int max_iterations = 100000);
     } // namespace PrimitiveDistance
   }   // namespace Contact
 } // namespace InvertibleElasticity
