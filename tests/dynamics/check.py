@@ -19,7 +19,10 @@ is violated:
                   kinetic energy; 6.7 J of 120 J for 3D P2 lumped before
                   the weight was M_L g) and u = -g t (t + dt) / 2 to 1e-12
                   (backward Euler) or -g t^2 / 2 to 1e-6 (IDA, whose
-                  energy balance error stays below 1e-5 of the work)
+                  energy balance error stays below 1e-5 of the work);
+                  in 2D also the P1 disc refined twice, serial and on 2
+                  ranks: its kinetic energy is that of the regular 64-gon
+                  (1e-10: the refined boundary lies on the circle)
   time_axis       End time and Time step as rounded decimals that leave a
                   remainder of 2e-11 s after 800 steps: the run ends with
                   exit 0 after 800 steps, its last row at exactly End time
@@ -123,7 +126,7 @@ def free_fall():
 
 
 def falling_body(folder, dim, simplex, degree, mass, scheme, end="0.05",
-                 dt="0.01"):
+                 dt="0.01", refinement=0, ranks=1):
     """A free body under gravity (2D: a ball of non-affine quadrilaterals
     or the triangles split from it; 3D: a box of hexahedra or tetrahedra)
     of the given element, mass matrix and scheme; returns (stdout,
@@ -136,6 +139,7 @@ def falling_body(folder, dim, simplex, degree, mass, scheme, end="0.05",
                                                   else "2, 1, 1")
     if simplex:
         geometry += "  set Cell type = simplex\n"
+    geometry += "  set Global refinement = %d\n" % refinement
     probes = "0.1, 0.2; 0, 0" if dim == 2 else "0.5, 0.5, 0.5; 1, 1, 1"
     open(folder + ".prm", "w").write(
         "set Dimension = %d\nsubsection Geometry\n%send\n"
@@ -151,7 +155,7 @@ def falling_body(folder, dim, simplex, degree, mass, scheme, end="0.05",
         "  set Probe points = %s\n  set Write fields = false\n"
         "  set Timer summary = false\nend\n"
         % (dim, geometry, degree, g, scheme, end, dt, mass, folder, probes))
-    out = run(folder + ".prm")
+    out = run(folder + ".prm", ranks)
     return out, table(folder, "statistics.csv"), table(folder, "probes.csv")
 
 
@@ -191,6 +195,25 @@ def free_fall_elements(dim):
             check(balance < 1e-5 * stats[-1]["external_work"],
                   "%s energy balance error %.1e J of the work %.3e J"
                   % (label, balance, stats[-1]["external_work"]))
+    if dim == 2:
+        # The triangles of the disc refined twice, on 1 and 2 ranks: the
+        # refinement puts the new boundary vertices on the circle (the
+        # manifold reaches the fully distributed mesh), so the body is
+        # the regular 64-gon of area 32 sin(pi / 32) and its kinetic
+        # energy after backward Euler's exact free fall is rho A (g t)^2
+        # / 2 (refined on the coarse 16-gon's edges instead it was 2.4 %
+        # lighter).
+        area = 32 * math.sin(math.pi / 32)
+        for ranks in (1, 2):
+            folder = "fall_disc_%d" % ranks
+            falling_body(folder, 2, True, 1, "lumped", "backward euler",
+                         refinement=2, ranks=ranks)
+            kinetic = table(folder, "statistics.csv")[-1]["kinetic_energy"]
+            exact = 0.5 * 1000 * area * (g * 0.05) ** 2
+            check(abs(kinetic - exact) <= 1e-10 * exact,
+                  "2D P1 disc refined twice, %d rank(s): kinetic energy "
+                  "%.12g J, rho A (g t)^2 / 2 of the 64-gon %.12g J"
+                  % (ranks, kinetic, exact))
 
 
 def clamped_square(folder, scheme, end, dt, right=None):
