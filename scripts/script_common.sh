@@ -115,7 +115,8 @@ check_scene_environment() {
 }
 
 # run_scene NAME PRM GEO CAMERA [FOLDER [FILE...]]: a contact scene
-# (scripts/figure9, figure10, figure11, scene_pile, scene_coil) in $out:
+# (scripts/figure9, figure10, figure11, scene_balls, scene_pile,
+# scene_coil) in $out:
 # the parameter file PRM (of parameter_files/FOLDER, by default
 # experiments) with its Gmsh script GEO (- for a generated mesh) and the
 # surface obstacles' FILEs (its Surface file entries pointed at the

@@ -10,7 +10,7 @@ Usage: check_scripts.py BUILD_DIR CHECK
           installs and creates nothing (it runs in an empty folder)
   options the figure scripts refuse an unknown option and a second folder
           with exit 2 and one line, creating no folder; the scene scripts
-          (figure9-11) refuse a SCENE_MESHES word other than tet and hex
+          (figure9-11, scene_balls, scene_pile, scene_coil) refuse a SCENE_MESHES word other than tet and hex
           and a SCENE_RANKS word that is no positive integer the same way,
           and a SCENE_CHECKPOINT that is no number of steps or a
           SCENE_RESUME other than 0 and 1
