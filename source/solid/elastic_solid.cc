@@ -339,7 +339,7 @@ namespace InvertibleElasticity
           // the manifolds: without them the rebuilt levels' new vertices
           // lay on the coarse cells' straight faces (the simplex disc of
           // radius 1 refined twice kept its coarse area 3.0615 instead of
-          // 3.1366).
+          // 3.1365, the regular 64-gon's).
           for (const auto id : serial.get_manifold_ids())
             if (id != numbers::flat_manifold_id)
               distributed->set_manifold(id, serial.get_manifold(id));
@@ -353,8 +353,11 @@ namespace InvertibleElasticity
           // rank only. Those DoFs are on no locally owned cell, so the
           // cells' assembly never saw it, but the self-contact pairs that
           // couple them did (a tangent without those columns: 2 ranks
-          // converged linearly where 1 converged quadratically). They get
-          // the id of no boundary of the body.
+          // converged linearly where 1 converged quadratically). The zero
+          // constraints are now the owners' in any case (setup_system());
+          // these faces get the id of no boundary of the body, so that no
+          // loop over the ghost cells' boundary faces takes them for the
+          // body's.
           for (const auto &cell : distributed->active_cell_iterators())
             if (!cell->is_artificial())
               for (const unsigned int f : cell->face_indices())
