@@ -80,11 +80,13 @@ parse_output_folder() {
   }
 }
 
-# check_scene_environment NAME: SCENE_MESHES (tet, hex) and SCENE_RANKS
-# (positive integers) of run_scene, refused with one line and exit status 2
-# before anything is created.
+# check_scene_environment NAME PRM [FOLDER]: SCENE_MESHES (tet, hex),
+# SCENE_RANKS (positive integers), SCENE_CHECKPOINT, SCENE_RESUME and
+# SCENE_RESOLUTION of run_scene (fine where parameter_files/FOLDER, by
+# default experiments, has PRM's _fine variant), refused with one line
+# and exit status 2 before anything is created.
 check_scene_environment() {
-  local name="$1" word
+  local name="$1" prm="$2" source="${3:-experiments}" word
   for word in ${SCENE_MESHES:-tet hex}; do
     case "$word" in
       tet | hex) ;;
@@ -112,6 +114,11 @@ check_scene_environment() {
     *) echo "$name: SCENE_RESOLUTION: '$SCENE_RESOLUTION' is neither quick nor fine" >&2
        exit 2 ;;
   esac
+  if [ "${SCENE_RESOLUTION:-quick}" = fine ] &&
+     [ ! -f "$top/parameter_files/$source/${prm%.prm}_fine.prm" ]; then
+    echo "$name: SCENE_RESOLUTION: this scene has no fine variant (no parameter_files/$source/${prm%.prm}_fine.prm)" >&2
+    exit 2
+  fi
 }
 
 # run_scene NAME PRM GEO CAMERA [FOLDER [FILE...]]: a contact scene

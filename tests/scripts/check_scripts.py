@@ -13,7 +13,8 @@ Usage: check_scripts.py BUILD_DIR CHECK
           (figure9-11, scene_balls, scene_pile, scene_coil) refuse a SCENE_MESHES word other than tet and hex
           and a SCENE_RANKS word that is no positive integer the same way,
           and a SCENE_CHECKPOINT that is no number of steps or a
-          SCENE_RESUME other than 0 and 1
+          SCENE_RESUME other than 0 and 1, and SCENE_RESOLUTION=fine for
+          a scene with no _fine parameter file
   study   scripts/robustness_study with BUILD_DIR relative to its working
           folder (no --exe) and OUTPUT_FOLDER 'out #1/with space': its one
           case finds its results (status 0 and a shape error: with the
@@ -133,7 +134,10 @@ def scene_environment_check():
                                 ("SCENE_CHECKPOINT", "ten"),
                                 ("SCENE_CHECKPOINT", "-5"),
                                 ("SCENE_RESUME", "yes"),
-                                ("SCENE_RESOLUTION", "high")):
+                                ("SCENE_RESOLUTION", "high")) + (
+                                    # No _fine variant of issue 31's scenes.
+                                    (("SCENE_RESOLUTION", "fine"),)
+                                    if name.startswith("scene_") else ()):
             with tempfile.TemporaryDirectory() as cwd:
                 result = run([script(name), "out"], cwd,
                              env={variable: value})
