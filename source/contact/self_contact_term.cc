@@ -344,31 +344,52 @@ namespace InvertibleElasticity
 
 
     template <int dim>
-    typename SelfContactTerm<dim>::Summary
-    SelfContactTerm<dim>::summary(const VectorType &u, const double t) const
+    template <typename Function>
+    void
+    SelfContactTerm<dim>::for_each_pair(const Pairs                   &pairs,
+                                        const std::vector<Point<dim>> &x,
+                                        const bool                     counted,
+                                        const Function                &f) const
     {
-      Summary                       result;
-      const double                  d_hat = barrier.activation_distance();
-      const auto                    x     = surface.positions(u, t);
-      PrimitiveDistance::PairEnergy e;
-      // The smallest distance of the pairs within 10 d_hat, the energy and
-      // the active pairs, each pair counted by the owner of its first
-      // vertex.
       const unsigned int rank =
         Utilities::MPI::this_mpi_process(solid.communicator);
-      for (const auto &pair :
-           surface.candidates(x, nullptr, 10. * d_hat, true, true))
+      for (const auto &pair : pairs)
         {
-          if (surface.counter(pair.v, PrimitiveDistance::n_points(pair.kind)) !=
-              rank)
+          if (counted &&
+              surface.counter(pair.v, PrimitiveDistance::n_points(pair.kind)) !=
+                rank)
             continue;
           const auto   p  = surface.points(pair, x);
           const auto   c  = PrimitiveDistance::closest<dim>(pair.kind, p);
           const double d2 = PrimitiveDistance::squared_distance<dim>(c, p);
+          f(pair, p, c, d2);
+        }
+    }
+
+
+
+    template <int dim>
+    typename SelfContactTerm<dim>::Summary
+    SelfContactTerm<dim>::summary(const VectorType &u, const double t) const
+    {
+      Summary      result;
+      const double d_hat = barrier.activation_distance();
+      const auto   x     = surface.positions(u, t);
+      const auto   pairs =
+        surface.candidates(x, nullptr, 10. * d_hat, true, true);
+      PrimitiveDistance::PairEnergy e;
+      // The smallest distance of the pairs within 10 d_hat, the energy and
+      // the active pairs, each pair counted by the owner of its first
+      // vertex that is a body's.
+      for_each_pair(
+        pairs,
+        x,
+        true,
+        [&](const auto &pair, const auto &p, const auto &c, const double d2) {
           if (!pair.correction)
             result.min_distance = std::min(result.min_distance, std::sqrt(d2));
           if (!(d2 < d_hat * d_hat))
-            continue;
+            return;
           if (!pair.correction)
             ++result.active;
           PrimitiveDistance::pair_energy<dim>(pair.kind,
@@ -380,11 +401,11 @@ namespace InvertibleElasticity
                                               0,
                                               e);
           result.energy += e.value;
-        }
+        });
       // The surfaces' force on each body: its owned vertices' forces.
       std::vector<Tensor<1, dim>> force(surface.vertices().size());
       std::vector<double>         distance;
-      vertex_forces(x, force, distance);
+      vertex_forces(pairs, x, force, distance);
       result.body_force.assign(solid.discretization().n_bodies,
                                Tensor<1, dim>());
       result.rigid_force.assign(surface.rigid().size(), Tensor<1, dim>());
@@ -413,22 +434,17 @@ namespace InvertibleElasticity
     SelfContactTerm<dim>::residual_noise(const VectorType &u,
                                          const double      t) const
     {
-      const double       d_hat = barrier.activation_distance();
-      const double       kappa = barrier.stiffness();
-      const auto         x     = surface.positions(u, t);
-      double             sum   = 0.;
-      const unsigned int rank =
-        Utilities::MPI::this_mpi_process(solid.communicator);
-      for (const auto &pair : surface.candidates(x, nullptr, d_hat, true, true))
-        {
-          if (surface.counter(pair.v, PrimitiveDistance::n_points(pair.kind)) !=
-              rank)
-            continue;
-          const auto   p  = surface.points(pair, x);
-          const auto   c  = PrimitiveDistance::closest<dim>(pair.kind, p);
-          const double d2 = PrimitiveDistance::squared_distance<dim>(c, p);
+      const double d_hat = barrier.activation_distance();
+      const double kappa = barrier.stiffness();
+      const auto   x     = surface.positions(u, t);
+      double       sum   = 0.;
+      for_each_pair(
+        surface.candidates(x, nullptr, d_hat, true, true),
+        x,
+        true,
+        [&](const auto &pair, const auto &p, const auto &, const double d2) {
           if (!(d2 > 0.) || !(d2 < d_hat * d_hat))
-            continue;
+            return;
           // E = 1/2 w kappa d_hat b(y) m, y = d^2 / d_hat^2: d^2E/dd^2 =
           // w kappa m (2 y b''(y) + b'(y)) / d_hat; the mollifier m <= 1 is
           // bounded by 1 here, and the barrier's derivatives are the
@@ -447,7 +463,7 @@ namespace InvertibleElasticity
           const double round_off =
             4. * std::numeric_limits<double>::epsilon() * largest;
           sum += Utilities::fixed_power<2>(stiffness * round_off);
-        }
+        });
       return std::sqrt(Utilities::MPI::sum(sum, solid.communicator));
     }
 
@@ -459,6 +475,25 @@ namespace InvertibleElasticity
                                         std::vector<Tensor<1, dim>>   &force,
                                         std::vector<double> &distance) const
     {
+      vertex_forces(surface.candidates(x,
+                                       nullptr,
+                                       10. * barrier.activation_distance(),
+                                       true,
+                                       true),
+                    x,
+                    force,
+                    distance);
+    }
+
+
+
+    template <int dim>
+    void
+    SelfContactTerm<dim>::vertex_forces(const Pairs                   &pairs,
+                                        const std::vector<Point<dim>> &x,
+                                        std::vector<Tensor<1, dim>>   &force,
+                                        std::vector<double> &distance) const
+    {
       const double d_hat = barrier.activation_distance();
       distance.assign(x.size(), 10. * d_hat);
       PrimitiveDistance::PairEnergy e;
@@ -467,22 +502,19 @@ namespace InvertibleElasticity
       // A rank holds every pair with a vertex it owns (candidates() with
       // only_local): its vertices' sums are complete. At a surface
       // obstacle's vertices (owned by none) it adds the pairs it counts.
-      for (const auto &pair :
-           surface.candidates(x, nullptr, 10. * d_hat, true, true))
-        {
-          const bool counts =
-            surface.counter(pair.v, PrimitiveDistance::n_points(pair.kind)) ==
-            rank;
-          const unsigned int n = PrimitiveDistance::n_points(pair.kind);
-          const auto         p = surface.points(pair, x);
-          const auto         c = PrimitiveDistance::closest<dim>(pair.kind, p);
-          const double d2      = PrimitiveDistance::squared_distance<dim>(c, p);
+      for_each_pair(
+        pairs,
+        x,
+        false,
+        [&](const auto &pair, const auto &p, const auto &c, const double d2) {
+          const unsigned int n      = PrimitiveDistance::n_points(pair.kind);
+          const bool         counts = surface.counter(pair.v, n) == rank;
           if (!pair.correction)
             for (unsigned int k = 0; k < n; ++k)
               distance[pair.v[k]] =
                 std::min(distance[pair.v[k]], std::sqrt(d2));
           if (!(d2 < d_hat * d_hat) || !(d2 > 0.))
-            continue;
+            return;
           PrimitiveDistance::pair_energy<dim>(pair.kind,
                                               c,
                                               p,
@@ -495,7 +527,7 @@ namespace InvertibleElasticity
             if (counts || !surface.is_rigid(pair.v[k]))
               for (unsigned int a = 0; a < dim; ++a)
                 force[pair.v[k]][a] -= e.gradient[k * dim + a];
-        }
+        });
     }
 
 
@@ -919,65 +951,59 @@ namespace InvertibleElasticity
     {
       if (!surface.rigid_moves() || t1 == t0)
         return 0.;
-      const double       d_hat = barrier.activation_distance();
-      const unsigned int rank =
-        Utilities::MPI::this_mpi_process(solid.communicator);
-      const auto &verts = surface.vertices();
+      const double d_hat = barrier.activation_distance();
+      const auto  &verts = surface.vertices();
       // The barrier's power at (u, t): its gradient at the surface
       // obstacles' vertices times their velocities (central differences
       // of the motion, one-sided at t = 0), each pair's by the rank that
       // counts it.
-      const auto power =
-        [&](const VectorType &u, const double t, const double kappa) {
-          const auto x = surface.positions(u, t);
-          // (A step of at most 1e-3 of the time step: the velocity at t,
-          // not an average over steps.)
-          const double h  = std::min(1e-6 * std::max(1., std::abs(t)),
-                                    1e-3 * std::abs(t1 - t0));
-          const double ta = std::max(0., t - h), tb = t + h;
-          std::vector<std::pair<Placement<dim>, Placement<dim>>> ends;
-          for (const auto &o : surface.rigid())
-            ends.emplace_back(o.motion(ta), o.motion(tb));
-          PrimitiveDistance::PairEnergy e;
-          double                        sum = 0.;
-          for (const auto &pair :
-               surface.candidates(x, nullptr, d_hat, true, true))
-            {
-              const unsigned int n = PrimitiveDistance::n_points(pair.kind);
-              if (surface.counter(pair.v, n) != rank)
-                continue;
-              bool rigid = false;
-              for (unsigned int k = 0; k < n; ++k)
-                rigid = rigid || surface.is_rigid(pair.v[k]);
-              if (!rigid)
-                continue;
-              const auto   p  = surface.points(pair, x);
-              const auto   c  = PrimitiveDistance::closest<dim>(pair.kind, p);
-              const double d2 = PrimitiveDistance::squared_distance<dim>(c, p);
-              if (!(d2 > 0.) || !(d2 < d_hat * d_hat))
-                continue;
-              PrimitiveDistance::pair_energy<dim>(pair.kind,
-                                                  c,
-                                                  p,
-                                                  pair.weight * kappa,
-                                                  d_hat,
-                                                  pair.epsilon_x,
-                                                  1,
-                                                  e);
-              for (unsigned int k = 0; k < n; ++k)
-                if (surface.is_rigid(pair.v[k]))
-                  {
-                    const auto &[a, b] = ends[verts[pair.v[k]].rigid];
-                    const Tensor<1, dim> velocity =
-                      (SurfaceObstacle<dim>::place(b, verts[pair.v[k]].X) -
-                       SurfaceObstacle<dim>::place(a, verts[pair.v[k]].X)) /
-                      (tb - ta);
-                    for (unsigned int i = 0; i < dim; ++i)
-                      sum += e.gradient[k * dim + i] * velocity[i];
-                  }
-            }
-          return sum;
-        };
+      const auto power = [&](const VectorType &u,
+                             const double      t,
+                             const double      kappa) {
+        const auto x = surface.positions(u, t);
+        // (A step of at most 1e-3 of the time step: the velocity at t,
+        // not an average over steps.)
+        const double h =
+          std::min(1e-6 * std::max(1., std::abs(t)), 1e-3 * std::abs(t1 - t0));
+        const double ta = std::max(0., t - h), tb = t + h;
+        std::vector<std::pair<Placement<dim>, Placement<dim>>> ends;
+        for (const auto &o : surface.rigid())
+          ends.emplace_back(o.motion(ta), o.motion(tb));
+        PrimitiveDistance::PairEnergy e;
+        double                        sum = 0.;
+        for_each_pair(
+          surface.candidates(x, nullptr, d_hat, true, true),
+          x,
+          true,
+          [&](const auto &pair, const auto &p, const auto &c, const double d2) {
+            const unsigned int n     = PrimitiveDistance::n_points(pair.kind);
+            bool               rigid = false;
+            for (unsigned int k = 0; k < n; ++k)
+              rigid = rigid || surface.is_rigid(pair.v[k]);
+            if (!rigid || !(d2 > 0.) || !(d2 < d_hat * d_hat))
+              return;
+            PrimitiveDistance::pair_energy<dim>(pair.kind,
+                                                c,
+                                                p,
+                                                pair.weight * kappa,
+                                                d_hat,
+                                                pair.epsilon_x,
+                                                1,
+                                                e);
+            for (unsigned int k = 0; k < n; ++k)
+              if (surface.is_rigid(pair.v[k]))
+                {
+                  const auto &[a, b] = ends[verts[pair.v[k]].rigid];
+                  const Tensor<1, dim> velocity =
+                    (SurfaceObstacle<dim>::place(b, verts[pair.v[k]].X) -
+                     SurfaceObstacle<dim>::place(a, verts[pair.v[k]].X)) /
+                    (tb - ta);
+                  for (unsigned int i = 0; i < dim; ++i)
+                    sum += e.gradient[k * dim + i] * velocity[i];
+                }
+          });
+        return sum;
+      };
       const double work =
         0.5 * (t1 - t0) * (power(u0, t0, kappa0) + power(u1, t1, kappa1));
       return Utilities::MPI::sum(work, solid.communicator);

@@ -294,6 +294,27 @@ namespace InvertibleElasticity
       }
 
     private:
+      using Pairs = std::vector<typename CollisionSurface<dim>::Pair>;
+
+      /// Calls @p f(pair, p, c, d2) for each of @p pairs at the positions
+      /// @p x: its points, closest features and squared distance; with
+      /// @p counted only for the pairs this rank counts (the owner of the
+      /// first vertex that is a body's, CollisionSurface::counter()).
+      template <typename Function>
+      void
+      for_each_pair(const Pairs                   &pairs,
+                    const std::vector<Point<dim>> &x,
+                    const bool                     counted,
+                    const Function                &f) const;
+
+      /// vertex_forces() of the pairs @p pairs, the candidates within
+      /// 10 d_hat at @p x.
+      void
+      vertex_forces(const Pairs                   &pairs,
+                    const std::vector<Point<dim>> &x,
+                    std::vector<Tensor<1, dim>>   &force,
+                    std::vector<double>           &distance) const;
+
       CollisionSurface<dim>           surface;
       const BarrierTerm<dim>         &barrier;
       const Solid::ElasticSolid<dim> &solid;
