@@ -82,31 +82,12 @@ namespace InvertibleElasticity
       , material_mu(parameters.material_friction)
     {
       // Friction by material ids names ids of the mesh.
-      if (!material_mu.empty())
-        {
-          std::set<unsigned int> local;
-          for (const auto &cell :
-               solid.discretization().dof_handler.active_cell_iterators())
-            if (cell->is_locally_owned())
-              local.insert(cell->material_id());
-          std::set<unsigned int> present;
-          for (const auto &part : Utilities::MPI::all_gather(
-                 solid.communicator,
-                 std::vector<unsigned int>(local.begin(), local.end())))
-            present.insert(part.begin(), part.end());
-          for (const auto &[ids, value] : material_mu)
-            for (const unsigned int id : {ids.first, ids.second})
-              if (present.count(id) == 0)
-                {
-                  std::string list;
-                  for (const auto m : present)
-                    list += (list.empty() ? "" : ", ") + std::to_string(m);
-                  throw InputError("Contact/Friction by material ids: the "
-                                   "mesh has no cell with material id " +
-                                   std::to_string(id) + " (it has " + list +
-                                   ").");
-                }
-        }
+      {
+        std::set<unsigned int> ids;
+        for (const auto &[pair, value] : material_mu)
+          ids.insert({pair.first, pair.second});
+        solid.check_material_ids(ids, "Contact/Friction by material ids");
+      }
       for (const auto &o : parameters.obstacles)
         mu.push_back(o.friction);
       for (const auto &o : parameters.surface_obstacles)

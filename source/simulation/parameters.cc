@@ -74,6 +74,7 @@ namespace InvertibleElasticity
         {"Contact/Self friction coefficient", "0"},
         {"Contact/Body-body friction coefficient", "0"},
         {"Contact/Friction by material ids", ""},
+        {"Initial state/Velocity by material ids", ""},
         {"Geometry/Copies", ""},
         {"Geometry/Copy material ids", ""},
         {"Contact/Number of surface obstacles", "0"}};
@@ -179,6 +180,11 @@ namespace InvertibleElasticity
         throw InputError("Initial state/Velocity: needs a dynamic "
                          "Time integration/Scheme (backward euler, newmark, "
                          "generalized alpha or ida); static has no velocity.");
+      if (!solid.initial_state.velocity_by_material.empty() && !dynamic)
+        throw InputError("Initial state/Velocity by material ids: needs a "
+                         "dynamic Time integration/Scheme (backward euler, "
+                         "newmark, generalized alpha or ida); static has no "
+                         "velocity.");
 
       nonlinear.parse_parameters(prm);
       contact.parse_parameters(prm, dim);

@@ -1267,6 +1267,43 @@ namespace InvertibleElasticity
           interpolate(f.at(0.), v);
           throw_first_failure(f.failure());
         }
+      const auto &by_id = parameters.initial_state.velocity_by_material;
+      if (!by_id.empty())
+        {
+          // Each owned DoF of a listed id's cell: the largest listed id of
+          // its cells (the owned and ghost cells hold all cells of an owned
+          // node) and its component.
+          std::map<types::global_dof_index,
+                   std::pair<unsigned int, unsigned int>>
+                                               chosen;
+          std::vector<types::global_dof_index> dofs(disc.fe->n_dofs_per_cell());
+          for (const auto &cell : disc.dof_handler.active_cell_iterators())
+            {
+              if (cell->is_artificial())
+                continue;
+              const unsigned int id = cell->material_id();
+              if (by_id.count(id) == 0)
+                continue;
+              cell->get_dof_indices(dofs);
+              for (unsigned int i = 0; i < dofs.size(); ++i)
+                if (disc.locally_owned_dofs.is_element(dofs[i]))
+                  {
+                    const auto [at, fresh] = chosen.emplace(
+                      dofs[i],
+                      std::make_pair(
+                        id, disc.fe->system_to_component_index(i).first));
+                    if (!fresh && at->second.first < id)
+                      at->second.first = id;
+                  }
+            }
+          std::set<unsigned int> ids;
+          for (const auto &[id, value] : by_id)
+            ids.insert(id);
+          check_material_ids(ids, "Initial state/Velocity by material ids");
+          for (const auto &[dof, id_component] : chosen)
+            v[dof] = by_id.at(id_component.first)[id_component.second];
+          v.compress(VectorOperation::insert);
+        }
       apply_boundary_velocities(0., v);
       check_finite(v, "Initial state/Velocity (or a Dirichlet rate at t = 0)");
       // The kinetic energy density rho |v|^2 / 2 (and its square in the
@@ -1288,6 +1325,39 @@ namespace InvertibleElasticity
             " J/m^3 exceeds 1e100, where the kinetic energy overflows a "
             "double; use other units.");
         }
+    }
+
+
+
+    template <int dim>
+    void
+    ElasticSolid<dim>::check_material_ids(const std::set<unsigned int> &ids,
+                                          const std::string &entry) const
+    {
+      // (The ids come from the parameters: the same on every rank.)
+      if (ids.empty())
+        return;
+      std::set<unsigned int> local;
+      for (const auto &cell : disc.dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          local.insert(cell->material_id());
+      std::set<unsigned int> present;
+      for (const auto &part :
+           Utilities::MPI::all_gather(communicator,
+                                      std::vector<unsigned int>(local.begin(),
+                                                                local.end())))
+        present.insert(part.begin(), part.end());
+      for (const unsigned int id : ids)
+        if (present.count(id) == 0)
+          {
+            std::string list;
+            for (const auto m : present)
+              list += (list.empty() ? "" : ", ") + std::to_string(m);
+            throw InputError(entry +
+                             ": the mesh has no cell with material "
+                             "id " +
+                             std::to_string(id) + " (it has " + list + ").");
+          }
     }
 
 

@@ -361,6 +361,16 @@ namespace InvertibleElasticity
                           "expressions of x, y, (z) separated by ';'; empty: "
                           "at rest. Dirichlet boundaries take the rate of "
                           "their prescribed values.");
+        prm.declare_entry(
+          "Velocity by material ids",
+          "",
+          Patterns::Anything(),
+          "Initial velocities of the bodies by their cells' material ids "
+          "(dynamic schemes), 'id: vx, vy(, vz); ...' in m/s: the nodes of "
+          "a listed id's cells start with its velocity, in place of "
+          "Velocity's expression (a node shared by cells of several listed "
+          "ids takes the largest id's); every listed id must be a cell's. "
+          "Dirichlet boundaries take the rate of their prescribed values.");
         prm.declare_entry("Collapse point",
                           "0, 0, 0",
                           Patterns::List(Patterns::Double(), 2, 3),
@@ -410,6 +420,41 @@ namespace InvertibleElasticity
       if (!velocity.empty())
         {
           check_vector_expression(velocity, dim, "Initial state/Velocity");
+        }
+      velocity_by_material.clear();
+      for (const auto &item :
+           Utilities::split_string_list(prm.get("Velocity by material ids"),
+                                        ';'))
+        {
+          if (item.empty())
+            continue;
+          const std::string entry = "Initial state/Velocity by material ids";
+          const auto        colon = item.find(':');
+          const auto        id    = colon == std::string::npos ?
+                                      std::vector<double>() :
+                                      parse_numbers(item.substr(0, colon), entry);
+          const auto        value = colon == std::string::npos ?
+                                      std::vector<double>() :
+                                      parse_numbers(item.substr(colon + 1), entry);
+          if (id.size() != 1 || value.size() != dim)
+            throw InputError(entry + ": '" + item + "' is not 'id: " +
+                             (dim == 2 ? "vx, vy" : "vx, vy, vz") +
+                             "' (a material id, " + std::to_string(dim) +
+                             " velocity components).");
+          if (!(id[0] >= 0. && id[0] <= 254.) || id[0] != std::floor(id[0]))
+            throw InputError(entry + ": '" + item + "' has " +
+                             Utilities::to_string(id[0]) +
+                             ", not a material id in [0, 254].");
+          for (const double c : value)
+            if (!std::isfinite(c))
+              throw InputError(entry + ": '" + item +
+                               "' has a velocity that is not finite.");
+          if (!velocity_by_material
+                 .emplace(static_cast<unsigned int>(id[0]), value)
+                 .second)
+            throw InputError(entry + ": material id " +
+                             std::to_string(static_cast<unsigned int>(id[0])) +
+                             " is given twice.");
         }
       collapse_point          = parse_point(prm.get("Collapse point"),
                                    dim,

@@ -21,7 +21,13 @@ Usage: check.py EXECUTABLE SOURCE_DIR CHECK
             (backward Euler, frictionless), serial and on 2 ranks, and
             with the second block made by Geometry/Copies (the first
             turned by pi/2 and moved; it parts with the mesh file's
-            kinetic energy, 1e-4): the
+            kinetic energy, 1e-4), and that copy's run with the blocks'
+            velocities by Initial state/Velocity by material ids instead
+            of the expression (the expression's run in every step
+            serially; its initial kinetic energy on 2 ranks), and one
+            body of two material ids whose shared nodes take the larger
+            listed id's velocity (the lumped mass's kinetic energy, 1e-12,
+            on 1 and 2 ranks): the
             total momentum stays zero (1e-9 of one block's); the total
             energy (kinetic, stored, barrier) never grows from a step to the
             next; they meet (barrier energy above 0), never cross (the
@@ -74,7 +80,9 @@ Usage: check.py EXECUTABLE SOURCE_DIR CHECK
             contact friction with Scheme = generalized alpha naming the
             Scheme, and
             Copies of a wrong length or Copy material ids of another
-            count naming those;
+            count naming those, Velocity by material ids malformed, with
+            a wrong count, out of range, twice given or absent (on 2
+            ranks) naming it;
             self-contact with Scheme = ida is refused naming Contact/Self
             contact; all with exit status 1.
   pile      parameter_files/scenes/pile_of_characters.prm, the shipped
@@ -261,15 +269,47 @@ def copies_prm():
     return "collide_copies_source.prm"
 
 
+def strip_msh():
+    """strip.msh (Gmsh 2.2): 8 x 2 squares of 0.25 m, [0, 2] x [0, 0.5],
+    material id 1 for y < 0.25 and 2 above, one body."""
+    nodes = [(0.25 * i, 0.25 * j) for j in range(3) for i in range(9)]
+    quads = []
+    for j in range(2):
+        for i in range(8):
+            n = j * 9 + i + 1
+            quads.append((2 if j >= 1 else 1, [n, n + 1, n + 10, n + 9]))
+    with open("strip.msh", "w") as f:
+        f.write("$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n%d\n"
+                % len(nodes))
+        for k, (x, y) in enumerate(nodes):
+            f.write("%d %r %r 0\n" % (k + 1, x, y))
+        f.write("$EndNodes\n$Elements\n%d\n" % len(quads))
+        for k, (material, q) in enumerate(quads):
+            f.write("%d 3 2 %d %d %s\n" % (k + 1, material, material,
+                                           " ".join(map(str, q))))
+        f.write("$EndElements\n")
+
+
 def collide():
     blocks("collide.msh", 2, [([0, 0], [1, 1], [4, 4], 1),
                               ([1.1, 0], [2.1, 1], [4, 4], 2)])
     kinetic = {}
     for ranks, folder, source in ((1, "collide_1", "collide.prm"),
                                   (2, "collide_2", "collide.prm"),
-                                  (1, "collide_copies", None)):
+                                  (1, "collide_copies", None),
+                                  (1, "collide_ids", None),
+                                  (2, "collide_ids_2", None)):
         path = (prm(source, folder) if source else
                 check_tools.make_prm(copies_prm(), folder))
+        if folder.startswith("collide_ids"):
+            # The blocks' velocities by their material ids (0: the mesh's
+            # block, 2: its copy) instead of the expression of x.
+            text = open(path).read()
+            assert "  set Velocity = if(x < 1.05, 5, -5); 0\n" in text
+            open(path, "w").write(text.replace(
+                "  set Velocity = if(x < 1.05, 5, -5); 0\n",
+                "  set Velocity =\n"
+                "  set Velocity by material ids = 2: -5, 0; 0: 5, 0\n"))
         _, out, _ = check_tools.run(EXE, path, ranks)
         m = re.search(r"linear momentum: x (\S+) y (\S+) \(change since t = 0: "
                       r"(\S+)\)", out)
@@ -322,6 +362,58 @@ def collide():
                             "3": str(one_body)},
               "Copies on %s: boundary faces per id %s, cells per material "
               "id %s (three times the box's)" % (cells, faces, materials))
+    # The velocities by material ids are the expression's, node by node:
+    # the same steps to the last digit written, and on 2 ranks (where the
+    # owned and ghost cells give every owned node its id) the same
+    # initial kinetic energy.
+    def steps(folder):
+        return [{k: v for k, v in r.items() if k != "wall_seconds"}
+                for r in check_tools.table(folder, "statistics.csv")]
+    expression, ids, ids_2 = (steps(f) for f in (
+        "collide_copies", "collide_ids", "collide_ids_2"))
+    check(expression == ids,
+          "Initial state/Velocity by material ids gives the expression's "
+          "run in every step (final kinetic energy %.10g and %.10g J)"
+          % (kinetic["collide_ids"], kinetic["collide_copies"]))
+    check(abs(ids_2[0]["kinetic_energy"] - expression[0]["kinetic_energy"])
+          <= 1e-12 * expression[0]["kinetic_energy"],
+          "and on 2 ranks the same initial kinetic energy (%.12g and "
+          "%.12g J)" % (ids_2[0]["kinetic_energy"],
+                        expression[0]["kinetic_energy"]))
+    # One body of two material ids sharing the nodes at y = 0.25 (8 x 2
+    # squares of 0.25 m, ids 1 below and 2 above): those nodes take id 2's
+    # velocity, the largest listed; on 2 ranks too, where each rank owns a
+    # row of cells (the mesh file's order) and the owner of the shared
+    # nodes may see id 2 only in its ghost cells. The lumped mass of a node is a
+    # quarter of each of its squares' (rho h^2 / 4 each, 1000 kg/m^3).
+    strip_msh()
+    v = {1: (1.0, 0.5), 2: (3.0, -2.0)}
+    expected = 0.
+    for i in range(9):
+        for j in range(3):
+            cells = [(a, b) for a in (i - 1, i) for b in (j - 1, j)
+                     if 0 <= a < 8 and 0 <= b < 2]
+            vx, vy = v[2 if j >= 1 else 1]
+            expected += 0.5 * len(cells) * 1000 * 0.25 ** 2 / 4 * (
+                vx * vx + vy * vy)
+    for ranks in (1, 2):
+        folder = "strip_ids_%d" % ranks
+        open(folder + ".prm", "w").write(
+            "set Dimension = 2\nsubsection Geometry\n"
+            "  set Mesh source = file\n  set Mesh file = strip.msh\nend\n"
+            "subsection Material\n  set Density = 1000\nend\n"
+            "subsection Initial state\n"
+            "  set Velocity by material ids = 1: 1, 0.5; 2: 3, -2\nend\n"
+            "subsection Time integration\n  set Scheme = backward euler\n"
+            "  set End time = 0.001\n  set Time step = 0.001\nend\n"
+            "subsection Output\n  set Output folder = %s\n"
+            "  set Write fields = false\nend\n" % folder)
+        check_tools.run(EXE, folder + ".prm", ranks)
+        got = check_tools.table(folder, "statistics.csv")[0]["kinetic_energy"]
+        check(abs(got - expected) <= 1e-12 * expected,
+              "one body of ids 1 and 2 on %d rank(s): the nodes they share "
+              "take id 2's velocity (initial kinetic energy %.12g J, %.12g "
+              "J expected)" % (ranks, got, expected))
     # The copy is the second block: the same collision (to the round-off
     # that the stiff barrier amplifies at the first touch: measured 5e-6).
     check(abs(kinetic["collide_copies"] - kinetic["collide_1"]) <
@@ -732,6 +824,33 @@ def refusals():
         check(status == 1 and err.count("\n") == 1 and message in err,
               "Friction by material ids = %s: exit %d, %s"
               % (text, status, err.strip()))
+    for text, message in (("2 -5, 0", "'2 -5, 0' is not 'id: vx, vy'"),
+                          ("2: -5", "'2: -5' is not 'id: vx, vy'"),
+                          ("300: 1, 0", "has 300, not a material id"),
+                          ("2: 1, 0; 2: 3, 0", "material id 2 is given "
+                           "twice"),
+                          ("1: 1, 0; 7: 1, 0", "the mesh has no cell with "
+                           "material id 7 (it has 1, 2)")):
+        path = prm("collide.prm", "bad_velocity_ids", Velocity="0; 0\n"
+                   "  set Velocity by material ids = " + text)
+        # The mesh's ids are gathered from the ranks: the last on 2 (where
+        # mpirun adds its own lines about the exit status).
+        status, _, err = check_tools.run(
+            EXE, path, 2 if text.startswith("1:") else 1, allowed=(1,))
+        lines = [l for l in err.splitlines() if "error:" in l]
+        check(status == 1 and len(lines) == 1 and
+              "Initial state/Velocity by material ids: " in lines[0] and
+              message in lines[0] and
+              (len(err.strip().splitlines()) == 1 or text.startswith("1:")),
+              "Velocity by material ids = %s: exit %d, %s"
+              % (text, status, lines))
+    path = prm("collide.prm", "static_velocity_ids", Scheme="static",
+               Velocity="\n  set Velocity by material ids = 1: 1, 0")
+    status, _, err = check_tools.run(EXE, path, allowed=(1,))
+    check(status == 1 and err.count("\n") == 1 and
+          "Initial state/Velocity by material ids: needs a dynamic" in err,
+          "Velocity by material ids with Scheme = static: exit %d, %s"
+          % (status, err.strip()))
     for entries, message in (
             (dict(Copies="2.1, 0, 1.57, 1"), "Geometry/Copies: '2.1, 0, "
              "1.57, 1' has 4 numbers"),

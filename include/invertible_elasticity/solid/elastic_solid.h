@@ -22,6 +22,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -315,10 +316,17 @@ namespace InvertibleElasticity
       std::string
       unresolved_displacement(const VectorType &u) const;
 
-      /// The initial velocity (`Initial state/Velocity`), with the velocity
-      /// of the Dirichlet values at t = 0.
+      /// The initial velocity (`Initial state/Velocity`, and `Velocity by
+      /// material ids` at their cells' nodes), with the velocity of the
+      /// Dirichlet values at t = 0. Collective.
       void
       initial_velocity(VectorType &v) const;
+
+      /// Throws InputError naming @p entry where an id of @p ids is no
+      /// cell's material id, listing the mesh's. Collective.
+      void
+      check_material_ids(const std::set<unsigned int> &ids,
+                         const std::string            &entry) const;
 
       const MPI_Comm         communicator;
       const SolidParameters &parameters;

@@ -7,6 +7,7 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/types.h>
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -136,8 +137,11 @@ namespace InvertibleElasticity
       InitialStateType type = InitialStateType::rest;
       std::string      displacement;
       /// dim expressions of x, y, (z), or empty (at rest).
-      std::string         velocity;
-      std::vector<double> collapse_point;
+      std::string velocity;
+      /// Velocity by material ids: a velocity (dim numbers) per material
+      /// id, in place of the expression at the nodes of those ids' cells.
+      std::map<unsigned int, std::vector<double>> velocity_by_material;
+      std::vector<double>                         collapse_point;
       /// Box of the scattered vertices; empty: the mesh's bounding box.
       std::vector<double> scatter_lower, scatter_upper;
       unsigned int        seed = 1;
