@@ -41,6 +41,9 @@ list(REMOVE_ITEM _library_sources ${CMAKE_SOURCE_DIR}/source/main.cc)
 add_library(invertible-elasticity-lib SHARED ${_library_sources})
 set_target_properties(invertible-elasticity-lib PROPERTIES OUTPUT_NAME invertible_elasticity)
 target_include_directories(invertible-elasticity-lib PUBLIC ${CMAKE_SOURCE_DIR}/include)
+# Eigen (header-only) for the symmetric eigensolver of the contact
+# Hessians' projection.
+target_link_libraries(invertible-elasticity-lib Eigen3::Eigen)
 # Where the primary-contour tool finds its plotting script (only that file
 # gets the absolute path, so that the other objects do not depend on where
 # the checkout is and a compiler cache can share them between checkouts).

@@ -4,8 +4,7 @@
 #include <invertible_elasticity/contact/obstacle.h>
 #include <invertible_elasticity/contact/primitive_distance.h>
 
-#include <deal.II/lac/lapack_templates.h>
-
+#include <Eigen/Eigenvalues>
 #include <Sacado.hpp>
 #include <algorithm>
 #include <cmath>
@@ -314,14 +313,14 @@ namespace InvertibleElasticity
 
       template <int dim>
       void
-      pair_energy(const PairKind         kind,
-                  const Closest         &c,
-                  const PairPoints<dim> &x,
-                  const double           weight_stiffness,
-                  const double           d_hat,
-                  const double           epsilon_x,
-                  const unsigned int     derivatives,
-                  PairEnergy            &result)
+      pair_energy_automatic(const PairKind         kind,
+                            const Closest         &c,
+                            const PairPoints<dim> &x,
+                            const double           weight_stiffness,
+                            const double           d_hat,
+                            const double           epsilon_x,
+                            const unsigned int     derivatives,
+                            PairEnergy            &result)
       {
         constexpr int      N = (dim == 3 ? 12 : 6);
         const unsigned int n = n_points(kind) * dim;
@@ -359,6 +358,255 @@ namespace InvertibleElasticity
             if (derivatives > 1)
               for (unsigned int j = 0; j < n; ++j)
                 result.hessian(i, j) = e.dx(i).dx(j);
+          }
+        if (derivatives > 1)
+          // Symmetric to round-off; symmetric exactly for the projection.
+          for (unsigned int i = 0; i < n; ++i)
+            for (unsigned int j = 0; j < i; ++j)
+              result.hessian(i, j) = result.hessian(j, i) =
+                0.5 * (result.hessian(i, j) + result.hessian(j, i));
+      }
+
+
+
+      namespace
+      {
+        /**
+         * The squared distance of the features @p c of @p x and its
+         * gradient @p g and Hessian @p H with respect to the pair's
+         * coordinates (sized and zeroed by the caller), in closed form.
+         *
+         * Each formula is the minimum over the unbounded features'
+         * parameters u (point-line t; point-plane b1, b2; line-line s, t)
+         * of |r|^2, r = sum_k f_k(u) x_k the difference of the closest
+         * points, with coefficients f affine in u. At the minimum r . g_a
+         * = 0 for g_a = dr/du_a, so (envelope theorem) the gradient is
+         * 2 f_k r, and with du/dx from the optimality condition
+         * (implicit function theorem) the Hessian is
+         * \f$2 f f^T \otimes I - 2 M G^{-1} M^T\f$, \f$G_{ab} = g_a \cdot
+         * g_b\f$, \f$M_{(k,i),a} = f_k g_{a,i} + (\partial f_k/\partial
+         * u_a) r_i\f$ (the Schur complement of the Hessian of |r|^2 in
+         * (x, u)). The features chosen are non-degenerate, so G is
+         * invertible.
+         */
+        template <int dim>
+        void
+        squared_distance_derivatives(const Closest         &c,
+                                     const PairPoints<dim> &x,
+                                     Vector<double>        &g,
+                                     FullMatrix<double>    &H)
+        {
+          const auto                          &q = c.points;
+          unsigned int                         m = 2, n_u = 0;
+          std::array<double, 4>                f{{1., -1., 0., 0.}};
+          std::array<std::array<double, 2>, 4> df{};
+          switch (c.type)
+            {
+              case Type::point_point:
+                break;
+                case Type::point_line: {
+                  const Tensor<1, dim> e  = x[q[2]] - x[q[1]];
+                  const double         ee = e * e;
+                  const double         t =
+                    ee > 0. ? ((x[q[0]] - x[q[1]]) * e) / ee : 0.;
+                  m        = 3;
+                  n_u      = 1;
+                  f        = {{1., -(1. - t), -t, 0.}};
+                  df[1][0] = 1.;
+                  df[2][0] = -1.;
+                  break;
+                }
+                case Type::point_plane: {
+                  const Tensor<1, dim> e1 = x[q[2]] - x[q[1]],
+                                       e2 = x[q[3]] - x[q[1]],
+                                       w  = x[q[0]] - x[q[1]];
+                  const double g11 = e1 * e1, g12 = e1 * e2, g22 = e2 * e2;
+                  const double det = g11 * g22 - g12 * g12;
+                  const double b1 =
+                    det > 0. ? (g22 * (e1 * w) - g12 * (e2 * w)) / det : 0.;
+                  const double b2 =
+                    det > 0. ? (g11 * (e2 * w) - g12 * (e1 * w)) / det : 0.;
+                  m     = 4;
+                  n_u   = 2;
+                  f     = {{1., -(1. - b1 - b2), -b1, -b2}};
+                  df[1] = {{1., 1.}};
+                  df[2] = {{-1., 0.}};
+                  df[3] = {{0., -1.}};
+                  break;
+                }
+                case Type::line_line: {
+                  const Tensor<1, dim> u = x[q[1]] - x[q[0]],
+                                       v = x[q[3]] - x[q[2]],
+                                       w = x[q[0]] - x[q[2]];
+                  const double a = u * u, b = u * v, cc = v * v, d = u * w,
+                               e   = v * w;
+                  const double det = a * cc - b * b;
+                  const double s   = det > 0. ? (b * e - cc * d) / det : 0.;
+                  const double t   = det > 0. ? (a * e - b * d) / det : 0.;
+                  m                = 4;
+                  n_u              = 2;
+                  f                = {{1. - s, s, -(1. - t), -t}};
+                  df[0]            = {{-1., 0.}};
+                  df[1]            = {{1., 0.}};
+                  df[2]            = {{0., 1.}};
+                  df[3]            = {{0., -1.}};
+                  break;
+                }
+            }
+          Tensor<1, dim>                r;
+          std::array<Tensor<1, dim>, 2> dr;
+          for (unsigned int k = 0; k < m; ++k)
+            {
+              r += f[k] * x[q[k]];
+              for (unsigned int a = 0; a < n_u; ++a)
+                dr[a] += df[k][a] * x[q[k]];
+            }
+          // G^{-1} (1 x 1 or 2 x 2).
+          double Gi[2][2] = {{0., 0.}, {0., 0.}};
+          if (n_u == 1)
+            Gi[0][0] = 1. / (dr[0] * dr[0]);
+          else if (n_u == 2)
+            {
+              const double g00 = dr[0] * dr[0], g01 = dr[0] * dr[1],
+                           g11 = dr[1] * dr[1];
+              const double det = g00 * g11 - g01 * g01;
+              Gi[0][0]         = g11 / det;
+              Gi[1][1]         = g00 / det;
+              Gi[0][1] = Gi[1][0] = -g01 / det;
+            }
+          // M's rows of the features' coordinates (slot k, component i),
+          // and then G^{-1} M^T.
+          double M[4 * dim][2] = {}, GM[4 * dim][2] = {};
+          for (unsigned int k = 0; k < m; ++k)
+            for (int i = 0; i < dim; ++i)
+              for (unsigned int a = 0; a < n_u; ++a)
+                M[k * dim + i][a] = f[k] * dr[a][i] + df[k][a] * r[i];
+          for (unsigned int K = 0; K < m * dim; ++K)
+            for (unsigned int a = 0; a < n_u; ++a)
+              for (unsigned int b = 0; b < n_u; ++b)
+                GM[K][a] += Gi[a][b] * M[K][b];
+          for (unsigned int k = 0; k < m; ++k)
+            for (int i = 0; i < dim; ++i)
+              {
+                const unsigned int I = q[k] * dim + i;
+                g[I] += 2. * f[k] * r[i];
+                for (unsigned int l = 0; l < m; ++l)
+                  for (int j = 0; j < dim; ++j)
+                    {
+                      const unsigned int J = q[l] * dim + j;
+                      double             h = (i == j ? 2. * f[k] * f[l] : 0.);
+                      for (unsigned int a = 0; a < n_u; ++a)
+                        h -= 2. * M[k * dim + i][a] * GM[l * dim + j][a];
+                      H(I, J) += h;
+                    }
+              }
+        }
+      } // namespace
+
+
+
+      template <int dim>
+      void
+      pair_energy(const PairKind         kind,
+                  const Closest         &c,
+                  const PairPoints<dim> &x,
+                  const double           weight_stiffness,
+                  const double           d_hat,
+                  const double           epsilon_x,
+                  const unsigned int     derivatives,
+                  PairEnergy            &result)
+      {
+        const unsigned int n = n_points(kind) * dim;
+        result.value         = 0.;
+        if (derivatives > 0)
+          result.gradient.reinit(n);
+        if (derivatives > 1)
+          result.hessian.reinit(n, n);
+        const double d2 = squared_distance(c, x);
+        if (!(d2 < d_hat * d_hat))
+          return;
+        // E = C b(y) m, y = d^2 / d_hat^2, C = w kappa d_hat / 2.
+        const double C  = 0.5 * weight_stiffness * d_hat;
+        const double y  = d2 / (d_hat * d_hat);
+        const double b  = barrier(y);
+        double       mo = 1., m1 = 0., m2 = 0.;
+        // The mollifier's argument s = |u x v|^2, u = x1 - x0, v = x3 - x2.
+        Tensor<1, dim> u, v;
+        bool           mollified = false;
+        if constexpr (dim == 3)
+          if (kind == PairKind::edge_edge)
+            {
+              u              = x[1] - x[0];
+              v              = x[3] - x[2];
+              const double s = cross_product_3d(u, v).norm_square();
+              if (s < epsilon_x)
+                {
+                  mollified = true;
+                  mo        = (2. - s / epsilon_x) * s / epsilon_x;
+                  m1        = 2. * (1. - s / epsilon_x) / epsilon_x;
+                  m2        = -2. / (epsilon_x * epsilon_x);
+                }
+            }
+        (void)epsilon_x;
+        result.value = C * b * mo;
+        if (derivatives == 0)
+          return;
+        Vector<double>     gd(n);
+        FullMatrix<double> Hd(n, n);
+        squared_distance_derivatives<dim>(c, x, gd, Hd);
+        const double b1 = barrier_derivative(y) / (d_hat * d_hat);
+        const double b2 = barrier_second_derivative(y) / std::pow(d_hat, 4);
+        // The mollifier's s: its gradient and Hessian on the pair's points
+        // (x0, x1 move u by -1, +1; x2, x3 move v), from
+        // d s/du = 2 (|v|^2 u - (u.v) v), d^2 s/du^2 = 2 (|v|^2 I - v v^T),
+        // d^2 s/du dv = 4 u v^T - 2 v u^T - 2 (u.v) I.
+        Vector<double> gs(n);
+        if (mollified)
+          {
+            const double   uu = u * u, vv = v * v, uv = u * v;
+            Tensor<1, dim> su    = 2. * (vv * u - uv * v),
+                           sv    = 2. * (uu * v - uv * u);
+            const double sign[4] = {-1., 1., -1., 1.};
+            const bool   on_u[4] = {true, true, false, false};
+            for (unsigned int P = 0; P < 4; ++P)
+              for (int i = 0; i < dim; ++i)
+                gs[P * dim + i] = sign[P] * (on_u[P] ? su[i] : sv[i]);
+            for (unsigned int i = 0; i < n && derivatives > 0; ++i)
+              result.gradient[i] = C * (b1 * mo * gd[i] + b * m1 * gs[i]);
+            if (derivatives > 1)
+              for (unsigned int P = 0; P < 4; ++P)
+                for (unsigned int Q = 0; Q < 4; ++Q)
+                  for (int i = 0; i < dim; ++i)
+                    for (int j = 0; j < dim; ++j)
+                      {
+                        double hs;
+                        if (on_u[P] && on_u[Q])
+                          hs = 2. * ((i == j ? vv : 0.) - v[i] * v[j]);
+                        else if (!on_u[P] && !on_u[Q])
+                          hs = 2. * ((i == j ? uu : 0.) - u[i] * u[j]);
+                        else if (on_u[P])
+                          hs = 4. * u[i] * v[j] - 2. * v[i] * u[j] -
+                               (i == j ? 2. * uv : 0.);
+                        else
+                          hs = 4. * v[i] * u[j] - 2. * u[i] * v[j] -
+                               (i == j ? 2. * uv : 0.);
+                        const unsigned int I = P * dim + i, J = Q * dim + j;
+                        result.hessian(I, J) =
+                          C * (b2 * mo * gd[I] * gd[J] + b1 * mo * Hd(I, J) +
+                               b1 * m1 * (gd[I] * gs[J] + gs[I] * gd[J]) +
+                               b * (m2 * gs[I] * gs[J] +
+                                    m1 * sign[P] * sign[Q] * hs));
+                      }
+          }
+        else
+          {
+            for (unsigned int i = 0; i < n; ++i)
+              result.gradient[i] = C * b1 * gd[i];
+            if (derivatives > 1)
+              for (unsigned int i = 0; i < n; ++i)
+                for (unsigned int j = 0; j < n; ++j)
+                  result.hessian(i, j) =
+                    C * (b2 * gd[i] * gd[j] + b1 * Hd(i, j));
           }
         if (derivatives > 1)
           // Symmetric to round-off; symmetric exactly for the projection.
@@ -486,46 +734,51 @@ namespace InvertibleElasticity
       void
       project_to_psd(FullMatrix<double> &A)
       {
-        // LAPACK's dsyev (the symmetric QR algorithm); a matrix that is
-        // positive semidefinite already is left as it is.
-        const types::blas_int n = A.m();
+        // A+ = A - sum over the negative eigenvalues of lambda v v^T, the
+        // eigenpairs from Eigen's symmetric solver (Householder
+        // tridiagonalization and the implicit symmetric QR algorithm): at
+        // the groups' sizes (about 12) it takes 0.7 times the time of the
+        // reference LAPACK's dsyev and half that of dsyevr (doc/benchmarks.md).
+        const unsigned int n = A.m();
         if (n == 0)
           return;
-        std::vector<double> a(n * n), w(n);
-        for (types::blas_int j = 0; j < n; ++j)
-          for (types::blas_int i = 0; i < n; ++i)
-            a[j * n + i] = A(i, j);
-        const char      jobz = 'V', uplo = 'U';
-        types::blas_int info = 0, lwork = -1;
-        double          size = 0.;
-        syev(&jobz, &uplo, &n, a.data(), &n, w.data(), &size, &lwork, &info);
-        lwork = static_cast<types::blas_int>(size);
-        std::vector<double> work(std::max<types::blas_int>(lwork, 1));
-        if (info == 0)
-          syev(&jobz,
-               &uplo,
-               &n,
-               a.data(),
-               &n,
-               w.data(),
-               work.data(),
-               &lwork,
-               &info);
-        if (info != 0)
+        double scale = 0.;
+        for (unsigned int i = 0; i < n; ++i)
+          for (unsigned int j = 0; j < n; ++j)
+            scale = std::max(scale, std::abs(A(i, j)));
+        if (scale == 0.)
+          return;
+        if (!std::isfinite(scale))
           {
             project_by_jacobi(A);
             return;
           }
-        if (w[0] >= 0.)
+        // Reused between calls (one per pair group).
+        thread_local Eigen::MatrixXd                                a;
+        thread_local Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver;
+        a.resize(n, n);
+        for (unsigned int i = 0; i < n; ++i)
+          for (unsigned int j = 0; j < n; ++j)
+            a(i, j) = 0.5 * (A(i, j) + A(j, i));
+        solver.compute(a);
+        if (solver.info() != Eigen::Success)
+          {
+            project_by_jacobi(A);
+            return;
+          }
+        const auto &w = solver.eigenvalues();
+        if (!(w[0] < 0.))
           return;
-        // A = V diag(max(lambda, 0)) V^T, the eigenvectors in a's columns.
-        for (types::blas_int i = 0; i < n; ++i)
-          for (types::blas_int j = 0; j <= i; ++j)
+        const auto  &V        = solver.eigenvectors();
+        unsigned int negative = 0;
+        while (negative < n && w[negative] < 0.)
+          ++negative;
+        for (unsigned int i = 0; i < n; ++i)
+          for (unsigned int j = 0; j <= i; ++j)
             {
-              double sum = 0.;
-              for (types::blas_int k = 0; k < n; ++k)
-                if (w[k] > 0.)
-                  sum += a[k * n + i] * w[k] * a[k * n + j];
+              double sum = a(i, j);
+              for (unsigned int k = 0; k < negative; ++k)
+                sum -= V(i, k) * w[k] * V(j, k);
               A(i, j) = A(j, i) = sum;
             }
       }
@@ -689,6 +942,15 @@ namespace InvertibleElasticity
                      const unsigned int,
                      PairEnergy &);
       template void
+      pair_energy_automatic<2>(const PairKind,
+                               const Closest &,
+                               const PairPoints<2> &,
+                               const double,
+                               const double,
+                               const double,
+                               const unsigned int,
+                               PairEnergy &);
+      template void
       pair_energy<3>(const PairKind,
                      const Closest &,
                      const PairPoints<3> &,
@@ -697,6 +959,15 @@ namespace InvertibleElasticity
                      const double,
                      const unsigned int,
                      PairEnergy &);
+      template void
+      pair_energy_automatic<3>(const PairKind,
+                               const Closest &,
+                               const PairPoints<3> &,
+                               const double,
+                               const double,
+                               const double,
+                               const unsigned int,
+                               PairEnergy &);
       template std::array<double, 4>
       difference_coefficients<2>(const PairKind,
                                  const Closest &,

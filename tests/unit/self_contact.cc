@@ -193,9 +193,12 @@ namespace
   }
 
   /// Gradient and Hessian of pair_energy() against central differences
-  /// at @p x; returns the relative errors.
+  /// at @p x, and the closed form against automatic differentiation
+  /// (pair_energy_automatic()); returns the relative errors (gradient and
+  /// Hessian against differences, the largest against automatic
+  /// differentiation).
   template <int dim>
-  std::pair<double, double>
+  std::array<double, 3>
   derivative_errors(const PairKind         kind,
                     const PairPoints<dim> &x,
                     const double           d_hat,
@@ -207,6 +210,27 @@ namespace
     type                 = c.type;
     PairEnergy e;
     pair_energy<dim>(kind, c, x, 3.7, d_hat, epsilon_x, 2, e);
+    PairEnergy reference;
+    pair_energy_automatic<dim>(kind, c, x, 3.7, d_hat, epsilon_x, 2, reference);
+    double automatic = std::abs(e.value - reference.value) /
+                       std::max(std::abs(reference.value), 1e-300);
+    {
+      double gscale = 0., hscale = 0., gerr = 0., herr = 0.;
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          gscale = std::max(gscale, std::abs(reference.gradient[i]));
+          gerr =
+            std::max(gerr, std::abs(e.gradient[i] - reference.gradient[i]));
+          for (unsigned int j = 0; j < n; ++j)
+            {
+              hscale = std::max(hscale, std::abs(reference.hessian(i, j)));
+              herr =
+                std::max(herr,
+                         std::abs(e.hessian(i, j) - reference.hessian(i, j)));
+            }
+        }
+      automatic = std::max({automatic, gerr / gscale, herr / hscale});
+    }
     const double h    = 1e-6 * d_hat;
     double grad_error = 0., hess_error = 0., grad_scale = 0., hess_scale = 0.;
     for (unsigned int i = 0; i < n; ++i)
@@ -235,7 +259,7 @@ namespace
             hess_scale = std::max(hess_scale, std::abs(e.hessian(i, j)));
           }
       }
-    return {grad_error / grad_scale, hess_error / hess_scale};
+    return {{grad_error / grad_scale, hess_error / hess_scale, automatic}};
   }
 
   template <int dim>
@@ -243,8 +267,8 @@ namespace
   check_derivatives(const PairKind kind, const char *name)
   {
     std::map<Type, unsigned int> met;
-    double                       worst_grad = 0., worst_hess = 0.;
-    unsigned int                 checked = 0;
+    double       worst_grad = 0., worst_hess = 0., worst_automatic = 0.;
+    unsigned int checked = 0;
     while (checked < 300)
       {
         PairPoints<dim> x;
@@ -253,17 +277,26 @@ namespace
         const double d = std::sqrt(squared_distance<dim>(kind, x));
         if (d < 1e-2)
           continue;
-        Type       type;
-        const auto errors = derivative_errors<dim>(kind, x, 1.5 * d, 0., type);
-        ++met[type];
-        worst_grad = std::max(worst_grad, errors.first);
-        worst_hess = std::max(worst_hess, errors.second);
+        // Far from the pair (d^2 / d_hat^2 = 0.44) and close to it (1e-3,
+        // where the barrier's second derivative dominates).
+        for (const double factor : {1.5, 30.})
+          {
+            Type       type;
+            const auto errors =
+              derivative_errors<dim>(kind, x, factor * d, 0., type);
+            ++met[type];
+            worst_grad      = std::max(worst_grad, errors[0]);
+            worst_hess      = std::max(worst_hess, errors[1]);
+            worst_automatic = std::max(worst_automatic, errors[2]);
+          }
         ++checked;
       }
     std::cout << "  " << name << ": " << checked
-              << " pairs, gradient error < 1e-7: " << yes(worst_grad < 1e-7)
+              << " pairs at two d_hat, gradient error < 1e-7: "
+              << yes(worst_grad < 1e-7)
               << ", Hessian error < 1e-5: " << yes(worst_hess < 1e-5)
-              << ", types met:";
+              << ", closed form = automatic differentiation to 1e-10: "
+              << yes(worst_automatic < 1e-10) << ", types met:";
     for (const auto &[type, count] : met)
       std::cout << " " << type_name(type);
     std::cout << std::endl;
@@ -655,7 +688,7 @@ main(int argc, char **argv)
   check_derivatives<2>(PairKind::point_edge, "point-edge (2D)");
   {
     // Nearly parallel edges within the mollifier's range.
-    double worst_grad = 0., worst_hess = 0.;
+    double worst_grad = 0., worst_hess = 0., worst_automatic = 0.;
     bool   inside = true;
     for (unsigned int k = 0; k < 50; ++k)
       {
@@ -675,15 +708,17 @@ main(int argc, char **argv)
           1.5 * std::sqrt(squared_distance<3>(PairKind::edge_edge, x)),
           eps,
           type);
-        worst_grad = std::max(worst_grad, errors.first);
-        worst_hess = std::max(worst_hess, errors.second);
+        worst_grad      = std::max(worst_grad, errors[0]);
+        worst_hess      = std::max(worst_hess, errors[1]);
+        worst_automatic = std::max(worst_automatic, errors[2]);
       }
     std::cout << "  nearly parallel edges (mollified): 50 pairs inside the "
                  "mollifier's range: "
               << yes(inside)
               << ", gradient error < 1e-6: " << yes(worst_grad < 1e-6)
               << ", Hessian error < 1e-4: " << yes(worst_hess < 1e-4)
-              << std::endl;
+              << ", closed form = automatic differentiation to 1e-9: "
+              << yes(worst_automatic < 1e-9) << std::endl;
   }
   {
     // C1 where the type switches: a point crossing from over the face to

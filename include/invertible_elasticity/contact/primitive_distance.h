@@ -51,8 +51,9 @@ namespace InvertibleElasticity
      * \f$x < \epsilon_x\f$ and 1 beyond; it keeps the energy C1 where the
      * edges turn parallel and the line-line distance gives way to the
      * point-edge ones. Elsewhere m = 1. Its gradient and Hessian with
-     * respect to all the pair's coordinates are exact (forward automatic
-     * differentiation of these formulas).
+     * respect to all the pair's coordinates are exact (closed forms,
+     * pair_energy(); tested against automatic differentiation and finite
+     * differences).
      */
     namespace PrimitiveDistance
     {
@@ -138,6 +139,13 @@ namespace InvertibleElasticity
        * @p epsilon_x (mollifier_threshold(); ignored otherwise). The
        * gradient is filled where @p derivatives > 0, the Hessian where it
        * is 2. Zero where the squared distance is d_hat^2 or more.
+       *
+       * The derivatives are in closed form: those of the squared distance
+       * from its minimum over the features' parameters (the envelope
+       * theorem for the gradient, the implicit function theorem for the
+       * Hessian: a Schur complement of at most 2 x 2), those of the
+       * mollifier from \f$x = |u|^2 |v|^2 - (u \cdot v)^2\f$, combined by
+       * the chain rule.
        */
       template <int dim>
       void
@@ -149,6 +157,20 @@ namespace InvertibleElasticity
                   const double           epsilon_x,
                   const unsigned int     derivatives,
                   PairEnergy            &result);
+
+      /// pair_energy() by nested forward automatic differentiation
+      /// (Sacado) of the formulas: the reference the closed form is tested
+      /// and benchmarked against.
+      template <int dim>
+      void
+      pair_energy_automatic(const PairKind         kind,
+                            const Closest         &c,
+                            const PairPoints<dim> &x,
+                            const double           weight_stiffness,
+                            const double           d_hat,
+                            const double           epsilon_x,
+                            const unsigned int     derivatives,
+                            PairEnergy            &result);
 
       /**
        * The coefficients beta of the difference of the closest points of
@@ -183,9 +205,10 @@ namespace InvertibleElasticity
                    const double           epsilon_x);
 
       /// The positive semidefinite part of the symmetric @p matrix (its
-      /// negative eigenvalues set to zero), in place: LAPACK's symmetric
-      /// eigensolver (dsyev; cyclic Jacobi rotations where it fails); a
-      /// matrix without a negative eigenvalue is left as it is.
+      /// negative eigenvalues set to zero), in place: the eigenpairs of the
+      /// negative eigenvalues, from Eigen's symmetric eigensolver (cyclic
+      /// Jacobi rotations where it fails), are subtracted; a matrix without
+      /// a negative eigenvalue is left as it is.
       void
       project_to_psd(FullMatrix<double> &matrix);
 
