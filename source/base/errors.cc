@@ -2,6 +2,7 @@
 
 #include <deal.II/base/utilities.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <sstream>
 
@@ -119,5 +120,42 @@ namespace InvertibleElasticity
     for (const auto &word : dealii::Utilities::split_string_list(text, ','))
       values.push_back(parse_number(word, entry));
     return values;
+  }
+
+
+
+  std::vector<MaterialIdItem>
+  parse_material_id_items(const std::string &text,
+                          const unsigned int n_ids,
+                          const unsigned int n_values,
+                          const std::string &entry,
+                          const std::string &form)
+  {
+    std::vector<MaterialIdItem> items;
+    for (const auto &item : dealii::Utilities::split_string_list(text, ';'))
+      {
+        if (item.empty())
+          continue;
+        const auto colon  = item.find(':');
+        const auto ids    = colon == std::string::npos ?
+                              std::vector<double>() :
+                              parse_numbers(item.substr(0, colon), entry);
+        const auto values = colon == std::string::npos ?
+                              std::vector<double>() :
+                              parse_numbers(item.substr(colon + 1), entry);
+        if (ids.size() != n_ids || values.size() != n_values)
+          throw InputError(entry + ": '" + item + "' is not " + form + ".");
+        MaterialIdItem parsed{item, {}, values};
+        for (const double id : ids)
+          {
+            if (!(id >= 0. && id <= 254.) || id != std::floor(id))
+              throw InputError(entry + ": '" + item + "' has " +
+                               dealii::Utilities::to_string(id) +
+                               ", not a material id in [0, 254].");
+            parsed.ids.push_back(static_cast<unsigned int>(id));
+          }
+        items.push_back(std::move(parsed));
+      }
+    return items;
   }
 } // namespace InvertibleElasticity

@@ -415,35 +415,22 @@ namespace InvertibleElasticity
                              "the coefficient to 0.");
         }
       material_friction.clear();
+      const std::string friction_entry = "Contact/Friction by material ids";
       for (const auto &item :
-           Utilities::split_string_list(prm.get("Friction by material ids"),
-                                        ';'))
+           parse_material_id_items(prm.get("Friction by material ids"),
+                                   2,
+                                   1,
+                                   friction_entry,
+                                   "'a, b: mu' (two material ids, a "
+                                   "coefficient)"))
         {
-          if (item.empty())
-            continue;
-          const std::string entry = "Contact/Friction by material ids";
-          const auto        colon = item.find(':');
-          const auto        ids   = colon == std::string::npos ?
-                                      std::vector<double>() :
-                                      parse_numbers(item.substr(0, colon), entry);
-          const auto        mu    = colon == std::string::npos ?
-                                      std::vector<double>() :
-                                      parse_numbers(item.substr(colon + 1), entry);
-          if (ids.size() != 2 || mu.size() != 1)
-            throw InputError(entry + ": '" + item +
-                             "' is not 'a, b: mu' (two material ids, a "
-                             "coefficient).");
-          for (const double id : ids)
-            if (!(id >= 0. && id <= 254.) || id != std::floor(id))
-              throw InputError(entry + ": '" + item + "' has " +
-                               Utilities::to_string(id) +
-                               ", not a material id in [0, 254].");
+          const std::string &entry = friction_entry;
+          const auto        &mu    = item.values;
           if (!(mu[0] >= 0.) || !std::isfinite(mu[0]))
-            throw InputError(entry + ": '" + item +
+            throw InputError(entry + ": '" + item.text +
                              "' needs a finite coefficient >= 0.");
           const std::pair<unsigned int, unsigned int> key =
-            std::minmax(static_cast<unsigned int>(ids[0]),
-                        static_cast<unsigned int>(ids[1]));
+            std::minmax(item.ids[0], item.ids[1]);
           if (material_friction.count(key) > 0)
             throw InputError(entry + ": the pair " + std::to_string(key.first) +
                              ", " + std::to_string(key.second) +

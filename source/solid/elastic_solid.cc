@@ -1305,7 +1305,15 @@ namespace InvertibleElasticity
           v.compress(VectorOperation::insert);
         }
       apply_boundary_velocities(0., v);
-      check_finite(v, "Initial state/Velocity (or a Dirichlet rate at t = 0)");
+      // The entries the velocity came from, for the messages.
+      const std::string source =
+        std::string("Initial state/") +
+        (by_id.empty() ?
+           "Velocity" :
+           (expression.empty() ? "Velocity by material ids" :
+                                 "Velocity (or Velocity by material ids)")) +
+        " (or a Dirichlet rate at t = 0)";
+      check_finite(v, source);
       // The kinetic energy density rho |v|^2 / 2 (and its square in the
       // norms) must stay far from the range of a double, as rho g does.
       const double speed = Utilities::MPI::max(v.linfty_norm(), communicator);
@@ -1318,8 +1326,7 @@ namespace InvertibleElasticity
                         "%.3g",
                         max_density * speed * speed);
           throw InputError(
-            std::string("Initial state/Velocity (or a Dirichlet rate at t = "
-                        "0): Density x |velocity|^2 = ") +
+            source + ": Density x |velocity|^2 = " +
             (std::isfinite(max_density * speed * speed) ? text :
                                                           "more than 1e308") +
             " J/m^3 exceeds 1e100, where the kinetic energy overflows a "

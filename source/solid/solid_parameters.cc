@@ -422,40 +422,27 @@ namespace InvertibleElasticity
           check_vector_expression(velocity, dim, "Initial state/Velocity");
         }
       velocity_by_material.clear();
-      for (const auto &item :
-           Utilities::split_string_list(prm.get("Velocity by material ids"),
-                                        ';'))
-        {
-          if (item.empty())
-            continue;
-          const std::string entry = "Initial state/Velocity by material ids";
-          const auto        colon = item.find(':');
-          const auto        id    = colon == std::string::npos ?
-                                      std::vector<double>() :
-                                      parse_numbers(item.substr(0, colon), entry);
-          const auto        value = colon == std::string::npos ?
-                                      std::vector<double>() :
-                                      parse_numbers(item.substr(colon + 1), entry);
-          if (id.size() != 1 || value.size() != dim)
-            throw InputError(entry + ": '" + item + "' is not 'id: " +
-                             (dim == 2 ? "vx, vy" : "vx, vy, vz") +
-                             "' (a material id, " + std::to_string(dim) +
-                             " velocity components).");
-          if (!(id[0] >= 0. && id[0] <= 254.) || id[0] != std::floor(id[0]))
-            throw InputError(entry + ": '" + item + "' has " +
-                             Utilities::to_string(id[0]) +
-                             ", not a material id in [0, 254].");
-          for (const double c : value)
-            if (!std::isfinite(c))
-              throw InputError(entry + ": '" + item +
-                               "' has a velocity that is not finite.");
-          if (!velocity_by_material
-                 .emplace(static_cast<unsigned int>(id[0]), value)
-                 .second)
-            throw InputError(entry + ": material id " +
-                             std::to_string(static_cast<unsigned int>(id[0])) +
-                             " is given twice.");
-        }
+      {
+        const std::string entry = "Initial state/Velocity by material ids";
+        for (const auto &item : parse_material_id_items(
+               prm.get("Velocity by material ids"),
+               1,
+               dim,
+               entry,
+               std::string("'id: ") + (dim == 2 ? "vx, vy" : "vx, vy, vz") +
+                 "' (a material id, " + std::to_string(dim) +
+                 " velocity components)"))
+          {
+            for (const double c : item.values)
+              if (!std::isfinite(c))
+                throw InputError(entry + ": '" + item.text +
+                                 "' has a velocity that is not finite.");
+            if (!velocity_by_material.emplace(item.ids[0], item.values).second)
+              throw InputError(entry + ": material id " +
+                               std::to_string(item.ids[0]) +
+                               " is given twice.");
+          }
+      }
       collapse_point          = parse_point(prm.get("Collapse point"),
                                    dim,
                                    "Initial state/Collapse point");

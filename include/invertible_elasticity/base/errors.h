@@ -191,6 +191,28 @@ namespace InvertibleElasticity
   /// the first word that is not a number.
   std::vector<double>
   parse_numbers(const std::string &text, const std::string &entry);
+
+  /// An item "a, b: v1, v2" of a list keyed by material ids.
+  struct MaterialIdItem
+  {
+    /// The item as written (for messages).
+    std::string               text;
+    std::vector<unsigned int> ids;
+    std::vector<double>       values;
+  };
+
+  /// The ';'-separated items "id, ...: value, ..." of @p text (empty items
+  /// skipped), each with @p n_ids material ids (integers in [0, 254]) and
+  /// @p n_values numbers. Throws InputError naming @p entry and the item
+  /// where an item has another shape (the message gives @p form, e.g.
+  /// "'id: vx, vy' (a material id, 2 velocity components)") or an id out
+  /// of range; the values' ranges and repeated ids are the caller's.
+  std::vector<MaterialIdItem>
+  parse_material_id_items(const std::string &text,
+                          const unsigned int n_ids,
+                          const unsigned int n_values,
+                          const std::string &entry,
+                          const std::string &form);
 } // namespace InvertibleElasticity
 
 #endif
