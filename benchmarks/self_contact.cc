@@ -22,6 +22,13 @@
 //               closes the gap (the swept boxes' broad phase and additive CCD)
 //   elastic     the elastic assembly of residual and tangent (ElasticTerm)
 //
+// and per call, on 1000 random pairs (PrimitiveDistance): the barrier's
+// value, gradient and Hessian of a point-triangle and an edge-edge pair
+// (Pair/KIND/closed: pair_energy(), the closed form; Pair/KIND/automatic:
+// pair_energy_automatic(), nested Sacado), and the PSD projection of
+// random symmetric 12 x 12 matrices with 3 negative eigenvalues
+// (Projection/12: project_to_psd()).
+//
 // Fixed iteration counts, so that the ranks of an MPI run call the
 // collectives alike; only rank 0 reports (to the console: a
 // --benchmark_out file is written by every rank, give it to serial runs). Run
@@ -33,6 +40,7 @@
 #include <invertible_elasticity/assembly/assembler.h>
 #include <invertible_elasticity/assembly/terms.h>
 #include <invertible_elasticity/contact/contact_model.h>
+#include <invertible_elasticity/contact/primitive_distance.h>
 #include <invertible_elasticity/contact/self_contact_term.h>
 #include <invertible_elasticity/simulation/parameters.h>
 #include <invertible_elasticity/solid/elastic_solid.h>
@@ -43,6 +51,7 @@
 #include <benchmark/benchmark.h>
 #include <map>
 #include <memory>
+#include <random>
 #include <string>
 
 using namespace dealii;
@@ -194,6 +203,90 @@ namespace
     count(state, s);
   }
 
+  namespace PD = Contact::PrimitiveDistance;
+
+  /// 1000 random pairs of @p kind with d_hat twice their distance.
+  std::vector<std::pair<PD::PairPoints<3>, double>>
+  random_pairs(const PD::PairKind kind)
+  {
+    std::mt19937                                      generator(31);
+    std::uniform_real_distribution<double>            uniform(-1., 1.);
+    std::vector<std::pair<PD::PairPoints<3>, double>> pairs;
+    while (pairs.size() < 1000)
+      {
+        PD::PairPoints<3> x;
+        for (auto &p : x)
+          for (unsigned int i = 0; i < 3; ++i)
+            p[i] = uniform(generator);
+        const double d2 = PD::squared_distance<3>(kind, x);
+        if (d2 > 1e-4)
+          pairs.emplace_back(x, 2. * std::sqrt(d2));
+      }
+    return pairs;
+  }
+
+  void
+  pair_kernel(benchmark::State  &state,
+              const PD::PairKind kind,
+              const bool         automatic)
+  {
+    const auto     pairs = random_pairs(kind);
+    PD::PairEnergy e;
+    for (auto _ : state)
+      for (const auto &[x, d_hat] : pairs)
+        {
+          const auto c = PD::closest<3>(kind, x);
+          (automatic ? PD::pair_energy_automatic<3> :
+                       PD::pair_energy<3>)(kind, c, x, 1., d_hat, 0., 2, e);
+          benchmark::DoNotOptimize(e.hessian(0, 0));
+        }
+    state.SetItemsProcessed(state.iterations() * pairs.size());
+  }
+
+  void
+  projection(benchmark::State &state)
+  {
+    // Q diag(lambda) Q^T, Q from Gram-Schmidt of random vectors.
+    std::mt19937                           generator(31);
+    std::uniform_real_distribution<double> uniform(-1., 1.);
+    const unsigned int                     n = 12;
+    std::vector<FullMatrix<double>>        matrices;
+    for (unsigned int m = 0; m < 1000; ++m)
+      {
+        FullMatrix<double> Q(n, n), A(n, n);
+        for (unsigned int j = 0; j < n; ++j)
+          {
+            Vector<double> v(n);
+            for (unsigned int i = 0; i < n; ++i)
+              v[i] = uniform(generator);
+            for (unsigned int l = 0; l < j; ++l)
+              {
+                double dot = 0.;
+                for (unsigned int i = 0; i < n; ++i)
+                  dot += v[i] * Q(i, l);
+                for (unsigned int i = 0; i < n; ++i)
+                  v[i] -= dot * Q(i, l);
+              }
+            v /= v.l2_norm();
+            for (unsigned int i = 0; i < n; ++i)
+              Q(i, j) = v[i];
+          }
+        for (unsigned int i = 0; i < n; ++i)
+          for (unsigned int j = 0; j < n; ++j)
+            for (unsigned int l = 0; l < n; ++l)
+              A(i, j) += Q(i, l) * (l < 3 ? -1. : 1. + l) * Q(j, l);
+        matrices.push_back(A);
+      }
+    for (auto _ : state)
+      for (const auto &A : matrices)
+        {
+          FullMatrix<double> B(A);
+          PD::project_to_psd(B);
+          benchmark::DoNotOptimize(B(0, 0));
+        }
+    state.SetItemsProcessed(state.iterations() * matrices.size());
+  }
+
   // Rank 0 reports; the others run the same calls silently.
   class Silent : public benchmark::BenchmarkReporter
   {
@@ -232,6 +325,21 @@ main(int argc, char **argv)
                                    what)
         ->Unit(benchmark::kMillisecond)
         ->Iterations(n == 35 ? 20 : 4);
+  for (const auto &[name, kind] :
+       {std::make_pair("point_triangle", PD::PairKind::point_triangle),
+        std::make_pair("edge_edge", PD::PairKind::edge_edge)})
+    for (const bool automatic : {false, true})
+      benchmark::RegisterBenchmark((std::string("Pair/") + name +
+                                    (automatic ? "/automatic" : "/closed"))
+                                     .c_str(),
+                                   pair_kernel,
+                                   kind,
+                                   automatic)
+        ->Unit(benchmark::kMicrosecond)
+        ->Iterations(20);
+  benchmark::RegisterBenchmark("Projection/12", projection)
+    ->Unit(benchmark::kMicrosecond)
+    ->Iterations(20);
   benchmark::Initialize(&argc, argv);
   Silent silent;
   if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
