@@ -737,8 +737,8 @@ namespace InvertibleElasticity
         // A+ = A - sum over the negative eigenvalues of lambda v v^T, the
         // eigenpairs from Eigen's symmetric solver (Householder
         // tridiagonalization and the implicit symmetric QR algorithm): at
-        // the groups' sizes (about 12) it takes 0.7 times the time of the
-        // reference LAPACK's dsyev and half that of dsyevr (doc/benchmarks.md).
+        // the groups' sizes (about 12) in about half the time of the
+        // reference LAPACK's dsyev (doc/benchmarks.md).
         const unsigned int n = A.m();
         if (n == 0)
           return;
