@@ -43,6 +43,22 @@ namespace InvertibleElasticity
 
 
     template <int dim>
+    bool
+    PairGroup<dim>::evaluates(const unsigned int                 first,
+                              const std::array<unsigned int, 4> &v,
+                              const unsigned int                 n) const
+    {
+      // The group's vertices in finish()'s order: first, then the first
+      // pair's (a face's vertices are a body's where the point is rigid).
+      unsigned int counter = first;
+      for (unsigned int k = 0; k < n && surface.is_rigid(counter); ++k)
+        counter = v[k];
+      return surface.owns(counter);
+    }
+
+
+
+    template <int dim>
     unsigned int
     PairGroup<dim>::index(const unsigned int v)
     {
@@ -106,21 +122,34 @@ namespace InvertibleElasticity
         return !constraints.is_constrained(dof);
       };
       // The group's first vertex that is a body's (a surface obstacle's
-      // point is owned by no rank) counts its energy.
+      // point is owned by no rank) names the rank that evaluates it.
       {
         unsigned int first = 0;
         while (first + 1 < group.size() && surface.is_rigid(group[first]))
           ++first;
-        if (request.energy && surface.owns(group[first]))
+        if (!surface.owns(group[first]))
+          {
+            group.clear();
+            return;
+          }
+        if (request.energy)
           local_energy += energy;
       }
       const unsigned int n = group.size() * dim;
       if (request.residual)
         for (unsigned int i = 0; i < n; ++i)
           {
-            const unsigned int v   = group[i / dim];
-            const auto         dof = verts[v].dofs[i % dim];
-            if (surface.owns(v) && (!request.apply_constraints || free(dof)))
+            const unsigned int v = group[i / dim];
+            if (surface.is_rigid(v))
+              continue;
+            const auto dof = verts[v].dofs[i % dim];
+            if (!surface.owns(v))
+              {
+                // The owner applies its constraints.
+                residual_rows_out[verts[v].owner].push_back(dof);
+                residual_values_out[verts[v].owner].push_back(g[i]);
+              }
+            else if (!request.apply_constraints || free(dof))
               {
                 rows.push_back(dof);
                 values.push_back(g[i]);
@@ -134,9 +163,12 @@ namespace InvertibleElasticity
             PrimitiveDistance::project_to_psd(H);
           for (unsigned int i = 0; i < n; ++i)
             {
-              const unsigned int v   = group[i / dim];
-              const auto         dof = verts[v].dofs[i % dim];
-              if (!surface.owns(v) || !free(dof))
+              const unsigned int v = group[i / dim];
+              if (surface.is_rigid(v))
+                continue;
+              const auto dof  = verts[v].dofs[i % dim];
+              const bool mine = surface.owns(v);
+              if (mine && !free(dof))
                 continue;
               columns.clear();
               row_values.clear();
@@ -145,18 +177,31 @@ namespace InvertibleElasticity
                   if (surface.is_rigid(group[j / dim]))
                     continue;
                   const auto column = verts[group[j / dim]].dofs[j % dim];
-                  if (free(column))
+                  // The owner of another rank's row filters its columns.
+                  if (!mine || free(column))
                     {
                       columns.push_back(column);
                       row_values.push_back(H(i, j));
                     }
                 }
-              output.tangent->add(dof,
-                                  columns.size(),
-                                  columns.data(),
-                                  row_values.data(),
-                                  false,
-                                  false);
+              if (mine)
+                output.tangent->add(dof,
+                                    columns.size(),
+                                    columns.data(),
+                                    row_values.data(),
+                                    false,
+                                    false);
+              else
+                {
+                  auto &index = tangent_rows_out[verts[v].owner];
+                  index.push_back(dof);
+                  index.push_back(columns.size());
+                  index.insert(index.end(), columns.begin(), columns.end());
+                  auto &value = tangent_values_out[verts[v].owner];
+                  value.insert(value.end(),
+                               row_values.begin(),
+                               row_values.end());
+                }
             }
         }
       group.clear();
@@ -168,6 +213,66 @@ namespace InvertibleElasticity
     void
     PairGroup<dim>::compress()
     {
+      const MPI_Comm communicator = surface.solid.communicator;
+      if (Utilities::MPI::n_mpi_processes(communicator) > 1 &&
+          (request.residual || request.tangent))
+        {
+          const auto free = [&](const types::global_dof_index dof) {
+            return !constraints.is_constrained(dof);
+          };
+          if (request.residual)
+            {
+              const auto dofs =
+                Utilities::MPI::some_to_some(communicator, residual_rows_out);
+              const auto received =
+                Utilities::MPI::some_to_some(communicator, residual_values_out);
+              for (const auto &[rank, list] : dofs)
+                {
+                  const auto &v = received.at(rank);
+                  for (unsigned int k = 0; k < list.size(); ++k)
+                    if (!request.apply_constraints || free(list[k]))
+                      {
+                        rows.push_back(list[k]);
+                        values.push_back(v[k]);
+                      }
+                }
+            }
+          if (request.tangent)
+            {
+              const auto index =
+                Utilities::MPI::some_to_some(communicator, tangent_rows_out);
+              const auto received =
+                Utilities::MPI::some_to_some(communicator, tangent_values_out);
+              for (const auto &[rank, list] : index)
+                {
+                  const auto  &v    = received.at(rank);
+                  unsigned int at   = 0;
+                  std::size_t  next = 0;
+                  while (at < list.size())
+                    {
+                      const auto         row = list[at];
+                      const unsigned int m   = list[at + 1];
+                      columns.clear();
+                      row_values.clear();
+                      for (unsigned int k = 0; k < m; ++k)
+                        if (free(list[at + 2 + k]))
+                          {
+                            columns.push_back(list[at + 2 + k]);
+                            row_values.push_back(v[next + k]);
+                          }
+                      if (free(row))
+                        output.tangent->add(row,
+                                            columns.size(),
+                                            columns.data(),
+                                            row_values.data(),
+                                            false,
+                                            false);
+                      at += 2 + m;
+                      next += m;
+                    }
+                }
+            }
+        }
       if (request.residual)
         {
           output.residual->add(rows, values);
@@ -224,6 +329,7 @@ namespace InvertibleElasticity
       // projected as a whole, as an edge-edge pair's is.
       PairGroup<dim> group(surface, request, output);
       unsigned int   current = numbers::invalid_unsigned_int;
+      bool           skip    = false;
       for (const auto &pair : pairs)
         {
           if (pair.group != current ||
@@ -231,6 +337,7 @@ namespace InvertibleElasticity
             {
               group.finish(local_energy);
               current = pair.group;
+              skip    = false;
             }
           const auto   p  = surface.points(pair, x);
           const auto   c  = PrimitiveDistance::closest<dim>(pair.kind, p);
@@ -240,8 +347,21 @@ namespace InvertibleElasticity
               defined = false;
               continue;
             }
-          if (d2 >= d_hat * d_hat)
+          if (d2 >= d_hat * d_hat || skip)
             continue;
+          const unsigned int first =
+            pair.group != numbers::invalid_unsigned_int ? pair.group :
+                                                          pair.v[0];
+          if (!group.active() &&
+              !group.evaluates(first,
+                               pair.v,
+                               PrimitiveDistance::n_points(pair.kind)))
+            {
+              // Another rank's group (PairGroup): its distances are still
+              // checked for contact above.
+              skip = true;
+              continue;
+            }
           PrimitiveDistance::pair_energy<dim>(pair.kind,
                                               c,
                                               p,
@@ -252,11 +372,9 @@ namespace InvertibleElasticity
                                               e);
           if (!group.active())
             // The group's first vertex is its point (or the edge-edge
-            // pair's first), whose owner counts the energy (its first
-            // vertex that is a body's: PairGroup::finish()).
-            group.start(pair.group != numbers::invalid_unsigned_int ?
-                          pair.group :
-                          pair.v[0]);
+            // pair's first), whose owner evaluates it (its first vertex
+            // that is a body's: PairGroup::finish()).
+            group.start(first);
           group.add(pair.v,
                     PrimitiveDistance::n_points(pair.kind),
                     e.value,

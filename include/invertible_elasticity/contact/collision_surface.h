@@ -28,11 +28,14 @@ namespace InvertibleElasticity
      * the vertices' positions at a state are gathered again for each
      * evaluation (positions(): each rank reads its own vertices' DoFs, a
      * sum over the ranks fills in the rest). A rank finds the pairs that
-     * have a vertex it owns (candidates() with only_local) and adds, of
-     * each pair, the residual entries and tangent rows of its own
-     * vertices' DoFs; the pair's energy is counted by the owner of its
-     * first vertex. So every entry of a pair whose primitives lie on
-     * several ranks is added exactly once, by the owner of its row.
+     * have a vertex it owns (candidates() with only_local). A point's
+     * group of pairs (and an edge-edge pair) is evaluated by one rank, the
+     * owner of its first vertex (a point on a surface obstacle: of its
+     * first vertex that is a body's), which counts its energy, adds the
+     * residual entries and tangent rows of its own DoFs and sends those
+     * of other ranks' DoFs to their owners (PairGroup). So a pair whose
+     * primitives lie on several ranks is computed once, and every entry is
+     * added exactly once, by the owner of its row.
      *
      * The weights make the contact pressure independent of the mesh size
      * (a pair's barrier is an area times an energy per area): a vertex's

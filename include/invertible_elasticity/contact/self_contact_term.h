@@ -6,6 +6,7 @@
 #include <invertible_elasticity/contact/collision_surface.h>
 
 #include <limits>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -17,12 +18,15 @@ namespace InvertibleElasticity
      * One function of a few vertices of the CollisionSurface (a point's
      * pairs with the surface, an edge-edge pair, or their friction),
      * gathered pair by pair: its energy, gradient and Hessian, added to the
-     * global residual and tangent on the rows of the DoFs this rank owns
-     * (never at constrained rows or columns where the request applies the
-     * constraints), the energy counted by the owner of the group's first
-     * vertex (CollisionSurface: the distributed rule). The Hessian is
-     * projected to positive semidefinite as a whole, unless the request
-     * asks for the exact tangent.
+     * global residual and tangent (never at constrained rows or columns
+     * where the request applies the constraints). A group is evaluated by
+     * one rank, the owner of its first vertex that is a body's (its
+     * counter, evaluates()), which counts its energy and adds all its
+     * rows: its own directly, those of another rank's DoFs sent to that
+     * rank in compress() (CollisionSurface: the distributed rule); the
+     * other ranks that find the group skip it. The Hessian is projected to
+     * positive semidefinite as a whole, unless the request asks for the
+     * exact tangent.
      */
     template <int dim>
     class PairGroup
@@ -43,6 +47,14 @@ namespace InvertibleElasticity
       void
       start(const unsigned int first);
 
+      /// Whether this rank evaluates the group that starts at @p first and
+      /// whose first pair has the vertices @p v (@p n of them): whether it
+      /// owns the first of them that is a body's.
+      bool
+      evaluates(const unsigned int                 first,
+                const std::array<unsigned int, 4> &v,
+                const unsigned int                 n) const;
+
       /// Adds a pair of the vertices @p v (@p n of them): its @p value and,
       /// where the request asks for them, its @p gradient and @p hessian
       /// (point-major, n dim entries).
@@ -58,8 +70,9 @@ namespace InvertibleElasticity
       void
       finish(double &local_energy);
 
-      /// Adds the residual rows of all groups and compresses the output.
-      /// Collective: once, after the last group.
+      /// Sends the rows of other ranks' DoFs to their owners, adds the
+      /// residual rows of all groups and those received, and compresses the
+      /// output. Collective: once, after the last group.
       void
       compress();
 
@@ -79,6 +92,12 @@ namespace InvertibleElasticity
       std::vector<double>                  values;
       std::vector<types::global_dof_index> columns;
       std::vector<double>                  row_values;
+      /// The rows for other ranks, by rank: the residual's (DoF, value) and
+      /// the tangent's (row, number of columns, the columns; the values).
+      std::map<unsigned int, std::vector<types::global_dof_index>>
+        residual_rows_out, tangent_rows_out;
+      std::map<unsigned int, std::vector<double>> residual_values_out,
+        tangent_values_out;
     };
 
 
