@@ -279,10 +279,12 @@ namespace InvertibleElasticity
                                       const std::vector<Point<dim>> *motion,
                                       const double                   radius,
                                       const bool                     only_local,
-                                      const bool corrections) const
+                                      const bool corrections,
+                                      const bool only_evaluated) const
     {
-      using Leaf    = std::pair<BoundingBox<dim>, unsigned int>;
-      namespace bgi = boost::geometry::index;
+      const bool evaluated = only_local && only_evaluated;
+      using Leaf           = std::pair<BoundingBox<dim>, unsigned int>;
+      namespace bgi        = boost::geometry::index;
       std::vector<Pair> result;
       // Point-face pairs: the faces in a tree, each vertex's box queried.
       {
@@ -296,6 +298,8 @@ namespace InvertibleElasticity
         std::vector<unsigned int> found;
         for (unsigned int v = 0; v < vertex_list.size(); ++v)
           {
+            if (evaluated && !is_rigid(v) && !owns(v))
+              continue;
             hits.clear();
             tree.query(bgi::intersects(box_of<dim>(x, motion, &v, 1, radius)),
                        std::back_inserter(hits));
@@ -393,6 +397,11 @@ namespace InvertibleElasticity
           std::vector<Leaf> hits;
           for (unsigned int a = 0; a < edge_list.size(); ++a)
             {
+              // A pair (a, b > a) of a body's edge a is evaluated by the
+              // owner of a's first vertex.
+              if (evaluated && !is_rigid(edge_list[a][0]) &&
+                  !owns(edge_list[a][0]))
+                continue;
               hits.clear();
               tree.query(bgi::intersects(box_of<dim>(
                            x, motion, edge_list[a].data(), 2, radius)),
@@ -412,6 +421,10 @@ namespace InvertibleElasticity
                     continue;
                   if (only_local && !owns(ea[0]) && !owns(ea[1]) &&
                       !owns(eb[0]) && !owns(eb[1]))
+                    continue;
+                  // A surface obstacle's edge a: the pair is evaluated by
+                  // the owner of b's first vertex.
+                  if (evaluated && is_rigid(ea[0]) && !owns(eb[0]))
                     continue;
                   Pair pair;
                   pair.kind   = PrimitiveDistance::PairKind::edge_edge;

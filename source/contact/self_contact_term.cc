@@ -318,7 +318,9 @@ namespace InvertibleElasticity
       const double d_hat = barrier.activation_distance();
       const double kappa = barrier.stiffness();
       const auto   x     = surface.positions(*state.displacement, state.time);
-      const auto   pairs = surface.candidates(x, nullptr, d_hat, true, true);
+      // Only the groups this rank evaluates (PairGroup).
+      const auto pairs =
+        surface.candidates(x, nullptr, d_hat, true, true, true);
       const unsigned int derivatives =
         request.tangent ? 2 : (request.residual ? 1 : 0);
       bool                          defined = true;
@@ -448,7 +450,10 @@ namespace InvertibleElasticity
       // their own steps, the same whatever the order and partition; each
       // pair's search stops at the smallest so far (past it, its own step
       // cannot change the minimum).
-      for (const auto &pair : surface.candidates(x, &motion, 0., true))
+      // Every pair on one rank at least (the evaluated ones), the minimum
+      // over the ranks.
+      for (const auto &pair :
+           surface.candidates(x, &motion, 0., true, false, true))
         {
           PrimitiveDistance::PairPoints<dim> p  = surface.points(pair, x),
                                              dp = surface.points(pair, motion);

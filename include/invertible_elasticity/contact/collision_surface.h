@@ -209,13 +209,21 @@ namespace InvertibleElasticity
        * at both add pairs at the same distance (in 3D a given pressure
        * keeps a wider gap; the same one under refinement of one layout,
        * doc/simulation.md).
+       *
+       * With @p only_evaluated (and only_local), only the pairs this rank
+       * evaluates (PairGroup): a body's point's groups where the rank owns
+       * the point, an edge-edge pair where it owns its first vertex that is
+       * a body's; a surface obstacle's point's groups are all kept (the
+       * assembly picks their rank). The other ranks' points are not
+       * queried at all.
        */
       std::vector<Pair>
       candidates(const std::vector<Point<dim>> &x,
                  const std::vector<Point<dim>> *motion,
                  const double                   radius,
                  const bool                     only_local,
-                 const bool                     corrections = false) const;
+                 const bool                     corrections    = false,
+                 const bool                     only_evaluated = false) const;
 
       /// Whether at the positions @p x an edge of a surface obstacle
       /// passes through a face of a body or a body's edge through an

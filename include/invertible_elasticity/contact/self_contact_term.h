@@ -114,10 +114,10 @@ namespace InvertibleElasticity
      * all contact).
      *
      * The residual and the tangent are the pairs' exact gradients and
-     * Hessians, each pair's Hessian projected to positive semidefinite
-     * (IPC), added on the rows of the DoFs this rank owns
-     * (CollisionSurface: the distributed rule) and never at constrained
-     * rows or columns. A pair couples DoFs the mesh does not: couplings()
+     * Hessians, each point's group's Hessian projected to positive
+     * semidefinite (IPC), each group evaluated by one rank and its rows
+     * added by their owners (PairGroup, CollisionSurface: the distributed
+     * rule), never at constrained rows or columns. A pair couples DoFs the mesh does not: couplings()
      * names them, and the tangent's sparsity pattern is widened where they
      * are missing (TimeIntegration::TangentSystem).
      *
