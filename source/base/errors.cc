@@ -124,14 +124,15 @@ namespace InvertibleElasticity
 
 
 
-  std::vector<MaterialIdItem>
-  parse_material_id_items(const std::string &text,
-                          const unsigned int n_ids,
-                          const unsigned int n_values,
-                          const std::string &entry,
-                          const std::string &form)
+  void
+  for_each_material_id_item(
+    const std::string                                 &text,
+    const unsigned int                                 n_ids,
+    const unsigned int                                 n_values,
+    const std::string                                 &entry,
+    const std::string                                 &form,
+    const std::function<void(const MaterialIdItem &)> &f)
   {
-    std::vector<MaterialIdItem> items;
     for (const auto &item : dealii::Utilities::split_string_list(text, ';'))
       {
         if (item.empty())
@@ -154,8 +155,7 @@ namespace InvertibleElasticity
                                ", not a material id in [0, 254].");
             parsed.ids.push_back(static_cast<unsigned int>(id));
           }
-        items.push_back(std::move(parsed));
+        f(parsed);
       }
-    return items;
   }
 } // namespace InvertibleElasticity

@@ -416,14 +416,13 @@ namespace InvertibleElasticity
         }
       material_friction.clear();
       const std::string friction_entry = "Contact/Friction by material ids";
-      for (const auto &item :
-           parse_material_id_items(prm.get("Friction by material ids"),
-                                   2,
-                                   1,
-                                   friction_entry,
-                                   "'a, b: mu' (two material ids, a "
-                                   "coefficient)"))
-        {
+      for_each_material_id_item(
+        prm.get("Friction by material ids"),
+        2,
+        1,
+        friction_entry,
+        "'a, b: mu' (two material ids, a coefficient)",
+        [&](const MaterialIdItem &item) {
           const std::string &entry = friction_entry;
           const auto        &mu    = item.values;
           if (!(mu[0] >= 0.) || !std::isfinite(mu[0]))
@@ -440,7 +439,7 @@ namespace InvertibleElasticity
             throw InputError(entry + ": friction between surfaces needs "
                                      "their contact: set Contact/Self contact "
                                      "= true, or leave the entry empty.");
-        }
+        });
       barrier_stiffness         = prm.get_double("Barrier stiffness");
       activation_distance       = prm.get_double("Activation distance");
       adaptive_stiffness        = prm.get_bool("Adaptive barrier stiffness");

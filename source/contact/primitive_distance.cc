@@ -400,6 +400,10 @@ namespace InvertibleElasticity
           unsigned int                         m = 2, n_u = 0;
           std::array<double, 4>                f{{1., -1., 0., 0.}};
           std::array<std::array<double, 2>, 4> df{};
+          // Point-plane and line-line: the normal n, r's component along
+          // it, (r . n) / |n|^2, and |n|^2.
+          Tensor<1, dim> normal;
+          double         normal_part = 0., gram = 0.;
           switch (c.type)
             {
               case Type::point_point:
@@ -417,39 +421,58 @@ namespace InvertibleElasticity
                   break;
                 }
                 case Type::point_plane: {
-                  const Tensor<1, dim> e1 = x[q[2]] - x[q[1]],
-                                       e2 = x[q[3]] - x[q[1]],
-                                       w  = x[q[0]] - x[q[1]];
-                  const double g11 = e1 * e1, g12 = e1 * e2, g22 = e2 * e2;
-                  const double det = g11 * g22 - g12 * g12;
-                  const double b1 =
-                    det > 0. ? (g22 * (e1 * w) - g12 * (e2 * w)) / det : 0.;
-                  const double b2 =
-                    det > 0. ? (g11 * (e2 * w) - g12 * (e1 * w)) / det : 0.;
+                  // The barycentric coordinates from triple products with
+                  // n = e1 x e2 (w = b1 e1 + b2 e2 + h n / |n|): the Gram
+                  // determinant g11 g22 - g12^2 would lose all digits on a
+                  // sliver, |n|^2 = det does not.
+                  if constexpr (dim == 3)
+                    {
+                      const Tensor<1, 3> e1 = x[q[2]] - x[q[1]],
+                                         e2 = x[q[3]] - x[q[1]],
+                                         w  = x[q[0]] - x[q[1]];
+                      const Tensor<1, 3> n  = cross_product_3d(e1, e2);
+                      const double       nn = n * n;
+                      const double       b1 =
+                        nn > 0. ? (cross_product_3d(w, e2) * n) / nn : 0.;
+                      const double b2 =
+                        nn > 0. ? (cross_product_3d(e1, w) * n) / nn : 0.;
+                      f           = {{1., -(1. - b1 - b2), -b1, -b2}};
+                      normal      = n;
+                      normal_part = nn > 0. ? (w * n) / nn : 0.;
+                      gram        = nn;
+                    }
                   m     = 4;
                   n_u   = 2;
-                  f     = {{1., -(1. - b1 - b2), -b1, -b2}};
                   df[1] = {{1., 1.}};
                   df[2] = {{-1., 0.}};
                   df[3] = {{0., -1.}};
                   break;
                 }
                 case Type::line_line: {
-                  const Tensor<1, dim> u = x[q[1]] - x[q[0]],
-                                       v = x[q[3]] - x[q[2]],
-                                       w = x[q[0]] - x[q[2]];
-                  const double a = u * u, b = u * v, cc = v * v, d = u * w,
-                               e   = v * w;
-                  const double det = a * cc - b * b;
-                  const double s   = det > 0. ? (b * e - cc * d) / det : 0.;
-                  const double t   = det > 0. ? (a * e - b * d) / det : 0.;
-                  m                = 4;
-                  n_u              = 2;
-                  f                = {{1. - s, s, -(1. - t), -t}};
-                  df[0]            = {{-1., 0.}};
-                  df[1]            = {{1., 0.}};
-                  df[2]            = {{0., 1.}};
-                  df[3]            = {{0., -1.}};
+                  // The lines' parameters from triple products with
+                  // n = u x v (w + s u - t v = h n / |n|).
+                  if constexpr (dim == 3)
+                    {
+                      const Tensor<1, 3> u  = x[q[1]] - x[q[0]],
+                                         v  = x[q[3]] - x[q[2]],
+                                         w  = x[q[0]] - x[q[2]];
+                      const Tensor<1, 3> n  = cross_product_3d(u, v);
+                      const double       nn = n * n;
+                      const double       s =
+                        nn > 0. ? (cross_product_3d(v, w) * n) / nn : 0.;
+                      const double t =
+                        nn > 0. ? (cross_product_3d(u, w) * n) / nn : 0.;
+                      f           = {{1. - s, s, -(1. - t), -t}};
+                      normal      = n;
+                      normal_part = nn > 0. ? (w * n) / nn : 0.;
+                      gram        = nn;
+                    }
+                  m     = 4;
+                  n_u   = 2;
+                  df[0] = {{-1., 0.}};
+                  df[1] = {{1., 0.}};
+                  df[2] = {{0., 1.}};
+                  df[3] = {{0., -1.}};
                   break;
                 }
             }
@@ -461,7 +484,11 @@ namespace InvertibleElasticity
               for (unsigned int a = 0; a < n_u; ++a)
                 dr[a] += df[k][a] * x[q[k]];
             }
-          // G^{-1} (1 x 1 or 2 x 2).
+          // The plane's and the lines' r along their normal, without the
+          // cancellation of the sum (r is normal to both dr).
+          if (n_u == 2)
+            r = normal_part * normal;
+          // G^{-1} (1 x 1 or 2 x 2; det G = |dr_0 x dr_1|^2 = |n|^2).
           double Gi[2][2] = {{0., 0.}, {0., 0.}};
           if (n_u == 1)
             Gi[0][0] = 1. / (dr[0] * dr[0]);
@@ -469,7 +496,7 @@ namespace InvertibleElasticity
             {
               const double g00 = dr[0] * dr[0], g01 = dr[0] * dr[1],
                            g11 = dr[1] * dr[1];
-              const double det = g00 * g11 - g01 * g01;
+              const double det = gram;
               Gi[0][0]         = g11 / det;
               Gi[1][1]         = g00 / det;
               Gi[0][1] = Gi[1][0] = -g01 / det;
@@ -742,13 +769,17 @@ namespace InvertibleElasticity
         const unsigned int n = A.m();
         if (n == 0)
           return;
-        double scale = 0.;
+        double scale  = 0.;
+        bool   finite = true;
         for (unsigned int i = 0; i < n; ++i)
           for (unsigned int j = 0; j < n; ++j)
-            scale = std::max(scale, std::abs(A(i, j)));
+            {
+              scale  = std::max(scale, std::abs(A(i, j)));
+              finite = finite && std::isfinite(A(i, j));
+            }
         if (scale == 0.)
           return;
-        if (!std::isfinite(scale))
+        if (!finite)
           {
             project_by_jacobi(A);
             return;

@@ -424,15 +424,15 @@ namespace InvertibleElasticity
       velocity_by_material.clear();
       {
         const std::string entry = "Initial state/Velocity by material ids";
-        for (const auto &item : parse_material_id_items(
-               prm.get("Velocity by material ids"),
-               1,
-               dim,
-               entry,
-               std::string("'id: ") + (dim == 2 ? "vx, vy" : "vx, vy, vz") +
-                 "' (a material id, " + std::to_string(dim) +
-                 " velocity components)"))
-          {
+        for_each_material_id_item(
+          prm.get("Velocity by material ids"),
+          1,
+          dim,
+          entry,
+          std::string("'id: ") + (dim == 2 ? "vx, vy" : "vx, vy, vz") +
+            "' (a material id, " + std::to_string(dim) +
+            " velocity components)",
+          [&](const MaterialIdItem &item) {
             for (const double c : item.values)
               if (!std::isfinite(c))
                 throw InputError(entry + ": '" + item.text +
@@ -441,7 +441,7 @@ namespace InvertibleElasticity
               throw InputError(entry + ": material id " +
                                std::to_string(item.ids[0]) +
                                " is given twice.");
-          }
+          });
       }
       collapse_point          = parse_point(prm.get("Collapse point"),
                                    dim,

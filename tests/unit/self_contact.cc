@@ -721,6 +721,88 @@ main(int argc, char **argv)
               << yes(worst_automatic < 1e-9) << std::endl;
   }
   {
+    // Near-degenerate features, turned and moved at random: a point over a
+    // sliver triangle (height h) and edges at a small angle, close to the
+    // thresholds of closest(), where a Gram determinant loses its digits
+    // (the closed form takes triple products instead). Automatic
+    // differentiation of the formulas is accurate to about 1e-5 here.
+    // (Their own random numbers: the later sections' stay as they were.)
+    std::mt19937                           turns(7);
+    std::uniform_real_distribution<double> U(-1., 1.);
+    const auto                             uniform = [&]() { return U(turns); };
+    const auto                             rotated = [&](PairPoints<3> x) {
+      Tensor<1, 3> a;
+      for (unsigned int i = 0; i < 3; ++i)
+        a[i] = uniform();
+      a /= a.norm();
+      const double theta = 3. * uniform();
+      Tensor<2, 3> K, R = unit_symmetric_tensor<3>();
+      K[0][1] = -a[2];
+      K[0][2] = a[1];
+      K[1][0] = a[2];
+      K[1][2] = -a[0];
+      K[2][0] = -a[1];
+      K[2][1] = a[0];
+      R += std::sin(theta) * K + (1. - std::cos(theta)) * K * K;
+      const Point<3> o(uniform(), uniform(), uniform());
+      for (auto &p : x)
+        p = o + R * p;
+      return x;
+    };
+    const auto difference =
+      [](const PairKind kind, const PairPoints<3> &x, const double eps) {
+        const Closest c     = closest<3>(kind, x);
+        const double  d_hat = 1.5 * std::sqrt(squared_distance<3>(c, x));
+        PairEnergy    a, b;
+        pair_energy<3>(kind, c, x, 2., d_hat, eps, 2, a);
+        pair_energy_automatic<3>(kind, c, x, 2., d_hat, eps, 2, b);
+        double gerr = 0., gscale = 0., herr = 0., hscale = 0.;
+        for (unsigned int i = 0; i < b.gradient.size(); ++i)
+          {
+            gerr   = std::max(gerr, std::abs(a.gradient[i] - b.gradient[i]));
+            gscale = std::max(gscale, std::abs(b.gradient[i]));
+            for (unsigned int j = 0; j < b.gradient.size(); ++j)
+              {
+                herr =
+                  std::max(herr, std::abs(a.hessian(i, j) - b.hessian(i, j)));
+                hscale = std::max(hscale, std::abs(b.hessian(i, j)));
+              }
+          }
+        return std::max(gerr / gscale, herr / hscale);
+      };
+    double worst_sliver = 0., worst_parallel = 0.;
+    for (const double h : {1e-3, 1e-5, 2e-6, 1e-6, 6e-7})
+      for (const double d : {1e-3, 1e-5})
+        {
+          const PairPoints<3> x = rotated({{Point<3>(0.5, 0.3 * h, d),
+                                            Point<3>(0, 0, 0),
+                                            Point<3>(1, 0, 0),
+                                            Point<3>(0.5, h, 0)}});
+          worst_sliver =
+            std::max(worst_sliver, difference(PairKind::point_triangle, x, 0.));
+        }
+    for (const double angle : {1e-3, 1e-4, 2e-5, 1.1e-5})
+      for (const double d : {1e-3, 1e-5})
+        {
+          const PairPoints<3> x = rotated(
+            {{Point<3>(0, 0, 0),
+              Point<3>(1, 0, 0),
+              Point<3>(0.5 - 0.5 * std::cos(angle), -0.5 * std::sin(angle), d),
+              Point<3>(
+                0.5 + 0.5 * std::cos(angle), 0.5 * std::sin(angle), d)}});
+          worst_parallel = std::max(worst_parallel,
+                                    difference(PairKind::edge_edge,
+                                               x,
+                                               mollifier_threshold(x)));
+        }
+    std::cout << "  near-degenerate features: a point over sliver triangles "
+                 "(10 pairs), closed form = automatic differentiation to "
+                 "1e-3: "
+              << yes(worst_sliver < 1e-3)
+              << "; edges at small angles (8 pairs): "
+              << yes(worst_parallel < 1e-3) << std::endl;
+  }
+  {
     // C1 where the type switches: a point crossing from over the face to
     // beyond the edge x = 0 (at height 0.1), and an edge turning parallel
     // through the mollifier's threshold.

@@ -3,6 +3,7 @@
 
 #include <deal.II/base/exceptions.h>
 
+#include <functional>
 #include <iostream>
 #include <sstream>
 #include <stdexcept>
@@ -201,18 +202,21 @@ namespace InvertibleElasticity
     std::vector<double>       values;
   };
 
-  /// The ';'-separated items "id, ...: value, ..." of @p text (empty items
-  /// skipped), each with @p n_ids material ids (integers in [0, 254]) and
-  /// @p n_values numbers. Throws InputError naming @p entry and the item
-  /// where an item has another shape (the message gives @p form, e.g.
-  /// "'id: vx, vy' (a material id, 2 velocity components)") or an id out
-  /// of range; the values' ranges and repeated ids are the caller's.
-  std::vector<MaterialIdItem>
-  parse_material_id_items(const std::string &text,
-                          const unsigned int n_ids,
-                          const unsigned int n_values,
-                          const std::string &entry,
-                          const std::string &form);
+  /// Calls @p f on each of the ';'-separated items "id, ...: value, ..."
+  /// of @p text in turn (empty items skipped), each with @p n_ids material
+  /// ids (integers in [0, 254]) and @p n_values numbers. Throws InputError
+  /// naming @p entry and the item where an item has another shape (the
+  /// message gives @p form, e.g. "'id: vx, vy' (a material id, 2 velocity
+  /// components)") or an id out of range, before the next item is read;
+  /// the values' ranges and repeated ids are @p f's.
+  void
+  for_each_material_id_item(
+    const std::string                                 &text,
+    const unsigned int                                 n_ids,
+    const unsigned int                                 n_values,
+    const std::string                                 &entry,
+    const std::string                                 &form,
+    const std::function<void(const MaterialIdItem &)> &f);
 } // namespace InvertibleElasticity
 
 #endif
