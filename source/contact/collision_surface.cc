@@ -397,10 +397,15 @@ namespace InvertibleElasticity
           std::vector<Leaf> hits;
           for (unsigned int a = 0; a < edge_list.size(); ++a)
             {
-              // A pair (a, b > a) of a body's edge a is evaluated by the
-              // owner of a's first vertex.
-              if (evaluated && !is_rigid(edge_list[a][0]) &&
-                  !owns(edge_list[a][0]))
+              // Only the evaluated pairs: a body's edge a that the rank
+              // owns (its first vertex) is queried, and a pair is kept by
+              // the rank of its counting edge, listed first: of the two
+              // edges lo < hi the lower where lo + hi is even, the higher
+              // where it is odd (so that the pairs of two bodies on two
+              // ranks are shared out), the body's where the other is a
+              // surface obstacle's.
+              if (evaluated &&
+                  (is_rigid(edge_list[a][0]) || !owns(edge_list[a][0])))
                 continue;
               hits.clear();
               tree.query(bgi::intersects(box_of<dim>(
@@ -410,7 +415,7 @@ namespace InvertibleElasticity
               for (const auto &hit : hits)
                 {
                   const unsigned int b = hit.second;
-                  if (b <= a)
+                  if (evaluated ? b == a : b <= a)
                     continue;
                   const auto &eb = edge_list[b];
                   if (ea[0] == eb[0] || ea[0] == eb[1] || ea[1] == eb[0] ||
@@ -422,10 +427,17 @@ namespace InvertibleElasticity
                   if (only_local && !owns(ea[0]) && !owns(ea[1]) &&
                       !owns(eb[0]) && !owns(eb[1]))
                     continue;
-                  // A surface obstacle's edge a: the pair is evaluated by
-                  // the owner of b's first vertex.
-                  if (evaluated && is_rigid(ea[0]) && !owns(eb[0]))
-                    continue;
+                  if (evaluated)
+                    {
+                      unsigned int counting =
+                        (std::min(a, b) + std::max(a, b)) % 2 == 0 ?
+                          std::min(a, b) :
+                          std::max(a, b);
+                      if (is_rigid(edge_list[counting][0]))
+                        counting = (counting == a ? b : a);
+                      if (counting != a)
+                        continue;
+                    }
                   Pair pair;
                   pair.kind   = PrimitiveDistance::PairKind::edge_edge;
                   pair.v      = {{ea[0], ea[1], eb[0], eb[1]}};

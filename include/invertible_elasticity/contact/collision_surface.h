@@ -212,10 +212,13 @@ namespace InvertibleElasticity
        *
        * With @p only_evaluated (and only_local), only the pairs this rank
        * evaluates (PairGroup): a body's point's groups where the rank owns
-       * the point, an edge-edge pair where it owns its first vertex that is
-       * a body's; a surface obstacle's point's groups are all kept (the
-       * assembly picks their rank). The other ranks' points are not
-       * queried at all.
+       * the point; an edge-edge pair where it owns the first vertex of its
+       * counting edge, which is then listed first (of the edges lo < hi
+       * the lower where lo + hi is even, else the higher; the body's
+       * where the other is a surface obstacle's), so that the pairs
+       * between two ranks' parts are shared out. A surface obstacle's
+       * point's groups are all kept (the assembly picks their rank). The
+       * other ranks' points and edges are not queried at all.
        */
       std::vector<Pair>
       candidates(const std::vector<Point<dim>> &x,
