@@ -117,9 +117,9 @@ namespace InvertibleElasticity
      * Hessians, each point's group's Hessian projected to positive
      * semidefinite (IPC), each group evaluated by one rank and its rows
      * added by their owners (PairGroup, CollisionSurface: the distributed
-     * rule), never at constrained rows or columns. A pair couples DoFs the mesh does not: couplings()
-     * names them, and the tangent's sparsity pattern is widened where they
-     * are missing (TimeIntegration::TangentSystem).
+     * rule), never at constrained rows or columns. A pair couples DoFs the mesh
+     * does not: couplings() names them, and the tangent's sparsity pattern is
+     * widened where they are missing (TimeIntegration::TangentSystem).
      *
      * The term is undefined where a pair touches (d = 0). The line search
      * never goes past a contact: feasible_step() is additive CCD of every
@@ -157,9 +157,10 @@ namespace InvertibleElasticity
                  Assembly::AssemblyOutput &) const override;
 
       /// The DoFs of the pairs closer than d_hat (@p margin: 2 d_hat) at
-      /// @p state that add_global() assembles on this rank: one group per
-      /// point against the surface (its pairs are projected together), one
-      /// per edge-edge pair. Collective.
+      /// @p state that touch a vertex this rank owns (the rows it adds,
+      /// whichever rank evaluates the pair): one group per point against
+      /// the surface (its pairs are projected together), one per edge-edge
+      /// pair. Collective.
       void
       couplings(const Assembly::AssemblyState                     &state,
                 const bool                                         margin,
