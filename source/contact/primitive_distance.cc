@@ -389,6 +389,32 @@ namespace InvertibleElasticity
          * (x, u)). The features chosen are non-degenerate, so G is
          * invertible.
          */
+        /// The coordinates (alpha, beta) of @p w in the plane of @p a and
+        /// @p b, w = alpha a + beta b + h n / |n| with n = a x b, from triple
+        /// products (the Gram determinant |a|^2 |b|^2 - (a.b)^2 would lose
+        /// all its digits on a sliver or nearly parallel edges, |n|^2 does
+        /// not); n, (w . n) / |n|^2 and |n|^2 in @p normal, @p normal_part
+        /// and @p gram.
+        std::pair<double, double>
+        plane_coordinates(const Tensor<1, 3> &w,
+                          const Tensor<1, 3> &a,
+                          const Tensor<1, 3> &b,
+                          Tensor<1, 3>       &normal,
+                          double             &normal_part,
+                          double             &gram)
+        {
+          normal = cross_product_3d(a, b);
+          gram   = normal * normal;
+          if (!(gram > 0.))
+            {
+              normal_part = 0.;
+              return {0., 0.};
+            }
+          normal_part = (w * normal) / gram;
+          return {(cross_product_3d(w, b) * normal) / gram,
+                  (cross_product_3d(a, w) * normal) / gram};
+        }
+
         template <int dim>
         void
         squared_distance_derivatives(const Closest         &c,
@@ -421,25 +447,16 @@ namespace InvertibleElasticity
                   break;
                 }
                 case Type::point_plane: {
-                  // The barycentric coordinates from triple products with
-                  // n = e1 x e2 (w = b1 e1 + b2 e2 + h n / |n|): the Gram
-                  // determinant g11 g22 - g12^2 would lose all digits on a
-                  // sliver, |n|^2 = det does not.
+                  // w = b1 e1 + b2 e2 + h n / |n|.
                   if constexpr (dim == 3)
                     {
-                      const Tensor<1, 3> e1 = x[q[2]] - x[q[1]],
-                                         e2 = x[q[3]] - x[q[1]],
-                                         w  = x[q[0]] - x[q[1]];
-                      const Tensor<1, 3> n  = cross_product_3d(e1, e2);
-                      const double       nn = n * n;
-                      const double       b1 =
-                        nn > 0. ? (cross_product_3d(w, e2) * n) / nn : 0.;
-                      const double b2 =
-                        nn > 0. ? (cross_product_3d(e1, w) * n) / nn : 0.;
-                      f           = {{1., -(1. - b1 - b2), -b1, -b2}};
-                      normal      = n;
-                      normal_part = nn > 0. ? (w * n) / nn : 0.;
-                      gram        = nn;
+                      const auto [b1, b2] = plane_coordinates(x[q[0]] - x[q[1]],
+                                                              x[q[2]] - x[q[1]],
+                                                              x[q[3]] - x[q[1]],
+                                                              normal,
+                                                              normal_part,
+                                                              gram);
+                      f                   = {{1., -(1. - b1 - b2), -b1, -b2}};
                     }
                   m     = 4;
                   n_u   = 2;
@@ -449,23 +466,18 @@ namespace InvertibleElasticity
                   break;
                 }
                 case Type::line_line: {
-                  // The lines' parameters from triple products with
-                  // n = u x v (w + s u - t v = h n / |n|).
+                  // w = -s u + t v + h n / |n| (w + s u - t v is r).
                   if constexpr (dim == 3)
                     {
-                      const Tensor<1, 3> u  = x[q[1]] - x[q[0]],
-                                         v  = x[q[3]] - x[q[2]],
-                                         w  = x[q[0]] - x[q[2]];
-                      const Tensor<1, 3> n  = cross_product_3d(u, v);
-                      const double       nn = n * n;
-                      const double       s =
-                        nn > 0. ? (cross_product_3d(v, w) * n) / nn : 0.;
-                      const double t =
-                        nn > 0. ? (cross_product_3d(u, w) * n) / nn : 0.;
-                      f           = {{1. - s, s, -(1. - t), -t}};
-                      normal      = n;
-                      normal_part = nn > 0. ? (w * n) / nn : 0.;
-                      gram        = nn;
+                      const auto [minus_s, t] =
+                        plane_coordinates(x[q[0]] - x[q[2]],
+                                          x[q[1]] - x[q[0]],
+                                          x[q[3]] - x[q[2]],
+                                          normal,
+                                          normal_part,
+                                          gram);
+                      const double s = -minus_s;
+                      f              = {{1. - s, s, -(1. - t), -t}};
                     }
                   m     = 4;
                   n_u   = 2;
