@@ -38,6 +38,16 @@
 //    edge, a diagonal and a face of it, has the energy of one pair at
 //    distance h (1e-12), where the plain sum over the triangles counts it
 //    several times over a vertex.
+// 6. The friction of a pair: the closest points' difference and the normal
+//    force (check_friction_data).
+// 7. The distributed rule (CollisionSurface::candidates with
+//    only_evaluated, PairGroup::evaluates): the two blocks refined once,
+//    with a plate of a surface obstacle under them, at a state off the
+//    lattice, without and with a motion; each rank's evaluated pairs
+//    (its points' groups, a plate's point's group where it owns the first
+//    vertex of the group's first face, its counting edges' pairs) gathered
+//    are the full set of pairs, each exactly once. Run on 1 rank
+//    (self_contact.output) and alone on 2 and 3 ranks (.mpirun=2, =3).
 
 #include <invertible_elasticity/app/program_parameters.h>
 #include <invertible_elasticity/contact/collision_surface.h>
@@ -46,12 +56,14 @@
 #include <invertible_elasticity/simulation/parameters.h>
 #include <invertible_elasticity/solid/elastic_solid.h>
 
+#include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/tensor.h>
 #include <deal.II/base/utilities.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -533,6 +545,146 @@ namespace
                   << std::endl;
       }
   }
+
+  /// A pair as a row of numbers (kind, vertices, weight): an edge-edge
+  /// pair's edges in a fixed order, so that the rows of two ranks and of
+  /// the full set compare.
+  std::array<double, 6>
+  row(const Pair &p)
+  {
+    std::array<unsigned int, 4> v = p.v;
+    if (p.kind == PairKind::edge_edge &&
+        std::make_pair(v[2], v[3]) < std::make_pair(v[0], v[1]))
+      v = {{p.v[2], p.v[3], p.v[0], p.v[1]}};
+    return {{static_cast<double>(p.kind),
+             static_cast<double>(v[0]),
+             static_cast<double>(v[1]),
+             static_cast<double>(v[2]),
+             static_cast<double>(v[3]),
+             p.weight}};
+  }
+
+  void
+  check_distributed_pairs()
+  {
+    const MPI_Comm     comm    = MPI_COMM_WORLD;
+    const unsigned int rank    = Utilities::MPI::this_mpi_process(comm);
+    const unsigned int n_ranks = Utilities::MPI::n_mpi_processes(comm);
+    ConditionalOStream out(std::cout, rank == 0);
+    out << "7. The pairs each rank evaluates (the distributed rule)"
+        << std::endl;
+    if (rank == 0)
+      write_blocks("self_contact_blocks_distributed.msh");
+    MPI_Barrier(comm);
+    ParameterHandler prm;
+    App::declare_program_parameters(prm);
+    prm.parse_input_from_string(
+      "set Dimension = 3\n"
+      "subsection Geometry\n"
+      "  set Mesh source = file\n"
+      "  set Mesh file = self_contact_blocks_distributed.msh\n"
+      "  set Global refinement = 1\n"
+      "end\n"
+      "subsection Contact\n"
+      "  set Self contact = true\n"
+      "end\n");
+    Simulation::Parameters parameters;
+    parameters.parse_parameters(prm);
+    Solid::ElasticSolid<3>  solid(parameters.solid,
+                                 parameters.free_body(),
+                                 parameters.time_integration.end_time,
+                                 prm,
+                                 MPI_COMM_WORLD);
+    const ContactSurface<3> contact(solid, {});
+    // A square plate of two triangles 2 cm under the lower block, a
+    // surface obstacle: its points' groups and its edges' pairs too.
+    SurfaceObstacle<3> plate;
+    plate.name   = "a plate";
+    plate.points = {Point<3>(0.2, 0.2, -0.02),
+                    Point<3>(0.8, 0.2, -0.02),
+                    Point<3>(0.8, 0.8, -0.02),
+                    Point<3>(0.2, 0.8, -0.02)};
+    plate.faces  = {{{0, 1, 2}}, {{0, 2, 3}}};
+    plate.motion = [](const double) { return Placement<3>(); };
+    const CollisionSurface<3> surface(contact, {plate});
+    const auto               &verts = surface.vertices();
+    // The bodies' vertices moved off the lattice (the same on every rank),
+    // the upper block (0.1 m above the lower one) falling 0.15 m.
+    std::vector<Point<3>> x(verts.size()), motion(verts.size());
+    for (unsigned int i = 0; i < verts.size(); ++i)
+      {
+        const Point<3> &X = verts[i].X;
+        x[i]              = X;
+        if (surface.is_rigid(i))
+          continue;
+        x[i] += 4e-3 * Point<3>(std::sin(7. * X[0] + 3. * X[1] + X[2]),
+                                std::sin(5. * X[1] - 2. * X[2] + 0.3),
+                                std::sin(3. * X[2] + 4. * X[0] - 0.7));
+        motion[i][0] = 0.01 * std::sin(11. * X[1]);
+        if (X[2] > 1.05)
+          motion[i][2] = -0.15;
+      }
+    for (const bool moving : {false, true})
+      {
+        const auto *m = moving ? &motion : nullptr;
+        // Every rank's evaluated pairs: a body's point's groups where it
+        // owns the first body vertex of the group's first pair (the point,
+        // or for a plate's point the first vertex of the first face), an
+        // edge-edge pair where it owns the first vertex, a body's, of the
+        // pair's first edge.
+        const auto mine = surface.candidates(x, m, 0.03, true, true, true);
+        std::vector<std::array<double, 6>> evaluated;
+        bool                               owners = true;
+        for (std::size_t k = 0; k < mine.size();)
+          {
+            std::size_t end = k + 1;
+            if (mine[k].group != numbers::invalid_unsigned_int)
+              while (end < mine.size() && mine[end].group == mine[k].group)
+                ++end;
+            unsigned int counter = mine[k].v[0];
+            for (unsigned int j = 0; surface.is_rigid(counter) && j < 4; ++j)
+              counter = mine[k].v[j];
+            if (mine[k].kind == PairKind::edge_edge)
+              owners = owners && surface.owns(mine[k].v[0]) &&
+                       !surface.is_rigid(mine[k].v[0]);
+            else if (!surface.is_rigid(mine[k].group))
+              owners = owners && surface.owns(mine[k].group);
+            if (surface.owns(counter))
+              for (std::size_t j = k; j < end; ++j)
+                evaluated.push_back(row(mine[j]));
+            k = end;
+          }
+        const auto all = Utilities::MPI::gather(comm, evaluated, 0);
+        const bool every_rank_some =
+          Utilities::MPI::min(evaluated.empty() ? 0 : 1, comm) == 1;
+        owners = Utilities::MPI::min(owners ? 1 : 0, comm) == 1;
+        if (rank != 0)
+          continue;
+        const auto full = surface.candidates(x, m, 0.03, false, true);
+        std::vector<std::array<double, 6>> expected, found;
+        std::size_t                        n_edge = 0, n_plate = 0;
+        for (const auto &p : full)
+          {
+            expected.push_back(row(p));
+            n_edge += p.kind == PairKind::edge_edge;
+            n_plate += p.kind != PairKind::edge_edge &&
+                       surface.is_rigid(p.group) && !p.correction;
+          }
+        for (const auto &part : all)
+          found.insert(found.end(), part.begin(), part.end());
+        std::sort(expected.begin(), expected.end());
+        std::sort(found.begin(), found.end());
+        out << "  " << (moving ? "with" : "without")
+            << " a motion: " << full.size() << " pairs (" << n_edge
+            << " edge-edge, " << n_plate
+            << " of the plate's points with the blocks' faces), "
+            << "each evaluated by exactly one rank: "
+            << yes(found == expected && n_edge > 0 && n_plate > 0)
+            << ", by the owner of its point or counting edge: " << yes(owners)
+            << ", every rank evaluates some: "
+            << yes(every_rank_some || n_ranks == 1) << std::endl;
+      }
+  }
 } // namespace
 
 
@@ -610,6 +762,12 @@ int
 main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  // On more than one rank (the .mpirun= variants), section 7 alone.
+  if (Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) > 1)
+    {
+      check_distributed_pairs();
+      return 0;
+    }
   std::cout << std::setprecision(6);
   std::cout << "1. Distances" << std::endl;
   check_distances<3>(PairKind::point_triangle, "point-triangle");
@@ -1175,5 +1333,6 @@ main(int argc, char **argv)
     {{{Point<2>(0.5, 0.1), Point<2>(0, 0), Point<2>(1, 0)}},
      {{Point<2>(-0.5, 0.1), Point<2>(0, 0), Point<2>(1, 0)}}});
   check_friction_data<3>(PairKind::point_point, "point-point", {});
+  check_distributed_pairs();
   return 0;
 }
