@@ -15,6 +15,49 @@ namespace InvertibleElasticity
 {
   namespace Contact
   {
+    namespace
+    {
+      /// An obstacle's rigid motion (Centre, Rotation axis, Rotation angle:
+      /// read_motion) and its Friction coefficient, the same entries for
+      /// an analytic and a surface obstacle; @p centre_note ends the
+      /// Centre's text, @p friction_between and @p friction_note name the
+      /// surface and end the coefficient's.
+      void
+      declare_motion_entries(ParameterHandler  &prm,
+                             const std::string &centre_note,
+                             const std::string &friction_between,
+                             const std::string &friction_note)
+      {
+        prm.declare_entry("Centre",
+                          "0; 0; 0",
+                          Patterns::Anything(),
+                          "The frame's origin as expressions of t, "
+                          "separated by ';' (m; the default stands for "
+                          "0; 0 in 2D)" +
+                            centre_note);
+        prm.declare_entry("Rotation axis",
+                          "0, 0, 1",
+                          Patterns::List(Patterns::Double(), 3, 3),
+                          "3D: the axis the frame turns about (in 2D "
+                          "always z).");
+        prm.declare_entry("Rotation angle",
+                          "0",
+                          Patterns::Anything(),
+                          "The frame's angle about the axis as an "
+                          "expression of t (radians).");
+        prm.declare_entry("Friction coefficient",
+                          "0",
+                          Patterns::Double(0),
+                          "Coulomb's mu between the body and this " +
+                            friction_between +
+                            " (0: frictionless): lagged, smoothed "
+                            "friction" +
+                            friction_note);
+      }
+    } // namespace
+
+
+
     void
     ContactParameters::declare_parameters(ParameterHandler &prm)
     {
@@ -169,29 +212,11 @@ namespace InvertibleElasticity
                             "(dim values; the default stands for 0, 1 in "
                             "2D): 1, 0, 0 lays a cylinder along x. The "
                             "motion turns the frame from there.");
-          prm.declare_entry("Centre",
-                            "0; 0; 0",
-                            Patterns::Anything(),
-                            "The frame's origin as expressions of t, "
-                            "separated by ';' (m; the default stands for "
-                            "0; 0 in 2D).");
-          prm.declare_entry("Rotation axis",
-                            "0, 0, 1",
-                            Patterns::List(Patterns::Double(), 3, 3),
-                            "3D: the axis the frame turns about (in 2D "
-                            "always z).");
-          prm.declare_entry("Friction coefficient",
-                            "0",
-                            Patterns::Double(0),
-                            "Coulomb's mu between the body and this "
-                            "obstacle (0: frictionless): lagged, smoothed "
-                            "friction, the normal force and direction of "
-                            "each node taken at the start of the step.");
-          prm.declare_entry("Rotation angle",
-                            "0",
-                            Patterns::Anything(),
-                            "The frame's angle about the axis as an "
-                            "expression of t (radians).");
+          declare_motion_entries(prm,
+                                 ".",
+                                 "obstacle",
+                                 ", the normal force and direction of each "
+                                 "node taken at the start of the step.");
           prm.leave_subsection();
         }
       prm.declare_entry(
@@ -217,30 +242,11 @@ namespace InvertibleElasticity
                             "triangles and quadrilaterals in 3D, of lines "
                             "in 2D. Its coordinates are the frame's; it "
                             "need not be closed.");
-          prm.declare_entry("Centre",
-                            "0; 0; 0",
-                            Patterns::Anything(),
-                            "The frame's origin as expressions of t, "
-                            "separated by ';' (m; the default stands for "
-                            "0; 0 in 2D): the file's point y is at "
-                            "Centre + R(t) y.");
-          prm.declare_entry("Rotation axis",
-                            "0, 0, 1",
-                            Patterns::List(Patterns::Double(), 3, 3),
-                            "3D: the axis the frame turns about (in 2D "
-                            "always z).");
-          prm.declare_entry("Rotation angle",
-                            "0",
-                            Patterns::Anything(),
-                            "The frame's angle about the axis as an "
-                            "expression of t (radians).");
-          prm.declare_entry("Friction coefficient",
-                            "0",
-                            Patterns::Double(0),
-                            "Coulomb's mu between the body and this "
-                            "surface (0: frictionless): lagged, smoothed "
-                            "friction on its pairs, as Self friction "
-                            "coefficient.");
+          declare_motion_entries(prm,
+                                 ": the file's point y is at Centre + R(t) y.",
+                                 "surface",
+                                 " on its pairs, as Self friction "
+                                 "coefficient.");
           prm.leave_subsection();
         }
       prm.leave_subsection();
