@@ -18,6 +18,13 @@
 //   tangent     the same for residual and tangent (the pairs' gradients,
 //               Hessians, the groups' PSD projection, the matrix entries)
 //   couplings   SelfContactTerm::couplings() (the tangent's pattern)
+//               (energy, tangent and couplings alternate between the state
+//               and the plates 2.2 d_hat aside, so that each call finds its
+//               pairs again, as the first Newton iteration of a step does)
+//   ..._kept    the same, each call at the state of the last, where the
+//               Verlet list of CollisionSurface::nearby() is kept (the
+//               Newton iterations that move the surface by less than
+//               d_hat / 2)
 //   ccd         SelfContactTerm::feasible_step() along a direction that
 //               closes the gap (the swept boxes' broad phase and additive CCD)
 //   elastic     the elastic assembly of residual and tangent (ElasticTerm)
@@ -74,11 +81,16 @@ namespace
     std::unique_ptr<Assembly::Assembler<3>>          elastic;
     std::unique_ptr<Assembly::Assembler<3>>          barrier;
     VectorType                                       u, d;
-    TrilinosWrappers::SparseMatrix                   matrix;
-    std::unique_ptr<Assembly::MatrixPositions>       positions;
-    unsigned int                                     triangles  = 0;
-    unsigned int                                     candidates = 0;
-    unsigned int                                     active     = 0;
+    /// u with both plates 2.2 d_hat aside (y): the same pairs, too far for
+    /// the Verlet lists of u (CollisionSurface::nearby(): kept within
+    /// d_hat / 2 for the assembly, d_hat for the widened pattern's
+    /// 2 d_hat).
+    VectorType                                 shifted;
+    TrilinosWrappers::SparseMatrix             matrix;
+    std::unique_ptr<Assembly::MatrixPositions> positions;
+    unsigned int                               triangles  = 0;
+    unsigned int                               candidates = 0;
+    unsigned int                               active     = 0;
   };
 
   std::map<unsigned int, std::unique_ptr<Setup>> made;
@@ -130,6 +142,13 @@ namespace
       };
     s->solid->set_nodal_values(lowered, nullptr, s->u);
     s->solid->set_nodal_values(lowered, nullptr, s->d);
+    s->solid->reinit_vector(s->shifted);
+    s->solid->set_nodal_values(
+      [&](const Point<3> &X, const Point<3> &Y, const unsigned int component) {
+        return lowered(X, Y, component) + (component == 1 ? 2.2 * d_hat : 0.);
+      },
+      nullptr,
+      s->shifted);
     // The tangent's pattern with the pairs' couplings.
     Assembly::AssemblyState state;
     state.displacement = &s->u;
@@ -167,35 +186,46 @@ namespace
     Assembly::AssemblyState at;
     at.displacement = &s.u;
     VectorType r;
+    // energy, tangent, couplings: every other call at the shifted state,
+    // so that each finds its pairs again (the first Newton iteration of a
+    // step); with _kept, each at the same state as the last (the Verlet
+    // list kept: CollisionSurface::nearby()).
+    const bool kept =
+      what.size() > 5 && what.substr(what.size() - 5) == "_kept";
+    const std::string base  = kept ? what.substr(0, what.size() - 5) : what;
+    unsigned int      calls = 0;
     for (auto _ : state)
       {
-        if (what == "gather")
+        if (!kept &&
+            (base == "energy" || base == "tangent" || base == "couplings"))
+          at.displacement = (calls++ % 2 == 0 ? &s.u : &s.shifted);
+        if (base == "gather")
           benchmark::DoNotOptimize(surface.positions(s.u, 0.).data());
-        else if (what == "broad")
+        else if (base == "broad")
           {
             const auto x = surface.positions(s.u, 0.);
             benchmark::DoNotOptimize(
               surface.candidates(x, nullptr, d_hat, true, true).size());
           }
-        else if (what == "couplings")
+        else if (base == "couplings")
           {
             std::vector<std::vector<types::global_dof_index>> groups;
             s.self_term->couplings(at, true, groups);
             benchmark::DoNotOptimize(groups.size());
           }
-        else if (what == "ccd")
+        else if (base == "ccd")
           benchmark::DoNotOptimize(self.feasible_step(s.u, s.d, 0.));
         else
           {
             Assembly::AssemblyRequest request;
-            request.energy   = (what == "energy");
+            request.energy   = (base == "energy");
             request.residual = request.tangent =
-              (what == "tangent" || what == "elastic");
+              (base == "tangent" || base == "elastic");
             Assembly::AssemblyOutput output;
             output.residual          = &r;
             output.tangent           = &s.matrix;
             output.tangent_positions = s.positions.get();
-            (what == "elastic" ? s.elastic : s.barrier)
+            (base == "elastic" ? s.elastic : s.barrier)
               ->assemble(request, at, output);
             benchmark::DoNotOptimize(output.energy);
           }
@@ -314,6 +344,9 @@ main(int argc, char **argv)
                                    "energy",
                                    "tangent",
                                    "couplings",
+                                   "energy_kept",
+                                   "tangent_kept",
+                                   "couplings_kept",
                                    "ccd",
                                    "elastic"})
       benchmark::RegisterBenchmark(("SelfContact/" +

@@ -10,6 +10,7 @@
 #include <deal.II/numerics/rtree.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 namespace InvertibleElasticity
@@ -411,6 +412,14 @@ namespace InvertibleElasticity
               tree.query(bgi::intersects(box_of<dim>(
                            x, motion, edge_list[a].data(), 2, radius)),
                          std::back_inserter(hits));
+              // In the edges' order, not the tree's (which depends on the
+              // positions): the pairs, and so the sums over them, come in
+              // an order that the state does not change (nearby()).
+              std::sort(hits.begin(),
+                        hits.end(),
+                        [](const Leaf &l, const Leaf &r) {
+                          return l.second < r.second;
+                        });
               const auto &ea = edge_list[a];
               for (const auto &hit : hits)
                 {
@@ -453,6 +462,47 @@ namespace InvertibleElasticity
             }
         }
       return result;
+    }
+
+
+
+    template <int dim>
+    const std::vector<typename CollisionSurface<dim>::Pair> &
+    CollisionSurface<dim>::nearby(const std::vector<Point<dim>> &x,
+                                  const double                   radius,
+                                  const bool                     only_local,
+                                  const bool                     corrections,
+                                  const bool only_evaluated) const
+    {
+      NearbyList &list =
+        nearby_lists[{radius, only_local, corrections, only_evaluated}];
+      // The largest move of a coordinate since the list was found: the
+      // boxes at x inflated by radius lie within those at x0 inflated by
+      // radius + 2 moved (and the same on every rank: x is).
+      bool valid = list.x0.size() == x.size() && list.reach > radius;
+      if (valid)
+        {
+          double moved  = 0.;
+          bool   finite = true;
+          for (unsigned int v = 0; v < x.size(); ++v)
+            for (unsigned int c = 0; c < dim; ++c)
+              {
+                const double d = std::abs(x[v][c] - list.x0[v][c]);
+                finite         = finite && std::isfinite(d);
+                moved          = std::max(moved, d);
+              }
+          // Positions that are not finite: a new list, as candidates()
+          // finds it.
+          valid = finite && radius + 2. * moved <= list.reach;
+        }
+      if (!valid)
+        {
+          list.x0    = x;
+          list.reach = 2. * radius;
+          list.pairs = candidates(
+            x, nullptr, list.reach, only_local, corrections, only_evaluated);
+        }
+      return list.pairs;
     }
 
 

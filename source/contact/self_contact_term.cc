@@ -318,9 +318,9 @@ namespace InvertibleElasticity
       const double d_hat = barrier.activation_distance();
       const double kappa = barrier.stiffness();
       const auto   x     = surface.positions(*state.displacement, state.time);
-      // Only the groups this rank evaluates (PairGroup).
-      const auto pairs =
-        surface.candidates(x, nullptr, d_hat, true, true, true);
+      // Only the groups this rank evaluates (PairGroup), through the
+      // Verlet list of nearby(): the pairs beyond d_hat are skipped below.
+      const auto        &pairs = surface.nearby(x, d_hat, true, true, true);
       const unsigned int derivatives =
         request.tangent ? 2 : (request.residual ? 1 : 0);
       bool                          defined = true;
@@ -404,7 +404,8 @@ namespace InvertibleElasticity
       // (add_global()): the DoFs of all its pairs within the radius are
       // coupled.
       unsigned int current = numbers::invalid_unsigned_int;
-      for (const auto &pair : surface.candidates(x, nullptr, radius, true))
+      // (nearby(): the pairs beyond the radius are skipped.)
+      for (const auto &pair : surface.nearby(x, radius, true, false))
         {
           const auto p = surface.points(pair, x);
           if (!(PrimitiveDistance::squared_distance<dim>(pair.kind, p) <
@@ -561,8 +562,9 @@ namespace InvertibleElasticity
       const double kappa = barrier.stiffness();
       const auto   x     = surface.positions(u, t);
       double       sum   = 0.;
+      // (nearby(): the pairs beyond d_hat are skipped.)
       for_each_pair(
-        surface.candidates(x, nullptr, d_hat, true, true),
+        surface.nearby(x, d_hat, true, true),
         x,
         true,
         [&](const auto &pair, const auto &p, const auto &, const double d2) {

@@ -41,7 +41,9 @@
 // 6. The friction of a pair: the closest points' difference and the normal
 //    force (check_friction_data).
 // 7. The distributed rule (CollisionSurface::candidates with
-//    only_evaluated, PairGroup::evaluates): the two blocks refined once,
+//    only_evaluated; the rule of PairGroup::evaluates, here applied to a
+//    group's first listed pair where the assembly takes its first pair
+//    within d_hat): the two blocks refined once,
 //    with a plate of a surface obstacle under them, at a state off the
 //    lattice, without and with a motion; each rank's evaluated pairs
 //    (its points' groups, a plate's point's group where it owns the first

@@ -10,6 +10,8 @@
 #include <deal.II/base/types.h>
 
 #include <array>
+#include <map>
+#include <tuple>
 #include <vector>
 
 namespace InvertibleElasticity
@@ -228,6 +230,36 @@ namespace InvertibleElasticity
                  const bool                     corrections    = false,
                  const bool                     only_evaluated = false) const;
 
+      /**
+       * The pairs of candidates(x, nullptr, radius, only_local,
+       * corrections, only_evaluated) through a Verlet list: a list found
+       * at earlier positions x0 within radius + skin (skin = radius) is
+       * kept while no vertex has moved by more than skin / 2 in any
+       * coordinate since. Each primitive's box has then moved by at most
+       * that on each side, so the list holds every pair whose boxes at x,
+       * inflated by radius, overlap, and more pairs, all farther than
+       * radius apart (their boxes at x, inflated by radius, do not
+       * overlap). The inclusion-exclusion terms of a point's group differ
+       * from candidates()' only where such a farther face was found: on
+       * its edges and vertices, also farther than radius. So a caller
+       * that skips the pairs at or beyond radius, with radius >= d_hat
+       * for the barrier, gets what candidates() gives, the same pairs in
+       * the same order (both in the vertices' and edges' order; but for a
+       * pair at radius to round-off, whose box test and distance may
+       * disagree, there where the barrier and its derivatives vanish). With
+       * only_local the list may also hold a group whose only vertex of this
+       * rank's is on such a farther face (PairGroup::evaluates() and counter()
+       * pick the rank as before). One list for each radius and flags asked for;
+       * the positions are compared with x0 at each call (O(surface)). Not
+       * thread-safe.
+       */
+      const std::vector<Pair> &
+      nearby(const std::vector<Point<dim>> &x,
+             const double                   radius,
+             const bool                     only_local,
+             const bool                     corrections,
+             const bool                     only_evaluated = false) const;
+
       /// Whether at the positions @p x an edge of a surface obstacle
       /// passes through a face of a body or a body's edge through an
       /// obstacle's face (2D: their segments cross), by CCD::point_facet()
@@ -271,6 +303,18 @@ namespace InvertibleElasticity
       std::vector<unsigned int> own;
       unsigned int              rank       = 0;
       double                    total_area = 0.;
+
+      /// A list of nearby(): the positions it was found at, within which
+      /// radius, and its pairs.
+      struct NearbyList
+      {
+        std::vector<Point<dim>> x0;
+        double                  reach = 0.;
+        std::vector<Pair>       pairs;
+      };
+      /// nearby()'s lists by radius and flags.
+      mutable std::map<std::tuple<double, bool, bool, bool>, NearbyList>
+        nearby_lists;
     };
   } // namespace Contact
 } // namespace InvertibleElasticity
