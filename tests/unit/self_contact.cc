@@ -71,8 +71,10 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <random>
 #include <set>
+#include <string>
 #include <tuple>
 
 using namespace dealii;
@@ -392,29 +394,46 @@ namespace
     return true;
   }
 
+  /// The solid of a blocks mesh (write_blocks()) refined @p refinement
+  /// times, with self-contact, on all ranks.
+  struct BlocksSolid
+  {
+    BlocksSolid(const std::string &file, const unsigned int refinement)
+    {
+      App::declare_program_parameters(prm);
+      prm.parse_input_from_string("set Dimension = 3\n"
+                                  "subsection Geometry\n"
+                                  "  set Mesh source = file\n"
+                                  "  set Mesh file = " +
+                                  file +
+                                  "\n"
+                                  "  set Global refinement = " +
+                                  std::to_string(refinement) +
+                                  "\n"
+                                  "end\n"
+                                  "subsection Contact\n"
+                                  "  set Self contact = true\n"
+                                  "end\n");
+      parameters.parse_parameters(prm);
+      solid = std::make_unique<Solid::ElasticSolid<3>>(
+        parameters.solid,
+        parameters.free_body(),
+        parameters.time_integration.end_time,
+        prm,
+        MPI_COMM_WORLD);
+    }
+    ParameterHandler                        prm;
+    Simulation::Parameters                  parameters;
+    std::unique_ptr<Solid::ElasticSolid<3>> solid;
+  };
+
   void
   check_collision_surface()
   {
     std::cout << "5. The collision surface of two blocks" << std::endl;
     write_blocks("self_contact_blocks.msh");
-    ParameterHandler prm;
-    App::declare_program_parameters(prm);
-    prm.parse_input_from_string("set Dimension = 3\n"
-                                "subsection Geometry\n"
-                                "  set Mesh source = file\n"
-                                "  set Mesh file = self_contact_blocks.msh\n"
-                                "end\n"
-                                "subsection Contact\n"
-                                "  set Self contact = true\n"
-                                "end\n");
-    Simulation::Parameters parameters;
-    parameters.parse_parameters(prm);
-    Solid::ElasticSolid<3>    solid(parameters.solid,
-                                 parameters.free_body(),
-                                 parameters.time_integration.end_time,
-                                 prm,
-                                 MPI_COMM_WORLD);
-    const ContactSurface<3>   contact(solid, {});
+    const BlocksSolid         blocks("self_contact_blocks.msh", 0);
+    const ContactSurface<3>   contact(*blocks.solid, {});
     const CollisionSurface<3> surface(contact);
     const auto               &verts       = surface.vertices();
     double                    vertex_area = 0., edge_area = 0.;
@@ -578,26 +597,8 @@ namespace
     if (rank == 0)
       write_blocks("self_contact_blocks_distributed.msh");
     MPI_Barrier(comm);
-    ParameterHandler prm;
-    App::declare_program_parameters(prm);
-    prm.parse_input_from_string(
-      "set Dimension = 3\n"
-      "subsection Geometry\n"
-      "  set Mesh source = file\n"
-      "  set Mesh file = self_contact_blocks_distributed.msh\n"
-      "  set Global refinement = 1\n"
-      "end\n"
-      "subsection Contact\n"
-      "  set Self contact = true\n"
-      "end\n");
-    Simulation::Parameters parameters;
-    parameters.parse_parameters(prm);
-    Solid::ElasticSolid<3>  solid(parameters.solid,
-                                 parameters.free_body(),
-                                 parameters.time_integration.end_time,
-                                 prm,
-                                 MPI_COMM_WORLD);
-    const ContactSurface<3> contact(solid, {});
+    const BlocksSolid       blocks("self_contact_blocks_distributed.msh", 1);
+    const ContactSurface<3> contact(*blocks.solid, {});
     // A square plate of two triangles 2 cm under the lower block, a
     // surface obstacle: its points' groups and its edges' pairs too.
     SurfaceObstacle<3> plate;
